@@ -1,0 +1,1 @@
+"""M²-Occ network, data, training and evaluation (no service code)."""

@@ -1,0 +1,187 @@
+"""2D -> 3D lifting: SurroundOcc's spatial cross-attention with deformable sampling in pure torch.
+
+Each voxel query of a volume is projected into every camera by lidar2img. A camera "sees" a query
+when the point is in front of it and lands inside its image; the query then runs multi-head
+deformable attention (learned offsets around the projected point, ``grid_sample`` bilinear
+sampling, softmax weights over the points) on that camera's feature map, and the per-camera
+results are averaged over the number of cameras that see it. Masks are per sample (SurroundOcc
+uses the first batch element's mask for the whole batch; we do not). Cameras flagged unusable
+(missing and not reconstructed) see nothing.
+
+To avoid attending with every query in every camera, the queries that hit a camera are gathered
+per (sample, camera) and padded to the longest list ("rebatching"), as BEVFormer does.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+def voxel_centers(pc_range: tuple[float, ...], size: tuple[int, int, int]) -> torch.Tensor:
+    """[X*Y*Z, 3] voxel centres in the LiDAR frame, x-major (C order over x, y, z)."""
+    axes = [
+        pc_range[i] + (torch.arange(size[i], dtype=torch.float32) + 0.5) * (pc_range[i + 3] - pc_range[i]) / size[i]
+        for i in range(3)
+    ]
+    grid = torch.stack(torch.meshgrid(*axes, indexing="ij"), dim=-1)
+    return grid.reshape(-1, 3)
+
+
+def project_points(
+    points: torch.Tensor, lidar2img: torch.Tensor, image_size: tuple[int, int], eps: float = 1e-5
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Project LiDAR points into cameras.
+
+    points [Q, 3]; lidar2img [B, N, 4, 4]; image_size (H, W) of the network input.
+    Returns normalised pixel coordinates ``uv`` [B, N, Q, 2] in [0, 1] (x then y) and ``hit``
+    [B, N, Q] bool (in front of the camera and inside the image).
+    """
+    assert points.dim() == 2 and points.shape[1] == 3, f"points must be [Q,3], got {tuple(points.shape)}"
+    assert lidar2img.dim() == 4 and lidar2img.shape[-2:] == (4, 4), "lidar2img must be [B,N,4,4]"
+    h, w = image_size
+    homo = torch.cat([points, torch.ones_like(points[:, :1])], dim=1)  # [Q, 4]
+    cam = torch.einsum("bnij,qj->bnqi", lidar2img, homo)  # [B, N, Q, 4]
+    depth = cam[..., 2]
+    front = depth > eps
+    uv = cam[..., :2] / depth.clamp(min=eps).unsqueeze(-1)
+    uv = uv / torch.tensor([w, h], dtype=uv.dtype, device=uv.device)
+    inside = (uv[..., 0] >= 0) & (uv[..., 0] <= 1) & (uv[..., 1] >= 0) & (uv[..., 1] <= 1)
+    return uv, front & inside
+
+
+class DeformableCameraAttention(nn.Module):
+    """Multi-head deformable attention of voxel queries on one FPN level of every camera."""
+
+    def __init__(self, dim: int, value_dim: int, heads: int, points: int) -> None:
+        super().__init__()
+        assert dim % heads == 0, "dim must be divisible by heads"
+        self.dim, self.heads, self.points = dim, heads, points
+        self.value_proj = nn.Conv2d(value_dim, dim, 1)
+        self.offsets = nn.Linear(dim, heads * points * 2)
+        self.weights = nn.Linear(dim, heads * points)
+        self.out_proj = nn.Linear(dim, dim)
+        self._init()
+
+    def _init(self) -> None:
+        # Deformable-DETR initialisation: each head starts looking in its own direction, at growing radii.
+        nn.init.zeros_(self.offsets.weight)
+        angles = torch.arange(self.heads, dtype=torch.float32) * (2 * math.pi / self.heads)
+        grid = torch.stack([angles.cos(), angles.sin()], -1)
+        grid = grid / grid.abs().max(-1, keepdim=True).values
+        grid = grid.view(self.heads, 1, 2).repeat(1, self.points, 1)
+        grid = grid * torch.arange(1, self.points + 1, dtype=torch.float32).view(1, -1, 1)
+        with torch.no_grad():
+            self.offsets.bias.copy_(grid.flatten())
+        nn.init.zeros_(self.weights.weight)
+        nn.init.zeros_(self.weights.bias)
+        nn.init.xavier_uniform_(self.out_proj.weight)
+        nn.init.zeros_(self.out_proj.bias)
+
+    def forward(
+        self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor
+    ) -> torch.Tensor:
+        """query [B, Q, D]; feats [B, N, C, h, w]; uv [B, N, Q, 2]; hit [B, N, Q] -> [B, Q, D].
+
+        Queries seen by no camera get a zero update (the residual keeps their prior).
+        """
+        b, n, c, fh, fw = feats.shape
+        q_len, d = query.shape[1], self.dim
+        assert uv.shape == (b, n, q_len, 2) and hit.shape == (b, n, q_len), "uv/hit shape mismatch"
+        out = query.new_zeros(b * q_len, d)
+        counts = hit.sum(1).to(query.dtype)  # [B, Q]
+        per_cam = hit.sum(-1)  # [B, N]
+        max_len = int(per_cam.max()) if per_cam.numel() else 0
+        if max_len == 0:
+            return out.view(b, q_len, d)
+        # Rebatch: indices of the hit queries per (b, n), padded with 0 and masked.
+        order = torch.argsort((~hit).to(torch.int8), dim=-1, stable=True)[..., :max_len]  # [B, N, L]
+        valid = torch.arange(max_len, device=hit.device).view(1, 1, -1) < per_cam.unsqueeze(-1)
+        q_sel = torch.gather(
+            query.unsqueeze(1).expand(b, n, q_len, d), 2, order.unsqueeze(-1).expand(b, n, max_len, d)
+        )  # [B, N, L, D]
+        ref = torch.gather(uv, 2, order.unsqueeze(-1).expand(b, n, max_len, 2))  # [B, N, L, 2]
+
+        value = self.value_proj(feats.flatten(0, 1))  # [B*N, D, h, w]
+        value = value.view(b * n * self.heads, d // self.heads, fh, fw)
+        offs = self.offsets(q_sel).view(b, n, max_len, self.heads, self.points, 2)
+        scale = torch.tensor([fw, fh], dtype=offs.dtype, device=offs.device)
+        loc = ref.unsqueeze(3).unsqueeze(3) + offs / scale  # [B, N, L, H, P, 2]
+        attn = self.weights(q_sel).view(b, n, max_len, self.heads, self.points).softmax(-1)
+        grid = (2 * loc - 1).permute(0, 1, 3, 2, 4, 5).reshape(b * n * self.heads, max_len, self.points, 2)
+        sampled = F.grid_sample(value, grid, mode="bilinear", padding_mode="zeros", align_corners=False)
+        # sampled [B*N*H, D/H, L, P]
+        attn = attn.permute(0, 1, 3, 2, 4).reshape(b * n * self.heads, 1, max_len, self.points)
+        agg = (sampled * attn).sum(-1)  # [B*N*H, D/H, L]
+        agg = agg.view(b, n, self.heads, d // self.heads, max_len).permute(0, 1, 4, 2, 3).reshape(b, n, max_len, d)
+        agg = self.out_proj(agg) * valid.unsqueeze(-1)
+        slots = (order + torch.arange(b, device=order.device).view(b, 1, 1) * q_len).reshape(-1)
+        out.index_add_(0, slots, agg.reshape(-1, d))
+        out = out.view(b, q_len, d) / counts.clamp(min=1).unsqueeze(-1)
+        return out
+
+
+class EncoderLayer(nn.Module):
+    """Spatial cross-attention -> norm -> FFN -> norm -> 3D conv (SurroundOcc replaces self-attention by conv)."""
+
+    def __init__(self, dim: int, value_dim: int, heads: int, points: int, size: tuple[int, int, int]) -> None:
+        super().__init__()
+        self.size = size
+        self.attn = DeformableCameraAttention(dim, value_dim, heads, points)
+        self.norm1 = nn.LayerNorm(dim)
+        self.ffn = nn.Sequential(nn.Linear(dim, 2 * dim), nn.ReLU(inplace=True), nn.Linear(2 * dim, dim))
+        self.norm2 = nn.LayerNorm(dim)
+        self.conv = nn.Sequential(nn.Conv3d(dim, dim, 3, padding=1, bias=False), nn.BatchNorm3d(dim), nn.ReLU(True))
+
+    def forward(self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor) -> torch.Tensor:
+        """query [B, Q, D] -> [B, Q, D]."""
+        x = self.norm1(query + self.attn(query, feats, uv, hit))
+        x = self.norm2(x + self.ffn(x))
+        b, q_len, d = x.shape
+        vol = x.transpose(1, 2).reshape(b, d, *self.size)
+        vol = vol + self.conv(vol)
+        return vol.flatten(2).transpose(1, 2)
+
+
+class VolumeEncoder(nn.Module):
+    """One volume level: learned voxel queries lifted from one FPN level of all usable cameras."""
+
+    def __init__(
+        self,
+        pc_range: tuple[float, ...],
+        size: tuple[int, int, int],
+        dim: int,
+        value_dim: int,
+        layers: int,
+        heads: int,
+        points: int,
+    ) -> None:
+        super().__init__()
+        self.size = size
+        q_len = size[0] * size[1] * size[2]
+        self.register_buffer("centers", voxel_centers(pc_range, size), persistent=False)
+        lo = torch.tensor(pc_range[:3], dtype=torch.float32)
+        hi = torch.tensor(pc_range[3:], dtype=torch.float32)
+        self.register_buffer("unit_centers", (self.centers - lo) / (hi - lo), persistent=False)
+        self.query = nn.Parameter(torch.randn(q_len, dim) * 0.02)
+        self.pos = nn.Sequential(nn.Linear(3, dim), nn.ReLU(inplace=True), nn.Linear(dim, dim))
+        self.layers = nn.ModuleList(EncoderLayer(dim, value_dim, heads, points, size) for _ in range(layers))
+
+    def forward(
+        self,
+        feats: torch.Tensor,
+        lidar2img: torch.Tensor,
+        usable: torch.Tensor,
+        image_size: tuple[int, int],
+    ) -> torch.Tensor:
+        """feats [B, N, C, h, w]; lidar2img [B, N, 4, 4]; usable [B, N] bool -> volume [B, D, X, Y, Z]."""
+        b = feats.shape[0]
+        uv, hit = project_points(self.centers, lidar2img, image_size)
+        hit = hit & usable.unsqueeze(-1)
+        x = (self.query + self.pos(self.unit_centers)).unsqueeze(0).expand(b, -1, -1)
+        for layer in self.layers:
+            x = layer(x, feats, uv, hit)
+        return x.transpose(1, 2).reshape(b, -1, *self.size)

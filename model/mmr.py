@@ -1,0 +1,173 @@
+"""Multi-view Masked Reconstruction (paper §III-B): recover a missing camera's features from its neighbours.
+
+For a missing view v, a W-wide token map is built at the coarsest FPN level: the right-edge strip of
+v's left neighbour (w_left columns) on the left, the left-edge strip of its right neighbour
+(w_right columns) on the right, learnable mask tokens in between. Strip widths are the physical
+overlaps derived from calibration (``model.rig``). A neighbour that is itself missing contributes
+mask tokens instead of a strip. A learnable positional embedding is added and a transformer decoder
+(pre-norm blocks, residual with layer scale) predicts the whole map.
+
+Finer levels: the decoder runs at the coarsest level only, and a learned upsampler (transposed
+convolutions) produces each finer level the lifting uses. Why: attention cost grows with the square
+of the token count (stride 8 has 16x the tokens of stride 32), and at the coarse level the neighbour
+strips are wide in angle but few in tokens, which is what the decoder needs to propagate context
+across the image; the upsampler only has to add texture consistent with that layout. The MSE loss
+supervises every level, so the upsampled maps match the backbone's own finer features.
+
+Every missing view is reconstructed, as in the paper, even when both of its neighbours are
+missing too: the decoder then sees only mask tokens and the positional embedding and predicts the
+prior layout it learned under random view masking (road low in the image, buildings high), which
+still beats leaving those voxels unseen. ``evidence`` tells callers which strips were real. All
+views to reconstruct in a batch go through the decoder as one batch: one pass, whatever the number of missing views.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from model.config import ModelConfig
+
+
+@dataclass(frozen=True)
+class NeighbourTable:
+    """Per camera of one sample: ``left[i]``, ``right[i]`` camera indices and strip widths (coarse columns)."""
+
+    left: tuple[int, ...]
+    right: tuple[int, ...]
+    w_left: tuple[int, ...]
+    w_right: tuple[int, ...]
+
+
+class DecoderBlock(nn.Module):
+    """Pre-norm transformer block with layer scale: x + g1*attn(n1(x)); x + g2*mlp(n2(x))."""
+
+    def __init__(self, dim: int, heads: int, mlp_ratio: float, layer_scale: float) -> None:
+        super().__init__()
+        self.norm1 = nn.LayerNorm(dim)
+        self.attn = nn.MultiheadAttention(dim, heads, batch_first=True)
+        self.gamma1 = nn.Parameter(torch.full((dim,), layer_scale))
+        self.norm2 = nn.LayerNorm(dim)
+        hidden = int(dim * mlp_ratio)
+        self.mlp = nn.Sequential(nn.Linear(dim, hidden), nn.GELU(), nn.Linear(hidden, dim))
+        self.gamma2 = nn.Parameter(torch.full((dim,), layer_scale))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        """x [M, T, D] -> [M, T, D]."""
+        y = self.norm1(x)
+        x = x + self.gamma1 * self.attn(y, y, y, need_weights=False)[0]
+        return x + self.gamma2 * self.mlp(self.norm2(x))
+
+
+class MaskedReconstruction(nn.Module):
+    def __init__(self, cfg: ModelConfig) -> None:
+        super().__init__()
+        c, d = cfg.fpn_channels, cfg.mmr.dim
+        coarse = cfg.fpn_strides[-1]
+        self.h, self.w = cfg.image_height // coarse, cfg.image_width // coarse
+        self.in_proj = nn.Linear(c, d)
+        self.mask_token = nn.Parameter(torch.randn(d) * 0.02)
+        self.pos = nn.Parameter(torch.randn(1, self.h * self.w, d) * 0.02)
+        self.blocks = nn.ModuleList(
+            DecoderBlock(d, cfg.mmr.heads, cfg.mmr.mlp_ratio, cfg.mmr.layer_scale_init) for _ in range(cfg.mmr.blocks)
+        )
+        self.norm = nn.LayerNorm(d)
+        self.out_proj = nn.Linear(d, c)
+        ups = []
+        for s in cfg.fpn_strides[:-1]:
+            steps = int(math.log2(coarse // s))
+            layers: list[nn.Module] = []
+            for _ in range(steps):
+                layers += [nn.ConvTranspose2d(c, c, 2, stride=2), nn.GELU()]
+            layers.append(nn.Conv2d(c, c, 3, padding=1))
+            ups.append(nn.Sequential(*layers))
+        self.upsamplers = nn.ModuleList(ups)
+
+    def targets(self, present: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Which views to reconstruct (every missing one): flat indices b*N+n [M], sample b [M], camera n [M]."""
+        n = present.shape[1]
+        idx = (~present).reshape(-1).nonzero().squeeze(1)
+        return idx, idx // n, idx % n
+
+    def decode(
+        self, coarse: torch.Tensor, present: torch.Tensor, tables: list[NeighbourTable], flat: torch.Tensor
+    ) -> list[torch.Tensor]:
+        """Reconstruct the views ``flat`` (b*N+n) in one decoder pass.
+
+        coarse [B, N, C, h, w] coarsest-level features (zeros where missing); present [B, N] bool.
+        Returns one map per FPN level, fine to coarse, each [M, C, h_l, w_l].
+        """
+        b, n, c, h, w = coarse.shape
+        assert (h, w) == (self.h, self.w), f"coarse map must be {self.h}x{self.w}, got {h}x{w}"
+        m = flat.numel()
+        tokens = self.in_proj(coarse.permute(0, 1, 3, 4, 2).reshape(b * n, h, w, c))  # [B*N, h, w, D]
+        # Source (camera, column) of every column of every target map; -1 = mask token.
+        src_cam = torch.full((m, w), -1, dtype=torch.long)
+        src_col = torch.zeros((m, w), dtype=torch.long)
+        pres = present.tolist()
+        for j, f in enumerate(flat.tolist()):
+            bi, ni = divmod(f, n)
+            t = tables[bi]
+            left, right, wl, wr = t.left[ni], t.right[ni], t.w_left[ni], t.w_right[ni]
+            if pres[bi][left] and wl > 0:
+                src_cam[j, :wl] = bi * n + left
+                src_col[j, :wl] = torch.arange(w - wl, w)
+            if pres[bi][right] and wr > 0:
+                src_cam[j, w - wr :] = bi * n + right
+                src_col[j, w - wr :] = torch.arange(0, wr)
+        src_cam, src_col = src_cam.to(coarse.device), src_col.to(coarse.device)
+        strips = tokens[src_cam.clamp(min=0), :, src_col].permute(0, 2, 1, 3)  # [M, w, h, D] -> [M, h, w, D]
+        is_mask = (src_cam < 0).view(m, 1, w, 1)
+        x = torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips)
+        x = x.reshape(m, h * w, -1) + self.pos
+        for blk in self.blocks:
+            x = blk(x)
+        x = self.out_proj(self.norm(x))  # [M, h*w, C]
+        recon = x.transpose(1, 2).reshape(m, c, h, w)
+        return [up(recon) for up in self.upsamplers] + [recon]
+
+    def forward(
+        self, feats: list[torch.Tensor], present: torch.Tensor, tables: list[NeighbourTable]
+    ) -> tuple[list[torch.Tensor], torch.Tensor, torch.Tensor, list[torch.Tensor]]:
+        """feats: per level (fine to coarse) [B, N, C, h_l, w_l]; present [B, N] bool.
+
+        Returns (features with reconstructed views filled in, reconstructed [B, N] bool, flat indices [M],
+        reconstructions per level [M, C, h_l, w_l]).
+        """
+        b, n = present.shape
+        flat, _, _ = self.targets(present)
+        reconstructed = torch.zeros(b * n, dtype=torch.bool, device=present.device)
+        if flat.numel() == 0:
+            return feats, reconstructed.view(b, n), flat, []
+        recons = self.decode(feats[-1], present, tables, flat)
+        reconstructed[flat] = True
+        out = []
+        for f, r in zip(feats, recons, strict=True):
+            assert f.shape[2:] == r.shape[1:], f"level shape {tuple(f.shape)} vs reconstruction {tuple(r.shape)}"
+            out.append(f.flatten(0, 1).index_copy(0, flat, r.to(f.dtype)).view_as(f))
+        return out, reconstructed.view(b, n), flat, recons
+
+
+def mmr_loss(recons: list[torch.Tensor], true_feats: list[torch.Tensor], flat: torch.Tensor) -> torch.Tensor:
+    """MSE between reconstructions [M, C, h, w] and the true (detached) features of the same views, mean over levels.
+
+    Only reconstructed (masked) views enter; with none the loss is 0.
+    """
+    if flat.numel() == 0:
+        return true_feats[0].new_zeros(())
+    losses = [
+        F.mse_loss(r, t.flatten(0, 1).index_select(0, flat).detach()) for r, t in zip(recons, true_feats, strict=True)
+    ]
+    return torch.stack(losses).mean()
+
+
+def evidence(present: list[bool], table: NeighbourTable, index: int) -> tuple[bool, bool]:
+    """Whether the reconstruction of camera ``index`` had a real (left, right) neighbour strip to read."""
+    return (
+        present[table.left[index]] and table.w_left[index] > 0,
+        present[table.right[index]] and table.w_right[index] > 0,
+    )

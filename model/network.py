@@ -1,0 +1,151 @@
+"""M2Occ: backbone (present views only) -> MMR (missing views, one pass) -> lifting -> head -> FMM -> logits.
+
+With ``use_mmr = use_fmm = False`` this is the SurroundOcc baseline: missing views are simply not
+seen by any voxel. Every row of the paper's ablation table is this class with other flags.
+
+The neighbour ring and overlap widths MMR needs are derived per sample from ``lidar2img`` (via
+``model.rig``), so the same weights serve any rig the calibration describes.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import torch
+from torch import nn
+
+from model.backbone import Backbone
+from model.config import NUM_CLASSES, ModelConfig
+from model.fmm import FeatureMemory
+from model.head import OccupancyHead
+from model.lifting import VolumeEncoder
+from model.mmr import MaskedReconstruction, NeighbourTable, mmr_loss
+from model.rig import Rig
+from model.voxels import downsample_labels
+
+
+@lru_cache(maxsize=256)
+def _table_cached(key: bytes, n: int, image_size: tuple[int, int], stride: int) -> NeighbourTable:
+    mats = np.frombuffer(key, dtype=np.float32).reshape(n, 4, 4)
+    h, w = image_size
+    names = [str(i) for i in range(n)]
+    rig = Rig.from_lidar2img(names, list(mats), [(w, h)] * n, field_prefix="lidar2img")
+    left, right, wl, wr = [], [], [], []
+    for name in names:
+        ln, rn = rig.neighbours(name)
+        cl, cr = rig.overlap_columns(name, stride)
+        left.append(int(ln))
+        right.append(int(rn))
+        wl.append(cl)
+        wr.append(cr)
+    return NeighbourTable(tuple(left), tuple(right), tuple(wl), tuple(wr))
+
+
+def neighbour_table(lidar2img: torch.Tensor, image_size: tuple[int, int], stride: int) -> NeighbourTable:
+    """Ring neighbours and overlap widths (columns at ``stride``) of one sample's cameras; lidar2img [N, 4, 4]."""
+    mats = lidar2img.detach().to("cpu", torch.float32).contiguous().numpy()
+    return _table_cached(mats.tobytes(), mats.shape[0], image_size, stride)
+
+
+class M2Occ(nn.Module):
+    def __init__(self, cfg: ModelConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.backbone = Backbone(cfg)
+        self.encoders = nn.ModuleList(
+            VolumeEncoder(cfg.pc_range, size, dim, cfg.fpn_channels, layers, cfg.num_heads, points)
+            for size, dim, layers, points in zip(
+                cfg.volume_sizes, cfg.volume_dims, cfg.encoder_layers, cfg.num_points, strict=True
+            )
+        )
+        self.head = OccupancyHead(cfg.volume_dims, cfg.out_dim)
+        self.mmr = MaskedReconstruction(cfg) if cfg.use_mmr else None
+        self.fmm = (
+            FeatureMemory(
+                cfg.volume_dims[0], NUM_CLASSES, cfg.fmm_mode, cfg.fmm.num_prototypes, cfg.fmm.ema_lambda,
+                cfg.fmm.temperature,
+            )
+            if cfg.use_fmm
+            else None
+        )
+
+    def _features(
+        self, images: torch.Tensor, view_mask: torch.Tensor, with_targets: bool
+    ) -> tuple[list[torch.Tensor], list[torch.Tensor] | None]:
+        """Per level [B, N, C, h, w], zeros for missing views; plus all views' features when ``with_targets``."""
+        b, n = view_mask.shape
+        flat_imgs = images.flatten(0, 1)
+        if with_targets:
+            # Training with MMR: the masked views' true features are the reconstruction targets.
+            all_feats = self.backbone(flat_imgs)
+            keep = view_mask.reshape(b * n, 1, 1, 1)
+            feats = [torch.where(keep, f, torch.zeros_like(f)).view(b, n, *f.shape[1:]) for f in all_feats]
+            return feats, [f.view(b, n, *f.shape[1:]) for f in all_feats]
+        idx = view_mask.reshape(-1).nonzero().squeeze(1)
+        h, w = self.cfg.image_size
+        c = self.cfg.fpn_channels
+        if idx.numel() == 0:
+            feats = [images.new_zeros(b, n, c, h // s, w // s) for s in self.cfg.fpn_strides]
+            return feats, None
+        present = self.backbone(flat_imgs.index_select(0, idx))
+        feats = []
+        for f in present:
+            full = f.new_zeros(b * n, *f.shape[1:]).index_copy(0, idx, f)
+            feats.append(full.view(b, n, *f.shape[1:]))
+        return feats, None
+
+    def forward(
+        self,
+        images: torch.Tensor,
+        lidar2img: torch.Tensor,
+        view_mask: torch.Tensor,
+        labels: torch.Tensor | None = None,
+    ) -> dict[str, torch.Tensor | list[torch.Tensor]]:
+        """images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool (True = present).
+
+        ``labels`` [B, X, Y, Z] (training only) feed the FMM prototype update.
+        Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
+        ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or reconstructed) and
+        ``mmr_loss`` (0 without MMR targets).
+        """
+        cfg = self.cfg
+        b, n = view_mask.shape
+        assert images.shape == (b, n, 3, *cfg.image_size), (
+            f"images must be [B,N,3,{cfg.image_size[0]},{cfg.image_size[1]}], got {tuple(images.shape)}"
+        )
+        assert lidar2img.shape == (b, n, 4, 4), f"lidar2img must be [B,N,4,4], got {tuple(lidar2img.shape)}"
+        view_mask = view_mask.to(torch.bool)
+        with_targets = self.training and self.mmr is not None
+        feats, true_feats = self._features(images, view_mask, with_targets)
+
+        reconstructed = torch.zeros_like(view_mask)
+        loss_mmr = images.new_zeros(())
+        if self.mmr is not None and not bool(view_mask.all()):
+            tables = [neighbour_table(lidar2img[i], cfg.image_size, cfg.fpn_strides[-1]) for i in range(b)]
+            feats, reconstructed, flat, recons = self.mmr(feats, view_mask, tables)
+            if true_feats is not None:
+                loss_mmr = mmr_loss(recons, true_feats, flat)
+        usable = view_mask | reconstructed
+
+        volumes = [
+            enc(f, lidar2img, usable, cfg.image_size) for enc, f in zip(self.encoders, feats, strict=True)
+        ]
+        refine = None
+        if self.fmm is not None:
+            fmm_labels = None
+            if labels is not None and self.training:
+                factor = cfg.grid_size[0] // cfg.volume_sizes[0][0]
+                fmm_labels = downsample_labels(labels, factor)
+
+            def refine(x: torch.Tensor, coarse: torch.Tensor) -> torch.Tensor:
+                return self.fmm(x, coarse, fmm_labels)
+
+        outs = self.head(volumes, refine)
+        return {
+            "logits": outs[-1],
+            "aux_logits": outs,
+            "reconstructed": reconstructed,
+            "usable": usable,
+            "mmr_loss": loss_mmr,
+        }

@@ -1,0 +1,32 @@
+"""Label-grid utilities shared by losses, FMM and evaluation: downsampling GT to coarser scales."""
+
+from __future__ import annotations
+
+import torch
+
+from model.config import IGNORE_LABEL, NUM_CLASSES
+
+
+def downsample_labels(labels: torch.Tensor, factor: int) -> torch.Tensor:
+    """labels [B, X, Y, Z] integer -> [B, X/f, Y/f, Z/f] (same dtype).
+
+    A coarse voxel takes the most frequent non-empty class of its f^3 children (occupied if any child
+    is, as when voxelising the label points at the coarser size); else empty if any child is empty;
+    else 255 (all children ignored). Ties go to the lower class index.
+    """
+    if factor == 1:
+        return labels
+    b, x, y, z = labels.shape
+    assert x % factor == 0 and y % factor == 0 and z % factor == 0, f"grid {x,y,z} not divisible by {factor}"
+    f = factor
+    lab = labels.long().view(b, x // f, f, y // f, f, z // f, f).permute(0, 1, 3, 5, 2, 4, 6)
+    lab = lab.reshape(-1, f * f * f)
+    lab = torch.where(lab == IGNORE_LABEL, torch.full_like(lab, NUM_CLASSES), lab)
+    counts = torch.zeros(lab.shape[0], NUM_CLASSES + 1, dtype=torch.int32, device=labels.device)
+    counts.scatter_add_(1, lab, torch.ones_like(lab, dtype=torch.int32))
+    occ = counts[:, 1:NUM_CLASSES]
+    best = occ.argmax(1) + 1
+    out = torch.where(
+        occ.sum(1) > 0, best, torch.where(counts[:, 0] > 0, torch.zeros_like(best), torch.full_like(best, IGNORE_LABEL))
+    )
+    return out.view(b, x // f, y // f, z // f).to(labels.dtype)

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Set up a fresh machine (scripts/setup.sh) and run the linter and the whole test suite.
+# Exit non-zero on any failure; pytest's "no tests collected" (5) also counts as a failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+.venv/bin/ruff check model service clients tests
+set +e
+.venv/bin/pytest "$@"
+rc=$?
+set -e
+if [ "$rc" -eq 5 ]; then
+  echo "pytest collected no tests: failing" >&2
+  exit 1
+fi
+exit "$rc"

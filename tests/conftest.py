@@ -1,0 +1,22 @@
+"""Shared fixtures: the real nuScenes sample lives in ../shared/data and is read from there only."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import torch
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED_DATA = REPO.parent / "shared" / "data" / "nuscenes-sample"
+SAMPLE_0061 = SHARED_DATA / "scene-0061_ca9a282c_mmdet3d-demo"
+SAMPLE_0916 = SHARED_DATA / "scene-0916_b5989651_mini-val"
+
+torch.set_num_threads(2)
+
+
+@pytest.fixture(scope="session")
+def nuscenes_sample() -> Path:
+    if not SAMPLE_0061.is_dir():
+        pytest.skip(f"the shared nuScenes sample is not at {SAMPLE_0061}")
+    return SAMPLE_0061

@@ -1,0 +1,260 @@
+import time
+
+import pytest
+import torch
+
+from model.config import NUM_CLASSES, VARIANTS, get_config, variant_config
+from model.fmm import FeatureMemory
+from model.losses import occupancy_loss
+from model.mmr import mmr_loss
+from model.network import M2Occ, neighbour_table
+from model.rig import Rig
+
+
+def _inputs(cfg, b=1, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    images = torch.randn(b, len(cfg.camera_names), 3, *cfg.image_size, generator=g)
+    l2i = Rig.nuscenes().lidar2img(cfg.image_size).unsqueeze(0).repeat(b, 1, 1, 1)
+    return images, l2i
+
+
+def _mask(b, n, missing):
+    m = torch.ones(b, n, dtype=torch.bool)
+    for bi, ks in enumerate(missing):
+        for k in ks:
+            m[bi, k] = False
+    return m
+
+
+@pytest.mark.parametrize("name", ["tiny", "small"])
+def test_shapes(name):
+    cfg = get_config(name)
+    torch.manual_seed(0)
+    model = M2Occ(cfg).eval()
+    images, l2i = _inputs(cfg, b=2)
+    mask = _mask(2, 6, [[3], []])
+    with torch.no_grad():
+        out = model(images, l2i, mask)
+    assert out["logits"].shape == (2, NUM_CLASSES, *cfg.grid_size)
+    assert len(out["aux_logits"]) == cfg.num_outputs
+    # coarse to fine, each x2
+    sizes = [o.shape[2:] for o in out["aux_logits"]]
+    for a, b in zip(sizes[:-1], sizes[1:], strict=True):
+        assert tuple(2 * x for x in a) == tuple(b)
+    assert out["reconstructed"].tolist() == [[False, False, False, True, False, False], [False] * 6]
+
+
+def test_tiny_forward_is_fast():
+    cfg = get_config("tiny")
+    model = M2Occ(cfg).eval()
+    images, l2i = _inputs(cfg)
+    mask = _mask(1, 6, [[3]])
+    with torch.no_grad():
+        model(images, l2i, mask)
+        t = time.perf_counter()
+        model(images, l2i, mask)
+        dt = time.perf_counter() - t
+    print(f"tiny forward {dt * 1000:.0f} ms")
+    assert dt < 2.0  # generous bound for noisy CI machines; the target (< 0.5 s) is reported by the benchmark
+
+
+@pytest.mark.slow
+def test_paper_builds_and_runs_on_cpu():
+    cfg = get_config("paper")
+    model = M2Occ(cfg).eval()
+    n_params = sum(p.numel() for p in model.parameters())
+    n_backbone = sum(p.numel() for p in model.backbone.stem.parameters()) + sum(
+        p.numel() for p in model.backbone.stages.parameters()
+    )
+    print(f"paper: {n_params / 1e6:.1f} M parameters, ResNet-101 trunk {n_backbone / 1e6:.1f} M")
+    assert 42e6 < n_backbone < 43e6  # torchvision ResNet-101 without the fc layer: 42.5 M
+    images, l2i = _inputs(cfg)
+    mask = _mask(1, 6, [[3]])
+    with torch.no_grad():
+        out = model(images, l2i, mask)
+    assert out["logits"].shape == (1, NUM_CLASSES, 200, 200, 16)
+    assert [tuple(o.shape[2:]) for o in out["aux_logits"]] == [(25, 25, 2), (50, 50, 4), (100, 100, 8),
+                                                              (200, 200, 16)]
+
+
+@pytest.mark.parametrize("use_mmr", [True, False])
+def test_missing_view_pixels_do_not_influence_any_output(use_mmr):
+    cfg = variant_config(get_config("tiny"), "mmr_fmm" if use_mmr else "baseline")
+    torch.manual_seed(1)
+    model = M2Occ(cfg).eval()
+    images, l2i = _inputs(cfg, b=2)
+    mask = _mask(2, 6, [[3], [0, 4]])
+    other = images.clone()
+    other[0, 3] = torch.randn_like(other[0, 3]) * 5
+    other[1, 0] = 0.0
+    other[1, 4] = torch.rand_like(other[1, 4])
+    with torch.no_grad():
+        a = model(images, l2i, mask)
+        b = model(other, l2i, mask)
+    for k in ("logits", "reconstructed", "usable"):
+        assert torch.equal(a[k], b[k]), k
+    for x, y in zip(a["aux_logits"], b["aux_logits"], strict=True):
+        assert torch.equal(x, y)
+    # ...while a present view's pixels do matter.
+    other[0, 1] += 1.0
+    with torch.no_grad():
+        c = model(other, l2i, mask)
+    assert not torch.equal(a["logits"], c["logits"])
+
+
+def test_one_pass_equals_one_by_one():
+    cfg = get_config("tiny")
+    torch.manual_seed(2)
+    model = M2Occ(cfg).eval()
+    b, n = 2, 6
+    c = cfg.fpn_channels
+    strides = cfg.fpn_strides
+    h, w = cfg.image_size
+    feats = [torch.randn(b, n, c, h // s, w // s) for s in strides]
+    present = _mask(b, n, [[1, 3, 4], [0, 5]])
+    for bi in range(b):
+        for ni in range(n):
+            if not present[bi, ni]:
+                for f in feats:
+                    f[bi, ni] = 0
+    l2i = Rig.nuscenes().lidar2img(cfg.image_size)
+    tables = [neighbour_table(l2i, cfg.image_size, strides[-1])] * b
+    flat, _, _ = model.mmr.targets(present)
+    assert flat.tolist() == [1, 3, 4, 6, 11]
+    with torch.no_grad():
+        together = model.mmr.decode(feats[-1], present, tables, flat)
+        for j, f in enumerate(flat.tolist()):
+            alone = model.mmr.decode(feats[-1], present, tables, torch.tensor([f]))
+            for lvl in range(len(strides)):
+                assert torch.allclose(together[lvl][j], alone[lvl][0], atol=1e-5, rtol=0)
+
+
+def test_mmr_strips_come_from_the_right_neighbour_columns():
+    """CAM_BACK's decoder input: BACK_RIGHT's right edge on the left, BACK_LEFT's left edge on the right."""
+    cfg = get_config("tiny")
+    model = M2Occ(cfg).eval()
+    mmr = model.mmr
+    captured = {}
+
+    def hook(_module, args):
+        captured["x"] = args[0].detach().clone()
+
+    handle = mmr.blocks[0].register_forward_pre_hook(hook)
+    b, n = 1, 6
+    h, w = cfg.image_height // cfg.fpn_strides[-1], cfg.image_width // cfg.fpn_strides[-1]
+    coarse = torch.randn(b, n, cfg.fpn_channels, h, w)
+    present = _mask(1, 6, [[3]])
+    coarse[0, 3] = 0
+    l2i = Rig.nuscenes().lidar2img(cfg.image_size)
+    table = neighbour_table(l2i, cfg.image_size, cfg.fpn_strides[-1])
+    with torch.no_grad():
+        mmr.decode(coarse, present, [table], torch.tensor([3]))
+    handle.remove()
+    x = captured["x"].view(1, h, w, -1) - mmr.pos.view(1, h, w, -1)
+    wl, wr = table.w_left[3], table.w_right[3]
+    assert (table.left[3], table.right[3]) == (5, 4)  # BACK_RIGHT, BACK_LEFT in nuScenes order
+    tok = mmr.in_proj(coarse[0].permute(0, 2, 3, 1))  # [N, h, w, D]
+    assert torch.allclose(x[0, :, :wl], tok[5, :, w - wl :], atol=1e-5)
+    assert torch.allclose(x[0, :, w - wr :], tok[4, :, :wr], atol=1e-5)
+    assert torch.allclose(x[0, :, wl : w - wr], mmr.mask_token.expand(h, w - wl - wr, -1), atol=1e-6)
+
+
+def test_mmr_loss_zero_for_unmasked_and_gradient_reaches_decoder():
+    cfg = get_config("tiny")
+    torch.manual_seed(3)
+    model = M2Occ(cfg).train()
+    images, l2i = _inputs(cfg)
+    out = model(images, l2i, torch.ones(1, 6, dtype=torch.bool))
+    assert float(out["mmr_loss"]) == 0.0
+    images.requires_grad_(True)
+    out = model(images, l2i, _mask(1, 6, [[2]]))
+    assert float(out["mmr_loss"].detach()) > 0
+    out["mmr_loss"].backward()
+    for name, p in model.mmr.named_parameters():
+        assert p.grad is not None and p.grad.abs().sum() > 0, name
+    # The neighbours' strips pass gradient to their pixels (CAM_FRONT is CAM_FRONT_LEFT's right neighbour).
+    assert images.grad[0, 0].abs().sum() > 0
+    # The targets are detached: no gradient flows into the true features.
+    recon = torch.randn(1, 4, 2, 2, requires_grad=True)
+    true = torch.randn(1, 3, 4, 2, 2, requires_grad=True)
+    mmr_loss([recon], [true], torch.tensor([1])).backward()
+    assert true.grad is None and recon.grad is not None
+    assert float(mmr_loss([torch.ones(1, 2)], [torch.ones(1, 1, 2)], torch.tensor([], dtype=torch.long))) == 0.0
+
+
+def test_fmm_single_ema_equals_formula():
+    fmm = FeatureMemory(dim=2, num_classes=3, mode="single", num_prototypes=1, ema_lambda=0.1, tau=0.1)
+    fmm.prototypes[1, 0] = torch.tensor([1.0, 1.0])
+    feats = torch.tensor([[[2.0, 0.0], [4.0, 2.0], [9.0, 9.0], [5.0, 5.0]]])  # [B=1, V=4, D=2]
+    labels = torch.tensor([[1, 1, 255, 2]]).view(1, 4, 1, 1)
+    fmm.ema_update(feats, labels, fmm.weights(feats))
+    # class 1: mean([2,0],[4,2]) = [3,1]; 0.9*[1,1] + 0.1*[3,1] = [1.2, 1.0]
+    assert torch.allclose(fmm.prototypes[1, 0], torch.tensor([1.2, 1.0]))
+    # class 2: from zero: 0.1*[5,5]; class 0 unseen: unchanged; the ignored voxel counts nowhere
+    assert torch.allclose(fmm.prototypes[2, 0], torch.tensor([0.5, 0.5]))
+    assert torch.equal(fmm.prototypes[0, 0], torch.zeros(2))
+
+
+def test_fmm_injection_formula_and_multi_weights():
+    torch.manual_seed(4)
+    fmm = FeatureMemory(dim=4, num_classes=3, mode="multi", num_prototypes=2, ema_lambda=0.1, tau=0.5)
+    x = torch.randn(1, 4, 2, 1, 1)
+    logits = torch.randn(1, 3, 2, 1, 1)
+    feats = x.flatten(2).transpose(1, 2)
+    alpha = fmm.weights(feats)
+    assert torch.allclose(alpha.sum(-1), torch.ones(1, 2, 3))
+    out = fmm.eval()(x, logits)
+    p = logits.flatten(2).transpose(1, 2).softmax(-1)
+    for v in range(2):
+        expect = x[0, :, v, 0, 0].clone()
+        for k in range(3):
+            for j in range(2):
+                expect += p[0, v, k] * alpha[0, v, k, j] * fmm.prototypes[k, j]
+        assert torch.allclose(out[0, :, v, 0, 0], expect, atol=1e-6)
+    # Multi-proto EMA moves only the best-matching sub-prototype of the voxel's class.
+    before = fmm.prototypes.clone()
+    labels = torch.tensor([[2, 255]]).view(1, 2, 1, 1)
+    fmm.ema_update(feats, labels, alpha)
+    j = int(alpha[0, 0, 2].argmax())
+    assert torch.allclose(fmm.prototypes[2, j], 0.9 * before[2, j] + 0.1 * feats[0, 0])
+    changed = (fmm.prototypes != before).any(-1)
+    assert changed.sum() == 1
+
+
+def test_prototypes_are_buffers_in_the_state_dict():
+    model = M2Occ(variant_config(get_config("tiny"), "mmr_fmm_multi"))
+    assert "fmm.prototypes" in model.state_dict()
+    assert all("prototypes" not in n for n, _ in model.named_parameters())
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_one_training_step_moves_every_parameter(variant):
+    cfg = variant_config(get_config("tiny"), variant)
+    torch.manual_seed(5)
+    model = M2Occ(cfg).train()
+    images, l2i = _inputs(cfg, b=2)
+    labels = torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+    labels[:, :3] = 255
+    mask = _mask(2, 6, [[3], [0, 1]])
+    before = {n: p.detach().clone() for n, p in model.named_parameters()}
+    opt = torch.optim.AdamW(model.parameters(), lr=1e-3, weight_decay=0.0)
+    out = model(images, l2i, mask, labels=labels)
+    loss, _ = occupancy_loss(out["aux_logits"], labels)
+    (loss + out["mmr_loss"]).backward()
+    for n, p in model.named_parameters():
+        assert p.grad is not None and p.grad.abs().sum() > 0, f"{variant}: no gradient for {n}"
+    opt.step()
+    for n, p in model.named_parameters():
+        assert not torch.equal(before[n], p.detach()), f"{variant}: {n} did not move"
+    if cfg.use_fmm:
+        assert model.fmm.prototypes.abs().sum() > 0
+
+
+def test_baseline_has_no_mmr_or_fmm_parameters():
+    base = M2Occ(variant_config(get_config("tiny"), "baseline"))
+    names = list(base.state_dict())
+    assert base.mmr is None and base.fmm is None
+    assert not any(n.startswith(("mmr.", "fmm.")) for n in names)
+    full = M2Occ(variant_config(get_config("tiny"), "mmr_fmm"))
+    extra = set(full.state_dict()) - set(names)
+    assert extra and all(n.startswith(("mmr.", "fmm.")) for n in extra)
