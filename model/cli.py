@@ -24,6 +24,113 @@ def _cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_synth(args: argparse.Namespace) -> int:
+    from model.data.synth import generate
+
+    path = generate(args.out, args.n, args.split, args.width, args.height, args.workers, args.seed)
+    print(f"wrote {args.n} {args.split} scenes; info file {path}")
+    return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from model.train import TrainOptions, train
+
+    opts = TrainOptions(**{k: v for k, v in vars(args).items() if k in TrainOptions.__dataclass_fields__})
+    path = train(opts)
+    print(f"checkpoint {path}")
+    return 0
+
+
+def _cmd_eval(args: argparse.Namespace) -> int:
+    import json
+
+    from model.evaluate import evaluate, write_reports
+
+    results = evaluate(args.checkpoint, args.data, args.protocol, args.split, args.limit, args.seed,
+                       progress=not args.no_progress)
+    compare = [json.loads(open(p).read()) for p in args.compare]
+    write_reports(results, args.out, compare)
+    for r in results["settings"]:
+        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+    print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
+    return 0
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from model import render
+
+    if args.strip:
+        return _render_strip(args)
+    if not args.grid:
+        raise SystemExit("m2occ render: give --grid FILE (or --strip with --data)")
+    labels = _read_grid(args.grid)
+    out = args.out or str(args.grid).rsplit(".", 1)[0] + ".png"
+    if args.view == "bev":
+        img = render.bev(labels, args.scale)
+    elif args.view == "3d":
+        img = render.perspective(labels)
+    else:
+        img = render._hstack([render.bev(labels, max(1, 480 // labels.shape[1])), render.perspective(labels)])
+    render.save_png(img, out)
+    print(f"wrote {out}")
+    return 0
+
+
+def _read_grid(path: str):
+    import numpy as np
+
+    from model.data.nuscenes import load_surroundocc_labels
+
+    from model.data.nuscenes import load_occ3d
+
+    if path.endswith(".npz"):
+        with np.load(path, allow_pickle=False) as z:
+            if "semantics" in z:
+                return load_occ3d(path)[0]
+            return z["labels"] if "labels" in z else z[list(z.keys())[0]]
+    arr = np.load(path, allow_pickle=False)
+    if arr.ndim == 2 and arr.shape[1] == 4:
+        return load_surroundocc_labels(path)
+    return arr
+
+
+def _render_strip(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    import numpy as np
+    from PIL import Image
+
+    from model import checkpoint, render
+    from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+    from model.evaluate import predict_settings
+
+    data = Path(args.data)
+    infos = load_infos(data / f"infos_{args.split}.pkl", data)
+    info = infos[args.index]
+    missing = set(args.missing.split(",")) if args.missing else set()
+    images = {cam: np.asarray(Image.open(p).convert("RGB")) for cam, p in info.image_paths.items()}
+    grids = []
+    for ck in args.checkpoints:
+        loaded = checkpoint.load(ck)
+        ds = OccupancyDataset([info], loaded.config)
+        sample = ds[0]
+        if not grids and "labels" in sample:
+            grids.append(("ground truth", sample["labels"].numpy()))
+        import torch
+
+        mask = torch.tensor([c not in missing for c in loaded.config.camera_names])
+        pred = predict_settings(loaded.model, normalize_images(sample["images"]), sample["lidar2img"], [mask])[0]
+        grids.append((f"{loaded.variant}" + (f" ({', '.join(sorted(missing))} missing)" if missing else ""),
+                      pred.numpy()))
+    img = render.strip(images, missing, grids)
+    leg = render.legend(img.shape[1])
+    img = np.concatenate([img, leg], 0)
+    out = args.out or "strip.png"
+    render.save_png(img, out)
+    print(f"wrote {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="m2occ",
@@ -39,6 +146,87 @@ def build_parser() -> argparse.ArgumentParser:
                       choices=["baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi"],
                       help="which ablation flags (default: the full M²-Occ, MMR + single-proto FMM)")
     info.set_defaults(func=_cmd_info)
+
+    synth = sub.add_parser(
+        "synth", help="generate the synthetic benchmark (street scenes rendered through the nuScenes rig)",
+        description="Procedural street scenes ray-cast through the real nuScenes 6-camera calibration, with "
+        "voxelised 17-class labels on SurroundOcc's 200x200x16 grid, written in the SurroundOcc layout "
+        "(DIR/samples/<CAM>/*.jpg, DIR/occ/*.npy, DIR/infos_<split>.pkl). Deterministic from the seed.",
+    )
+    synth.add_argument("--n", type=int, required=True, help="number of scenes")
+    synth.add_argument("--split", choices=["train", "val", "test"], default="train")
+    synth.add_argument("--out", required=True, help="dataset folder (created; other splits are kept)")
+    synth.add_argument("--width", type=int, default=320, help="rendered image width (default 320)")
+    synth.add_argument("--height", type=int, default=180, help="rendered image height (default 180)")
+    synth.add_argument("--workers", type=int, default=2, help="processes (default 2)")
+    synth.add_argument("--seed", type=int, default=0, help="base seed: another seed gives another dataset")
+    synth.set_defaults(func=_cmd_synth)
+
+    tr = sub.add_parser(
+        "train", help="train a model variant (resumable)",
+        description="Train one variant with AdamW + warm-up/cosine, grad clip 35, Random View Masking; "
+        "resumes from OUT/state.* when present. Writes OUT/model.safetensors (+ .json), losses.csv, loss_curve.png.",
+    )
+    tr.add_argument("--config", default="small", choices=["paper", "small", "tiny"])
+    tr.add_argument("--variant", default="mmr_fmm",
+                    choices=["baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi"],
+                    help="baseline = SurroundOcc on full views; baseline_rvm = same with random view masking; "
+                    "mmr / mmr_fmm / mmr_fmm_multi = the paper's ablation rows (default mmr_fmm = M²-Occ)")
+    tr.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    tr.add_argument("--split", default="train")
+    tr.add_argument("--out", required=True, help="run folder")
+    tr.add_argument("--steps", type=int, default=1000)
+    tr.add_argument("--batch-size", type=int, default=2)
+    tr.add_argument("--lr", type=float, default=2e-4)
+    tr.add_argument("--backbone-lr-mult", type=float, default=0.1)
+    tr.add_argument("--weight-decay", type=float, default=0.01)
+    tr.add_argument("--warmup", type=int, default=50, help="linear warm-up steps")
+    tr.add_argument("--clip", type=float, default=35.0, help="gradient norm clip")
+    tr.add_argument("--rvm", default="0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05",
+                    help="distribution of the number of dropped views k, 'k:p,...' (ignored for baseline)")
+    tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--save-every", type=int, default=100, help="steps between resumable saves")
+    tr.add_argument("--threads", type=int, default=0, help="torch threads (0 = torch default)")
+    tr.add_argument("--no-class-weights", dest="class_weights", action="store_false",
+                    help="plain CE instead of SurroundOcc's 1/log(frequency) class weights")
+    tr.add_argument("--max-minutes", type=float, default=0.0, help="stop (and save) after this wall time")
+    tr.add_argument("--no-progress", dest="progress", action="store_false")
+    tr.set_defaults(func=_cmd_train)
+
+    ev = sub.add_parser(
+        "eval", help="run the paper's missing-view evaluation protocol",
+        description="Evaluate a checkpoint with SurroundOcc's metric under the paper's settings: full view, each "
+        "single camera missing, and k = 1..5 random missing views (fixed seeds). Writes DIR/results.json, "
+        "results.md (Table I layout), results.csv and iou_vs_missing.png.",
+    )
+    ev.add_argument("--checkpoint", required=True, help="model .safetensors (with its .json sidecar)")
+    ev.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    ev.add_argument("--split", default="val")
+    ev.add_argument("--protocol", default="paper", choices=["paper", "single", "dropout", "full"])
+    ev.add_argument("--out", required=True, help="results folder")
+    ev.add_argument("--limit", type=int, default=0, help="only the first N samples (0 = all)")
+    ev.add_argument("--seed", type=int, default=0, help="seed of the random dropout settings")
+    ev.add_argument("--compare", nargs="*", default=[], help="other results.json files to draw in the plot")
+    ev.add_argument("--no-progress", action="store_true")
+    ev.set_defaults(func=_cmd_eval)
+
+    rd = sub.add_parser(
+        "render", help="draw an occupancy grid (BEV / 3D) or a comparison strip as PNG",
+        description="Draw a grid (.npy dense [X,Y,Z] or SurroundOcc (N,4), .npz with 'labels' or Occ3D "
+        "'semantics') in the paper's class colours, or with --strip the cameras (missing greyed out), the ground "
+        "truth and each checkpoint's prediction side by side.",
+    )
+    rd.add_argument("--grid", help="grid file to draw")
+    rd.add_argument("--view", choices=["bev", "3d", "both"], default="both")
+    rd.add_argument("--scale", type=int, default=3, help="BEV pixels per voxel")
+    rd.add_argument("--out", help="PNG path (default: next to the grid / strip.png)")
+    rd.add_argument("--strip", action="store_true", help="comparison strip of checkpoints on one dataset sample")
+    rd.add_argument("--data", help="dataset folder (for --strip)")
+    rd.add_argument("--split", default="val")
+    rd.add_argument("--index", type=int, default=0, help="sample index (for --strip)")
+    rd.add_argument("--missing", default="", help="cameras to drop, comma separated (for --strip)")
+    rd.add_argument("--checkpoints", nargs="*", default=[], help="checkpoints to compare (for --strip)")
+    rd.set_defaults(func=_cmd_render)
     return p
 
 

@@ -193,8 +193,8 @@ def small() -> ModelConfig:
     """CPU-sized: trains on the synthetic benchmark in well under 40 min on 2 cores."""
     return ModelConfig(
         name="small",
-        image_height=128,
-        image_width=352,
+        image_height=160,
+        image_width=288,
         backbone_depth=18,
         fpn_channels=64,
         fpn_strides=(8, 16),

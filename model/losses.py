@@ -68,10 +68,12 @@ def occupancy_loss(
     """
     total = labels.new_zeros((), dtype=torch.float32)
     parts: dict[str, float] = {}
-    full = labels.shape[1]
+    full = labels.shape[1:]
     for i, (w, logits) in enumerate(zip(output_weights(len(outputs)), outputs, strict=True)):
-        factor = full // logits.shape[2]
-        assert full == factor * logits.shape[2], f"output {i} grid {tuple(logits.shape[2:])} vs labels {full}"
+        factor = tuple(g // o for g, o in zip(full, logits.shape[2:], strict=True))
+        assert all(o * f == g for o, f, g in zip(logits.shape[2:], factor, full, strict=True)), (
+            f"output {i} grid {tuple(logits.shape[2:])} does not divide labels {tuple(full)}"
+        )
         gt = downsample_labels(labels, factor).long()
         ce = F.cross_entropy(logits, gt, weight=class_weights, ignore_index=IGNORE_LABEL)
         geo = geo_scal_loss(logits, gt)

@@ -101,10 +101,14 @@ class M2Occ(nn.Module):
         lidar2img: torch.Tensor,
         view_mask: torch.Tensor,
         labels: torch.Tensor | None = None,
+        features: list[torch.Tensor] | None = None,
     ) -> dict[str, torch.Tensor | list[torch.Tensor]]:
         """images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool (True = present).
 
-        ``labels`` [B, X, Y, Z] (training only) feed the FMM prototype update.
+        ``labels`` [B, X, Y, Z] (training only) feed the FMM prototype update. ``features`` (eval only):
+        backbone outputs already computed for these images, per level [B, N, C, h, w], so that several
+        view masks of one sample share one backbone pass; missing views' features are zeroed here, so
+        they still cannot influence the output.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
         ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or reconstructed) and
         ``mmr_loss`` (0 without MMR targets).
@@ -117,7 +121,12 @@ class M2Occ(nn.Module):
         assert lidar2img.shape == (b, n, 4, 4), f"lidar2img must be [B,N,4,4], got {tuple(lidar2img.shape)}"
         view_mask = view_mask.to(torch.bool)
         with_targets = self.training and self.mmr is not None
-        feats, true_feats = self._features(images, view_mask, with_targets)
+        if features is not None:
+            assert not self.training, "precomputed features are for evaluation only"
+            keep = view_mask.view(b, n, 1, 1, 1)
+            feats, true_feats = [torch.where(keep, f, torch.zeros_like(f)) for f in features], None
+        else:
+            feats, true_feats = self._features(images, view_mask, with_targets)
 
         reconstructed = torch.zeros_like(view_mask)
         loss_mmr = images.new_zeros(())
@@ -135,8 +144,7 @@ class M2Occ(nn.Module):
         if self.fmm is not None:
             fmm_labels = None
             if labels is not None and self.training:
-                factor = cfg.grid_size[0] // cfg.volume_sizes[0][0]
-                fmm_labels = downsample_labels(labels, factor)
+                fmm_labels = downsample_labels(labels, 2)  # the finest volume is half the output grid
 
             def refine(x: torch.Tensor, coarse: torch.Tensor) -> torch.Tensor:
                 return self.fmm(x, coarse, fmm_labels)

@@ -7,20 +7,20 @@ import torch
 from model.config import IGNORE_LABEL, NUM_CLASSES
 
 
-def downsample_labels(labels: torch.Tensor, factor: int) -> torch.Tensor:
-    """labels [B, X, Y, Z] integer -> [B, X/f, Y/f, Z/f] (same dtype).
+def downsample_labels(labels: torch.Tensor, factor: int | tuple[int, int, int]) -> torch.Tensor:
+    """labels [B, X, Y, Z] integer -> [B, X/fx, Y/fy, Z/fz] (same dtype); ``factor`` one int or one per axis.
 
-    A coarse voxel takes the most frequent non-empty class of its f^3 children (occupied if any child
+    A coarse voxel takes the most frequent non-empty class of its children (occupied if any child
     is, as when voxelising the label points at the coarser size); else empty if any child is empty;
     else 255 (all children ignored). Ties go to the lower class index.
     """
-    if factor == 1:
+    fx, fy, fz = (factor, factor, factor) if isinstance(factor, int) else factor
+    if fx == fy == fz == 1:
         return labels
     b, x, y, z = labels.shape
-    assert x % factor == 0 and y % factor == 0 and z % factor == 0, f"grid {x,y,z} not divisible by {factor}"
-    f = factor
-    lab = labels.long().view(b, x // f, f, y // f, f, z // f, f).permute(0, 1, 3, 5, 2, 4, 6)
-    lab = lab.reshape(-1, f * f * f)
+    assert x % fx == 0 and y % fy == 0 and z % fz == 0, f"grid {x, y, z} not divisible by {fx, fy, fz}"
+    lab = labels.long().view(b, x // fx, fx, y // fy, fy, z // fz, fz).permute(0, 1, 3, 5, 2, 4, 6)
+    lab = lab.reshape(-1, fx * fy * fz)
     lab = torch.where(lab == IGNORE_LABEL, torch.full_like(lab, NUM_CLASSES), lab)
     counts = torch.zeros(lab.shape[0], NUM_CLASSES + 1, dtype=torch.int32, device=labels.device)
     counts.scatter_add_(1, lab, torch.ones_like(lab, dtype=torch.int32))
@@ -29,4 +29,4 @@ def downsample_labels(labels: torch.Tensor, factor: int) -> torch.Tensor:
     out = torch.where(
         occ.sum(1) > 0, best, torch.where(counts[:, 0] > 0, torch.zeros_like(best), torch.full_like(best, IGNORE_LABEL))
     )
-    return out.view(b, x // f, y // f, z // f).to(labels.dtype)
+    return out.view(b, x // fx, y // fy, z // fz).to(labels.dtype)

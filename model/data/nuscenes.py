@@ -1,0 +1,264 @@
+"""nuScenes / SurroundOcc / Occ3D readers, and the torch Dataset used by training, eval and scoring.
+
+Info files (pickles written by the nuScenes tool chains; only open ones you trust, as with any
+pickle):
+* BEVFormer / SurroundOcc layout: ``{"infos": [{"token", "cams": {CAM: {"data_path", "cam_intrinsic",
+  "sensor2lidar_rotation", "sensor2lidar_translation"}}, "occ_path"}], "metadata"}``; our synthetic
+  benchmark writes this layout too.
+* mmdet3d v1.1 layout: ``{"metainfo", "data_list": [{"token", "images": {CAM: {"img_path", "cam2img",
+  "lidar2cam"}}, "lidar_points": {"lidar_path"}}]}``.
+
+Image paths are resolved under the dataset root whatever their original prefix (``./data/nuscenes/``,
+Windows separators): the part from ``samples/`` on is kept, else ``samples/<CAM>/<file name>``.
+
+Labels:
+* SurroundOcc: ``(N, 4)`` voxel x, y, z, label (``.npy``), on 200x200x16 over [-50,-50,-5, 50,50,3];
+  label 0 means noise and becomes 255 (ignored); voxels not listed are 0 (empty).
+* Occ3D ``labels.npz``: ``semantics`` (200,200,16) with Occ3D's classes 0 "others", 1..16 = ours,
+  17 "free"; and ``mask_camera``. Mapped: 17 -> 0 (empty), 1..16 unchanged, 0 "others" -> 255 (no
+  SurroundOcc class), voxels outside the camera mask -> 255. Occ3D's grid is 0.4 m over
+  [-40,-40,-1, 40,40,5.4], not SurroundOcc's 0.5 m over [-50,-50,-5, 50,50,3]: the array shapes
+  agree but the voxels do not, so ``load_occ3d`` returns its own ``pc_range`` and nothing resamples
+  it silently.
+"""
+
+from __future__ import annotations
+
+import pickle
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from PIL import Image
+
+from model.config import IGNORE_LABEL, ModelConfig
+from model.errors import DataError
+from model.rig import Rig
+from model.voxels import downsample_labels
+
+SURROUNDOCC_GRID = (200, 200, 16)
+SURROUNDOCC_RANGE = (-50.0, -50.0, -5.0, 50.0, 50.0, 3.0)
+OCC3D_RANGE = (-40.0, -40.0, -1.0, 40.0, 40.0, 5.4)
+IMAGE_MEAN = (0.485, 0.456, 0.406)
+IMAGE_STD = (0.229, 0.224, 0.225)
+
+
+@dataclass
+class SampleInfo:
+    token: str
+    image_paths: dict[str, Path]
+    rig: Rig  # native image sizes, filled in lazily from the files when the info has none
+    occ_path: Path | None
+
+
+def resolve_path(root: Path, raw: str, cam: str) -> Path:
+    """Find an info file's image path under ``root`` whatever prefix it was written with."""
+    p = raw.replace("\\", "/")
+    cand = Path(p)
+    if cand.is_absolute() and cand.is_file():
+        return cand
+    if (root / p).is_file():
+        return root / p
+    if "samples/" in p:
+        tail = p[p.index("samples/"):]
+        if (root / tail).is_file():
+            return root / tail
+    for base in (root / "samples" / cam, root):
+        if (base / Path(p).name).is_file():
+            return base / Path(p).name
+    return root / p  # reported missing when read
+
+
+NUSCENES_IMAGE_SIZE = (1600, 900)
+
+
+def _image_size(path: Path) -> tuple[int, int]:
+    """(width, height) from the file header; nuScenes' 1600x900 when the file is not there (yet).
+
+    Listing a dataset must not fail on one absent image: that sample fails when it is read.
+    """
+    try:
+        with Image.open(path) as im:
+            return im.size
+    except (OSError, ValueError):
+        return NUSCENES_IMAGE_SIZE
+
+
+def _mat(x: object, shape: tuple[int, ...], field: str) -> np.ndarray:
+    a = np.asarray(x, dtype=np.float64)
+    if a.shape != shape:
+        raise DataError(field, f"expected shape {shape}, got {a.shape}")
+    return a
+
+
+def load_infos(info_path: str | Path, root: str | Path | None = None) -> list[SampleInfo]:
+    """Samples of a BEVFormer/SurroundOcc or mmdet3d v1.1 info pkl; images resolved under ``root``."""
+    info_path = Path(info_path)
+    root = Path(root) if root is not None else info_path.parent
+    try:
+        with open(info_path, "rb") as f:
+            data = pickle.load(f)  # noqa: S301 - dataset info files are pickles by the nuScenes convention
+    except (OSError, pickle.UnpicklingError, EOFError) as exc:
+        raise DataError(str(info_path), f"cannot read info file ({exc})") from exc
+    out: list[SampleInfo] = []
+    if isinstance(data, dict) and "infos" in data:
+        for i, e in enumerate(data["infos"]):
+            names, ks, ts, sizes, paths = [], [], [], [], {}
+            for cam, c in e["cams"].items():
+                t = np.eye(4)
+                t[:3, :3] = _mat(c["sensor2lidar_rotation"], (3, 3), f"infos[{i}].cams.{cam}.sensor2lidar_rotation")
+                t[:3, 3] = _mat(c["sensor2lidar_translation"], (3,), f"infos[{i}].cams.{cam}.sensor2lidar_translation")
+                path = resolve_path(root, c["data_path"], cam)
+                names.append(cam)
+                ks.append(_mat(c["cam_intrinsic"], (3, 3), f"infos[{i}].cams.{cam}.cam_intrinsic"))
+                ts.append(t)
+                sizes.append((c["width"], c["height"]) if "width" in c else _image_size(path))
+                paths[cam] = path
+            occ = e.get("occ_path")
+            out.append(SampleInfo(str(e.get("token", i)), paths, Rig.from_calibration(names, ks, ts, sizes),
+                                  resolve_occ(root, occ) if occ else None))
+    elif isinstance(data, dict) and "data_list" in data:
+        for i, e in enumerate(data["data_list"]):
+            names, ks, ts, sizes, paths = [], [], [], [], {}
+            for cam, c in e["images"].items():
+                k = _mat(c["cam2img"], (3, 3), f"data_list[{i}].images.{cam}.cam2img")
+                l2c = _mat(c["lidar2cam"], (4, 4), f"data_list[{i}].images.{cam}.lidar2cam")
+                path = resolve_path(root, c["img_path"], cam)
+                names.append(cam)
+                ks.append(k)
+                ts.append(np.linalg.inv(l2c))
+                sizes.append(_image_size(path))
+                paths[cam] = path
+            occ = e.get("occ_path")
+            out.append(SampleInfo(str(e.get("token", i)), paths, Rig.from_calibration(names, ks, ts, sizes),
+                                  resolve_occ(root, occ) if occ else None))
+    else:
+        raise DataError(str(info_path), "neither a BEVFormer/SurroundOcc ('infos') nor an mmdet3d ('data_list') info file")
+    return out
+
+
+def resolve_occ(root: Path, raw: str) -> Path:
+    p = raw.replace("\\", "/")
+    for cand in (Path(p), root / p, root / "occ" / Path(p).name):
+        if cand.is_file():
+            return cand
+    return root / p
+
+
+def load_surroundocc_labels(path: str | Path, grid: tuple[int, int, int] = SURROUNDOCC_GRID) -> np.ndarray:
+    """Dense uint8 [X, Y, Z] from a SurroundOcc (N, 4) label file: 0 empty, 255 noise/ignored."""
+    path = Path(path)
+    try:
+        pts = np.load(path, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise DataError(str(path), f"cannot read label file ({exc})") from exc
+    if pts.ndim != 2 or pts.shape[1] != 4:
+        raise DataError(str(path), f"label file must be (N, 4) x,y,z,label, got {pts.shape}")
+    pts = pts.astype(np.int64)
+    idx = pts[:, :3]
+    ok = ((idx >= 0) & (idx < np.array(grid))).all(1)
+    if not ok.all():
+        raise DataError(str(path), f"{int((~ok).sum())} voxel indices fall outside the {grid} grid")
+    lab = pts[:, 3]
+    if ((lab < 0) | (lab > 16)).any():
+        raise DataError(str(path), "labels must be 0..16")
+    dense = np.zeros(grid, dtype=np.uint8)
+    dense[idx[:, 0], idx[:, 1], idx[:, 2]] = np.where(lab == 0, IGNORE_LABEL, lab).astype(np.uint8)
+    return dense
+
+
+def load_occ3d(path: str | Path) -> tuple[np.ndarray, tuple[float, ...]]:
+    """Occ3D labels.npz -> (labels uint8 [200, 200, 16] in our classes with 255 = ignore, Occ3D's pc_range)."""
+    path = Path(path)
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            sem = z["semantics"]
+            mask = z["mask_camera"] if "mask_camera" in z else np.ones_like(sem)
+    except (OSError, KeyError, ValueError) as exc:
+        raise DataError(str(path), f"not an Occ3D labels.npz ({exc})") from exc
+    out = sem.astype(np.uint8).copy()
+    out[sem == 17] = 0
+    out[sem == 0] = IGNORE_LABEL
+    out[mask == 0] = IGNORE_LABEL
+    return out, OCC3D_RANGE
+
+
+def load_lidar_points(path: str | Path, dims: int = 5) -> np.ndarray:
+    """nuScenes .pcd.bin: float32 [N, dims] (x, y, z, intensity, ring) in the LiDAR frame."""
+    raw = np.fromfile(path, dtype=np.float32)
+    if raw.size % dims:
+        raise DataError(str(path), f"size is not a multiple of {dims} floats")
+    return raw.reshape(-1, dims)
+
+
+# ---- tensors for the network -----------------------------------------------------------------------
+def image_to_tensor(img: Image.Image, size: tuple[int, int]) -> torch.Tensor:
+    """PIL RGB image -> uint8 [3, H, W] resized to ``size`` (H, W)."""
+    h, w = size
+    if img.size != (w, h):
+        img = img.resize((w, h), Image.BILINEAR)
+    arr = np.asarray(img.convert("RGB"), dtype=np.uint8)
+    return torch.from_numpy(arr.copy()).permute(2, 0, 1)
+
+
+def normalize_images(images: torch.Tensor) -> torch.Tensor:
+    """uint8 [..., 3, H, W] -> float normalised with ImageNet statistics."""
+    mean = torch.tensor(IMAGE_MEAN, device=images.device).view(3, 1, 1)
+    std = torch.tensor(IMAGE_STD, device=images.device).view(3, 1, 1)
+    return (images.float() / 255.0 - mean) / std
+
+
+def rig_lidar2img(rig: Rig, cfg: ModelConfig) -> torch.Tensor:
+    """[N, 4, 4] for the rig's images resized to the network input, in ``cfg.camera_names`` order."""
+    return rig.subset(list(cfg.camera_names)).lidar2img(cfg.image_size)
+
+
+class OccupancyDataset(torch.utils.data.Dataset):
+    """Samples as network tensors: images uint8 [N, 3, H, W], lidar2img [N, 4, 4], labels uint8 [X, Y, Z].
+
+    Labels are read at SurroundOcc's 200x200x16 and downsampled to ``cfg.grid_size`` by
+    ``downsample_labels`` (occupied if any child is). ``cache`` keeps decoded samples in memory.
+    """
+
+    def __init__(self, infos: list[SampleInfo], cfg: ModelConfig, cache: bool = False) -> None:
+        self.infos = infos
+        self.cfg = cfg
+        self.cache: dict[int, dict] | None = {} if cache else None
+        factor = tuple(g // c for g, c in zip(SURROUNDOCC_GRID, cfg.grid_size, strict=True))
+        if tuple(c * f for c, f in zip(cfg.grid_size, factor, strict=True)) != SURROUNDOCC_GRID:
+            raise DataError("grid_size", f"{cfg.grid_size} does not divide SurroundOcc's grid {SURROUNDOCC_GRID}")
+        self.factor = factor
+
+    def __len__(self) -> int:
+        return len(self.infos)
+
+    def load(self, i: int) -> dict:
+        info = self.infos[i]
+        cams = list(self.cfg.camera_names)
+        imgs = []
+        for cam in cams:
+            path = info.image_paths.get(cam)
+            if path is None:
+                raise DataError(f"{info.token}.{cam}", "camera missing from the info file")
+            try:
+                with Image.open(path) as im:
+                    imgs.append(image_to_tensor(im, self.cfg.image_size))
+            except (OSError, ValueError) as exc:
+                raise DataError(str(path), f"cannot read image ({exc})") from exc
+        sample = {
+            "token": info.token,
+            "images": torch.stack(imgs),
+            "lidar2img": rig_lidar2img(info.rig, self.cfg),
+        }
+        if info.occ_path is not None:
+            dense = torch.from_numpy(load_surroundocc_labels(info.occ_path))
+            sample["labels"] = downsample_labels(dense.unsqueeze(0), self.factor)[0]
+        return sample
+
+    def __getitem__(self, i: int) -> dict:
+        if self.cache is not None:
+            if i not in self.cache:
+                self.cache[i] = self.load(i)
+            return self.cache[i]
+        return self.load(i)

@@ -1,0 +1,212 @@
+"""The missing-view evaluation protocol of the paper (§IV), and its tables and plot.
+
+Settings: ``full``; ``missing:<CAM>`` for each camera (single missing view); ``dropout:<k>`` for
+k = 1..5 random missing views, the k views of sample i drawn from ``default_rng([k, i, seed])`` so
+every model sees the same masks. Protocols: ``full`` (just full), ``single`` (full + each camera),
+``dropout`` (full + k = 1..5), ``paper`` (all of them).
+
+``m2occ eval --checkpoint C --data D --protocol P --out DIR`` writes DIR/results.json (DESIGN §11),
+DIR/results.md (the paper's Table I layout: IoU, mIoU and the 16 per-class IoUs per setting),
+DIR/results.csv and DIR/iou_vs_missing.png (IoU and mIoU against the number of missing views, one
+line per variant, for this run and any ``--compare`` result folders).
+
+The backbone features of a sample's present views do not depend on which other views are missing,
+so each sample runs the backbone once on all its views and every setting reuses them; the rest of
+the network runs per setting. This gives exactly the numbers of running each setting on its own.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from model import checkpoint
+from model.config import CLASS_NAMES, ModelConfig
+from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from model.errors import ConfigError
+from model.metrics import OccupancyMetrics
+from model.network import M2Occ
+
+PROTOCOLS = ("paper", "single", "dropout", "full")
+PAPER_ORDER = ("full", "missing", "dropout")
+
+
+@dataclass(frozen=True)
+class Setting:
+    name: str
+    kind: str  # "full" | "missing" | "dropout"
+    camera: str | None = None
+    k: int = 0
+
+
+def settings_for(protocol: str, cameras: list[str]) -> list[Setting]:
+    if protocol not in PROTOCOLS:
+        raise ConfigError("protocol", f"unknown protocol {protocol!r}; choose one of {list(PROTOCOLS)}")
+    out = [Setting("full", "full")]
+    if protocol in ("paper", "single"):
+        out += [Setting(f"missing:{c}", "missing", camera=c) for c in cameras]
+    if protocol in ("paper", "dropout"):
+        out += [Setting(f"dropout:{k}", "dropout", k=k) for k in range(1, min(5, len(cameras) - 1) + 1)]
+    return out
+
+
+def setting_mask(setting: Setting, cameras: list[str], sample_index: int, seed: int = 0) -> torch.Tensor:
+    """[N] bool, True = present, for one sample under one setting (deterministic)."""
+    mask = torch.ones(len(cameras), dtype=torch.bool)
+    if setting.kind == "missing":
+        mask[cameras.index(setting.camera)] = False
+    elif setting.kind == "dropout":
+        rng = np.random.default_rng([setting.k, sample_index, seed])
+        mask[torch.from_numpy(rng.permutation(len(cameras))[: setting.k])] = False
+    return mask
+
+
+def missing_names(mask: torch.Tensor, cameras: list[str]) -> list[str]:
+    return [c for c, m in zip(cameras, mask.tolist(), strict=True) if not m]
+
+
+@torch.inference_mode()
+def predict_settings(
+    model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
+) -> list[torch.Tensor]:
+    """Labels [X, Y, Z] uint8 for one sample under each view mask [N].
+
+    images [N, 3, H, W] normalised; lidar2img [N, 4, 4]. Runs the backbone once on all views and
+    reuses its output (a view's features do not depend on the other views in eval mode).
+    """
+    feats_all = [f.unsqueeze(0) for f in model.backbone(images)]  # per level [1, N, C, h, w]
+    outs = []
+    for m in masks:
+        out = model(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), features=feats_all)
+        outs.append(out["logits"][0].argmax(0).to(torch.uint8))
+    return outs
+
+
+def evaluate(
+    ckpt_path: str | Path,
+    data: str | Path,
+    protocol: str = "paper",
+    split: str = "val",
+    limit: int = 0,
+    seed: int = 0,
+    progress: bool = True,
+) -> dict:
+    """Run the protocol; returns the results dict of DESIGN §11."""
+    loaded = checkpoint.load(ckpt_path)
+    model, cfg = loaded.model, loaded.config
+    data = Path(data)
+    infos = load_infos(data / f"infos_{split}.pkl", data)
+    if limit:
+        infos = infos[:limit]
+    ds = OccupancyDataset(infos, cfg)
+    cams = list(cfg.camera_names)
+    settings = settings_for(protocol, cams)
+    metrics = {s.name: OccupancyMetrics() for s in settings}
+    for i in tqdm(range(len(ds)), desc=f"eval {loaded.variant}", unit="sample", disable=not progress):
+        sample = ds[i]
+        if "labels" not in sample:
+            raise ConfigError("data", f"sample {sample['token']} has no occupancy labels to evaluate against")
+        masks = [setting_mask(s, cams, i, seed) for s in settings]
+        preds = predict_settings(model, normalize_images(sample["images"]), sample["lidar2img"], masks)
+        for s, p in zip(settings, preds, strict=True):
+            metrics[s.name].update(p, sample["labels"])
+    return results_dict(str(ckpt_path), str(data), loaded.variant, loaded.sha256, settings, metrics, cfg)
+
+
+def results_dict(
+    ckpt: str, data: str, variant: str, sha: str, settings: list[Setting], metrics: dict[str, OccupancyMetrics],
+    cfg: ModelConfig,
+) -> dict:
+    rows = []
+    for s in settings:
+        r = metrics[s.name].compute()
+        missing = [s.camera] if s.kind == "missing" else []
+        rows.append({"name": s.name, "missing": missing, "k": 1 if s.kind == "missing" else s.k, **r,
+                     "counts": metrics[s.name].state()})
+    return {"checkpoint": ckpt, "data": data, "variant": variant, "sha256": sha, "config": cfg.name,
+            "grid": list(cfg.grid_size), "settings": rows}
+
+
+def _fmt(x: float) -> str:
+    return "—" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2f}"
+
+
+def write_reports(results: dict, out: str | Path, compare: list[dict] | None = None) -> None:
+    """results.json, results.md (Table I layout), results.csv and the IoU-vs-missing-views plot."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    clean = json.loads(json.dumps(results, allow_nan=True))
+    (out / "results.json").write_text(json.dumps(clean, indent=1, allow_nan=True) + "\n")
+    classes = list(CLASS_NAMES[1:])
+    header = ["setting", "IoU", "mIoU", *classes]
+    with open(out / "results.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in results["settings"]:
+            w.writerow([r["name"], f"{r['iou']:.4f}", f"{r['miou']:.4f}",
+                        *[f"{r['per_class'][c]:.4f}" for c in classes]])
+    lines = [f"# {results['variant']} on {results['data']}", "",
+             f"checkpoint `{results['checkpoint']}` (sha256 {results['sha256'][:12]}…), grid {results['grid']}", "",
+             "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for r in results["settings"]:
+        lines.append("| " + " | ".join([r["name"], _fmt(r["iou"]), _fmt(r["miou"]),
+                                        *[_fmt(r["per_class"][c]) for c in classes]]) + " |")
+    (out / "results.md").write_text("\n".join(lines) + "\n")
+    plot_missing(out / "iou_vs_missing.png", [results, *(compare or [])])
+
+
+def curve(results: dict) -> tuple[list[int], list[float], list[float]]:
+    """(k, IoU, mIoU) for k = 0 (full), 1 (mean of the single-missing settings, else dropout:1), 2..5."""
+    by = {r["name"]: r for r in results["settings"]}
+    ks, ious, mious = [0], [by["full"]["iou"]], [by["full"]["miou"]]
+    for k in range(1, 6):
+        if f"dropout:{k}" in by:
+            ks.append(k)
+            ious.append(by[f"dropout:{k}"]["iou"])
+            mious.append(by[f"dropout:{k}"]["miou"])
+    return ks, ious, mious
+
+
+def plot_missing(path: Path, all_results: list[dict]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for res in all_results:
+        ks, ious, mious = curve(res)
+        if len(ks) < 2:
+            continue
+        axes[0].plot(ks, ious, marker="o", label=res["variant"])
+        axes[1].plot(ks, mious, marker="o", label=res["variant"])
+    for ax, name in zip(axes, ("IoU", "mIoU"), strict=True):
+        ax.set_xlabel("number of missing views k")
+        ax.set_ylabel(f"{name} (%)")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        ax.set_title(f"{name} vs missing views")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def comparison_table(results: list[dict], settings: list[str]) -> str:
+    """Markdown: one row per variant, IoU / mIoU per named setting (the paper's Table II style)."""
+    head = "| variant | " + " | ".join(f"{s} IoU | {s} mIoU" for s in settings) + " |"
+    lines = [head, "|" + "---|" * (1 + 2 * len(settings))]
+    for res in results:
+        by = {r["name"]: r for r in res["settings"]}
+        cells = []
+        for s in settings:
+            r = by.get(s)
+            cells += [_fmt(r["iou"]) if r else "—", _fmt(r["miou"]) if r else "—"]
+        lines.append(f"| {res['variant']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)

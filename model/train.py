@@ -1,0 +1,266 @@
+"""Training: ``m2occ train --config small --data DIR --variant V --out DIR``.
+
+AdamW (lr 2e-4, backbone x0.1, weight decay 0.01), linear warm-up then cosine decay, gradient
+clipping at 35, the SurroundOcc losses on every output plus the MMR loss, and Random View Masking
+(RVM): each sample drops k views, k drawn from a configurable distribution that includes k = 0.
+``baseline`` trains on full views only (the paper's SurroundOcc baseline); every other variant uses
+RVM (``baseline_rvm`` is the baseline network trained with RVM, which the paper never separates).
+
+Resumable: ``OUT/state.safetensors`` + ``OUT/state.json`` (model, optimiser moments, step) are
+written every ``--save-every`` steps and at the end; a rerun with the same ``--out`` continues from
+there. The sample order and the masks are a pure function of (seed, step), so a resumed run draws
+what the uninterrupted one would have. Losses go to ``OUT/losses.csv`` and ``OUT/loss_curve.png``;
+the final weights to ``OUT/model.safetensors`` (+ sidecar JSON with the training record).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import platform
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from safetensors.torch import load_file, save_file
+from tqdm import tqdm
+
+from model import checkpoint
+from model.config import NUM_CLASSES, ModelConfig, get_config, variant_config
+from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from model.errors import ConfigError
+from model.losses import class_weights_from_counts, occupancy_loss
+from model.network import M2Occ
+
+
+@dataclass
+class TrainOptions:
+    config: str = "small"
+    variant: str = "mmr_fmm"
+    data: str = ""
+    split: str = "train"
+    out: str = "runs/train"
+    steps: int = 1000
+    batch_size: int = 2
+    lr: float = 2e-4
+    backbone_lr_mult: float = 0.1
+    weight_decay: float = 0.01
+    warmup: int = 50
+    clip: float = 35.0
+    rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
+    seed: int = 0
+    save_every: int = 100
+    threads: int = 0
+    class_weights: bool = True
+    max_minutes: float = 0.0
+    progress: bool = True
+
+
+def parse_rvm(spec: str, n_cams: int) -> np.ndarray:
+    """'k:p,k:p,...' -> probabilities over k = 0..n_cams-1 (normalised)."""
+    probs = np.zeros(n_cams)
+    try:
+        for part in spec.split(","):
+            k, p = part.split(":")
+            if not 0 <= int(k) < n_cams:
+                raise ValueError
+            probs[int(k)] = float(p)
+    except ValueError as exc:
+        raise ConfigError("rvm", f"expected 'k:p,...' with 0 <= k < {n_cams}, got {spec!r}") from exc
+    if probs.sum() <= 0 or (probs < 0).any():
+        raise ConfigError("rvm", "probabilities must be >= 0 and not all 0")
+    return probs / probs.sum()
+
+
+def view_masks(step: int, batch: int, n_cams: int, probs: np.ndarray | None, seed: int) -> torch.Tensor:
+    """[B, N] bool masks for one step (True = present); all True when ``probs`` is None (no RVM)."""
+    mask = torch.ones(batch, n_cams, dtype=torch.bool)
+    if probs is None:
+        return mask
+    rng = np.random.default_rng([seed, step, 1])
+    for b in range(batch):
+        k = int(rng.choice(len(probs), p=probs))
+        mask[b, rng.permutation(n_cams)[:k]] = False
+    return mask
+
+
+def batch_indices(step: int, batch: int, n: int, seed: int) -> list[int]:
+    """Sample indices of one step: epoch-wise permutations, a pure function of (seed, step)."""
+    out = []
+    for j in range(batch):
+        pos = step * batch + j
+        epoch, i = divmod(pos, n)
+        out.append(int(np.random.default_rng([seed, epoch, 2]).permutation(n)[i]))
+    return out
+
+
+def lr_factor(step: int, total: int, warmup: int) -> float:
+    if step < warmup:
+        return (step + 1) / warmup
+    progress = (step - warmup) / max(1, total - warmup)
+    return 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
+
+
+def make_optimizer(model: M2Occ, opts: TrainOptions) -> torch.optim.AdamW:
+    backbone = [p for p in model.backbone.parameters() if p.requires_grad]
+    ids = {id(p) for p in backbone}
+    rest = [p for p in model.parameters() if p.requires_grad and id(p) not in ids]
+    return torch.optim.AdamW(
+        [{"params": backbone, "lr": opts.lr * opts.backbone_lr_mult, "base_lr": opts.lr * opts.backbone_lr_mult},
+         {"params": rest, "lr": opts.lr, "base_lr": opts.lr}],
+        lr=opts.lr, weight_decay=opts.weight_decay,
+    )
+
+
+def _save_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer, step: int, elapsed: float) -> None:
+    tensors = {f"model.{k}": v.detach().contiguous() for k, v in model.state_dict().items()}
+    for pid, st in opt.state_dict()["state"].items():
+        for k, v in st.items():
+            if torch.is_tensor(v):
+                tensors[f"opt.{pid}.{k}"] = v.detach().contiguous() if v.dim() else v.reshape(1)
+    tmp = out / "state.safetensors.tmp"
+    save_file(tensors, str(tmp))
+    os.replace(tmp, out / "state.safetensors")
+    tmpj = out / "state.json.tmp"
+    tmpj.write_text(json.dumps({"step": step, "elapsed_s": elapsed}))
+    os.replace(tmpj, out / "state.json")
+
+
+def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer) -> tuple[int, float]:
+    meta = json.loads((out / "state.json").read_text())
+    tensors = load_file(str(out / "state.safetensors"))
+    model.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
+    sd = opt.state_dict()
+    state: dict[int, dict] = {}
+    for k, v in tensors.items():
+        if k.startswith("opt."):
+            _, pid, name = k.split(".", 2)
+            state.setdefault(int(pid), {})[name] = v.reshape(()) if name == "step" else v
+    sd["state"] = state
+    opt.load_state_dict(sd)
+    return int(meta["step"]), float(meta["elapsed_s"])
+
+
+def plot_losses(csv_path: Path, png_path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = list(csv.DictReader(open(csv_path)))
+    if not rows:
+        return
+    steps = [int(r["step"]) for r in rows]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for key in ("loss", "occ", "mmr"):
+        vals = [float(r[key]) for r in rows]
+        if any(v > 0 for v in vals):
+            w = max(1, len(vals) // 50)
+            smooth = np.convolve(vals, np.ones(w) / w, mode="valid")
+            ax.plot(steps[w - 1:], smooth, label=key)
+    ax.set_xlabel("step")
+    ax.set_ylabel("loss")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(csv_path.parent.name)
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=110)
+    plt.close(fig)
+
+
+def label_counts(ds: OccupancyDataset, limit: int = 200) -> torch.Tensor:
+    counts = torch.zeros(NUM_CLASSES, dtype=torch.float64)
+    for i in range(min(len(ds), limit)):
+        lab = ds[i]["labels"].long().flatten()
+        lab = lab[lab != 255]
+        counts += torch.bincount(lab, minlength=NUM_CLASSES).double()
+    return counts
+
+
+def train(opts: TrainOptions) -> Path:
+    if opts.threads:
+        torch.set_num_threads(opts.threads)
+    cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
+    out = Path(opts.out)
+    out.mkdir(parents=True, exist_ok=True)
+    data = Path(opts.data)
+    infos = load_infos(data / f"infos_{opts.split}.pkl", data)
+    ds = OccupancyDataset(infos, cfg, cache=True)
+    torch.manual_seed(opts.seed)
+    model = M2Occ(cfg)
+    opt = make_optimizer(model, opts)
+    probs = None if opts.variant == "baseline" else parse_rvm(opts.rvm, len(cfg.camera_names))
+    weights = class_weights_from_counts(label_counts(ds)) if opts.class_weights else None
+    step, elapsed = 0, 0.0
+    if (out / "state.json").is_file():
+        step, elapsed = _load_state(out, model, opt)
+    csv_path = out / "losses.csv"
+    fields = ["step", "lr", "loss", "occ", "mmr", "seconds"]
+    if step == 0 or not csv_path.is_file():
+        with open(csv_path, "w", newline="") as f:
+            csv.writer(f).writerow(fields)
+    else:  # drop rows past the resumed step (written after the last save)
+        rows = [r for r in csv.DictReader(open(csv_path)) if int(r["step"]) <= step]
+        with open(csv_path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields)
+            w.writeheader()
+            w.writerows(rows)
+    model.train()
+    n_cams = len(cfg.camera_names)
+    bar = tqdm(total=opts.steps, initial=step, desc=f"train {opts.variant}", unit="step", disable=not opts.progress)
+    t_start = time.perf_counter() - elapsed
+    log_f = open(csv_path, "a", newline="")
+    writer = csv.writer(log_f)
+    stopped_early = False
+    while step < opts.steps:
+        if opts.max_minutes and (time.perf_counter() - t_start) > opts.max_minutes * 60:
+            stopped_early = True
+            break
+        idx = batch_indices(step, opts.batch_size, len(ds), opts.seed)
+        samples = [ds[i] for i in idx]
+        images = normalize_images(torch.stack([s["images"] for s in samples]))
+        l2i = torch.stack([s["lidar2img"] for s in samples])
+        labels = torch.stack([s["labels"] for s in samples])
+        mask = view_masks(step, opts.batch_size, n_cams, probs, opts.seed)
+        f = lr_factor(step, opts.steps, opts.warmup)
+        for g in opt.param_groups:
+            g["lr"] = g["base_lr"] * f
+        outs = model(images, l2i, mask, labels=labels)
+        occ, _ = occupancy_loss(outs["aux_logits"], labels, weights)
+        mmr = outs["mmr_loss"] * cfg.mmr.loss_weight
+        loss = occ + mmr
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), opts.clip)
+        opt.step()
+        step += 1
+        lv, ov, mv = loss.item(), occ.item(), mmr.item()
+        writer.writerow([step, f"{opts.lr * f:.3e}", f"{lv:.5f}", f"{ov:.5f}", f"{mv:.5f}",
+                         f"{time.perf_counter() - t_start:.1f}"])
+        log_f.flush()
+        bar.update()
+        bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
+        if step % opts.save_every == 0 and step < opts.steps:
+            _save_state(out, model, opt, step, time.perf_counter() - t_start)
+    bar.close()
+    log_f.close()
+    wall = time.perf_counter() - t_start
+    _save_state(out, model, opt, step, wall)
+    plot_losses(csv_path, out / "loss_curve.png")
+    record = {
+        "training": {
+            "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
+            "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
+            "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
+            "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
+            "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads",
+        }
+    }
+    model.eval()
+    checkpoint.save(model, out / "model.safetensors", opts.variant, record)
+    return out / "model.safetensors"

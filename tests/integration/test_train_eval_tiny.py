@@ -1,0 +1,93 @@
+"""End to end on the tiny config: synth -> train (resumable) -> checkpoint -> eval -> render."""
+
+import csv
+import json
+
+import pytest
+
+from model import checkpoint
+from model.cli import main
+from model.config import CLASS_NAMES
+
+CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    d = tmp_path_factory.mktemp("synth")
+    assert main(["synth", "--n", "3", "--split", "train", "--out", str(d), "--width", "128", "--height", "72",
+                 "--workers", "1"]) == 0
+    assert main(["synth", "--n", "2", "--split", "val", "--out", str(d), "--width", "128", "--height", "72",
+                 "--workers", "1"]) == 0
+    return d
+
+
+@pytest.mark.slow
+def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
+    run = tmp_path / "run"
+    common = ["train", "--config", "tiny", "--data", str(dataset), "--out", str(run), "--batch-size", "1",
+              "--warmup", "1", "--save-every", "1", "--no-progress", "--variant", "mmr_fmm"]
+    assert main([*common, "--steps", "2"]) == 0
+    first = checkpoint.load(run / "model.safetensors")
+    # resume to 4 steps: continues from step 2, the CSV has one row per step
+    assert main([*common, "--steps", "4"]) == 0
+    rows = list(csv.DictReader(open(run / "losses.csv")))
+    assert [int(r["step"]) for r in rows] == [1, 2, 3, 4]
+    assert (run / "loss_curve.png").stat().st_size > 1000
+    ck = checkpoint.load(run / "model.safetensors")
+    assert ck.meta["training"]["steps"] == 4 and ck.variant == "mmr_fmm"
+    assert not checkpoint.state_equal(first.model, ck.model)
+
+    out = tmp_path / "eval"
+    assert main(["eval", "--checkpoint", str(run / "model.safetensors"), "--data", str(dataset), "--protocol",
+                 "paper", "--out", str(out), "--no-progress"]) == 0
+    res = json.loads((out / "results.json").read_text())
+    names = [s["name"] for s in res["settings"]]
+    assert names == ["full", *[f"missing:{c}" for c in CAMS], *[f"dropout:{k}" for k in range(1, 6)]]
+    back = next(s for s in res["settings"] if s["name"] == "missing:CAM_BACK")
+    assert back["missing"] == ["CAM_BACK"]
+    assert set(back["per_class"]) == set(CLASS_NAMES[1:])
+    assert 0 <= back["iou"] <= 100 and res["checkpoint"].endswith("model.safetensors")
+    md = (out / "results.md").read_text()
+    assert "| setting | IoU | mIoU | barrier |" in md and "missing:CAM_BACK" in md
+    assert (out / "results.csv").read_text().startswith("setting,IoU,mIoU,barrier")
+    assert (out / "iou_vs_missing.png").stat().st_size > 1000
+
+    png = tmp_path / "strip.png"
+    assert main(["render", "--strip", "--data", str(dataset), "--index", "0", "--missing", "CAM_BACK",
+                 "--checkpoints", str(run / "model.safetensors"), "--out", str(png)]) == 0
+    assert png.stat().st_size > 1000
+
+
+def test_eval_settings_are_deterministic_and_shared():
+    import torch
+
+    from model.evaluate import Setting, setting_mask, settings_for
+
+    s = settings_for("dropout", CAMS)
+    assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)]]
+    m1 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
+    m2 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
+    assert torch.equal(m1, m2) and int((~m1).sum()) == 3
+    assert not torch.equal(m1, setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 8))
+
+
+def test_feature_reuse_equals_separate_runs():
+    import torch
+
+    from model.config import get_config
+    from model.evaluate import predict_settings
+    from model.network import M2Occ
+    from model.rig import Rig
+
+    cfg = get_config("tiny")
+    model = M2Occ(cfg).eval()
+    images = torch.randn(6, 3, *cfg.image_size)
+    l2i = Rig.nuscenes().lidar2img(cfg.image_size)
+    masks = [torch.tensor([True] * 6), torch.tensor([True, True, True, False, True, True]),
+             torch.tensor([False, True, False, True, True, False])]
+    shared = predict_settings(model, images, l2i, masks)
+    for m, p in zip(masks, shared, strict=True):
+        with torch.no_grad():
+            alone = model(images[None], l2i[None], m[None])["logits"][0].argmax(0).to(torch.uint8)
+        assert torch.equal(alone, p)
