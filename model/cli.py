@@ -79,9 +79,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
 def _read_grid(path: str):
     import numpy as np
 
-    from model.data.nuscenes import load_surroundocc_labels
-
-    from model.data.nuscenes import load_occ3d
+    from model.data.nuscenes import load_occ3d, load_surroundocc_labels
 
     if path.endswith(".npz"):
         with np.load(path, allow_pickle=False) as z:
@@ -129,6 +127,13 @@ def _render_strip(args: argparse.Namespace) -> int:
     render.save_png(img, out)
     print(f"wrote {out}")
     return 0
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    from service.server import main as serve_main
+    from service.settings import settings_from_args
+
+    return serve_main(settings_from_args(args))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -227,6 +232,16 @@ def build_parser() -> argparse.ArgumentParser:
     rd.add_argument("--missing", default="", help="cameras to drop, comma separated (for --strip)")
     rd.add_argument("--checkpoints", nargs="*", default=[], help="checkpoints to compare (for --strip)")
     rd.set_defaults(func=_cmd_render)
+
+    from service.settings import add_serve_arguments
+
+    sv = sub.add_parser(
+        "serve", help="run the REST + gRPC inference service",
+        description="Serve the model over REST (FastAPI/uvicorn) and gRPC (grpc.aio) in one process. Every flag "
+        "can also be set by an M2OCC_* environment variable (--http-port -> M2OCC_HTTP_PORT).",
+    )
+    add_serve_arguments(sv)
+    sv.set_defaults(func=_cmd_serve)
     return p
 
 

@@ -7,4 +7,5 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q -e ".[test]"
+# The wire-format package and the client SDK are distributions of their own (the SDK never pulls torch).
+.venv/bin/python -m pip install -q -e ./proto -e ./clients/python -e ".[test]"

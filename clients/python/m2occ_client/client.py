@@ -1,0 +1,232 @@
+"""``Client`` (sync) and ``AsyncClient``: one API over REST (httpx) and gRPC (grpcio), decoding replies.
+
+``Client("http://host:8080")`` talks REST (JSON bodies by default; ``rest_format="protobuf"`` or
+``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC. ``token`` adds the bearer token,
+``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``timeout`` (seconds) is also sent as the
+request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+
+import grpc
+import httpx
+import numpy as np
+from m2occ.codec import decode
+from m2occ.v1 import occupancy_pb2 as pb
+from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
+
+from m2occ_client.errors import M2OccClientError, from_grpc, from_http
+from m2occ_client.request import to_json
+
+_STATUS = {pb.PRESENT: "present", pb.MISSING: "missing", pb.RECONSTRUCTED: "reconstructed"}
+_ENC = {pb.ZSTD: "zstd", pb.LZ4: "lz4", pb.RLE: "rle", pb.SPARSE: "sparse", pb.RAW: "raw",
+        pb.ENCODING_UNSPECIFIED: "zstd"}
+PROTOBUF = "application/x-protobuf"
+
+
+@dataclass
+class Result:
+    labels: np.ndarray  # uint8 [X, Y, Z]
+    views: dict[str, str]  # camera -> present | missing | reconstructed
+    classes: list[str]
+    pc_range: list[float]
+    voxel_size: list[float]
+    model: dict
+    timing_ms: dict[str, float]
+    request_id: str
+    encoding: str
+    payload_bytes: int
+    confidence: np.ndarray | None = None
+    raw: dict = field(default_factory=dict)
+
+    @property
+    def missing(self) -> list[str]:
+        return [k for k, v in self.views.items() if v != "present"]
+
+
+def result_from_json(d: dict) -> Result:
+    import base64
+
+    g = d["grid"]
+    data = base64.b64decode(g["data"])
+    labels = decode(data, g["shape"], g["encoding"])
+    conf = None
+    if d.get("confidence"):
+        conf = decode(base64.b64decode(d["confidence"]["data"]), d["confidence"]["shape"], d["confidence"]["encoding"])
+    return Result(labels, {v["name"]: v["status"] for v in d["views"]}, d["classes"], g["pc_range"], g["voxel_size"],
+                  d["model"], d["timing_ms"], d["request_id"], g["encoding"], len(data), conf, d)
+
+
+def result_from_proto(r: pb.PredictResponse) -> Result:
+    g = r.grid
+    labels = decode(g.data, list(g.shape), _ENC[g.encoding])
+    conf = decode(r.confidence.data, list(r.confidence.shape), _ENC[r.confidence.encoding]) if r.HasField(
+        "confidence") else None
+    model = {"name": r.model.name, "sha256": r.model.sha256, "variant": r.model.variant, "config": r.model.config}
+    return Result(labels, {v.name: _STATUS.get(v.status, "unknown") for v in r.views}, list(r.classes),
+                  list(g.pc_range), list(g.voxel_size), model, dict(r.timing_ms), r.request_id, _ENC[g.encoding],
+                  len(g.data), conf)
+
+
+def _multipart(req: pb.PredictRequest) -> tuple[dict, list]:
+    body = to_json(req)
+    files = []
+    for cam in body["cameras"]:
+        cam["image"] = None
+    for c in req.cameras:
+        if c.image:
+            files.append((c.name, (c.name + ".img", c.image, "application/octet-stream")))
+    return {"request": json.dumps(body)}, files
+
+
+def _http_error(resp: httpx.Response) -> M2OccClientError:
+    try:
+        body = resp.json()
+    except (json.JSONDecodeError, ValueError):
+        body = None
+    return from_http(resp.status_code, body, dict(resp.headers))
+
+
+class _Base:
+    def __init__(self, url: str | None = None, grpc: str | None = None, token: str | None = None,
+                 timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json") -> None:
+        if (url is None) == (grpc is None):
+            raise ValueError("give exactly one of url (REST) or grpc (host:port)")
+        if rest_format not in ("json", "protobuf", "multipart"):
+            raise ValueError("rest_format must be json, protobuf or multipart")
+        self.url = url.rstrip("/") if url else None
+        self.grpc_target = grpc
+        self.token = token
+        self.timeout = timeout
+        self.tls_ca = tls_ca
+        self.rest_format = rest_format
+
+    def _headers(self) -> dict:
+        h = {"x-deadline-ms": str(int(self.timeout * 1000))}
+        if self.token:
+            h["authorization"] = f"Bearer {self.token}"
+        return h
+
+    def _metadata(self) -> tuple:
+        return (("authorization", f"Bearer {self.token}"),) if self.token else ()
+
+    def _rest_kwargs(self, req: pb.PredictRequest) -> dict:
+        headers = self._headers()
+        if self.rest_format == "protobuf":
+            headers.update({"content-type": PROTOBUF, "accept": PROTOBUF})
+            return {"content": req.SerializeToString(), "headers": headers}
+        if self.rest_format == "multipart":
+            data, files = _multipart(req)
+            return {"data": data, "files": files, "headers": headers}
+        return {"json": to_json(req), "headers": headers}
+
+    def _rest_result(self, resp: httpx.Response) -> Result:
+        if resp.status_code != 200:
+            raise _http_error(resp)
+        if resp.headers.get("content-type", "").startswith(PROTOBUF):
+            msg = pb.PredictResponse()
+            msg.ParseFromString(resp.content)
+            return result_from_proto(msg)
+        return result_from_json(resp.json())
+
+    def _channel_credentials(self) -> grpc.ChannelCredentials | None:
+        if self.tls_ca is None:
+            return None
+        with open(self.tls_ca, "rb") as f:
+            return grpc.ssl_channel_credentials(root_certificates=f.read())
+
+
+class Client(_Base):
+    """Synchronous client. Use as a context manager or call ``close()``."""
+
+    def __init__(self, url: str | None = None, **kw) -> None:
+        super().__init__(url, **kw)
+        self._http = httpx.Client(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
+        self._channel = None
+        if self.grpc_target:
+            creds = self._channel_credentials()
+            opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
+            self._channel = (grpc.secure_channel(self.grpc_target, creds, options=opts) if creds
+                             else grpc.insecure_channel(self.grpc_target, options=opts))
+            self._stub = pb_grpc.OccupancyServiceStub(self._channel)
+
+    def predict(self, req: pb.PredictRequest) -> Result:
+        if self._http is not None:
+            return self._rest_result(self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req)))
+        try:
+            return result_from_proto(self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
+        except grpc.RpcError as exc:
+            raise from_grpc(exc) from None
+
+    def predict_stream(self, reqs) -> list[Result]:
+        if self._channel is None:
+            return [self.predict(r) for r in reqs]
+        try:
+            return [result_from_proto(r) for r in self._stub.PredictStream(iter(reqs), timeout=self.timeout * 10,
+                                                                            metadata=self._metadata())]
+        except grpc.RpcError as exc:
+            raise from_grpc(exc) from None
+
+    def model_info(self) -> dict:
+        if self._http is not None:
+            resp = self._http.get(self.url + "/v1/model", headers=self._headers())
+            if resp.status_code != 200:
+                raise _http_error(resp)
+            return resp.json()
+        try:
+            m = self._stub.GetModelInfo(pb.GetModelInfoRequest(), timeout=self.timeout, metadata=self._metadata())
+        except grpc.RpcError as exc:
+            raise from_grpc(exc) from None
+        return {"name": m.name, "sha256": m.sha256, "variant": m.variant, "config": m.config,
+                "classes": list(m.classes), "camera_names": list(m.camera_names), "grid_shape": list(m.grid_shape)}
+
+    def close(self) -> None:
+        if self._http is not None:
+            self._http.close()
+        if self._channel is not None:
+            self._channel.close()
+
+    def __enter__(self) -> Client:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+class AsyncClient(_Base):
+    """asyncio client (httpx.AsyncClient / grpc.aio). Use ``async with``."""
+
+    def __init__(self, url: str | None = None, **kw) -> None:
+        super().__init__(url, **kw)
+        self._http = httpx.AsyncClient(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
+        self._channel = None
+        if self.grpc_target:
+            creds = self._channel_credentials()
+            opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
+            self._channel = (grpc.aio.secure_channel(self.grpc_target, creds, options=opts) if creds
+                             else grpc.aio.insecure_channel(self.grpc_target, options=opts))
+            self._stub = pb_grpc.OccupancyServiceStub(self._channel)
+
+    async def predict(self, req: pb.PredictRequest) -> Result:
+        if self._http is not None:
+            resp = await self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
+            return self._rest_result(resp)
+        try:
+            return result_from_proto(await self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
+        except grpc.aio.AioRpcError as exc:
+            raise from_grpc(exc) from None
+
+    async def close(self) -> None:
+        if self._http is not None:
+            await self._http.aclose()
+        if self._channel is not None:
+            await self._channel.close()
+
+    async def __aenter__(self) -> AsyncClient:
+        return self
+
+    async def __aexit__(self, *exc) -> None:
+        await self.close()

@@ -1,0 +1,1 @@
+"""Generated from occupancy.proto by proto/generate.sh; do not edit."""

@@ -1,0 +1,92 @@
+"""Service errors and their one mapping to HTTP status codes and gRPC status codes.
+
+Every error a request can cause ends here: typed model errors (``model.errors``), codec errors and
+the service's own (overload, deadline, auth, size, content type, readiness). ``classify`` gives
+(HTTP status, gRPC code, field, message); REST and gRPC both call it, so the two never disagree.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import grpc
+from m2occ.codec import CodecError
+
+from model.errors import CalibrationError, CheckpointError, DataError, InputError, M2OccError
+
+
+class ServiceError(Exception):
+    field = ""
+
+    def __init__(self, message: str, field: str = "") -> None:
+        super().__init__(message)
+        self.message = message
+        self.field = field
+
+
+class BadRequest(ServiceError):
+    """The body cannot be parsed at all (malformed JSON, protobuf or multipart)."""
+
+
+class Unauthorized(ServiceError):
+    pass
+
+
+class PayloadTooLarge(ServiceError):
+    pass
+
+
+class UnsupportedMediaType(ServiceError):
+    pass
+
+
+class NotReady(ServiceError):
+    pass
+
+
+class Overloaded(ServiceError):
+    def __init__(self, message: str, retry_after_s: int) -> None:
+        super().__init__(message, "")
+        self.retry_after_s = retry_after_s
+
+
+class DeadlineExceeded(ServiceError):
+    pass
+
+
+@dataclass(frozen=True)
+class Classified:
+    http: int
+    grpc: grpc.StatusCode
+    code: str
+    field: str
+    message: str
+
+
+def classify(exc: BaseException) -> Classified:
+    if isinstance(exc, (InputError, CalibrationError)):
+        return Classified(422, grpc.StatusCode.INVALID_ARGUMENT, "invalid_argument", exc.field, exc.message)
+    if isinstance(exc, CodecError):
+        return Classified(422, grpc.StatusCode.INVALID_ARGUMENT, "invalid_argument", "encoding", str(exc))
+    if isinstance(exc, BadRequest):
+        return Classified(400, grpc.StatusCode.INVALID_ARGUMENT, "bad_request", exc.field, exc.message)
+    if isinstance(exc, Unauthorized):
+        return Classified(401, grpc.StatusCode.UNAUTHENTICATED, "unauthenticated", exc.field, exc.message)
+    if isinstance(exc, PayloadTooLarge):
+        return Classified(413, grpc.StatusCode.RESOURCE_EXHAUSTED, "payload_too_large", exc.field, exc.message)
+    if isinstance(exc, UnsupportedMediaType):
+        return Classified(415, grpc.StatusCode.INVALID_ARGUMENT, "unsupported_media_type", "content-type",
+                          exc.message)
+    if isinstance(exc, Overloaded):
+        return Classified(429, grpc.StatusCode.RESOURCE_EXHAUSTED, "overloaded", "", exc.message)
+    if isinstance(exc, DeadlineExceeded):
+        return Classified(504, grpc.StatusCode.DEADLINE_EXCEEDED, "deadline_exceeded", "", exc.message)
+    if isinstance(exc, NotReady):
+        return Classified(503, grpc.StatusCode.UNAVAILABLE, "not_ready", "", exc.message)
+    if isinstance(exc, (CheckpointError, DataError, M2OccError)):
+        return Classified(500, grpc.StatusCode.INTERNAL, "internal", exc.field, exc.message)
+    return Classified(500, grpc.StatusCode.INTERNAL, "internal", "", "internal error (see the server log)")
+
+
+def error_body(c: Classified, request_id: str) -> dict:
+    return {"error": {"code": c.code, "field": c.field, "message": c.message}, "request_id": request_id}

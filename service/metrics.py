@@ -1,0 +1,30 @@
+"""Prometheus metrics of one service instance (its own registry, so several servers can share a process)."""
+
+from __future__ import annotations
+
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
+
+LATENCY_BUCKETS = (0.01, 0.025, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.5, 5.0, 10.0)
+
+
+class Metrics:
+    def __init__(self) -> None:
+        self.registry = CollectorRegistry()
+        r = self.registry
+        self.requests = Counter("m2occ_requests_total", "Requests by route and status", ["route", "status"],
+                                registry=r)
+        self.latency = Histogram("m2occ_request_latency_seconds", "End-to-end request latency", ["route"],
+                                 buckets=LATENCY_BUCKETS, registry=r)
+        self.inference = Histogram("m2occ_inference_seconds", "Model inference time per frame",
+                                   buckets=LATENCY_BUCKETS, registry=r)
+        self.queue_depth = Gauge("m2occ_queue_depth", "Requests admitted and not finished", registry=r)
+        self.missing = Counter("m2occ_missing_views_total", "Missing views by camera", ["camera"], registry=r)
+        self.reconstructed = Counter("m2occ_reconstructed_views_total", "Views reconstructed by MMR", ["camera"],
+                                     registry=r)
+        self.rejected = Counter("m2occ_rejected_total", "Requests refused before inference", ["reason"], registry=r)
+        self.events_published = Counter("m2occ_events_published_total", "Zenoh events published", registry=r)
+        self.events_dropped = Counter("m2occ_events_dropped_total", "Zenoh events dropped (queue full or no session)",
+                                      registry=r)
+
+    def render(self) -> bytes:
+        return generate_latest(self.registry)

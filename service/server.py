@@ -1,0 +1,128 @@
+"""``m2occ serve``: REST (uvicorn) and gRPC (grpc.aio) in one process, on one asyncio loop, one engine.
+
+Start-up: the checkpoint is verified (sha256) before any port opens, so a missing or corrupted model
+refuses to start with a message naming the file and the expected checksum (exit code 2). Then both
+servers listen, answer liveness at once, and say not-ready (``/readyz`` 503, gRPC health
+NOT_SERVING) until the model is loaded and warmed up with one inference.
+
+SIGTERM / SIGINT: readiness drops, no new connections are accepted, in-flight requests finish
+(up to ``--drain-seconds``), the Zenoh session closes, and the process exits 0.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import signal
+import sys
+from pathlib import Path
+
+import uvicorn
+
+from model import checkpoint
+from model.errors import CheckpointError
+from model.predictor import default_checkpoint
+from service import logs
+from service.app import create_app
+from service.grpc_server import create_grpc_server, set_serving
+from service.inference import Engine
+from service.settings import Settings
+
+log = logging.getLogger("m2occ.service")
+
+
+class _Uvicorn(uvicorn.Server):
+    """uvicorn without its own signal handling: this module owns SIGTERM for both servers."""
+
+    @contextlib.contextmanager
+    def capture_signals(self):
+        yield
+
+
+def verify_checkpoint(settings: Settings) -> str:
+    """The checkpoint path, checked against its sha256 (raises ``CheckpointError``)."""
+    path = settings.checkpoint or str(default_checkpoint())
+    meta = checkpoint.read_sidecar(path)
+    p = Path(path)
+    if not p.is_file():
+        raise CheckpointError("checkpoint", f"{p}: weights file is missing (expected sha256 {meta.get('sha256')})")
+    actual = checkpoint.sha256_file(p)
+    if actual != meta.get("sha256"):
+        raise CheckpointError("checkpoint", f"{p}: sha256 mismatch: expected {meta.get('sha256')}, got {actual}")
+    return path
+
+
+async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
+    settings.checkpoint = verify_checkpoint(settings)
+    engine = Engine(settings)
+    app = create_app(engine)
+    grpc_server, health_servicer = create_grpc_server(engine)
+    await set_serving(health_servicer, False)
+    addr = f"{settings.host}:{settings.grpc_port}"
+    if settings.tls_cert:
+        import grpc
+
+        creds = grpc.ssl_server_credentials([(open(settings.tls_key, "rb").read(), open(settings.tls_cert, "rb").read())])
+        grpc_port = grpc_server.add_secure_port(addr, creds)
+    else:
+        grpc_port = grpc_server.add_insecure_port(addr)
+    await grpc_server.start()
+    config = uvicorn.Config(app, host=settings.host, port=settings.http_port, log_config=None, access_log=False,
+                            ssl_certfile=settings.tls_cert, ssl_keyfile=settings.tls_key, lifespan="off",
+                            timeout_graceful_shutdown=int(settings.drain_seconds) or None)
+    web = _Uvicorn(config)
+    loop = asyncio.get_running_loop()
+    stopping = asyncio.Event()
+
+    def on_signal(sig: signal.Signals) -> None:
+        log.info("shutdown requested", extra={"signal": sig.name})
+        stopping.set()
+
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        with contextlib.suppress(NotImplementedError, RuntimeError):
+            loop.add_signal_handler(sig, on_signal, sig)
+
+    web_task = asyncio.create_task(web.serve())
+    while not web.started and not web_task.done():
+        await asyncio.sleep(0.02)
+    if web_task.done():
+        await grpc_server.stop(0)
+        web_task.result()
+        raise RuntimeError("the HTTP server did not start")
+    http_port = web.servers[0].sockets[0].getsockname()[1] if web.servers else settings.http_port
+    # One line on stdout that scripts (and the tests) can wait for.
+    print(f"m2occ serve: http {'https' if settings.tls_cert else 'http'}://{settings.host}:{http_port} "
+          f"grpc {settings.host}:{grpc_port}", flush=True)
+    log.info("listening", extra={"http_port": http_port, "grpc_port": grpc_port, "instance": engine.instance})
+    if started is not None:
+        started.set()
+
+    async def load_then_ready() -> None:
+        await engine.start_loading()
+        if engine.ready and not stopping.is_set():
+            await set_serving(health_servicer, True)
+
+    loader = asyncio.create_task(load_then_ready())
+    stop_wait = asyncio.create_task(stopping.wait())
+    await asyncio.wait({stop_wait, web_task}, return_when=asyncio.FIRST_COMPLETED)
+    # Drain: not ready, stop accepting, let in-flight requests finish.
+    engine.ready = False
+    await set_serving(health_servicer, False)
+    grpc_stop = asyncio.create_task(grpc_server.stop(grace=settings.drain_seconds))
+    web.should_exit = True
+    await web_task
+    await grpc_stop
+    loader.cancel()
+    await asyncio.to_thread(engine.shutdown)
+    log.info("stopped")
+
+
+def main(settings: Settings) -> int:
+    logs.setup(settings.log_level)
+    try:
+        asyncio.run(serve(settings))
+    except CheckpointError as exc:
+        print(f"m2occ serve: refusing to start: {exc.message}", file=sys.stderr)
+        return 2
+    return 0
