@@ -155,7 +155,10 @@ def _b64(value: str, field: str) -> bytes:
 def _matrix(value: Any, rows: int, cols: int, field: str) -> np.ndarray | None:
     if value is None or (isinstance(value, (list, tuple)) and len(value) == 0):
         return None
-    a = np.asarray(value, dtype=np.float64)
+    try:
+        a = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:  # ragged or non-numeric nested lists
+        raise InputError(field, f"must be a numeric {rows}x{cols} matrix") from exc
     if a.size == rows * cols and a.ndim == 1:
         a = a.reshape(rows, cols)
     if a.shape != (rows, cols):

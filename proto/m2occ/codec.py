@@ -77,12 +77,20 @@ def decode(data: bytes, shape: tuple[int, int, int] | list[int], encoding: str =
         raw = bytes(data)
     elif encoding == "zstd":
         try:
-            raw = zstandard.ZstdDecompressor().decompress(data, max_output_size=n)
+            if zstandard.frame_content_size(data) != n:
+                raise CodecError(f"zstd frame holds {zstandard.frame_content_size(data)} bytes, grid {shape} needs {n}")
+            d = zstandard.ZstdDecompressor().decompressobj()
+            raw = d.decompress(data)
+            if d.unused_data or not d.eof:
+                raise CodecError("zstd payload has trailing or missing data")
         except zstandard.ZstdError as exc:
             raise CodecError(f"zstd: {exc}") from exc
     elif encoding == "lz4":
         try:
-            raw = lz4.frame.decompress(data)
+            d = lz4.frame.LZ4FrameDecompressor()
+            raw = d.decompress(data, max_length=n + 1)
+            if d.unused_data or not d.eof:
+                raise CodecError("lz4 payload has trailing or missing data")
         except RuntimeError as exc:
             raise CodecError(f"lz4: {exc}") from exc
     elif encoding == "rle":

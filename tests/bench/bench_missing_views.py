@@ -19,7 +19,8 @@ import json, resource, sys, time, torch
 from model.config import get_config, variant_config
 from model.network import M2Occ
 from model.rig import Rig
-cfg_name, variant, k, repeats, threads, device = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5]), sys.argv[6]
+cfg_name, variant, device = sys.argv[1], sys.argv[2], sys.argv[6]
+k, repeats, threads = int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 torch.set_num_threads(threads)
 torch.manual_seed(0)
 cfg = variant_config(get_config(cfg_name), variant)

@@ -1,0 +1,104 @@
+"""Start a real ``m2occ serve`` process on 127.0.0.1 (free ports), wait until ready, stop it."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import httpx
+import torch
+
+from model import checkpoint
+from model.config import get_config
+from model.network import M2Occ
+
+_LINE = re.compile(r"m2occ serve: http (https?)://127\.0\.0\.1:(\d+) grpc 127\.0\.0\.1:(\d+)")
+
+
+def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
+    path = folder / f"{config}-{seed}.safetensors"
+    if not path.is_file():
+        torch.manual_seed(seed)
+        checkpoint.save(M2Occ(get_config(config)).eval(), path, "mmr_fmm")
+    return path
+
+
+class Server:
+    def __init__(self, ckpt: Path | None, *args: str, env: dict | None = None, wait_ready: bool = True) -> None:
+        cmd = [sys.executable, "-m", "model.cli", "serve", "--host", "127.0.0.1", "--http-port", "0",
+               "--grpc-port", "0", "--no-zenoh", "--threads", "1", *args]
+        if ckpt is not None:
+            cmd += ["--checkpoint", str(ckpt)]
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                     env={**os.environ, **(env or {})})
+        self.stderr_lines: list[str] = []
+        threading.Thread(target=self._drain_stderr, daemon=True).start()
+        deadline = time.time() + 90
+        self.http_port = self.grpc_port = 0
+        self.scheme = "http"
+        while time.time() < deadline:
+            line = self.proc.stdout.readline()
+            if not line:
+                if self.proc.poll() is not None:
+                    raise RuntimeError(f"server exited {self.proc.returncode}: {''.join(self.stderr_lines)[-2000:]}")
+                continue
+            m = _LINE.search(line)
+            if m:
+                self.scheme, self.http_port, self.grpc_port = m.group(1), int(m.group(2)), int(m.group(3))
+                break
+        if not self.http_port:
+            self.kill()
+            raise RuntimeError("server did not print its ports")
+        threading.Thread(target=self._drain_stdout, daemon=True).start()
+        if wait_ready:
+            self.wait_ready()
+
+    def _drain_stderr(self) -> None:
+        for line in self.proc.stderr:
+            self.stderr_lines.append(line)
+
+    def _drain_stdout(self) -> None:
+        for _ in self.proc.stdout:
+            pass
+
+    @property
+    def url(self) -> str:
+        return f"{self.scheme}://127.0.0.1:{self.http_port}"
+
+    @property
+    def grpc_target(self) -> str:
+        return f"127.0.0.1:{self.grpc_port}"
+
+    def wait_ready(self, timeout: float = 90, verify: bool | str = True) -> None:
+        end = time.time() + timeout
+        while time.time() < end:
+            try:
+                if httpx.get(self.url + "/readyz", timeout=2, verify=verify).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                pass
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"server died: {''.join(self.stderr_lines)[-2000:]}")
+            time.sleep(0.1)
+        raise RuntimeError("server not ready in time")
+
+    def terminate(self, timeout: float = 60) -> int:
+        self.proc.send_signal(signal.SIGTERM)
+        return self.proc.wait(timeout)
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(10)
+
+    def __enter__(self) -> Server:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.kill()

@@ -1,0 +1,66 @@
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+from m2occ.codec import ENCODINGS, CodecError, decode, encode
+
+from model.data import synth
+
+REPO = Path(__file__).resolve().parents[2]
+
+grids = st.tuples(st.integers(1, 12), st.integers(1, 12), st.integers(1, 6)).flatmap(
+    lambda shape: arrays(np.uint8, shape, elements=st.sampled_from([0, 0, 0, 0, 1, 4, 11, 16, 255]))
+)
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@settings(max_examples=60, deadline=None)
+@given(grid=grids)
+def test_random_grids_round_trip_bit_exactly(encoding, grid):
+    out = decode(encode(grid, encoding), grid.shape, encoding)
+    assert out.dtype == np.uint8 and np.array_equal(out, grid)
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+def test_real_grid_round_trips_and_zstd_is_small(encoding):
+    grid = synth.voxelize(synth.make_scene(3))
+    data = encode(grid, encoding)
+    assert np.array_equal(decode(data, grid.shape, encoding), grid)
+    if encoding == "zstd":
+        assert len(data) < grid.size / 50
+
+
+@pytest.mark.parametrize("encoding", ["zstd", "lz4", "rle", "sparse", "raw"])
+def test_forged_payloads_are_refused(encoding):
+    grid = np.zeros((4, 4, 2), np.uint8)
+    grid[1, 2, 1] = 7
+    data = encode(grid, encoding)
+    with pytest.raises(CodecError):
+        decode(data + b"\x01\x02\x03", (4, 4, 2), encoding)
+    with pytest.raises(CodecError):
+        decode(data, (9, 9, 9) if encoding != "sparse" else (1, 1, 1), encoding)
+
+
+def test_unknown_encoding_and_bad_shapes():
+    with pytest.raises(CodecError, match="unknown encoding"):
+        encode(np.zeros((2, 2, 2), np.uint8), "gzip")
+    with pytest.raises(CodecError):
+        encode(np.zeros((2, 2), np.uint8), "raw")
+    with pytest.raises(CodecError):
+        decode(b"", (0, 1, 1), "raw")
+
+
+def test_generated_proto_code_is_fresh(tmp_path):
+    """The committed occupancy_pb2*.py equal what proto/generate.sh makes from occupancy.proto."""
+    src = REPO / "proto"
+    subprocess.run([sys.executable, "-m", "grpc_tools.protoc", "-I", str(src), f"--python_out={tmp_path}",
+                    f"--pyi_out={tmp_path}", f"--grpc_python_out={tmp_path}", "m2occ/v1/occupancy.proto"], check=True)
+    for name in ("occupancy_pb2.py", "occupancy_pb2.pyi", "occupancy_pb2_grpc.py"):
+        fresh = (tmp_path / "m2occ" / "v1" / name).read_text()
+        committed = (src / "m2occ" / "v1" / name).read_text()
+        assert fresh == committed, f"{name} is stale: run proto/generate.sh"
