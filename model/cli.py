@@ -136,6 +136,46 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     return serve_main(settings_from_args(args))
 
 
+def _cmd_predict(args: argparse.Namespace) -> int:
+    import numpy as np
+    from m2occ_client import Client, M2OccClientError, camera, request_from_folder
+    from m2occ_client.request import make_request
+
+    drop = [c for c in args.drop.split(",") if c]
+    meta = dict(vehicle_id=args.vehicle_id, encoding=args.encoding, return_confidence=args.confidence)
+    if args.folder:
+        req = request_from_folder(args.folder, drop=drop, **meta)
+    elif args.image:
+        cams = []
+        for spec in args.image:
+            name, _, path = spec.partition("=")
+            cams.append(camera(name, None if name in drop else path))
+        req = make_request(cams, rig=args.rig, **meta)
+    else:
+        raise SystemExit("m2occ predict: give --folder DIR or --image CAM=PATH ...")
+    kw = dict(grpc=args.grpc) if args.grpc else dict(url=args.server)
+    try:
+        with Client(**kw, token=args.token, tls_ca=args.tls_ca, timeout=args.timeout) as client:
+            res = client.predict(req)
+    except M2OccClientError as exc:
+        print(f"m2occ predict: {exc} (status {exc.status})", file=sys.stderr)
+        return 1
+    print(f"grid {list(res.labels.shape)} ({res.encoding}, {res.payload_bytes} bytes), request {res.request_id}")
+    for name, status in res.views.items():
+        print(f"  {name:16s} {status}")
+    print("timing ms: " + ", ".join(f"{k} {v:.1f}" for k, v in res.timing_ms.items()))
+    if args.out:
+        np.save(args.out, res.labels)
+        print(f"wrote {args.out}")
+    if args.render:
+        from model import render
+
+        render.save_png(render._hstack([render.bev(res.labels, max(1, 480 // res.labels.shape[1])),
+                                        render.perspective(res.labels)]), args.render)
+        print(f"wrote {args.render}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="m2occ",
@@ -207,7 +247,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--checkpoint", required=True, help="model .safetensors (with its .json sidecar)")
     ev.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
     ev.add_argument("--split", default="val")
-    ev.add_argument("--protocol", default="paper", choices=["paper", "single", "dropout", "full"])
+    ev.add_argument("--protocol", default="paper", choices=["paper", "single", "dropout", "full", "ablation"],
+                    help="paper = full + each camera missing + k = 1..5 random; ablation = full, CAM_BACK, k = 3")
     ev.add_argument("--out", required=True, help="results folder")
     ev.add_argument("--limit", type=int, default=0, help="only the first N samples (0 = all)")
     ev.add_argument("--seed", type=int, default=0, help="seed of the random dropout settings")
@@ -232,6 +273,28 @@ def build_parser() -> argparse.ArgumentParser:
     rd.add_argument("--missing", default="", help="cameras to drop, comma separated (for --strip)")
     rd.add_argument("--checkpoints", nargs="*", default=[], help="checkpoints to compare (for --strip)")
     rd.set_defaults(func=_cmd_render)
+
+    pr = sub.add_parser(
+        "predict", help="send one frame to a running service (REST or gRPC) and save the grid",
+        description="Build a request from a nuScenes-layout sample folder (its calibration.json and images) or from "
+        "image files with a rig profile, send it with the Python SDK, print per-view status and timings, and "
+        "optionally save the grid (.npy) and a picture (.png).",
+    )
+    pr.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL (default http://127.0.0.1:8080)")
+    pr.add_argument("--grpc", help="gRPC host:port instead of REST")
+    pr.add_argument("--folder", help="sample folder with calibration.json (or samples/<CAM>/ images)")
+    pr.add_argument("--image", action="append", help="CAM=PATH, repeatable (calibrated by --rig)")
+    pr.add_argument("--rig", default="nuscenes", help="rig profile for --image (default nuscenes)")
+    pr.add_argument("--drop", default="", help="cameras to send as missing, comma separated, e.g. CAM_BACK")
+    pr.add_argument("--vehicle-id", default="cli")
+    pr.add_argument("--encoding", default="zstd", choices=["zstd", "lz4", "rle", "sparse", "raw"])
+    pr.add_argument("--confidence", action="store_true", help="also ask for per-voxel confidence")
+    pr.add_argument("--token", default=None, help="bearer token")
+    pr.add_argument("--tls-ca", default=None, help="CA certificate (PEM) for https / TLS gRPC")
+    pr.add_argument("--timeout", type=float, default=30.0, help="seconds (also sent as the deadline)")
+    pr.add_argument("--out", help="save the grid as .npy (uint8 [X, Y, Z])")
+    pr.add_argument("--render", help="save a BEV + 3D picture of the grid (.png)")
+    pr.set_defaults(func=_cmd_predict)
 
     from service.settings import add_serve_arguments
 

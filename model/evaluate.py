@@ -3,7 +3,8 @@
 Settings: ``full``; ``missing:<CAM>`` for each camera (single missing view); ``dropout:<k>`` for
 k = 1..5 random missing views, the k views of sample i drawn from ``default_rng([k, i, seed])`` so
 every model sees the same masks. Protocols: ``full`` (just full), ``single`` (full + each camera),
-``dropout`` (full + k = 1..5), ``paper`` (all of them).
+``dropout`` (full + k = 1..5), ``paper`` (all of them), ``ablation`` (full, missing:CAM_BACK and
+dropout:3: the settings of the ablation table).
 
 ``m2occ eval --checkpoint C --data D --protocol P --out DIR`` writes DIR/results.json (DESIGN §11),
 DIR/results.md (the paper's Table I layout: IoU, mIoU and the 16 per-class IoUs per setting),
@@ -34,7 +35,7 @@ from model.errors import ConfigError
 from model.metrics import OccupancyMetrics
 from model.network import M2Occ
 
-PROTOCOLS = ("paper", "single", "dropout", "full")
+PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")
 PAPER_ORDER = ("full", "missing", "dropout")
 
 
@@ -50,6 +51,9 @@ def settings_for(protocol: str, cameras: list[str]) -> list[Setting]:
     if protocol not in PROTOCOLS:
         raise ConfigError("protocol", f"unknown protocol {protocol!r}; choose one of {list(PROTOCOLS)}")
     out = [Setting("full", "full")]
+    if protocol == "ablation":
+        back = "CAM_BACK" if "CAM_BACK" in cameras else cameras[len(cameras) // 2]
+        return out + [Setting(f"missing:{back}", "missing", camera=back), Setting("dropout:3", "dropout", k=3)]
     if protocol in ("paper", "single"):
         out += [Setting(f"missing:{c}", "missing", camera=c) for c in cameras]
     if protocol in ("paper", "dropout"):

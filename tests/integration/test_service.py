@@ -483,3 +483,25 @@ def test_tls_on_rest_and_grpc(tiny_ckpt, sample_req, tmp_path):
             httpx.get(f"http://127.0.0.1:{s.http_port}/healthz", timeout=3)
     finally:
         s.kill()
+
+
+def test_async_client_rest_and_grpc(server, sample_req):
+    import asyncio
+
+    from m2occ_client import AsyncClient
+
+    async def go():
+        async with AsyncClient(server.url) as a, AsyncClient(grpc=server.grpc_target) as b:
+            ra, rb = await asyncio.gather(a.predict(sample_req), b.predict(sample_req))
+        return ra, rb
+
+    ra, rb = asyncio.run(go())
+    assert np.array_equal(ra.labels, rb.labels) and ra.views["CAM_BACK"] == "reconstructed"
+
+
+def test_sdk_errors_carry_the_server_message(server, sample_req):
+    bad = copy.deepcopy(sample_req)
+    bad.cameras[0].name = "CAM_ROOF"
+    with Client(server.url) as c, pytest.raises(InvalidArgument) as e:
+        c.predict(bad)
+    assert e.value.status == 422 and e.value.field == "cameras[0].name" and "CAM_ROOF" in e.value.message

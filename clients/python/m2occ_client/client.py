@@ -18,7 +18,7 @@ from m2occ.codec import decode
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 
-from m2occ_client.errors import M2OccClientError, from_grpc, from_http
+from m2occ_client.errors import M2OccClientError, Unavailable, from_grpc, from_http
 from m2occ_client.request import to_json
 
 _STATUS = {pb.PRESENT: "present", pb.MISSING: "missing", pb.RECONSTRUCTED: "reconstructed"}
@@ -155,7 +155,11 @@ class Client(_Base):
 
     def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
-            return self._rest_result(self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req)))
+            try:
+                resp = self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
+            except httpx.TransportError as exc:
+                raise Unavailable(f"cannot reach {self.url}: {exc}") from None
+            return self._rest_result(resp)
         try:
             return result_from_proto(self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
         except grpc.RpcError as exc:
@@ -212,7 +216,10 @@ class AsyncClient(_Base):
 
     async def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
-            resp = await self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
+            try:
+                resp = await self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
+            except httpx.TransportError as exc:
+                raise Unavailable(f"cannot reach {self.url}: {exc}") from None
             return self._rest_result(resp)
         try:
             return result_from_proto(await self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
