@@ -176,6 +176,28 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_monitor(args: argparse.Namespace) -> int:
+    from m2occ_monitor.aggregate import Thresholds
+    from m2occ_monitor.run import MonitorOptions, run
+
+    th = Thresholds(window=args.window, warn_share=args.warn_share, min_frames=args.min_frames,
+                    stale_s=args.stale_seconds, rate_window_s=args.rate_window)
+    return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
+                              host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th))
+
+
+def _cmd_fleet_sim(args: argparse.Namespace) -> int:
+    import json
+
+    from m2occ_monitor.fleet_sim import load_script, simulate
+
+    target = {"grpc": args.grpc} if args.grpc else {"url": args.server}
+    stats = simulate(target, args.vehicles, args.rate, args.duration, load_script(args.script), args.folder,
+                     args.seed, token=args.token)
+    print(json.dumps(stats.summary()))
+    return 0 if stats.ok else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="m2occ",
@@ -295,6 +317,44 @@ def build_parser() -> argparse.ArgumentParser:
     pr.add_argument("--out", help="save the grid as .npy (uint8 [X, Y, Z])")
     pr.add_argument("--render", help="save a BEV + 3D picture of the grid (.png)")
     pr.set_defaults(func=_cmd_predict)
+
+    mo = sub.add_parser(
+        "monitor", help="fleet monitor: camera dropout per vehicle, service instances (terminal + web page)",
+        description="Subscribe to the service's Zenoh events (fleet frames and missing views, health, liveliness with "
+        "history) and show per-vehicle, per-camera dropout with alert levels: WARN when a camera is missing in more than "
+        "--warn-share of the last --window frames, ERROR when in all of them, STALE when a vehicle sent nothing for "
+        "--stale-seconds. Live terminal table, JSON at /api/fleet, a web page at /.",
+    )
+    mo.add_argument("--mode", choices=["peer", "client"], default="peer", help="Zenoh mode (client: via a router)")
+    mo.add_argument("--connect", action="append", default=[], help="Zenoh endpoint, e.g. tcp/127.0.0.1:7447")
+    mo.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on")
+    mo.add_argument("--prefix", default="m2occ", help="key prefix (default m2occ)")
+    mo.add_argument("--host", default="127.0.0.1", help="web page bind address")
+    mo.add_argument("--http-port", type=int, default=8090, help="web page port (0 = any)")
+    mo.add_argument("--window", type=int, default=50, help="frames per vehicle in the sliding window")
+    mo.add_argument("--warn-share", type=float, default=0.2, help="WARN above this share of missing frames")
+    mo.add_argument("--min-frames", type=int, default=5, help="frames needed before ERROR")
+    mo.add_argument("--stale-seconds", type=float, default=10.0, help="STALE after this long without frames")
+    mo.add_argument("--rate-window", type=float, default=60.0, help="seconds of the rate window")
+    mo.add_argument("--no-tui", action="store_true", help="no terminal table (web page and API only)")
+    mo.set_defaults(func=_cmd_monitor)
+
+    fs = sub.add_parser(
+        "fleet-sim", help="simulated vehicles sending real requests with scripted camera failures",
+        description="N vehicles send frames at --rate Hz for --duration s to a running service. By default vehicle 1 "
+        "loses CAM_BACK, vehicle 2's CAM_FRONT_LEFT flickers, vehicle 3 loses CAM_BACK and CAM_BACK_LEFT; --script "
+        "FILE gives a JSON list of {vehicle, camera, mode: dark|flicker, start_s, end_s, p}.",
+    )
+    fs.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL")
+    fs.add_argument("--grpc", help="gRPC host:port instead of REST")
+    fs.add_argument("--vehicles", type=int, default=4)
+    fs.add_argument("--rate", type=float, default=1.0, help="frames per second per vehicle")
+    fs.add_argument("--duration", type=float, default=30.0, help="seconds")
+    fs.add_argument("--script", help="failure script (JSON)")
+    fs.add_argument("--folder", help="real sample folder (calibration.json + images); default synthetic images")
+    fs.add_argument("--seed", type=int, default=0)
+    fs.add_argument("--token", help="bearer token")
+    fs.set_defaults(func=_cmd_fleet_sim)
 
     from service.settings import add_serve_arguments
 

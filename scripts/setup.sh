@@ -3,9 +3,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
+# System packages: Debian's chromium for the monitor's headless-browser test (root on CI; skipped if present).
+if ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+fi
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip
 # The wire-format package and the client SDK are distributions of their own (the SDK never pulls torch).
-.venv/bin/python -m pip install -q -e ./proto -e ./clients/python -e ".[test]"
+.venv/bin/python -m pip install -q -e ./proto -e ./clients/python -e ./clients/monitor -e ".[test]"

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/ruff check model service clients tests proto/m2occ/codec.py
+.venv/bin/ruff check model service clients tests proto scripts
 set +e
 .venv/bin/pytest "$@"
 rc=$?

@@ -14,6 +14,7 @@ import asyncio
 import logging
 import math
 import os
+import re
 import socket
 import threading
 import time
@@ -51,7 +52,9 @@ class Engine:
         self.errors = 0
         self.latencies: deque[float] = deque(maxlen=2048)
         self._job_seconds = 1.0  # running mean of one job, for Retry-After
-        self.instance = settings.instance or f"{socket.gethostname()}-{os.getpid()}"
+        # the instance id is a Zenoh key chunk: keep it to letters, digits, '_', '-', '.'
+        raw = settings.instance or f"{socket.gethostname()}-{os.getpid()}"
+        self.instance = re.sub(r"[^A-Za-z0-9_.\-]", "_", raw)[:128]
         # Called in the worker thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []
 

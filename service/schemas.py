@@ -22,7 +22,6 @@ from __future__ import annotations
 import base64
 import binascii
 import io
-import re
 import uuid
 import warnings
 from dataclasses import dataclass
@@ -30,6 +29,7 @@ from typing import Any
 
 import numpy as np
 from m2occ.codec import ENCODINGS
+from m2occ.keys import safe_chunk
 from m2occ.v1 import occupancy_pb2 as pb
 from PIL import Image
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -42,7 +42,6 @@ FRAME_NOTE = (
     "The grid is in the LiDAR frame of the request's calibration (for nuScenes: x right, y forward, z up; "
     "CAM_FRONT looks along +y, yaw ~ +90 deg), C order over x, y, z ('xyz')."
 )
-_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,128}$")
 ENCODING_TO_PB = {"zstd": pb.ZSTD, "lz4": pb.LZ4, "rle": pb.RLE, "sparse": pb.SPARSE, "raw": pb.RAW}
 PB_TO_ENCODING = {v: k for k, v in ENCODING_TO_PB.items()} | {pb.ENCODING_UNSPECIFIED: "zstd"}
 STATUS_TO_PB = {"present": pb.PRESENT, "missing": pb.MISSING, "reconstructed": pb.RECONSTRUCTED}
@@ -170,9 +169,9 @@ def _matrix(value: Any, rows: int, cols: int, field: str) -> np.ndarray | None:
 
 def _check_ids(vehicle_id: str, request_id: str) -> None:
     # vehicle ids become Zenoh key chunks: no '/', '*', '$', '?', '#' can widen the key space.
-    if vehicle_id and not _ID.match(vehicle_id):
+    if vehicle_id and not safe_chunk(vehicle_id):
         raise InputError("vehicle_id", "must be 1-128 of letters, digits, '_', '-', '.'")
-    if request_id and not _ID.match(request_id):
+    if request_id and not safe_chunk(request_id):
         raise InputError("request_id", "must be 1-128 of letters, digits, '_', '-', '.'")
 
 

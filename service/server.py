@@ -6,7 +6,8 @@ servers listen, answer liveness at once, and say not-ready (``/readyz`` 503, gRP
 NOT_SERVING) until the model is loaded and warmed up with one inference.
 
 SIGTERM / SIGINT: readiness drops, no new connections are accepted, in-flight requests finish
-(up to ``--drain-seconds``), the Zenoh session closes, and the process exits 0.
+(up to ``--drain-seconds``), the Zenoh session closes (its liveliness token with it), and the process
+exits 0.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from model.errors import CheckpointError
 from model.predictor import default_checkpoint
 from service import logs
 from service.app import create_app
+from service.events import EventConfig, EventPublisher
 from service.grpc_server import create_grpc_server, set_serving
 from service.inference import Engine
 from service.settings import Settings
@@ -56,6 +58,13 @@ def verify_checkpoint(settings: Settings) -> str:
 async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
     settings.checkpoint = verify_checkpoint(settings)
     engine = Engine(settings)
+    events = EventPublisher(
+        EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
+                    listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance),
+        engine.metrics, engine.health,
+    )
+    engine.on_reply.append(events.publish_reply)
+    events.start()
     app = create_app(engine)
     grpc_server, health_servicer = create_grpc_server(engine)
     await set_serving(health_servicer, False)
@@ -115,6 +124,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     await grpc_stop
     loader.cancel()
     await asyncio.to_thread(engine.shutdown)
+    await asyncio.to_thread(events.close)
     log.info("stopped")
 
 

@@ -1,0 +1,52 @@
+"""``m2occ monitor``: Zenoh feed + web page + (optionally) the live terminal table, until Ctrl-C / SIGTERM."""
+
+from __future__ import annotations
+
+import signal
+import sys
+import threading
+from dataclasses import dataclass, field
+
+from m2occ_monitor.aggregate import FleetState, Thresholds
+from m2occ_monitor.web import make_server
+from m2occ_monitor.zenoh_io import ZenohFeed
+
+
+@dataclass
+class MonitorOptions:
+    prefix: str = "m2occ"
+    mode: str = "peer"
+    connect: list[str] = field(default_factory=list)
+    listen: list[str] = field(default_factory=list)
+    host: str = "127.0.0.1"
+    http_port: int = 8090
+    tui: bool = True
+    thresholds: Thresholds = field(default_factory=Thresholds)
+
+
+def run(opts: MonitorOptions) -> int:
+    state = FleetState(opts.thresholds)
+    feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen)
+    server = make_server(state, opts.host, opts.http_port)
+    port = server.server_address[1]
+    web = threading.Thread(target=server.serve_forever, daemon=True)
+    web.start()
+    print(f"m2occ monitor: http://{opts.host}:{port}/", flush=True)
+    stop = threading.Event()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
+    try:
+        if opts.tui and sys.stdout.isatty():
+            from rich.live import Live
+
+            from m2occ_monitor.tui import fleet_table
+
+            with Live(fleet_table(state), refresh_per_second=2) as live:
+                while not stop.wait(0.5):
+                    live.update(fleet_table(state))
+        else:
+            stop.wait()
+    finally:
+        server.shutdown()
+        feed.close()
+    return 0

@@ -1,0 +1,196 @@
+"""Health and missing-view events over Eclipse Zenoh (1.x), published from a background thread.
+
+Key expressions, under the prefix (default ``m2occ``):
+
+* ``<prefix>/svc/<instance>/alive``   liveliness token while the server runs.
+* ``<prefix>/svc/<instance>/health``  health JSON every ``health_period_s`` (level OK/WARN/ERROR/STALE as ROS
+  diagnostics, model, uptime, requests, errors, queue depth, p50/p99 latency); the same answered on
+  demand by a queryable on that key.
+* ``<prefix>/fleet/<vehicle>/views``   one event per request with missing views: vehicle, frame_id,
+  timestamp_us, missing, reconstructed, level, instance, request_id. A full request publishes none.
+* ``<prefix>/fleet/<vehicle>/frame``   one small heartbeat per request (vehicle, frame_id, timestamp_us,
+  missing, instance). Without it a monitor could not tell "all cameras fine" from "vehicle gone", nor
+  compute the share of frames a camera is missing in; it is not in DESIGN §8, which is silent on that.
+
+All payloads are JSON with the Zenoh encoding ``application/json``. Requests never wait for Zenoh:
+``publish_reply`` only puts onto a bounded queue (a full queue drops and counts); the thread opens the
+session (retrying while no router answers), publishes, and counts as dropped what it could not send
+(no session, or no peer/router connected). Vehicle ids are validated by the request schema
+(letters, digits, ``_-.``), and checked again here, so a request cannot publish outside its key space.
+``close`` undeclares everything and closes the session within a bounded time.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import queue
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from m2occ.keys import alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
+
+from service.metrics import Metrics
+from service.schemas import Reply
+
+log = logging.getLogger("m2occ.events")
+
+
+@dataclass
+class EventConfig:
+    enabled: bool = True
+    mode: str = "peer"
+    connect: list[str] = field(default_factory=list)
+    listen: list[str] = field(default_factory=list)
+    prefix: str = "m2occ"
+    instance: str = "m2occ"
+    health_period_s: float = 2.0
+    queue_size: int = 1024
+    multicast_scouting: bool = False
+
+
+def views_event(reply: Reply, instance: str) -> dict:
+    p = reply.prediction
+    missing = p.missing
+    recon = p.reconstructed
+    level = "ERROR" if len(missing) >= len(p.views) - 1 else "WARN"
+    return {"vehicle": reply.request.vehicle_id, "frame_id": reply.request.frame_id,
+            "timestamp_us": reply.request.timestamp_us, "missing": missing, "reconstructed": recon,
+            "level": level, "instance": instance, "request_id": reply.request_id}
+
+
+class EventPublisher:
+    def __init__(self, cfg: EventConfig, metrics: Metrics, health: Callable[[], dict]) -> None:
+        self.cfg = cfg
+        self.metrics = metrics
+        self.health = health
+        self._q: queue.Queue = queue.Queue(maxsize=cfg.queue_size)
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self.session = None
+        self.connected = False
+
+    # -- request path (any thread): never blocks ------------------------------------------------------
+    def publish_reply(self, reply: Reply) -> None:
+        vid = reply.request.vehicle_id or "unknown"
+        if not safe_chunk(vid):
+            self.metrics.events_dropped.inc()
+            return
+        items = [(frame_key(self.cfg.prefix, vid), {"vehicle": vid, "frame_id": reply.request.frame_id,
+                                          "timestamp_us": reply.request.timestamp_us,
+                                          "missing": reply.prediction.missing, "instance": self.cfg.instance})]
+        if reply.prediction.missing:
+            ev = views_event(reply, self.cfg.instance)
+            ev["vehicle"] = vid
+            items.append((views_key(self.cfg.prefix, vid), ev))
+        for item in items:
+            try:
+                self._q.put_nowait(item)
+            except queue.Full:
+                self.metrics.events_dropped.inc()
+
+    # -- lifecycle ------------------------------------------------------------------------------------
+    def start(self) -> None:
+        if not self.cfg.enabled:
+            return
+        self._thread = threading.Thread(target=self._run, name="m2occ-events", daemon=True)
+        self._thread.start()
+
+    def close(self, timeout: float = 5.0) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout)
+
+    def _open(self):
+        import zenoh
+
+        cfg = self.cfg
+        while not self._stop.is_set():
+            try:
+                return zenoh.open(zenoh_config(cfg.mode, cfg.connect, cfg.listen, cfg.multicast_scouting))
+            except Exception as exc:  # zenoh.ZError: no router yet; keep the service running and retry
+                log.warning("zenoh open failed; retrying", extra={"error": str(exc)})
+                self._drain_as_dropped()
+                self._stop.wait(1.0)
+        return None
+
+    def _drain_as_dropped(self) -> None:
+        while True:
+            try:
+                self._q.get_nowait()
+            except queue.Empty:
+                return
+            self.metrics.events_dropped.inc()
+
+    def _is_connected(self, session) -> bool:
+        info = session.info
+        return bool(list(info.routers_zid()) or list(info.peers_zid()))
+
+    def _run(self) -> None:
+        import zenoh
+
+        session = self._open()
+        if session is None:
+            return
+        self.session = session
+        cfg = self.cfg
+        hkey = health_key(cfg.prefix, cfg.instance)
+        json_enc = zenoh.Encoding.APPLICATION_JSON
+        token = session.liveliness().declare_token(alive_key(cfg.prefix, cfg.instance))
+
+        def answer(query) -> None:
+            query.reply(hkey, json.dumps(self.health()), encoding=json_enc)
+
+        queryable = session.declare_queryable(hkey, answer)
+        health_pub = session.declare_publisher(hkey, encoding=json_enc)
+        pubs: dict[str, object] = {}
+        next_health = 0.0
+        last_check, connected = 0.0, False
+        try:
+            while not self._stop.is_set():
+                now = time.monotonic()
+                if now - last_check > 0.5:
+                    connected = self._is_connected(session)
+                    self.connected = connected
+                    last_check = now
+                if now >= next_health:
+                    if connected:
+                        health_pub.put(json.dumps(self.health()))
+                    next_health = now + cfg.health_period_s
+                try:
+                    key, payload = self._q.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                if not connected:
+                    self.metrics.events_dropped.inc()
+                    continue
+                full = key
+                pub = pubs.get(full)
+                if pub is None:
+                    if len(pubs) > 4096:  # bounded: drop old publishers for a very large fleet
+                        for p in pubs.values():
+                            p.undeclare()
+                        pubs.clear()
+                    pub = pubs[full] = session.declare_publisher(full, encoding=json_enc)
+                pub.put(json.dumps(payload))
+                self.metrics.events_published.inc()
+        except Exception:
+            log.exception("event thread failed")
+        finally:
+            for p in pubs.values():
+                _quiet(p.undeclare)
+            _quiet(health_pub.undeclare)
+            _quiet(queryable.undeclare)
+            _quiet(token.undeclare)
+            _quiet(session.close)
+            self.session = None
+            self._drain_as_dropped()
+
+
+def _quiet(fn: Callable[[], object]) -> None:
+    try:
+        fn()
+    except Exception:  # closing best-effort at shutdown
+        pass

@@ -1,0 +1,320 @@
+"""Zenoh events and the fleet monitor: real Zenoh sessions on 127.0.0.1 (multicast scouting off, explicit tcp)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import httpx
+import numpy as np
+import pytest
+import zenoh
+from m2occ.keys import zenoh_config
+from m2occ_client import Client, request_from_folder
+from m2occ_monitor.aggregate import FleetState, Thresholds
+from m2occ_monitor.web import make_server
+from m2occ_monitor.zenoh_io import ZenohFeed
+
+from tests.conftest import SAMPLE_0061
+from tests.integration.server_helpers import Server, make_checkpoint
+
+pytestmark = pytest.mark.timeout(300)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for(cond, timeout: float, step: float = 0.05) -> float:
+    """Seconds until ``cond()`` held; raises after ``timeout``."""
+    t = time.monotonic()
+    while time.monotonic() - t < timeout:
+        if cond():
+            return time.monotonic() - t
+        time.sleep(step)
+    raise AssertionError(f"condition not met within {timeout} s")
+
+
+@pytest.fixture(scope="module")
+def ckpt(tmp_path_factory):
+    return make_checkpoint(tmp_path_factory.mktemp("ck"), "tiny")
+
+
+@pytest.fixture(scope="module")
+def requests_():
+    if not SAMPLE_0061.is_dir():
+        pytest.skip("shared nuScenes sample missing")
+    back = request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-7", frame_id="frame-1")
+    full = request_from_folder(SAMPLE_0061, vehicle_id="veh-7", frame_id="frame-2")
+    return back, full
+
+
+def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(ckpt, requests_):
+    back, full = requests_
+    port = free_port()
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-ev", zenoh=True) as s:
+        sub_session = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{port}"], []))
+        views, frames = [], []
+        subs = [sub_session.declare_subscriber("m2occ/fleet/*/views", lambda x: views.append(x)),
+                sub_session.declare_subscriber("m2occ/fleet/*/frame", lambda x: frames.append(x))]
+        try:
+            wait_for(lambda: bool(list(sub_session.info.peers_zid())), 10)
+            time.sleep(0.5)
+            with Client(s.url) as c:
+                c.predict(back)
+                wait_for(lambda: len(views) == 1 and len(frames) == 1, 10)
+                c.predict(full)
+                wait_for(lambda: len(frames) == 2, 10)
+            time.sleep(0.5)
+            assert len(views) == 1  # the full request published no views event
+            ev = views[0]
+            assert str(ev.key_expr) == "m2occ/fleet/veh-7/views"
+            assert str(ev.encoding) == "application/json"
+            body = json.loads(ev.payload.to_string())
+            assert body["vehicle"] == "veh-7" and body["frame_id"] == "frame-1"
+            assert body["missing"] == ["CAM_BACK"] and body["reconstructed"] == ["CAM_BACK"]
+            assert body["level"] == "WARN" and body["instance"] == "svc-ev"
+            assert body["timestamp_us"] == back.timestamp_us and body["request_id"]
+            assert json.loads(frames[1].payload.to_string())["missing"] == []
+            # health: periodic and on demand
+            replies = list(sub_session.get("m2occ/svc/svc-ev/health", timeout=5))
+            health = json.loads(replies[0].ok.payload.to_string())
+            assert health["level"] == "OK" and health["requests"] >= 2 and "latency_p99_ms" in health
+        finally:
+            for x in subs:
+                x.undeclare()
+            sub_session.close()
+
+
+def test_monitor_aggregates_a_scripted_sequence():
+    st = FleetState(Thresholds(window=10, warn_share=0.2, min_frames=5, stale_s=5.0, rate_window_s=60))
+    t0 = 1000.0
+    for i in range(10):
+        missing = ["CAM_BACK"] + (["CAM_FRONT"] if i in (3, 7) else []) + (["CAM_FRONT_LEFT"] if i == 9 else [])
+        st.on_frame({"vehicle": "a", "missing": missing}, now=t0 + i)
+        st.on_frame({"vehicle": "b", "missing": []}, now=t0 + i)
+    st.on_frame({"vehicle": "c", "missing": ["CAM_BACK"]}, now=t0)
+    snap = st.snapshot(now=t0 + 9.5)
+    a = snap["vehicles"]["a"]
+    assert a["cameras"]["CAM_BACK"] == {**a["cameras"]["CAM_BACK"], "level": "ERROR", "missing_in_window": 10,
+                                        "share": 1.0}
+    assert a["cameras"]["CAM_FRONT"]["share"] == pytest.approx(0.2) and a["cameras"]["CAM_FRONT"]["level"] == "OK"
+    assert a["cameras"]["CAM_FRONT_LEFT"]["level"] == "OK" and a["cameras"]["CAM_FRONT_LEFT"]["missing_now"]
+    assert a["level"] == "ERROR" and a["frames_total"] == 10
+    assert snap["vehicles"]["b"]["level"] == "OK"
+    assert snap["vehicles"]["c"]["level"] == "STALE"  # last frame 9.5 s ago
+    # one more CAM_FRONT drop: 3 of the last 10 > 20 % -> WARN; the window slides
+    st.on_frame({"vehicle": "a", "missing": ["CAM_FRONT"]}, now=t0 + 10)
+    snap = st.snapshot(now=t0 + 10)
+    assert snap["vehicles"]["a"]["cameras"]["CAM_FRONT"]["level"] == "WARN"
+    assert snap["vehicles"]["a"]["cameras"]["CAM_BACK"]["level"] == "WARN"  # 9 of 10 now
+    assert snap["vehicles"]["a"]["cameras"]["CAM_BACK"]["missing_total"] == 10
+    # instances
+    st.on_alive("svc-1", True, now=t0)
+    st.on_health("svc-1", {"level": "OK", "requests": 3}, now=t0)
+    assert st.snapshot(now=t0 + 1)["instances"]["svc-1"]["level"] == "OK"
+    assert st.snapshot(now=t0 + 6)["instances"]["svc-1"]["level"] == "STALE"
+    st.on_alive("svc-1", False, now=t0 + 7)
+    assert st.snapshot(now=t0 + 7)["instances"]["svc-1"]["up"] is False
+
+
+def _monitor_feed(port_or_eps, mode="peer"):
+    state = FleetState(Thresholds(stale_s=30))
+    eps = port_or_eps if isinstance(port_or_eps, list) else [f"tcp/127.0.0.1:{port_or_eps}"]
+    return state, ZenohFeed(state, mode=mode, connect=eps)
+
+
+@pytest.mark.parametrize("how", ["SIGKILL", "SIGTERM"])
+def test_monitor_sees_a_dead_service_within_2s(ckpt, how):
+    port = free_port()
+    s = Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", f"svc-{how}",
+               zenoh=True)
+    state, feed = _monitor_feed(port)
+    try:
+        wait_for(lambda: state.snapshot()["instances"].get(f"svc-{how}", {}).get("up"), 15)
+        t = time.monotonic()
+        if how == "SIGKILL":
+            s.proc.kill()
+        else:
+            assert s.terminate() == 0
+        took = wait_for(lambda: not state.snapshot()["instances"][f"svc-{how}"]["up"], 10)
+        total = time.monotonic() - t
+        print(f"{how}: down seen after {total:.2f} s")
+        assert took < 2.0 if how == "SIGKILL" else total < 10
+    finally:
+        s.kill()
+        feed.close()
+
+
+def test_liveliness_history_shows_instances_up_before_the_monitor(ckpt):
+    port = free_port()
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-early",
+                zenoh=True):
+        time.sleep(1.0)
+        state, feed = _monitor_feed(port)
+        try:
+            wait_for(lambda: state.snapshot()["instances"].get("svc-early", {}).get("up"), 10)
+        finally:
+            feed.close()
+
+
+ROUTER = r"""
+import json, sys, time, zenoh
+c = zenoh.Config()
+c.insert_json5("mode", '"router"')
+c.insert_json5("listen/endpoints", json.dumps([sys.argv[1]]))
+c.insert_json5("scouting/multicast/enabled", "false")
+s = zenoh.open(c)
+print("router up", flush=True)
+while True:
+    time.sleep(1)
+"""
+
+
+def start_router(endpoint: str) -> subprocess.Popen:
+    p = subprocess.Popen([sys.executable, "-c", ROUTER, endpoint], stdout=subprocess.PIPE, text=True)
+    assert "router up" in p.stdout.readline()
+    return p
+
+
+def _dropped(url: str) -> float:
+    for line in httpx.get(url + "/metrics").text.splitlines():
+        if line.startswith("m2occ_events_dropped_total"):
+            return float(line.split()[-1])
+    return 0.0
+
+
+def test_router_loss_costs_nothing_and_events_resume(ckpt, requests_):
+    back, _ = requests_
+    ep = f"tcp/127.0.0.1:{free_port()}"
+    router = start_router(ep)
+    s = Server(ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-r",
+               zenoh=True)
+    state, feed = _monitor_feed([ep], mode="client")
+    try:
+        wait_for(lambda: state.snapshot()["instances"].get("svc-r", {}).get("up"), 15)
+        with Client(s.url) as c:
+            def timed(n):
+                out = []
+                for _ in range(n):
+                    t = time.perf_counter()
+                    c.predict(back)
+                    out.append(time.perf_counter() - t)
+                return out
+
+            before = timed(4)
+            wait_for(lambda: "veh-7" in state.snapshot()["vehicles"], 10)
+            n_before = state.snapshot()["vehicles"]["veh-7"]["frames_total"]
+            drops0 = _dropped(s.url)
+            router.kill()
+            router.wait()
+            time.sleep(1.5)  # the service notices the lost link
+            during = timed(4)  # no error raised: inference keeps answering
+            wait_for(lambda: _dropped(s.url) > drops0, 10)
+            assert np.median(during) < 1.5 * np.median(before) + 0.05, (before, during)
+            router = start_router(ep)
+            t = time.monotonic()
+
+            def flowing():
+                c.predict(back)
+                return state.snapshot()["vehicles"]["veh-7"]["frames_total"] > n_before
+
+            took = wait_for(flowing, 15, step=0.2)
+            print(f"events flowing again {time.monotonic() - t:.2f} s after the router came back")
+            assert took < 5.0
+    finally:
+        s.kill()
+        feed.close()
+        router.kill()
+
+
+def _chromium() -> str | None:
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.skipif(_chromium() is None, reason="Debian's chromium is not installed (scripts/setup.sh installs it)")
+def test_web_page_in_headless_chromium_shows_cam_back_missing(ckpt, requests_, tmp_path):
+    back, _ = requests_
+    port = free_port()
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-web",
+                zenoh=True) as s:
+        state, feed = _monitor_feed(port)
+        web = make_server(state, "127.0.0.1", 0)
+        threading.Thread(target=web.serve_forever, daemon=True).start()
+        try:
+            wait_for(lambda: bool(list(feed.session.info.peers_zid())), 10)
+            time.sleep(0.5)
+            with Client(s.url) as c:
+                for _ in range(3):
+                    c.predict(back)
+            wait_for(lambda: state.snapshot()["vehicles"].get("veh-7", {}).get("frames_total", 0) >= 3, 10)
+            url = f"http://127.0.0.1:{web.server_address[1]}/?max_s=2"
+            profile = tempfile.mkdtemp(dir=tmp_path)
+            cmd = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                   f"--user-data-dir={profile}", "--virtual-time-budget=4000", "--dump-dom", url]
+            out = subprocess.run(cmd, capture_output=True, text=True, timeout=90)
+            dom = out.stdout
+            assert 'data-vehicle="veh-7"' in dom, out.stderr[-2000:]
+            assert 'data-camera="CAM_BACK" data-level="WARN" data-state="missing"' in dom or \
+                'data-camera="CAM_BACK" data-level="ERROR" data-state="missing"' in dom, dom[:3000]
+            assert 'data-camera="CAM_FRONT" data-level="OK" data-state="present"' in dom
+            assert 'data-instance="svc-web" data-up="true"' in dom
+            shot = tmp_path / "monitor.png"
+            subprocess.run([*cmd[:-2], f"--screenshot={shot}", "--window-size=1100,800", url], capture_output=True,
+                           timeout=90)
+            assert not shot.exists() or shot.stat().st_size > 1000
+        finally:
+            web.shutdown()
+            feed.close()
+
+
+def test_fleet_sim_drives_the_whole_loop(ckpt):
+    from m2occ_monitor.fleet_sim import simulate
+
+    port = free_port()
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-sim",
+                zenoh=True) as s:
+        state, feed = _monitor_feed(port)
+        try:
+            wait_for(lambda: bool(list(feed.session.info.peers_zid())), 10)
+            time.sleep(0.5)
+            stats = simulate({"url": s.url}, vehicles=4, rate=2.0, duration=4.0)
+            assert stats.ok == stats.sent > 8 and not stats.errors
+            wait_for(lambda: len(state.snapshot()["vehicles"]) == 4, 10)
+            snap = state.snapshot()["vehicles"]
+            assert snap["veh-0"]["level"] == "OK"
+            assert snap["veh-3"]["cameras"]["CAM_BACK"]["share"] == 1.0
+            assert snap["veh-3"]["cameras"]["CAM_BACK_LEFT"]["share"] == 1.0
+            assert snap["veh-1"]["cameras"]["CAM_BACK"]["share"] > 0.4
+        finally:
+            feed.close()
+
+
+def test_vehicle_ids_cannot_escape_the_key_space(ckpt, requests_):
+    import copy
+
+    back, _ = requests_
+    with Server(ckpt) as s, Client(s.url) as c:
+        for bad in ("a/b", "veh/**", "$*", "x?y", "..", "a b"):
+            req = copy.deepcopy(back)
+            req.vehicle_id = bad
+            with pytest.raises(Exception) as e:
+                c.predict(req)
+            assert getattr(e.value, "field", "") == "vehicle_id"
+
+
+def test_zenoh_router_config_file_is_valid_json5(tmp_path):
+    cfg = Path(__file__).resolve().parents[2] / "deploy" / "zenoh" / "router.json5"
+    text = cfg.read_text()
+    conf = zenoh.Config.from_json5(text)
+    assert conf is not None
