@@ -198,6 +198,25 @@ def _cmd_fleet_sim(args: argparse.Namespace) -> int:
     return 0 if stats.ok else 1
 
 
+def _cmd_score(args: argparse.Namespace) -> int:
+    from model.score import ScoreOptions, score
+
+    opts = ScoreOptions(**{k: v for k, v in vars(args).items() if k in ScoreOptions.__dataclass_fields__})
+    path = score(opts)
+    print(f"wrote {path}")
+    return 0
+
+
+def _cmd_score_merge(args: argparse.Namespace) -> int:
+    from model.score import merge
+
+    res = merge(args.out, args.shard_dirs or None)
+    for r in res["settings"]:
+        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+    print(f"{len(res['errors'])} samples failed; wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="m2occ",
@@ -355,6 +374,39 @@ def build_parser() -> argparse.ArgumentParser:
     fs.add_argument("--seed", type=int, default=0)
     fs.add_argument("--token", help="bearer token")
     fs.set_defaults(func=_cmd_fleet_sim)
+
+    sc = sub.add_parser(
+        "score", help="batch-score a dataset, sharded and resumable (Kubernetes Indexed Job friendly)",
+        description="Score every sample of a dataset under --drop or a --protocol, in-process or against a running "
+        "service (--server URL / --grpc HOST:PORT). --shard i/n defaults to JOB_COMPLETION_INDEX / M2OCC_SHARDS. "
+        "Outputs (per sample: the encoded grid and view statuses; per shard: an index with confusion counts) are "
+        "written atomically; a rerun skips what exists and verifies. Merge the shards with m2occ score-merge.",
+    )
+    sc.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    sc.add_argument("--split", default="val")
+    sc.add_argument("--out", required=True, help="output folder (shared by all shards)")
+    sc.add_argument("--checkpoint", default=None, help="model (default: the shipped one)")
+    sc.add_argument("--drop", default="", help="cameras missing in every sample, comma separated")
+    sc.add_argument("--protocol", default="", choices=["", "single", "dropout", "paper", "full", "ablation"],
+                    help="instead of --drop: the settings of m2occ eval")
+    sc.add_argument("--shard", default="", help="i/n (default: $JOB_COMPLETION_INDEX/$M2OCC_SHARDS, else 0/1)")
+    sc.add_argument("--server", default=None, help="score through a running service's REST API")
+    sc.add_argument("--grpc", default=None, help="score through a running service's gRPC API")
+    sc.add_argument("--token", default=None, help="bearer token for --server/--grpc")
+    sc.add_argument("--batch-size", type=int, default=4, help="requests in flight with --server/--grpc")
+    sc.add_argument("--workers", type=int, default=2, help="sample-loading threads")
+    sc.add_argument("--seed", type=int, default=0, help="seed of the dropout settings")
+    sc.add_argument("--no-progress", dest="progress", action="store_false")
+    sc.set_defaults(func=_cmd_score)
+
+    sm = sub.add_parser(
+        "score-merge", help="merge the shards of a scoring run into results.json/md/csv/png",
+        description="Sum the confusion counts of every index-*-of-*.json (checking they come from one run with all "
+        "shards present) into the same reports as m2occ eval.",
+    )
+    sm.add_argument("--out", required=True, help="the run's output folder (reports are written here)")
+    sm.add_argument("shard_dirs", nargs="*", help="other folders holding index files (default: --out)")
+    sm.set_defaults(func=_cmd_score_merge)
 
     from service.settings import add_serve_arguments
 

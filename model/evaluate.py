@@ -42,7 +42,7 @@ PAPER_ORDER = ("full", "missing", "dropout")
 @dataclass(frozen=True)
 class Setting:
     name: str
-    kind: str  # "full" | "missing" | "dropout"
+    kind: str  # "full" | "missing" | "dropout" | "drop" (a fixed set of cameras, named "drop:A+B")
     camera: str | None = None
     k: int = 0
 
@@ -131,7 +131,12 @@ def results_dict(
     rows = []
     for s in settings:
         r = metrics[s.name].compute()
-        missing = [s.camera] if s.kind == "missing" else []
+        if s.kind == "missing":
+            missing = [s.camera]
+        elif s.kind == "drop":  # a fixed camera set (m2occ score --drop A,B)
+            missing = s.name.split(":", 1)[1].split("+")
+        else:
+            missing = []
         rows.append({"name": s.name, "missing": missing, "k": 1 if s.kind == "missing" else s.k, **r,
                      "counts": metrics[s.name].state()})
     return {"checkpoint": ckpt, "data": data, "variant": variant, "sha256": sha, "config": cfg.name,
@@ -187,8 +192,6 @@ def plot_missing(path: Path, all_results: list[dict]) -> None:
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for res in all_results:
         ks, ious, mious = curve(res)
-        if len(ks) < 2:
-            continue
         axes[0].plot(ks, ious, marker="o", label=res["variant"])
         axes[1].plot(ks, mious, marker="o", label=res["variant"])
     for ax, name in zip(axes, ("IoU", "mIoU"), strict=True):

@@ -1,0 +1,333 @@
+"""Batch scoring of recorded datasets, sharded and resumable: ``m2occ score`` and ``m2occ score-merge``.
+
+A run scores every sample of a dataset (SurroundOcc/nuScenes layout or the synthetic benchmark)
+under a list of settings (``--drop CAM,...`` = one setting; or a protocol of ``model.evaluate``, whose
+masks it reproduces exactly, so the merged numbers equal ``m2occ eval``'s). Sample ``i`` belongs to
+shard ``i % n``; ``--shard i/n`` defaults to Kubernetes' ``JOB_COMPLETION_INDEX`` and
+``M2OCC_SHARDS`` (set it to the Job's completions), so an Indexed Job needs no per-pod arguments.
+
+Outputs, all written atomically (temp file + fsync + rename; a pod killed at any moment leaves either
+the old state or the new, never half a file):
+
+* ``OUT/samples/<setting>/<token>.json`` — per sample and setting: the encoded grid (zstd, base64) and
+  its sha256, per-view statuses, and, when the sample has ground truth, its confusion counts.
+* ``OUT/index-<i>-of-<n>.json`` — per shard: the checkpoint, the settings, every sample's state
+  (``ok`` / ``error`` with the message) and the summed counts per setting.
+
+Resuming: a (sample, setting) whose output exists and verifies (JSON parses, grid decodes to its sha256,
+same checkpoint and setting) is not scored again; its counts are read back. A bad sample (unreadable
+image, corrupt label file, missing path) is recorded as an error in the index and the run goes on.
+
+``--server URL`` (REST) or ``--grpc HOST:PORT`` sends the same images and calibration to a running
+service through the SDK instead of running the model in-process; the grids are the same.
+"""
+
+from __future__ import annotations
+
+import base64
+import hashlib
+import json
+import os
+import time
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from m2occ.codec import decode, encode
+from tqdm import tqdm
+
+from model import checkpoint
+from model.config import ModelConfig
+from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
+from model.errors import ConfigError, DataError, M2OccError
+from model.evaluate import Setting, results_dict, setting_mask, settings_for, write_reports
+from model.metrics import OccupancyMetrics
+
+
+@dataclass
+class ScoreOptions:
+    data: str
+    out: str
+    checkpoint: str | None = None  # None = the shipped default
+    split: str = "val"
+    drop: str = ""
+    protocol: str = ""
+    shard: str = ""  # "i/n"; "" = from the environment (JOB_COMPLETION_INDEX, M2OCC_SHARDS), else 0/1
+    server: str | None = None
+    grpc: str | None = None
+    token: str | None = None
+    batch_size: int = 4  # in-flight requests in --server mode
+    workers: int = 2  # sample-loading threads
+    seed: int = 0
+    progress: bool = True
+
+
+def parse_shard(spec: str) -> tuple[int, int]:
+    if not spec:
+        idx = os.environ.get("JOB_COMPLETION_INDEX")
+        n = os.environ.get("M2OCC_SHARDS") or os.environ.get("JOB_COMPLETIONS")
+        if idx is None:
+            return 0, 1
+        spec = f"{idx}/{n or 1}"
+    try:
+        i, n = (int(x) for x in spec.split("/"))
+    except ValueError as exc:
+        raise ConfigError("shard", f"expected i/n, got {spec!r}") from exc
+    if n < 1 or not 0 <= i < n:
+        raise ConfigError("shard", f"need 0 <= i < n, got {i}/{n}")
+    return i, n
+
+
+def run_settings(opts: ScoreOptions, cameras: list[str]) -> list[Setting]:
+    if opts.drop and opts.protocol:
+        raise ConfigError("drop", "give --drop or --protocol, not both")
+    if opts.protocol:
+        return settings_for(opts.protocol, cameras)
+    drop = [c for c in opts.drop.split(",") if c]
+    for c in drop:
+        if c not in cameras:
+            raise ConfigError("drop", f"unknown camera {c!r}; the model's rig is {cameras}")
+    if not drop:
+        return [Setting("full", "full")]
+    if len(drop) == 1:
+        return [Setting(f"missing:{drop[0]}", "missing", camera=drop[0])]
+    return [Setting("drop:" + "+".join(drop), "drop", k=len(drop))]  # fixed set, see mask_for
+
+
+def mask_for(setting: Setting, cameras: list[str], index: int, seed: int) -> torch.Tensor:
+    if setting.kind == "drop":
+        names = setting.name.split(":", 1)[1].split("+")
+        return torch.tensor([c not in names for c in cameras])
+    return setting_mask(setting, cameras, index, seed)
+
+
+def _safe(name: str) -> str:
+    return name.replace(":", "_").replace("+", "-")
+
+
+def atomic_write_json(path: Path, obj: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "w") as f:
+        json.dump(obj, f, separators=(",", ":"))
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_verified(path: Path, sha: str, setting: str) -> dict | None:
+    """The sample output at ``path`` if it is complete and belongs to this run, else None."""
+    try:
+        d = json.loads(path.read_text())
+        g = d["grid"]
+        grid = decode(base64.b64decode(g["data"]), g["shape"], g["encoding"])
+        if hashlib.sha256(grid.tobytes()).hexdigest() != g["sha256"]:
+            return None
+        if d["checkpoint_sha256"] != sha or d["setting"] != setting:
+            return None
+        return d
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+class _InProcess:
+    def __init__(self, ckpt: checkpoint.LoadedCheckpoint) -> None:
+        self.model = ckpt.model
+        self.cfg = ckpt.config
+
+    def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
+        from model.evaluate import predict_settings
+
+        preds = predict_settings(self.model, normalize_images(sample["images"]), sample["lidar2img"], masks)
+        out = []
+        for m, p in zip(masks, preds, strict=True):
+            status = ["present" if x else ("reconstructed" if self.cfg.use_mmr else "missing") for x in m.tolist()]
+            out.append((p.numpy(), [{"name": n, "status": s} for n, s in zip(self.cfg.camera_names, status, strict=True)]))
+        return out
+
+
+class _Remote:
+    """The same frames through a running service (SDK), REST or gRPC."""
+
+    def __init__(self, opts: ScoreOptions, cfg: ModelConfig) -> None:
+        from m2occ_client import Client
+
+        kw = {"grpc": opts.grpc} if opts.grpc else {"url": opts.server}
+        self.client = Client(**kw, token=opts.token, timeout=120)
+        self.cfg = cfg
+        self.pool = ThreadPoolExecutor(max(1, opts.batch_size))
+
+    def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
+        from m2occ_client.request import camera, make_request
+
+        data = {}
+        for name in self.cfg.camera_names:
+            try:
+                data[name] = Path(info.image_paths[name]).read_bytes()
+            except (OSError, KeyError) as exc:
+                raise DataError(f"{info.token}.{name}", f"cannot read image ({exc})") from exc
+
+        def one(mask: torch.Tensor):
+            cams = []
+            for name, present in zip(self.cfg.camera_names, mask.tolist(), strict=True):
+                c = info.rig.camera(name)
+                cams.append(camera(name, data[name] if present else None, c.intrinsics, c.sensor2lidar,
+                                   width=c.width, height=c.height))
+            res = self.client.predict(make_request(cams, vehicle_id="score", frame_id=info.token))
+            return res.labels, [{"name": n, "status": s} for n, s in res.views.items()]
+
+        return list(self.pool.map(one, masks))
+
+    def close(self) -> None:
+        self.client.close()
+        self.pool.shutdown()
+
+
+def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator[tuple[int, dict | Exception]]:
+    """Load samples ahead in ``workers`` threads; a failing sample yields its exception."""
+
+    def load(i: int):
+        try:
+            return i, ds.load(i)
+        except (M2OccError, OSError, ValueError) as exc:
+            return i, exc
+
+    with ThreadPoolExecutor(max(1, workers)) as pool:
+        futures = [pool.submit(load, i) for i in indices[: max(1, workers) * 2]]
+        nxt = len(futures)
+        k = 0
+        while k < len(futures):
+            yield futures[k].result()
+            futures[k] = None  # free the sample
+            if nxt < len(indices):
+                futures.append(pool.submit(load, indices[nxt]))
+                nxt += 1
+            k += 1
+
+
+def score(opts: ScoreOptions) -> Path:
+    """Score one shard; returns the index path."""
+    from model.predictor import default_checkpoint
+
+    shard, n_shards = parse_shard(opts.shard)
+    ck_path = Path(opts.checkpoint) if opts.checkpoint else default_checkpoint()
+    ck = checkpoint.load(ck_path)
+    cfg = ck.config
+    cams = list(cfg.camera_names)
+    settings = run_settings(opts, cams)
+    data = Path(opts.data)
+    info_path = data / f"infos_{opts.split}.pkl"
+    if not info_path.is_file():
+        raise DataError("data", f"{info_path}: no info file (expected the SurroundOcc layout)")
+    infos = load_infos(info_path, data)
+    ds = OccupancyDataset(infos, cfg)
+    out = Path(opts.out)
+    mine = [i for i in range(len(infos)) if i % n_shards == shard]
+    backend = _Remote(opts, cfg) if (opts.server or opts.grpc) else _InProcess(ck)
+    records: dict[str, dict] = {}
+    counts = {s.name: OccupancyMetrics() for s in settings}
+    todo: list[int] = []
+    pending: dict[int, list[Setting]] = {}
+    for i in mine:  # resume, per setting: what exists and verifies is kept and its counts read back
+        tok = infos[i].token
+        left = []
+        for s in settings:
+            d = read_verified(out / "samples" / _safe(s.name) / f"{tok}.json", ck.sha256, s.name)
+            if d is None:
+                left.append(s)
+            elif d.get("counts"):
+                counts[s.name].merge(OccupancyMetrics.from_state(d["counts"]))
+        if left:
+            todo.append(i)
+            pending[i] = left
+        else:
+            records[tok] = {"index": i, "status": "ok", "resumed": True}
+    index_path = out / f"index-{shard}-of-{n_shards}.json"
+    t0 = time.perf_counter()
+    bar = tqdm(total=len(mine), initial=len(mine) - len(todo), desc=f"score shard {shard}/{n_shards}",
+               unit="sample", disable=not opts.progress)
+    try:
+        for i, sample in _samples(ds, todo, opts.workers):
+            tok = infos[i].token
+            if isinstance(sample, Exception):
+                records[tok] = {"index": i, "status": "error", "error": str(sample)}
+                bar.update()
+                continue
+            todo_settings = pending[i]
+            try:
+                masks = [mask_for(s, cams, i, opts.seed) for s in todo_settings]
+                preds = backend.predict(sample, infos[i], masks)
+            except Exception as exc:  # one bad sample (or one failed request) must not stop the run
+                records[tok] = {"index": i, "status": "error", "error": f"{type(exc).__name__}: {exc}"}
+                bar.update()
+                continue
+            for s, m, (labels, views) in zip(todo_settings, masks, preds, strict=True):
+                per = None
+                if "labels" in sample:
+                    met = OccupancyMetrics()
+                    met.update(labels, sample["labels"])
+                    counts[s.name].merge(met)
+                    per = met.state()
+                atomic_write_json(out / "samples" / _safe(s.name) / f"{tok}.json", {
+                    "token": tok, "index": i, "setting": s.name, "missing": [c for c, x in zip(cams, m.tolist(),
+                                                                                                strict=True) if not x],
+                    "views": views, "checkpoint_sha256": ck.sha256, "counts": per,
+                    "grid": {"shape": list(labels.shape), "encoding": "zstd", "order": "xyz",
+                             "sha256": hashlib.sha256(np.ascontiguousarray(labels).tobytes()).hexdigest(),
+                             "data": base64.b64encode(encode(np.ascontiguousarray(labels), "zstd")).decode()},
+                })
+            records[tok] = {"index": i, "status": "ok"}
+            bar.update()
+            elapsed = time.perf_counter() - t0
+            bar.set_postfix(rate=f"{(len(records)) / max(elapsed, 1e-9):.2f}/s")
+    finally:
+        bar.close()
+        if isinstance(backend, _Remote):
+            backend.close()
+        atomic_write_json(index_path, {
+            "shard": shard, "shards": n_shards, "checkpoint": str(ck_path), "checkpoint_sha256": ck.sha256,
+            "variant": ck.variant, "config": cfg.name, "data": str(data), "split": opts.split,
+            "settings": [s.__dict__ for s in settings], "n_samples": len(infos), "seed": opts.seed,
+            "samples": dict(sorted(records.items(), key=lambda kv: kv[1]["index"])),
+            "counts": {k: v.state() for k, v in counts.items()},
+            "complete": len(records) == len(mine),
+        })
+    return index_path
+
+
+def merge(out: str | Path, dirs: list[str | Path] | None = None) -> dict:
+    """Sum the shard indexes of a run into the results of ``m2occ eval`` (written to ``out``)."""
+    out = Path(out)
+    paths = sorted(p for d in (dirs or [out]) for p in Path(d).glob("index-*-of-*.json"))
+    if not paths:
+        raise DataError("out", f"no index-*-of-*.json under {[str(d) for d in (dirs or [out])]}")
+    idx = [json.loads(p.read_text()) for p in paths]
+    first = idx[0]
+    n = first["shards"]
+    for d, p in zip(idx, paths, strict=True):
+        for key in ("checkpoint_sha256", "shards", "settings", "data", "split", "seed"):
+            if d[key] != first[key]:
+                raise DataError(str(p), f"{key} differs from {paths[0].name}: not the same run")
+    got = sorted(d["shard"] for d in idx)
+    if got != list(range(n)):
+        raise DataError("out", f"shards present {got}, expected 0..{n - 1}")
+    settings = [Setting(**s) for s in first["settings"]]
+    metrics = {s.name: OccupancyMetrics() for s in settings}
+    errors = {}
+    for d in idx:
+        for s in settings:
+            metrics[s.name].merge(OccupancyMetrics.from_state(d["counts"][s.name]))
+        errors.update({t: r["error"] for t, r in d["samples"].items() if r["status"] == "error"})
+    ck = checkpoint.read_sidecar(first["checkpoint"]) if Path(first["checkpoint"]).is_file() else {}
+    cfg = ModelConfig.from_dict(ck["config"]) if ck else None
+    res = results_dict(first["checkpoint"], first["data"], first["variant"], first["checkpoint_sha256"], settings,
+                       metrics, cfg) if cfg else None
+    if res is None:
+        raise DataError("checkpoint", f"{first['checkpoint']}: needed for the config of the report")
+    res["shards"] = n
+    res["errors"] = errors
+    write_reports(res, out)
+    return res
