@@ -13,7 +13,7 @@ M2OCC=.venv/bin/m2occ
 [ -f "$DATA/infos_val.pkl" ] || $M2OCC synth --n 150 --split val --out "$DATA"
 COMMON=(--config small --data "$DATA" --batch-size 2 --lr 5e-4 --backbone-lr-mult 1.0 --warmup 50 --no-progress)
 MAIN_STEPS=${MAIN_STEPS:-900}
-ABL_STEPS=${ABL_STEPS:-250}
+ABL_STEPS=${ABL_STEPS:-200}
 # The two shipped models: same data, same schedule.
 for v in mmr_fmm baseline; do
   $M2OCC train "${COMMON[@]}" --variant $v --steps "$MAIN_STEPS" --out "$RUNS/small-$v"

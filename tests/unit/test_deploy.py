@@ -1,0 +1,97 @@
+"""Deployment files: Kubernetes schemas (offline), commands that match the real CLI, Dockerfile sources."""
+
+from __future__ import annotations
+
+import re
+import shlex
+from pathlib import Path
+
+import kubernetes_validate
+import pytest
+import yaml
+
+from model.cli import build_parser
+
+REPO = Path(__file__).resolve().parents[2]
+K8S = REPO / "deploy" / "k8s"
+
+
+def _docs(path: Path) -> list[dict]:
+    return [d for d in yaml.safe_load_all(path.read_text()) if d]
+
+
+def _all() -> dict[str, dict]:
+    out = {}
+    for p in sorted(K8S.glob("*.yaml")):
+        for d in _docs(p):
+            out[f"{d['kind']}/{d['metadata']['name']}"] = d
+    return out
+
+
+@pytest.mark.parametrize("path", sorted(K8S.glob("*.yaml")), ids=lambda p: p.name)
+def test_manifests_validate_against_the_kubernetes_schemas(path):
+    for doc in _docs(path):
+        kubernetes_validate.validate(doc, "1.37.0", strict=True)
+
+
+def _container(obj: dict) -> dict:
+    return obj["spec"]["template"]["spec"]["containers"][0]
+
+
+def test_score_job_matches_m2occ_score():
+    job = _all()["Job/m2occ-score"]
+    spec = job["spec"]
+    assert spec["completionMode"] == "Indexed"
+    c = _container(job)
+    args = build_parser().parse_args(c["args"])
+    assert args.command == "score" and args.shard == ""  # the shard comes from the environment
+    env = {e["name"]: e.get("value") for e in c["env"]}
+    assert int(env["M2OCC_SHARDS"]) == spec["completions"]
+    mounts = {m["mountPath"] for m in c["volumeMounts"]}
+    assert args.data in mounts and args.out.startswith("/results")
+    merge = _all()["Job/m2occ-score-merge"]
+    margs = build_parser().parse_args(_container(merge)["args"])
+    assert margs.command == "score-merge" and margs.out == args.out
+
+
+def test_deployment_probes_ports_and_drain():
+    from service.app import create_app
+    from service.inference import Engine
+    from service.settings import Settings
+
+    dep = _all()["Deployment/m2occ"]
+    c = _container(dep)
+    args = build_parser().parse_args(c["args"])
+    assert args.command == "serve"
+    routes = {r.path for r in create_app(Engine(Settings())).routes}
+    assert c["readinessProbe"]["httpGet"]["path"] == "/readyz" and "/readyz" in routes
+    assert c["livenessProbe"]["httpGet"]["path"] == "/healthz" and "/healthz" in routes
+    assert dep["spec"]["template"]["spec"]["terminationGracePeriodSeconds"] > args.drain_seconds
+    ports = {p["name"]: p["containerPort"] for p in c["ports"]}
+    assert ports == {"http": Settings().http_port, "grpc": Settings().grpc_port}
+    svc = _all()["Service/m2occ"]
+    assert {p["name"] for p in svc["spec"]["ports"]} == {"http", "grpc"}
+    env = {e["name"] for e in c["env"]} | set(_all()["ConfigMap/m2occ-zenoh"]["data"])
+    known = {"M2OCC_" + a.dest.upper() for a in build_parser()._subparsers._group_actions[0].choices["serve"]._actions}
+    for name in env:
+        if name.startswith("M2OCC_") and name != "M2OCC_SHARDS":
+            assert name in known, f"{name} is not a flag of m2occ serve"
+
+
+def test_dockerfile_sources_exist_and_entrypoint():
+    text = (REPO / "deploy" / "Dockerfile").read_text()
+    for line in text.splitlines():
+        m = re.match(r"COPY (?!--from)(.+) \S+$", line)
+        if m:
+            for src in shlex.split(m.group(1)):
+                assert (REPO / src).exists(), src
+    assert 'ENTRYPOINT ["m2occ"]' in text and "/healthz" in text and "USER 10001" in text
+    assert (REPO / "model" / "checkpoints" / "manifest.json").is_file(), "the image ships the default model"
+
+
+def test_compose_commands_parse():
+    comp = yaml.safe_load((REPO / "deploy" / "compose.yaml").read_text())
+    for name in ("m2occ", "monitor"):
+        args = build_parser().parse_args(comp["services"][name]["command"])
+        assert args.command in ("serve", "monitor")
+    assert (REPO / "deploy" / "zenoh" / "router.py").is_file()
