@@ -132,11 +132,19 @@ class _Base:
             return result_from_proto(msg)
         return result_from_json(resp.json())
 
-    def _channel_credentials(self) -> grpc.ChannelCredentials | None:
-        if self.tls_ca is None:
-            return None
-        with open(self.tls_ca, "rb") as f:
-            return grpc.ssl_channel_credentials(root_certificates=f.read())
+    def _open_channel(self, api) -> None:
+        """A gRPC channel and stub with ``api`` = ``grpc`` (sync) or ``grpc.aio``; TLS when ``tls_ca`` is set."""
+        self._channel = None
+        if not self.grpc_target:
+            return
+        opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
+        if self.tls_ca is not None:
+            with open(self.tls_ca, "rb") as f:
+                creds = grpc.ssl_channel_credentials(root_certificates=f.read())
+            self._channel = api.secure_channel(self.grpc_target, creds, options=opts)
+        else:
+            self._channel = api.insecure_channel(self.grpc_target, options=opts)
+        self._stub = pb_grpc.OccupancyServiceStub(self._channel)
 
 
 class Client(_Base):
@@ -145,13 +153,7 @@ class Client(_Base):
     def __init__(self, url: str | None = None, **kw) -> None:
         super().__init__(url, **kw)
         self._http = httpx.Client(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
-        self._channel = None
-        if self.grpc_target:
-            creds = self._channel_credentials()
-            opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
-            self._channel = (grpc.secure_channel(self.grpc_target, creds, options=opts) if creds
-                             else grpc.insecure_channel(self.grpc_target, options=opts))
-            self._stub = pb_grpc.OccupancyServiceStub(self._channel)
+        self._open_channel(grpc)
 
     def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
@@ -206,13 +208,7 @@ class AsyncClient(_Base):
     def __init__(self, url: str | None = None, **kw) -> None:
         super().__init__(url, **kw)
         self._http = httpx.AsyncClient(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
-        self._channel = None
-        if self.grpc_target:
-            creds = self._channel_credentials()
-            opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
-            self._channel = (grpc.aio.secure_channel(self.grpc_target, creds, options=opts) if creds
-                             else grpc.aio.insecure_channel(self.grpc_target, options=opts))
-            self._stub = pb_grpc.OccupancyServiceStub(self._channel)
+        self._open_channel(grpc.aio)
 
     async def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
