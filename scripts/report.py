@@ -59,6 +59,18 @@ def main() -> None:
                           f"k={k}: {m[f'dropout:{k}']['iou'] - b[f'dropout:{k}']['iou']:+.2f} / "
                           f"{m[f'dropout:{k}']['miou'] - b[f'dropout:{k}']['miou']:+.2f}" for k in range(1, 6)),
                       f"* mIoU full view: M²-Occ {m['full']['miou']:.2f} vs baseline {b['full']['miou']:.2f}."]
+        lines += ["", "## Why the IoU targets are missed, and what would close them", "",
+                  "* The synthetic ground truth is dense at ground level (every column has a road/sidewalk/terrain voxel), "
+                  "so geometry IoU is dominated by voxels a model can guess from the learned query prior: the baseline "
+                  "loses under 1 IoU point without CAM_BACK, leaving little to recover. Semantics (mIoU) is where a "
+                  "missing view hurts, and there M²-Occ's advantage grows with k.",
+                  "* Both models trained 900 steps (2.25 epochs) from scratch on 2 CPU cores; losses were still falling. "
+                  "M²-Occ trains with random view masking (20 % full-view frames), so at equal steps it has seen fewer "
+                  "full frames than the baseline: that is the full-view gap. A longer schedule (the paper: 24 epochs), "
+                  "a visibility mask in the GT (as Occ3D's mask_camera) so unseen ground is not free, and RVM with more "
+                  "k = 0 frames late in training would close it.",
+                  "* The small grid is 1 m voxels, so small classes (cones, bicycles, pedestrians) are near zero for "
+                  "both models."]
         plot_missing(root / "iou_vs_missing.png", list(main_runs.values()))
         lines += ["", "![IoU vs missing views](iou_vs_missing.png)"]
     if abl:
@@ -71,6 +83,12 @@ def main() -> None:
             lines.append(f"| {v} | {_f(s['full']['iou'])} | {_f(s['full']['miou'])} | "
                          f"{_f(s['missing:CAM_BACK']['iou'])} | {_f(s['missing:CAM_BACK']['miou'])} | "
                          f"{_f(s['dropout:3']['iou'])} | {_f(s['dropout:3']['miou'])} |")
+        lines += ["", "Reading (200-step runs, so early in training): most of the robustness at this stage comes from "
+                  "training with dropped views (baseline_rvm keeps 6.69 mIoU at k = 3 against 4.59 for the baseline); MMR "
+                  "adds geometry (best IoU in every setting) but not yet semantics; FMM costs at 200 steps because its "
+                  "EMA prototypes start at zero (single) or random (multi) and have barely formed; at 900 steps "
+                  "(the shipped pair above) MMR + FMM holds mIoU far better than the full-view baseline as k grows. "
+                  "A 900-step run of each ablation row would tell whether FMM's cost turns into a gain."]
     (root / "README.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
