@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import signal
+import ssl
 import subprocess
 import sys
 import threading
@@ -77,6 +78,8 @@ class Server:
         return f"127.0.0.1:{self.grpc_port}"
 
     def wait_ready(self, timeout: float = 90, verify: bool | str = True) -> None:
+        if isinstance(verify, str):
+            verify = ssl.create_default_context(cafile=verify)
         end = time.time() + timeout
         while time.time() < end:
             try:

@@ -9,6 +9,7 @@ request deadline. Errors are typed (``m2occ_client.errors``) with the server's m
 from __future__ import annotations
 
 import json
+import ssl
 from dataclasses import dataclass, field
 
 import grpc
@@ -132,6 +133,9 @@ class _Base:
             return result_from_proto(msg)
         return result_from_json(resp.json())
 
+    def _verify(self) -> ssl.SSLContext | bool:
+        return ssl.create_default_context(cafile=self.tls_ca) if self.tls_ca else True
+
     def _open_channel(self, api) -> None:
         """A gRPC channel and stub with ``api`` = ``grpc`` (sync) or ``grpc.aio``; TLS when ``tls_ca`` is set."""
         self._channel = None
@@ -152,7 +156,7 @@ class Client(_Base):
 
     def __init__(self, url: str | None = None, **kw) -> None:
         super().__init__(url, **kw)
-        self._http = httpx.Client(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
+        self._http = httpx.Client(timeout=self.timeout + 5, verify=self._verify()) if self.url else None
         self._open_channel(grpc)
 
     def predict(self, req: pb.PredictRequest) -> Result:
@@ -207,7 +211,7 @@ class AsyncClient(_Base):
 
     def __init__(self, url: str | None = None, **kw) -> None:
         super().__init__(url, **kw)
-        self._http = httpx.AsyncClient(timeout=self.timeout + 5, verify=self.tls_ca or True) if self.url else None
+        self._http = httpx.AsyncClient(timeout=self.timeout + 5, verify=self._verify()) if self.url else None
         self._open_channel(grpc.aio)
 
     async def predict(self, req: pb.PredictRequest) -> Result:
