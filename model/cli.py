@@ -10,6 +10,16 @@ import argparse
 import sys
 
 
+def _options(cls, args: argparse.Namespace):
+    """The options dataclass ``cls`` from the parsed flags of the same names."""
+    return cls(**{k: v for k, v in vars(args).items() if k in cls.__dataclass_fields__})
+
+
+def _print_settings(results: dict) -> None:
+    for r in results["settings"]:
+        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+
+
 def _cmd_info(args: argparse.Namespace) -> int:
     from model.config import get_config, variant_config
     from model.network import M2Occ
@@ -35,8 +45,7 @@ def _cmd_synth(args: argparse.Namespace) -> int:
 def _cmd_train(args: argparse.Namespace) -> int:
     from model.train import TrainOptions, train
 
-    opts = TrainOptions(**{k: v for k, v in vars(args).items() if k in TrainOptions.__dataclass_fields__})
-    path = train(opts)
+    path = train(_options(TrainOptions, args))
     print(f"checkpoint {path}")
     return 0
 
@@ -50,8 +59,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
                        progress=not args.no_progress)
     compare = [json.loads(open(p).read()) for p in args.compare]
     write_reports(results, args.out, compare)
-    for r in results["settings"]:
-        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+    _print_settings(results)
     print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
     return 0
 
@@ -201,8 +209,7 @@ def _cmd_fleet_sim(args: argparse.Namespace) -> int:
 def _cmd_score(args: argparse.Namespace) -> int:
     from model.score import ScoreOptions, score
 
-    opts = ScoreOptions(**{k: v for k, v in vars(args).items() if k in ScoreOptions.__dataclass_fields__})
-    path = score(opts)
+    path = score(_options(ScoreOptions, args))
     print(f"wrote {path}")
     return 0
 
@@ -211,8 +218,7 @@ def _cmd_score_merge(args: argparse.Namespace) -> int:
     from model.score import merge
 
     res = merge(args.out, args.shard_dirs or None)
-    for r in res["settings"]:
-        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+    _print_settings(res)
     print(f"{len(res['errors'])} samples failed; wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
     return 0
 
