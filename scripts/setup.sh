@@ -5,7 +5,9 @@ cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
 # System packages: Debian's chromium for the monitor's headless-browser test (root on CI; skipped if present).
 if ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  # not fatal: without it the browser test is skipped with its reason, everything else still runs
+  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; } ||
+    echo "setup: could not install chromium; the monitor's browser test will be skipped" >&2
 fi
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
