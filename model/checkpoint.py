@@ -91,8 +91,8 @@ def read_sidecar(path: str | Path) -> dict[str, Any]:
         raise CheckpointError("checkpoint", f"{side}: not valid JSON ({exc})") from exc
 
 
-def load(path: str | Path, expect_config: ModelConfig | None = None, device: str = "cpu") -> LoadedCheckpoint:
-    """Verified load: sha256 of the weights, config agreement, exact state-dict keys and shapes."""
+def verify(path: str | Path) -> tuple[dict, str]:
+    """(sidecar, sha256) once the weights file exists and matches the sidecar's checksum, else ``CheckpointError``."""
     path = Path(path)
     meta = read_sidecar(path)
     expected = meta.get("sha256", "?")
@@ -103,6 +103,13 @@ def load(path: str | Path, expect_config: ModelConfig | None = None, device: str
         raise CheckpointError(
             "checkpoint", f"{path}: sha256 mismatch (file is corrupted): expected {expected}, got {actual}"
         )
+    return meta, actual
+
+
+def load(path: str | Path, expect_config: ModelConfig | None = None, device: str = "cpu") -> LoadedCheckpoint:
+    """Verified load: sha256 of the weights, config agreement, exact state-dict keys and shapes."""
+    path = Path(path)
+    meta, actual = verify(path)
     try:
         cfg = ModelConfig.from_dict(meta["config"])
     except (KeyError, TypeError, ConfigError) as exc:

@@ -26,6 +26,7 @@ from m2occ.codec import ENCODINGS
 from starlette.datastructures import UploadFile
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from model.errors import InputError
 from service.errors import BadRequest, PayloadTooLarge, Unauthorized, UnsupportedMediaType, classify, error_body
 from service.inference import Engine
 from service.schemas import (
@@ -168,8 +169,6 @@ def create_app(engine: Engine) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError) -> Response:
-        from model.errors import InputError
-
         err = exc.errors()[0] if exc.errors() else {"loc": ("body",), "msg": "invalid"}
         field = ".".join(str(x) for x in err.get("loc", ()) if x != "body") or "body"
         return error_response(InputError(field, err.get("msg", "invalid")), request)

@@ -19,7 +19,7 @@ from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 
 from service.app import check_token
-from service.errors import classify
+from service.errors import NotReady, classify
 from service.inference import Engine
 from service.schemas import model_info_proto, new_request_id, parse_proto, reply_to_proto
 
@@ -78,8 +78,6 @@ class OccupancyServicer(pb_grpc.OccupancyServiceServicer):
         try:
             check_token(self.engine.settings.auth_token, md.get("authorization"))
             if not self.engine.ready:
-                from service.errors import NotReady
-
                 raise NotReady("the model is still loading")
         except Exception as exc:
             await self._abort(context, exc, new_request_id(""))

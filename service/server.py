@@ -17,7 +17,6 @@ import contextlib
 import logging
 import signal
 import sys
-from pathlib import Path
 
 import uvicorn
 
@@ -45,13 +44,7 @@ class _Uvicorn(uvicorn.Server):
 def verify_checkpoint(settings: Settings) -> str:
     """The checkpoint path, checked against its sha256 (raises ``CheckpointError``)."""
     path = settings.checkpoint or str(default_checkpoint())
-    meta = checkpoint.read_sidecar(path)
-    p = Path(path)
-    if not p.is_file():
-        raise CheckpointError("checkpoint", f"{p}: weights file is missing (expected sha256 {meta.get('sha256')})")
-    actual = checkpoint.sha256_file(p)
-    if actual != meta.get("sha256"):
-        raise CheckpointError("checkpoint", f"{p}: sha256 mismatch: expected {meta.get('sha256')}, got {actual}")
+    checkpoint.verify(path)
     return path
 
 
