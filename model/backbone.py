@@ -3,6 +3,12 @@
 Only the ResNet stages that feed the configured FPN strides are built (stride 8 = layer2,
 16 = layer3, 32 = layer4), so a config that stops at stride 16 pays nothing for layer4.
 The caller passes the *present* views only: a missing view never enters the backbone.
+
+Normalisation: GroupNorm (32 groups) instead of batch norm. SurroundOcc's ResNet-101 keeps the batch
+norms of its FCOS3D-pretrained weights frozen (``norm_eval``); with no pretrained weights to freeze we
+train from scratch, where GroupNorm is the standard choice (Wu & He 2018) and, being per image, it
+keeps every view's features a function of that view's pixels alone: no batch statistics couple
+views or samples, in training as in inference, and data-parallel training needs no SyncBatchNorm.
 """
 
 from __future__ import annotations
@@ -37,7 +43,7 @@ class Backbone(nn.Module):
         for s in cfg.fpn_strides:
             if s not in _STRIDE_TO_STAGE:
                 raise ConfigError("fpn_strides", f"stride {s} is not a ResNet stage output (4, 8, 16, 32)")
-        net = ctor(weights=None)
+        net = ctor(weights=None, norm_layer=lambda c: nn.GroupNorm(32, c))
         self.stem = nn.Sequential(net.conv1, net.bn1, net.relu, net.maxpool)
         stages = [net.layer1, net.layer2, net.layer3, net.layer4]
         self.stage_ids = [_STRIDE_TO_STAGE[s] for s in cfg.fpn_strides]

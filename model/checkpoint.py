@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -22,6 +20,7 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
+from model.atomic import atomic_write, atomic_write_json
 from model.config import CLASS_NAMES, ModelConfig
 from model.errors import CheckpointError, ConfigError
 from model.network import M2Occ
@@ -39,17 +38,6 @@ def sidecar_path(path: Path) -> Path:
     return Path(path).with_suffix(".json")
 
 
-def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 @dataclass
 class LoadedCheckpoint:
     model: M2Occ
@@ -65,9 +53,8 @@ def save(model: M2Occ, path: str | Path, variant: str, extra: dict[str, Any] | N
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     state = {k: v.detach().contiguous().cpu() for k, v in model.state_dict().items()}
-    tmp = path.with_name(path.name + ".tmp")
-    save_file(state, str(tmp), metadata={"m2occ_config": model.cfg.to_json(), "variant": variant})
-    os.replace(tmp, path)
+    atomic_write(path, lambda tmp: save_file(state, str(tmp), metadata={"m2occ_config": model.cfg.to_json(),
+                                                                         "variant": variant}))
     meta = {
         "file": path.name,
         "sha256": sha256_file(path),
@@ -77,7 +64,7 @@ def save(model: M2Occ, path: str | Path, variant: str, extra: dict[str, Any] | N
         "format": "safetensors",
         **(extra or {}),
     }
-    _atomic_write_bytes(sidecar_path(path), (json.dumps(meta, indent=1) + "\n").encode())
+    atomic_write_json(sidecar_path(path), meta, indent=1)
     return meta
 
 

@@ -35,10 +35,16 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 
 def _cmd_synth(args: argparse.Namespace) -> int:
-    from model.data.synth import generate
+    from model.data.synth import generate, stats_markdown, write_stats
 
+    if args.stats:
+        print(stats_markdown(write_stats(args.stats, args.split)), end="")
+        print(f"wrote {args.stats}/stats_{args.split}.md and .json")
+        return 0
+    if args.n is None or args.out is None:
+        raise SystemExit("m2occ synth: give --n N and --out DIR (or --stats DIR)")
     path = generate(args.out, args.n, args.split, args.width, args.height, args.workers, args.seed)
-    print(f"wrote {args.n} {args.split} scenes; info file {path}")
+    print(f"wrote {args.n} {args.split} scenes; info file {path}; statistics in {args.out}/stats_{args.split}.md")
     return 0
 
 
@@ -241,13 +247,19 @@ def build_parser() -> argparse.ArgumentParser:
 
     synth = sub.add_parser(
         "synth", help="generate the synthetic benchmark (street scenes rendered through the nuScenes rig)",
-        description="Procedural street scenes ray-cast through the real nuScenes 6-camera calibration, with "
-        "voxelised 17-class labels on SurroundOcc's 200x200x16 grid, written in the SurroundOcc layout "
-        "(DIR/samples/<CAM>/*.jpg, DIR/occ/*.npy, DIR/infos_<split>.pkl). Deterministic from the seed.",
+        description="Procedural street scenes (straight and curved streets, junctions, parking lots, open roads; "
+        "sloped, rolling ground; traffic ahead and behind) ray-cast through the real nuScenes 6-camera calibration "
+        "tilted per scene by up to 1 degree. Labels on SurroundOcc's 200x200x16 grid are the surfaces camera rays "
+        "hit, free space they cross, and 255 where no ray of any camera reached (Occ3D's camera mask). Written in "
+        "the SurroundOcc layout (DIR/samples/<CAM>/*.jpg, DIR/occ/*.npz, DIR/infos_<split>.pkl) with a statistics "
+        "report DIR/stats_<split>.md. Deterministic from the seed. Format v2: v1 folders are refused.",
     )
-    synth.add_argument("--n", type=int, required=True, help="number of scenes")
+    synth.add_argument("--n", type=int, help="number of scenes")
     synth.add_argument("--split", choices=["train", "val", "test"], default="train")
-    synth.add_argument("--out", required=True, help="dataset folder (created; other splits are kept)")
+    synth.add_argument("--out", help="dataset folder (created; other splits are kept)")
+    synth.add_argument("--stats", metavar="DIR",
+                       help="only (re)write and print the statistics report of DIR's --split: occupied/visible "
+                       "shares per class, and per camera the share of occupied voxels only it sees")
     synth.add_argument("--width", type=int, default=320, help="rendered image width (default 320)")
     synth.add_argument("--height", type=int, default=180, help="rendered image height (default 180)")
     synth.add_argument("--workers", type=int, default=2, help="processes (default 2)")
@@ -279,8 +291,9 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--save-every", type=int, default=100, help="steps between resumable saves")
     tr.add_argument("--threads", type=int, default=0, help="torch threads (0 = torch default)")
-    tr.add_argument("--no-class-weights", dest="class_weights", action="store_false",
-                    help="plain CE instead of SurroundOcc's 1/log(frequency) class weights")
+    tr.add_argument("--class-weights", action="store_true",
+                    help="weight CE by 1/log(class frequency); off by default, as in SurroundOcc's official "
+                    "config (its CE is unweighted)")
     tr.add_argument("--max-minutes", type=float, default=0.0, help="stop (and save) after this wall time")
     tr.add_argument("--no-progress", dest="progress", action="store_false")
     tr.set_defaults(func=_cmd_train)

@@ -114,8 +114,9 @@ class ModelConfig:
     encoder_layers: tuple[int, ...] = (1, 3, 6)
     num_points: tuple[int, ...] = (2, 4, 8)
     num_heads: int = 8
-    # Channels of the last (x2) decoder stage that produces the output grid.
-    out_dim: int = 64
+    # Channels of the last decoder conv block (the output grid); the finest volume's block has twice as
+    # many. 32 as in SurroundOcc (its conv_output ends [..., 64, 64, 32]).
+    out_dim: int = 32
     use_mmr: bool = True
     use_fmm: bool = True
     fmm_mode: str = "single"  # "single" | "multi"

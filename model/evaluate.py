@@ -2,9 +2,11 @@
 
 Settings: ``full``; ``missing:<CAM>`` for each camera (single missing view); ``dropout:<k>`` for
 k = 1..5 random missing views, the k views of sample i drawn from ``default_rng([k, i, seed])`` so
-every model sees the same masks. Protocols: ``full`` (just full), ``single`` (full + each camera),
-``dropout`` (full + k = 1..5), ``paper`` (all of them), ``ablation`` (full, missing:CAM_BACK and
-dropout:3: the settings of the ablation table).
+every model sees the same masks; and ``dropout:<N>`` (N = 6 on nuScenes), every camera missing:
+what the learned prior alone gets, the floor every other number should be read against (the
+service refuses such a frame; this is an evaluation setting only). Protocols: ``full`` (just full),
+``single`` (full + each camera), ``dropout`` (full + k = 1..5 + N), ``paper`` (all of them),
+``ablation`` (full, missing:CAM_BACK, dropout:3 and dropout:N: the settings of the ablation table).
 
 ``m2occ eval --checkpoint C --data D --protocol P --out DIR`` writes DIR/results.json (DESIGN §11),
 DIR/results.md (the paper's Table I layout: IoU, mIoU and the 16 per-class IoUs per setting),
@@ -53,11 +55,13 @@ def settings_for(protocol: str, cameras: list[str]) -> list[Setting]:
     out = [Setting("full", "full")]
     if protocol == "ablation":
         back = "CAM_BACK" if "CAM_BACK" in cameras else cameras[len(cameras) // 2]
-        return out + [Setting(f"missing:{back}", "missing", camera=back), Setting("dropout:3", "dropout", k=3)]
+        return out + [Setting(f"missing:{back}", "missing", camera=back), Setting("dropout:3", "dropout", k=3),
+                      Setting(f"dropout:{len(cameras)}", "dropout", k=len(cameras))]
     if protocol in ("paper", "single"):
         out += [Setting(f"missing:{c}", "missing", camera=c) for c in cameras]
     if protocol in ("paper", "dropout"):
         out += [Setting(f"dropout:{k}", "dropout", k=k) for k in range(1, min(5, len(cameras) - 1) + 1)]
+        out.append(Setting(f"dropout:{len(cameras)}", "dropout", k=len(cameras)))
     return out
 
 
@@ -172,10 +176,10 @@ def write_reports(results: dict, out: str | Path, compare: list[dict] | None = N
 
 
 def curve(results: dict) -> tuple[list[int], list[float], list[float]]:
-    """(k, IoU, mIoU) for k = 0 (full), 1 (mean of the single-missing settings, else dropout:1), 2..5."""
+    """(k, IoU, mIoU) for k = 0 (full) and every ``dropout:k`` setting present (k = N: no camera at all)."""
     by = {r["name"]: r for r in results["settings"]}
     ks, ious, mious = [0], [by["full"]["iou"]], [by["full"]["miou"]]
-    for k in range(1, 6):
+    for k in range(1, 17):
         if f"dropout:{k}" in by:
             ks.append(k)
             ious.append(by[f"dropout:{k}"]["iou"])
@@ -195,7 +199,7 @@ def plot_missing(path: Path, all_results: list[dict]) -> None:
         axes[0].plot(ks, ious, marker="o", label=res["variant"])
         axes[1].plot(ks, mious, marker="o", label=res["variant"])
     for ax, name in zip(axes, ("IoU", "mIoU"), strict=True):
-        ax.set_xlabel("number of missing views k")
+        ax.set_xlabel("number of missing views k (the last point: no camera at all, the prior alone)")
         ax.set_ylabel(f"{name} (%)")
         ax.grid(alpha=0.3)
         ax.legend()

@@ -124,8 +124,20 @@ class DeformableCameraAttention(nn.Module):
         return out
 
 
+def group_norm(channels: int, max_groups: int = 16) -> nn.GroupNorm:
+    """SurroundOcc's GN(16), with fewer groups where ``channels`` is not a multiple of 16 (small configs)."""
+    groups = max(g for g in range(1, max_groups + 1) if channels % g == 0)
+    return nn.GroupNorm(groups, channels)
+
+
+def conv_block(cin: int, cout: int) -> nn.Sequential:
+    """3x3x3 conv (no bias) -> GroupNorm -> ReLU, SurroundOcc's 3D conv block."""
+    return nn.Sequential(nn.Conv3d(cin, cout, 3, padding=1, bias=False), group_norm(cout), nn.ReLU(True))
+
+
 class EncoderLayer(nn.Module):
-    """Spatial cross-attention -> norm -> FFN -> norm -> 3D conv (SurroundOcc replaces self-attention by conv)."""
+    """Spatial cross-attention -> norm -> FFN -> norm -> 2 x 3D conv block, residual (SurroundOcc's OccLayer,
+    which replaces BEVFormer's temporal self-attention by 3D convolutions)."""
 
     def __init__(self, dim: int, value_dim: int, heads: int, points: int, size: tuple[int, int, int]) -> None:
         super().__init__()
@@ -134,7 +146,7 @@ class EncoderLayer(nn.Module):
         self.norm1 = nn.LayerNorm(dim)
         self.ffn = nn.Sequential(nn.Linear(dim, 2 * dim), nn.ReLU(inplace=True), nn.Linear(2 * dim, dim))
         self.norm2 = nn.LayerNorm(dim)
-        self.conv = nn.Sequential(nn.Conv3d(dim, dim, 3, padding=1, bias=False), nn.BatchNorm3d(dim), nn.ReLU(True))
+        self.conv = nn.Sequential(conv_block(dim, dim), conv_block(dim, dim))
 
     def forward(self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor) -> torch.Tensor:
         """query [B, Q, D] -> [B, Q, D]."""

@@ -2,8 +2,9 @@
 
 Output weights follow SurroundOcc: 0.125 / 0.25 / 0.5 / 1.0 from coarse to fine (generally
 0.5^(n-1-i)); each output is supervised by the ground truth downsampled to its scale
-(``model.voxels.downsample_labels``). Optional class weights (e.g. SurroundOcc's 1/log(freq)) apply
-to the CE term.
+(``model.voxels.downsample_labels``). The CE is unweighted, as in SurroundOcc's official head
+(``nn.CrossEntropyLoss(ignore_index=255)``); optional 1/log(frequency) class weights exist for
+experiments (``m2occ train --class-weights``).
 """
 
 from __future__ import annotations

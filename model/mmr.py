@@ -153,15 +153,23 @@ class MaskedReconstruction(nn.Module):
 
 
 def mmr_loss(recons: list[torch.Tensor], true_feats: list[torch.Tensor], flat: torch.Tensor) -> torch.Tensor:
-    """MSE between reconstructions [M, C, h, w] and the true (detached) features of the same views, mean over levels.
+    """Normalised MSE between reconstructions [M, C, h, w] and the true (detached) features, mean over levels.
 
+    Per level: mean squared error over the reconstructed views' elements divided by the variance of
+    their true features, i.e. the fraction of the target's variance the reconstruction misses (1.0 =
+    no better than predicting the mean feature, 0 = exact). Why not the paper's Eq. 5 as written (the
+    squared error summed per view): its scale grows with C*h*w and with the feature magnitude, which
+    drifts while the backbone trains from scratch, so no fixed weight balances it against the
+    occupancy loss; the normalised form has a fixed scale (about 1 at the start), so one weight
+    (``MMRConfig.loss_weight``) holds for every config and every stage of training.
     Only reconstructed (masked) views enter; with none the loss is 0.
     """
     if flat.numel() == 0:
         return true_feats[0].new_zeros(())
-    losses = [
-        F.mse_loss(r, t.flatten(0, 1).index_select(0, flat).detach()) for r, t in zip(recons, true_feats, strict=True)
-    ]
+    losses = []
+    for r, t in zip(recons, true_feats, strict=True):
+        target = t.flatten(0, 1).index_select(0, flat).detach()
+        losses.append(F.mse_loss(r, target) / target.var().clamp(min=1e-6))
     return torch.stack(losses).mean()
 
 

@@ -63,7 +63,7 @@ class M2Occ(nn.Module):
         self.mmr = MaskedReconstruction(cfg) if cfg.use_mmr else None
         self.fmm = (
             FeatureMemory(
-                cfg.volume_dims[0], NUM_CLASSES, cfg.fmm_mode, cfg.fmm.num_prototypes, cfg.fmm.ema_lambda,
+                self.head.fmm_dim, NUM_CLASSES, cfg.fmm_mode, cfg.fmm.num_prototypes, cfg.fmm.ema_lambda,
                 cfg.fmm.temperature,
             )
             if cfg.use_fmm
@@ -73,27 +73,35 @@ class M2Occ(nn.Module):
     def _features(
         self, images: torch.Tensor, view_mask: torch.Tensor, with_targets: bool
     ) -> tuple[list[torch.Tensor], list[torch.Tensor] | None]:
-        """Per level [B, N, C, h, w], zeros for missing views; plus all views' features when ``with_targets``."""
+        """Per level [B, N, C, h, w], zeros for missing views; plus MMR targets when ``with_targets``.
+
+        The backbone runs on the present views only, in training as in inference, so a masked view's
+        pixels cannot reach any present view's features (nor, the norms being per image, any statistic).
+        With ``with_targets`` (training with MMR) the masked views' true features, the reconstruction
+        targets, come from a second, gradient-free pass over the masked views alone; they enter the MMR
+        loss and nothing else. Targets are per level [B, N, C, h, w] (zeros at present views).
+        """
         b, n = view_mask.shape
         flat_imgs = images.flatten(0, 1)
-        if with_targets:
-            # Training with MMR: the masked views' true features are the reconstruction targets.
-            all_feats = self.backbone(flat_imgs)
-            keep = view_mask.reshape(b * n, 1, 1, 1)
-            feats = [torch.where(keep, f, torch.zeros_like(f)).view(b, n, *f.shape[1:]) for f in all_feats]
-            return feats, [f.view(b, n, *f.shape[1:]) for f in all_feats]
-        idx = view_mask.reshape(-1).nonzero().squeeze(1)
+        feats = self._scatter(flat_imgs, view_mask.reshape(-1), b, n)
+        targets = None
+        if with_targets and not bool(view_mask.all()):
+            with torch.no_grad():
+                targets = self._scatter(flat_imgs, ~view_mask.reshape(-1), b, n)
+        return feats, targets
+
+    def _scatter(self, flat_imgs: torch.Tensor, which: torch.Tensor, b: int, n: int) -> list[torch.Tensor]:
+        """Backbone on the views ``which`` [B*N] bool of images [B*N, 3, H, W]; per level [B, N, C, h, w], 0 elsewhere."""
+        idx = which.nonzero().squeeze(1)
         h, w = self.cfg.image_size
         c = self.cfg.fpn_channels
         if idx.numel() == 0:
-            feats = [images.new_zeros(b, n, c, h // s, w // s) for s in self.cfg.fpn_strides]
-            return feats, None
-        present = self.backbone(flat_imgs.index_select(0, idx))
-        feats = []
-        for f in present:
+            return [flat_imgs.new_zeros(b, n, c, h // s, w // s) for s in self.cfg.fpn_strides]
+        out = []
+        for f in self.backbone(flat_imgs.index_select(0, idx)):
             full = f.new_zeros(b * n, *f.shape[1:]).index_copy(0, idx, f)
-            feats.append(full.view(b, n, *f.shape[1:]))
-        return feats, None
+            out.append(full.view(b, n, *f.shape[1:]))
+        return out
 
     def forward(
         self,

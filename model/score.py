@@ -40,6 +40,7 @@ from m2occ.codec import decode, encode
 from tqdm import tqdm
 
 from model import checkpoint
+from model.atomic import atomic_write_json
 from model.config import ModelConfig
 from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
 from model.errors import ConfigError, DataError, M2OccError
@@ -106,16 +107,6 @@ def mask_for(setting: Setting, cameras: list[str], index: int, seed: int) -> tor
 
 def _safe(name: str) -> str:
     return name.replace(":", "_").replace("+", "-")
-
-
-def atomic_write_json(path: Path, obj: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "w") as f:
-        json.dump(obj, f, separators=(",", ":"))
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 def read_verified(path: Path, sha: str, setting: str) -> dict | None:

@@ -18,7 +18,6 @@ from __future__ import annotations
 import csv
 import json
 import math
-import os
 import platform
 import time
 from dataclasses import dataclass
@@ -30,6 +29,7 @@ from safetensors.torch import load_file, save_file
 from tqdm import tqdm
 
 from model import checkpoint
+from model.atomic import atomic_write, atomic_write_json
 from model.config import NUM_CLASSES, ModelConfig, get_config, variant_config
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
@@ -55,7 +55,7 @@ class TrainOptions:
     seed: int = 0
     save_every: int = 100
     threads: int = 0
-    class_weights: bool = True
+    class_weights: bool = False  # SurroundOcc's official CE is unweighted
     max_minutes: float = 0.0
     progress: bool = True
 
@@ -122,12 +122,8 @@ def _save_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer, step: int, 
         for k, v in st.items():
             if torch.is_tensor(v):
                 tensors[f"opt.{pid}.{k}"] = v.detach().contiguous() if v.dim() else v.reshape(1)
-    tmp = out / "state.safetensors.tmp"
-    save_file(tensors, str(tmp))
-    os.replace(tmp, out / "state.safetensors")
-    tmpj = out / "state.json.tmp"
-    tmpj.write_text(json.dumps({"step": step, "elapsed_s": elapsed}))
-    os.replace(tmpj, out / "state.json")
+    atomic_write(out / "state.safetensors", lambda tmp: save_file(tensors, str(tmp)))
+    atomic_write_json(out / "state.json", {"step": step, "elapsed_s": elapsed})
 
 
 def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer) -> tuple[int, float]:

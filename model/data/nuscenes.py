@@ -33,6 +33,7 @@ import torch
 from PIL import Image
 
 from model.config import IGNORE_LABEL, ModelConfig
+from model.data.synth import check_version as check_synth_version
 from model.errors import DataError
 from model.rig import Rig
 from model.voxels import downsample_labels
@@ -102,6 +103,8 @@ def load_infos(info_path: str | Path, root: str | Path | None = None) -> list[Sa
     except (OSError, pickle.UnpicklingError, EOFError) as exc:
         raise DataError(str(info_path), f"cannot read info file ({exc})") from exc
     out: list[SampleInfo] = []
+    if isinstance(data, dict) and isinstance(data.get("metadata"), dict):
+        check_synth_version(data["metadata"], str(info_path))
     if isinstance(data, dict) and "infos" in data:
         for i, e in enumerate(data["infos"]):
             names, ks, ts, sizes, paths = [], [], [], [], {}
@@ -147,11 +150,26 @@ def resolve_occ(root: Path, raw: str) -> Path:
 
 
 def load_surroundocc_labels(path: str | Path, grid: tuple[int, int, int] = SURROUNDOCC_GRID) -> np.ndarray:
-    """Dense uint8 [X, Y, Z] from a SurroundOcc (N, 4) label file: 0 empty, 255 noise/ignored."""
+    """Dense uint8 [X, Y, Z] from a SurroundOcc label file: 0 empty, 255 noise/ignored/not observed.
+
+    ``.npy``: SurroundOcc's (N, 4) points (unlisted voxels are empty). ``.npz`` (the synthetic
+    benchmark v2): the same points under ``occ`` plus ``mask_camera``, the packed bits of the observed
+    voxels (C order); voxels outside the mask become 255, as Occ3D's camera mask does.
+    """
     path = Path(path)
+    mask = None
     try:
-        pts = np.load(path, allow_pickle=False)
-    except (OSError, ValueError) as exc:
+        if path.suffix == ".npz":
+            with np.load(path, allow_pickle=False) as z:
+                pts = z["occ"]
+                packed = z["mask_camera"]
+            n = grid[0] * grid[1] * grid[2]
+            if packed.dtype != np.uint8 or packed.size != (n + 7) // 8:
+                raise DataError(str(path), f"mask_camera must be {(n + 7) // 8} packed bytes for the {grid} grid")
+            mask = np.unpackbits(packed)[:n].reshape(grid).astype(bool)
+        else:
+            pts = np.load(path, allow_pickle=False)
+    except (OSError, ValueError, KeyError) as exc:
         raise DataError(str(path), f"cannot read label file ({exc})") from exc
     if pts.ndim != 2 or pts.shape[1] != 4:
         raise DataError(str(path), f"label file must be (N, 4) x,y,z,label, got {pts.shape}")
@@ -164,6 +182,8 @@ def load_surroundocc_labels(path: str | Path, grid: tuple[int, int, int] = SURRO
     if ((lab < 0) | (lab > 16)).any():
         raise DataError(str(path), "labels must be 0..16")
     dense = np.zeros(grid, dtype=np.uint8)
+    if mask is not None:
+        dense[~mask] = IGNORE_LABEL
     dense[idx[:, 0], idx[:, 1], idx[:, 2]] = np.where(lab == 0, IGNORE_LABEL, lab).astype(np.uint8)
     return dense
 

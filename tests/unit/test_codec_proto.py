@@ -10,6 +10,7 @@ from hypothesis.extra.numpy import arrays
 from m2occ.codec import ENCODINGS, CodecError, decode, encode
 
 from model.data import synth
+from model.rig import Rig
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -26,9 +27,17 @@ def test_random_grids_round_trip_bit_exactly(encoding, grid):
     assert out.dtype == np.uint8 and np.array_equal(out, grid)
 
 
+@pytest.fixture(scope="module")
+def scene_grid() -> np.ndarray:
+    """A synthetic scene's label grid as a prediction would look (no 255)."""
+    scene = synth.make_scene(3)
+    _, labels, _ = synth.scene_labels(scene, synth.scene_rig(scene, Rig.nuscenes()), 160, 90)
+    return np.where(labels == 255, 0, labels).astype(np.uint8)
+
+
 @pytest.mark.parametrize("encoding", ENCODINGS)
-def test_real_grid_round_trips_and_zstd_is_small(encoding):
-    grid = synth.voxelize(synth.make_scene(3))
+def test_real_grid_round_trips_and_zstd_is_small(encoding, scene_grid):
+    grid = scene_grid
     data = encode(grid, encoding)
     assert np.array_equal(decode(data, grid.shape, encoding), grid)
     if encoding == "zstd":

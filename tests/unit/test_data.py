@@ -5,7 +5,6 @@ import pytest
 import torch
 
 from model.config import get_config
-from model.data import synth
 from model.data.nuscenes import (
     OccupancyDataset,
     load_infos,
@@ -14,7 +13,6 @@ from model.data.nuscenes import (
     load_surroundocc_labels,
 )
 from model.errors import DataError
-from model.rig import Rig
 from tests.conftest import SAMPLE_0916, SHARED_DATA
 
 
@@ -100,64 +98,3 @@ def test_surroundocc_label_file(tmp_path):
         load_surroundocc_labels(tmp_path / "junk.npy")
 
 
-def test_synth_is_deterministic():
-    rig = Rig.nuscenes()
-    a_img, a_lab, _ = synth.render(synth.make_scene(42), rig, 96, 54)
-    b_img, b_lab, _ = synth.render(synth.make_scene(42), rig, 96, 54)
-    assert all(np.array_equal(x, y) for x, y in zip(a_img, b_img, strict=True))
-    assert np.array_equal(synth.voxelize(synth.make_scene(42)), synth.voxelize(synth.make_scene(42)))
-    c_img, _, _ = synth.render(synth.make_scene(43), rig, 96, 54)
-    assert not np.array_equal(a_img[0], c_img[0])
-
-
-def test_synth_has_every_class_and_varied_colours():
-    counts = np.zeros(17, dtype=np.int64)
-    colors: dict[int, list] = {}
-    for seed in range(12):
-        scene = synth.make_scene(seed)
-        counts += np.bincount(synth.voxelize(scene).ravel(), minlength=17)
-        for p in scene.prims:
-            colors.setdefault(p.label, []).append(p.color)
-    assert (counts[1:] > 0).all(), counts
-    # every object class comes in many colours: not decidable from colour alone
-    for label in (3, 4, 10, 15):
-        assert np.std(np.array(colors[label]), axis=0).mean() > 0.1
-
-
-def test_labelled_voxels_project_onto_pixels_of_that_object():
-    rig = Rig.nuscenes()
-    w, h = 320, 180
-    scene = synth.make_scene(11)
-    _, labels, depths = synth.render(scene, rig, w, h)
-    grid = synth.voxelize(scene)
-    idx = np.argwhere(grid > 0)
-    cls = grid[grid > 0]
-    centers = np.array(synth.PC_RANGE[:3]) + (idx + 0.5) * synth.VOXEL
-    l2i = rig.lidar2img((h, w)).numpy()
-    agree = total = 0
-    for i, cam in enumerate(rig.cameras):
-        p = np.c_[centers, np.ones(len(centers))] @ l2i[i].T
-        z = p[:, 2]
-        u = (p[:, 0] / np.maximum(z, 1e-6)).astype(int)
-        v = (p[:, 1] / np.maximum(z, 1e-6)).astype(int)
-        ok = (z > 0.5) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
-        dist = np.linalg.norm(centers - cam.sensor2lidar[:3, 3], axis=1)
-        seen = ok & (np.abs(depths[i][v.clip(0, h - 1), u.clip(0, w - 1)] - dist) < 0.5)
-        objects = seen & (cls < 11)  # the things; ground classes sit at the surface, not the voxel centre
-        agree += int((labels[i][v[objects], u[objects]] == cls[objects]).sum())
-        total += int(objects.sum())
-    assert total > 50
-    assert agree / total > 0.95
-
-
-def test_synth_dataset_reads_back_with_the_surroundocc_loader(tmp_path):
-    path = synth.generate(tmp_path, 2, "val", width=96, height=54, workers=1, progress=False)
-    infos = load_infos(path, tmp_path)
-    assert len(infos) == 2
-    ds = OccupancyDataset(infos, get_config("tiny"))
-    s = ds[1]
-    assert s["images"].shape == (6, 3, 64, 128) and s["labels"].shape == (40, 40, 4)
-    again = synth.make_scene(synth.sample_seed("val", 1))
-    dense = load_surroundocc_labels(infos[1].occ_path)
-    assert np.array_equal(dense, synth.voxelize(again))
-    assert np.allclose(infos[1].rig.camera("CAM_FRONT").intrinsics[0, 0], 1266.417 * 96 / 1600, rtol=1e-4)

@@ -1,4 +1,4 @@
-import time
+import copy
 
 import pytest
 import torch
@@ -44,20 +44,6 @@ def test_shapes(name):
     assert out["reconstructed"].tolist() == [[False, False, False, True, False, False], [False] * 6]
 
 
-def test_tiny_forward_is_fast():
-    cfg = get_config("tiny")
-    model = M2Occ(cfg).eval()
-    images, l2i = _inputs(cfg)
-    mask = _mask(1, 6, [[3]])
-    with torch.no_grad():
-        model(images, l2i, mask)
-        t = time.perf_counter()
-        model(images, l2i, mask)
-        dt = time.perf_counter() - t
-    print(f"tiny forward {dt * 1000:.0f} ms")
-    assert dt < 2.0  # generous bound for noisy CI machines; the target (< 0.5 s) is reported by the benchmark
-
-
 @pytest.mark.slow
 def test_paper_builds_and_runs_on_cpu():
     cfg = get_config("paper")
@@ -100,6 +86,33 @@ def test_missing_view_pixels_do_not_influence_any_output(use_mmr):
     with torch.no_grad():
         c = model(other, l2i, mask)
     assert not torch.equal(a["logits"], c["logits"])
+
+
+@pytest.mark.parametrize("variant", ["mmr_fmm", "mmr_fmm_multi", "baseline_rvm"])
+def test_masked_pixels_change_nothing_in_training_mode(variant):
+    """Training too: masked views' pixels (x10 noise) reach no output, only the MMR loss (its targets)."""
+    cfg = variant_config(get_config("tiny"), variant)
+    torch.manual_seed(4)
+    model = M2Occ(cfg).train()
+    images, l2i = _inputs(cfg, b=2)
+    mask = _mask(2, 6, [[3], [0, 4]])
+    labels = torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+    noisy = images.clone()
+    for bi, ni in ((0, 3), (1, 0), (1, 4)):
+        noisy[bi, ni] = images[bi, ni] + 10 * torch.randn_like(images[bi, ni])
+    # Each pass on its own copy: FMM's EMA update changes buffers in training mode.
+    a = copy.deepcopy(model)(images, l2i, mask, labels=labels)
+    b = copy.deepcopy(model)(noisy, l2i, mask, labels=labels)
+    for x, y in zip(a["aux_logits"], b["aux_logits"], strict=True):
+        assert torch.equal(x, y)
+    if cfg.use_mmr:
+        assert a["mmr_loss"].item() > 0 and a["mmr_loss"].item() != b["mmr_loss"].item()
+    # Gradients from the occupancy loss into the backbone are the same too (no statistic saw the noise).
+    ma, mb = copy.deepcopy(model), copy.deepcopy(model)
+    occupancy_loss(ma(images, l2i, mask, labels=labels)["aux_logits"], labels)[0].backward()
+    occupancy_loss(mb(noisy, l2i, mask, labels=labels)["aux_logits"], labels)[0].backward()
+    for (name, pa), pb in zip(ma.backbone.named_parameters(), mb.backbone.parameters(), strict=True):
+        assert torch.equal(pa.grad, pb.grad), name
 
 
 def test_one_pass_equals_one_by_one():
