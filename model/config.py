@@ -20,59 +20,16 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
+from m2occ.vocab import CLASS_COLORS, CLASS_NAMES, NUSCENES_CAMERAS
+
 from model.errors import ConfigError
 
-NUSCENES_CAMERAS: tuple[str, ...] = (
-    "CAM_FRONT",
-    "CAM_FRONT_RIGHT",
-    "CAM_FRONT_LEFT",
-    "CAM_BACK",
-    "CAM_BACK_LEFT",
-    "CAM_BACK_RIGHT",
-)
+__all__ = ["CLASS_COLORS", "CLASS_NAMES", "CONFIGS", "IGNORE_LABEL", "NUM_CLASSES", "NUSCENES_CAMERAS", "PROTOCOLS",
+           "VARIANTS",
+           "FMMConfig", "MMRConfig", "ModelConfig", "get_config", "variant_config"]
 
-CLASS_NAMES: tuple[str, ...] = (
-    "empty",
-    "barrier",
-    "bicycle",
-    "bus",
-    "car",
-    "construction_vehicle",
-    "motorcycle",
-    "pedestrian",
-    "traffic_cone",
-    "trailer",
-    "truck",
-    "driveable_surface",
-    "other_flat",
-    "sidewalk",
-    "terrain",
-    "manmade",
-    "vegetation",
-)
 NUM_CLASSES = len(CLASS_NAMES)
 IGNORE_LABEL = 255
-
-# Class colours of the paper's figures (DESIGN §12); index = label, "empty" is never drawn.
-CLASS_COLORS: tuple[tuple[int, int, int], ...] = (
-    (0, 0, 0),
-    (255, 120, 50),
-    (255, 192, 203),
-    (255, 255, 0),
-    (0, 150, 245),
-    (0, 255, 255),
-    (200, 180, 0),
-    (255, 0, 0),
-    (255, 240, 150),
-    (135, 60, 0),
-    (160, 32, 240),
-    (255, 0, 255),
-    (139, 137, 137),
-    (75, 0, 75),
-    (150, 240, 80),
-    (230, 230, 250),
-    (0, 175, 0),
-)
 
 
 @dataclass(frozen=True)
@@ -259,3 +216,5 @@ def variant_config(cfg: ModelConfig, variant: str) -> ModelConfig:
 
 
 VARIANTS = ("baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi")
+# Evaluation protocols of model.evaluate (here, with the other names the command line offers as choices).
+PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")

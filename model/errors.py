@@ -6,14 +6,14 @@ parsing messages.
 
 from __future__ import annotations
 
+from m2occ.errors import UsageError
 
-class M2OccError(Exception):
-    """Base class: ``field`` names the offending input (a dotted path such as ``cameras[2].intrinsics``)."""
 
-    def __init__(self, field: str, message: str) -> None:
-        super().__init__(f"{field}: {message}")
-        self.field = field
-        self.message = message
+class M2OccError(UsageError):
+    """Base class: ``field`` names the offending input (a dotted path such as ``cameras[2].intrinsics``).
+
+    A ``UsageError``: the ``m2occ`` command prints it as one line and exits 2.
+    """
 
 
 class ConfigError(M2OccError):

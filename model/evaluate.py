@@ -31,13 +31,12 @@ import torch
 from tqdm import tqdm
 
 from model import checkpoint
-from model.config import CLASS_NAMES, ModelConfig
+from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.metrics import OccupancyMetrics
 from model.network import M2Occ
 
-PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")
 PAPER_ORDER = ("full", "missing", "dropout")
 
 
@@ -81,20 +80,27 @@ def missing_names(mask: torch.Tensor, cameras: list[str]) -> list[str]:
 
 
 @torch.inference_mode()
-def predict_settings(
+def predict_settings_full(
     model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
-) -> list[torch.Tensor]:
-    """Labels [X, Y, Z] uint8 for one sample under each view mask [N].
+) -> list[tuple[torch.Tensor, torch.Tensor]]:
+    """(labels [X, Y, Z] uint8, reconstructed [N] bool) for one sample under each view mask [N].
 
     images [N, 3, H, W] normalised; lidar2img [N, 4, 4]. Runs the backbone once on all views and
-    reuses its output (a view's features do not depend on the other views in eval mode).
+    reuses its output (a view's features depend on that view's pixels alone).
     """
     feats_all = [f.unsqueeze(0) for f in model.backbone(images)]  # per level [1, N, C, h, w]
     outs = []
     for m in masks:
         out = model(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), features=feats_all)
-        outs.append(out["logits"][0].argmax(0).to(torch.uint8))
+        outs.append((out["logits"][0].argmax(0).to(torch.uint8), out["reconstructed"][0]))
     return outs
+
+
+def predict_settings(
+    model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
+) -> list[torch.Tensor]:
+    """Labels [X, Y, Z] uint8 for one sample under each view mask [N] (``predict_settings_full`` without views)."""
+    return [labels for labels, _ in predict_settings_full(model, images, lidar2img, masks)]
 
 
 def evaluate(

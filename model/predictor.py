@@ -1,6 +1,8 @@
 """Inference on one frame: a ``CameraSet`` (any subset of the rig, with calibration) -> a ``Prediction``.
 
-This is the only part of ``model`` the service uses. Decisions a caller should know:
+This is the only part of ``model`` the service uses (besides ``model.config`` and ``model.errors``):
+it re-exports what a server needs, loading (``Predictor.load``), the start-up check of a checkpoint
+(``verify_checkpoint``, ``default_checkpoint``) and the errors. Decisions a caller should know:
 
 * Cameras are matched to the model's rig by name; an unknown or duplicated name is an error.
 * Calibration per camera: intrinsics + sensor2lidar, or lidar2img, for the image size given by
@@ -24,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from m2occ.vocab import MISSING, PRESENT, RECONSTRUCTED
 from PIL import Image
 
 from model import checkpoint
@@ -33,6 +36,9 @@ from model.errors import CheckpointError, InputError
 from model.mmr import evidence
 from model.network import neighbour_table
 from model.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img
+
+__all__ = ["RIG_PROFILES", "CameraInput", "CameraSet", "CheckpointError", "InputError", "Prediction", "Predictor",
+           "ViewResult", "default_checkpoint", "verify_checkpoint", "view_results"]
 
 RIG_PROFILES = ("nuscenes",)
 
@@ -59,9 +65,37 @@ class CameraSet:
 @dataclass
 class ViewResult:
     name: str
-    status: str  # "present" | "missing" | "reconstructed"
+    status: str  # m2occ.vocab.VIEW_STATUSES: "present" | "missing" | "reconstructed"
     left_evidence: bool = False
     right_evidence: bool = False
+
+
+def view_results(cfg: ModelConfig, present: list[bool], reconstructed: list[bool], lidar2img: torch.Tensor) -> list[ViewResult]:
+    """The status of every rig camera of one frame (the one place it is derived; scoring uses it too).
+
+    present / reconstructed: per camera in rig order; lidar2img [N, 4, 4] (for the MMR evidence flags).
+    """
+    table = neighbour_table(lidar2img, cfg.image_size, cfg.fpn_strides[-1]) if not all(present) else None
+    out = []
+    for i, name in enumerate(cfg.camera_names):
+        if present[i]:
+            out.append(ViewResult(name, PRESENT))
+        elif reconstructed[i]:
+            left, right = evidence(present, table, i)
+            out.append(ViewResult(name, RECONSTRUCTED, left, right))
+        else:
+            out.append(ViewResult(name, MISSING))
+    return out
+
+
+def verify_checkpoint(path: str | Path | None = None) -> Path:
+    """The checkpoint path (None = the shipped default), checked against its sha256 without loading it.
+
+    A server calls this before opening any port, so a missing or corrupted model refuses to start.
+    """
+    path = Path(path) if path is not None else default_checkpoint()
+    checkpoint.verify(path)
+    return path
 
 
 @dataclass
@@ -199,22 +233,7 @@ class Predictor:
             labels = logits.argmax(0)
             confidence = None
         labels = labels.to(torch.uint8).cpu().numpy()
-        views = self._views(mask[0], out["reconstructed"][0].cpu(), l2i[0])
+        views = view_results(self.cfg, mask[0].tolist(), out["reconstructed"][0].cpu().tolist(), l2i[0])
         t3 = time.perf_counter()
         timings = {"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "postprocess": (t3 - t2) * 1e3}
         return Prediction(labels, views, timings, confidence)
-
-    def _views(self, mask: torch.Tensor, recon: torch.Tensor, l2i: torch.Tensor) -> list[ViewResult]:
-        cfg = self.cfg
-        present = mask.tolist()
-        table = neighbour_table(l2i, cfg.image_size, cfg.fpn_strides[-1]) if not all(present) else None
-        out = []
-        for i, name in enumerate(cfg.camera_names):
-            if present[i]:
-                out.append(ViewResult(name, "present"))
-            elif bool(recon[i]):
-                left, right = evidence(present, table, i)
-                out.append(ViewResult(name, "reconstructed", left, right))
-            else:
-                out.append(ViewResult(name, "missing"))
-        return out

@@ -18,8 +18,11 @@ Resuming: a (sample, setting) whose output exists and verifies (JSON parses, gri
 same checkpoint and setting) is not scored again; its counts are read back. A bad sample (unreadable
 image, corrupt label file, missing path) is recorded as an error in the index and the run goes on.
 
-``--server URL`` (REST) or ``--grpc HOST:PORT`` sends the same images and calibration to a running
-service through the SDK instead of running the model in-process; the grids are the same.
+``score(opts, remote=...)`` sends the same images and calibration to a running service instead of
+running the model in-process; the grids are the same. The remote backend is an argument (any object
+with the ``RemoteBackend`` protocol); ``m2occ score --server URL | --grpc HOST:PORT`` takes the SDK's
+(found through the ``m2occ.remote`` entry point, so this package never imports the SDK). It retries
+overload with backoff; a sample is recorded as failed only once its retries are spent.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 import torch
@@ -46,24 +50,7 @@ from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normal
 from model.errors import ConfigError, DataError, M2OccError
 from model.evaluate import Setting, results_dict, setting_mask, settings_for, write_reports
 from model.metrics import OccupancyMetrics
-
-
-@dataclass
-class ScoreOptions:
-    data: str
-    out: str
-    checkpoint: str | None = None  # None = the shipped default
-    split: str = "val"
-    drop: str = ""
-    protocol: str = ""
-    shard: str = ""  # "i/n"; "" = from the environment (JOB_COMPLETION_INDEX, M2OCC_SHARDS), else 0/1
-    server: str | None = None
-    grpc: str | None = None
-    token: str | None = None
-    batch_size: int = 4  # in-flight requests in --server mode
-    workers: int = 2  # sample-loading threads
-    seed: int = 0
-    progress: bool = True
+from model.options import ScoreOptions
 
 
 def parse_shard(spec: str) -> tuple[int, int]:
@@ -130,30 +117,73 @@ class _InProcess:
         self.cfg = ckpt.config
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
-        from model.evaluate import predict_settings
+        from model.evaluate import predict_settings_full
+        from model.predictor import view_results
 
-        preds = predict_settings(self.model, normalize_images(sample["images"]), sample["lidar2img"], masks)
+        preds = predict_settings_full(self.model, normalize_images(sample["images"]), sample["lidar2img"], masks)
         out = []
-        for m, p in zip(masks, preds, strict=True):
-            status = ["present" if x else ("reconstructed" if self.cfg.use_mmr else "missing") for x in m.tolist()]
-            out.append((p.numpy(), [{"name": n, "status": s} for n, s in zip(self.cfg.camera_names, status, strict=True)]))
+        for m, (labels, recon) in zip(masks, preds, strict=True):
+            views = view_results(self.cfg, m.tolist(), recon.tolist(), sample["lidar2img"])
+            out.append((labels.numpy(), [{"name": v.name, "status": v.status} for v in views]))
         return out
+
+    def close(self) -> None:
+        pass
+
+
+@dataclass
+class FrameCamera:
+    """One camera of a frame sent to a remote service: the file's bytes (None = missing) and its calibration."""
+
+    name: str
+    image: bytes | None
+    intrinsics: np.ndarray  # [3, 3]
+    sensor2lidar: np.ndarray  # [4, 4]
+    width: int
+    height: int
+
+
+@dataclass
+class Frame:
+    frame_id: str
+    vehicle_id: str
+    cameras: list[FrameCamera]
+
+
+class RemoteBackend(Protocol):
+    """What scoring through a running service needs; the SDK's ``m2occ_client.scoring.RemoteScorer`` is one.
+
+    ``predict(frame)`` returns the labels uint8 [X, Y, Z] and the views as ``[{"name", "status"}]``; it
+    retries overload itself and raises only once its retries are spent (the sample is then an error).
+    """
+
+    def predict(self, frame: Frame) -> tuple[np.ndarray, list[dict[str, str]]]: ...
+
+    def close(self) -> None: ...
+
+
+REMOTE_GROUP = "m2occ.remote"
+
+
+def remote_backend(server: str | None = None, grpc: str | None = None, token: str | None = None) -> RemoteBackend:
+    """The installed remote backend (entry point ``m2occ.remote`` / ``sdk``), talking REST or gRPC."""
+    from importlib.metadata import entry_points
+
+    eps = {ep.name: ep for ep in entry_points(group=REMOTE_GROUP)}
+    if "sdk" not in eps:
+        raise ConfigError("server", "scoring through a service needs the SDK: pip install m2occ-client")
+    return eps["sdk"].load()(server=server, grpc=grpc, token=token)
 
 
 class _Remote:
-    """The same frames through a running service (SDK), REST or gRPC."""
+    """The same frames through a running service, ``batch_size`` requests in flight."""
 
-    def __init__(self, opts: ScoreOptions, cfg: ModelConfig) -> None:
-        from m2occ_client import Client
-
-        kw = {"grpc": opts.grpc} if opts.grpc else {"url": opts.server}
-        self.client = Client(**kw, token=opts.token, timeout=120)
+    def __init__(self, backend: RemoteBackend, cfg: ModelConfig, batch_size: int) -> None:
+        self.backend = backend
         self.cfg = cfg
-        self.pool = ThreadPoolExecutor(max(1, opts.batch_size))
+        self.pool = ThreadPoolExecutor(max(1, batch_size))
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
-        from m2occ_client.request import camera, make_request
-
         data = {}
         for name in self.cfg.camera_names:
             try:
@@ -165,16 +195,15 @@ class _Remote:
             cams = []
             for name, present in zip(self.cfg.camera_names, mask.tolist(), strict=True):
                 c = info.rig.camera(name)
-                cams.append(camera(name, data[name] if present else None, c.intrinsics, c.sensor2lidar,
-                                   width=c.width, height=c.height))
-            res = self.client.predict(make_request(cams, vehicle_id="score", frame_id=info.token))
-            return res.labels, [{"name": n, "status": s} for n, s in res.views.items()]
+                cams.append(FrameCamera(name, data[name] if present else None, c.intrinsics, c.sensor2lidar,
+                                        c.width, c.height))
+            return self.backend.predict(Frame(info.token, "score", cams))
 
         return list(self.pool.map(one, masks))
 
     def close(self) -> None:
-        self.client.close()
         self.pool.shutdown()
+        self.backend.close()
 
 
 def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator[tuple[int, dict | Exception]]:
@@ -199,8 +228,8 @@ def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator
             k += 1
 
 
-def score(opts: ScoreOptions) -> Path:
-    """Score one shard; returns the index path."""
+def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
+    """Score one shard; returns the index path. With ``remote`` the frames go through a running service."""
     from model.predictor import default_checkpoint
 
     shard, n_shards = parse_shard(opts.shard)
@@ -217,7 +246,7 @@ def score(opts: ScoreOptions) -> Path:
     ds = OccupancyDataset(infos, cfg)
     out = Path(opts.out)
     mine = [i for i in range(len(infos)) if i % n_shards == shard]
-    backend = _Remote(opts, cfg) if (opts.server or opts.grpc) else _InProcess(ck)
+    backend = _Remote(remote, cfg, opts.batch_size) if remote is not None else _InProcess(ck)
     records: dict[str, dict] = {}
     counts = {s.name: OccupancyMetrics() for s in settings}
     todo: list[int] = []
@@ -276,8 +305,7 @@ def score(opts: ScoreOptions) -> Path:
             bar.set_postfix(rate=f"{(len(records)) / max(elapsed, 1e-9):.2f}/s")
     finally:
         bar.close()
-        if isinstance(backend, _Remote):
-            backend.close()
+        backend.close()
         atomic_write_json(index_path, {
             "shard": shard, "shards": n_shards, "checkpoint": str(ck_path), "checkpoint_sha256": ck.sha256,
             "variant": ck.variant, "config": cfg.name, "data": str(data), "split": opts.split,

@@ -20,7 +20,6 @@ import json
 import math
 import platform
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -35,29 +34,7 @@ from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.losses import class_weights_from_counts, occupancy_loss
 from model.network import M2Occ
-
-
-@dataclass
-class TrainOptions:
-    config: str = "small"
-    variant: str = "mmr_fmm"
-    data: str = ""
-    split: str = "train"
-    out: str = "runs/train"
-    steps: int = 1000
-    batch_size: int = 2
-    lr: float = 2e-4
-    backbone_lr_mult: float = 0.1
-    weight_decay: float = 0.01
-    warmup: int = 50
-    clip: float = 35.0
-    rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
-    seed: int = 0
-    save_every: int = 100
-    threads: int = 0
-    class_weights: bool = False  # SurroundOcc's official CE is unweighted
-    max_minutes: float = 0.0
-    progress: bool = True
+from model.options import TrainOptions
 
 
 def parse_rvm(spec: str, n_cams: int) -> np.ndarray:

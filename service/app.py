@@ -1,297 +1,143 @@
-"""REST front end (FastAPI): the same engine and error mapping as gRPC.
+"""The REST front end (FastAPI): routers per area on one engine; cross-cutting concerns written once.
 
-Routes: ``POST /v1/occupancy`` (JSON, multipart/form-data, or application/x-protobuf; reply JSON or
-protobuf by ``Accept``), ``GET /v1/model``, ``GET /healthz`` (liveness), ``GET /readyz`` (model
-loaded and warmed up), ``GET /metrics`` (Prometheus), OpenAPI at ``/docs``, and the Open Inference
-Protocol probes ``/v2/health/live``, ``/v2/health/ready``, ``/v2``, ``/v2/models/m2occ``.
-
-Headers: ``Authorization: Bearer <token>`` when the server has a token (probes, health and metrics
-stay open, so orchestrators need no secret); ``X-Request-Id`` (echoed; generated when absent);
-``X-Deadline-Ms`` (a per-request deadline, 504 when passed). Errors are JSON
-``{"error": {"code", "field", "message"}, "request_id"}`` with 4xx codes for bad input.
+Routers (``service.routers``): ``occupancy`` (``POST /v1/occupancy``, ``GET /v1/model``), ``probes``
+(``/healthz``, ``/readyz``, ``/metrics``), ``oip`` (the Open Inference Protocol v2 under ``/v2``).
+Once for every route:
+* ``ObserveMiddleware`` — request id (``X-Request-Id``, echoed or generated), metrics
+  (``Metrics.observe``) and, for inference routes, the engine's health counters;
+* ``AdmissionMiddleware`` (``service.admission``) — 413 / 429 / 503 on the headers, before any body;
+* the token (``service.auth.require_token``) as a router dependency;
+* error mapping: the exception handlers below turn every error into the body its area specifies
+  (``service.errors.rest_error_response``): ours under /v1 and the probes, OIP's ``{"error"}`` under
+  /v2; 405s carry ``Allow``; an unexpected error is a logged 500 with a JSON body, never a bare page.
+The OpenAPI document (``/openapi.json``, ``/docs``) is completed with the schemas the hand-written
+request bodies refer to, so every ``$ref`` resolves.
 """
 
 from __future__ import annotations
 
-import hmac
-import json
 import logging
 import time
-from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse, PlainTextResponse, Response
-from m2occ.codec import ENCODINGS
-from starlette.datastructures import UploadFile
+from fastapi.openapi.utils import get_openapi
+from fastapi.responses import JSONResponse, Response
+from m2occ.codec import CodecError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from model.errors import InputError
-from service.errors import BadRequest, PayloadTooLarge, Unauthorized, UnsupportedMediaType, classify, error_body
-from service.inference import Engine
-from service.schemas import (
-    FRAME_NOTE,
-    PredictRequestJSON,
-    PredictResponseJSON,
-    new_request_id,
-    parse_json,
-    parse_proto,
-    parse_proto_bytes,
-    reply_to_json,
-    reply_to_proto,
-)
+from model.errors import InputError, M2OccError
+from service.admission import ADMITTED_PATHS, AdmissionMiddleware
+from service.engine import Engine
+from service.errors import ServiceError, classify, rest_error_response
+from service.routers import occupancy, oip, probes
+from service.schemas import FRAME_NOTE
+from service.wire import new_request_id
 
 log = logging.getLogger("m2occ.service")
-PROTOBUF = "application/x-protobuf"
-MODEL_NAME = "m2occ"
-
-_REQUEST_BODY = {
-    "required": True,
-    "content": {
-        "application/json": {"schema": PredictRequestJSON.model_json_schema(ref_template="#/components/schemas/{model}")},
-        "multipart/form-data": {
-            "schema": {
-                "type": "object",
-                "required": ["request"],
-                "properties": {
-                    "request": {"type": "string", "description": "the JSON request, images omitted"},
-                },
-                "additionalProperties": {"type": "string", "format": "binary",
-                                         "description": "one JPEG/PNG part per camera, named by the camera"},
-            }
-        },
-        PROTOBUF: {"schema": {"type": "string", "format": "binary", "description": "m2occ.v1.PredictRequest"}},
-    },
-}
+SERVER_NAME = "m2occ-serve"
+SERVER_VERSION = "0.1.0"
 
 
-def check_token(expected: str | None, authorization: str | None) -> None:
-    """Constant-time bearer check; no token configured = open."""
-    if not expected:
-        return
-    given = ""
-    if authorization and authorization.lower().startswith("bearer "):
-        given = authorization[7:].strip()
-    if not hmac.compare_digest(given.encode(), expected.encode()):
-        raise Unauthorized("missing or wrong bearer token", "authorization")
+class ObserveMiddleware:
+    """Request id, metrics and health counters for every HTTP request (refusals included)."""
 
+    def __init__(self, app: ASGIApp, engine: Engine) -> None:
+        self.app = app
+        self.engine = engine
 
-async def read_body(request: Request, limit: int) -> bytes:
-    length = request.headers.get("content-length")
-    if length is not None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        given = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")[:128]
+        rid = new_request_id(given)
+        scope.setdefault("state", {})["request_id"] = rid
+        t = time.perf_counter()
+        status = {"code": 500}
+
+        async def send_wrapper(message: Message) -> None:
+            if message["type"] == "http.response.start":
+                status["code"] = message["status"]
+                headers = list(message.get("headers", []))
+                if not any(k.lower() == b"x-request-id" for k, _ in headers):
+                    headers.append((b"x-request-id", rid.encode("latin-1")))
+                message = {**message, "headers": headers}
+            await send(message)
+
         try:
-            if int(length) > limit:
-                raise PayloadTooLarge(f"body of {length} bytes is over the limit of {limit}", "body")
-        except ValueError:
-            raise BadRequest("content-length is not a number", "content-length") from None
-    chunks, size = [], 0
-    async for chunk in request.stream():
-        size += len(chunk)
-        if size > limit:
-            raise PayloadTooLarge(f"body is over the limit of {limit} bytes", "body")
-        chunks.append(chunk)
-    return b"".join(chunks)
+            await self.app(scope, receive, send_wrapper)
+        finally:
+            dt = time.perf_counter() - t
+            route = scope.get("route")
+            path = getattr(route, "path", None) or ("admission" if ADMITTED_PATHS.match(scope["path"]) else "unmatched")
+            self.engine.metrics.observe(path, str(status["code"]), dt)
+            if scope["method"] == "POST" and ADMITTED_PATHS.match(scope["path"]):
+                self.engine.record(status["code"] < 400, dt)
 
 
-async def _multipart(request: Request, body: bytes, max_pixels: int):
-    # Re-wrap the already size-checked body so Starlette's parser reads it from memory.
-    async def receive() -> dict:
-        return {"type": "http.request", "body": body, "more_body": False}
-
-    sub = Request(request.scope, receive)
-    try:
-        form = await sub.form(max_files=64, max_fields=64, max_part_size=len(body) + 1)
-    except Exception as exc:  # starlette raises its own MultiPartException / ValueError
-        raise BadRequest(f"malformed multipart body ({exc})", "body") from exc
-    images: dict[str, bytes] = {}
-    meta: Any = None
-    for key, value in form.multi_items():
-        if key == "request":
-            text = await value.read() if isinstance(value, UploadFile) else value
-            try:
-                meta = json.loads(text)
-            except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-                raise BadRequest(f"part 'request' is not valid JSON ({exc})", "request") from exc
-        elif isinstance(value, UploadFile):
-            if key in images:
-                raise BadRequest(f"image part {key!r} given twice", f"files.{key}")
-            images[key] = await value.read()
-        else:
-            raise BadRequest(f"form field {key!r} is not a file part", f"files.{key}")
-    if meta is None:
-        raise BadRequest("multipart body needs a JSON part named 'request'", "request")
-    return lambda: parse_json(meta, max_pixels, images)
+def _openapi(app: FastAPI) -> dict:
+    if app.openapi_schema:
+        return app.openapi_schema
+    doc = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
+    schemas = doc.setdefault("components", {}).setdefault("schemas", {})
+    for model in (*occupancy.EXTRA_SCHEMAS, *oip.EXTRA_SCHEMAS):
+        js = model.model_json_schema(ref_template="#/components/schemas/{model}")
+        for name, sub in js.pop("$defs", {}).items():
+            schemas.setdefault(name, sub)
+        schemas.setdefault(model.__name__, js)
+    app.openapi_schema = doc
+    return doc
 
 
 def create_app(engine: Engine) -> FastAPI:
-    settings = engine.settings
     app = FastAPI(
         title="M²-Occ Serve",
-        version="0.1.0",
+        version=SERVER_VERSION,
         description="3D semantic occupancy from surround-view cameras that keeps working when cameras fail. "
         + FRAME_NOTE,
     )
-    metrics = engine.metrics
+    app.state.engine = engine
+    app.include_router(occupancy.router)
+    app.include_router(probes.router)
+    app.include_router(oip.router)
+    app.add_middleware(AdmissionMiddleware, engine=engine)
+    app.add_middleware(ObserveMiddleware, engine=engine)  # added last = outermost
+    app.openapi = lambda: _openapi(app)
 
-    def rid_of(request: Request) -> str:
-        return getattr(request.state, "request_id", "") or new_request_id(request.headers.get("x-request-id", ""))
-
-    def error_response(exc: BaseException, request: Request) -> Response:
+    def respond(request: Request, exc: BaseException) -> Response:
+        rid = getattr(request.state, "request_id", "")
         c = classify(exc)
-        rid = rid_of(request)
-        if c.http >= 500:
-            log.exception("request failed", extra={"request_id": rid}, exc_info=exc)
+        if c.http >= 500 and c.http not in (503, 504):
+            log.error("request failed", extra={"request_id": rid}, exc_info=exc)
         else:
             log.info("request refused", extra={"request_id": rid, "status": c.http, "field": c.field,
                                                 "reason": c.message})
-        headers = {"x-request-id": rid}
-        if c.http == 429:
-            headers["retry-after"] = str(getattr(exc, "retry_after_s", 1))
-        if c.http == 401:
-            headers["www-authenticate"] = "Bearer"
-        return JSONResponse(error_body(c, rid), status_code=c.http, headers=headers)
-
-    @app.middleware("http")
-    async def observe(request: Request, call_next):
-        request.state.request_id = new_request_id(request.headers.get("x-request-id", "")[:128])
-        t = time.perf_counter()
-        try:
-            response = await call_next(request)
-        except Exception as exc:  # anything unexpected still gets a JSON error, never a bare 500 page
-            response = error_response(exc, request)
-        dt = time.perf_counter() - t
-        route = request.scope.get("route")
-        path = getattr(route, "path", "unmatched")
-        metrics.requests.labels(path, str(response.status_code)).inc()
-        metrics.latency.labels(path).observe(dt)
-        response.headers.setdefault("x-request-id", request.state.request_id)
-        return response
+        return rest_error_response(exc, request.url.path, rid)
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError) -> Response:
         err = exc.errors()[0] if exc.errors() else {"loc": ("body",), "msg": "invalid"}
         field = ".".join(str(x) for x in err.get("loc", ()) if x != "body") or "body"
-        return error_response(InputError(field, err.get("msg", "invalid")), request)
+        return respond(request, InputError(field, err.get("msg", "invalid")))
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> Response:
-        rid = rid_of(request)
-        body = {"error": {"code": "http_" + str(exc.status_code), "field": "", "message": str(exc.detail)},
-                "request_id": rid}
-        return JSONResponse(body, status_code=exc.status_code, headers={"x-request-id": rid})
+        rid = getattr(request.state, "request_id", "")
+        headers = dict(exc.headers or {})  # 405's Allow among them
+        if request.url.path.startswith("/v2"):
+            body = {"error": str(exc.detail)}
+        else:
+            body = {"error": {"code": f"http_{exc.status_code}", "field": "", "message": str(exc.detail)},
+                    "request_id": rid}
+        return JSONResponse(body, status_code=exc.status_code, headers=headers)
 
-    @app.post(
-        "/v1/occupancy",
-        summary="Predict the occupancy grid of one frame from the cameras it has",
-        description="Send any subset of the rig's cameras (JSON with base64 images, multipart/form-data, or the "
-        "m2occ.v1.PredictRequest protobuf). A camera without image, or not listed, is missing and is reconstructed "
-        "by MMR. Reply: JSON (or protobuf with Accept: application/x-protobuf) with the encoded grid and per-view "
-        f"status. {FRAME_NOTE} Encodings: {list(ENCODINGS)}.",
-        openapi_extra={"requestBody": _REQUEST_BODY},
-        response_model=PredictResponseJSON,
-        responses={400: {}, 401: {}, 413: {}, 415: {}, 422: {}, 429: {}, 503: {}, 504: {}},
-    )
-    async def predict(request: Request) -> Response:
-        t = time.perf_counter()
-        rid = rid_of(request)
-        ok = False
-        try:
-            check_token(settings.auth_token, request.headers.get("authorization"))
-            ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
-            if ctype not in ("application/json", "multipart/form-data", PROTOBUF):
-                raise UnsupportedMediaType(
-                    f"content-type {ctype or '(none)'} is not application/json, multipart/form-data or {PROTOBUF}"
-                )
-            deadline = _deadline(request.headers.get("x-deadline-ms"))
-            body = await read_body(request, settings.max_body_bytes)
-            mp = settings.max_image_pixels
-            if ctype == "application/json":
-                try:
-                    data = json.loads(body)
-                except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-                    raise BadRequest(f"body is not valid JSON ({exc})", "body") from exc
+    async def _typed(request: Request, exc: Exception) -> Response:
+        return respond(request, exc)
 
-                def parse():
-                    return parse_json(data, mp)
-            elif ctype == PROTOBUF:
-                msg = parse_proto_bytes(body)
-
-                def parse():
-                    return parse_proto(msg, mp)
-            else:
-                parse = await _multipart(request, body, mp)
-            reply = await engine.run(parse, rid, deadline)
-            ok = True
-            headers = {"x-request-id": reply.request_id}
-            log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
-                                          "missing": reply.prediction.missing,
-                                          "ms": round((time.perf_counter() - t) * 1e3, 1)})
-            if PROTOBUF in request.headers.get("accept", ""):
-                return Response(reply_to_proto(reply).SerializeToString(), media_type=PROTOBUF, headers=headers)
-            return JSONResponse(reply_to_json(reply), headers=headers)
-        except Exception as exc:
-            return error_response(exc, request)
-        finally:
-            engine.record(ok, time.perf_counter() - t)
-
-    @app.get("/v1/model", summary="The served model: name, sha256, classes, rig, grid")
-    async def model_info(request: Request) -> Response:
-        try:
-            check_token(settings.auth_token, request.headers.get("authorization"))
-        except Unauthorized as exc:
-            return error_response(exc, request)
-        if not engine.ready:
-            return JSONResponse({"ready": False, "error": engine.load_error}, status_code=503)
-        return JSONResponse(engine.model_info)
-
-    @app.get("/healthz", summary="Liveness: the process answers (also while an inference runs)")
-    async def healthz() -> Response:
-        return JSONResponse({"status": "ok", **engine.health()})
-
-    @app.get("/readyz", summary="Readiness: the model is loaded and warmed up")
-    async def readyz() -> Response:
-        h = engine.health()
-        return JSONResponse({"ready": engine.ready, **h}, status_code=200 if engine.ready else 503)
-
-    @app.get("/metrics", summary="Prometheus metrics")
-    async def metrics_route() -> Response:
-        return PlainTextResponse(metrics.render(), media_type="text/plain; version=0.0.4")
-
-    @app.get("/v2/health/live", summary="Open Inference Protocol: liveness")
-    async def v2_live() -> Response:
-        return JSONResponse({"live": True})
-
-    @app.get("/v2/health/ready", summary="Open Inference Protocol: readiness")
-    async def v2_ready() -> Response:
-        return JSONResponse({"ready": engine.ready}, status_code=200 if engine.ready else 503)
-
-    @app.get("/v2", summary="Open Inference Protocol: server metadata")
-    async def v2_meta() -> Response:
-        return JSONResponse({"name": "m2occ-serve", "version": "0.1.0", "extensions": []})
-
-    @app.get("/v2/models/" + MODEL_NAME, summary="Open Inference Protocol: model metadata")
-    async def v2_model() -> Response:
-        m = engine.model_info
-        n = len(m.get("camera_names", [])) or 6
-        h, w = (m.get("image_size") or [0, 0])
-        return JSONResponse({
-            "name": MODEL_NAME, "versions": [m.get("sha256", "")[:12]], "platform": "pytorch",
-            "inputs": [{"name": "images", "datatype": "UINT8", "shape": [n, 3, h, w]},
-                       {"name": "lidar2img", "datatype": "FP32", "shape": [n, 4, 4]},
-                       {"name": "view_mask", "datatype": "BOOL", "shape": [n]}],
-            "outputs": [{"name": "labels", "datatype": "UINT8", "shape": m.get("grid_shape", [])}],
-        }, status_code=200 if engine.ready else 503)
+    for cls in (ServiceError, M2OccError, CodecError):  # answered inside the middleware stack (metrics see them)
+        app.add_exception_handler(cls, _typed)
+    app.add_exception_handler(Exception, _typed)  # anything else: a logged 500 with a JSON body
 
     return app
-
-
-def _deadline(value: str | None) -> float | None:
-    if value is None or value == "":
-        return None
-    try:
-        ms = float(value)
-    except ValueError:
-        raise BadRequest("x-deadline-ms must be a number of milliseconds", "x-deadline-ms") from None
-    if not ms > 0 or ms != ms:
-        raise BadRequest("x-deadline-ms must be > 0", "x-deadline-ms")
-    return ms / 1e3

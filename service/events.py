@@ -32,8 +32,8 @@ from dataclasses import dataclass, field
 
 from m2occ.keys import alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
 
+from service.engine import Reply
 from service.metrics import Metrics
-from service.schemas import Reply
 
 log = logging.getLogger("m2occ.events")
 

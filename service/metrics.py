@@ -1,4 +1,9 @@
-"""Prometheus metrics of one service instance (its own registry, so several servers can share a process)."""
+"""Prometheus metrics of one service instance (its own registry, so several servers can share a process).
+
+``observe`` is the one place a finished request is counted, for REST (``service.app``'s middleware)
+and gRPC (``service.grpc_server``'s interceptor) alike: route (``/v1/occupancy``, ``grpc:Predict``),
+status (HTTP code or gRPC status name) and latency.
+"""
 
 from __future__ import annotations
 
@@ -22,9 +27,15 @@ class Metrics:
         self.reconstructed = Counter("m2occ_reconstructed_views_total", "Views reconstructed by MMR", ["camera"],
                                      registry=r)
         self.rejected = Counter("m2occ_rejected_total", "Requests refused before inference", ["reason"], registry=r)
+        self.body_bytes = Counter("m2occ_request_body_bytes_total", "Request body bytes the server read", ["route"],
+                                  registry=r)
         self.events_published = Counter("m2occ_events_published_total", "Zenoh events published", registry=r)
         self.events_dropped = Counter("m2occ_events_dropped_total", "Zenoh events dropped (queue full or no session)",
                                       registry=r)
+
+    def observe(self, route: str, status: str, seconds: float) -> None:
+        self.requests.labels(route, status).inc()
+        self.latency.labels(route).observe(seconds)
 
     def render(self) -> bytes:
         return generate_latest(self.registry)

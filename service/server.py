@@ -20,14 +20,12 @@ import sys
 
 import uvicorn
 
-from model import checkpoint
-from model.errors import CheckpointError
-from model.predictor import default_checkpoint
+from model.predictor import CheckpointError, verify_checkpoint
 from service import logs
 from service.app import create_app
+from service.engine import Engine
 from service.events import EventConfig, EventPublisher
 from service.grpc_server import create_grpc_server, set_serving
-from service.inference import Engine
 from service.settings import Settings
 
 log = logging.getLogger("m2occ.service")
@@ -41,15 +39,8 @@ class _Uvicorn(uvicorn.Server):
         yield
 
 
-def verify_checkpoint(settings: Settings) -> str:
-    """The checkpoint path, checked against its sha256 (raises ``CheckpointError``)."""
-    path = settings.checkpoint or str(default_checkpoint())
-    checkpoint.verify(path)
-    return path
-
-
 async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
-    settings.checkpoint = verify_checkpoint(settings)
+    settings = settings.model_copy(update={"checkpoint": str(verify_checkpoint(settings.checkpoint))})
     engine = Engine(settings)
     events = EventPublisher(
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,

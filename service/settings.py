@@ -1,96 +1,119 @@
-"""Service settings: one dataclass, filled from ``m2occ serve`` flags, each defaulting to an ``M2OCC_*`` variable.
+"""Service settings: one pydantic-settings class, read from ``M2OCC_*`` variables, overridden by ``m2occ serve`` flags.
 
-The variable of a flag is its name upper-cased with dashes as underscores: ``--http-port`` ->
-``M2OCC_HTTP_PORT``, ``--zenoh-connect`` -> ``M2OCC_ZENOH_CONNECT`` (comma separated for lists),
-``--no-zenoh`` -> ``M2OCC_NO_ZENOH=1``. Flags win over variables.
+The variable of a setting is its name upper-cased with the prefix: ``http_port`` -> ``M2OCC_HTTP_PORT``;
+lists are JSON or comma separated (``M2OCC_ZENOH_CONNECT=tcp/10.0.0.1:7447,tcp/10.0.0.2:7447``);
+booleans accept 1/0, true/false, yes/no, on/off. A flag given on the command line wins over its
+variable. Every value is validated (types, ranges, choices); a bad one is reported by ``m2occ`` as one
+line naming the variable or the flag (exit 2), and by the same check before any other m2occ command.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
-from dataclasses import dataclass, field
+from typing import Annotated, Literal
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+Port = Annotated[int, Field(ge=0, le=65535)]
+Endpoints = Annotated[list[str], NoDecode]
 
 
-@dataclass
-class Settings:
-    host: str = "127.0.0.1"
-    http_port: int = 8080
-    grpc_port: int = 50051
-    checkpoint: str | None = None  # None = the shipped default model
-    device: str = "cpu"
-    threads: int = 0  # torch intra-op threads (0 = torch's default)
-    queue_size: int = 4  # requests admitted at once (running + waiting); more get 429 / RESOURCE_EXHAUSTED
-    max_body_bytes: int = 8 * 1024 * 1024  # six 1600x900 JPEGs base64-encoded, with room to spare
-    max_image_pixels: int = 40_000_000  # refuse decompression bombs
-    auth_token: str | None = None
-    tls_cert: str | None = None
-    tls_key: str | None = None
-    drain_seconds: float = 30.0
-    zenoh: bool = True
-    zenoh_mode: str = "peer"
-    zenoh_connect: list[str] = field(default_factory=list)
-    zenoh_listen: list[str] = field(default_factory=list)
-    zenoh_prefix: str = "m2occ"
-    instance: str = ""
-    log_level: str = "info"
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="M2OCC_", extra="ignore", validate_default=True)
+
+    host: str = Field("127.0.0.1", description="bind address")
+    http_port: Port = Field(8080, description="REST port (0 = any free port)")
+    grpc_port: Port = Field(50051, description="gRPC port (0 = any free port)")
+    checkpoint: str | None = Field(None, description="model .safetensors with its .json sidecar (default: the shipped model)")
+    device: str = Field("cpu", description="torch device")
+    threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
+    decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
+    queue_size: int = Field(4, ge=1, le=4096,
+                            description="requests admitted at once (running + waiting); more get 429 / RESOURCE_EXHAUSTED")
+    max_body_bytes: int = Field(8 * 1024 * 1024, ge=1024, description="largest request body, else 413")
+    max_image_pixels: int = Field(40_000_000, ge=1, description="largest decoded image (decompression-bomb guard)")
+    auth_token: str | None = Field(None, description="require 'Authorization: Bearer TOKEN' (REST; gRPC: authorization "
+                                                     "metadata)")
+    tls_cert: str | None = Field(None, description="PEM certificate: serve HTTPS and TLS gRPC")
+    tls_key: str | None = Field(None, description="PEM private key for tls_cert")
+    drain_seconds: float = Field(30.0, ge=0, description="on SIGTERM, how long in-flight requests may take to finish")
+    zenoh: bool = Field(True, description="publish events over Zenoh")
+    zenoh_mode: Literal["peer", "client"] = Field("peer", description="Zenoh session mode")
+    zenoh_connect: Endpoints = Field(default_factory=list, description="Zenoh endpoints to connect to")
+    zenoh_listen: Endpoints = Field(default_factory=list, description="Zenoh endpoints to listen on")
+    zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
+    instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
+    log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
+
+    @field_validator("zenoh_connect", "zenoh_listen", mode="before")
+    @classmethod
+    def _split(cls, v: object) -> object:
+        if isinstance(v, str):
+            v = v.strip()
+            if v.startswith("["):
+                import json
+
+                return json.loads(v)
+            return [x.strip() for x in v.split(",") if x.strip()]
+        return v
+
+    @field_validator("tls_key")
+    @classmethod
+    def _tls_pair(cls, v: str | None, info) -> str | None:
+        if (v is None) != (info.data.get("tls_cert") is None):
+            raise ValueError("tls_cert and tls_key go together")
+        return v
+
+    @field_validator("log_level", mode="before")
+    @classmethod
+    def _lower(cls, v: object) -> object:
+        return v.lower() if isinstance(v, str) else v
 
 
-def _env(name: str, default: str | None = None) -> str | None:
-    return os.environ.get("M2OCC_" + name.upper().replace("-", "_"), default)
-
-
-def _env_bool(name: str) -> bool:
-    return (_env(name, "") or "").lower() in ("1", "true", "yes", "on")
-
-
-def _env_list(name: str) -> list[str]:
-    v = _env(name, "") or ""
-    return [x for x in (s.strip() for s in v.split(",")) if x]
+# Flags of `m2occ serve`: (flag, setting, argparse kwargs). Defaults are None = "not given", so the
+# variable (or the setting's default) applies; the help text comes from the setting's description.
+_FLAGS: list[tuple[str, str, dict]] = [
+    ("--host", "host", {}),
+    ("--http-port", "http_port", {"type": int}),
+    ("--grpc-port", "grpc_port", {"type": int}),
+    ("--checkpoint", "checkpoint", {}),
+    ("--device", "device", {}),
+    ("--threads", "threads", {"type": int}),
+    ("--decode-threads", "decode_threads", {"type": int}),
+    ("--queue-size", "queue_size", {"type": int}),
+    ("--max-body-bytes", "max_body_bytes", {"type": int}),
+    ("--max-image-pixels", "max_image_pixels", {"type": int}),
+    ("--auth-token", "auth_token", {}),
+    ("--tls-cert", "tls_cert", {}),
+    ("--tls-key", "tls_key", {}),
+    ("--drain-seconds", "drain_seconds", {"type": float}),
+    ("--zenoh-mode", "zenoh_mode", {"choices": ["peer", "client"]}),
+    ("--zenoh-connect", "zenoh_connect", {"action": "append"}),
+    ("--zenoh-listen", "zenoh_listen", {"action": "append"}),
+    ("--zenoh-prefix", "zenoh_prefix", {}),
+    ("--instance", "instance", {}),
+    ("--log-level", "log_level", {"choices": ["debug", "info", "warning", "error"]}),
+]
 
 
 def add_serve_arguments(p: argparse.ArgumentParser) -> None:
-    d = Settings()
-    p.add_argument("--host", default=_env("host", d.host), help="bind address (M2OCC_HOST, default 127.0.0.1)")
-    p.add_argument("--http-port", type=int, default=int(_env("http-port", str(d.http_port))),
-                   help="REST port (M2OCC_HTTP_PORT, default 8080; 0 = any free port)")
-    p.add_argument("--grpc-port", type=int, default=int(_env("grpc-port", str(d.grpc_port))),
-                   help="gRPC port (M2OCC_GRPC_PORT, default 50051; 0 = any free port)")
-    p.add_argument("--checkpoint", default=_env("checkpoint"),
-                   help="model .safetensors with its .json sidecar (M2OCC_CHECKPOINT; default: the shipped model)")
-    p.add_argument("--device", default=_env("device", d.device), help="torch device (M2OCC_DEVICE, default cpu)")
-    p.add_argument("--threads", type=int, default=int(_env("threads", "0")), help="torch threads (M2OCC_THREADS)")
-    p.add_argument("--queue-size", type=int, default=int(_env("queue-size", str(d.queue_size))),
-                   help="requests admitted at once; more are refused with 429 (M2OCC_QUEUE_SIZE, default 4)")
-    p.add_argument("--max-body-bytes", type=int, default=int(_env("max-body-bytes", str(d.max_body_bytes))),
-                   help="largest request body, else 413 (M2OCC_MAX_BODY_BYTES, default 8 MiB)")
-    p.add_argument("--max-image-pixels", type=int, default=int(_env("max-image-pixels", str(d.max_image_pixels))),
-                   help="largest decoded image (M2OCC_MAX_IMAGE_PIXELS, default 40 Mpx)")
-    p.add_argument("--auth-token", default=_env("auth-token"),
-                   help="require 'Authorization: Bearer TOKEN' (REST) / authorization metadata (gRPC) (M2OCC_AUTH_TOKEN)")
-    p.add_argument("--tls-cert", default=_env("tls-cert"), help="PEM certificate: serve HTTPS and TLS gRPC")
-    p.add_argument("--tls-key", default=_env("tls-key"), help="PEM private key for --tls-cert")
-    p.add_argument("--drain-seconds", type=float, default=float(_env("drain-seconds", str(d.drain_seconds))),
-                   help="on SIGTERM, how long in-flight requests may take to finish (M2OCC_DRAIN_SECONDS)")
-    p.add_argument("--zenoh-mode", choices=["peer", "client"], default=_env("zenoh-mode", d.zenoh_mode),
-                   help="Zenoh session mode (M2OCC_ZENOH_MODE)")
-    p.add_argument("--zenoh-connect", action="append", default=_env_list("zenoh-connect"),
-                   help="Zenoh endpoint to connect to, e.g. tcp/127.0.0.1:7447 (repeatable; M2OCC_ZENOH_CONNECT)")
-    p.add_argument("--zenoh-listen", action="append", default=_env_list("zenoh-listen"),
-                   help="Zenoh endpoint to listen on (repeatable; M2OCC_ZENOH_LISTEN)")
-    p.add_argument("--zenoh-prefix", default=_env("zenoh-prefix", d.zenoh_prefix), help="key prefix (default m2occ)")
-    p.add_argument("--instance", default=_env("instance", ""), help="instance id in Zenoh keys (default host-pid)")
-    p.add_argument("--no-zenoh", action="store_true", default=_env_bool("no-zenoh"),
-                   help="do not publish events (M2OCC_NO_ZENOH=1)")
-    p.add_argument("--log-level", default=_env("log-level", d.log_level), help="debug, info, warning")
+    for flag, name, kw in _FLAGS:
+        field = Settings.model_fields[name]
+        default = field.default if field.default_factory is None else field.default_factory()
+        shown = "" if default in (None, "", []) else f"; default {default}"
+        p.add_argument(flag, dest=name, default=None, help=f"{field.description} (M2OCC_{name.upper()}{shown})", **kw)
+    p.add_argument("--no-zenoh", dest="zenoh", action="store_false", default=None,
+                   help="do not publish events (M2OCC_ZENOH=0)")
+
+
+def given_flags(args: argparse.Namespace) -> dict[str, str]:
+    """Settings named on the command line -> their flag (for error messages)."""
+    flags = {name: flag for flag, name, _ in _FLAGS} | {"zenoh": "--no-zenoh"}
+    return {name: flags[name] for name in flags if getattr(args, name, None) is not None}
 
 
 def settings_from_args(args: argparse.Namespace) -> Settings:
-    return Settings(
-        host=args.host, http_port=args.http_port, grpc_port=args.grpc_port, checkpoint=args.checkpoint,
-        device=args.device, threads=args.threads, queue_size=args.queue_size, max_body_bytes=args.max_body_bytes,
-        max_image_pixels=args.max_image_pixels, auth_token=args.auth_token, tls_cert=args.tls_cert,
-        tls_key=args.tls_key, drain_seconds=args.drain_seconds, zenoh=not args.no_zenoh, zenoh_mode=args.zenoh_mode,
-        zenoh_connect=list(args.zenoh_connect), zenoh_listen=list(args.zenoh_listen), zenoh_prefix=args.zenoh_prefix,
-        instance=args.instance, log_level=args.log_level,
-    )
+    """Variables, then the flags given on the command line on top (raises pydantic's ValidationError)."""
+    given = {name: getattr(args, name) for name in given_flags(args)}
+    return Settings(**given)

@@ -36,6 +36,9 @@ def frame_key(prefix: str, vehicle: str) -> str:
     return f"{prefix}/fleet/{vehicle}/frame"
 
 
+ANY = "*"  # one key chunk, any value: alive_key(prefix, ANY) is the pattern of every instance's token
+
+
 def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bool = False):
     import zenoh  # only the ends that talk Zenoh need it installed
 

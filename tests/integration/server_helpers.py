@@ -33,7 +33,7 @@ def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
 class Server:
     def __init__(self, ckpt: Path | None, *args: str, env: dict | None = None, wait_ready: bool = True,
                  zenoh: bool = False) -> None:
-        cmd = [sys.executable, "-m", "model.cli", "serve", "--host", "127.0.0.1", "--http-port", "0",
+        cmd = [sys.executable, "-m", "m2occ.cli", "serve", "--host", "127.0.0.1", "--http-port", "0",
                "--grpc-port", "0", "--threads", "1", *([] if zenoh else ["--no-zenoh"]), *args]
         if ckpt is not None:
             cmd += ["--checkpoint", str(ckpt)]

@@ -12,8 +12,8 @@ import time
 from pathlib import Path
 
 import pytest
+from m2occ.cli import main
 
-from model.cli import main
 from model.data import synth
 from model.evaluate import evaluate
 from tests.integration.server_helpers import Server, make_checkpoint
@@ -87,7 +87,7 @@ def test_shard_defaults_from_kubernetes_env(monkeypatch):
 
 def test_sigkill_mid_run_then_resume_scores_nothing_twice(data, ckpt, tmp_path):
     out = tmp_path / "killed"
-    cmd = [sys.executable, "-m", "model.cli", "score", "--data", str(data), "--checkpoint", str(ckpt), "--out",
+    cmd = [sys.executable, "-m", "m2occ.cli", "score", "--data", str(data), "--checkpoint", str(ckpt), "--out",
            str(out), "--protocol", "paper", "--no-progress", "--workers", "1"]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     end = time.time() + 120

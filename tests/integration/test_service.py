@@ -419,13 +419,13 @@ def test_not_ready_until_loaded_and_refuses_a_corrupt_checkpoint(ckpt_dir, tmp_p
     data[-3] ^= 0x55
     bad.write_bytes(bytes(data))
     sha = json.loads(bad.with_suffix(".json").read_text())["sha256"]
-    out = subprocess.run([sys.executable, "-m", "model.cli", "serve", "--checkpoint", str(bad), "--http-port", "0",
+    out = subprocess.run([sys.executable, "-m", "m2occ.cli", "serve", "--checkpoint", str(bad), "--http-port", "0",
                           "--grpc-port", "0", "--no-zenoh"], capture_output=True, text=True, timeout=60)
     assert out.returncode == 2
     assert str(bad) in out.stderr and sha in out.stderr
     missing = tmp_path / "gone.safetensors"
     shutil.copy(ck.with_suffix(".json"), missing.with_suffix(".json"))
-    out = subprocess.run([sys.executable, "-m", "model.cli", "serve", "--checkpoint", str(missing), "--http-port", "0",
+    out = subprocess.run([sys.executable, "-m", "m2occ.cli", "serve", "--checkpoint", str(missing), "--http-port", "0",
                           "--grpc-port", "0", "--no-zenoh"], capture_output=True, text=True, timeout=60)
     assert out.returncode == 2 and "gone.safetensors" in out.stderr and sha in out.stderr
 

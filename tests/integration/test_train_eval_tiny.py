@@ -4,9 +4,9 @@ import csv
 import json
 
 import pytest
+from m2occ.cli import main
 
 from model import checkpoint
-from model.cli import main
 from model.config import CLASS_NAMES
 
 CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]

@@ -2,8 +2,7 @@ import subprocess
 import sys
 
 import pytest
-
-from model.cli import build_parser
+from m2occ.cli import build_parser
 
 
 def _subcommands() -> list[str]:
@@ -13,14 +12,14 @@ def _subcommands() -> list[str]:
 
 
 def test_top_level_help_lists_subcommands():
-    out = subprocess.run([sys.executable, "-m", "model.cli", "--help"], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-m", "m2occ.cli", "--help"], capture_output=True, text=True, check=True)
     for name in _subcommands():
         assert name in out.stdout
 
 
 @pytest.mark.parametrize("name", _subcommands())
 def test_every_subcommand_has_help(name):
-    out = subprocess.run([sys.executable, "-m", "model.cli", name, "--help"], capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-m", "m2occ.cli", name, "--help"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert "usage: m2occ " + name in out.stdout
     assert len(out.stdout.splitlines()) > 3

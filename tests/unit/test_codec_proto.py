@@ -64,12 +64,14 @@ def test_unknown_encoding_and_bad_shapes():
         decode(b"", (0, 1, 1), "raw")
 
 
-def test_generated_proto_code_is_fresh(tmp_path):
-    """The committed occupancy_pb2*.py equal what proto/generate.sh makes from occupancy.proto."""
+@pytest.mark.parametrize("proto", ["m2occ/v1/occupancy.proto", "m2occ/oip/grpc_predict_v2.proto"])
+def test_generated_proto_code_is_fresh(tmp_path, proto):
+    """The committed *_pb2*.py equal what proto/generate.sh makes from the .proto files."""
     src = REPO / "proto"
     subprocess.run([sys.executable, "-m", "grpc_tools.protoc", "-I", str(src), f"--python_out={tmp_path}",
-                    f"--pyi_out={tmp_path}", f"--grpc_python_out={tmp_path}", "m2occ/v1/occupancy.proto"], check=True)
-    for name in ("occupancy_pb2.py", "occupancy_pb2.pyi", "occupancy_pb2_grpc.py"):
-        fresh = (tmp_path / "m2occ" / "v1" / name).read_text()
-        committed = (src / "m2occ" / "v1" / name).read_text()
+                    f"--pyi_out={tmp_path}", f"--grpc_python_out={tmp_path}", proto], check=True)
+    folder, stem = Path(proto).parent, Path(proto).stem
+    for name in (f"{stem}_pb2.py", f"{stem}_pb2.pyi", f"{stem}_pb2_grpc.py"):
+        fresh = (tmp_path / folder / name).read_text()
+        committed = (src / folder / name).read_text()
         assert fresh == committed, f"{name} is stale: run proto/generate.sh"

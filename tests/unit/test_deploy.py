@@ -9,8 +9,7 @@ from pathlib import Path
 import kubernetes_validate
 import pytest
 import yaml
-
-from model.cli import build_parser
+from m2occ.cli import build_parser
 
 REPO = Path(__file__).resolve().parents[2]
 K8S = REPO / "deploy" / "k8s"
@@ -56,7 +55,7 @@ def test_score_job_matches_m2occ_score():
 
 def test_deployment_probes_ports_and_drain():
     from service.app import create_app
-    from service.inference import Engine
+    from service.engine import Engine
     from service.settings import Settings
 
     dep = _all()["Deployment/m2occ"]

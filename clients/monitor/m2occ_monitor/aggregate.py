@@ -22,8 +22,9 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 
-LEVELS = ("OK", "WARN", "ERROR", "STALE")
-NUSCENES_CAMERAS = ("CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT")
+from m2occ.vocab import LEVELS, NUSCENES_CAMERAS
+
+__all__ = ["LEVELS", "NUSCENES_CAMERAS", "FleetState", "Thresholds"]
 
 
 @dataclass

@@ -21,8 +21,9 @@ import time
 from dataclasses import dataclass, field
 
 from m2occ.v1 import occupancy_pb2 as pb
+from m2occ.vocab import NUSCENES_CAMERAS
 from m2occ_client import Client, M2OccClientError
-from m2occ_client.request import NUSCENES_CAMERAS, camera, make_request, request_from_folder
+from m2occ_client.request import camera, make_request, request_from_folder
 
 DEFAULT_SCRIPT = [
     {"vehicle": "veh-1", "camera": "CAM_BACK", "mode": "dark", "start_s": 1.0, "end_s": 1e9},

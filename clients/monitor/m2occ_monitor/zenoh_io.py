@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import logging
 
-from m2occ.keys import zenoh_config
+from m2occ.keys import ANY, alive_key, frame_key, health_key, views_key, zenoh_config
 
 from m2occ_monitor.aggregate import FleetState
 
@@ -32,10 +32,10 @@ class ZenohFeed:
         self.session = zenoh.open(zenoh_config(mode, connect or [], listen or []))
         s = self.session
         self._subs = [
-            s.declare_subscriber(f"{prefix}/fleet/*/frame", self._on_frame),
-            s.declare_subscriber(f"{prefix}/fleet/*/views", self._on_views),
-            s.declare_subscriber(f"{prefix}/svc/*/health", self._on_health),
-            s.liveliness().declare_subscriber(f"{prefix}/svc/*/alive", self._on_alive, history=True),
+            s.declare_subscriber(frame_key(prefix, ANY), self._on_frame),
+            s.declare_subscriber(views_key(prefix, ANY), self._on_views),
+            s.declare_subscriber(health_key(prefix, ANY), self._on_health),
+            s.liveliness().declare_subscriber(alive_key(prefix, ANY), self._on_alive, history=True),
         ]
 
     def _instance_of(self, key: str) -> str:

@@ -18,8 +18,9 @@ from m2occ_client.errors import (
     Unavailable,
 )
 from m2occ_client.request import camera, request_from_folder
+from m2occ_client.retry import RetryPolicy
 
 __all__ = [
-    "AsyncClient", "Client", "Result", "DeadlineExceeded", "InvalidArgument", "M2OccClientError", "Overloaded",
+    "AsyncClient", "Client", "Result", "RetryPolicy", "DeadlineExceeded", "InvalidArgument", "M2OccClientError", "Overloaded",
     "Unauthenticated", "Unavailable", "camera", "request_from_folder",
 ]

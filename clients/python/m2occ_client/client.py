@@ -4,6 +4,14 @@
 ``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC. ``token`` adds the bearer token,
 ``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``timeout`` (seconds) is also sent as the
 request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
+
+Retries (``retry=RetryPolicy(...)``, on by default; ``retry=None`` turns them off): an overloaded or
+unavailable server (429 / 503 / connection refused; gRPC RESOURCE_EXHAUSTED / UNAVAILABLE) is asked
+again with capped exponential backoff and full jitter, never sooner than the server's Retry-After.
+REST retries run in the SDK (tenacity); gRPC retries run in grpc-core from the channel's service
+config (``retryPolicy``), which honours the server's ``grpc-retry-pushback-ms`` the same way. Other
+errors (bad input, auth, deadline) are raised at once. Once its attempts are spent a call raises the
+last error.
 """
 
 from __future__ import annotations
@@ -18,13 +26,12 @@ import numpy as np
 from m2occ.codec import decode
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
+from m2occ.vocab import ENCODING_FROM_PB, STATUS_FROM_PB
 
 from m2occ_client.errors import M2OccClientError, Unavailable, from_grpc, from_http
 from m2occ_client.request import to_json
+from m2occ_client.retry import DEFAULT_RETRY, RetryPolicy, async_retrying, grpc_channel_options, retrying
 
-_STATUS = {pb.PRESENT: "present", pb.MISSING: "missing", pb.RECONSTRUCTED: "reconstructed"}
-_ENC = {pb.ZSTD: "zstd", pb.LZ4: "lz4", pb.RLE: "rle", pb.SPARSE: "sparse", pb.RAW: "raw",
-        pb.ENCODING_UNSPECIFIED: "zstd"}
 PROTOBUF = "application/x-protobuf"
 
 
@@ -63,13 +70,13 @@ def result_from_json(d: dict) -> Result:
 
 def result_from_proto(r: pb.PredictResponse) -> Result:
     g = r.grid
-    labels = decode(g.data, list(g.shape), _ENC[g.encoding])
-    conf = decode(r.confidence.data, list(r.confidence.shape), _ENC[r.confidence.encoding]) if r.HasField(
+    labels = decode(g.data, list(g.shape), ENCODING_FROM_PB[g.encoding])
+    conf = decode(r.confidence.data, list(r.confidence.shape), ENCODING_FROM_PB[r.confidence.encoding]) if r.HasField(
         "confidence") else None
     model = {"name": r.model.name, "sha256": r.model.sha256, "variant": r.model.variant, "config": r.model.config}
-    return Result(labels, {v.name: _STATUS.get(v.status, "unknown") for v in r.views}, list(r.classes),
-                  list(g.pc_range), list(g.voxel_size), model, dict(r.timing_ms), r.request_id, _ENC[g.encoding],
-                  len(g.data), conf)
+    return Result(labels, {v.name: STATUS_FROM_PB.get(v.status, "unknown") for v in r.views}, list(r.classes),
+                  list(g.pc_range), list(g.voxel_size), model, dict(r.timing_ms), r.request_id,
+                  ENCODING_FROM_PB[g.encoding], len(g.data), conf)
 
 
 def _multipart(req: pb.PredictRequest) -> tuple[dict, list]:
@@ -93,7 +100,8 @@ def _http_error(resp: httpx.Response) -> M2OccClientError:
 
 class _Base:
     def __init__(self, url: str | None = None, grpc: str | None = None, token: str | None = None,
-                 timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json") -> None:
+                 timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json",
+                 retry: RetryPolicy | None = DEFAULT_RETRY) -> None:
         if (url is None) == (grpc is None):
             raise ValueError("give exactly one of url (REST) or grpc (host:port)")
         if rest_format not in ("json", "protobuf", "multipart"):
@@ -104,6 +112,7 @@ class _Base:
         self.timeout = timeout
         self.tls_ca = tls_ca
         self.rest_format = rest_format
+        self.retry = retry
 
     def _headers(self) -> dict:
         h = {"x-deadline-ms": str(int(self.timeout * 1000))}
@@ -141,7 +150,7 @@ class _Base:
         self._channel = None
         if not self.grpc_target:
             return
-        opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024)]
+        opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024), *grpc_channel_options(self.retry)]
         if self.tls_ca is not None:
             with open(self.tls_ca, "rb") as f:
                 creds = grpc.ssl_channel_credentials(root_certificates=f.read())
@@ -161,11 +170,14 @@ class Client(_Base):
 
     def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
-            try:
-                resp = self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
-            except httpx.TransportError as exc:
-                raise Unavailable(f"cannot reach {self.url}: {exc}") from None
-            return self._rest_result(resp)
+            kwargs = self._rest_kwargs(req)
+            for attempt in retrying(self.retry):
+                with attempt:
+                    try:
+                        resp = self._http.post(self.url + "/v1/occupancy", **kwargs)
+                    except httpx.TransportError as exc:
+                        raise Unavailable(f"cannot reach {self.url}: {exc}") from None
+                    return self._rest_result(resp)
         try:
             return result_from_proto(self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
         except grpc.RpcError as exc:
@@ -216,11 +228,14 @@ class AsyncClient(_Base):
 
     async def predict(self, req: pb.PredictRequest) -> Result:
         if self._http is not None:
-            try:
-                resp = await self._http.post(self.url + "/v1/occupancy", **self._rest_kwargs(req))
-            except httpx.TransportError as exc:
-                raise Unavailable(f"cannot reach {self.url}: {exc}") from None
-            return self._rest_result(resp)
+            kwargs = self._rest_kwargs(req)
+            async for attempt in async_retrying(self.retry):
+                with attempt:
+                    try:
+                        resp = await self._http.post(self.url + "/v1/occupancy", **kwargs)
+                    except httpx.TransportError as exc:
+                        raise Unavailable(f"cannot reach {self.url}: {exc}") from None
+                    return self._rest_result(resp)
         try:
             return result_from_proto(await self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
         except grpc.aio.AioRpcError as exc:

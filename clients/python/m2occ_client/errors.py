@@ -34,7 +34,21 @@ class DeadlineExceeded(M2OccClientError):
 
 
 class Unavailable(M2OccClientError):
-    """503 / UNAVAILABLE: not ready yet, or shutting down."""
+    """503 / UNAVAILABLE: not ready yet, shutting down, or not reachable."""
+
+    def __init__(self, message: str, status: int | str = 503, field: str = "", request_id: str = "",
+                 retry_after_s: float = 0.0) -> None:
+        super().__init__(message, status, field, request_id)
+        self.retry_after_s = retry_after_s
+
+
+def _seconds(value: str | None, default: float) -> float:
+    """A Retry-After / pushback value in seconds; ``default`` when absent or not a number."""
+    try:
+        v = float(value) if value is not None else default
+    except ValueError:
+        return default
+    return v if v >= 0 and v == v else default
 
 
 def from_http(status: int, body: dict | None, headers: dict) -> M2OccClientError:
@@ -43,13 +57,13 @@ def from_http(status: int, body: dict | None, headers: dict) -> M2OccClientError
     field = err.get("field", "")
     rid = (body or {}).get("request_id", "") if isinstance(body, dict) else ""
     if status == 429:
-        return Overloaded(msg, status, field, rid, float(headers.get("retry-after", 1)))
+        return Overloaded(msg, status, field, rid, _seconds(headers.get("retry-after"), 1.0))
     if status == 401:
         return Unauthenticated(msg, status, field, rid)
     if status == 504:
         return DeadlineExceeded(msg, status, field, rid)
     if status == 503:
-        return Unavailable(msg, status, field, rid)
+        return Unavailable(msg, status, field, rid, _seconds(headers.get("retry-after"), 0.0))
     if 400 <= status < 500:
         return InvalidArgument(msg, status, field, rid)
     return M2OccClientError(msg, status, field, rid)
@@ -65,7 +79,7 @@ def from_grpc(exc) -> M2OccClientError:
     msg = details[len(field) + 2:] if field and details.startswith(field + ": ") else details
     rid = md.get("x-request-id", "")
     if code == grpc.StatusCode.RESOURCE_EXHAUSTED:
-        return Overloaded(msg, code.name, field, rid, float(md.get("retry-after", 1)))
+        return Overloaded(msg, code.name, field, rid, _seconds(md.get("retry-after"), 1.0))
     if code == grpc.StatusCode.UNAUTHENTICATED:
         return Unauthenticated(msg, code.name, field, rid)
     if code == grpc.StatusCode.DEADLINE_EXCEEDED:

@@ -14,9 +14,7 @@ from pathlib import Path
 
 import numpy as np
 from m2occ.v1 import occupancy_pb2 as pb
-
-ENCODINGS = {"zstd": pb.ZSTD, "lz4": pb.LZ4, "rle": pb.RLE, "sparse": pb.SPARSE, "raw": pb.RAW}
-NUSCENES_CAMERAS = ("CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT")
+from m2occ.vocab import DEFAULT_ENCODING, ENCODING_FROM_PB, ENCODING_TO_PB, NUSCENES_CAMERAS
 
 
 def _flat(m, n: int) -> list[float]:
@@ -36,12 +34,12 @@ def camera(name: str, image: str | Path | bytes | None = None, intrinsics=None, 
 
 
 def make_request(cameras: list[pb.Camera], vehicle_id: str = "", frame_id: str = "", timestamp_us: int = 0,
-                 rig: str = "", encoding: str = "zstd", return_confidence: bool = False,
+                 rig: str = "", encoding: str = DEFAULT_ENCODING, return_confidence: bool = False,
                  request_id: str = "") -> pb.PredictRequest:
-    if encoding not in ENCODINGS:
-        raise ValueError(f"unknown encoding {encoding!r}; choose one of {list(ENCODINGS)}")
+    if encoding not in ENCODING_TO_PB:
+        raise ValueError(f"unknown encoding {encoding!r}; choose one of {list(ENCODING_TO_PB)}")
     return pb.PredictRequest(vehicle_id=vehicle_id, frame_id=frame_id, timestamp_us=timestamp_us, rig=rig,
-                             encoding=ENCODINGS[encoding], return_confidence=return_confidence, cameras=cameras,
+                             encoding=ENCODING_TO_PB[encoding], return_confidence=return_confidence, cameras=cameras,
                              request_id=request_id)
 
 
@@ -70,9 +68,9 @@ def to_json(req: pb.PredictRequest) -> dict:
     """The REST JSON form of a request (images base64)."""
     import base64
 
-    inv = {v: k for k, v in ENCODINGS.items()}
     out = {"vehicle_id": req.vehicle_id, "frame_id": req.frame_id, "timestamp_us": req.timestamp_us,
-           "encoding": inv.get(req.encoding, "zstd"), "return_confidence": req.return_confidence, "cameras": []}
+           "encoding": ENCODING_FROM_PB.get(req.encoding, DEFAULT_ENCODING), "return_confidence": req.return_confidence,
+           "cameras": []}
     if req.rig:
         out["rig"] = req.rig
     if req.request_id:

@@ -1,5 +1,7 @@
 """Pictures of occupancy grids in the paper's class colours (DESIGN §12): BEV, 3D view, comparison strip.
 
+numpy + Pillow only, so the SDK (``m2occ predict --render``) draws them as ``m2occ render`` does.
+
 * ``bev(labels)``: top-down view, x to the right and y (forward) up, each column coloured by its
   highest occupied voxel and darkened with depth below the top of the grid.
 * ``perspective(labels)``: voxels splatted from a camera above and behind the ego, with a z-buffer
@@ -16,7 +18,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from model.config import CLASS_COLORS
+from m2occ.vocab import CLASS_COLORS, CLASS_NAMES
 
 _PALETTE = np.array(CLASS_COLORS, dtype=np.float32)
 _BG = np.array([255, 255, 255], dtype=np.float32)
@@ -131,8 +133,6 @@ def strip(images: dict[str, np.ndarray], missing: set[str], grids: list[tuple[st
 
 
 def legend(width: int = 900) -> np.ndarray:
-    from model.config import CLASS_NAMES
-
     img = Image.new("RGB", (width, 40), (255, 255, 255))
     d = ImageDraw.Draw(img)
     x, y = 4, 4
@@ -144,6 +144,11 @@ def legend(width: int = 900) -> np.ndarray:
         d.text((x + 16, y + 1), name, fill=(0, 0, 0))
         x += 20 + tw
     return np.asarray(img)
+
+
+def overview(labels: np.ndarray) -> np.ndarray:
+    """BEV and 3D view of one grid side by side (what ``m2occ render`` and ``m2occ predict --render`` draw)."""
+    return _hstack([bev(labels, max(1, 480 // labels.shape[1])), perspective(labels)])
 
 
 def save_png(img: np.ndarray, path: str | Path) -> None:

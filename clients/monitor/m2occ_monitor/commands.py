@@ -1,0 +1,82 @@
+"""The fleet monitor's subcommands of ``m2occ``: ``monitor`` and ``fleet-sim`` (entry points ``m2occ.commands``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from m2occ.errors import UsageError
+
+Sub = argparse._SubParsersAction
+
+
+def _cmd_monitor(args: argparse.Namespace) -> int:
+    from m2occ_monitor.aggregate import Thresholds
+    from m2occ_monitor.run import MonitorOptions, run
+
+    if not 0 < args.warn_share <= 1:
+        raise UsageError("--warn-share", "must be in (0, 1]")
+    th = Thresholds(window=args.window, warn_share=args.warn_share, min_frames=args.min_frames,
+                    stale_s=args.stale_seconds, rate_window_s=args.rate_window)
+    return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
+                              host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th))
+
+
+def add_monitor(sub: Sub) -> None:
+    p = sub.add_parser(
+        "monitor", help="fleet monitor: camera dropout per vehicle, service instances (terminal + web page)",
+        description="Subscribe to the service's Zenoh events (fleet frames and missing views, health, liveliness with "
+        "history) and show per-vehicle, per-camera dropout with alert levels: WARN when a camera is missing in more "
+        "than --warn-share of the last --window frames, ERROR when in all of them, STALE when a vehicle sent nothing "
+        "for --stale-seconds. Live terminal table, JSON at /api/fleet, a web page at /.",
+    )
+    p.add_argument("--mode", choices=["peer", "client"], default="peer", help="Zenoh mode (client: via a router)")
+    p.add_argument("--connect", action="append", default=[], help="Zenoh endpoint, e.g. tcp/127.0.0.1:7447")
+    p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on")
+    p.add_argument("--prefix", default="m2occ", help="key prefix (default m2occ)")
+    p.add_argument("--host", default="127.0.0.1", help="web page bind address")
+    p.add_argument("--http-port", type=int, default=8090, help="web page port (0 = any)")
+    p.add_argument("--window", type=int, default=50, help="frames per vehicle in the sliding window")
+    p.add_argument("--warn-share", type=float, default=0.2, help="WARN above this share of missing frames")
+    p.add_argument("--min-frames", type=int, default=5, help="frames needed before ERROR")
+    p.add_argument("--stale-seconds", type=float, default=10.0, help="STALE after this long without frames")
+    p.add_argument("--rate-window", type=float, default=60.0, help="seconds of the rate window")
+    p.add_argument("--no-tui", action="store_true", help="no terminal table (web page and API only)")
+    p.set_defaults(func=_cmd_monitor)
+
+
+def _cmd_fleet_sim(args: argparse.Namespace) -> int:
+    from m2occ_monitor.fleet_sim import load_script, simulate
+
+    if args.folder and not Path(args.folder).is_dir():
+        raise UsageError("--folder", f"{args.folder}: no such folder")
+    try:
+        script = load_script(args.script)
+    except (OSError, ValueError) as exc:
+        raise UsageError("--script", str(exc)) from exc
+    target = {"grpc": args.grpc} if args.grpc else {"url": args.server}
+    stats = simulate(target, args.vehicles, args.rate, args.duration, script, args.folder, args.seed,
+                     token=args.token)
+    print(json.dumps(stats.summary()))
+    return 0 if stats.ok else 1
+
+
+def add_fleet_sim(sub: Sub) -> None:
+    p = sub.add_parser(
+        "fleet-sim", help="simulated vehicles sending real requests with scripted camera failures",
+        description="N vehicles send frames at --rate Hz for --duration s to a running service (the SDK retries an "
+        "overloaded server with backoff). By default vehicle 1 loses CAM_BACK, vehicle 2's CAM_FRONT_LEFT "
+        "flickers, vehicle 3 loses CAM_BACK and CAM_BACK_LEFT; --script FILE gives a JSON list of {vehicle, "
+        "camera, mode: dark|flicker, start_s, end_s, p}.",
+    )
+    p.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL")
+    p.add_argument("--grpc", help="gRPC host:port instead of REST")
+    p.add_argument("--vehicles", type=int, default=4)
+    p.add_argument("--rate", type=float, default=1.0, help="frames per second per vehicle")
+    p.add_argument("--duration", type=float, default=30.0, help="seconds")
+    p.add_argument("--script", help="failure script (JSON)")
+    p.add_argument("--folder", help="real sample folder (calibration.json + images); default synthetic images")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--token", help="bearer token")
+    p.set_defaults(func=_cmd_fleet_sim)

@@ -1,0 +1,93 @@
+"""Client retries: one policy for REST (tenacity, in the SDK) and gRPC (grpc-core's retryPolicy).
+
+Retried: the server is overloaded or unavailable (``Overloaded``: 429 / RESOURCE_EXHAUSTED;
+``Unavailable``: 503 / UNAVAILABLE / connection refused). Wait before attempt n+1: full jitter over
+``min(max_backoff_s, initial_backoff_s * multiplier**n)``, and never less than the server's
+Retry-After (REST; gRPC servers send ``grpc-retry-pushback-ms``, which grpc-core honours).
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import dataclass
+
+from tenacity import AsyncRetrying, RetryCallState, Retrying, retry_if_exception_type, stop_after_attempt
+
+from m2occ_client.errors import Overloaded, Unavailable
+
+RETRYABLE = (Overloaded, Unavailable)
+GRPC_SERVICES = ("m2occ.v1.OccupancyService", "inference.GRPCInferenceService")
+_GRPC_MAX_ATTEMPTS = 5  # grpc-core caps maxAttempts at 5
+
+
+@dataclass(frozen=True)
+class RetryPolicy:
+    """``attempts`` counts the first try (1 = no retries)."""
+
+    attempts: int = 5
+    initial_backoff_s: float = 0.1
+    max_backoff_s: float = 5.0
+    multiplier: float = 2.0
+
+    def __post_init__(self) -> None:
+        if self.attempts < 1:
+            raise ValueError("attempts must be >= 1")
+        if not 0 < self.initial_backoff_s <= self.max_backoff_s:
+            raise ValueError("need 0 < initial_backoff_s <= max_backoff_s")
+
+    def backoff(self, retry_number: int, retry_after_s: float = 0.0) -> float:
+        """Seconds to wait before retry ``retry_number`` (0 = the first retry)."""
+        cap = min(self.max_backoff_s, self.initial_backoff_s * self.multiplier**retry_number)
+        return max(random.uniform(0.0, cap), retry_after_s)
+
+
+DEFAULT_RETRY = RetryPolicy()
+SCORING_RETRY = RetryPolicy(attempts=8, max_backoff_s=10.0)  # batch jobs: patient, a failed sample is costly
+
+
+def _wait(policy: RetryPolicy):
+    def wait(state: RetryCallState) -> float:
+        exc = state.outcome.exception() if state.outcome else None
+        return policy.backoff(state.attempt_number - 1, float(getattr(exc, "retry_after_s", 0.0) or 0.0))
+
+    return wait
+
+
+def retrying(policy: RetryPolicy | None) -> Retrying:
+    """``for attempt in retrying(p): with attempt: ...`` (one attempt when ``policy`` is None)."""
+    p = policy or RetryPolicy(attempts=1)
+    return Retrying(stop=stop_after_attempt(p.attempts), wait=_wait(p), retry=retry_if_exception_type(RETRYABLE),
+                    reraise=True)
+
+
+def async_retrying(policy: RetryPolicy | None) -> AsyncRetrying:
+    p = policy or RetryPolicy(attempts=1)
+    return AsyncRetrying(stop=stop_after_attempt(p.attempts), wait=_wait(p), retry=retry_if_exception_type(RETRYABLE),
+                         reraise=True)
+
+
+def grpc_service_config(policy: RetryPolicy) -> dict:
+    return {"methodConfig": [{
+        "name": [{"service": s} for s in GRPC_SERVICES],
+        "retryPolicy": {
+            "maxAttempts": min(policy.attempts, _GRPC_MAX_ATTEMPTS),
+            "initialBackoff": f"{policy.initial_backoff_s}s",
+            "maxBackoff": f"{policy.max_backoff_s}s",
+            "backoffMultiplier": policy.multiplier,
+            "retryableStatusCodes": ["RESOURCE_EXHAUSTED", "UNAVAILABLE"],
+        },
+    }]}
+
+
+def grpc_channel_options(policy: RetryPolicy | None) -> list[tuple[str, object]]:
+    """Channel options: the retry service config, and retry buffers big enough for camera frames."""
+    if policy is None or policy.attempts <= 1:
+        return [("grpc.enable_retries", 0)]
+    return [
+        ("grpc.enable_retries", 1),
+        ("grpc.service_config", json.dumps(grpc_service_config(policy))),
+        # grpc-core only retries a call whose messages fit its retry buffer (256 KiB by default): six JPEGs do not.
+        ("grpc.per_rpc_retry_buffer_size", 64 * 1024 * 1024),
+        ("grpc.retry_buffer_size", 256 * 1024 * 1024),
+    ]

@@ -1,0 +1,353 @@
+"""The model's subcommands of ``m2occ``: info, synth, train, eval, render, score, score-merge.
+
+Each ``add_*`` function is an entry point of the ``m2occ.commands`` group (see ``m2occ.cli``): it adds
+one parser and its handler. Building a parser imports nothing heavy (choices come from
+``model.config``, defaults from ``model.options``); the handler imports its implementation.
+Errors users can fix are ``model.errors`` types, which ``m2occ`` prints as one line (exit 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from model.config import CONFIGS, PROTOCOLS, VARIANTS
+from model.errors import CheckpointError, DataError
+from model.options import ScoreOptions, TrainOptions, default, from_args
+
+Sub = argparse._SubParsersAction
+
+
+def _print_settings(results: dict) -> None:
+    for r in results["settings"]:
+        print(f"{r['name']:24s} IoU {r['iou']:6.2f}  mIoU {r['miou']:6.2f}")
+
+
+def _existing_file(path: str, flag: str) -> Path:
+    p = Path(path)
+    if not p.is_file():
+        raise CheckpointError(flag, f"{path}: no such file") if flag == "--checkpoint" else DataError(
+            flag, f"{path}: no such file")
+    return p
+
+
+def _dataset(path: str, split: str, flag: str = "--data") -> Path:
+    d = Path(path)
+    if not (d / f"infos_{split}.pkl").is_file():
+        raise DataError(flag, f"{path}: no infos_{split}.pkl there (expected a SurroundOcc-layout dataset folder)")
+    return d
+
+
+# ---- info ------------------------------------------------------------------------------------------
+def _cmd_info(args: argparse.Namespace) -> int:
+    from model.config import get_config, variant_config
+    from model.network import M2Occ
+
+    cfg = variant_config(get_config(args.config), args.variant)
+    model = M2Occ(cfg)
+    n = sum(p.numel() for p in model.parameters())
+    nb = sum(p.numel() for p in model.backbone.parameters())
+    print(f"config {cfg.name} variant {args.variant}: {n / 1e6:.2f} M parameters ({nb / 1e6:.2f} M in the backbone)")
+    print(f"input {cfg.image_size[0]}x{cfg.image_size[1]} (HxW), grid {cfg.grid_size}, voxel {cfg.voxel_size} m")
+    print(f"cameras {list(cfg.camera_names)}")
+    return 0
+
+
+def add_info(sub: Sub) -> None:
+    p = sub.add_parser("info", help="print a model config's sizes and parameter count",
+                       description="Build a model config and print its parameter count, input size and grid.")
+    p.add_argument("--config", default="small", choices=sorted(CONFIGS), help="model config (default small)")
+    p.add_argument("--variant", default="mmr_fmm", choices=VARIANTS,
+                   help="which ablation flags (default: the full M²-Occ, MMR + single-proto FMM)")
+    p.set_defaults(func=_cmd_info)
+
+
+# ---- synth -----------------------------------------------------------------------------------------
+def _cmd_synth(args: argparse.Namespace) -> int:
+    from model.data.synth import generate, stats_markdown, write_stats
+
+    if args.stats:
+        print(stats_markdown(write_stats(args.stats, args.split)), end="")
+        print(f"wrote {args.stats}/stats_{args.split}.md and .json")
+        return 0
+    if args.n is None or args.out is None:
+        raise DataError("--n", "give --n N and --out DIR (or --stats DIR)")
+    path = generate(args.out, args.n, args.split, args.width, args.height, args.workers, args.seed,
+                    progress=not args.no_progress)
+    print(f"wrote {args.n} {args.split} scenes; info file {path}; statistics in {args.out}/stats_{args.split}.md")
+    return 0
+
+
+def add_synth(sub: Sub) -> None:
+    p = sub.add_parser(
+        "synth", help="generate the synthetic benchmark (street scenes rendered through the nuScenes rig)",
+        description="Procedural street scenes (straight and curved streets, junctions, parking lots, open roads; "
+        "sloped, rolling ground; traffic ahead and behind) ray-cast through the real nuScenes 6-camera calibration "
+        "tilted per scene by up to 1 degree. Labels on SurroundOcc's 200x200x16 grid are the surfaces camera rays "
+        "hit, free space they cross, and 255 where no ray of any camera reached (Occ3D's camera mask). Written in "
+        "the SurroundOcc layout (DIR/samples/<CAM>/*.jpg, DIR/occ/*.npz, DIR/infos_<split>.pkl) with a statistics "
+        "report DIR/stats_<split>.md. Deterministic from the seed. Format v2: v1 folders are refused.",
+    )
+    p.add_argument("--n", type=int, help="number of scenes")
+    p.add_argument("--split", choices=["train", "val", "test"], default="train")
+    p.add_argument("--out", help="dataset folder (created; other splits are kept)")
+    p.add_argument("--stats", metavar="DIR",
+                   help="only (re)write and print the statistics report of DIR's --split: occupied/visible "
+                   "shares per class, and per camera the share of occupied voxels only it sees")
+    p.add_argument("--width", type=int, default=320, help="rendered image width (default 320)")
+    p.add_argument("--height", type=int, default=180, help="rendered image height (default 180)")
+    p.add_argument("--workers", type=int, default=2, help="processes (default 2)")
+    p.add_argument("--seed", type=int, default=0, help="base seed: another seed gives another dataset")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_synth)
+
+
+# ---- train -----------------------------------------------------------------------------------------
+def _cmd_train(args: argparse.Namespace) -> int:
+    from model.train import train
+
+    _dataset(args.data, args.split)
+    path = train(from_args(TrainOptions, args))
+    print(f"checkpoint {path}")
+    return 0
+
+
+def add_train(sub: Sub) -> None:
+    d = TrainOptions
+    p = sub.add_parser(
+        "train", help="train a model variant (resumable)",
+        description="Train one variant with AdamW + warm-up/cosine, grad clip 35, Random View Masking; "
+        "resumes from OUT/state.* when present. Writes OUT/model.safetensors (+ .json), losses.csv, loss_curve.png.",
+    )
+    p.add_argument("--config", default=default(d, "config"), choices=sorted(CONFIGS))
+    p.add_argument("--variant", default=default(d, "variant"), choices=VARIANTS,
+                   help="baseline = SurroundOcc on full views; baseline_rvm = same with random view masking; "
+                   "mmr / mmr_fmm / mmr_fmm_multi = the paper's ablation rows (default mmr_fmm = M²-Occ)")
+    p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    p.add_argument("--split", default=default(d, "split"))
+    p.add_argument("--out", required=True, help="run folder")
+    p.add_argument("--steps", type=int, default=default(d, "steps"))
+    p.add_argument("--batch-size", type=int, default=default(d, "batch_size"))
+    p.add_argument("--lr", type=float, default=default(d, "lr"))
+    p.add_argument("--backbone-lr-mult", type=float, default=default(d, "backbone_lr_mult"))
+    p.add_argument("--weight-decay", type=float, default=default(d, "weight_decay"))
+    p.add_argument("--warmup", type=int, default=default(d, "warmup"), help="linear warm-up steps")
+    p.add_argument("--clip", type=float, default=default(d, "clip"), help="gradient norm clip")
+    p.add_argument("--rvm", default=default(d, "rvm"),
+                   help="distribution of the number of dropped views k, 'k:p,...' (ignored for baseline)")
+    p.add_argument("--seed", type=int, default=default(d, "seed"))
+    p.add_argument("--save-every", type=int, default=default(d, "save_every"), help="steps between resumable saves")
+    p.add_argument("--threads", type=int, default=default(d, "threads"), help="torch threads (0 = torch default)")
+    p.add_argument("--class-weights", action="store_true",
+                   help="weight CE by 1/log(class frequency); off by default, as in SurroundOcc's official "
+                   "config (its CE is unweighted)")
+    p.add_argument("--max-minutes", type=float, default=default(d, "max_minutes"),
+                   help="stop (and save, resumably) after this wall time")
+    p.add_argument("--no-progress", dest="progress", action="store_false")
+    p.set_defaults(func=_cmd_train)
+
+
+# ---- eval ------------------------------------------------------------------------------------------
+def _cmd_eval(args: argparse.Namespace) -> int:
+    from model.evaluate import evaluate, write_reports
+
+    _existing_file(args.checkpoint, "--checkpoint")
+    _dataset(args.data, args.split)
+    compare = []
+    for path in args.compare:
+        try:
+            compare.append(json.loads(Path(path).read_text()))
+        except (OSError, json.JSONDecodeError) as exc:
+            raise DataError("--compare", f"{path}: not a readable results.json ({exc})") from exc
+    results = evaluate(args.checkpoint, args.data, args.protocol, args.split, args.limit, args.seed,
+                       progress=not args.no_progress)
+    write_reports(results, args.out, compare)
+    _print_settings(results)
+    print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
+    return 0
+
+
+def add_eval(sub: Sub) -> None:
+    p = sub.add_parser(
+        "eval", help="run the paper's missing-view evaluation protocol",
+        description="Evaluate a checkpoint with SurroundOcc's metric under the paper's settings: full view, each "
+        "single camera missing, k = 1..5 random missing views (fixed seeds), and no camera at all (what the prior "
+        "alone gets). Writes DIR/results.json, results.md (Table I layout), results.csv and iou_vs_missing.png.",
+    )
+    p.add_argument("--checkpoint", required=True, help="model .safetensors (with its .json sidecar)")
+    p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    p.add_argument("--split", default="val")
+    p.add_argument("--protocol", default="paper", choices=PROTOCOLS,
+                   help="paper = full + each camera missing + k = 1..5 random + all missing; ablation = full, "
+                   "CAM_BACK, k = 3, all missing")
+    p.add_argument("--out", required=True, help="results folder")
+    p.add_argument("--limit", type=int, default=0, help="only the first N samples (0 = all)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random dropout settings")
+    p.add_argument("--compare", nargs="*", default=[], help="other results.json files to draw in the plot")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_eval)
+
+
+# ---- render ----------------------------------------------------------------------------------------
+def _read_grid(path: str):
+    import numpy as np
+
+    from model.data.nuscenes import load_occ3d, load_surroundocc_labels
+
+    _existing_file(path, "--grid")
+    try:
+        if path.endswith(".npz"):
+            with np.load(path, allow_pickle=False) as z:
+                if "semantics" in z:
+                    return load_occ3d(path)[0]
+                if "occ" in z and "mask_camera" in z:
+                    return load_surroundocc_labels(path)
+                return z["labels"] if "labels" in z else z[list(z.keys())[0]]
+        arr = np.load(path, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise DataError("--grid", f"{path}: not a readable grid ({exc})") from exc
+    if arr.ndim == 2 and arr.shape[1] == 4:
+        return load_surroundocc_labels(path)
+    if arr.ndim != 3:
+        raise DataError("--grid", f"{path}: expected a dense [X, Y, Z] grid or (N, 4) points, got shape {arr.shape}")
+    return arr
+
+
+def _render_strip(args: argparse.Namespace) -> int:
+    import numpy as np
+    import torch
+    from m2occ import render
+    from PIL import Image
+
+    from model import checkpoint
+    from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+    from model.evaluate import predict_settings
+
+    data = _dataset(args.data, args.split)
+    infos = load_infos(data / f"infos_{args.split}.pkl", data)
+    if not 0 <= args.index < len(infos):
+        raise DataError("--index", f"must be 0..{len(infos) - 1}")
+    info = infos[args.index]
+    missing = set(args.missing.split(",")) if args.missing else set()
+    images = {cam: np.asarray(Image.open(p).convert("RGB")) for cam, p in info.image_paths.items()}
+    grids = []
+    for ck in args.checkpoints:
+        loaded = checkpoint.load(_existing_file(ck, "--checkpoints"))
+        sample = OccupancyDataset([info], loaded.config)[0]
+        if not grids and "labels" in sample:
+            grids.append(("ground truth", sample["labels"].numpy()))
+        mask = torch.tensor([c not in missing for c in loaded.config.camera_names])
+        pred = predict_settings(loaded.model, normalize_images(sample["images"]), sample["lidar2img"], [mask])[0]
+        grids.append((f"{loaded.variant}" + (f" ({', '.join(sorted(missing))} missing)" if missing else ""),
+                      pred.numpy()))
+    img = render.strip(images, missing, grids)
+    img = np.concatenate([img, render.legend(img.shape[1])], 0)
+    out = args.out or "strip.png"
+    render.save_png(img, out)
+    print(f"wrote {out}")
+    return 0
+
+
+def _cmd_render(args: argparse.Namespace) -> int:
+    from m2occ import render
+
+    if args.strip:
+        return _render_strip(args)
+    if not args.grid:
+        raise DataError("--grid", "give --grid FILE (or --strip with --data)")
+    labels = _read_grid(args.grid)
+    out = args.out or str(args.grid).rsplit(".", 1)[0] + ".png"
+    if args.view == "bev":
+        img = render.bev(labels, args.scale)
+    elif args.view == "3d":
+        img = render.perspective(labels)
+    else:
+        img = render.overview(labels)
+    render.save_png(img, out)
+    print(f"wrote {out}")
+    return 0
+
+
+def add_render(sub: Sub) -> None:
+    p = sub.add_parser(
+        "render", help="draw an occupancy grid (BEV / 3D) or a comparison strip as PNG",
+        description="Draw a grid (.npy dense [X,Y,Z] or SurroundOcc (N,4), .npz with 'labels', Occ3D 'semantics' "
+        "or a synthetic v2 label file) in the paper's class colours, or with --strip the cameras (missing greyed "
+        "out), the ground truth and each checkpoint's prediction side by side.",
+    )
+    p.add_argument("--grid", help="grid file to draw")
+    p.add_argument("--view", choices=["bev", "3d", "both"], default="both")
+    p.add_argument("--scale", type=int, default=3, help="BEV pixels per voxel")
+    p.add_argument("--out", help="PNG path (default: next to the grid / strip.png)")
+    p.add_argument("--strip", action="store_true", help="comparison strip of checkpoints on one dataset sample")
+    p.add_argument("--data", help="dataset folder (for --strip)")
+    p.add_argument("--split", default="val")
+    p.add_argument("--index", type=int, default=0, help="sample index (for --strip)")
+    p.add_argument("--missing", default="", help="cameras to drop, comma separated (for --strip)")
+    p.add_argument("--checkpoints", nargs="*", default=[], help="checkpoints to compare (for --strip)")
+    p.set_defaults(func=_cmd_render)
+
+
+# ---- score -----------------------------------------------------------------------------------------
+def _cmd_score(args: argparse.Namespace) -> int:
+    from model.score import remote_backend, score
+
+    _dataset(args.data, args.split)
+    if args.checkpoint:
+        _existing_file(args.checkpoint, "--checkpoint")
+    if args.server and args.grpc:
+        raise DataError("--server", "give --server or --grpc, not both")
+    remote = remote_backend(args.server, args.grpc, args.token) if (args.server or args.grpc) else None
+    path = score(from_args(ScoreOptions, args), remote)
+    print(f"wrote {path}")
+    return 0
+
+
+def _cmd_score_merge(args: argparse.Namespace) -> int:
+    from model.score import merge
+
+    res = merge(args.out, args.shard_dirs or None)
+    _print_settings(res)
+    print(f"{len(res['errors'])} samples failed; wrote {args.out}/results.json, results.md, results.csv, "
+          "iou_vs_missing.png")
+    return 0
+
+
+def add_score(sub: Sub) -> None:
+    d = ScoreOptions
+    p = sub.add_parser(
+        "score", help="batch-score a dataset, sharded and resumable (Kubernetes Indexed Job friendly)",
+        description="Score every sample of a dataset under --drop or a --protocol, in-process or against a running "
+        "service (--server URL / --grpc HOST:PORT, through the SDK, retrying overload with backoff). --shard i/n "
+        "defaults to JOB_COMPLETION_INDEX / M2OCC_SHARDS. Outputs (per sample: the encoded grid and view statuses; "
+        "per shard: an index with confusion counts) are written atomically; a rerun skips what exists and "
+        "verifies. Merge the shards with m2occ score-merge.",
+    )
+    p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    p.add_argument("--split", default=default(d, "split"))
+    p.add_argument("--out", required=True, help="output folder (shared by all shards)")
+    p.add_argument("--checkpoint", default=None, help="model (default: the shipped one)")
+    p.add_argument("--drop", default="", help="cameras missing in every sample, comma separated")
+    p.add_argument("--protocol", default="", choices=["", *PROTOCOLS], help="instead of --drop: the settings of m2occ eval")
+    p.add_argument("--shard", default="", help="i/n (default: $JOB_COMPLETION_INDEX/$M2OCC_SHARDS, else 0/1)")
+    p.add_argument("--server", default=None, help="score through a running service's REST API")
+    p.add_argument("--grpc", default=None, help="score through a running service's gRPC API")
+    p.add_argument("--token", default=None, help="bearer token for --server/--grpc")
+    p.add_argument("--batch-size", type=int, default=default(d, "batch_size"), help="requests in flight with --server/--grpc")
+    p.add_argument("--workers", type=int, default=default(d, "workers"), help="sample-loading threads")
+    p.add_argument("--seed", type=int, default=default(d, "seed"), help="seed of the dropout settings")
+    p.add_argument("--no-progress", dest="progress", action="store_false")
+    p.set_defaults(func=_cmd_score)
+
+
+def add_score_merge(sub: Sub) -> None:
+    p = sub.add_parser(
+        "score-merge", help="merge the shards of a scoring run into results.json/md/csv/png",
+        description="Sum the confusion counts of every index-*-of-*.json (checking they come from one run with all "
+        "shards present) into the same reports as m2occ eval.",
+    )
+    p.add_argument("--out", required=True, help="the run's output folder (reports are written here)")
+    p.add_argument("shard_dirs", nargs="*", help="other folders holding index files (default: --out)")
+    p.set_defaults(func=_cmd_score_merge)
+

@@ -1,0 +1,68 @@
+"""Option dataclasses of the long-running commands (training, batch scoring), free of torch imports.
+
+The command line builds them from its flags (``from_args``) and takes its defaults from them, so a
+default is written once; library callers build them directly.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import MISSING, dataclass, fields
+from typing import Any, TypeVar
+
+T = TypeVar("T")
+
+
+def from_args(cls: type[T], args: argparse.Namespace) -> T:
+    """The options dataclass ``cls`` from the parsed flags of the same names."""
+    names = {f.name for f in fields(cls)}  # type: ignore[arg-type]
+    return cls(**{k: v for k, v in vars(args).items() if k in names})
+
+
+def default(cls: type, name: str) -> Any:
+    """The default of field ``name`` of ``cls`` (for argparse ``default=``)."""
+    f = next(f for f in fields(cls) if f.name == name)
+    if f.default is not MISSING:
+        return f.default
+    if f.default_factory is not MISSING:
+        return f.default_factory()
+    raise KeyError(f"{cls.__name__}.{name} has no default")
+
+
+@dataclass
+class TrainOptions:
+    config: str = "small"
+    variant: str = "mmr_fmm"
+    data: str = ""
+    split: str = "train"
+    out: str = "runs/train"
+    steps: int = 1000
+    batch_size: int = 2
+    lr: float = 2e-4
+    backbone_lr_mult: float = 0.1
+    weight_decay: float = 0.01
+    warmup: int = 50
+    clip: float = 35.0
+    rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
+    seed: int = 0
+    save_every: int = 100
+    threads: int = 0
+    class_weights: bool = False  # SurroundOcc's official CE is unweighted
+    max_minutes: float = 0.0
+    progress: bool = True
+
+
+
+@dataclass
+class ScoreOptions:
+    data: str
+    out: str
+    checkpoint: str | None = None  # None = the shipped default
+    split: str = "val"
+    drop: str = ""
+    protocol: str = ""
+    shard: str = ""  # "i/n"; "" = from the environment (JOB_COMPLETION_INDEX, M2OCC_SHARDS), else 0/1
+    batch_size: int = 4  # in-flight requests when scoring through a service
+    workers: int = 2  # sample-loading threads
+    seed: int = 0
+    progress: bool = True

@@ -1,0 +1,33 @@
+"""The service's subcommand of ``m2occ``: ``serve`` (entry point of the ``m2occ.commands`` group)."""
+
+from __future__ import annotations
+
+import argparse
+
+from m2occ.settings_errors import usage_error
+
+from service.settings import Settings, add_serve_arguments, given_flags, settings_from_args
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    from pydantic import ValidationError
+
+    try:
+        settings = settings_from_args(args)
+    except ValidationError as exc:
+        raise usage_error(exc, Settings, given_flags(args)) from None
+    from service.server import main
+
+    return main(settings)
+
+
+def add_serve(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "serve", help="run the REST + gRPC inference service",
+        description="Serve the model over REST (FastAPI/uvicorn) and gRPC (grpc.aio) in one process: our API "
+        "(/v1, m2occ.v1.OccupancyService) and the Open Inference Protocol v2 (/v2, inference.GRPCInferenceService). "
+        "Every flag can also be set by an M2OCC_* environment variable (--http-port -> M2OCC_HTTP_PORT); a flag wins "
+        "over its variable.",
+    )
+    add_serve_arguments(p)
+    p.set_defaults(func=_cmd_serve)

@@ -1,0 +1,307 @@
+"""The data plane both front ends share: admission tickets, the two-stage pipeline, deadlines, counters.
+
+Admission is decided before any work: ``try_admit`` hands out at most ``queue_size`` tickets (running
++ waiting requests); the REST middleware and the gRPC interceptor call it on the request line and
+headers alone, so a refusal (429 / RESOURCE_EXHAUSTED with a Retry-After estimate) never reads or
+parses a body and cannot starve the model. A ticket is held until its request's inference finishes.
+
+Pipeline of an admitted request (nothing runs on the asyncio loop that serves REST, gRPC and health):
+1. *prepare*, on the prep pool: parse the body (JSON / protobuf / multipart / OIP tensors, ``service.wire``),
+   then decode the frame's images in parallel at the model's input size (``service.decode``);
+2. *infer*, on the single inference thread: the model (``model.predictor``), then the grid encoding.
+So decoding request B overlaps the inference of request A. A deadline that passes while a request
+waits or runs gives ``DeadlineExceeded``; a request whose deadline passed before its inference
+started is never run.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import math
+import os
+import re
+import socket
+import threading
+import time
+from collections import deque
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+import numpy as np
+from m2occ.codec import encode
+from m2occ.vocab import PRESENT, RECONSTRUCTED
+from PIL import Image
+
+from model.predictor import CameraInput, CameraSet, Prediction, Predictor
+from service.decode import decode_all
+from service.errors import DeadlineExceeded, NotReady, Overloaded
+from service.metrics import Metrics
+from service.settings import Settings
+
+log = logging.getLogger("m2occ.service")
+
+
+@dataclass
+class RawCamera:
+    """One camera as it arrived: encoded image bytes (or, from OIP, pixels already at the model's input size)."""
+
+    name: str
+    field: str  # where it came from, for error messages: "cameras[2]", "images[2]"
+    data: bytes | None = None
+    pixels: np.ndarray | None = None  # uint8 [H, W, 3]
+    width: int | None = None
+    height: int | None = None
+    intrinsics: np.ndarray | None = None
+    sensor2lidar: np.ndarray | None = None
+    lidar2img: np.ndarray | None = None
+
+    @property
+    def present(self) -> bool:
+        return self.data is not None or self.pixels is not None
+
+
+@dataclass
+class ParsedRequest:
+    vehicle_id: str
+    frame_id: str
+    timestamp_us: int
+    encoding: str
+    return_confidence: bool
+    request_id: str
+    cameras: list[RawCamera]
+    rig: str | None = None
+
+
+@dataclass
+class Reply:
+    """Everything a response carries, independent of the wire format."""
+
+    request: ParsedRequest
+    request_id: str
+    prediction: Prediction
+    grid_data: bytes
+    confidence_data: bytes | None
+    model: dict
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+class Ticket:
+    """One admitted request's place in the queue; ``release`` is idempotent."""
+
+    def __init__(self, engine: Engine) -> None:
+        self._engine = engine
+        self._released = False
+        self.submitted = False  # handed to the pipeline, which releases it when the inference ends
+
+    def release(self, *_: object) -> None:
+        if not self._released:
+            self._released = True
+            self._engine._release()
+
+    def release_unless_submitted(self) -> None:
+        if not self.submitted:
+            self.release()
+
+
+class Engine:
+    def __init__(self, settings: Settings, metrics: Metrics | None = None) -> None:
+        self.settings = settings
+        self.metrics = metrics or Metrics()
+        self.predictor: Predictor | None = None
+        self.model_info: dict = {}
+        self.ready = False
+        self.load_error: str | None = None
+        self.infer_pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="m2occ-infer")
+        self.prep_pool = ThreadPoolExecutor(max_workers=max(1, min(settings.queue_size, 4)),
+                                            thread_name_prefix="m2occ-prep")
+        self.image_pool = ThreadPoolExecutor(max_workers=settings.decode_threads, thread_name_prefix="m2occ-decode")
+        self._lock = threading.Lock()
+        self.inflight = 0
+        self.started = time.time()
+        self.requests = 0
+        self.errors = 0
+        self.latencies: deque[float] = deque(maxlen=2048)
+        self._job_seconds = 1.0  # running mean of one inference, for Retry-After
+        # the instance id is a Zenoh key chunk: keep it to letters, digits, '_', '-', '.'
+        raw = settings.instance or f"{socket.gethostname()}-{os.getpid()}"
+        self.instance = re.sub(r"[^A-Za-z0-9_.\-]", "_", raw)[:128]
+        # Called in the inference thread after each successful reply; must not block (events.py enqueues).
+        self.on_reply: list[Callable[[Reply], None]] = []
+
+    # -- lifecycle ----------------------------------------------------------------------------------
+    def load(self) -> None:
+        """Load the model and warm it up with one inference; then ``ready`` (runs in the inference thread)."""
+        if self.settings.threads:
+            import torch
+
+            torch.set_num_threads(self.settings.threads)
+        predictor = Predictor.load(self.settings.checkpoint, device=self.settings.device)
+        grey = Image.new("RGB", (64, 36), (128, 128, 128))
+        names = list(predictor.cfg.camera_names)
+        warm = CameraSet([CameraInput(n, grey if i else None) for i, n in enumerate(names)], rig="nuscenes")
+        t = time.perf_counter()
+        predictor.predict(warm)
+        self._job_seconds = time.perf_counter() - t
+        self.predictor = predictor
+        self.model_info = predictor.info()
+        self.ready = True
+        log.info("model ready", extra={"model": self.model_info["name"], "sha256": self.model_info["sha256"],
+                                       "warmup_ms": round(self._job_seconds * 1e3, 1)})
+
+    async def start_loading(self) -> None:
+        loop = asyncio.get_running_loop()
+        try:
+            await loop.run_in_executor(self.infer_pool, self.load)
+        except Exception as exc:  # a failed load keeps the service not-ready; the log says why
+            self.load_error = str(exc)
+            log.error("model load failed", extra={"error": str(exc)})
+
+    def shutdown(self) -> None:
+        for pool in (self.prep_pool, self.infer_pool, self.image_pool):
+            pool.shutdown(wait=True)
+
+    # -- admission ----------------------------------------------------------------------------------
+    def check_ready(self) -> None:
+        if not self.ready or self.predictor is None:
+            raise NotReady("the model is still loading" if self.load_error is None else "the model failed to load")
+
+    def retry_after_s(self) -> int:
+        return max(1, math.ceil(self._job_seconds * (self.inflight + 1)))
+
+    def try_admit(self) -> Ticket | None:
+        """A ticket, or None when ``queue_size`` requests are already admitted (counted as a refusal)."""
+        with self._lock:
+            if self.inflight >= self.settings.queue_size:
+                self.metrics.rejected.labels("overloaded").inc()
+                return None
+            self.inflight += 1
+            self.metrics.queue_depth.set(self.inflight)
+        return Ticket(self)
+
+    def admit(self) -> Ticket:
+        """``try_admit`` or ``Overloaded`` (for callers that admit per message, e.g. a gRPC stream)."""
+        self.check_ready()
+        ticket = self.try_admit()
+        if ticket is None:
+            raise self.overloaded()
+        return ticket
+
+    def overloaded(self) -> Overloaded:
+        return Overloaded(f"{self.inflight} requests in flight (limit {self.settings.queue_size}); retry later",
+                          self.retry_after_s())
+
+    def _release(self) -> None:
+        with self._lock:
+            self.inflight -= 1
+            self.metrics.queue_depth.set(self.inflight)
+
+    # -- requests -----------------------------------------------------------------------------------
+    async def run(self, ticket: Ticket, parse: Callable[[], ParsedRequest], request_id: str,
+                  deadline_s: float | None) -> Reply:
+        """Run an admitted request: ``parse`` + decode, then the model + encoding; honour the deadline (s from now)."""
+        self.check_ready()
+        start = time.monotonic()
+        loop = asyncio.get_running_loop()
+        ticket.submitted = True
+
+        async def pipeline() -> Reply:
+            prepared = await loop.run_in_executor(self.prep_pool, self._prepare, parse)
+            return await loop.run_in_executor(self.infer_pool, self._infer, prepared, request_id, start, deadline_s)
+
+        try:
+            task = asyncio.ensure_future(pipeline())
+        except RuntimeError:  # executor shut down
+            ticket.release()
+            raise NotReady("the server is shutting down") from None
+        task.add_done_callback(ticket.release)
+        if deadline_s is None:
+            return await task
+        try:
+            return await asyncio.wait_for(asyncio.shield(task), timeout=max(0.0, deadline_s))
+        except TimeoutError:
+            self.metrics.rejected.labels("deadline").inc()
+            raise DeadlineExceeded(f"deadline of {deadline_s * 1e3:.0f} ms exceeded") from None
+
+    def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, dict[str, float]]:
+        """Parse the body and decode the images in parallel at the model's input size (prep pool)."""
+        t0 = time.perf_counter()
+        req = parse()
+        t1 = time.perf_counter()
+        h, w = self.predictor.cfg.image_size
+        todo = [c for c in req.cameras if c.data is not None]
+        decoded = decode_all(self.image_pool, [(c.data, f"{c.field}.image") for c in todo],
+                             self.settings.max_image_pixels, (w, h)) if todo else []
+        images = {id(c): d for c, d in zip(todo, decoded, strict=True)}
+        cams = []
+        for c in req.cameras:
+            if c.pixels is not None:  # OIP: already at the model's input size, calibrated for it
+                img, native = Image.fromarray(c.pixels), (c.pixels.shape[1], c.pixels.shape[0])
+            elif id(c) in images:
+                img, native = images[id(c)].image, images[id(c)].native_size
+            else:
+                img, native = None, None
+            # The image is already resized to the network input: the calibration's image size must be
+            # the encoded image's own (or the one the client named), never the resized one.
+            width = c.width or (native[0] if native else None)
+            height = c.height or (native[1] if native else None)
+            cams.append(CameraInput(c.name, img, width, height, c.intrinsics, c.sensor2lidar, c.lidar2img))
+        t2 = time.perf_counter()
+        return req, CameraSet(cams, req.rig), {"parse": (t1 - t0) * 1e3, "decode": (t2 - t1) * 1e3}
+
+    def _infer(self, prepared: tuple[ParsedRequest, CameraSet, dict[str, float]], request_id: str, start: float,
+               deadline_s: float | None) -> Reply:
+        req, cams, prep_ms = prepared
+        waited = time.monotonic() - start
+        if deadline_s is not None and waited > deadline_s:
+            raise DeadlineExceeded("deadline passed while the request waited in the queue")
+        t0 = time.perf_counter()
+        pred = self.predictor.predict(cams, req.return_confidence)
+        t1 = time.perf_counter()
+        grid = encode(pred.labels, req.encoding)
+        conf = encode(pred.confidence, req.encoding) if pred.confidence is not None else None
+        enc_ms = (time.perf_counter() - t1) * 1e3
+        timings = {"queue": waited * 1e3 - sum(prep_ms.values()), **prep_ms, **pred.timings, "encode": enc_ms}
+        self._job_seconds = 0.8 * self._job_seconds + 0.2 * (time.perf_counter() - t0)
+        self.metrics.inference.observe(pred.timings["inference"] / 1e3)
+        for v in pred.views:
+            if v.status != PRESENT:
+                self.metrics.missing.labels(v.name).inc()
+            if v.status == RECONSTRUCTED:
+                self.metrics.reconstructed.labels(v.name).inc()
+        reply = Reply(req, req.request_id or request_id, pred, grid, conf, self.model_info, timings)
+        for cb in self.on_reply:
+            try:
+                cb(reply)
+            except Exception:  # publishing must never fail a request
+                log.exception("reply listener failed")
+        return reply
+
+    # -- bookkeeping --------------------------------------------------------------------------------
+    def record(self, ok: bool, seconds: float) -> None:
+        with self._lock:
+            self.requests += 1
+            if not ok:
+                self.errors += 1
+            self.latencies.append(seconds)
+
+    def health(self) -> dict:
+        """Health snapshot (levels as ROS diagnostics: OK / WARN / ERROR)."""
+        with self._lock:
+            lat = np.array(self.latencies) if self.latencies else np.zeros(0)
+            requests, errors, depth = self.requests, self.errors, self.inflight
+        if not self.ready:
+            level = "ERROR" if self.load_error else "WARN"
+        elif depth >= self.settings.queue_size or (requests >= 20 and errors / requests > 0.2):
+            level = "WARN"
+        else:
+            level = "OK"
+        return {
+            "level": level, "ready": self.ready, "instance": self.instance,
+            "model": self.model_info.get("name", ""), "sha256": self.model_info.get("sha256", ""),
+            "uptime_s": round(time.time() - self.started, 1), "requests": requests, "errors": errors,
+            "queue_depth": depth,
+            "latency_p50_ms": round(float(np.percentile(lat, 50)) * 1e3, 1) if lat.size else None,
+            "latency_p99_ms": round(float(np.percentile(lat, 99)) * 1e3, 1) if lat.size else None,
+        }
