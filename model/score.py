@@ -44,7 +44,7 @@ from m2occ.codec import decode, encode
 from tqdm import tqdm
 
 from model import checkpoint
-from model.atomic import atomic_write_json
+from model.atomic import TMP_SUFFIX, atomic_write_json
 from model.config import ModelConfig
 from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
 from model.errors import ConfigError, DataError, M2OccError
@@ -206,6 +206,17 @@ class _Remote:
         self.backend.close()
 
 
+def _remove_stale_temps(out: Path, settings: list[Setting], tokens: set[str]) -> None:
+    """Delete temp files a killed run left for this shard's samples (no other shard writes those tokens)."""
+    for s in settings:
+        folder = out / "samples" / _safe(s.name)
+        if not folder.is_dir():
+            continue
+        for p in folder.iterdir():
+            if p.name.endswith(TMP_SUFFIX) and p.name.split(".json.", 1)[0] in tokens:
+                p.unlink(missing_ok=True)
+
+
 def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator[tuple[int, dict | Exception]]:
     """Load samples ahead in ``workers`` threads; a failing sample yields its exception."""
 
@@ -266,6 +277,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
         else:
             records[tok] = {"index": i, "status": "ok", "resumed": True}
     index_path = out / f"index-{shard}-of-{n_shards}.json"
+    _remove_stale_temps(out, settings, {infos[i].token for i in mine})
     t0 = time.perf_counter()
     bar = tqdm(total=len(mine), initial=len(mine) - len(todo), desc=f"score shard {shard}/{n_shards}",
                unit="sample", disable=not opts.progress)

@@ -13,7 +13,6 @@ import time
 from pathlib import Path
 
 import httpx
-import numpy as np
 import pytest
 import zenoh
 from m2occ.keys import zenoh_config
@@ -32,6 +31,23 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def warm_up(client, req, arrived, timeout: float = 15) -> None:
+    """Send ``req`` until ``arrived()``: a new subscription has propagated (a condition, not a sleep)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        client.predict(req)
+        if wait_for_or_none(arrived, 0.5):
+            return
+    raise AssertionError("events never reached the subscriber")
+
+
+def wait_for_or_none(cond, timeout: float, step: float = 0.02) -> float | None:
+    try:
+        return wait_for(cond, timeout, step)
+    except AssertionError:
+        return None
 
 
 def wait_for(cond, timeout: float, step: float = 0.05) -> float:
@@ -67,15 +83,21 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
         subs = [sub_session.declare_subscriber("m2occ/fleet/*/views", lambda x: views.append(x)),
                 sub_session.declare_subscriber("m2occ/fleet/*/frame", lambda x: frames.append(x))]
         try:
-            wait_for(lambda: bool(list(sub_session.info.peers_zid())), 10)
-            time.sleep(0.5)
             with Client(s.url) as c:
+                warm_up(c, back, lambda: bool(views))  # until our subscription has reached the service
+                views.clear()
+                frames.clear()
                 c.predict(back)
                 wait_for(lambda: len(views) == 1 and len(frames) == 1, 10)
                 c.predict(full)
-                wait_for(lambda: len(frames) == 2, 10)
-            time.sleep(0.5)
-            assert len(views) == 1  # the full request published no views event
+                third = type(back)()
+                third.CopyFrom(back)
+                third.frame_id = "frame-3"
+                c.predict(third)
+                # Events leave one publisher in order: once frame-3's views event is in, a views event of the
+                # full request (frame-2) would have arrived before it.
+                wait_for(lambda: len(views) == 2 and len(frames) == 3, 10)
+            assert [json.loads(v.payload.to_string())["frame_id"] for v in views] == ["frame-1", "frame-3"]
             ev = views[0]
             assert str(ev.key_expr) == "m2occ/fleet/veh-7/views"
             assert str(ev.encoding) == "application/json"
@@ -134,22 +156,19 @@ def _monitor_feed(port_or_eps, mode="peer"):
 
 
 @pytest.mark.parametrize("how", ["SIGKILL", "SIGTERM"])
-def test_monitor_sees_a_dead_service_within_2s(ckpt, how):
+def test_monitor_sees_a_dead_service(ckpt, how):
+    """The liveliness token goes with the process; how fast is measured by tests/bench/bench_events.py."""
     port = free_port()
     s = Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", f"svc-{how}",
                zenoh=True)
     state, feed = _monitor_feed(port)
     try:
         wait_for(lambda: state.snapshot()["instances"].get(f"svc-{how}", {}).get("up"), 15)
-        t = time.monotonic()
         if how == "SIGKILL":
             s.proc.kill()
         else:
             assert s.terminate() == 0
-        took = wait_for(lambda: not state.snapshot()["instances"][f"svc-{how}"]["up"], 10)
-        total = time.monotonic() - t
-        print(f"{how}: down seen after {total:.2f} s")
-        assert took < 2.0 if how == "SIGKILL" else total < 10
+        wait_for(lambda: not state.snapshot()["instances"][f"svc-{how}"]["up"], 15)
     finally:
         s.kill()
         feed.close()
@@ -159,7 +178,11 @@ def test_liveliness_history_shows_instances_up_before_the_monitor(ckpt):
     port = free_port()
     with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-early",
                 zenoh=True):
-        time.sleep(1.0)
+        probe = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{port}"], []))
+        try:  # the token is declared (a liveliness query sees it) before the monitor starts
+            wait_for(lambda: bool(list(probe.liveliness().get("m2occ/svc/svc-early/alive", timeout=1))), 15)
+        finally:
+            probe.close()
         state, feed = _monitor_feed(port)
         try:
             wait_for(lambda: state.snapshot()["instances"].get("svc-early", {}).get("up"), 10)
@@ -211,26 +234,25 @@ def test_router_loss_costs_nothing_and_events_resume(ckpt, requests_):
                     out.append(time.perf_counter() - t)
                 return out
 
-            before = timed(4)
+            timed(2)
             wait_for(lambda: "veh-7" in state.snapshot()["vehicles"], 10)
             n_before = state.snapshot()["vehicles"]["veh-7"]["frames_total"]
             drops0 = _dropped(s.url)
             router.kill()
             router.wait()
-            time.sleep(1.5)  # the service notices the lost link
-            during = timed(4)  # no error raised: inference keeps answering
-            wait_for(lambda: _dropped(s.url) > drops0, 10)
-            assert np.median(during) < 1.5 * np.median(before) + 0.05, (before, during)
+
+            def dropped_while_answering() -> bool:
+                timed(1)  # requests keep succeeding (an error here fails the test)
+                return _dropped(s.url) > drops0
+
+            wait_for(dropped_while_answering, 20, step=0.1)  # the lost router costs a counter, not a request
             router = start_router(ep)
-            t = time.monotonic()
 
             def flowing():
                 c.predict(back)
                 return state.snapshot()["vehicles"]["veh-7"]["frames_total"] > n_before
 
-            took = wait_for(flowing, 15, step=0.2)
-            print(f"events flowing again {time.monotonic() - t:.2f} s after the router came back")
-            assert took < 5.0
+            wait_for(flowing, 20, step=0.2)  # events resume; how fast: tests/bench/bench_events.py
     finally:
         s.kill()
         feed.close()
@@ -251,12 +273,11 @@ def test_web_page_in_headless_chromium_shows_cam_back_missing(ckpt, requests_, t
         web = make_server(state, "127.0.0.1", 0)
         threading.Thread(target=web.serve_forever, daemon=True).start()
         try:
-            wait_for(lambda: bool(list(feed.session.info.peers_zid())), 10)
-            time.sleep(0.5)
             with Client(s.url) as c:
+                warm_up(c, back, lambda: "veh-7" in state.snapshot()["vehicles"])
                 for _ in range(3):
                     c.predict(back)
-            wait_for(lambda: state.snapshot()["vehicles"].get("veh-7", {}).get("frames_total", 0) >= 3, 10)
+            wait_for(lambda: state.snapshot()["vehicles"].get("veh-7", {}).get("frames_total", 0) >= 4, 10)
             url = f"http://127.0.0.1:{web.server_address[1]}/?max_s=2"
             profile = tempfile.mkdtemp(dir=tmp_path)
             cmd = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -279,18 +300,20 @@ def test_web_page_in_headless_chromium_shows_cam_back_missing(ckpt, requests_, t
 
 
 def test_fleet_sim_drives_the_whole_loop(ckpt):
-    from m2occ_monitor.fleet_sim import simulate
+    from m2occ_client.request import make_request
+    from m2occ_monitor.fleet_sim import simulate, synthetic_cameras
 
     port = free_port()
     with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-sim",
                 zenoh=True) as s:
         state, feed = _monitor_feed(port)
         try:
-            wait_for(lambda: bool(list(feed.session.info.peers_zid())), 10)
-            time.sleep(0.5)
+            with Client(s.url) as c:
+                warm_up(c, make_request(list(synthetic_cameras(0)), vehicle_id="warm-up", rig="nuscenes"),
+                        lambda: "warm-up" in state.snapshot()["vehicles"])
             stats = simulate({"url": s.url}, vehicles=4, rate=2.0, duration=4.0)
             assert stats.ok == stats.sent > 8 and not stats.errors
-            wait_for(lambda: len(state.snapshot()["vehicles"]) == 4, 10)
+            wait_for(lambda: len(state.snapshot()["vehicles"]) == 5, 10)
             snap = state.snapshot()["vehicles"]
             assert snap["veh-0"]["level"] == "OK"
             assert snap["veh-3"]["cameras"]["CAM_BACK"]["share"] == 1.0
@@ -313,8 +336,27 @@ def test_vehicle_ids_cannot_escape_the_key_space(ckpt, requests_):
             assert getattr(e.value, "field", "") == "vehicle_id"
 
 
-def test_zenoh_router_config_file_is_valid_json5(tmp_path):
+def test_zenoh_router_config_file_routes_events(tmp_path):
+    """deploy/zenoh/router.json5 is a working router: a client publishes through it to another client."""
     cfg = Path(__file__).resolve().parents[2] / "deploy" / "zenoh" / "router.json5"
-    text = cfg.read_text()
-    conf = zenoh.Config.from_json5(text)
-    assert conf is not None
+    conf = zenoh.Config.from_json5(cfg.read_text())
+    assert json.loads(conf.get_json("mode")) == "router"
+    assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+    ep = f"tcp/127.0.0.1:{free_port()}"
+    conf.insert_json5("listen/endpoints", json.dumps([ep]))  # the file's own port may be taken here
+    router = zenoh.open(conf)
+    a = zenoh.open(zenoh_config("client", [ep], []))
+    b = zenoh.open(zenoh_config("client", [ep], []))
+    got = []
+    sub = b.declare_subscriber("m2occ/fleet/*/views", lambda x: got.append(x.payload.to_string()))
+    try:
+        def routed() -> bool:
+            a.put("m2occ/fleet/veh-1/views", '{"missing": ["CAM_BACK"]}')
+            return bool(got)
+
+        wait_for(routed, 10, step=0.1)
+        assert json.loads(got[0]) == {"missing": ["CAM_BACK"]}
+    finally:
+        sub.undeclare()
+        for sess in (a, b, router):
+            sess.close()

@@ -14,8 +14,9 @@ from pathlib import Path
 import pytest
 from m2occ.cli import main
 
+from model.config import get_config
 from model.data import synth
-from model.evaluate import evaluate
+from model.evaluate import evaluate, settings_for
 from tests.integration.server_helpers import Server, make_checkpoint
 
 pytestmark = pytest.mark.timeout(600)
@@ -98,12 +99,15 @@ def test_sigkill_mid_run_then_resume_scores_nothing_twice(data, ckpt, tmp_path):
     os.kill(p.pid, signal.SIGKILL)
     p.wait()
     partial = list((out / "samples").rglob("*.json"))
-    assert 0 < len(partial) < 6 * 12  # killed in the middle
-    assert not list(out.rglob("*.tmp")) or all(x.name.startswith(".") for x in out.rglob("*.tmp"))
+    n_settings = len(settings_for("paper", list(get_config("tiny").camera_names)))
+    assert 0 < len(partial) < 6 * n_settings  # killed in the middle
+    for q in partial:  # every output that exists is whole (temp file + rename); a kill leaves at most temp files
+        assert json.loads(q.read_text())["grid"]["sha256"]
     before = {str(q): q.stat().st_mtime_ns for q in partial}
     assert subprocess.run(cmd, capture_output=True).returncode == 0
     after = list((out / "samples").rglob("*.json"))
-    assert len(after) == 6 * 12
+    assert len(after) == 6 * n_settings
+    assert not list(out.rglob("*.tmp")), "the resume removes the killed run's temp files"
     idx = json.loads((out / "index-0-of-1.json").read_text())
     assert idx["complete"] and all(r["status"] == "ok" for r in idx["samples"].values())
     # nothing was scored twice: every output that existed before the resume is untouched
@@ -136,7 +140,7 @@ def test_bad_samples_are_recorded_and_the_run_continues(data, ckpt, tmp_path):
     infos = pickle.loads((broken / "infos_val.pkl").read_bytes())
     tok0, tok1, tok2 = (infos["infos"][i]["token"] for i in range(3))
     (broken / "samples" / "CAM_FRONT" / f"{tok0}.jpg").unlink()  # missing image
-    (broken / "occ" / f"{tok1}.npy").write_bytes(b"corrupt")  # corrupt label file
+    (broken / "occ" / f"{tok1}.npz").write_bytes(b"corrupt")  # corrupt label file
     (broken / "samples" / "CAM_BACK" / f"{tok2}.jpg").write_bytes(b"\xff\xd8\xff junk")  # corrupt JPEG
     out = tmp_path / "out"
     assert _run("--data", str(broken), "--checkpoint", str(ckpt), "--out", str(out)) == 0
@@ -150,11 +154,10 @@ def test_bad_samples_are_recorded_and_the_run_continues(data, ckpt, tmp_path):
     assert set(json.loads((out / "results.json").read_text())["errors"]) == {tok0, tok1, tok2}
 
 
-def test_bad_dataset_path_is_a_clear_error(ckpt, tmp_path):
-    from model.errors import DataError
-
-    with pytest.raises(DataError, match="no info file"):
-        _run("--data", str(tmp_path / "nope"), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o"))
+def test_bad_dataset_path_is_a_clear_error(ckpt, tmp_path, capsys):
+    assert _run("--data", str(tmp_path / "nope"), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("m2occ score: --data: ") and "no infos_val.pkl" in err and "\n" not in err
 
 
 def test_outputs_verify(data, ckpt, tmp_path):

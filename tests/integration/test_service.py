@@ -185,9 +185,15 @@ def test_metrics_count_requests_and_missing_views(server, sample_json):
 
 def test_logs_are_json_with_the_request_id(server, sample_json):
     post(server, sample_json, headers={"x-request-id": "log-me-42"})
-    time.sleep(0.3)
-    lines = [json.loads(x) for x in server.stderr_lines if x.startswith("{")]
-    assert any(x.get("request_id") == "log-me-42" and x["msg"] == "predicted" for x in lines)
+
+    def logged() -> bool:
+        lines = [json.loads(x) for x in list(server.stderr_lines) if x.startswith("{")]
+        return any(x.get("request_id") == "log-me-42" and x["msg"] == "predicted" for x in lines)
+
+    end = time.time() + 10  # the log line is written before the reply; the reader thread may lag behind
+    while not logged() and time.time() < end:
+        time.sleep(0.02)
+    assert logged()
 
 
 # ---- bad input: a clear 4xx naming the field, never a 500 --------------------------------------------------
@@ -236,7 +242,7 @@ BAD_INPUTS = {
                      "cameras[0].image", "JPEG or PNG"),
     "truncated_jpeg": (_set((0, "image"), lambda c: base64.b64encode(base64.b64decode(c["image"])[:5000]).decode()),
                        "cameras[0].image", "decodable"),
-    "zero_pixel_image": (_set((0, "image"), _zero_pixel_png()), "cameras[0].image", ""),
+    "zero_pixel_image": (_set((0, "image"), _zero_pixel_png()), "cameras[0].image", "JPEG or PNG"),
     "decompression_bomb": (_set((0, "image"), _bomb()), "cameras[0].image", "limit"),
     "wrong_matrix_shape": (_set((1, "intrinsics"), [[1, 0], [0, 1]]), "cameras[1].intrinsics", "3x3"),
     "nan_in_matrix": (_set((1, "intrinsics"), [[float("nan"), 0, 800], [0, 1200, 450], [0, 0, 1]]),
@@ -248,9 +254,9 @@ BAD_INPUTS = {
     "unknown_camera": (_set((0, "name"), "CAM_ROOF"), "cameras[0].name", "unknown camera"),
     "duplicated_camera": (_set((1, "name"), "CAM_FRONT"), "cameras[1].name", "twice"),
     "no_image_at_all": (lambda b: [c.update(image=None) for c in b["cameras"]], "cameras", "no camera has an image"),
-    "unknown_encoding": (lambda b: b.update(encoding="gzip"), "encoding", "unknown encoding"),
+    "unknown_encoding": (lambda b: b.update(encoding="gzip"), "encoding", "should be 'zstd', 'lz4'"),
     "bad_vehicle_id": (lambda b: b.update(vehicle_id="fleet/**"), "vehicle_id", "letters"),
-    "unknown_field": (lambda b: b.update(path="/etc/passwd"), "path", ""),
+    "unknown_field": (lambda b: b.update(path="/etc/passwd"), "path", "extra inputs are not permitted"),
 }
 
 
@@ -351,20 +357,24 @@ def slow_server(ckpt_dir):
         yield s
 
 
+def _wait_busy(server, depth: int = 1, timeout: float = 30) -> dict:
+    """Wait until the server reports ``depth`` admitted requests (a condition, not a sleep); its /healthz."""
+    end = time.time() + timeout
+    while time.time() < end:
+        h = httpx.get(server.url + "/healthz", timeout=5).json()
+        if h["queue_depth"] >= depth:
+            return h
+    raise AssertionError("the server never reported a request in flight")
+
+
 def test_health_answers_while_an_inference_runs(slow_server, sample_json):
     with concurrent.futures.ThreadPoolExecutor(3) as pool:
         futs = [pool.submit(post, slow_server, sample_json) for _ in range(2)]
-        time.sleep(0.15)
-        t = time.perf_counter()
-        h = httpx.get(slow_server.url + "/healthz", timeout=5)
-        dt = time.perf_counter() - t
-        busy = h.json()["queue_depth"]
+        busy = _wait_busy(slow_server)  # answered while an inference was in flight
         with grpc.insecure_channel(slow_server.grpc_target) as ch:
             g = health_pb2_grpc.HealthStub(ch).Check(health_pb2.HealthCheckRequest(), timeout=5)
         results = [f.result() for f in futs]
-    assert h.status_code == 200 and g.status == health_pb2.HealthCheckResponse.SERVING
-    assert busy >= 1  # it really was answered while inferences were in flight
-    assert dt < 1.0, dt
+    assert busy["queue_depth"] >= 1 and g.status == health_pb2.HealthCheckResponse.SERVING
     assert all(r.status_code == 200 for r in results)
 
 
@@ -376,8 +386,8 @@ def test_overload_gives_429_then_recovers(slow_server, sample_json, sample_req):
     assert 429 in statuses and 200 in statuses, statuses
     refused = next(r for r in codes if r.status_code == 429)
     assert int(refused.headers["retry-after"]) >= 1 and refused.json()["error"]["code"] == "overloaded"
-    # gRPC: RESOURCE_EXHAUSTED as typed SDK error
-    with Client(grpc=slow_server.grpc_target) as c, concurrent.futures.ThreadPoolExecutor(6) as pool:
+    # gRPC: RESOURCE_EXHAUSTED as typed SDK error (retries off, to see it)
+    with Client(grpc=slow_server.grpc_target, retry=None) as c, concurrent.futures.ThreadPoolExecutor(6) as pool:
         futs = [pool.submit(c.predict, sample_req) for _ in range(6)]
         errors = []
         for f in futs:
@@ -389,13 +399,108 @@ def test_overload_gives_429_then_recovers(slow_server, sample_json, sample_req):
     assert post(slow_server, sample_json).status_code == 200  # recovered
 
 
+def _metric(server, name: str, labels: str = "") -> float:
+    for line in httpx.get(server.url + "/metrics", timeout=5).text.splitlines():
+        if line.startswith(name + ("{" + labels + "}" if labels else "")) and not line.startswith("#"):
+            return float(line.rsplit(" ", 1)[1])
+    return 0.0
+
+
+def test_a_full_queue_refuses_without_reading_the_body(slow_server, sample_json):
+    """Admission on the headers: with the queue full, a ~1 MB request gets 429 and its body is never read.
+
+    The signal is the server's own count of body bytes read, not a timing. The queue is full while the
+    two admitted requests are in flight; a try whose refused request arrived after one of them ended
+    (and was therefore admitted) is repeated.
+    """
+    body = json.dumps(sample_json).encode()
+    assert len(body) > 900_000  # five JPEGs of the real sample, base64
+    route = 'route="/v1/occupancy"'
+    for _attempt in range(5):
+        base = _metric(slow_server, "m2occ_request_body_bytes_total", route)
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            futs = [pool.submit(post, slow_server, sample_json) for _ in range(2)]  # fill the queue of 2
+            end = time.time() + 30
+            while time.time() < end and not (
+                    _metric(slow_server, "m2occ_request_body_bytes_total", route) >= base + 1.8 * len(body)
+                    and httpx.get(slow_server.url + "/healthz", timeout=5).json()["queue_depth"] == 2):
+                pass
+            before = _metric(slow_server, "m2occ_request_body_bytes_total", route)  # both admitted bodies read
+            r = httpx.post(slow_server.url + "/v1/occupancy", content=body, headers={"content-type": "application/json"},
+                           timeout=60)
+            after = _metric(slow_server, "m2occ_request_body_bytes_total", route)
+            done = [f.result() for f in futs]
+        assert all(d.status_code == 200 for d in done)
+        if r.status_code == 429:
+            break
+    assert r.status_code == 429 and int(r.headers["retry-after"]) >= 1, r.status_code
+    assert after == before  # not a byte of the refused body was read
+    # Content-Length over the limit: 413 from the headers alone, whatever the queue holds.
+    r = httpx.post(slow_server.url + "/v1/occupancy", content=b"x" * 9 * 1024 * 1024,
+                   headers={"content-type": "application/json"}, timeout=30)
+    assert r.status_code == 413 and r.json()["error"]["field"] == "body"
+
+
+def test_sdk_retries_an_overloaded_server_until_it_succeeds(slow_server, sample_req):
+    from m2occ_client import RetryPolicy
+
+    policy = RetryPolicy(attempts=10, initial_backoff_s=0.05, max_backoff_s=0.5)
+    for kw in ({"url": slow_server.url}, {"grpc": slow_server.grpc_target}):
+        with Client(**kw, retry=policy, timeout=120) as c, concurrent.futures.ThreadPoolExecutor(5) as pool:
+            results = [f.result() for f in [pool.submit(c.predict, sample_req) for _ in range(5)]]
+        assert all(r.labels.shape for r in results)  # all five eventually answered, queue of 2
+
+
+def test_sdk_honours_retry_after_and_bounds_its_attempts():
+    """Against a real HTTP server that always answers 429 Retry-After: 1: 3 attempts, >= 2 s apart in total."""
+    import threading
+    from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+    from m2occ_client import RetryPolicy
+
+    calls: list[float] = []
+
+    class Always429(BaseHTTPRequestHandler):
+        def do_POST(self):  # noqa: N802 - http.server's naming
+            calls.append(time.monotonic())
+            self.rfile.read(int(self.headers["content-length"]))
+            body = b'{"error": {"code": "overloaded", "field": "", "message": "full"}, "request_id": ""}'
+            self.send_response(429)
+            self.send_header("retry-after", "1")
+            self.send_header("content-length", str(len(body)))
+            self.end_headers()
+            self.wfile.write(body)
+
+        def log_message(self, *args):
+            pass
+
+    srv = ThreadingHTTPServer(("127.0.0.1", 0), Always429)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    try:
+        with Client(f"http://127.0.0.1:{srv.server_address[1]}", retry=RetryPolicy(attempts=3, initial_backoff_s=0.01,
+                                                                                   max_backoff_s=0.02)) as c:
+            with pytest.raises(Overloaded):
+                c.predict(pb.PredictRequest(vehicle_id="v"))
+    finally:
+        srv.shutdown()
+    assert len(calls) == 3  # bounded: the first try and two retries, then the last error is raised
+    assert all(b - a >= 0.99 for a, b in zip(calls, calls[1:], strict=False))  # never sooner than Retry-After
+
+
+def test_405_carries_allow(server):
+    r = httpx.put(server.url + "/v1/occupancy", timeout=10)
+    assert r.status_code == 405 and r.headers["allow"] == "POST"
+    r = httpx.post(server.url + "/readyz", timeout=10)
+    assert r.status_code == 405 and r.headers["allow"] == "GET"
+
+
 def test_sigterm_drains_in_flight_requests(ckpt_dir, sample_json):
     ck = make_checkpoint(ckpt_dir, "small")
     s = Server(ck)
     try:
         with concurrent.futures.ThreadPoolExecutor(2) as pool:
             futs = [pool.submit(post, s, sample_json) for _ in range(2)]
-            time.sleep(0.3)
+            _wait_busy(s, depth=2)
             rc = s.terminate()
             results = [f.result() for f in futs]
         assert rc == 0

@@ -43,7 +43,10 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
                  "paper", "--out", str(out), "--no-progress"]) == 0
     res = json.loads((out / "results.json").read_text())
     names = [s["name"] for s in res["settings"]]
-    assert names == ["full", *[f"missing:{c}" for c in CAMS], *[f"dropout:{k}" for k in range(1, 6)]]
+    assert names == ["full", *[f"missing:{c}" for c in CAMS], *[f"dropout:{k}" for k in range(1, 6)], "dropout:6"]
+    floor = next(s for s in res["settings"] if s["name"] == "dropout:6")  # no camera at all: the prior alone
+    assert floor["missing"] == [] and floor["k"] == 6 and 0 <= floor["iou"] <= 100
+    assert "dropout:6" in (out / "results.md").read_text() and "dropout:6" in (out / "results.csv").read_text()
     back = next(s for s in res["settings"] if s["name"] == "missing:CAM_BACK")
     assert back["missing"] == ["CAM_BACK"]
     assert set(back["per_class"]) == set(CLASS_NAMES[1:])
@@ -65,7 +68,7 @@ def test_eval_settings_are_deterministic_and_shared():
     from model.evaluate import Setting, setting_mask, settings_for
 
     s = settings_for("dropout", CAMS)
-    assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)]]
+    assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)], "dropout:6"]
     m1 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
     m2 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
     assert torch.equal(m1, m2) and int((~m1).sum()) == 3

@@ -1,32 +1,103 @@
+"""The root ``m2occ`` command: lazy subcommands from every installed part, help, and one-line user errors."""
+
+import os
 import subprocess
 import sys
+import tomllib
+from importlib.metadata import entry_points
+from pathlib import Path
 
 import pytest
-from m2occ.cli import build_parser
+from m2occ.cli import COMMANDS, build_parser, main
+
+REPO = Path(__file__).resolve().parents[2]
+EXPECTED = {"eval", "fleet-sim", "info", "monitor", "predict", "render", "score", "score-merge", "serve", "synth",
+            "train"}
 
 
-def _subcommands() -> list[str]:
-    parser = build_parser()
-    action = next(a for a in parser._actions if a.dest == "command")
-    return sorted(action.choices)
+def _run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "m2occ.cli", *args], capture_output=True, text=True,
+                          env={**os.environ, **(env or {})}, timeout=120)
+
+
+def test_every_part_registers_its_subcommands():
+    names = {ep.name for ep in entry_points(group=COMMANDS)}
+    assert names == EXPECTED
+    owners = {ep.name: ep.value.split(".")[0] for ep in entry_points(group=COMMANDS)}
+    assert owners["predict"] == "m2occ_client" and owners["monitor"] == owners["fleet-sim"] == "m2occ_monitor"
+    assert owners["serve"] == "service" and owners["train"] == "model"
 
 
 def test_top_level_help_lists_subcommands():
-    out = subprocess.run([sys.executable, "-m", "m2occ.cli", "--help"], capture_output=True, text=True, check=True)
-    for name in _subcommands():
+    out = _run("--help")
+    assert out.returncode == 0
+    for name in EXPECTED:
         assert name in out.stdout
 
 
-@pytest.mark.parametrize("name", _subcommands())
+@pytest.mark.parametrize("name", sorted(EXPECTED))
 def test_every_subcommand_has_help(name):
-    out = subprocess.run([sys.executable, "-m", "m2occ.cli", name, "--help"], capture_output=True, text=True)
+    out = _run(name, "--help")
     assert out.returncode == 0, out.stderr
     assert "usage: m2occ " + name in out.stdout
     assert len(out.stdout.splitlines()) > 3
 
 
-def test_info_prints_parameter_count(capsys):
-    from model.cli import main
+def test_predict_needs_no_torch():
+    """The SDK's command imports no torch (pip install m2occ-client alone gives a working m2occ predict)."""
+    code = ("import sys; sys.modules['torch'] = None; from m2occ.cli import main; "
+            "sys.exit(main(['predict', '--server', 'http://127.0.0.1:9', '--folder', '/nonexistent']))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.strip() == "m2occ predict: --folder: /nonexistent: no such folder"
 
+
+@pytest.mark.parametrize(("args", "env", "expected"), [
+    (["info", "--config", "tiny"], {"M2OCC_HTTP_PORT": "abc"}, "m2occ info: M2OCC_HTTP_PORT: Input should be a valid integer"),
+    (["serve"], {"M2OCC_QUEUE_SIZE": "0"}, "m2occ serve: M2OCC_QUEUE_SIZE: Input should be greater than or equal to 1"),
+    (["serve", "--zenoh-mode", "client", "--grpc-port", "70000"], {}, "m2occ serve: --grpc-port: Input should be less"),
+    (["serve"], {"M2OCC_LOG_LEVEL": "loud"}, "m2occ serve: M2OCC_LOG_LEVEL: Input should be"),
+    (["score", "--data", "/nonexistent", "--out", "/tmp/x"], {}, "m2occ score: --data: /nonexistent: no infos_val.pkl"),
+    (["eval", "--checkpoint", "/nonexistent.safetensors", "--data", ".", "--out", "/tmp/x"], {},
+     "m2occ eval: --checkpoint: /nonexistent.safetensors: no such file"),
+    (["train", "--data", "/nonexistent", "--out", "/tmp/x"], {}, "m2occ train: --data: /nonexistent: no infos_train.pkl"),
+    (["render", "--grid", "/nonexistent.npy"], {}, "m2occ render: --grid: /nonexistent.npy: no such file"),
+])
+def test_user_errors_are_one_line_and_exit_2(args, env, expected):
+    out = _run(*args, env=env)
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(expected), out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_info_prints_parameter_count(capsys):
     assert main(["info", "--config", "tiny"]) == 0
     assert "M parameters" in capsys.readouterr().out
+
+
+def test_choices_come_from_the_code():
+    from m2occ.codec import ENCODINGS
+
+    from model.config import CONFIGS, PROTOCOLS, VARIANTS
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command").choices
+
+    def choices(cmd: str, dest: str) -> list:
+        return list(next(a for a in sub[cmd]._actions if a.dest == dest).choices)
+
+    assert choices("train", "variant") == list(VARIANTS)
+    assert sorted(choices("train", "config")) == sorted(CONFIGS)
+    assert choices("eval", "protocol") == list(PROTOCOLS)
+    assert choices("predict", "encoding") == list(ENCODINGS)
+
+
+def test_import_contracts_cover_every_model_module():
+    """service/ may import model.predictor, model.config and model.errors only: every other module is listed."""
+    cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
+    contract = next(c for c in cfg if c["source_modules"] == ["service"])
+    mods = {p.stem for p in (REPO / "model").glob("*.py")} | {p.name for p in (REPO / "model").iterdir() if p.is_dir()
+                                                                and (p / "__init__.py").is_file()}
+    allowed = {"__init__", "predictor", "config", "errors"}
+    assert {f"model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])

@@ -62,19 +62,22 @@ def test_deployment_probes_ports_and_drain():
     c = _container(dep)
     args = build_parser().parse_args(c["args"])
     assert args.command == "serve"
-    routes = {r.path for r in create_app(Engine(Settings())).routes}
+    from service.settings import settings_from_args
+
+    settings = settings_from_args(args)
+    routes = set(create_app(Engine(Settings())).openapi()["paths"])
     assert c["readinessProbe"]["httpGet"]["path"] == "/readyz" and "/readyz" in routes
     assert c["livenessProbe"]["httpGet"]["path"] == "/healthz" and "/healthz" in routes
-    assert dep["spec"]["template"]["spec"]["terminationGracePeriodSeconds"] > args.drain_seconds
+    assert dep["spec"]["template"]["spec"]["terminationGracePeriodSeconds"] > settings.drain_seconds
     ports = {p["name"]: p["containerPort"] for p in c["ports"]}
     assert ports == {"http": Settings().http_port, "grpc": Settings().grpc_port}
     svc = _all()["Service/m2occ"]
     assert {p["name"] for p in svc["spec"]["ports"]} == {"http", "grpc"}
     env = {e["name"] for e in c["env"]} | set(_all()["ConfigMap/m2occ-zenoh"]["data"])
-    known = {"M2OCC_" + a.dest.upper() for a in build_parser()._subparsers._group_actions[0].choices["serve"]._actions}
+    known = {"M2OCC_" + name.upper() for name in Settings.model_fields}
     for name in env:
         if name.startswith("M2OCC_") and name != "M2OCC_SHARDS":
-            assert name in known, f"{name} is not a flag of m2occ serve"
+            assert name in known, f"{name} is not a setting of m2occ serve"
 
 
 def test_dockerfile_sources_exist_and_entrypoint():

@@ -39,14 +39,21 @@ def test_every_shipped_checkpoint_loads_with_its_sha256(entry):
 
 
 def test_default_predictor_on_the_real_sample(nuscenes_sample):
-    from m2occ_client import request_from_folder
+    import io
 
-    from service.schemas import parse_proto
+    import numpy as np
+    from m2occ_client import request_from_folder
+    from PIL import Image
+
+    from model.predictor import CameraInput, CameraSet
 
     assert default_checkpoint().name.startswith("m2occ-small")
     p = Predictor.load()
-    req = parse_proto(request_from_folder(nuscenes_sample, drop=["CAM_BACK"]), 40_000_000)
-    pred = p.predict(req.cameras)
+    req = request_from_folder(nuscenes_sample, drop=["CAM_BACK"])
+    cams = CameraSet([CameraInput(c.name, Image.open(io.BytesIO(c.image)).convert("RGB") if c.image else None,
+                                  c.width, c.height, np.reshape(c.intrinsics, (3, 3)), np.reshape(c.sensor2lidar, (4, 4)))
+                      for c in req.cameras])
+    pred = p.predict(cams)
     assert pred.labels.shape == tuple(p.cfg.grid_size)
     assert {v.name: v.status for v in pred.views}["CAM_BACK"] == "reconstructed"
     assert pred.labels.max() <= 16
