@@ -15,3 +15,10 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip
 # The wire-format package and the client SDK are distributions of their own (the SDK never pulls torch).
 .venv/bin/python -m pip install -q -e ./proto -e ./clients/python -e ./clients/monitor -e ".[test]"
+# A stock Triton client for the Open Inference Protocol tests, in its own environment: tritonclient pins a
+# protobuf older than ours, as a user's client would run beside (not inside) the service.
+if [ ! -x .venv-oip/bin/python ]; then
+  "$PY" -m venv .venv-oip
+fi
+.venv-oip/bin/python -m pip install -q --upgrade pip
+.venv-oip/bin/python -m pip install -q "tritonclient[http,grpc]==2.73.0" "numpy==2.4.6"

@@ -12,7 +12,7 @@ goes through the same admission, engine, metrics and Zenoh events as ``/v1/occup
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Depends, Request
+from fastapi import APIRouter, Depends, Path, Request
 from fastapi.responses import JSONResponse, Response
 
 from service import wire
@@ -22,6 +22,7 @@ from service.routers.common import deadline_s, engine_of, error_responses, read_
 from service.schemas import OIPInferRequest, OIPInferResponse, OIPLive, OIPModelMetadata, OIPReady, OIPServerMetadata
 
 router = APIRouter(tags=["open inference protocol v2"])
+ModelName = Path(description="the model's name: this server serves 'm2occ'", examples=["m2occ"])
 OCTET = "application/octet-stream"
 HEADER = "inference-header-content-length"
 
@@ -62,7 +63,7 @@ async def server_metadata() -> Response:
             response_model=OIPModelMetadata, responses=error_responses(404, 503, oip=True))
 @router.get("/v2/models/{name}/versions/{version}", summary="OIP: model metadata of one version",
             response_model=OIPModelMetadata, responses=error_responses(404, 503, oip=True))
-async def model_metadata(request: Request, name: str, version: str | None = None) -> Response:
+async def model_metadata(request: Request, name: str = ModelName, version: str | None = None) -> Response:
     return JSONResponse(wire.oip_model_metadata(_model(request, name, version)))
 
 
@@ -70,7 +71,7 @@ async def model_metadata(request: Request, name: str, version: str | None = None
             responses=error_responses(404, 503, oip=True))
 @router.get("/v2/models/{name}/versions/{version}/ready", summary="OIP: model readiness of one version",
             response_model=OIPReady, responses=error_responses(404, 503, oip=True))
-async def model_ready(request: Request, name: str, version: str | None = None) -> Response:
+async def model_ready(request: Request, name: str = ModelName, version: str | None = None) -> Response:
     _model(request, name, version)
     return JSONResponse({"name": name, "ready": True})
 
@@ -97,7 +98,7 @@ EXTRA_SCHEMAS = (OIPInferRequest,)
 @router.post("/v2/models/{name}/versions/{version}/infer", summary="OIP: inference on one version",
              dependencies=[Depends(require_token)], openapi_extra={"requestBody": INFER_BODY},
              response_model=OIPInferResponse, responses=INFER_RESPONSES)
-async def infer(request: Request, name: str, version: str | None = None) -> Response:
+async def infer(request: Request, name: str = ModelName, version: str | None = None) -> Response:
     engine = engine_of(request)
     ticket = ticket_of(request)
     m = _model(request, name, version)

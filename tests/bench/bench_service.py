@@ -1,9 +1,14 @@
-"""Benchmark: in-process ``Predictor.predict`` vs REST vs gRPC end to end, and the grid encodings.
+"""Benchmark: in-process vs REST vs gRPC end to end, the server's per-stage times, image decoding, encodings.
 
-Same input for all (the real nuScenes sample, CAM_BACK missing), same checkpoint (default: the shipped
-model), one run, interleaved rounds so drift hits every path alike; medians and ratios to in-process.
-The server runs in a subprocess on 127.0.0.1 with the same torch thread count as the in-process run.
-Encodings: payload bytes and encode/decode ms on the real prediction.
+Same input for all (the real nuScenes sample, six 1600x900 JPEGs with CAM_BACK missing), same checkpoint
+(default: the shipped model), one run, interleaved rounds so drift hits every path alike; medians and
+ratios. The server runs in a subprocess on 127.0.0.1 with the same torch thread count as the in-process
+run. Reported:
+* end-to-end latency per path, and the server's own stage times (parse, decode, preprocess, inference,
+  encode, from the replies' ``timing_ms``); the goal (issue 10): decode + preprocess <= 15 % of inference;
+* decoding the frame: full decode + resize, one thread (what the server did before) vs DCT-scaled decode
+  at the input size, one thread and in parallel (what it does now);
+* the grid encodings: bytes and encode/decode ms on the real prediction.
 
     .venv/bin/python tests/bench/bench_service.py [--checkpoint C] [--rounds 15] [--threads 2]
 """
@@ -11,6 +16,7 @@ Encodings: payload bytes and encode/decode ms on the real prediction.
 from __future__ import annotations
 
 import argparse
+import io
 import statistics
 import sys
 import time
@@ -22,6 +28,10 @@ sys.path.insert(0, str(REPO))
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 
 
+def _median_ms(ts: list[float]) -> float:
+    return statistics.median(ts) * 1e3
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--checkpoint", default=None)
@@ -29,38 +39,58 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args()
 
+    from concurrent.futures import ThreadPoolExecutor
+
     import numpy as np
     import torch
     from m2occ.codec import ENCODINGS, decode, encode
     from m2occ_client import Client, request_from_folder
+    from PIL import Image
 
-    from model.predictor import Predictor, default_checkpoint
-    from service.schemas import parse_proto
+    from model.predictor import CameraInput, CameraSet, Predictor, default_checkpoint
+    from service.decode import decode_all, decode_image
     from tests.integration.server_helpers import Server
 
     torch.set_num_threads(args.threads)
     ckpt = Path(args.checkpoint) if args.checkpoint else default_checkpoint()
     req = request_from_folder(SAMPLE, drop=["CAM_BACK"], vehicle_id="bench")
     predictor = Predictor.load(ckpt)
-    parsed = parse_proto(req, 40_000_000)
+    h, w = predictor.cfg.image_size
+    pool = ThreadPoolExecutor(6)
+    present = [c for c in req.cameras if c.image]
+
+    def camera_set(images) -> CameraSet:
+        it = iter(images)
+        return CameraSet([CameraInput(c.name, next(it) if c.image else None, c.width, c.height,
+                                      np.reshape(c.intrinsics, (3, 3)), np.reshape(c.sensor2lidar, (4, 4)))
+                          for c in req.cameras])
 
     def in_process() -> np.ndarray:
         # what the server does per request, minus transport: decode the images, infer, encode
-        p = parse_proto(req, 40_000_000)
-        pred = predictor.predict(p.cameras)
+        decoded = decode_all(pool, [(c.image, c.name) for c in present], 40_000_000, (w, h))
+        pred = predictor.predict(camera_set(d.image for d in decoded))
         encode(pred.labels, "zstd")
         return pred.labels
 
     times: dict[str, list[float]] = {"in-process": [], "REST (JSON)": [], "REST (protobuf)": [], "gRPC": []}
+    stages: dict[str, list[float]] = {}
     with Server(ckpt, "--threads", str(args.threads)) as server:
-        rest = Client(server.url)
-        rest_pb = Client(server.url, rest_format="protobuf")
-        grpc_c = Client(grpc=server.grpc_target)
-        paths = {"in-process": in_process, "REST (JSON)": lambda: rest.predict(req).labels,
+        rest = Client(server.url, retry=None)
+        rest_pb = Client(server.url, rest_format="protobuf", retry=None)
+        grpc_c = Client(grpc=server.grpc_target, retry=None)
+
+        def timed_rest():
+            r = rest.predict(req)
+            for k, v in r.timing_ms.items():
+                stages.setdefault(k, []).append(v / 1e3)
+            return r.labels
+
+        paths = {"in-process": in_process, "REST (JSON)": timed_rest,
                  "REST (protobuf)": lambda: rest_pb.predict(req).labels, "gRPC": lambda: grpc_c.predict(req).labels}
         ref = in_process()
         for name, fn in paths.items():  # warm-up, and all paths agree
             assert np.array_equal(fn(), ref), name
+        stages.clear()
         for _ in range(args.rounds):
             for name, fn in paths.items():
                 t = time.perf_counter()
@@ -75,10 +105,39 @@ def main() -> None:
     print("|---|---|---|---|")
     for name, ts in times.items():
         ts = sorted(ts)
-        print(f"| {name} | {statistics.median(ts) * 1e3:.1f} | {ts[int(0.9 * (len(ts) - 1))] * 1e3:.1f} | "
+        print(f"| {name} | {_median_ms(ts):.1f} | {ts[int(0.9 * (len(ts) - 1))] * 1e3:.1f} | "
               f"{statistics.median(ts) / base:.3f} |")
 
-    labels = predictor.predict(parsed.cameras).labels
+    print("\nserver stages (REST JSON, medians):\n")
+    print("| stage | ms |")
+    print("|---|---|")
+    for k, v in stages.items():
+        print(f"| {k} | {_median_ms(v):.1f} |")
+    dec, pre, inf = (_median_ms(stages[k]) for k in ("decode", "preprocess", "inference"))
+    print(f"\ndecode + preprocess = {dec + pre:.1f} ms = {100 * (dec + pre) / inf:.1f} % of the inference "
+          f"({inf:.1f} ms); goal <= 15 %")
+
+    full_1, fast_1, fast_par = [], [], []
+    for _ in range(args.rounds):
+        t = time.perf_counter()
+        for c in present:
+            Image.open(io.BytesIO(c.image)).convert("RGB").resize((w, h), Image.BILINEAR)
+        full_1.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        for c in present:
+            decode_image(c.image, c.name, 40_000_000, (w, h))
+        fast_1.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        decode_all(pool, [(c.image, c.name) for c in present], 40_000_000, (w, h))
+        fast_par.append(time.perf_counter() - t)
+    print(f"\ndecoding {len(present)} JPEGs of 1600x900 to the {w}x{h} input:\n")
+    print("| decode | median ms | / full |")
+    print("|---|---|---|")
+    for name, ts in (("full decode + resize, 1 thread", full_1), ("DCT-scaled, 1 thread", fast_1),
+                     ("DCT-scaled, parallel", fast_par)):
+        print(f"| {name} | {_median_ms(ts):.1f} | {statistics.median(ts) / statistics.median(full_1):.2f} |")
+
+    labels = ref
     raw = labels.nbytes
     print(f"\ngrid {list(labels.shape)} = {raw} bytes raw, {int((labels > 0).sum())} occupied voxels\n")
     print("| encoding | bytes | / raw | encode ms | decode ms |")
@@ -95,6 +154,7 @@ def main() -> None:
             td.append(time.perf_counter() - t)
         print(f"| {enc} | {len(data)} | 1/{raw / len(data):.0f} | {statistics.median(te) * 1e3:.3f} | "
               f"{statistics.median(td) * 1e3:.3f} |")
+    pool.shutdown()
 
 
 if __name__ == "__main__":

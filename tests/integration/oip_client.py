@@ -43,7 +43,8 @@ def main() -> None:
             t.set_data_from_numpy(data[name])
             ins.append(t)
         outs = [mod.InferRequestedOutput("labels"), mod.InferRequestedOutput("confidence")]
-        res = client.infer("m2occ", ins, outputs=outs, headers=headers, request_id="oip-1")
+        res = client.infer("m2occ", ins, outputs=outs, headers=headers, request_id="oip-1",
+                           parameters={"vehicle_id": "veh-oip", "frame_id": f"{proto}-1"})
         arrays[f"{proto}_labels"] = res.as_numpy("labels")
         arrays[f"{proto}_confidence"] = res.as_numpy("confidence")
         if proto == "http":  # JSON tensors too (no binary extension), outputs not named: all of them

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import signal
+import socket
 import ssl
 import subprocess
 import sys
@@ -20,6 +21,23 @@ from model.config import get_config
 from model.network import M2Occ
 
 _LINE = re.compile(r"m2occ serve: http (https?)://127\.0\.0\.1:(\d+) grpc 127\.0\.0\.1:(\d+)")
+
+
+def free_port() -> int:
+    """A free TCP port on 127.0.0.1 (for Zenoh endpoints; the servers themselves bind port 0)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for(cond, timeout: float, step: float = 0.05) -> float:
+    """Seconds until ``cond()`` held; raises after ``timeout``. Tests wait on conditions, never on fixed sleeps."""
+    t = time.monotonic()
+    while time.monotonic() - t < timeout:
+        if cond():
+            return time.monotonic() - t
+        time.sleep(step)
+    raise AssertionError(f"condition not met within {timeout} s")
 
 
 def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -22,15 +21,9 @@ from m2occ_monitor.web import make_server
 from m2occ_monitor.zenoh_io import ZenohFeed
 
 from tests.conftest import SAMPLE_0061
-from tests.integration.server_helpers import Server, make_checkpoint
+from tests.integration.server_helpers import Server, free_port, wait_for
 
 pytestmark = pytest.mark.timeout(300)
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def warm_up(client, req, arrived, timeout: float = 15) -> None:
@@ -50,19 +43,9 @@ def wait_for_or_none(cond, timeout: float, step: float = 0.02) -> float | None:
         return None
 
 
-def wait_for(cond, timeout: float, step: float = 0.05) -> float:
-    """Seconds until ``cond()`` held; raises after ``timeout``."""
-    t = time.monotonic()
-    while time.monotonic() - t < timeout:
-        if cond():
-            return time.monotonic() - t
-        time.sleep(step)
-    raise AssertionError(f"condition not met within {timeout} s")
-
-
 @pytest.fixture(scope="module")
-def ckpt(tmp_path_factory):
-    return make_checkpoint(tmp_path_factory.mktemp("ck"), "tiny")
+def ckpt(tiny_ckpt):
+    return tiny_ckpt
 
 
 @pytest.fixture(scope="module")

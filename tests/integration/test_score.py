@@ -17,7 +17,7 @@ from m2occ.cli import main
 from model.config import get_config
 from model.data import synth
 from model.evaluate import evaluate, settings_for
-from tests.integration.server_helpers import Server, make_checkpoint
+from tests.integration.server_helpers import Server
 
 pytestmark = pytest.mark.timeout(600)
 
@@ -30,8 +30,8 @@ def data(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def ckpt(tmp_path_factory):
-    return make_checkpoint(tmp_path_factory.mktemp("ck"), "tiny")
+def ckpt(tiny_ckpt):
+    return tiny_ckpt
 
 
 def _run(*args: str) -> int:

@@ -27,16 +27,6 @@ pytestmark = pytest.mark.timeout(300)
 
 
 @pytest.fixture(scope="module")
-def ckpt_dir(tmp_path_factory):
-    return tmp_path_factory.mktemp("ckpt")
-
-
-@pytest.fixture(scope="module")
-def tiny_ckpt(ckpt_dir):
-    return make_checkpoint(ckpt_dir, "tiny")
-
-
-@pytest.fixture(scope="module")
 def server(tiny_ckpt):
     with Server(tiny_ckpt, "--max-body-bytes", str(4 * 1024 * 1024)) as s:
         yield s
@@ -350,10 +340,9 @@ def test_fuzz_over_the_request_schema_never_5xx(server, sample_json):
 
 # ---- concurrency ---------------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
-def slow_server(ckpt_dir):
+def slow_server(small_ckpt):
     """The small config with random weights (a few hundred ms a frame), a queue of 2."""
-    ck = make_checkpoint(ckpt_dir, "small")
-    with Server(ck, "--queue-size", "2") as s:
+    with Server(small_ckpt, "--queue-size", "2") as s:
         yield s
 
 
@@ -494,9 +483,8 @@ def test_405_carries_allow(server):
     assert r.status_code == 405 and r.headers["allow"] == "GET"
 
 
-def test_sigterm_drains_in_flight_requests(ckpt_dir, sample_json):
-    ck = make_checkpoint(ckpt_dir, "small")
-    s = Server(ck)
+def test_sigterm_drains_in_flight_requests(small_ckpt, sample_json):
+    s = Server(small_ckpt)
     try:
         with concurrent.futures.ThreadPoolExecutor(2) as pool:
             futs = [pool.submit(post, s, sample_json) for _ in range(2)]
