@@ -18,6 +18,13 @@ session (retrying while no router answers), publishes, and counts as dropped wha
 (no session, or no peer/router connected). Vehicle ids are validated by the request schema
 (letters, digits, ``_-.``), and checked again here, so a request cannot publish outside its key space.
 ``close`` undeclares everything and closes the session within a bounded time.
+
+ROS 2 (``ros2_diagnostics``, off by default): on the same session, a ``diagnostic_msgs/msg/DiagnosticArray``
+on ``/diagnostics`` every second, exactly as rmw_zenoh writes it (``m2occ.ros2``), with one status per
+instance: name ``m2occ/<instance>``, hardware_id the instance, the health level, and values model, sha256,
+requests, errors, queue depth, p50/p99 latency and the missing views per camera in the last minute. A node
+``m2occ_<instance>`` and its publisher appear in the ROS 2 graph (liveliness tokens) while the server runs.
+Without a router or ROS 2 peer it costs a counter (``m2occ_ros2_dropped_total``), like our own events.
 """
 
 from __future__ import annotations
@@ -27,6 +34,7 @@ import logging
 import queue
 import threading
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -49,6 +57,10 @@ class EventConfig:
     health_period_s: float = 2.0
     queue_size: int = 1024
     multicast_scouting: bool = False
+    ros2_diagnostics: bool = False
+    ros2_domain: int = 0
+    ros2_period_s: float = 1.0
+    missing_window_s: float = 60.0
 
 
 def views_event(reply: Reply, instance: str) -> dict:
@@ -71,9 +83,14 @@ class EventPublisher:
         self._thread: threading.Thread | None = None
         self.session = None
         self.connected = False
+        self._missing: deque[tuple[float, tuple[str, ...]]] = deque()  # (monotonic t, missing cameras), last minute
+        self._missing_lock = threading.Lock()
 
     # -- request path (any thread): never blocks ------------------------------------------------------
     def publish_reply(self, reply: Reply) -> None:
+        if reply.prediction.missing and self.cfg.ros2_diagnostics:
+            with self._missing_lock:
+                self._missing.append((time.monotonic(), tuple(reply.prediction.missing)))
         vid = reply.request.vehicle_id or "unknown"
         if not safe_chunk(vid):
             self.metrics.events_dropped.inc()
@@ -124,6 +141,33 @@ class EventPublisher:
                 return
             self.metrics.events_dropped.inc()
 
+    def missing_last_window(self) -> dict[str, int]:
+        """Missing views per camera over the last ``missing_window_s`` seconds."""
+        cut = time.monotonic() - self.cfg.missing_window_s
+        counts: dict[str, int] = {}
+        with self._missing_lock:
+            while self._missing and self._missing[0][0] < cut:
+                self._missing.popleft()
+            for _, cams in self._missing:
+                for c in cams:
+                    counts[c] = counts.get(c, 0) + 1
+        return counts
+
+    def ros2_status(self):
+        """This instance's DiagnosticStatus (``m2occ.ros2.Status``) from its health."""
+        from m2occ.ros2 import Status
+
+        h = self.health()
+        values = {"model": h.get("model", ""), "sha256": h.get("sha256", ""), "requests": h.get("requests", 0),
+                  "errors": h.get("errors", 0), "queue_depth": h.get("queue_depth", 0),
+                  "latency_p50_ms": h.get("latency_p50_ms"), "latency_p99_ms": h.get("latency_p99_ms")}
+        for cam, n in sorted(self.missing_last_window().items()):
+            values[f"missing_last_minute/{cam}"] = n
+        ready = "ready" if h.get("ready") else "not ready"
+        return Status(f"m2occ/{self.cfg.instance}", self.cfg.instance, h.get("level", "STALE"),
+                      f"{ready}, {h.get('requests', 0)} requests, queue {h.get('queue_depth', 0)}",
+                      {k: "" if v is None else str(v) for k, v in values.items()})
+
     def _is_connected(self, session) -> bool:
         info = session.info
         return bool(list(info.routers_zid()) or list(info.peers_zid()))
@@ -145,6 +189,12 @@ class EventPublisher:
 
         queryable = session.declare_queryable(hkey, answer)
         health_pub = session.declare_publisher(hkey, encoding=json_enc)
+        diag = None
+        if cfg.ros2_diagnostics:
+            from m2occ.ros2 import DiagnosticsPublisher
+
+            diag = DiagnosticsPublisher(session, f"m2occ_{cfg.instance}", cfg.ros2_domain)
+        next_diag = 0.0
         pubs: dict[str, object] = {}
         next_health = 0.0
         last_check, connected = 0.0, False
@@ -159,6 +209,12 @@ class EventPublisher:
                     if connected:
                         health_pub.put(json.dumps(self.health()))
                     next_health = now + cfg.health_period_s
+                if diag is not None and now >= next_diag:
+                    if connected:
+                        diag.publish([self.ros2_status()])
+                    else:
+                        self.metrics.ros2_dropped.inc()
+                    next_diag = now + cfg.ros2_period_s
                 try:
                     key, payload = self._q.get(timeout=0.1)
                 except queue.Empty:
@@ -181,6 +237,8 @@ class EventPublisher:
         finally:
             for p in pubs.values():
                 _quiet(p.undeclare)
+            if diag is not None:
+                _quiet(diag.close)
             _quiet(health_pub.undeclare)
             _quiet(queryable.undeclare)
             _quiet(token.undeclare)

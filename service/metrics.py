@@ -30,6 +30,8 @@ class Metrics:
         self.body_bytes = Counter("m2occ_request_body_bytes_total", "Request body bytes the server read", ["route"],
                                   registry=r)
         self.events_published = Counter("m2occ_events_published_total", "Zenoh events published", registry=r)
+        self.ros2_dropped = Counter("m2occ_ros2_dropped_total", "ROS 2 diagnostics not sent (no router or peer)",
+                                    registry=r)
         self.events_dropped = Counter("m2occ_events_dropped_total", "Zenoh events dropped (queue full or no session)",
                                       registry=r)
 

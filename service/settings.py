@@ -19,6 +19,13 @@ Port = Annotated[int, Field(ge=0, le=65535)]
 Endpoints = Annotated[list[str], NoDecode]
 
 
+def _ros_domain() -> int:
+    import os
+
+    value = os.environ.get("ROS_DOMAIN_ID", "0") or "0"
+    return int(value) if value.isdigit() else 0
+
+
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="M2OCC_", extra="ignore", validate_default=True)
 
@@ -44,6 +51,9 @@ class Settings(BaseSettings):
     zenoh_listen: Endpoints = Field(default_factory=list, description="Zenoh endpoints to listen on")
     zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
+    ros2_diagnostics: bool = Field(False, description="also publish ROS 2 /diagnostics (rmw_zenoh's wire format)")
+    ros2_domain: int = Field(default_factory=lambda: _ros_domain(), ge=0, le=232,
+                             description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0)")
     log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
 
     @field_validator("zenoh_connect", "zenoh_listen", mode="before")
@@ -93,6 +103,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--zenoh-listen", "zenoh_listen", {"action": "append"}),
     ("--zenoh-prefix", "zenoh_prefix", {}),
     ("--instance", "instance", {}),
+    ("--ros2-domain", "ros2_domain", {"type": int}),
     ("--log-level", "log_level", {"choices": ["debug", "info", "warning", "error"]}),
 ]
 
@@ -105,11 +116,13 @@ def add_serve_arguments(p: argparse.ArgumentParser) -> None:
         p.add_argument(flag, dest=name, default=None, help=f"{field.description} (M2OCC_{name.upper()}{shown})", **kw)
     p.add_argument("--no-zenoh", dest="zenoh", action="store_false", default=None,
                    help="do not publish events (M2OCC_ZENOH=0)")
+    p.add_argument("--ros2-diagnostics", dest="ros2_diagnostics", action="store_true", default=None,
+                   help="also publish ROS 2 /diagnostics as rmw_zenoh does (M2OCC_ROS2_DIAGNOSTICS=1)")
 
 
 def given_flags(args: argparse.Namespace) -> dict[str, str]:
     """Settings named on the command line -> their flag (for error messages)."""
-    flags = {name: flag for flag, name, _ in _FLAGS} | {"zenoh": "--no-zenoh"}
+    flags = {name: flag for flag, name, _ in _FLAGS} | {"zenoh": "--no-zenoh", "ros2_diagnostics": "--ros2-diagnostics"}
     return {name: flags[name] for name in flags if getattr(args, name, None) is not None}
 
 

@@ -19,8 +19,21 @@ def _cmd_monitor(args: argparse.Namespace) -> int:
         raise UsageError("--warn-share", "must be in (0, 1]")
     th = Thresholds(window=args.window, warn_share=args.warn_share, min_frames=args.min_frames,
                     stale_s=args.stale_seconds, rate_window_s=args.rate_window)
+    domain = args.ros2_domain if args.ros2_domain is not None else _ros_domain()
+    if not 0 <= domain <= 232:
+        raise UsageError("--ros2-domain", "a ROS 2 domain id is 0..232")
     return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
-                              host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th))
+                              host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th,
+                              ros2_diagnostics=args.ros2_diagnostics, ros2_domain=domain))
+
+
+def _ros_domain() -> int:
+    import os
+
+    value = os.environ.get("ROS_DOMAIN_ID", "0") or "0"
+    if not value.isdigit():
+        raise UsageError("ROS_DOMAIN_ID", f"must be a number, got {value!r}")
+    return int(value)
 
 
 def add_monitor(sub: Sub) -> None:
@@ -43,6 +56,9 @@ def add_monitor(sub: Sub) -> None:
     p.add_argument("--stale-seconds", type=float, default=10.0, help="STALE after this long without frames")
     p.add_argument("--rate-window", type=float, default=60.0, help="seconds of the rate window")
     p.add_argument("--no-tui", action="store_true", help="no terminal table (web page and API only)")
+    p.add_argument("--ros2-diagnostics", action="store_true",
+                   help="also publish one ROS 2 DiagnosticStatus per vehicle on /diagnostics (rmw_zenoh's format)")
+    p.add_argument("--ros2-domain", type=int, default=None, help="ROS 2 domain id (default ROS_DOMAIN_ID, else 0)")
     p.set_defaults(func=_cmd_monitor)
 
 

@@ -22,11 +22,18 @@ class MonitorOptions:
     http_port: int = 8090
     tui: bool = True
     thresholds: Thresholds = field(default_factory=Thresholds)
+    ros2_diagnostics: bool = False
+    ros2_domain: int = 0
 
 
 def run(opts: MonitorOptions) -> int:
     state = FleetState(opts.thresholds)
     feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen)
+    diagnostics = None
+    if opts.ros2_diagnostics:
+        from m2occ_monitor.ros2_diag import FleetDiagnostics
+
+        diagnostics = FleetDiagnostics(feed.session, state, opts.ros2_domain)
     server = make_server(state, opts.host, opts.http_port)
     port = server.server_address[1]
     web = threading.Thread(target=server.serve_forever, daemon=True)
@@ -48,5 +55,7 @@ def run(opts: MonitorOptions) -> int:
             stop.wait()
     finally:
         server.shutdown()
+        if diagnostics is not None:
+            diagnostics.close()
         feed.close()
     return 0
