@@ -116,9 +116,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
 def add_train(sub: Sub) -> None:
     d = TrainOptions
     p = sub.add_parser(
-        "train", help="train a model variant (resumable)",
+        "train", help="train a model variant (resumable; data-parallel under torchrun)",
         description="Train one variant with AdamW + warm-up/cosine, grad clip 35, Random View Masking; "
-        "resumes from OUT/state.* when present. Writes OUT/model.safetensors (+ .json), losses.csv, loss_curve.png.",
+        "resumes from OUT/state.* when present. Writes OUT/model.safetensors (+ .json), losses.csv, loss_curve.png. "
+        "Under torchrun (torchrun --nproc-per-node K $(which m2occ) train ...) it is data-parallel: the global "
+        "--batch-size is split across the K ranks, rank 0 writes.",
     )
     p.add_argument("--config", default=default(d, "config"), choices=sorted(CONFIGS))
     p.add_argument("--variant", default=default(d, "variant"), choices=VARIANTS,
@@ -144,6 +146,12 @@ def add_train(sub: Sub) -> None:
                    "config (its CE is unweighted)")
     p.add_argument("--max-minutes", type=float, default=default(d, "max_minutes"),
                    help="stop (and save, resumably) after this wall time")
+    p.add_argument("--device", default=default(d, "device"), choices=["auto", "cpu", "cuda"],
+                   help="where to train (auto: cuda when available); under torchrun each rank takes cuda:LOCAL_RANK")
+    p.add_argument("--amp", default=default(d, "amp"), choices=["off", "bf16", "fp16"],
+                   help="mixed precision (autocast; fp16 adds a gradient scaler)")
+    p.add_argument("--workers", type=int, default=default(d, "workers"),
+                   help="DataLoader workers decoding images and labels (-1 = auto: 4 on CUDA, 0 on CPU = in-loop)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_train)
 

@@ -62,13 +62,16 @@ class FeatureMemory(nn.Module):
         f = feats.reshape(-1, d).float()
         keep = lab != IGNORE_LABEL
         lab, f = lab[keep], f[keep]
-        if lab.numel() == 0:
-            return
         a = alpha.reshape(-1, k, n_p)[keep]
         sub = a[torch.arange(lab.numel(), device=lab.device), lab].argmax(-1)  # best sub-prototype of own class
         slot = lab * n_p + sub
         sums = torch.zeros(k * n_p, d, device=f.device).index_add_(0, slot, f)
         counts = torch.zeros(k * n_p, device=f.device).index_add_(0, slot, torch.ones_like(slot, dtype=torch.float32))
+        if torch.distributed.is_available() and torch.distributed.is_initialized():
+            # Data-parallel training: the class means of the whole global batch, so every rank applies the
+            # same update and the prototypes stay identical (and equal to a one-process run's).
+            torch.distributed.all_reduce(sums)
+            torch.distributed.all_reduce(counts)
         seen = counts > 0
         means = sums[seen] / counts[seen].unsqueeze(-1)
         protos = self.prototypes.view(k * n_p, d)

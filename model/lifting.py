@@ -119,7 +119,7 @@ class DeformableCameraAttention(nn.Module):
         agg = agg.view(b, n, self.heads, d // self.heads, max_len).permute(0, 1, 4, 2, 3).reshape(b, n, max_len, d)
         agg = self.out_proj(agg) * valid.unsqueeze(-1)
         slots = (order + torch.arange(b, device=order.device).view(b, 1, 1) * q_len).reshape(-1)
-        out.index_add_(0, slots, agg.reshape(-1, d))
+        out.index_add_(0, slots, agg.reshape(-1, d).to(out.dtype))  # autocast may give a lower precision
         out = out.view(b, q_len, d) / counts.clamp(min=1).unsqueeze(-1)
         return out
 

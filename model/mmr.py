@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass
 
 import torch
-import torch.nn.functional as F
 from torch import nn
 
 from model.config import ModelConfig
@@ -152,25 +151,33 @@ class MaskedReconstruction(nn.Module):
         return out, reconstructed.view(b, n), flat, recons
 
 
-def mmr_loss(recons: list[torch.Tensor], true_feats: list[torch.Tensor], flat: torch.Tensor) -> torch.Tensor:
-    """Normalised MSE between reconstructions [M, C, h, w] and the true (detached) features, mean over levels.
+def mmr_loss(recons: list[torch.Tensor], true_feats: list[torch.Tensor], flat: torch.Tensor, batch: int) -> torch.Tensor:
+    """Per-sample MMR loss [B]: the normalised MSE of each sample's reconstructed views, 0 for a sample without any.
 
-    Per level: mean squared error over the reconstructed views' elements divided by the variance of
-    their true features, i.e. the fraction of the target's variance the reconstruction misses (1.0 =
-    no better than predicting the mean feature, 0 = exact). Why not the paper's Eq. 5 as written (the
-    squared error summed per view): its scale grows with C*h*w and with the feature magnitude, which
-    drifts while the backbone trains from scratch, so no fixed weight balances it against the
-    occupancy loss; the normalised form has a fixed scale (about 1 at the start), so one weight
-    (``MMRConfig.loss_weight``) holds for every config and every stage of training.
-    Only reconstructed (masked) views enter; with none the loss is 0.
+    recons: per level [M, C, h, w] for the views ``flat`` (b*N+n) [M]; true_feats: per level [B, N, C, h, w]
+    (the targets, detached here). Per view and level: the mean squared error divided by the variance of that
+    view's true features, i.e. the fraction of the target's variance the reconstruction misses (1.0 = no
+    better than predicting the view's mean feature, 0 = exact); averaged over levels, then over the sample's
+    reconstructed views. Why not the paper's Eq. 5 as written (the squared error summed per view): its scale
+    grows with C*h*w and with the feature magnitude, which drifts while the backbone trains from scratch, so
+    no fixed weight balances it against the occupancy loss; the normalised form has a fixed scale (about 1
+    at the start), so one weight (``MMRConfig.loss_weight``) holds for every config and stage of training.
+    Per sample, so that a batch's mean is the same whether it runs in one process or split across ranks.
     """
+    out = true_feats[0].new_zeros(batch)
     if flat.numel() == 0:
-        return true_feats[0].new_zeros(())
-    losses = []
+        return out
+    per_view = torch.zeros(flat.numel(), device=out.device, dtype=out.dtype)
     for r, t in zip(recons, true_feats, strict=True):
         target = t.flatten(0, 1).index_select(0, flat).detach()
-        losses.append(F.mse_loss(r, target) / target.var().clamp(min=1e-6))
-    return torch.stack(losses).mean()
+        err = (r - target).pow(2).flatten(1).mean(1)
+        per_view = per_view + err / target.flatten(1).var(1).clamp(min=1e-6)
+    per_view = per_view / len(recons)
+    n = true_feats[0].shape[1]
+    owner = flat // n
+    sums = out.index_add(0, owner, per_view)
+    counts = torch.zeros_like(out).index_add(0, owner, torch.ones_like(per_view))
+    return sums / counts.clamp(min=1)
 
 
 def evidence(present: list[bool], table: NeighbourTable, index: int) -> tuple[bool, bool]:

@@ -119,7 +119,7 @@ class M2Occ(nn.Module):
         they still cannot influence the output.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
         ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or reconstructed) and
-        ``mmr_loss`` (0 without MMR targets).
+        ``mmr_loss`` (the batch mean of ``mmr_loss_per_sample`` [B]; 0 without MMR targets).
         """
         cfg = self.cfg
         b, n = view_mask.shape
@@ -137,12 +137,12 @@ class M2Occ(nn.Module):
             feats, true_feats = self._features(images, view_mask, with_targets)
 
         reconstructed = torch.zeros_like(view_mask)
-        loss_mmr = images.new_zeros(())
+        loss_mmr = images.new_zeros(b)
         if self.mmr is not None and not bool(view_mask.all()):
             tables = [neighbour_table(lidar2img[i], cfg.image_size, cfg.fpn_strides[-1]) for i in range(b)]
             feats, reconstructed, flat, recons = self.mmr(feats, view_mask, tables)
             if true_feats is not None:
-                loss_mmr = mmr_loss(recons, true_feats, flat)
+                loss_mmr = mmr_loss(recons, true_feats, flat, b)
         usable = view_mask | reconstructed
 
         volumes = [
@@ -163,5 +163,6 @@ class M2Occ(nn.Module):
             "aux_logits": outs,
             "reconstructed": reconstructed,
             "usable": usable,
-            "mmr_loss": loss_mmr,
+            "mmr_loss": loss_mmr.mean(),
+            "mmr_loss_per_sample": loss_mmr,
         }

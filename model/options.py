@@ -50,7 +50,9 @@ class TrainOptions:
     class_weights: bool = False  # SurroundOcc's official CE is unweighted
     max_minutes: float = 0.0
     progress: bool = True
-
+    device: str = "auto"  # cpu | cuda | auto (cuda when available)
+    amp: str = "off"  # bf16 | fp16 | off
+    workers: int = -1  # DataLoader workers; -1 = auto (4 on CUDA, 0 = in-loop loading on CPU)
 
 
 @dataclass

@@ -8,13 +8,32 @@ RVM (``baseline_rvm`` is the baseline network trained with RVM, which the paper 
 
 Resumable: ``OUT/state.safetensors`` + ``OUT/state.json`` (model, optimiser moments, step) are
 written every ``--save-every`` steps and at the end; a rerun with the same ``--out`` continues from
-there. The sample order and the masks are a pure function of (seed, step), so a resumed run draws
-what the uninterrupted one would have. Losses go to ``OUT/losses.csv`` and ``OUT/loss_curve.png``;
-the final weights to ``OUT/model.safetensors`` (+ sidecar JSON with the training record).
+there. The sample order and the masks are a pure function of (seed, step) (``StepBatches``), so a
+resumed run draws what the uninterrupted one would have. Losses go to ``OUT/losses.csv`` and
+``OUT/loss_curve.png``; the final weights to ``OUT/model.safetensors`` (+ sidecar JSON with the training
+record).
+
+Data-parallel (``torchrun --nproc-per-node K $(which m2occ) train ...``, see ``model.distributed``): the
+model is wrapped in DistributedDataParallel; the global ``--batch-size`` is split across ranks, rank r
+taking positions [r*B/K, (r+1)*B/K) of each step's global batch, so every world size (and a resume at
+another world size) sees the same global batches and masks. Decisions that make K processes train the
+one-process model:
+* no batch statistics anywhere: GroupNorm in the backbone and the 3D blocks (no SyncBatchNorm needed);
+* the losses are means over *samples* (each sample's SurroundOcc loss and MMR loss, then the batch
+  mean), so a batch split across ranks gives the same loss and, with DDP's gradient averaging, the same
+  gradient;
+* FMM's EMA update reduces the per-class feature sums over all ranks (``model.fmm``), so the prototypes
+  stay identical and equal to one process's; DDP does not broadcast buffers;
+* rank 0 alone writes checkpoints, losses.csv and plots; logged values are averaged over ranks; the
+  ``--max-minutes`` stop is decided on rank 0 and shared, so all ranks stop at the same step.
+Devices and precision: ``--device cpu|cuda|auto``, ``--amp bf16|fp16|off`` (autocast; fp16 adds a
+GradScaler), cudnn.benchmark on CUDA. Loading: ``--workers N`` decodes images and labels in DataLoader
+workers (pinned memory on CUDA, persistent workers, prefetch); ``0`` loads in the loop with a cache.
 """
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import math
@@ -27,7 +46,7 @@ import torch
 from safetensors.torch import load_file, save_file
 from tqdm import tqdm
 
-from model import checkpoint
+from model import checkpoint, distributed
 from model.atomic import atomic_write, atomic_write_json
 from model.config import NUM_CLASSES, ModelConfig, get_config, variant_config
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
@@ -155,85 +174,178 @@ def label_counts(ds: OccupancyDataset, limit: int = 200) -> torch.Tensor:
     return counts
 
 
+class StepBatches(torch.utils.data.Dataset):
+    """Item i = this rank's share of step ``steps[i]``'s global batch (a pure function of seed and step).
+
+    Returns uint8 images [b, N, 3, H, W], lidar2img [b, N, 4, 4], labels [b, X, Y, Z], mask [b, N] (True =
+    present) with b = batch / world_size, and the step. The same object serves the in-loop path and the
+    DataLoader workers, so both give the very same batches.
+    """
+
+    def __init__(self, ds: OccupancyDataset, steps: range, batch: int, ctx: distributed.Context,
+                 probs: np.ndarray | None, n_cams: int, seed: int) -> None:
+        if batch % ctx.world_size:
+            raise ConfigError("batch_size", f"the global batch {batch} must divide into {ctx.world_size} ranks")
+        self.ds, self.steps, self.batch, self.ctx = ds, steps, batch, ctx
+        self.probs, self.n_cams, self.seed = probs, n_cams, seed
+        self.local = batch // ctx.world_size
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def __getitem__(self, i: int) -> dict:
+        step = self.steps[i]
+        lo, hi = self.ctx.rank * self.local, (self.ctx.rank + 1) * self.local
+        idx = batch_indices(step, self.batch, len(self.ds), self.seed)[lo:hi]
+        mask = view_masks(step, self.batch, self.n_cams, self.probs, self.seed)[lo:hi]
+        samples = [self.ds[j] for j in idx]
+        return {"step": step, "mask": mask, "images": torch.stack([s["images"] for s in samples]),
+                "lidar2img": torch.stack([s["lidar2img"] for s in samples]),
+                "labels": torch.stack([s["labels"] for s in samples])}
+
+
+def batches(ds: OccupancyDataset, steps: range, opts: TrainOptions, ctx: distributed.Context, probs, n_cams: int,
+            device: torch.device, workers: int):
+    """The local batches of ``steps``: in the loop (``workers == 0``) or from a DataLoader."""
+    items = StepBatches(ds, steps, opts.batch_size, ctx, probs, n_cams, opts.seed)
+    if workers == 0:
+        return (items[i] for i in range(len(items)))
+    return iter(torch.utils.data.DataLoader(items, batch_size=None, shuffle=False, num_workers=workers,
+                                            pin_memory=device.type == "cuda", persistent_workers=True,
+                                            prefetch_factor=2))
+
+
+def sample_losses(outs: dict, labels: torch.Tensor, weights: torch.Tensor | None) -> torch.Tensor:
+    """The SurroundOcc loss of each sample [b] (means over samples split across ranks exactly)."""
+    return torch.stack([
+        occupancy_loss([o[i:i + 1].float() for o in outs["aux_logits"]], labels[i:i + 1], weights)[0]
+        for i in range(labels.shape[0])])
+
+
+def _autocast(device: torch.device, amp: str):
+    if amp == "off":
+        return contextlib.nullcontext()
+    return torch.autocast(device_type=device.type, dtype=torch.bfloat16 if amp == "bf16" else torch.float16)
+
+
 def train(opts: TrainOptions) -> Path:
+    if opts.amp not in ("off", "bf16", "fp16"):
+        raise ConfigError("amp", f"must be bf16, fp16 or off, got {opts.amp!r}")
+    ctx = distributed.context()
+    device = distributed.device_for(opts.device, ctx)
     if opts.threads:
         torch.set_num_threads(opts.threads)
+    if device.type == "cuda":
+        torch.backends.cudnn.benchmark = True  # fixed input sizes: let cuDNN pick its fastest kernels once
+    workers = opts.workers if opts.workers >= 0 else (4 if device.type == "cuda" else 0)
+    distributed.init(ctx, device)
+    try:
+        return _train(opts, ctx, device, workers)
+    finally:
+        distributed.shutdown(ctx)
+
+
+def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int) -> Path:
     cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
     out = Path(opts.out)
-    out.mkdir(parents=True, exist_ok=True)
+    if ctx.is_main:
+        out.mkdir(parents=True, exist_ok=True)
     data = Path(opts.data)
     infos = load_infos(data / f"infos_{opts.split}.pkl", data)
-    ds = OccupancyDataset(infos, cfg, cache=True)
+    ds = OccupancyDataset(infos, cfg, cache=workers == 0)  # workers load (and decode) each time
     torch.manual_seed(opts.seed)
     model = M2Occ(cfg)
     opt = make_optimizer(model, opts)
     probs = None if opts.variant == "baseline" else parse_rvm(opts.rvm, len(cfg.camera_names))
-    weights = class_weights_from_counts(label_counts(ds)) if opts.class_weights else None
+    weights = class_weights_from_counts(label_counts(ds)).to(device) if opts.class_weights else None
     step, elapsed = 0, 0.0
     if (out / "state.json").is_file():
         step, elapsed = _load_state(out, model, opt)
+    model.to(device)
+    for st in opt.state.values():  # optimiser moments follow the parameters to the device
+        for k, v in st.items():
+            if torch.is_tensor(v) and k != "step":
+                st[k] = v.to(device)
+    net = model
+    if ctx.distributed:
+        net = torch.nn.parallel.DistributedDataParallel(
+            model, device_ids=[device] if device.type == "cuda" else None, broadcast_buffers=False,
+            find_unused_parameters=cfg.use_mmr)  # MMR idles on a rank whose local batch masks no view
+    scaler = torch.amp.GradScaler(device.type, enabled=opts.amp == "fp16")
     csv_path = out / "losses.csv"
     fields = ["step", "lr", "loss", "occ", "mmr", "seconds"]
-    if step == 0 or not csv_path.is_file():
-        with open(csv_path, "w", newline="") as f:
-            csv.writer(f).writerow(fields)
-    else:  # drop rows past the resumed step (written after the last save)
-        rows = [r for r in csv.DictReader(open(csv_path)) if int(r["step"]) <= step]
-        with open(csv_path, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=fields)
-            w.writeheader()
-            w.writerows(rows)
+    writer = log_f = None
+    if ctx.is_main:
+        if step == 0 or not csv_path.is_file():
+            with open(csv_path, "w", newline="") as f:
+                csv.writer(f).writerow(fields)
+        else:  # drop rows past the resumed step (written after the last save)
+            rows = [r for r in csv.DictReader(open(csv_path)) if int(r["step"]) <= step]
+            with open(csv_path, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=fields)
+                w.writeheader()
+                w.writerows(rows)
+        log_f = open(csv_path, "a", newline="")
+        writer = csv.writer(log_f)
     model.train()
     n_cams = len(cfg.camera_names)
-    bar = tqdm(total=opts.steps, initial=step, desc=f"train {opts.variant}", unit="step", disable=not opts.progress)
+    bar = tqdm(total=opts.steps, initial=step, desc=f"train {opts.variant}", unit="step",
+               disable=not (opts.progress and ctx.is_main))
     t_start = time.perf_counter() - elapsed
-    log_f = open(csv_path, "a", newline="")
-    writer = csv.writer(log_f)
     stopped_early = False
-    while step < opts.steps:
-        if opts.max_minutes and (time.perf_counter() - t_start) > opts.max_minutes * 60:
+    stream = batches(ds, range(step, opts.steps), opts, ctx, probs, n_cams, device, workers)
+    for item in stream:
+        over = bool(opts.max_minutes) and (time.perf_counter() - t_start) > opts.max_minutes * 60
+        if distributed.mean([float(over)], ctx, device)[0] > 0:  # every rank stops at the same step
             stopped_early = True
             break
-        idx = batch_indices(step, opts.batch_size, len(ds), opts.seed)
-        samples = [ds[i] for i in idx]
-        images = normalize_images(torch.stack([s["images"] for s in samples]))
-        l2i = torch.stack([s["lidar2img"] for s in samples])
-        labels = torch.stack([s["labels"] for s in samples])
-        mask = view_masks(step, opts.batch_size, n_cams, probs, opts.seed)
+        images = normalize_images(item["images"].to(device, non_blocking=True))
+        l2i = item["lidar2img"].to(device, non_blocking=True)
+        labels = item["labels"].to(device, non_blocking=True)
+        mask = item["mask"].to(device)
         f = lr_factor(step, opts.steps, opts.warmup)
         for g in opt.param_groups:
             g["lr"] = g["base_lr"] * f
-        outs = model(images, l2i, mask, labels=labels)
-        occ, _ = occupancy_loss(outs["aux_logits"], labels, weights)
-        mmr = outs["mmr_loss"] * cfg.mmr.loss_weight
+        with _autocast(device, opts.amp):
+            outs = net(images, l2i, mask, labels=labels)
+        occ = sample_losses(outs, labels, weights).mean()
+        mmr = outs["mmr_loss_per_sample"].float().mean() * cfg.mmr.loss_weight
         loss = occ + mmr
         opt.zero_grad(set_to_none=True)
-        loss.backward()
+        scaler.scale(loss).backward()
+        scaler.unscale_(opt)
         torch.nn.utils.clip_grad_norm_(model.parameters(), opts.clip)
-        opt.step()
+        scaler.step(opt)
+        scaler.update()
         step += 1
-        lv, ov, mv = loss.item(), occ.item(), mmr.item()
-        writer.writerow([step, f"{opts.lr * f:.3e}", f"{lv:.5f}", f"{ov:.5f}", f"{mv:.5f}",
-                         f"{time.perf_counter() - t_start:.1f}"])
-        log_f.flush()
+        lv, ov, mv = distributed.mean([loss.item(), occ.item(), mmr.item()], ctx, device)
+        if writer is not None:
+            writer.writerow([step, f"{opts.lr * f:.3e}", f"{lv:.5f}", f"{ov:.5f}", f"{mv:.5f}",
+                             f"{time.perf_counter() - t_start:.1f}"])
+            log_f.flush()
         bar.update()
         bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
-        if step % opts.save_every == 0 and step < opts.steps:
+        if step % opts.save_every == 0 and step < opts.steps and ctx.is_main:
             _save_state(out, model, opt, step, time.perf_counter() - t_start)
     bar.close()
-    log_f.close()
     wall = time.perf_counter() - t_start
-    _save_state(out, model, opt, step, wall)
-    plot_losses(csv_path, out / "loss_curve.png")
-    record = {
-        "training": {
-            "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
-            "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
-            "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
-            "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
-            "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads",
+    path = out / "model.safetensors"
+    if ctx.is_main:
+        log_f.close()
+        _save_state(out, model, opt, step, wall)
+        plot_losses(csv_path, out / "loss_curve.png")
+        record = {
+            "training": {
+                "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
+                "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
+                "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
+                "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
+                "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
+                "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"
+                            f" x {ctx.world_size} process(es)",
+            }
         }
-    }
-    model.eval()
-    checkpoint.save(model, out / "model.safetensors", opts.variant, record)
-    return out / "model.safetensors"
+        model.eval()
+        checkpoint.save(model.cpu(), path, opts.variant, record)
+    distributed.barrier(ctx)
+    return path

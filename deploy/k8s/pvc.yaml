@@ -14,3 +14,11 @@ metadata:
 spec:
   accessModes: [ReadWriteMany]
   resources: {requests: {storage: 20Gi}}
+---
+apiVersion: v1
+kind: PersistentVolumeClaim
+metadata:
+  name: m2occ-runs
+spec:
+  accessModes: [ReadWriteMany]
+  resources: {requests: {storage: 50Gi}}

@@ -97,3 +97,24 @@ def test_compose_commands_parse():
         args = build_parser().parse_args(comp["services"][name]["command"])
         assert args.command in ("serve", "monitor")
     assert (REPO / "deploy" / "zenoh" / "router.py").is_file()
+
+
+def test_training_job_is_torchrun_over_an_indexed_job():
+    job = _all()["Job/m2occ-train"]
+    svc = _all()["Service/m2occ-train"]
+    spec = job["spec"]
+    assert spec["completionMode"] == "Indexed" and spec["completions"] == spec["parallelism"]
+    pod = spec["template"]["spec"]
+    assert pod["subdomain"] == svc["metadata"]["name"] and svc["spec"]["clusterIP"] == "None"
+    c = _container(job)
+    assert c["command"] == ["torchrun"] and c["args"][0].endswith("/m2occ")
+    args = build_parser().parse_args(c["args"][1:])
+    assert args.command == "train" and args.device == "cuda" and args.config == "paper"
+    env = {e["name"]: e for e in c["env"]}
+    nodes, per_node = int(env["PET_NNODES"]["value"]), int(env["PET_NPROC_PER_NODE"]["value"])
+    assert nodes == spec["completions"] and args.batch_size % (nodes * per_node) == 0
+    assert env["PET_MASTER_ADDR"]["value"] == f"{job['metadata']['name']}-0.{svc['metadata']['name']}"
+    assert "job-completion-index" in env["PET_NODE_RANK"]["valueFrom"]["fieldRef"]["fieldPath"]
+    assert int(c["resources"]["limits"]["nvidia.com/gpu"]) == per_node
+    claims = {v["persistentVolumeClaim"]["claimName"] for v in pod["volumes"] if "persistentVolumeClaim" in v}
+    assert claims <= set(n.split("/")[1] for n in _all() if n.startswith("PersistentVolumeClaim/"))

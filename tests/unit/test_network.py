@@ -190,9 +190,17 @@ def test_mmr_loss_zero_for_unmasked_and_gradient_reaches_decoder():
     # The targets are detached: no gradient flows into the true features.
     recon = torch.randn(1, 4, 2, 2, requires_grad=True)
     true = torch.randn(1, 3, 4, 2, 2, requires_grad=True)
-    mmr_loss([recon], [true], torch.tensor([1])).backward()
+    mmr_loss([recon], [true], torch.tensor([1]), 1).sum().backward()
     assert true.grad is None and recon.grad is not None
-    assert float(mmr_loss([torch.ones(1, 2)], [torch.ones(1, 1, 2)], torch.tensor([], dtype=torch.long))) == 0.0
+    assert float(mmr_loss([torch.ones(1, 2)], [torch.ones(1, 1, 2)], torch.tensor([], dtype=torch.long), 1).sum()) == 0.0
+    # Per sample: sample 1's two reconstructed views are averaged, sample 0 (none reconstructed) is 0.
+    true = torch.randn(2, 3, 4, 2, 2)
+    flat = torch.tensor([3, 5])  # views (1, 0) and (1, 2)
+    recon = true.flatten(0, 1)[flat] * 0  # predicting zeros: error = mean square
+    per = mmr_loss([recon], [true], flat, 2)
+    t = true.flatten(0, 1)[flat].flatten(1)
+    expected = (t.pow(2).mean(1) / t.var(1)).mean()
+    assert per[0] == 0 and torch.allclose(per[1], expected)
 
 
 def test_fmm_single_ema_equals_formula():

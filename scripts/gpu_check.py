@@ -1,0 +1,156 @@
+"""The GPU check: the ``paper`` config at 1600x900-class input — a few AMP training steps, then the paper's Table IV.
+
+    python scripts/gpu_check.py --out gpu_check.json                 # on a CUDA machine (under 10 min on one H100)
+    python scripts/gpu_check.py --config tiny --device cpu --quick   # a smoke run of the script itself
+
+1. Training: ``--train-steps`` AdamW steps of the full M²-Occ (MMR + FMM) with ``--amp`` autocast on random
+   images and labels at the paper's sizes (928x1600 input, 200x200x16 grid), batch 1, random view masking;
+   reports ms per step and peak memory.
+2. Inference (Table IV of the paper): baseline (SurroundOcc) vs M²-Occ for 0..5 missing views, median
+   latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
+   paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
+   them one by one; we reconstruct all missing views in one batched pass).
+Everything is written to ``--out`` (JSON) and printed as Markdown.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+
+def _sync(device) -> None:
+    import torch
+
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def _peak_mb(device) -> float | None:
+    import torch
+
+    return torch.cuda.max_memory_allocated(device) / 2**20 if device.type == "cuda" else None
+
+
+def _reset_peak(device) -> None:
+    import torch
+
+    if device.type == "cuda":
+        torch.cuda.empty_cache()
+        torch.cuda.reset_peak_memory_stats(device)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--config", default="paper")
+    ap.add_argument("--device", default="cuda")
+    ap.add_argument("--amp", default="bf16", choices=["bf16", "fp16"])
+    ap.add_argument("--train-steps", type=int, default=6)
+    ap.add_argument("--repeats", type=int, default=10)
+    ap.add_argument("--quick", action="store_true", help="1 training step, 2 repeats (a smoke test)")
+    ap.add_argument("--out", default="gpu_check.json")
+    args = ap.parse_args()
+    if args.quick:
+        args.train_steps, args.repeats = 1, 2
+
+    import torch
+
+    from model.config import get_config, variant_config
+    from model.losses import occupancy_loss
+    from model.network import M2Occ
+    from model.rig import Rig
+    from model.train import view_masks
+
+    if args.device == "cuda" and not torch.cuda.is_available():
+        sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
+    device = torch.device(args.device)
+    if device.type == "cuda":
+        torch.backends.cudnn.benchmark = True
+    dtype = torch.bfloat16 if args.amp == "bf16" else torch.float16
+    base_cfg = get_config(args.config)
+    h, w = base_cfg.image_size
+    n = len(base_cfg.camera_names)
+    l2i = Rig.nuscenes().lidar2img((h, w)).unsqueeze(0).to(device)
+    g = torch.Generator(device="cpu").manual_seed(0)
+    images = torch.randn(1, n, 3, h, w, generator=g).to(device)
+    report: dict = {"config": args.config, "input": [h, w], "grid": list(base_cfg.grid_size), "amp": args.amp,
+                    "device": torch.cuda.get_device_name(device) if device.type == "cuda" else platform.processor(),
+                    "torch": torch.__version__}
+
+    # 1. training steps with AMP
+    cfg = variant_config(base_cfg, "mmr_fmm")
+    torch.manual_seed(0)
+    model = M2Occ(cfg).to(device).train()
+    opt = torch.optim.AdamW(model.parameters(), lr=2e-4, weight_decay=0.01)
+    scaler = torch.amp.GradScaler(device.type, enabled=args.amp == "fp16")
+    labels = torch.randint(0, 17, (1, *cfg.grid_size), generator=g).to(torch.uint8).to(device)
+    probs = torch.tensor([0.2, 0.35, 0.2, 0.1, 0.1, 0.05]).numpy()
+    _reset_peak(device)
+    times = []
+    for step in range(args.train_steps + 1):
+        mask = view_masks(step, 1, n, probs, 0).to(device)
+        _sync(device)
+        t = time.perf_counter()
+        with torch.autocast(device_type=device.type, dtype=dtype):
+            outs = model(images, l2i, mask, labels=labels)
+        loss = occupancy_loss([o.float() for o in outs["aux_logits"]], labels)[0] + outs["mmr_loss"].float()
+        opt.zero_grad(set_to_none=True)
+        scaler.scale(loss).backward()
+        scaler.step(opt)
+        scaler.update()
+        _sync(device)
+        if step:  # the first step pays for cuDNN's autotuning
+            times.append(time.perf_counter() - t)
+    report["train"] = {"steps": args.train_steps, "ms_per_step": statistics.median(times) * 1e3,
+                       "peak_memory_mb": _peak_mb(device), "last_loss": float(loss)}
+    del model, opt, outs, loss
+
+    # 2. inference latency and memory, baseline vs M²-Occ, 0..5 missing views (Table IV)
+    rows = []
+    for variant in ("baseline", "mmr_fmm"):
+        torch.manual_seed(0)
+        net = M2Occ(variant_config(base_cfg, variant)).to(device).eval()
+        for precision in ("fp32", args.amp):
+            for k in range(0, min(5, n - 1) + 1):
+                mask = torch.ones(1, n, dtype=torch.bool, device=device)
+                mask[0, [3, 4, 5, 1, 2][:k]] = False  # CAM_BACK first, then its neighbours
+                ctx = torch.autocast(device_type=device.type, dtype=dtype) if precision != "fp32" else torch.no_grad()
+                with torch.inference_mode(), ctx:
+                    for _ in range(2):
+                        net(images, l2i, mask)
+                    _reset_peak(device)
+                    ts = []
+                    for _ in range(args.repeats):
+                        _sync(device)
+                        t = time.perf_counter()
+                        net(images, l2i, mask)
+                        _sync(device)
+                        ts.append(time.perf_counter() - t)
+                rows.append({"model": "SurroundOcc" if variant == "baseline" else "M²-Occ", "precision": precision,
+                             "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
+        del net
+    report["inference"] = rows
+    Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
+
+    print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {torch.__version__}\n")
+    tr = report["train"]
+    mem = f"{tr['peak_memory_mb']:.0f} MB" if tr["peak_memory_mb"] is not None else "n/a"
+    print(f"training ({args.amp} autocast, batch 1): {tr['ms_per_step']:.0f} ms/step, peak {mem}\n")
+    print("| model | precision | missing views | latency ms | peak memory MB |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        m = f"{r['peak_memory_mb']:.0f}" if r["peak_memory_mb"] is not None else "n/a"
+        print(f"| {r['model']} | {r['precision']} | {r['missing']} | {r['latency_ms']:.1f} | {m} |")
+    print(f"\nwrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,73 @@
+"""Benchmark: training steps per second on this machine — 1 process vs torchrun 2 x 1 thread, in-loop vs workers.
+
+One synthetic dataset, one config (default ``small``), the same global batch (2) and schedule for every
+row; each row trains ``--steps`` steps from scratch and its rate is taken from losses.csv, leaving out the
+first ``--skip`` steps (start-up, first decode of the images). Rows:
+* 1 process, ``--threads`` torch threads, in-loop loading (cached after the first epoch);
+* 1 process, DataLoader with ``--workers`` workers (decoding every step, in the workers);
+* torchrun, 2 processes x 1 thread each, in-loop loading (the global batch split 1 + 1).
+
+    .venv/bin/python tests/bench/bench_train.py [--config small] [--steps 20] [--scenes 24]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO))
+
+
+def _rate(out: Path, skip: int) -> float:
+    rows = list(csv.DictReader(open(out / "losses.csv")))
+    t0, t1 = float(rows[skip - 1]["seconds"]), float(rows[-1]["seconds"])
+    return (len(rows) - skip) / (t1 - t0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--config", default="small")
+    ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--skip", type=int, default=4)
+    ap.add_argument("--scenes", type=int, default=24)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--workers", type=int, default=2)
+    args = ap.parse_args()
+
+    from model.data import synth
+
+    tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-train-"))
+    synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
+    common = ["train", "--config", args.config, "--variant", "mmr_fmm", "--data", str(tmp / "data"), "--steps",
+              str(args.steps), "--batch-size", "2", "--lr", "5e-4", "--backbone-lr-mult", "1.0", "--device", "cpu",
+              "--no-progress", "--save-every", "100000"]
+    rows = [
+        (f"1 process x {args.threads} threads, in-loop loading", [sys.executable, "-m", "m2occ.cli", *common,
+                                                                  "--threads", str(args.threads), "--workers", "0"]),
+        (f"1 process x {args.threads} threads, {args.workers} DataLoader workers",
+         [sys.executable, "-m", "m2occ.cli", *common, "--threads", str(args.threads), "--workers", str(args.workers)]),
+        ("torchrun 2 processes x 1 thread, in-loop loading",
+         [sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node=2", "-m", "m2occ.cli",
+          *common, "--threads", "1", "--workers", "0"]),
+    ]
+    results = []
+    for i, (name, cmd) in enumerate(rows):
+        out = tmp / f"run{i}"
+        subprocess.run([*cmd, "--out", str(out)], check=True, capture_output=True, env={"OMP_NUM_THREADS": "1"}
+                       if "torchrun" in name else None)
+        results.append((name, _rate(out, args.skip)))
+    base = results[0][1]
+    print(f"\nconfig {args.config}, global batch 2, {args.steps} steps ({args.skip} left out), {args.scenes} scenes\n")
+    print("| setup | steps/s | / 1 process in-loop |")
+    print("|---|---|---|")
+    for name, r in results:
+        print(f"| {name} | {r:.3f} | {r / base:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
