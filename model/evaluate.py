@@ -21,6 +21,7 @@ the network runs per setting. This gives exactly the numbers of running each set
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 from dataclasses import dataclass
@@ -31,6 +32,7 @@ import torch
 from tqdm import tqdm
 
 from model import checkpoint
+from model.atomic import atomic_write_text
 from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
@@ -162,22 +164,22 @@ def write_reports(results: dict, out: str | Path, compare: list[dict] | None = N
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     clean = json.loads(json.dumps(results, allow_nan=True))
-    (out / "results.json").write_text(json.dumps(clean, indent=1, allow_nan=True) + "\n")
+    atomic_write_text(out / "results.json", json.dumps(clean, indent=1, allow_nan=True) + "\n")
     classes = list(CLASS_NAMES[1:])
     header = ["setting", "IoU", "mIoU", *classes]
-    with open(out / "results.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for r in results["settings"]:
-            w.writerow([r["name"], f"{r['iou']:.4f}", f"{r['miou']:.4f}",
-                        *[f"{r['per_class'][c]:.4f}" for c in classes]])
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(header)
+    for r in results["settings"]:
+        w.writerow([r["name"], f"{r['iou']:.4f}", f"{r['miou']:.4f}", *[f"{r['per_class'][c]:.4f}" for c in classes]])
+    atomic_write_text(out / "results.csv", buf.getvalue())
     lines = [f"# {results['variant']} on {results['data']}", "",
              f"checkpoint `{results['checkpoint']}` (sha256 {results['sha256'][:12]}…), grid {results['grid']}", "",
              "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in results["settings"]:
         lines.append("| " + " | ".join([r["name"], _fmt(r["iou"]), _fmt(r["miou"]),
                                         *[_fmt(r["per_class"][c]) for c in classes]]) + " |")
-    (out / "results.md").write_text("\n".join(lines) + "\n")
+    atomic_write_text(out / "results.md", "\n".join(lines) + "\n")
     plot_missing(out / "iou_vs_missing.png", [results, *(compare or [])])
 
 
