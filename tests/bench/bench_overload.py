@@ -27,7 +27,15 @@ sys.path.insert(0, str(REPO))
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 
 
-def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool) -> dict:
+def _proc_cpu_s(pid: int) -> float:
+    """User + system CPU seconds of process ``pid`` (all its threads), from /proc."""
+    import os
+
+    fields = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, server_pid: int | None = None) -> dict:
     import httpx
     from m2occ_client import Client, request_from_folder
 
@@ -77,14 +85,18 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool) -> 
                         stats["other"] += 1
 
     t0 = time.monotonic()
+    cpu0, srv0 = time.process_time(), _proc_cpu_s(server_pid) if server_pid else 0.0
     threads = [threading.Thread(target=polite if honour else aggressive) for _ in range(clients)]
     for th in threads:
         th.start()
     for th in threads:
         th.join()
     wall = time.monotonic() - t0
+    client_cpu = time.process_time() - cpu0
+    server_cpu = (_proc_cpu_s(server_pid) - srv0) if server_pid else float("nan")
     lat = sorted(stats.pop("latencies"))
-    return {**stats, "wall_s": wall, "goodput": stats["ok"] / wall,
+    return {**stats, "wall_s": wall, "goodput": stats["ok"] / wall, "client_cpu_s": client_cpu,
+            "server_cpu_s": server_cpu,
             "p50_ms": statistics.median(lat) * 1e3 if lat else None,
             "p99_ms": lat[int(0.99 * (len(lat) - 1))] * 1e3 if lat else None}
 
@@ -168,17 +180,24 @@ def main() -> None:
         for name, clients, honour in (("1 client", 1, False), (f"{args.clients} clients ignoring Retry-After",
                                                                 args.clients, False),
                                       (f"{args.clients} clients honouring Retry-After (SDK)", args.clients, True)):
-            rows.append((name, phase(server.url, body, clients, args.seconds, honour)))
+            rows.append((name, phase(server.url, body, clients, args.seconds, honour, server.proc.pid)))
     base = rows[0][1]["goodput"]
     print(f"\ncheckpoint {ckpt.name}, {args.threads} torch threads, queue 4, body {len(body)} bytes, "
           f"{args.seconds:.0f} s per phase\n")
-    print("| phase | goodput (200/s) | / 1 client | p50 ms | p99 ms | 429 | 5xx | other |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| phase | goodput (200/s) | / 1 client | p50 ms | p99 ms | 429 | 5xx | other | server CPU s | client CPU s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, r in rows:
         p50 = f"{r['p50_ms']:.0f}" if r["p50_ms"] is not None else "—"
         p99 = f"{r['p99_ms']:.0f}" if r["p99_ms"] is not None else "—"
         print(f"| {name} | {r['goodput']:.2f} | {r['goodput'] / base:.2f} | {p50} | {p99} | {r['refused']} | "
-              f"{r['server_errors']} | {r['other']} |")
+              f"{r['server_errors']} | {r['other']} | {r['server_cpu_s']:.1f} | {r['client_cpu_s']:.1f} |")
+    one = rows[0][1]
+    per_frame = one["server_cpu_s"] / max(one["ok"], 1)
+    for name, r in rows[1:]:
+        if r["refused"]:
+            extra = (r["server_cpu_s"] - per_frame * r["ok"]) / r["refused"]
+            print(f"\n{name}: server CPU beyond the frames it served = {1e3 * extra:.2f} ms per refusal "
+                  f"(socket reads of the unread bodies included)")
 
 
 if __name__ == "__main__":
