@@ -137,3 +137,42 @@ def test_the_monitor_shows_a_vehicle_losing_cam_back_as_warn_then_error(zenoh_pe
             diag.close()
     finally:
         listener.close()
+
+
+def _message_definitions(root) -> None:
+    """The .msg files of DiagnosticArray and its dependencies, written from rosbags' definitions (no network)."""
+    from rosbags.typesys import Stores, get_typestore
+
+    text, _ = get_typestore(Stores.ROS2_JAZZY).generate_msgdef(ros2.ROS_TYPE, ros_version=2)
+    name = "diagnostic_msgs/DiagnosticArray"
+    for i, part in enumerate(text.split("=" * 80 + "\n")):
+        body = part
+        if i:
+            first, body = part.split("\n", 1)
+            name = first.removeprefix("MSG: ").strip()
+        pkg, msg = name.split("/")
+        f = root / pkg / "msg" / f"{msg}.msg"
+        f.parent.mkdir(parents=True, exist_ok=True)
+        f.write_text(body)
+
+
+def test_a_third_party_ros2_subscriber_receives_the_service_diagnostics(tiny_ckpt, tmp_path):
+    """zenoh-ros2-sdk (a ROS 2-over-Zenoh client, its own type-hash code) subscribes to /diagnostics like a ROS 2 node."""
+    pytest.importorskip("zenoh_ros2_sdk", reason="zenoh-ros2-sdk is a test dependency (pyproject.toml [test])")
+    from zenoh_ros2_sdk import ROS2Subscriber
+    from zenoh_ros2_sdk.message_registry import get_registry
+
+    _message_definitions(tmp_path)
+    get_registry(str(tmp_path))
+    port = free_port()
+    with Server(tiny_ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-sdk", "--ros2-diagnostics",
+                zenoh=True):
+        got: list = []
+        sub = ROS2Subscriber("/diagnostics", ros2.ROS_TYPE, got.append, router_ip="127.0.0.1", router_port=port)
+        try:
+            assert sub.type_hash == ros2.type_hash()  # its own RIHS01 computation agrees with rosbags'
+            wait_for(lambda: bool(got), 20)
+            status = got[-1].status[0]
+            assert status.name == "m2occ/svc-sdk" and status.level == 0
+        finally:
+            sub.close()
