@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Set up a fresh machine (scripts/setup.sh) and run the linter and the whole test suite.
+# Set up a fresh machine (scripts/setup.sh) and run the linter, the import contracts and the whole test suite.
 # Exit non-zero on any failure; pytest's "no tests collected" (5) also counts as a failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 .venv/bin/ruff check model service clients tests proto scripts
+# The layer contracts of docs/architecture.md (what may import what), from pyproject.toml [tool.importlinter].
+.venv/bin/lint-imports
 set +e
 .venv/bin/pytest "$@"
 rc=$?
