@@ -140,7 +140,7 @@ def main() -> None:
     labels = ref
     raw = labels.nbytes
     print(f"\ngrid {list(labels.shape)} = {raw} bytes raw, {int((labels > 0).sum())} occupied voxels\n")
-    print("| encoding | bytes | / raw | encode ms | decode ms |")
+    print("| encoding | bytes | bytes / raw | encode ms | decode ms |")
     print("|---|---|---|---|---|")
     for enc in ENCODINGS:
         data = encode(labels, enc)
@@ -152,7 +152,7 @@ def main() -> None:
             t = time.perf_counter()
             decode(data, labels.shape, enc)
             td.append(time.perf_counter() - t)
-        print(f"| {enc} | {len(data)} | 1/{raw / len(data):.0f} | {statistics.median(te) * 1e3:.3f} | "
+        print(f"| {enc} | {len(data)} | {len(data) / raw:.3f} | {statistics.median(te) * 1e3:.3f} | "
               f"{statistics.median(td) * 1e3:.3f} |")
     pool.shutdown()
 
