@@ -150,6 +150,24 @@ class Engine:
         log.info("model ready", extra={"model": self.model_info["name"], "sha256": self.model_info["sha256"],
                                        "warmup_ms": round(self._job_seconds * 1e3, 1)})
 
+    def lower_io_priority(self) -> None:
+        """Start the inference thread, then add ``io_nice`` to the calling (event-loop) thread's niceness.
+
+        Linux niceness is per thread and inherited by the threads a thread creates: the inference thread
+        (and torch's intra-op pool, which it creates) keeps the normal priority, while the event loop and
+        the parse/decode pools it creates later run below it. Under overload the scheduler then gives the
+        inference worker its cores and the refusals what is left; with spare CPU nothing changes.
+        Raising niceness needs no privilege; where the OS has no per-thread niceness it is skipped.
+        """
+        if not self.settings.io_nice:
+            return
+        self.infer_pool.submit(lambda: None).result()  # the pool's only thread now exists, at normal priority
+        try:
+            tid = threading.get_native_id()
+            os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid) + self.settings.io_nice)
+        except (AttributeError, OSError) as exc:
+            log.warning("could not lower the I/O threads' priority", extra={"error": str(exc)})
+
     async def start_loading(self) -> None:
         loop = asyncio.get_running_loop()
         try:

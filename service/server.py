@@ -42,6 +42,7 @@ class _Uvicorn(uvicorn.Server):
 async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
     settings = settings.model_copy(update={"checkpoint": str(verify_checkpoint(settings.checkpoint))})
     engine = Engine(settings)
+    engine.lower_io_priority()  # before the servers (and their threads) start
     events = EventPublisher(
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,

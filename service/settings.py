@@ -36,6 +36,10 @@ class Settings(BaseSettings):
     device: str = Field("cpu", description="torch device")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
+    io_nice: int = Field(10, ge=0, le=19,
+                         description="CPU niceness added to the I/O threads (event loop, parsing, decoding) but not to "
+                                     "the inference thread, so a flood of refused requests cannot starve inference "
+                                     "(0 = off)")
     queue_size: int = Field(4, ge=1, le=4096,
                             description="requests admitted at once (running + waiting); more get 429 / RESOURCE_EXHAUSTED")
     max_body_bytes: int = Field(8 * 1024 * 1024, ge=1024, description="largest request body, else 413")
@@ -91,6 +95,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--device", "device", {}),
     ("--threads", "threads", {"type": int}),
     ("--decode-threads", "decode_threads", {"type": int}),
+    ("--io-nice", "io_nice", {"type": int}),
     ("--queue-size", "queue_size", {"type": int}),
     ("--max-body-bytes", "max_body_bytes", {"type": int}),
     ("--max-image-pixels", "max_image_pixels", {"type": int}),

@@ -7,6 +7,7 @@ errors (5xx; the goal is 0). Issue 10's goals: >= 80 % of the 1-client goodput w
 Retry-After, >= 95 % with clients honouring it (the SDK's default retry policy).
 
     .venv/bin/python tests/bench/bench_overload.py [--checkpoint C] [--seconds 30] [--clients 16] [--threads 2]
+                                                   [--io-nice N]
 
 The clients run in this process (threads; the HTTP work releases the GIL), so on a 2-core machine they
 share the CPU with the server: the numbers include that cost, as a co-located fleet would.
@@ -161,6 +162,7 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=30)
     ap.add_argument("--clients", type=int, default=16)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--io-nice", type=int, default=None, help="the server's --io-nice (default: its own default)")
     args = ap.parse_args()
 
     from m2occ_client import request_from_folder
@@ -175,7 +177,8 @@ def main() -> None:
     print(f"\nserver CPU per refusal of a {len(body)}-byte request (in process): {on_headers:.0f} µs deciding on the "
           f"headers, vs {read_first:.0f} µs reading and parsing the body first ({read_first / on_headers:.0f}x)")
     rows = []
-    with Server(ckpt, "--threads", str(args.threads), "--queue-size", "4") as server:
+    extra = ("--io-nice", str(args.io_nice)) if args.io_nice is not None else ()
+    with Server(ckpt, "--threads", str(args.threads), "--queue-size", "4", *extra) as server:
         phase(server.url, body, 1, 3, honour=False)  # warm-up
         for name, clients, honour in (("1 client", 1, False), (f"{args.clients} clients ignoring Retry-After",
                                                                 args.clients, False),
