@@ -181,9 +181,20 @@ class Engine:
             pool.shutdown(wait=True)
 
     # -- admission ----------------------------------------------------------------------------------
+    def not_ready_reason(self) -> str:
+        if self.load_error is not None:
+            return "the model failed to load"
+        return "the server is shutting down" if self.predictor is not None else "the model is still loading"
+
     def check_ready(self) -> None:
+        """``NotReady`` unless new work is accepted: the model is loaded and the server is not draining."""
         if not self.ready or self.predictor is None:
-            raise NotReady("the model is still loading" if self.load_error is None else "the model failed to load")
+            raise NotReady(self.not_ready_reason())
+
+    def check_loaded(self) -> None:
+        """``NotReady`` unless the model is loaded. For work admitted earlier: a drain lets it finish."""
+        if self.predictor is None:
+            raise NotReady(self.not_ready_reason())
 
     def retry_after_s(self) -> int:
         return max(1, math.ceil(self._job_seconds * (self.inflight + 1)))
@@ -198,9 +209,14 @@ class Engine:
             self.metrics.queue_depth.set(self.inflight)
         return Ticket(self)
 
-    def admit(self) -> Ticket:
-        """``try_admit`` or ``Overloaded`` (for callers that admit per message, e.g. a gRPC stream)."""
-        self.check_ready()
+    def admit(self, ready_checked: bool = False) -> Ticket:
+        """``try_admit`` or ``Overloaded`` (for callers that admit per message, e.g. a gRPC stream).
+
+        ``ready_checked``: readiness was decided on the call's headers, before a drain began (a unary
+        gRPC call whose message arrives after SIGTERM is still served).
+        """
+        if not ready_checked:
+            self.check_ready()
         ticket = self.try_admit()
         if ticket is None:
             raise self.overloaded()
@@ -218,8 +234,11 @@ class Engine:
     # -- requests -----------------------------------------------------------------------------------
     async def run(self, ticket: Ticket, parse: Callable[[], ParsedRequest], request_id: str,
                   deadline_s: float | None) -> Reply:
-        """Run an admitted request: ``parse`` + decode, then the model + encoding; honour the deadline (s from now)."""
-        self.check_ready()
+        """Run an admitted request: ``parse`` + decode, then the model + encoding; honour the deadline (s from now).
+
+        Admission decided readiness; a request admitted before a SIGTERM still runs during the drain.
+        """
+        self.check_loaded()
         start = time.monotonic()
         loop = asyncio.get_running_loop()
         ticket.submitted = True

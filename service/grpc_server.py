@@ -162,15 +162,14 @@ class AdmissionInterceptor(grpc.aio.ServerInterceptor):
         engine = self.engine
         # Decided on the call's headers: a refusal never deserializes (or even waits for) the request body.
         if not engine.ready:
-            return raising_handler(handler, NotReady("the model is still loading" if engine.load_error is None
-                                                     else "the model failed to load"))
+            return raising_handler(handler, NotReady(engine.not_ready_reason()))
         if engine.inflight >= engine.settings.queue_size:
             engine.metrics.rejected.labels("overloaded").inc()
             return raising_handler(handler, engine.overloaded())
         inner = _behaviour(handler)
 
         async def admitted(request, context):
-            ticket = engine.admit()  # taken once the message is in (a call that never sends one holds nothing)
+            ticket = engine.admit(ready_checked=True)  # once the message is in (a call without one holds nothing)
             _TICKET.set(ticket)
             try:
                 return await inner(request, context)
@@ -219,10 +218,11 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
     def __init__(self, engine: Engine) -> None:
         self.engine = engine
 
-    def _model(self, name: str, version: str) -> dict:
+    def _model(self, name: str, version: str, admitted: bool = False) -> dict:
+        """The model's info; ``admitted`` calls (infer) need it loaded, the others need the server ready."""
         if name != OIP_MODEL:
             raise NotFound(f"unknown model {name!r}; this server serves {OIP_MODEL!r}", "model_name")
-        self.engine.check_ready()
+        self.engine.check_loaded() if admitted else self.engine.check_ready()
         m = self.engine.model_info
         if version and version != wire.oip_version(m):
             raise NotFound(f"model {OIP_MODEL} has no version {version!r} (it has {wire.oip_version(m)!r})",
@@ -254,7 +254,7 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
                                          inputs=[T(**t) for t in meta["inputs"]], outputs=[T(**t) for t in meta["outputs"]])
 
     async def ModelInfer(self, request: oip.ModelInferRequest, context) -> oip.ModelInferResponse:
-        m = self._model(request.model_name, request.model_version)
+        m = self._model(request.model_name, request.model_version, admitted=True)
         wanted: list[str] = []
 
         def parse():

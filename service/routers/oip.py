@@ -27,13 +27,14 @@ OCTET = "application/octet-stream"
 HEADER = "inference-header-content-length"
 
 
-def _model(request: Request, name: str, version: str | None) -> dict:
+def _model(request: Request, name: str, version: str | None, admitted: bool = False) -> dict:
+    """The model's info; ``admitted`` requests (infer) need it loaded, the others need the server ready."""
     from m2occ.vocab import OIP_MODEL
 
     if name != OIP_MODEL:
         raise NotFound(f"unknown model {name!r}; this server serves {OIP_MODEL!r}", "model_name")
     engine = engine_of(request)
-    engine.check_ready()
+    engine.check_loaded() if admitted else engine.check_ready()
     m = engine.model_info
     if version is not None and version != wire.oip_version(m):
         raise NotFound(f"model {name} has no version {version!r} (it has {wire.oip_version(m)!r})", "model_version")
@@ -101,7 +102,7 @@ EXTRA_SCHEMAS = (OIPInferRequest,)
 async def infer(request: Request, name: str = ModelName, version: str | None = None) -> Response:
     engine = engine_of(request)
     ticket = ticket_of(request)
-    m = _model(request, name, version)
+    m = _model(request, name, version, admitted=True)
     deadline = deadline_s(request.headers.get("x-deadline-ms"))
     body = await read_body(request, engine.settings.max_body_bytes, "/v2/infer")
     header = request.headers.get(HEADER)

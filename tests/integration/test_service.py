@@ -7,6 +7,8 @@ import concurrent.futures
 import copy
 import io
 import json
+import signal
+import socket
 import time
 
 import grpc
@@ -495,6 +497,32 @@ def test_sigterm_drains_in_flight_requests(small_ckpt, sample_json):
         assert [r.status_code for r in results] == [200, 200]
         with pytest.raises(httpx.HTTPError):
             httpx.get(s.url + "/healthz", timeout=2)
+    finally:
+        s.kill()
+
+
+def test_a_request_admitted_before_sigterm_whose_body_comes_during_the_drain_is_answered(small_ckpt, sample_json):
+    """Admission is on the headers: a request admitted, SIGTERM, then its body — still 200, not 503."""
+    body = json.dumps(sample_json).encode()
+    s = Server(small_ckpt)
+    try:
+        with socket.create_connection(("127.0.0.1", s.http_port), timeout=60) as sock:
+            sock.sendall(b"POST /v1/occupancy HTTP/1.1\r\nhost: 127.0.0.1\r\ncontent-type: application/json\r\n"
+                         b"content-length: %d\r\n\r\n" % len(body))
+            _wait_busy(s)  # admitted on its headers, body not sent yet
+            s.proc.send_signal(signal.SIGTERM)
+            end = time.time() + 30
+            while time.time() < end:  # the drain has begun once the listener is closed
+                try:
+                    httpx.get(s.url + "/healthz", timeout=2)
+                except httpx.ConnectError:
+                    break
+            else:
+                raise AssertionError("the server never stopped listening after SIGTERM")
+            sock.sendall(body)
+            head = sock.recv(65536).split(b"\r\n", 1)[0]
+        assert head == b"HTTP/1.1 200 OK"
+        assert s.proc.wait(60) == 0
     finally:
         s.kill()
 
