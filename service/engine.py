@@ -197,7 +197,12 @@ class Engine:
             raise NotReady(self.not_ready_reason())
 
     def retry_after_s(self) -> int:
-        return max(1, math.ceil(self._job_seconds * (self.inflight + 1)))
+        """Seconds until half the admitted requests have run (at least 1, HTTP's granularity).
+
+        Not until the whole queue has drained: clients that obey it would then return to an empty
+        queue and leave the model idle; at half, the queue refills before it runs dry.
+        """
+        return max(1, math.ceil(self._job_seconds * self.inflight / 2))
 
     def try_admit(self) -> Ticket | None:
         """A ticket, or None when ``queue_size`` requests are already admitted (counted as a refusal)."""

@@ -117,7 +117,12 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
 def main(settings: Settings) -> int:
     logs.setup(settings.log_level)
     try:
-        asyncio.run(serve(settings))
+        if settings.event_loop == "uvloop":
+            import uvloop
+
+            uvloop.run(serve(settings))
+        else:
+            asyncio.run(serve(settings))
     except CheckpointError as exc:
         print(f"m2occ serve: refusing to start: {exc.message}", file=sys.stderr)
         return 2

@@ -40,6 +40,9 @@ class Settings(BaseSettings):
                          description="CPU niceness added to the I/O threads (event loop, parsing, decoding) but not to "
                                      "the inference thread, so a flood of refused requests cannot starve inference "
                                      "(0 = off)")
+    event_loop: Literal["uvloop", "asyncio"] = Field(
+        "uvloop", description="the event loop: uvloop reads sockets in C (a refused request's unread body costs "
+                              "less CPU); asyncio is the standard library's")
     queue_size: int = Field(4, ge=1, le=4096,
                             description="requests admitted at once (running + waiting); more get 429 / RESOURCE_EXHAUSTED")
     max_body_bytes: int = Field(8 * 1024 * 1024, ge=1024, description="largest request body, else 413")
@@ -96,6 +99,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--threads", "threads", {"type": int}),
     ("--decode-threads", "decode_threads", {"type": int}),
     ("--io-nice", "io_nice", {"type": int}),
+    ("--event-loop", "event_loop", {"choices": ["uvloop", "asyncio"]}),
     ("--queue-size", "queue_size", {"type": int}),
     ("--max-body-bytes", "max_body_bytes", {"type": int}),
     ("--max-image-pixels", "max_image_pixels", {"type": int}),

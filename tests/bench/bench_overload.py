@@ -2,12 +2,13 @@
 
 The same real frame (the nuScenes sample, CAM_BACK missing, ~1 MB of JSON) against one server (subprocess on
 127.0.0.1, queue 4). Each phase runs for ``--seconds``; reported per phase: goodput (200s per second), the
-ratio to the 1-client rate, the p50/p99 latency of the admitted (200) requests, refusals (429) and server
+ratio to the 1-client rate (replies that arrive after the phase's end are not counted: a client still retrying
+then is not steady state), the p50/p99 latency of the admitted (200) requests, refusals (429) and server
 errors (5xx; the goal is 0). Issue 10's goals: >= 80 % of the 1-client goodput with 16 clients ignoring
 Retry-After, >= 95 % with clients honouring it (the SDK's default retry policy).
 
     .venv/bin/python tests/bench/bench_overload.py [--checkpoint C] [--seconds 30] [--clients 16] [--threads 2]
-                                                   [--io-nice N]
+                                                   [--io-nice N] [--event-loop L]
 
 The clients run in this process (threads; the HTTP work releases the GIL), so on a 2-core machine they
 share the CPU with the server: the numbers include that cost, as a co-located fleet would.
@@ -55,6 +56,8 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, ser
                 except httpx.HTTPError:
                     code = -1
                 dt = time.perf_counter() - t
+                if time.monotonic() > stop:
+                    break  # finished after the phase: not steady state, not counted
                 with lock:
                     if code == 200:
                         stats["ok"] += 1
@@ -78,6 +81,8 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, ser
                 except M2OccClientError:
                     ok = False
                 dt = time.perf_counter() - t
+                if time.monotonic() > stop:
+                    break
                 with lock:
                     if ok:
                         stats["ok"] += 1
@@ -87,16 +92,25 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, ser
 
     t0 = time.monotonic()
     cpu0, srv0 = time.process_time(), _proc_cpu_s(server_pid) if server_pid else 0.0
+    at_stop: dict[str, float] = {}  # both CPU counters when the phase ends, before the tail of late replies
+
+    def sample() -> None:
+        at_stop["client"] = time.process_time()
+        at_stop["server"] = _proc_cpu_s(server_pid) if server_pid else float("nan")
+
+    timer = threading.Timer(max(0.0, stop - time.monotonic()), sample)
+    timer.start()
     threads = [threading.Thread(target=polite if honour else aggressive) for _ in range(clients)]
     for th in threads:
         th.start()
     for th in threads:
         th.join()
+    timer.join()
     wall = time.monotonic() - t0
-    client_cpu = time.process_time() - cpu0
-    server_cpu = (_proc_cpu_s(server_pid) - srv0) if server_pid else float("nan")
+    client_cpu = at_stop["client"] - cpu0
+    server_cpu = at_stop["server"] - srv0
     lat = sorted(stats.pop("latencies"))
-    return {**stats, "wall_s": wall, "goodput": stats["ok"] / wall, "client_cpu_s": client_cpu,
+    return {**stats, "wall_s": wall, "goodput": stats["ok"] / seconds, "client_cpu_s": client_cpu,
             "server_cpu_s": server_cpu,
             "p50_ms": statistics.median(lat) * 1e3 if lat else None,
             "p99_ms": lat[int(0.99 * (len(lat) - 1))] * 1e3 if lat else None}
@@ -163,6 +177,8 @@ def main() -> None:
     ap.add_argument("--clients", type=int, default=16)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--io-nice", type=int, default=None, help="the server's --io-nice (default: its own default)")
+    ap.add_argument("--event-loop", choices=["uvloop", "asyncio"], default=None,
+                    help="the server's --event-loop (default: its own default)")
     args = ap.parse_args()
 
     from m2occ_client import request_from_folder
@@ -177,7 +193,8 @@ def main() -> None:
     print(f"\nserver CPU per refusal of a {len(body)}-byte request (in process): {on_headers:.0f} µs deciding on the "
           f"headers, vs {read_first:.0f} µs reading and parsing the body first ({read_first / on_headers:.0f}x)")
     rows = []
-    extra = ("--io-nice", str(args.io_nice)) if args.io_nice is not None else ()
+    extra = (("--io-nice", str(args.io_nice)) if args.io_nice is not None else ()) + \
+        (("--event-loop", args.event_loop) if args.event_loop else ())
     with Server(ckpt, "--threads", str(args.threads), "--queue-size", "4", *extra) as server:
         phase(server.url, body, 1, 3, honour=False)  # warm-up
         for name, clients, honour in (("1 client", 1, False), (f"{args.clients} clients ignoring Retry-After",

@@ -3,7 +3,9 @@
 Retried: the server is overloaded or unavailable (``Overloaded``: 429 / RESOURCE_EXHAUSTED;
 ``Unavailable``: 503 / UNAVAILABLE / connection refused). Wait before attempt n+1: full jitter over
 ``min(max_backoff_s, initial_backoff_s * multiplier**n)``, and never less than the server's
-Retry-After (REST; gRPC servers send ``grpc-retry-pushback-ms``, which grpc-core honours).
+Retry-After (REST; gRPC servers send ``grpc-retry-pushback-ms``, which grpc-core honours). A
+Retry-After is itself spread over up to 25 % past it: clients refused at the same moment would
+otherwise all return at the same moment (a herd that overflows the queue, then leaves it idle).
 """
 
 from __future__ import annotations
@@ -39,7 +41,7 @@ class RetryPolicy:
     def backoff(self, retry_number: int, retry_after_s: float = 0.0) -> float:
         """Seconds to wait before retry ``retry_number`` (0 = the first retry)."""
         cap = min(self.max_backoff_s, self.initial_backoff_s * self.multiplier**retry_number)
-        return max(random.uniform(0.0, cap), retry_after_s)
+        return max(random.uniform(0.0, cap), retry_after_s * random.uniform(1.0, 1.25))
 
 
 DEFAULT_RETRY = RetryPolicy()
