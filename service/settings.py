@@ -36,7 +36,7 @@ class Settings(BaseSettings):
     device: str = Field("cpu", description="torch device")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
-    io_nice: int = Field(10, ge=0, le=19,
+    io_nice: int = Field(19, ge=0, le=19,
                          description="CPU niceness added to the I/O threads (event loop, parsing, decoding) but not to "
                                      "the inference thread, so a flood of refused requests cannot starve inference "
                                      "(0 = off)")

@@ -217,7 +217,8 @@ def main() -> None:
         if r["refused"]:
             extra = (r["server_cpu_s"] - per_frame * r["ok"]) / r["refused"]
             print(f"\n{name}: server CPU beyond the frames it served = {1e3 * extra:.2f} ms per refusal "
-                  f"(socket reads of the unread bodies included)")
+                  f"(socket reads of the unread bodies included; an estimate that takes a frame to cost what it "
+                  f"cost in the 1-client phase, so it is noisy, and can come out below 0, when that cost varies)")
 
 
 if __name__ == "__main__":
