@@ -79,7 +79,7 @@ def test_schemathesis_finds_no_failure(server, tmp_path):
     cmd = [exe, "run", server.url + "/openapi.json", "--checks", "all", "--exclude-checks",
            "positive_data_acceptance", "--max-examples", "12", "--generation-deterministic", "--workers", "1",
            "--no-color", "--request-timeout", "60", "--report-dir", str(tmp_path)]
-    out = subprocess.run(cmd, capture_output=True, text=True, timeout=800)
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=800, cwd=tmp_path)  # its cache goes there
     print(out.stdout[-3000:])
     assert out.returncode == 0, out.stdout[-6000:] + out.stderr[-2000:]
     assert "passed" in out.stdout and " failed" not in out.stdout.split("SUMMARY")[-1]

@@ -501,6 +501,21 @@ def test_sigterm_drains_in_flight_requests(small_ckpt, sample_json):
         s.kill()
 
 
+def test_sigterm_drains_in_flight_grpc_calls(small_ckpt, sample_req):
+    s = Server(small_ckpt)
+    try:
+        with grpc.insecure_channel(s.grpc_target) as ch, concurrent.futures.ThreadPoolExecutor(2) as pool:
+            stub = pb_grpc.OccupancyServiceStub(ch)
+            futs = [pool.submit(stub.Predict, sample_req, timeout=60) for _ in range(2)]
+            _wait_busy(s, depth=2)  # both messages in and admitted
+            rc = s.terminate()
+            replies = [f.result() for f in futs]  # a 503/UNAVAILABLE would raise here
+        assert rc == 0
+        assert [r.vehicle_id for r in replies] == ["veh-1", "veh-1"] and all(r.grid.data for r in replies)
+    finally:
+        s.kill()
+
+
 def test_a_request_admitted_before_sigterm_whose_body_comes_during_the_drain_is_answered(small_ckpt, sample_json):
     """Admission is on the headers: a request admitted, SIGTERM, then its body — still 200, not 503."""
     body = json.dumps(sample_json).encode()
