@@ -28,7 +28,6 @@ from m2occ.oip import grpc_predict_v2_pb2 as oip
 from m2occ.oip import grpc_predict_v2_pb2_grpc as oip_grpc
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
-from m2occ.vocab import OIP_MODEL
 
 from service import wire
 from service.auth import AuthInterceptor
@@ -218,17 +217,6 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
     def __init__(self, engine: Engine) -> None:
         self.engine = engine
 
-    def _model(self, name: str, version: str, admitted: bool = False) -> dict:
-        """The model's info; ``admitted`` calls (infer) need it loaded, the others need the server ready."""
-        if name != OIP_MODEL:
-            raise NotFound(f"unknown model {name!r}; this server serves {OIP_MODEL!r}", "model_name")
-        self.engine.check_loaded() if admitted else self.engine.check_ready()
-        m = self.engine.model_info
-        if version and version != wire.oip_version(m):
-            raise NotFound(f"model {OIP_MODEL} has no version {version!r} (it has {wire.oip_version(m)!r})",
-                           "model_version")
-        return m
-
     async def ServerLive(self, request, context) -> oip.ServerLiveResponse:
         return oip.ServerLiveResponse(live=True)
 
@@ -237,7 +225,7 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
 
     async def ModelReady(self, request: oip.ModelReadyRequest, context) -> oip.ModelReadyResponse:
         try:
-            self._model(request.name, request.version)
+            wire.oip_model(self.engine, request.name, request.version)
         except (NotFound, NotReady):
             return oip.ModelReadyResponse(ready=False)
         return oip.ModelReadyResponse(ready=True)
@@ -248,13 +236,13 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
         return oip.ServerMetadataResponse(name=SERVER_NAME, version=SERVER_VERSION, extensions=wire.OIP_EXTENSIONS)
 
     async def ModelMetadata(self, request: oip.ModelMetadataRequest, context) -> oip.ModelMetadataResponse:
-        meta = wire.oip_model_metadata(self._model(request.name, request.version))
+        meta = wire.oip_model_metadata(wire.oip_model(self.engine, request.name, request.version))
         T = oip.ModelMetadataResponse.TensorMetadata
         return oip.ModelMetadataResponse(name=meta["name"], versions=meta["versions"], platform=meta["platform"],
                                          inputs=[T(**t) for t in meta["inputs"]], outputs=[T(**t) for t in meta["outputs"]])
 
     async def ModelInfer(self, request: oip.ModelInferRequest, context) -> oip.ModelInferResponse:
-        m = self._model(request.model_name, request.model_version, admitted=True)
+        m = wire.oip_model(self.engine, request.model_name, request.model_version, admitted=True)
         wanted: list[str] = []
 
         def parse():

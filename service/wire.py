@@ -27,8 +27,8 @@ from m2occ.vocab import DEFAULT_ENCODING, ENCODING_FROM_PB, ENCODING_TO_PB, OIP_
 from pydantic import ValidationError
 
 from model.errors import InputError
-from service.engine import ParsedRequest, RawCamera, Reply
-from service.errors import BadRequest
+from service.engine import Engine, ParsedRequest, RawCamera, Reply
+from service.errors import BadRequest, NotFound
 from service.schemas import OIPInferRequest, PredictRequestJSON
 
 PROTOBUF = "application/x-protobuf"
@@ -217,6 +217,24 @@ def oip_model_metadata(m: dict) -> dict:
 
 def oip_version(m: dict) -> str:
     return m.get("sha256", "")[:12] or "1"
+
+
+def oip_model(engine: Engine, name: str, version: str | None, admitted: bool = False) -> dict:
+    """The served model's info for an OIP call on ``name`` (and ``version``, None or "" = any); REST and gRPC.
+
+    ``NotFound`` for another model or version. Readiness: an ``admitted`` call (infer, past admission)
+    needs the model loaded, so a drain lets it finish; the others need the server ready (not draining).
+    """
+    if name != OIP_MODEL:
+        raise NotFound(f"unknown model {name!r}; this server serves {OIP_MODEL!r}", "model_name")
+    if admitted:
+        engine.check_loaded()
+    else:
+        engine.check_ready()
+    m = engine.model_info
+    if version and version != oip_version(m):
+        raise NotFound(f"model {OIP_MODEL} has no version {version!r} (it has {oip_version(m)!r})", "model_version")
+    return m
 
 
 def _tensor(name: str, datatype: str, shape: list[int], values: Any, raw: bytes | None, spec: dict) -> np.ndarray:

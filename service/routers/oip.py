@@ -17,7 +17,6 @@ from fastapi.responses import JSONResponse, Response
 
 from service import wire
 from service.auth import require_token
-from service.errors import NotFound
 from service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
 from service.schemas import OIPInferRequest, OIPInferResponse, OIPLive, OIPModelMetadata, OIPReady, OIPServerMetadata
 
@@ -25,20 +24,6 @@ router = APIRouter(tags=["open inference protocol v2"])
 ModelName = Path(description="the model's name: this server serves 'm2occ'", examples=["m2occ"])
 OCTET = "application/octet-stream"
 HEADER = "inference-header-content-length"
-
-
-def _model(request: Request, name: str, version: str | None, admitted: bool = False) -> dict:
-    """The model's info; ``admitted`` requests (infer) need it loaded, the others need the server ready."""
-    from m2occ.vocab import OIP_MODEL
-
-    if name != OIP_MODEL:
-        raise NotFound(f"unknown model {name!r}; this server serves {OIP_MODEL!r}", "model_name")
-    engine = engine_of(request)
-    engine.check_loaded() if admitted else engine.check_ready()
-    m = engine.model_info
-    if version is not None and version != wire.oip_version(m):
-        raise NotFound(f"model {name} has no version {version!r} (it has {wire.oip_version(m)!r})", "model_version")
-    return m
 
 
 @router.get("/v2/health/live", summary="OIP: server liveness", response_model=OIPLive)
@@ -65,7 +50,7 @@ async def server_metadata() -> Response:
 @router.get("/v2/models/{name}/versions/{version}", summary="OIP: model metadata of one version",
             response_model=OIPModelMetadata, responses=error_responses(404, 503, oip=True))
 async def model_metadata(request: Request, name: str = ModelName, version: str | None = None) -> Response:
-    return JSONResponse(wire.oip_model_metadata(_model(request, name, version)))
+    return JSONResponse(wire.oip_model_metadata(wire.oip_model(engine_of(request), name, version)))
 
 
 @router.get("/v2/models/{name}/ready", summary="OIP: model readiness", response_model=OIPReady,
@@ -73,7 +58,7 @@ async def model_metadata(request: Request, name: str = ModelName, version: str |
 @router.get("/v2/models/{name}/versions/{version}/ready", summary="OIP: model readiness of one version",
             response_model=OIPReady, responses=error_responses(404, 503, oip=True))
 async def model_ready(request: Request, name: str = ModelName, version: str | None = None) -> Response:
-    _model(request, name, version)
+    wire.oip_model(engine_of(request), name, version)
     return JSONResponse({"name": name, "ready": True})
 
 
@@ -102,7 +87,7 @@ EXTRA_SCHEMAS = (OIPInferRequest,)
 async def infer(request: Request, name: str = ModelName, version: str | None = None) -> Response:
     engine = engine_of(request)
     ticket = ticket_of(request)
-    m = _model(request, name, version, admitted=True)
+    m = wire.oip_model(engine, name, version, admitted=True)
     deadline = deadline_s(request.headers.get("x-deadline-ms"))
     body = await read_body(request, engine.settings.max_body_bytes, "/v2/infer")
     header = request.headers.get(HEADER)
