@@ -10,8 +10,9 @@ line naming the variable or the flag (exit 2), and by the same check before any 
 from __future__ import annotations
 
 import argparse
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args, get_origin
 
+from m2occ.ros2 import domain_from_env
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
@@ -20,10 +21,11 @@ Endpoints = Annotated[list[str], NoDecode]
 
 
 def _ros_domain() -> int:
-    import os
-
-    value = os.environ.get("ROS_DOMAIN_ID", "0") or "0"
-    return int(value) if value.isdigit() else 0
+    """The default ROS 2 domain: ``ROS_DOMAIN_ID``, or 0 when it is unset or not a number."""
+    try:
+        return domain_from_env()
+    except ValueError:
+        return 0
 
 
 class Settings(BaseSettings):
@@ -59,7 +61,7 @@ class Settings(BaseSettings):
     zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
     ros2_diagnostics: bool = Field(False, description="also publish ROS 2 /diagnostics (rmw_zenoh's wire format)")
-    ros2_domain: int = Field(default_factory=lambda: _ros_domain(), ge=0, le=232,
+    ros2_domain: int = Field(default_factory=_ros_domain, ge=0, le=232,
                              description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0)")
     log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
 
@@ -99,7 +101,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--threads", "threads", {"type": int}),
     ("--decode-threads", "decode_threads", {"type": int}),
     ("--io-nice", "io_nice", {"type": int}),
-    ("--event-loop", "event_loop", {"choices": ["uvloop", "asyncio"]}),
+    ("--event-loop", "event_loop", {}),
     ("--queue-size", "queue_size", {"type": int}),
     ("--max-body-bytes", "max_body_bytes", {"type": int}),
     ("--max-image-pixels", "max_image_pixels", {"type": int}),
@@ -107,19 +109,22 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--tls-cert", "tls_cert", {}),
     ("--tls-key", "tls_key", {}),
     ("--drain-seconds", "drain_seconds", {"type": float}),
-    ("--zenoh-mode", "zenoh_mode", {"choices": ["peer", "client"]}),
+    ("--zenoh-mode", "zenoh_mode", {}),
     ("--zenoh-connect", "zenoh_connect", {"action": "append"}),
     ("--zenoh-listen", "zenoh_listen", {"action": "append"}),
     ("--zenoh-prefix", "zenoh_prefix", {}),
     ("--instance", "instance", {}),
     ("--ros2-domain", "ros2_domain", {"type": int}),
-    ("--log-level", "log_level", {"choices": ["debug", "info", "warning", "error"]}),
+    ("--log-level", "log_level", {}),
 ]
 
 
 def add_serve_arguments(p: argparse.ArgumentParser) -> None:
+    """One flag per ``_FLAGS`` entry; a ``Literal`` setting's values are its flag's choices."""
     for flag, name, kw in _FLAGS:
         field = Settings.model_fields[name]
+        if get_origin(field.annotation) is Literal:
+            kw = {"choices": list(get_args(field.annotation)), **kw}
         default = field.default if field.default_factory is None else field.default_factory()
         shown = "" if default in (None, "", []) else f"; default {default}"
         p.add_argument(flag, dest=name, default=None, help=f"{field.description} (M2OCC_{name.upper()}{shown})", **kw)

@@ -24,6 +24,7 @@ Status levels are ROS's: OK 0, WARN 1, ERROR 2, STALE 3 (``m2occ.vocab.LEVELS`` 
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import time
 from dataclasses import dataclass, field
@@ -38,6 +39,16 @@ DDS_TYPE = "diagnostic_msgs::msg::dds_::DiagnosticArray_"
 ADMIN_SPACE = "@ros2_lv"
 DEFAULT_QOS = "::,:,:,:,,"  # every policy at rmw_zenoh's default (reliable, volatile, keep last 10)
 LEVEL_CODE = {name: i for i, name in enumerate(LEVELS)}
+
+
+def domain_from_env() -> int:
+    """``ROS_DOMAIN_ID`` as ROS 2 reads it: unset or empty is 0; ``ValueError`` when it is not a number."""
+    value = os.environ.get("ROS_DOMAIN_ID", "")
+    if not value:
+        return DOMAIN_DEFAULT
+    if not value.isdigit():
+        raise ValueError(f"must be a number, got {value!r}")
+    return int(value)
 
 
 @dataclass

@@ -28,12 +28,12 @@ def _cmd_monitor(args: argparse.Namespace) -> int:
 
 
 def _ros_domain() -> int:
-    import os
+    from m2occ.ros2 import domain_from_env
 
-    value = os.environ.get("ROS_DOMAIN_ID", "0") or "0"
-    if not value.isdigit():
-        raise UsageError("ROS_DOMAIN_ID", f"must be a number, got {value!r}")
-    return int(value)
+    try:
+        return domain_from_env()
+    except ValueError as exc:
+        raise UsageError("ROS_DOMAIN_ID", str(exc)) from None
 
 
 def add_monitor(sub: Sub) -> None:
