@@ -25,7 +25,7 @@ one-process model:
 * FMM's EMA update reduces the per-class feature sums over all ranks (``model.fmm``), so the prototypes
   stay identical and equal to one process's; DDP does not broadcast buffers;
 * rank 0 alone writes checkpoints, losses.csv and plots; logged values are averaged over ranks; the
-  ``--max-minutes`` stop is decided on rank 0 and shared, so all ranks stop at the same step.
+  ``--max-minutes`` stop is shared: once any rank is past it, every rank stops at the same step.
 Devices and precision: ``--device cpu|cuda|auto``, ``--amp bf16|fp16|off`` (autocast; fp16 adds a
 GradScaler), cudnn.benchmark on CUDA. Loading: ``--workers N`` decodes images and labels in DataLoader
 workers (pinned memory on CUDA, persistent workers, prefetch); ``0`` loads in the loop with a cache.
