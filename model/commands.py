@@ -14,7 +14,7 @@ from pathlib import Path
 
 from model.config import CONFIGS, PROTOCOLS, VARIANTS
 from model.errors import CheckpointError, DataError
-from model.options import ScoreOptions, TrainOptions, default, from_args
+from model.options import AMP_MODES, DEVICES, ScoreOptions, TrainOptions, default, from_args
 
 Sub = argparse._SubParsersAction
 
@@ -146,9 +146,9 @@ def add_train(sub: Sub) -> None:
                    "config (its CE is unweighted)")
     p.add_argument("--max-minutes", type=float, default=default(d, "max_minutes"),
                    help="stop (and save, resumably) after this wall time")
-    p.add_argument("--device", default=default(d, "device"), choices=["auto", "cpu", "cuda"],
+    p.add_argument("--device", default=default(d, "device"), choices=DEVICES,
                    help="where to train (auto: cuda when available); under torchrun each rank takes cuda:LOCAL_RANK")
-    p.add_argument("--amp", default=default(d, "amp"), choices=["off", "bf16", "fp16"],
+    p.add_argument("--amp", default=default(d, "amp"), choices=AMP_MODES,
                    help="mixed precision (autocast; fp16 adds a gradient scaler)")
     p.add_argument("--workers", type=int, default=default(d, "workers"),
                    help="DataLoader workers decoding images and labels (-1 = auto: 4 on CUDA, 0 on CPU = in-loop)")
@@ -169,7 +169,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         except (OSError, json.JSONDecodeError) as exc:
             raise DataError("--compare", f"{path}: not a readable results.json ({exc})") from exc
     results = evaluate(args.checkpoint, args.data, args.protocol, args.split, args.limit, args.seed,
-                       progress=not args.no_progress)
+                       progress=not args.no_progress, device=args.device)
     write_reports(results, args.out, compare)
     _print_settings(results)
     print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
@@ -193,6 +193,7 @@ def add_eval(sub: Sub) -> None:
     p.add_argument("--limit", type=int, default=0, help="only the first N samples (0 = all)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random dropout settings")
     p.add_argument("--compare", nargs="*", default=[], help="other results.json files to draw in the plot")
+    p.add_argument("--device", default="auto", choices=DEVICES, help="where the model runs (auto: cuda when available)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_eval)
 
@@ -345,6 +346,8 @@ def add_score(sub: Sub) -> None:
     p.add_argument("--batch-size", type=int, default=default(d, "batch_size"), help="requests in flight with --server/--grpc")
     p.add_argument("--workers", type=int, default=default(d, "workers"), help="sample-loading threads")
     p.add_argument("--seed", type=int, default=default(d, "seed"), help="seed of the dropout settings")
+    p.add_argument("--device", default=default(d, "device"), choices=DEVICES,
+                   help="where the model runs when scoring in process (auto: cuda when available)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_score)
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import torch
 
 from model.errors import ConfigError
+from model.options import DEVICES
 
 
 @dataclass(frozen=True)
@@ -57,8 +58,8 @@ def device_for(requested: str, ctx: Context) -> torch.device:
         if not torch.cuda.is_available():
             raise ConfigError("device", "cuda was asked for but torch sees no CUDA device")
         return torch.device("cuda", ctx.local_rank % max(1, torch.cuda.device_count()))
-    if requested != "cpu":
-        raise ConfigError("device", f"must be cpu, cuda or auto, got {requested!r}")
+    if requested not in DEVICES:
+        raise ConfigError("device", f"must be one of {', '.join(DEVICES)}, got {requested!r}")
     return torch.device("cpu")
 
 

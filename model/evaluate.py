@@ -31,7 +31,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from model import checkpoint
+from model import checkpoint, distributed
 from model.atomic import atomic_write_text
 from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
@@ -88,13 +88,16 @@ def predict_settings_full(
     """(labels [X, Y, Z] uint8, reconstructed [N] bool) for one sample under each view mask [N].
 
     images [N, 3, H, W] normalised; lidar2img [N, 4, 4]. Runs the backbone once on all views and
-    reuses its output (a view's features depend on that view's pixels alone).
+    reuses its output (a view's features depend on that view's pixels alone). The inputs go to the
+    model's device; the results come back on the CPU.
     """
+    device = next(model.parameters()).device
+    images, lidar2img = images.to(device), lidar2img.to(device)
     feats_all = [f.unsqueeze(0) for f in model.backbone(images)]  # per level [1, N, C, h, w]
     outs = []
     for m in masks:
-        out = model(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), features=feats_all)
-        outs.append((out["logits"][0].argmax(0).to(torch.uint8), out["reconstructed"][0]))
+        out = model(images.unsqueeze(0), lidar2img.unsqueeze(0), m.to(device).unsqueeze(0), features=feats_all)
+        outs.append((out["logits"][0].argmax(0).to(torch.uint8).cpu(), out["reconstructed"][0].cpu()))
     return outs
 
 
@@ -113,10 +116,11 @@ def evaluate(
     limit: int = 0,
     seed: int = 0,
     progress: bool = True,
+    device: str = "auto",
 ) -> dict:
-    """Run the protocol; returns the results dict of DESIGN §11."""
+    """Run the protocol on ``device`` (``model.distributed.DEVICES``); returns the results dict of DESIGN §11."""
     loaded = checkpoint.load(ckpt_path)
-    model, cfg = loaded.model, loaded.config
+    model, cfg = loaded.model.to(distributed.device_for(device, distributed.Context())), loaded.config
     data = Path(data)
     infos = load_infos(data / f"infos_{split}.pkl", data)
     if limit:

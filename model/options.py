@@ -11,6 +11,8 @@ from dataclasses import MISSING, dataclass, fields
 from typing import Any, TypeVar
 
 T = TypeVar("T")
+DEVICES = ("auto", "cpu", "cuda")  # where a model runs; auto: cuda when available
+AMP_MODES = ("off", "bf16", "fp16")  # training precision (autocast; fp16 adds a gradient scaler)
 
 
 def from_args(cls: type[T], args: argparse.Namespace) -> T:
@@ -68,3 +70,4 @@ class ScoreOptions:
     workers: int = 2  # sample-loading threads
     seed: int = 0
     progress: bool = True
+    device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)

@@ -43,7 +43,7 @@ import torch
 from m2occ.codec import decode, encode
 from tqdm import tqdm
 
-from model import checkpoint
+from model import checkpoint, distributed
 from model.atomic import TMP_SUFFIX, atomic_write_json
 from model.config import ModelConfig
 from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
@@ -112,8 +112,8 @@ def read_verified(path: Path, sha: str, setting: str) -> dict | None:
 
 
 class _InProcess:
-    def __init__(self, ckpt: checkpoint.LoadedCheckpoint) -> None:
-        self.model = ckpt.model
+    def __init__(self, ckpt: checkpoint.LoadedCheckpoint, device: str) -> None:
+        self.model = ckpt.model.to(distributed.device_for(device, distributed.Context()))
         self.cfg = ckpt.config
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
@@ -257,7 +257,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     ds = OccupancyDataset(infos, cfg)
     out = Path(opts.out)
     mine = [i for i in range(len(infos)) if i % n_shards == shard]
-    backend = _Remote(remote, cfg, opts.batch_size) if remote is not None else _InProcess(ck)
+    backend = _Remote(remote, cfg, opts.batch_size) if remote is not None else _InProcess(ck, opts.device)
     records: dict[str, dict] = {}
     counts = {s.name: OccupancyMetrics() for s in settings}
     todo: list[int] = []

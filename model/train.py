@@ -53,7 +53,7 @@ from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.losses import class_weights_from_counts, occupancy_loss
 from model.network import M2Occ
-from model.options import TrainOptions
+from model.options import AMP_MODES, TrainOptions
 
 
 def parse_rvm(spec: str, n_cams: int) -> np.ndarray:
@@ -229,8 +229,8 @@ def _autocast(device: torch.device, amp: str):
 
 
 def train(opts: TrainOptions) -> Path:
-    if opts.amp not in ("off", "bf16", "fp16"):
-        raise ConfigError("amp", f"must be bf16, fp16 or off, got {opts.amp!r}")
+    if opts.amp not in AMP_MODES:
+        raise ConfigError("amp", f"must be one of {', '.join(AMP_MODES)}, got {opts.amp!r}")
     ctx = distributed.context()
     device = distributed.device_for(opts.device, ctx)
     if opts.threads:

@@ -4,6 +4,7 @@ import csv
 import json
 
 import pytest
+import torch
 from m2occ.cli import main
 
 from model import checkpoint
@@ -55,6 +56,14 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
     assert "| setting | IoU | mIoU | barrier |" in md and "missing:CAM_BACK" in md
     assert (out / "results.csv").read_text().startswith("setting,IoU,mIoU,barrier")
     assert (out / "iou_vs_missing.png").stat().st_size > 1000
+    # --device: the CPU named explicitly gives the very numbers of the default (auto = CPU without CUDA)
+    on_cpu = tmp_path / "eval-cpu"
+    assert main(["eval", "--checkpoint", str(run / "model.safetensors"), "--data", str(dataset), "--protocol",
+                 "paper", "--out", str(on_cpu), "--no-progress", "--device", "cpu"]) == 0
+    assert json.loads((on_cpu / "results.json").read_text())["settings"] == res["settings"]
+    if not torch.cuda.is_available():  # asked for a GPU that is not there: one line, exit 2
+        assert main(["eval", "--checkpoint", str(run / "model.safetensors"), "--data", str(dataset), "--out",
+                     str(tmp_path / "eval-cuda"), "--no-progress", "--device", "cuda"]) == 2
 
     png = tmp_path / "strip.png"
     assert main(["render", "--strip", "--data", str(dataset), "--index", "0", "--missing", "CAM_BACK",
@@ -63,8 +72,6 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
 
 
 def test_eval_settings_are_deterministic_and_shared():
-    import torch
-
     from model.evaluate import Setting, setting_mask, settings_for
 
     s = settings_for("dropout", CAMS)
@@ -76,8 +83,6 @@ def test_eval_settings_are_deterministic_and_shared():
 
 
 def test_feature_reuse_equals_separate_runs():
-    import torch
-
     from model.config import get_config
     from model.evaluate import predict_settings
     from model.network import M2Occ
