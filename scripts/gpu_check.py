@@ -66,8 +66,9 @@ def main() -> None:
     from model.config import get_config, variant_config
     from model.losses import occupancy_loss
     from model.network import M2Occ
+    from model.options import TrainOptions
     from model.rig import Rig
-    from model.train import view_masks
+    from model.train import parse_rvm, view_masks
 
     if args.device == "cuda" and not torch.cuda.is_available():
         sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
@@ -92,7 +93,7 @@ def main() -> None:
     opt = torch.optim.AdamW(model.parameters(), lr=2e-4, weight_decay=0.01)
     scaler = torch.amp.GradScaler(device.type, enabled=args.amp == "fp16")
     labels = torch.randint(0, 17, (1, *cfg.grid_size), generator=g).to(torch.uint8).to(device)
-    probs = torch.tensor([0.2, 0.35, 0.2, 0.1, 0.1, 0.05]).numpy()
+    probs = parse_rvm(TrainOptions.rvm, n)  # the trainer's default Random View Masking
     _reset_peak(device)
     times = []
     for step in range(args.train_steps + 1):
