@@ -46,49 +46,48 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, ser
     stats = {"ok": 0, "refused": 0, "server_errors": 0, "other": 0, "latencies": []}
     req = request_from_folder(SAMPLE, drop=["CAM_BACK"], vehicle_id="bench") if honour else None
 
-    def aggressive() -> None:
-        with httpx.Client(timeout=120) as c:
-            while time.monotonic() < stop:
-                t = time.perf_counter()
-                try:
-                    r = c.post(url + "/v1/occupancy", content=body, headers={"content-type": "application/json"})
-                    code = r.status_code
-                except httpx.HTTPError:
-                    code = -1
-                dt = time.perf_counter() - t
-                if time.monotonic() > stop:
-                    break  # finished after the phase: not steady state, not counted
-                with lock:
-                    if code == 200:
-                        stats["ok"] += 1
-                        stats["latencies"].append(dt)
-                    elif code == 429:
-                        stats["refused"] += 1
-                    elif code >= 500:
-                        stats["server_errors"] += 1
-                    else:
-                        stats["other"] += 1
+    def drive(call) -> None:
+        """Call ``call() -> HTTP status`` until the phase ends; count what returned inside it."""
+        while time.monotonic() < stop:
+            t = time.perf_counter()
+            code = call()
+            dt = time.perf_counter() - t
+            if time.monotonic() > stop:
+                break  # finished after the phase: not steady state, not counted
+            with lock:
+                if code == 200:
+                    stats["ok"] += 1
+                    stats["latencies"].append(dt)
+                elif code == 429:
+                    stats["refused"] += 1
+                elif code >= 500:
+                    stats["server_errors"] += 1
+                else:
+                    stats["other"] += 1
 
-    def polite() -> None:
+    def aggressive() -> None:  # the raw frame again at once, whatever the answer
+        with httpx.Client(timeout=120) as c:
+            def post() -> int:
+                try:
+                    return c.post(url + "/v1/occupancy", content=body,
+                                  headers={"content-type": "application/json"}).status_code
+                except httpx.HTTPError:
+                    return -1
+
+            drive(post)
+
+    def polite() -> None:  # the SDK, retrying with backoff and honouring Retry-After; a give-up is "other"
         from m2occ_client import M2OccClientError, RetryPolicy
 
         with Client(url, timeout=120, retry=RetryPolicy(attempts=50, initial_backoff_s=0.1, max_backoff_s=2.0)) as c:
-            while time.monotonic() < stop:
-                t = time.perf_counter()
+            def predict() -> int:
                 try:
                     c.predict(req)
-                    ok = True
+                    return 200
                 except M2OccClientError:
-                    ok = False
-                dt = time.perf_counter() - t
-                if time.monotonic() > stop:
-                    break
-                with lock:
-                    if ok:
-                        stats["ok"] += 1
-                        stats["latencies"].append(dt)
-                    else:
-                        stats["other"] += 1
+                    return -1
+
+            drive(predict)
 
     t0 = time.monotonic()
     cpu0, srv0 = time.process_time(), _proc_cpu_s(server_pid) if server_pid else 0.0
