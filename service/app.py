@@ -29,6 +29,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from model.errors import InputError, M2OccError
 from service.admission import ADMITTED_PATHS, AdmissionMiddleware
+from service.auth import ClientAllowList
 from service.engine import Engine
 from service.errors import ServiceError, classify, rest_error_response
 from service.routers import occupancy, oip, probes
@@ -103,6 +104,7 @@ def create_app(engine: Engine) -> FastAPI:
     app.include_router(probes.router)
     app.include_router(oip.router)
     app.add_middleware(AdmissionMiddleware, engine=engine)
+    app.add_middleware(ClientAllowList, allowed=engine.settings.allowed_clients)  # before admission takes a ticket
     app.add_middleware(ObserveMiddleware, engine=engine)  # added last = outermost
     app.openapi = lambda: _openapi(app)
 
@@ -112,8 +114,9 @@ def create_app(engine: Engine) -> FastAPI:
         if c.http >= 500 and c.http not in (503, 504):
             log.error("request failed", extra={"request_id": rid}, exc_info=exc)
         else:
-            log.info("request refused", extra={"request_id": rid, "status": c.http, "field": c.field,
-                                                "reason": c.message})
+            request.app.state.engine.client_errors.refused(request.url.path, str(c.http), request_id=rid,
+                                                           client=request.scope.get("state", {}).get("client", ""),
+                                                           field=c.field, reason=c.message)
         return rest_error_response(exc, request.url.path, rid)
 
     @app.exception_handler(RequestValidationError)

@@ -37,6 +37,7 @@ from PIL import Image
 from model.predictor import CameraInput, CameraSet, Prediction, Predictor
 from service.decode import decode_all
 from service.errors import DeadlineExceeded, NotReady, Overloaded
+from service.logs import ClientErrorLog
 from service.metrics import Metrics
 from service.settings import Settings
 
@@ -109,6 +110,7 @@ class Engine:
     def __init__(self, settings: Settings, metrics: Metrics | None = None) -> None:
         self.settings = settings
         self.metrics = metrics or Metrics()
+        self.client_errors = ClientErrorLog(log)  # refusals' log lines, rate-limited (metrics count them all)
         self.predictor: Predictor | None = None
         self.model_info: dict = {}
         self.ready = False

@@ -35,6 +35,10 @@ class Unauthorized(ServiceError):
     pass
 
 
+class Forbidden(ServiceError):
+    """An authenticated client (mTLS) that is not on the allow-list."""
+
+
 class PayloadTooLarge(ServiceError):
     pass
 
@@ -79,6 +83,8 @@ def classify(exc: BaseException) -> Classified:
         return Classified(400, grpc.StatusCode.INVALID_ARGUMENT, "bad_request", exc.field, exc.message)
     if isinstance(exc, Unauthorized):
         return Classified(401, grpc.StatusCode.UNAUTHENTICATED, "unauthenticated", exc.field, exc.message)
+    if isinstance(exc, Forbidden):
+        return Classified(403, grpc.StatusCode.PERMISSION_DENIED, "permission_denied", exc.field, exc.message)
     if isinstance(exc, PayloadTooLarge):
         return Classified(413, grpc.StatusCode.RESOURCE_EXHAUSTED, "payload_too_large", exc.field, exc.message)
     if isinstance(exc, UnsupportedMediaType):

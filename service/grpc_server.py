@@ -30,9 +30,18 @@ from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 
 from service import wire
-from service.auth import AuthInterceptor
+from service.auth import AuthInterceptor, grpc_client_identity
 from service.engine import Engine, Ticket
 from service.errors import NotFound, NotReady, classify, retry_after_s
+from service.grpc_plumbing import (
+    Undecodable,
+    behaviour,
+    decoded,
+    decoded_stream,
+    raising_handler,
+    rebuild,
+    tolerant_deserializer,
+)
 
 log = logging.getLogger("m2occ.service")
 SERVICE_NAME = pb.DESCRIPTOR.services_by_name["OccupancyService"].full_name
@@ -43,39 +52,6 @@ INFERENCE = ADMITTED | {f"/{SERVICE_NAME}/PredictStream"}
 
 _REQUEST_ID: contextvars.ContextVar[str] = contextvars.ContextVar("m2occ_request_id", default="")
 _TICKET: contextvars.ContextVar[Ticket | None] = contextvars.ContextVar("m2occ_ticket", default=None)
-
-
-# ---- handler plumbing ------------------------------------------------------------------------------------
-def _rebuild(handler: grpc.RpcMethodHandler, behaviour, raw_request: bool = False) -> grpc.RpcMethodHandler:
-    """``handler`` with another behaviour of the same kind (and no request parsing when ``raw_request``)."""
-    des = None if raw_request else handler.request_deserializer
-    ser = handler.response_serializer
-    if handler.unary_unary:
-        return grpc.unary_unary_rpc_method_handler(behaviour, des, ser)
-    if handler.unary_stream:
-        return grpc.unary_stream_rpc_method_handler(behaviour, des, ser)
-    if handler.stream_unary:
-        return grpc.stream_unary_rpc_method_handler(behaviour, des, ser)
-    return grpc.stream_stream_rpc_method_handler(behaviour, des, ser)
-
-
-def _behaviour(handler: grpc.RpcMethodHandler):
-    return handler.unary_unary or handler.unary_stream or handler.stream_unary or handler.stream_stream
-
-
-def raising_handler(handler: grpc.RpcMethodHandler, exc: BaseException) -> grpc.RpcMethodHandler:
-    """A handler of ``handler``'s kind that refuses with ``exc`` without reading the request."""
-    if handler.response_streaming:
-        async def refuse_stream(request, context):
-            raise exc
-            yield  # pragma: no cover - makes this an async generator
-
-        return _rebuild(handler, refuse_stream, raw_request=True)
-
-    async def refuse(request, context):
-        raise exc
-
-    return _rebuild(handler, refuse, raw_request=True)
 
 
 def _prefixed(exc: BaseException, prefix: str) -> BaseException:
@@ -89,11 +65,14 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
     def __init__(self, engine: Engine) -> None:
         self.engine = engine
 
-    async def _abort(self, context: grpc.aio.ServicerContext, exc: BaseException) -> str:
+    async def _abort(self, context: grpc.aio.ServicerContext, exc: BaseException, route: str) -> str:
         c = classify(exc)
         rid = _REQUEST_ID.get()
-        if c.http >= 500 and c.http != 503:
-            log.exception("grpc request failed", extra={"request_id": rid}, exc_info=exc)
+        if c.http >= 500 and c.http not in (503, 504):
+            log.error("grpc request failed", extra={"request_id": rid}, exc_info=exc)
+        else:
+            self.engine.client_errors.refused(route, c.grpc.name, request_id=rid, client=grpc_client_identity(context),
+                                              field=c.field, reason=c.message)
         md = [("m2occ-field", c.field), ("x-request-id", rid)]
         wait = retry_after_s(exc)
         if c.grpc == grpc.StatusCode.RESOURCE_EXHAUSTED and wait is not None:
@@ -105,9 +84,11 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
     async def intercept_service(self, continuation, details: grpc.HandlerCallDetails):
         handler = await continuation(details)
         method = details.method
-        if handler is None or not method.startswith(OURS):
+        if handler is None:
             return handler
         route = "grpc:" + method.rsplit("/", 1)[1]
+        if not method.startswith(OURS):
+            return self._decode_guard(handler, route)
         md = dict(details.invocation_metadata or ())
         engine = self.engine
         inference = method in INFERENCE
@@ -118,36 +99,89 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
             if inference:
                 engine.record(status == "OK", dt)
 
+        # Messages are decoded without raising (an undecodable one is a BadRequest of its own call, mapped below).
+        des = tolerant_deserializer(handler.request_deserializer)
+        streaming_in = handler.request_streaming
+
+        def checked(request):
+            return decoded_stream(request) if streaming_in else decoded(request)
+
         if handler.response_streaming:
-            inner_stream = _behaviour(handler)
+            inner_stream = behaviour(handler)
 
             async def stream(request, context):
                 _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")[:128]))
                 t, status = time.perf_counter(), "OK"
                 try:
-                    async for item in inner_stream(request, context):
+                    async for item in inner_stream(checked(request), context):
                         yield item
                 except Exception as exc:
                     status = classify(exc).grpc.name
-                    await self._abort(context, exc)
+                    await self._abort(context, exc, route)
                 finally:
                     finish(t, status)
 
-            return _rebuild(handler, stream)
-        inner = _behaviour(handler)
+            return rebuild(handler, stream, deserializer=des)
+        inner = behaviour(handler)
 
         async def unary(request, context):
             _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")[:128]))
             t, status = time.perf_counter(), "OK"
             try:
-                return await inner(request, context)
+                return await inner(checked(request), context)
             except Exception as exc:
                 status = classify(exc).grpc.name
-                await self._abort(context, exc)
+                await self._abort(context, exc, route)
             finally:
                 finish(t, status)
 
-        return _rebuild(handler, unary)
+        return rebuild(handler, unary, deserializer=des)
+
+    def _decode_guard(self, handler: grpc.RpcMethodHandler, route: str) -> grpc.RpcMethodHandler:
+        """The library services (health, reflection): their behaviour unchanged, except that an undecodable
+        message is INVALID_ARGUMENT (counted, logged at the bounded rate) instead of UNKNOWN + traceback."""
+        des = tolerant_deserializer(handler.request_deserializer)
+        if des is None:
+            return handler
+        inner = behaviour(handler)
+
+        async def refuse(context, bad: Undecodable) -> None:
+            self.engine.metrics.observe(route, grpc.StatusCode.INVALID_ARGUMENT.name, 0.0)
+            await self._abort(context, bad.error(), route)
+
+        async def checked_stream(requests, context):
+            async for r in requests:
+                if isinstance(r, Undecodable):
+                    await refuse(context, r)  # abort raises inside the library's own loop
+                yield r
+
+        if handler.request_streaming:
+            if handler.response_streaming:
+                async def stream_stream(requests, context):
+                    async for item in inner(checked_stream(requests, context), context):
+                        yield item
+
+                return rebuild(handler, stream_stream, deserializer=des)
+
+            async def stream_unary(requests, context):
+                return await inner(checked_stream(requests, context), context)
+
+            return rebuild(handler, stream_unary, deserializer=des)
+        if handler.response_streaming:
+            async def unary_stream(request, context):
+                if isinstance(request, Undecodable):
+                    await refuse(context, request)
+                async for item in inner(request, context):
+                    yield item
+
+            return rebuild(handler, unary_stream, deserializer=des)
+
+        async def unary_unary(request, context):
+            if isinstance(request, Undecodable):
+                await refuse(context, request)
+            return await inner(request, context)
+
+        return rebuild(handler, unary_unary, deserializer=des)
 
 
 class AdmissionInterceptor(grpc.aio.ServerInterceptor):
@@ -165,7 +199,7 @@ class AdmissionInterceptor(grpc.aio.ServerInterceptor):
         if engine.inflight >= engine.settings.queue_size:
             engine.metrics.rejected.labels("overloaded").inc()
             return raising_handler(handler, engine.overloaded())
-        inner = _behaviour(handler)
+        inner = behaviour(handler)
 
         async def admitted(request, context):
             ticket = engine.admit(ready_checked=True)  # once the message is in (a call without one holds nothing)
@@ -175,7 +209,7 @@ class AdmissionInterceptor(grpc.aio.ServerInterceptor):
             finally:
                 ticket.release_unless_submitted()
 
-        return _rebuild(handler, admitted)
+        return rebuild(handler, admitted)
 
 
 # ---- servicers -------------------------------------------------------------------------------------------
@@ -254,13 +288,34 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
         return wire.reply_oip_grpc(reply, wanted, request.id)
 
 
+def grpc_options(st) -> list[tuple[str, int]]:
+    """Channel arguments of the server (``st``: ``service.settings.Settings``): message size limits, and the
+    bounds on connections that the HTTP side has in ``service.http_protocol`` (a connection must finish its
+    handshake within the header timeout; idle connections close; old ones are asked to reconnect, with the
+    drain time as grace; keepalive pings find dead peers). 0 in a setting means "never", as grpc-core has it
+    (INT_MAX)."""
+    def ms(seconds: float) -> int:
+        return int(seconds * 1000) if seconds > 0 else 2**31 - 1
+
+    return [
+        ("grpc.max_receive_message_length", st.max_body_bytes),  # the REST body limit applies to messages too
+        ("grpc.max_send_message_length", 64 * 1024 * 1024),
+        ("grpc.server_handshake_timeout_ms", ms(st.http_header_timeout)),
+        ("grpc.max_connection_idle_ms", ms(st.grpc_max_connection_idle_s)),
+        ("grpc.max_connection_age_ms", ms(st.grpc_max_connection_age_s)),
+        ("grpc.max_connection_age_grace_ms", ms(st.drain_seconds)),
+        ("grpc.keepalive_time_ms", ms(st.grpc_keepalive_s)),
+        ("grpc.keepalive_timeout_ms", 20_000),
+        ("grpc.http2.min_ping_interval_without_data_ms", 10_000),  # clients may ping every 10 s, not flood
+    ]
+
+
 def create_grpc_server(engine: Engine) -> tuple[grpc.aio.Server, health.aio.HealthServicer]:
-    # The body limit of REST applies to gRPC messages too (bigger ones get RESOURCE_EXHAUSTED).
+    st = engine.settings
     server = grpc.aio.server(
-        interceptors=[ErrorsInterceptor(engine), AuthInterceptor(engine.settings.auth_token),
+        interceptors=[ErrorsInterceptor(engine), AuthInterceptor(st.auth_token, st.allowed_clients),
                       AdmissionInterceptor(engine)],
-        options=[("grpc.max_receive_message_length", engine.settings.max_body_bytes),
-                 ("grpc.max_send_message_length", 64 * 1024 * 1024)])
+        options=grpc_options(st))
     pb_grpc.add_OccupancyServiceServicer_to_server(OccupancyServicer(engine), server)
     oip_grpc.add_GRPCInferenceServiceServicer_to_server(InferenceServicer(engine), server)
     health_servicer = health.aio.HealthServicer()

@@ -32,6 +32,9 @@ class Metrics:
         self.events_published = Counter("m2occ_events_published_total", "Zenoh events published", registry=r)
         self.ros2_dropped = Counter("m2occ_ros2_dropped_total", "ROS 2 diagnostics not sent (no router or peer)",
                                     registry=r)
+        self.http_timeouts = Counter("m2occ_http_read_timeouts_total",
+                                     "HTTP connections closed for not sending headers or body in time", ["phase"],
+                                     registry=r)
         self.events_dropped = Counter("m2occ_events_dropped_total", "Zenoh events dropped (queue full or no session)",
                                       registry=r)
 

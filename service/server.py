@@ -16,6 +16,7 @@ import asyncio
 import contextlib
 import logging
 import signal
+import ssl
 import sys
 
 import uvicorn
@@ -26,6 +27,7 @@ from service.app import create_app
 from service.engine import Engine
 from service.events import EventConfig, EventPublisher
 from service.grpc_server import create_grpc_server, set_serving
+from service.http_protocol import bounded_http_protocol
 from service.settings import Settings
 
 log = logging.getLogger("m2occ.service")
@@ -58,13 +60,20 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     if settings.tls_cert:
         import grpc
 
-        creds = grpc.ssl_server_credentials([(open(settings.tls_key, "rb").read(), open(settings.tls_cert, "rb").read())])
+        ca = open(settings.tls_client_ca, "rb").read() if settings.tls_client_ca else None
+        creds = grpc.ssl_server_credentials([(open(settings.tls_key, "rb").read(), open(settings.tls_cert, "rb").read())],
+                                            root_certificates=ca, require_client_auth=ca is not None)
         grpc_port = grpc_server.add_secure_port(addr, creds)
     else:
         grpc_port = grpc_server.add_insecure_port(addr)
     await grpc_server.start()
+    protocol = bounded_http_protocol(settings.http_header_timeout,
+                                     lambda phase: engine.metrics.http_timeouts.labels(phase).inc())
     config = uvicorn.Config(app, host=settings.host, port=settings.http_port, log_config=None, access_log=False,
                             ssl_certfile=settings.tls_cert, ssl_keyfile=settings.tls_key, lifespan="off",
+                            ssl_ca_certs=settings.tls_client_ca,
+                            ssl_cert_reqs=ssl.CERT_REQUIRED if settings.tls_client_ca else ssl.CERT_NONE,
+                            http=protocol, limit_concurrency=settings.max_connections,
                             timeout_graceful_shutdown=int(settings.drain_seconds) or None)
     web = _Uvicorn(config)
     loop = asyncio.get_running_loop()
@@ -98,7 +107,13 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         if engine.ready and not stopping.is_set():
             await set_serving(health_servicer, True)
 
+    async def flush_refusal_log() -> None:  # the rate-limited refusal log's per-window summary
+        while True:
+            await asyncio.sleep(engine.client_errors.window_s)
+            engine.client_errors.flush()
+
     loader = asyncio.create_task(load_then_ready())
+    flusher = asyncio.create_task(flush_refusal_log())
     stop_wait = asyncio.create_task(stopping.wait())
     await asyncio.wait({stop_wait, web_task}, return_when=asyncio.FIRST_COMPLETED)
     # Drain: not ready, stop accepting, let in-flight requests finish.
@@ -109,6 +124,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     await web_task
     await grpc_stop
     loader.cancel()
+    flusher.cancel()
+    engine.client_errors.flush()
     await asyncio.to_thread(engine.shutdown)
     await asyncio.to_thread(events.close)
     log.info("stopped")

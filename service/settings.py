@@ -53,6 +53,23 @@ class Settings(BaseSettings):
                                                      "metadata)")
     tls_cert: str | None = Field(None, description="PEM certificate: serve HTTPS and TLS gRPC")
     tls_key: str | None = Field(None, description="PEM private key for tls_cert")
+    tls_client_ca: str | None = Field(None, description="PEM CA bundle: require client certificates signed by it "
+                                                        "(mTLS, REST and gRPC); needs tls_cert")
+    allowed_clients: Endpoints = Field(default_factory=list,
+                                       description="with tls_client_ca: the client identities (certificate CN or "
+                                                   "SAN) allowed; others get 403 / PERMISSION_DENIED (empty = any)")
+    http_header_timeout: float = Field(5.0, gt=0, le=600,
+                                       description="seconds a connection has to send a request's headers (and "
+                                                   "between body bytes) before it is closed with 408")
+    max_connections: int = Field(1024, ge=1, le=1_000_000,
+                                 description="open HTTP connections served at once; requests beyond get 503")
+    grpc_max_connection_idle_s: float = Field(300.0, ge=0, description="close a gRPC connection idle this long "
+                                                                       "(0 = never)")
+    grpc_max_connection_age_s: float = Field(1800.0, ge=0,
+                                             description="ask gRPC clients to reconnect after this long, so load "
+                                                         "rebalances (0 = never); calls get drain_seconds to end")
+    grpc_keepalive_s: float = Field(60.0, gt=0, description="gRPC keepalive ping interval: dead peers are found "
+                                                            "and their connections closed")
     drain_seconds: float = Field(30.0, ge=0, description="on SIGTERM, how long in-flight requests may take to finish")
     zenoh: bool = Field(True, description="publish events over Zenoh")
     zenoh_mode: Literal["peer", "client"] = Field("peer", description="Zenoh session mode")
@@ -65,7 +82,7 @@ class Settings(BaseSettings):
                              description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0)")
     log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
 
-    @field_validator("zenoh_connect", "zenoh_listen", mode="before")
+    @field_validator("zenoh_connect", "zenoh_listen", "allowed_clients", mode="before")
     @classmethod
     def _split(cls, v: object) -> object:
         if isinstance(v, str):
@@ -75,6 +92,8 @@ class Settings(BaseSettings):
 
                 return json.loads(v)
             return [x.strip() for x in v.split(",") if x.strip()]
+        if isinstance(v, list):  # repeated flags, each of which may list several
+            return [x.strip() for item in v for x in str(item).split(",") if x.strip()]
         return v
 
     @field_validator("tls_key")
@@ -82,6 +101,13 @@ class Settings(BaseSettings):
     def _tls_pair(cls, v: str | None, info) -> str | None:
         if (v is None) != (info.data.get("tls_cert") is None):
             raise ValueError("tls_cert and tls_key go together")
+        return v
+
+    @field_validator("tls_client_ca")
+    @classmethod
+    def _mtls_needs_tls(cls, v: str | None, info) -> str | None:
+        if v is not None and info.data.get("tls_cert") is None:
+            raise ValueError("tls_client_ca needs tls_cert and tls_key (client certificates are a TLS feature)")
         return v
 
     @field_validator("log_level", mode="before")
@@ -108,6 +134,13 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--auth-token", "auth_token", {}),
     ("--tls-cert", "tls_cert", {}),
     ("--tls-key", "tls_key", {}),
+    ("--tls-client-ca", "tls_client_ca", {}),
+    ("--allowed-clients", "allowed_clients", {"action": "append"}),
+    ("--http-header-timeout", "http_header_timeout", {"type": float}),
+    ("--max-connections", "max_connections", {"type": int}),
+    ("--grpc-max-connection-idle", "grpc_max_connection_idle_s", {"type": float}),
+    ("--grpc-max-connection-age", "grpc_max_connection_age_s", {"type": float}),
+    ("--grpc-keepalive", "grpc_keepalive_s", {"type": float}),
     ("--drain-seconds", "drain_seconds", {"type": float}),
     ("--zenoh-mode", "zenoh_mode", {}),
     ("--zenoh-connect", "zenoh_connect", {"action": "append"}),

@@ -25,6 +25,15 @@ spec:
             - {name: M2OCC_HOST, value: "0.0.0.0"}
             - {name: M2OCC_QUEUE_SIZE, value: "4"}
             - {name: M2OCC_THREADS, value: "2"}
+            # Hostile-client bounds (README "Hardening"): headers within 5 s, at most 512 open HTTP connections
+            # per pod, gRPC connections idle 5 min closed and asked to reconnect after 30 min (rebalancing).
+            - {name: M2OCC_HTTP_HEADER_TIMEOUT, value: "5"}
+            - {name: M2OCC_MAX_CONNECTIONS, value: "512"}
+            - {name: M2OCC_GRPC_MAX_CONNECTION_IDLE_S, value: "300"}
+            - {name: M2OCC_GRPC_MAX_CONNECTION_AGE_S, value: "1800"}
+            # mTLS for vehicles: mount a Secret with the server pair and the fleet CA, then set
+            # M2OCC_TLS_CERT=/tls/tls.crt M2OCC_TLS_KEY=/tls/tls.key M2OCC_TLS_CLIENT_CA=/tls/ca.crt
+            # (and M2OCC_ALLOWED_CLIENTS=veh-1,veh-2 to name who may call); probes then need exec or a sidecar.
             - name: M2OCC_INSTANCE
               valueFrom: {fieldRef: {fieldPath: metadata.name}}
           envFrom:

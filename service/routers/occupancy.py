@@ -115,6 +115,7 @@ async def predict(request: Request) -> Response:
     reply = await engine.run(ticket, parse, request.state.request_id, deadline)
     headers = {"x-request-id": reply.request_id}
     log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
+                                  "client": request.scope.get("state", {}).get("client", ""),
                                   "missing": reply.prediction.missing})
     if PROTOBUF in request.headers.get("accept", ""):
         return Response(wire.reply_proto(reply).SerializeToString(), media_type=PROTOBUF, headers=headers)

@@ -14,6 +14,7 @@ from m2occ_client.errors import (
     InvalidArgument,
     M2OccClientError,
     Overloaded,
+    PermissionDenied,
     Unauthenticated,
     Unavailable,
 )
@@ -22,5 +23,5 @@ from m2occ_client.retry import RetryPolicy
 
 __all__ = [
     "AsyncClient", "Client", "Result", "RetryPolicy", "DeadlineExceeded", "InvalidArgument", "M2OccClientError", "Overloaded",
-    "Unauthenticated", "Unavailable", "camera", "request_from_folder",
+    "PermissionDenied", "Unauthenticated", "Unavailable", "camera", "request_from_folder",
 ]

@@ -2,8 +2,9 @@
 
 ``Client("http://host:8080")`` talks REST (JSON bodies by default; ``rest_format="protobuf"`` or
 ``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC. ``token`` adds the bearer token,
-``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``timeout`` (seconds) is also sent as the
-request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
+``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``cert`` + ``key`` (PEM paths) a client
+certificate for servers that require one (mTLS, ``m2occ serve --tls-client-ca``), ``timeout`` (seconds)
+is also sent as the request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
 
 Retries (``retry=RetryPolicy(...)``, on by default; ``retry=None`` turns them off): an overloaded or
 unavailable server (429 / 503 / connection refused; gRPC RESOURCE_EXHAUSTED / UNAVAILABLE) is asked
@@ -101,9 +102,11 @@ def _http_error(resp: httpx.Response) -> M2OccClientError:
 class _Base:
     def __init__(self, url: str | None = None, grpc: str | None = None, token: str | None = None,
                  timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json",
-                 retry: RetryPolicy | None = DEFAULT_RETRY) -> None:
+                 retry: RetryPolicy | None = DEFAULT_RETRY, cert: str | None = None, key: str | None = None) -> None:
         if (url is None) == (grpc is None):
             raise ValueError("give exactly one of url (REST) or grpc (host:port)")
+        if (cert is None) != (key is None):
+            raise ValueError("cert and key go together (the client certificate and its private key, PEM)")
         if rest_format not in ("json", "protobuf", "multipart"):
             raise ValueError("rest_format must be json, protobuf or multipart")
         self.url = url.rstrip("/") if url else None
@@ -111,6 +114,7 @@ class _Base:
         self.token = token
         self.timeout = timeout
         self.tls_ca = tls_ca
+        self.cert, self.key = cert, key
         self.rest_format = rest_format
         self.retry = retry
 
@@ -143,17 +147,28 @@ class _Base:
         return result_from_json(resp.json())
 
     def _verify(self) -> ssl.SSLContext | bool:
-        return ssl.create_default_context(cafile=self.tls_ca) if self.tls_ca else True
+        if not (self.tls_ca or self.cert):
+            return True
+        ctx = ssl.create_default_context(cafile=self.tls_ca)
+        if self.cert:
+            ctx.load_cert_chain(self.cert, self.key)
+        return ctx
 
     def _open_channel(self, api) -> None:
-        """A gRPC channel and stub with ``api`` = ``grpc`` (sync) or ``grpc.aio``; TLS when ``tls_ca`` is set."""
+        """A gRPC channel and stub with ``api`` = ``grpc`` (sync) or ``grpc.aio``; TLS with ``tls_ca`` or ``cert``."""
         self._channel = None
         if not self.grpc_target:
             return
         opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024), *grpc_channel_options(self.retry)]
-        if self.tls_ca is not None:
-            with open(self.tls_ca, "rb") as f:
-                creds = grpc.ssl_channel_credentials(root_certificates=f.read())
+        if self.tls_ca is not None or self.cert is not None:
+            def read(path: str | None) -> bytes | None:
+                if path is None:
+                    return None
+                with open(path, "rb") as f:
+                    return f.read()
+
+            creds = grpc.ssl_channel_credentials(root_certificates=read(self.tls_ca), private_key=read(self.key),
+                                                 certificate_chain=read(self.cert))
             self._channel = api.secure_channel(self.grpc_target, creds, options=opts)
         else:
             self._channel = api.insecure_channel(self.grpc_target, options=opts)

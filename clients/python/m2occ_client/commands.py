@@ -42,7 +42,8 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     kw = dict(grpc=args.grpc) if args.grpc else dict(url=args.server)
     retry = RetryPolicy(attempts=args.retries + 1) if args.retries > 0 else None
     try:
-        with Client(**kw, token=args.token, tls_ca=args.tls_ca, timeout=args.timeout, retry=retry) as client:
+        with Client(**kw, token=args.token, tls_ca=args.tls_ca, cert=args.cert, key=args.key, timeout=args.timeout,
+                    retry=retry) as client:
             res = client.predict(req)
     except M2OccClientError as exc:
         print(f"m2occ predict: {exc} (status {exc.status})", file=sys.stderr)
@@ -80,6 +81,8 @@ def add_predict(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--confidence", action="store_true", help="also ask for per-voxel confidence")
     p.add_argument("--token", default=None, help="bearer token")
     p.add_argument("--tls-ca", default=None, help="CA certificate (PEM) for https / TLS gRPC")
+    p.add_argument("--cert", default=None, help="client certificate (PEM) for servers that require one (mTLS)")
+    p.add_argument("--key", default=None, help="the client certificate's private key (PEM)")
     p.add_argument("--timeout", type=float, default=30.0, help="seconds (also sent as the deadline)")
     p.add_argument("--retries", type=int, default=4, help="retries of an overloaded/unavailable server (0 = none)")
     p.add_argument("--out", help="save the grid as .npy (uint8 [X, Y, Z])")

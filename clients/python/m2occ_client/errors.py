@@ -20,6 +20,10 @@ class Unauthenticated(M2OccClientError):
     pass
 
 
+class PermissionDenied(M2OccClientError):
+    """403 / PERMISSION_DENIED: the client's certificate identity is not on the server's allow-list."""
+
+
 class Overloaded(M2OccClientError):
     """429 / RESOURCE_EXHAUSTED: retry after ``retry_after_s``."""
 
@@ -60,6 +64,8 @@ def from_http(status: int, body: dict | None, headers: dict) -> M2OccClientError
         return Overloaded(msg, status, field, rid, _seconds(headers.get("retry-after"), 1.0))
     if status == 401:
         return Unauthenticated(msg, status, field, rid)
+    if status == 403:
+        return PermissionDenied(msg, status, field, rid)
     if status == 504:
         return DeadlineExceeded(msg, status, field, rid)
     if status == 503:
@@ -82,6 +88,8 @@ def from_grpc(exc) -> M2OccClientError:
         return Overloaded(msg, code.name, field, rid, _seconds(md.get("retry-after"), 1.0))
     if code == grpc.StatusCode.UNAUTHENTICATED:
         return Unauthenticated(msg, code.name, field, rid)
+    if code == grpc.StatusCode.PERMISSION_DENIED:
+        return PermissionDenied(msg, code.name, field, rid)
     if code == grpc.StatusCode.DEADLINE_EXCEEDED:
         return DeadlineExceeded(msg, code.name, field, rid)
     if code == grpc.StatusCode.UNAVAILABLE:
