@@ -12,7 +12,7 @@ import argparse
 import json
 from pathlib import Path
 
-from model.config import CONFIGS, PROTOCOLS, VARIANTS
+from model.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 from model.errors import CheckpointError, DataError
 from model.options import AMP_MODES, DEVICES, ScoreOptions, TrainOptions, default, from_args
 
@@ -138,6 +138,9 @@ def add_train(sub: Sub) -> None:
     p.add_argument("--clip", type=float, default=default(d, "clip"), help="gradient norm clip")
     p.add_argument("--rvm", default=default(d, "rvm"),
                    help="distribution of the number of dropped views k, 'k:p,...' (ignored for baseline)")
+    p.add_argument("--recipe", default=default(d, "recipe"), choices=RECIPES,
+                   help="what the occupancy head trains on: rvm = the masked views; split = the full views, the "
+                   "masks feeding only MMR (the authors'); both = the full and the masked copy, losses averaged")
     p.add_argument("--seed", type=int, default=default(d, "seed"))
     p.add_argument("--save-every", type=int, default=default(d, "save_every"), help="steps between resumable saves")
     p.add_argument("--threads", type=int, default=default(d, "threads"), help="torch threads (0 = torch default)")

@@ -25,7 +25,7 @@ from m2occ.vocab import CLASS_COLORS, CLASS_NAMES, NUSCENES_CAMERAS
 from model.errors import ConfigError
 
 __all__ = ["CLASS_COLORS", "CLASS_NAMES", "CONFIGS", "IGNORE_LABEL", "NUM_CLASSES", "NUSCENES_CAMERAS", "PROTOCOLS",
-           "VARIANTS",
+           "RECIPES", "VARIANTS",
            "FMMConfig", "MMRConfig", "ModelConfig", "get_config", "variant_config"]
 
 NUM_CLASSES = len(CLASS_NAMES)
@@ -77,6 +77,10 @@ class ModelConfig:
     use_mmr: bool = True
     use_fmm: bool = True
     fmm_mode: str = "single"  # "single" | "multi"
+    # Where FMM refines: "encoder" = one memory per encoder volume before the 3D decoder, gated by a first
+    # decoder pass (the authors' wiring, docs/fidelity.md); "decoder" = one memory in the finest decoder
+    # block (how checkpoints written before this field were trained; kept so that they still load).
+    fmm_at: str = "encoder"
     mmr: MMRConfig = field(default_factory=MMRConfig)
     fmm: FMMConfig = field(default_factory=FMMConfig)
 
@@ -92,6 +96,8 @@ class ModelConfig:
             raise ConfigError("image_size", f"must be divisible by the coarsest stride {self.fpn_strides[-1]}")
         if self.fmm_mode not in ("single", "multi"):
             raise ConfigError("fmm_mode", f"must be 'single' or 'multi', got {self.fmm_mode!r}")
+        if self.fmm_at not in ("encoder", "decoder"):
+            raise ConfigError("fmm_at", f"must be 'encoder' or 'decoder', got {self.fmm_at!r}")
         if len(self.camera_names) < 2:
             raise ConfigError("camera_names", "a rig needs at least 2 cameras")
 
@@ -134,6 +140,7 @@ class ModelConfig:
         if unknown:
             raise ConfigError(sorted(unknown)[0], "unknown config field")
         kw = dict(d)
+        kw.setdefault("fmm_at", "decoder")  # written before the field existed: FMM sat in the decoder
         kw["mmr"] = MMRConfig(**kw.get("mmr", {}))
         kw["fmm"] = FMMConfig(**kw.get("fmm", {}))
         for k, v in list(kw.items()):
@@ -217,4 +224,7 @@ def variant_config(cfg: ModelConfig, variant: str) -> ModelConfig:
 
 VARIANTS = ("baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi")
 # Evaluation protocols of model.evaluate (here, with the other names the command line offers as choices).
+# Training recipes (what the occupancy head trains on, model.network.M2Occ.forward): "rvm" the randomly
+# masked views, "split" the full views with masking for the MMR loss only (the authors'), "both" each.
+RECIPES = ("rvm", "split", "both")
 PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")

@@ -2,12 +2,17 @@
 
 Prototypes m [K, N_p, D] are buffers (saved in checkpoints, never trained by gradient). The injection
 is x' = x + sum_k P(k) sum_j alpha_kj m_kj, with P the softmax of a coarse classification of x (the
-decoder's logits at the same scale) and alpha the sub-prototype weights: 1 in single-prototype mode,
+decoder's logits at the same scale), **detached** as in the authors' code (the injection must not train
+the coarse classifier to pull its logits toward whatever the prototypes add), and alpha the sub-prototype
+weights: 1 in single-prototype mode,
 softmax_j(cos(x, m_kj) / tau) in multi-prototype mode. In training, each prototype is updated by EMA
 with the mean feature of the voxels whose ground truth is its class (multi mode: the voxels of that
 class whose best-matching sub-prototype it is): m <- (1 - lambda) m + lambda mean, lambda = 0.1.
 Single-prototype memories start at zero (so FMM starts as the identity); multi-prototype ones start
 at small random values so that the cosine assignment can tell the sub-prototypes apart.
+
+Where the memories sit (``ModelConfig.fmm_at``) is ``model.network``'s business; what differs from the
+paper and the authors' code, point by point: docs/fidelity.md.
 """
 
 from __future__ import annotations
@@ -45,7 +50,8 @@ class FeatureMemory(nn.Module):
         b, d = x.shape[:2]
         assert coarse_logits.shape[2:] == x.shape[2:], "coarse logits and features must share the grid"
         feats = x.flatten(2).transpose(1, 2)  # [B, V, D]
-        p = coarse_logits.flatten(2).transpose(1, 2).softmax(-1)  # [B, V, K]
+        # The gate is detached (authors' code): FMM's injection never trains the coarse classifier.
+        p = coarse_logits.detach().flatten(2).transpose(1, 2).float().softmax(-1).to(x.dtype)  # [B, V, K]
         # A copy: the EMA update below changes the buffer in place, and autograd needs the old values.
         protos = self.prototypes.clone().to(x.dtype)
         alpha = self.weights(feats, protos)

@@ -50,11 +50,14 @@ class OccupancyHead(nn.Module):
         self,
         volumes: list[torch.Tensor],
         refine: Callable[[torch.Tensor, torch.Tensor], torch.Tensor] | None = None,
+        volume_levels_only: bool = False,
     ) -> list[torch.Tensor]:
         """volumes fine->coarse -> logits list coarse->fine, each [B, 17, X_s, Y_s, Z_s].
 
         ``refine(feature [B, fmm_dim, X0, Y0, Z0], coarse_logits [B, 17, X0, Y0, Z0])`` (FMM) transforms the
-        finest-volume feature before the last upsampling stage.
+        finest-volume feature before the last upsampling stage. ``volume_levels_only`` stops before that
+        stage: the outputs at the volumes' own grids only (coarse to fine), which is all FMM's gate needs
+        and skips the most expensive conv block (the output grid has 8x the finest volume's voxels).
         """
         levels = len(volumes)
         assert levels == len(self.convs), f"expected {len(self.convs)} volumes, got {levels}"
@@ -65,6 +68,8 @@ class OccupancyHead(nn.Module):
             outs.append(self.classifiers[i](x))
             if i > 0:
                 x = self.ups[i - 1](x) + volumes[i - 1]
+        if volume_levels_only:
+            return outs
         if refine is not None:
             x = refine(x, outs[-1])
         x = self.final_conv(self.final_up(x))

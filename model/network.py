@@ -16,7 +16,7 @@ import torch
 from torch import nn
 
 from model.backbone import Backbone
-from model.config import NUM_CLASSES, ModelConfig
+from model.config import NUM_CLASSES, RECIPES, ModelConfig
 from model.fmm import FeatureMemory
 from model.head import OccupancyHead
 from model.lifting import VolumeEncoder
@@ -61,12 +61,21 @@ class M2Occ(nn.Module):
         )
         self.head = OccupancyHead(cfg.volume_dims, cfg.out_dim)
         self.mmr = MaskedReconstruction(cfg) if cfg.use_mmr else None
-        self.fmm = (
-            FeatureMemory(
-                self.head.fmm_dim, NUM_CLASSES, cfg.fmm_mode, cfg.fmm.num_prototypes, cfg.fmm.ema_lambda,
-                cfg.fmm.temperature,
+        fmm = cfg.fmm
+        # One memory per encoder volume (fmm_at="encoder", the authors' wiring), or one in the finest decoder
+        # block (fmm_at="decoder", checkpoints trained before it). Exactly one of the two is set with FMM.
+        self.fmm_volumes = (
+            nn.ModuleList(
+                FeatureMemory(d, NUM_CLASSES, cfg.fmm_mode, fmm.num_prototypes, fmm.ema_lambda, fmm.temperature)
+                for d in cfg.volume_dims
             )
-            if cfg.use_fmm
+            if cfg.use_fmm and cfg.fmm_at == "encoder"
+            else None
+        )
+        self.fmm = (
+            FeatureMemory(self.head.fmm_dim, NUM_CLASSES, cfg.fmm_mode, fmm.num_prototypes, fmm.ema_lambda,
+                          fmm.temperature)
+            if cfg.use_fmm and cfg.fmm_at == "decoder"
             else None
         )
 
@@ -110,6 +119,7 @@ class M2Occ(nn.Module):
         view_mask: torch.Tensor,
         labels: torch.Tensor | None = None,
         features: list[torch.Tensor] | None = None,
+        recipe: str = "rvm",
     ) -> dict[str, torch.Tensor | list[torch.Tensor]]:
         """images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool (True = present).
 
@@ -117,9 +127,17 @@ class M2Occ(nn.Module):
         backbone outputs already computed for these images, per level [B, N, C, h, w], so that several
         view masks of one sample share one backbone pass; missing views' features are zeroed here, so
         they still cannot influence the output.
+        ``recipe`` (training only, ``RECIPES``) says which copies of the batch the head decodes:
+        "rvm" the masked views only (backbone on present views; MMR targets from a gradient-free pass over
+        the masked ones); "split" the full views only, the mask feeding only MMR and its loss (the authors'
+        recipe); "both" the full views and the masked copy, sharing one backbone pass over every view (the
+        MMR targets are that pass's features, so they cost nothing more). A view's features depend on its
+        own pixels only (per-image norms), so the masked copy's present views are exactly what a
+        backbone over the present views alone gives: nothing of a masked view leaks into it.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
-        ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or reconstructed) and
-        ``mmr_loss`` (the batch mean of ``mmr_loss_per_sample`` [B]; 0 without MMR targets).
+        ``supervised`` (the output lists the occupancy loss is averaged over: one per decoded copy, the
+        full-view copy first), ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or
+        reconstructed) and ``mmr_loss`` (the batch mean of ``mmr_loss_per_sample`` [B]; 0 without targets).
         """
         cfg = self.cfg
         b, n = view_mask.shape
@@ -127,12 +145,18 @@ class M2Occ(nn.Module):
             f"images must be [B,N,3,{cfg.image_size[0]},{cfg.image_size[1]}], got {tuple(images.shape)}"
         )
         assert lidar2img.shape == (b, n, 4, 4), f"lidar2img must be [B,N,4,4], got {tuple(lidar2img.shape)}"
+        assert recipe in RECIPES, f"recipe must be one of {RECIPES}, got {recipe!r}"
         view_mask = view_mask.to(torch.bool)
         with_targets = self.training and self.mmr is not None
+        full_pass = self.training and recipe in ("split", "both")
+        full_feats = None
         if features is not None:
             assert not self.training, "precomputed features are for evaluation only"
-            keep = view_mask.view(b, n, 1, 1, 1)
-            feats, true_feats = [torch.where(keep, f, torch.zeros_like(f)) for f in features], None
+            feats, true_feats = _keep(features, view_mask), None
+        elif full_pass:
+            full_feats = self._scatter(images.flatten(0, 1), torch.ones(b * n, dtype=torch.bool,
+                                                                         device=view_mask.device), b, n)
+            feats, true_feats = _keep(full_feats, view_mask), (full_feats if with_targets else None)
         else:
             feats, true_feats = self._features(images, view_mask, with_targets)
 
@@ -144,25 +168,61 @@ class M2Occ(nn.Module):
             if true_feats is not None:
                 loss_mmr = mmr_loss(recons, true_feats, flat, b)
         usable = view_mask | reconstructed
-
-        volumes = [
-            enc(f, lidar2img, usable, cfg.image_size) for enc, f in zip(self.encoders, feats, strict=True)
-        ]
-        refine = None
-        if self.fmm is not None:
-            fmm_labels = None
-            if labels is not None and self.training:
-                fmm_labels = downsample_labels(labels, 2)  # the finest volume is half the output grid
-
-            def refine(x: torch.Tensor, coarse: torch.Tensor) -> torch.Tensor:
-                return self.fmm(x, coarse, fmm_labels)
-
-        outs = self.head(volumes, refine)
+        supervised: list[list[torch.Tensor]] = []
+        if full_feats is not None:  # FMM's prototypes learn from the full views' features
+            supervised.append(self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels))
+        if not (self.training and recipe == "split"):
+            supervised.append(self._decode(feats, lidar2img, usable, None if full_pass else labels))
+        outs = supervised[-1]
         return {
             "logits": outs[-1],
             "aux_logits": outs,
+            "supervised": supervised,
             "reconstructed": reconstructed,
             "usable": usable,
             "mmr_loss": loss_mmr.mean(),
             "mmr_loss_per_sample": loss_mmr,
         }
+
+    def _decode(
+        self, feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor, labels: torch.Tensor | None
+    ) -> list[torch.Tensor]:
+        """Lifting, FMM and the 3D decoder: per level feats [B, N, C, h, w] -> logits coarse to fine.
+
+        With ``fmm_at="encoder"`` each volume is refined by its memory before the decoder, gated by a first,
+        gradient-free decoder pass that stops at the volumes' own grids (the authors run the whole decoder
+        twice; its last stage, at 8x the finest volume's voxels, is not needed for a gate: docs/fidelity.md).
+        ``labels`` [B, X, Y, Z] (training) update the prototypes, downsampled to each memory's grid.
+        """
+        cfg = self.cfg
+        volumes = [enc(f, lidar2img, usable, cfg.image_size) for enc, f in zip(self.encoders, feats, strict=True)]
+        update = labels is not None and self.training
+        if self.fmm_volumes is not None:
+            with torch.no_grad():
+                gates = self.head(volumes, volume_levels_only=True)[::-1]  # fine to coarse, like the volumes
+            refined = []
+            for fmm, v, gate in zip(self.fmm_volumes, volumes, gates, strict=True):
+                lab = _labels_at(labels, v.shape[2:]) if update else None
+                refined.append(fmm(v, gate, lab))
+            return self.head(refined)
+        refine = None
+        if self.fmm is not None:
+            fmm_labels = _labels_at(labels, volumes[0].shape[2:]) if update else None
+
+            def refine(x: torch.Tensor, coarse: torch.Tensor) -> torch.Tensor:
+                return self.fmm(x, coarse, fmm_labels)
+
+        return self.head(volumes, refine)
+
+
+def _keep(features: list[torch.Tensor], view_mask: torch.Tensor) -> list[torch.Tensor]:
+    """Per level [B, N, C, h, w] with the views where ``view_mask`` [B, N] is False set to zero."""
+    b, n = view_mask.shape
+    keep = view_mask.view(b, n, 1, 1, 1)
+    return [torch.where(keep, f, torch.zeros_like(f)) for f in features]
+
+
+def _labels_at(labels: torch.Tensor, grid: torch.Size) -> torch.Tensor:
+    """labels [B, X, Y, Z] at the output grid -> [B, *grid] (SurroundOcc's downsampling)."""
+    factor = tuple(int(a // g) for a, g in zip(labels.shape[1:], grid, strict=True))
+    return downsample_labels(labels, factor)

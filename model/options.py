@@ -46,6 +46,7 @@ class TrainOptions:
     warmup: int = 50
     clip: float = 35.0
     rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
+    recipe: str = "rvm"  # rvm | split | both (model.config.RECIPES): what the occupancy head trains on
     seed: int = 0
     save_every: int = 100
     threads: int = 0

@@ -3,6 +3,10 @@
 AdamW (lr 2e-4, backbone x0.1, weight decay 0.01), linear warm-up then cosine decay, gradient
 clipping at 35, the SurroundOcc losses on every output plus the MMR loss, and Random View Masking
 (RVM): each sample drops k views, k drawn from a configurable distribution that includes k = 0.
+``--recipe`` says what the occupancy head trains on (``model.config.RECIPES``, ``M2Occ.forward``):
+``rvm`` the masked (+ reconstructed) views; ``split`` the full views, the masks feeding only MMR and its
+loss (the authors' recipe, with ``--rvm 1:1`` their one view per sample); ``both`` the full views and the
+masked copy, their occupancy losses averaged, one backbone pass shared (the results README compares them).
 ``baseline`` trains on full views only (the paper's SurroundOcc baseline); every other variant uses
 RVM (``baseline_rvm`` is the baseline network trained with RVM, which the paper never separates).
 
@@ -48,7 +52,7 @@ from tqdm import tqdm
 
 from model import checkpoint, distributed
 from model.atomic import atomic_write, atomic_write_json
-from model.config import NUM_CLASSES, ModelConfig, get_config, variant_config
+from model.config import NUM_CLASSES, RECIPES, ModelConfig, get_config, variant_config
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.losses import class_weights_from_counts, occupancy_loss
@@ -216,9 +220,14 @@ def batches(ds: OccupancyDataset, steps: range, opts: TrainOptions, ctx: distrib
 
 
 def sample_losses(outs: dict, labels: torch.Tensor, weights: torch.Tensor | None) -> torch.Tensor:
-    """The SurroundOcc loss of each sample [b] (means over samples split across ranks exactly)."""
+    """The SurroundOcc loss of each sample [b] (means over samples split across ranks exactly).
+
+    Averaged over the decoded copies of the batch (``outs["supervised"]``: the full and the masked views
+    under the "both" recipe), so every recipe's loss has the scale of one copy's.
+    """
+    copies = outs["supervised"]
     return torch.stack([
-        occupancy_loss([o[i:i + 1].float() for o in outs["aux_logits"]], labels[i:i + 1], weights)[0]
+        sum(occupancy_loss([o[i:i + 1].float() for o in c], labels[i:i + 1], weights)[0] for c in copies) / len(copies)
         for i in range(labels.shape[0])])
 
 
@@ -257,6 +266,9 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
     model = M2Occ(cfg)
     opt = make_optimizer(model, opts)
     probs = None if opts.variant == "baseline" else parse_rvm(opts.rvm, len(cfg.camera_names))
+    if opts.recipe not in RECIPES:
+        raise ConfigError("recipe", f"must be one of {', '.join(RECIPES)}, got {opts.recipe!r}")
+    recipe = "rvm" if probs is None else opts.recipe  # without masking every recipe is plain full-view training
     weights = class_weights_from_counts(label_counts(ds)).to(device) if opts.class_weights else None
     step, elapsed = 0, 0.0
     if (out / "state.json").is_file():
@@ -307,7 +319,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         for g in opt.param_groups:
             g["lr"] = g["base_lr"] * f
         with _autocast(device, opts.amp):
-            outs = net(images, l2i, mask, labels=labels)
+            outs = net(images, l2i, mask, labels=labels, recipe=recipe)
         occ = sample_losses(outs, labels, weights).mean()
         mmr = outs["mmr_loss_per_sample"].float().mean() * cfg.mmr.loss_weight
         loss = occ + mmr
@@ -339,6 +351,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
                 "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
                 "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
+                "recipe": recipe,
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"
