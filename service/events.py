@@ -14,8 +14,21 @@ Key expressions, under the prefix (default ``m2occ``):
 
 All payloads are JSON with the Zenoh encoding ``application/json``. Requests never wait for Zenoh:
 ``publish_reply`` only puts onto a bounded queue (a full queue drops and counts); the thread opens the
-session (retrying while no router answers), publishes, and counts as dropped what it could not send
-(no session, or no peer/router connected). Vehicle ids are validated by the request schema
+session (retrying while no router answers) and publishes.
+
+Nothing is lost to a router outage or a monitor restart within the cache's bound: the fleet keys and the
+health key are published with Zenoh's *advanced publishers* (``zenoh.ext``): each key keeps its last
+``cache_samples`` samples (``--events-cache``), numbers them, announces itself (publisher detection) and
+sends a heartbeat with its last sequence number every ``heartbeat_s``, so an advanced subscriber (the
+monitor) notices a gap, asks this cache for what it missed, and a monitor that starts late asks it for the
+cached past. So a sample is published (into the cache) even while no router or peer is connected; what
+is certainly lost is counted in ``m2occ_events_dropped_total``: the queue full, no session at all, or,
+during a disconnection, samples pushed out of a key's cache before anyone could fetch them. Bounds:
+at most ``max_vehicles`` vehicles keep publishers (least recently used first out; its cache with it),
+so the cache holds at most ``2 * max_vehicles * cache_samples`` samples (a frame heartbeat is ~190 bytes
+of JSON, a views event ~330; ``tests/bench/bench_events.py`` measures the resident memory of a full cache).
+Each fleet sample also carries ``boot`` (random per process start) and ``seq`` (this boot's count of frames
+published, per vehicle), so a monitor can tell a restarted service from a gap. Vehicle ids are validated by the request schema
 (letters, digits, ``_-.``), and checked again here, so a request cannot publish outside its key space.
 ``close`` undeclares everything and closes the session within a bounded time.
 
@@ -31,10 +44,11 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import queue
 import threading
 import time
-from collections import deque
+from collections import OrderedDict, deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -61,6 +75,9 @@ class EventConfig:
     ros2_domain: int = 0
     ros2_period_s: float = 1.0
     missing_window_s: float = 60.0
+    cache_samples: int = 256  # per key (vehicle x frame/views); see the bound in the module docstring
+    max_vehicles: int = 1024
+    heartbeat_s: float = 1.0
 
 
 def views_event(reply: Reply, instance: str) -> dict:
@@ -85,6 +102,9 @@ class EventPublisher:
         self.connected = False
         self._missing: deque[tuple[float, tuple[str, ...]]] = deque()  # (monotonic t, missing cameras), last minute
         self._missing_lock = threading.Lock()
+        self.boot = os.urandom(4).hex()
+        self._seq: dict[str, int] = {}  # vehicle -> frames published by this boot (touched by the request path)
+        self._seq_lock = threading.Lock()
 
     # -- request path (any thread): never blocks ------------------------------------------------------
     def publish_reply(self, reply: Reply) -> None:
@@ -95,12 +115,15 @@ class EventPublisher:
         if not safe_chunk(vid):
             self.metrics.events_dropped.inc()
             return
+        with self._seq_lock:
+            seq = self._seq[vid] = self._seq.get(vid, -1) + 1
+        tag = {"instance": self.cfg.instance, "boot": self.boot, "seq": seq}
         items = [(frame_key(self.cfg.prefix, vid), {"vehicle": vid, "frame_id": reply.request.frame_id,
                                           "timestamp_us": reply.request.timestamp_us,
-                                          "missing": reply.prediction.missing, "instance": self.cfg.instance})]
+                                          "missing": reply.prediction.missing, **tag})]
         if reply.prediction.missing:
             ev = views_event(reply, self.cfg.instance)
-            ev["vehicle"] = vid
+            ev.update(vehicle=vid, **tag)
             items.append((views_key(self.cfg.prefix, vid), ev))
         for item in items:
             try:
@@ -126,7 +149,8 @@ class EventPublisher:
         cfg = self.cfg
         while not self._stop.is_set():
             try:
-                return zenoh.open(zenoh_config(cfg.mode, cfg.connect, cfg.listen, cfg.multicast_scouting))
+                return zenoh.open(zenoh_config(cfg.mode, cfg.connect, cfg.listen, cfg.multicast_scouting,
+                                               timestamping=True))
             except Exception as exc:  # zenoh.ZError: no router yet; keep the service running and retry
                 log.warning("zenoh open failed; retrying", extra={"error": str(exc)})
                 self._drain_as_dropped()
@@ -188,14 +212,15 @@ class EventPublisher:
             query.reply(hkey, json.dumps(self.health()), encoding=json_enc)
 
         queryable = session.declare_queryable(hkey, answer)
-        health_pub = session.declare_publisher(hkey, encoding=json_enc)
+        health_pub = self._advanced(session, hkey, 1)  # a late monitor gets the last health at once
         diag = None
         if cfg.ros2_diagnostics:
             from m2occ.ros2 import DiagnosticsPublisher
 
             diag = DiagnosticsPublisher(session, f"m2occ_{cfg.instance}", cfg.ros2_domain)
         next_diag = 0.0
-        pubs: dict[str, object] = {}
+        pubs: OrderedDict[str, object] = OrderedDict()  # least recently used first
+        held: dict[str, int] = {}  # samples put on each key while disconnected (the cache must hold them)
         next_health = 0.0
         last_check, connected = 0.0, False
         try:
@@ -203,11 +228,12 @@ class EventPublisher:
                 now = time.monotonic()
                 if now - last_check > 0.5:
                     connected = self._is_connected(session)
+                    if connected:
+                        held.clear()
                     self.connected = connected
                     last_check = now
                 if now >= next_health:
-                    if connected:
-                        health_pub.put(json.dumps(self.health()))
+                    health_pub.put(json.dumps(self.health()))
                     next_health = now + cfg.health_period_s
                 if diag is not None and now >= next_diag:
                     if connected:
@@ -219,19 +245,19 @@ class EventPublisher:
                     key, payload = self._q.get(timeout=0.1)
                 except queue.Empty:
                     continue
-                if not connected:
-                    self.metrics.events_dropped.inc()
-                    continue
-                full = key
-                pub = pubs.get(full)
+                pub = pubs.get(key)
                 if pub is None:
-                    if len(pubs) > 4096:  # bounded: drop old publishers for a very large fleet
-                        for p in pubs.values():
-                            p.undeclare()
-                        pubs.clear()
-                    pub = pubs[full] = session.declare_publisher(full, encoding=json_enc)
+                    while len(pubs) >= 2 * cfg.max_vehicles:  # bounded: the least recently used vehicle goes
+                        _, old = pubs.popitem(last=False)
+                        _quiet(old.undeclare)
+                    pub = pubs[key] = self._advanced(session, key, cfg.cache_samples)
+                pubs.move_to_end(key)
                 pub.put(json.dumps(payload))
                 self.metrics.events_published.inc()
+                if not connected:  # no subscriber can have it yet: it lives in the cache until one asks
+                    held[key] = held.get(key, 0) + 1
+                    if held[key] > cfg.cache_samples:  # it pushed an older, never fetched sample out
+                        self.metrics.events_dropped.inc()
         except Exception:
             log.exception("event thread failed")
         finally:
@@ -245,6 +271,15 @@ class EventPublisher:
             _quiet(session.close)
             self.session = None
             self._drain_as_dropped()
+
+    def _advanced(self, session, key: str, cache: int):
+        """An advanced publisher on ``key``: a cache of ``cache`` samples, sequence numbers, heartbeats."""
+        import zenoh
+        import zenoh.ext as zx
+
+        return zx.declare_advanced_publisher(
+            session, key, encoding=zenoh.Encoding.APPLICATION_JSON, cache=zx.CacheConfig(cache),
+            sample_miss_detection=zx.MissDetectionConfig(heartbeat=self.cfg.heartbeat_s), publisher_detection=True)
 
 
 def _quiet(fn: Callable[[], object]) -> None:

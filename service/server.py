@@ -48,7 +48,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     events = EventPublisher(
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
-                    ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=settings.ros2_domain),
+                    ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=settings.ros2_domain,
+                    cache_samples=settings.events_cache),
         engine.metrics, engine.health,
     )
     engine.on_reply.append(events.publish_reply)

@@ -77,6 +77,10 @@ class Settings(BaseSettings):
     zenoh_listen: Endpoints = Field(default_factory=list, description="Zenoh endpoints to listen on")
     zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
+    events_cache: int = Field(256, ge=1, le=100_000,
+                              description="fleet events kept per vehicle and key for monitors to recover after an "
+                                          "outage or fetch when they start (Zenoh advanced publishers; bound: "
+                                          "2 x 1024 vehicles x this many samples of ~200-350 bytes)")
     ros2_diagnostics: bool = Field(False, description="also publish ROS 2 /diagnostics (rmw_zenoh's wire format)")
     ros2_domain: int = Field(default_factory=_ros_domain, ge=0, le=232,
                              description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0)")
@@ -147,6 +151,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--zenoh-listen", "zenoh_listen", {"action": "append"}),
     ("--zenoh-prefix", "zenoh_prefix", {}),
     ("--instance", "instance", {}),
+    ("--events-cache", "events_cache", {"type": int}),
     ("--ros2-domain", "ros2_domain", {"type": int}),
     ("--log-level", "log_level", {}),
 ]

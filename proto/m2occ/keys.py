@@ -39,10 +39,15 @@ def frame_key(prefix: str, vehicle: str) -> str:
 ANY = "*"  # one key chunk, any value: alive_key(prefix, ANY) is the pattern of every instance's token
 
 
-def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bool = False):
+def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bool = False,
+                 timestamping: bool = False):
+    """``timestamping``: stamp every sample published (the service's fleet events: a monitor tells a recovered
+    sample from a live one by its age)."""
     import zenoh  # only the ends that talk Zenoh need it installed
 
     c = zenoh.Config()
+    if timestamping:
+        c.insert_json5("timestamping/enabled", "true")
     c.insert_json5("mode", json.dumps(mode))
     c.insert_json5("scouting/multicast/enabled", "true" if multicast else "false")
     if connect:

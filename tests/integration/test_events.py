@@ -199,7 +199,9 @@ def _dropped(url: str) -> float:
     return 0.0
 
 
-def test_router_loss_costs_nothing_and_events_resume(ckpt, requests_):
+def test_router_loss_costs_no_request_and_no_event(ckpt, requests_):
+    """Requests succeed while the router is gone; their events wait in the service's cache (nothing dropped) and
+    reach the monitor once the router is back (exact counts under load: test_fleet_delivery.py)."""
     back, _ = requests_
     ep = f"tcp/127.0.0.1:{free_port()}"
     router = start_router(ep)
@@ -209,33 +211,16 @@ def test_router_loss_costs_nothing_and_events_resume(ckpt, requests_):
     try:
         wait_for(lambda: state.snapshot()["instances"].get("svc-r", {}).get("up"), 15)
         with Client(s.url) as c:
-            def timed(n):
-                out = []
-                for _ in range(n):
-                    t = time.perf_counter()
-                    c.predict(back)
-                    out.append(time.perf_counter() - t)
-                return out
-
-            timed(2)
+            c.predict(back)
             wait_for(lambda: "veh-7" in state.snapshot()["vehicles"], 10)
             n_before = state.snapshot()["vehicles"]["veh-7"]["frames_total"]
-            drops0 = _dropped(s.url)
             router.kill()
             router.wait()
-
-            def dropped_while_answering() -> bool:
-                timed(1)  # requests keep succeeding (an error here fails the test)
-                return _dropped(s.url) > drops0
-
-            wait_for(dropped_while_answering, 20, step=0.1)  # the lost router costs a counter, not a request
+            for _ in range(3):
+                c.predict(back)  # requests keep succeeding (an error here fails the test)
             router = start_router(ep)
-
-            def flowing():
-                c.predict(back)
-                return state.snapshot()["vehicles"]["veh-7"]["frames_total"] > n_before
-
-            wait_for(flowing, 20, step=0.2)  # events resume; how fast: tests/bench/bench_events.py
+            wait_for(lambda: state.snapshot()["vehicles"]["veh-7"]["frames_total"] >= n_before + 3, 30, step=0.2)
+            assert _dropped(s.url) == 0
     finally:
         s.kill()
         feed.close()

@@ -13,10 +13,24 @@ level is its worst camera's. Rates over the last ``rate_window_s`` seconds are r
 (frames per second and per-camera missing share). Instances: up while their liveliness token is
 alive; their health level turns STALE when no health message came for ``stale_s``.
 Everything is a pure function of the events and the clock passed in, so it is tested without Zenoh.
+
+Delivery accounting (the events come through Zenoh advanced subscribers, ``m2occ_monitor.zenoh_io``, which
+fetch the cached past when the monitor starts and recover gaps after an outage, so a frame can arrive twice
+or late):
+* **duplicates** are counted once: a frame is known by its number when its ``frame_id`` ends in one
+  (``veh-1-17``: the vehicle's own counter), else by the publishing service boot's sequence number
+  (``boot``/``seq``, ``service.events``);
+* **recovered**: frames that arrived more than ``recovered_after_s`` after they were published (history or
+  gap recovery rather than live delivery);
+* **lost**: frames the monitor has not seen although a later frame of the same vehicle shows they exist —
+  gaps in the vehicle's frame numbers (which also shows what a restarted service's cache took with it,
+  and frames its clients could not deliver at all), else gaps in a service boot's sequence; plus
+  ``zenoh_missed``, samples Zenoh itself reported unrecoverable.
 """
 
 from __future__ import annotations
 
+import re
 import threading
 import time
 from collections import deque
@@ -34,6 +48,47 @@ class Thresholds:
     min_frames: int = 5
     stale_s: float = 10.0
     rate_window_s: float = 60.0
+    recovered_after_s: float = 1.0
+
+
+_NUMBER = re.compile(r"(\d+)$")
+
+
+class Seen:
+    """The distinct integers seen of a sequence that mostly arrives in order, in bounded memory: the span
+    ``[lo, top]`` known complete, plus the numbers seen above it. ``add`` says whether ``n`` is new."""
+
+    def __init__(self) -> None:
+        self.lo: int | None = None
+        self.top = -1  # every number in [lo, top] has been seen
+        self.above: set[int] = set()
+        self.hi = -1
+
+    def add(self, n: int) -> bool:
+        if self.lo is None:
+            self.lo, self.top, self.hi = n, n, n
+            return True
+        if n < self.lo:  # earlier than anything seen (history arriving after live samples)
+            self.above.update(range(self.lo, self.top + 1))
+            self.lo, self.top = n, n
+        elif n <= self.top or n in self.above:
+            return False
+        else:
+            self.above.add(n)
+        while self.top + 1 in self.above:
+            self.top += 1
+            self.above.discard(self.top)
+        self.hi = max(self.hi, n)
+        return True
+
+    @property
+    def count(self) -> int:
+        return 0 if self.lo is None else self.top - self.lo + 1 + len(self.above)
+
+    @property
+    def missing(self) -> int:
+        """Numbers between the lowest and the highest seen that have not been seen."""
+        return 0 if self.lo is None else self.hi - self.lo + 1 - self.count
 
 
 @dataclass
@@ -44,6 +99,24 @@ class _Vehicle:
     missing_total: dict = field(default_factory=dict)  # camera -> count since start
     last_seen: float = 0.0
     cameras: set = field(default_factory=set)
+    numbered: Seen = field(default_factory=Seen)  # by the frame_id's trailing number
+    boots: dict = field(default_factory=dict)  # service boot -> Seen of its sequence numbers
+    recent_views: deque = field(default_factory=lambda: deque(maxlen=512))
+
+    def first_time(self, event: dict) -> bool:
+        """Whether this frame is new (False for a duplicate delivery)."""
+        m = _NUMBER.search(str(event.get("frame_id", "")))
+        if m:
+            return self.numbered.add(int(m.group(1)))
+        if "boot" in event and isinstance(event.get("seq"), int):
+            return self.boots.setdefault(str(event["boot"]), Seen()).add(event["seq"])
+        return True  # nothing to tell a duplicate by
+
+    @property
+    def lost(self) -> int:
+        if self.numbered.lo is not None:
+            return self.numbered.missing
+        return sum(b.missing for b in self.boots.values())
 
 
 @dataclass
@@ -64,14 +137,23 @@ class FleetState:
         self.recent: deque = deque(maxlen=recent)
         self.lock = threading.Lock()
         self.version = 0
+        self.recovered = 0
+        self.duplicates = 0
+        self.zenoh_missed = 0
 
     # -- inputs ---------------------------------------------------------------------------------------
-    def on_frame(self, event: dict, now: float | None = None) -> None:
+    def on_frame(self, event: dict, now: float | None = None, published: float | None = None) -> None:
+        """A frame heartbeat; ``published`` (epoch s) is when the service published it, if the sample says."""
         now = time.time() if now is None else now
         vid = str(event.get("vehicle", "unknown"))
         missing = frozenset(str(c) for c in event.get("missing", []))
         with self.lock:
             v = self.vehicles.setdefault(vid, _Vehicle(cameras=set(self.default_cameras)))
+            if not v.first_time(event):
+                self.duplicates += 1
+                return
+            if published is not None and now - published > self.t.recovered_after_s:
+                self.recovered += 1
             v.frames.append((now, missing))
             while len(v.frames) > self.t.window:
                 v.frames.popleft()
@@ -85,8 +167,20 @@ class FleetState:
 
     def on_views(self, event: dict, now: float | None = None) -> None:
         now = time.time() if now is None else now
+        vid = str(event.get("vehicle", "unknown"))
+        key = (event.get("frame_id"), event.get("boot"), event.get("seq"))
         with self.lock:
+            v = self.vehicles.setdefault(vid, _Vehicle(cameras=set(self.default_cameras)))
+            if key in v.recent_views:  # delivered twice (history + live)
+                return
+            v.recent_views.append(key)
             self.recent.appendleft({"t": now, **event})
+            self.version += 1
+
+    def on_miss(self, count: int) -> None:
+        """Zenoh reported ``count`` samples it could not recover."""
+        with self.lock:
+            self.zenoh_missed += count
             self.version += 1
 
     def on_health(self, instance: str, health: dict, now: float | None = None) -> None:
@@ -138,6 +232,7 @@ class FleetState:
                     "last_seen_s_ago": round(now - v.last_seen, 2),
                     "frames_in_window": n,
                     "frames_total": v.total_frames,
+                    "frames_lost": v.lost,
                     "fps": round(len(v.timed) / self.t.rate_window_s, 3),
                     "cameras": cams,
                 }
@@ -148,8 +243,32 @@ class FleetState:
                     level = "STALE"
                 instances[iid] = {"up": inst.up, "since_s_ago": round(now - inst.since, 2), "level": level,
                                   "health": inst.health}
+            delivery = {"recovered": self.recovered, "lost": sum(v["frames_lost"] for v in vehicles.values()),
+                        "duplicates": self.duplicates, "zenoh_missed": self.zenoh_missed}
             return {"time": now, "thresholds": self.t.__dict__, "vehicles": vehicles, "instances": instances,
-                    "recent": list(self.recent)}
+                    "recent": list(self.recent), "delivery": delivery}
+
+    def metrics_text(self, now: float | None = None) -> str:
+        """The aggregate in the Prometheus text format (the monitor's ``/metrics``)."""
+        snap = self.snapshot(now)
+        d = snap["delivery"]
+        lines = [
+            "# HELP m2occ_monitor_frames_total Distinct frames received per vehicle", "# TYPE m2occ_monitor_frames_total counter",
+            *(f'm2occ_monitor_frames_total{{vehicle="{v}"}} {x["frames_total"]}' for v, x in snap["vehicles"].items()),
+            "# HELP m2occ_monitor_frames_lost Frames known to exist (by frame number or sequence) and never received",
+            "# TYPE m2occ_monitor_frames_lost gauge",
+            *(f'm2occ_monitor_frames_lost{{vehicle="{v}"}} {x["frames_lost"]}' for v, x in snap["vehicles"].items()),
+            "# HELP m2occ_monitor_missing_total Frames with the camera missing, per vehicle",
+            "# TYPE m2occ_monitor_missing_total counter",
+            *(f'm2occ_monitor_missing_total{{vehicle="{v}",camera="{c}"}} {cam["missing_total"]}'
+              for v, x in snap["vehicles"].items() for c, cam in x["cameras"].items()),
+        ]
+        for name, help_ in (("recovered", "Frames received late (cache history or gap recovery)"),
+                            ("duplicates", "Frames received twice and counted once"),
+                            ("zenoh_missed", "Samples Zenoh reported unrecoverable")):
+            lines += [f"# HELP m2occ_monitor_{name}_total {help_}", f"# TYPE m2occ_monitor_{name}_total counter",
+                      f"m2occ_monitor_{name}_total {d[name]}"]
+        return "\n".join(lines) + "\n"
 
 
 def _camera_order(c: str) -> tuple:

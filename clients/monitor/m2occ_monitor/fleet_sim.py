@@ -39,11 +39,23 @@ class SimStats:
     ok: int = 0
     errors: dict = field(default_factory=dict)
     latencies: list = field(default_factory=list)
+    # vehicle -> {"ok": frames answered, "missing": {camera: answered frames it was missing from}}: what a
+    # monitor that lost nothing must show
+    vehicles: dict = field(default_factory=dict)
     lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def answered(self, vehicle: str, missing: set[str], seconds: float) -> None:
+        with self.lock:
+            self.ok += 1
+            self.latencies.append(seconds)
+            v = self.vehicles.setdefault(vehicle, {"ok": 0, "missing": {}})
+            v["ok"] += 1
+            for c in missing:
+                v["missing"][c] = v["missing"].get(c, 0) + 1
 
     def summary(self) -> dict:
         lat = sorted(self.latencies)
-        return {"sent": self.sent, "ok": self.ok, "errors": self.errors,
+        return {"sent": self.sent, "ok": self.ok, "errors": self.errors, "vehicles": self.vehicles,
                 "p50_ms": round(statistics.median(lat) * 1e3, 1) if lat else None,
                 "p99_ms": round(lat[int(0.99 * (len(lat) - 1))] * 1e3, 1) if lat else None}
 
@@ -107,9 +119,7 @@ def simulate(target: dict, vehicles: int = 4, rate: float = 1.0, duration: float
                 start = time.perf_counter()
                 try:
                     client.predict(req)
-                    with stats.lock:
-                        stats.ok += 1
-                        stats.latencies.append(time.perf_counter() - start)
+                    stats.answered(vid, drop, time.perf_counter() - start)
                 except M2OccClientError as exc:
                     with stats.lock:
                         stats.errors[type(exc).__name__] = stats.errors.get(type(exc).__name__, 0) + 1

@@ -37,5 +37,7 @@ def fleet_table(state: FleetState) -> Table:
         t.add_row(vid, f"[{_STYLE[v['level']]}]{v['level']}[/]", str(v["frames_total"]), f"{v['last_seen_s_ago']:.0f}s",
                   *cells)
     up = [f"{'[green]up' if i['up'] else '[red]down'}[/] {iid} ({i['level']})" for iid, i in snap["instances"].items()]
-    t.caption = "instances: " + (", ".join(up) if up else "none seen")
+    d = snap.get("delivery", {})
+    t.caption = ("instances: " + (", ".join(up) if up else "none seen")
+                 + f" · recovered {d.get('recovered', 0)}, lost {d.get('lost', 0)}")
     return t

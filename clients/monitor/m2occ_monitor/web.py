@@ -1,5 +1,6 @@
 """The monitor's HTTP side (stdlib only): ``/`` the page (no CDN, works offline), ``/api/fleet`` the aggregate
-as JSON, ``/events`` server-sent events pushing the aggregate whenever it changes (at most every 0.25 s,
+as JSON, ``/metrics`` the same in the Prometheus text format (frames, lost, recovered per vehicle),
+``/events`` server-sent events pushing the aggregate whenever it changes (at most every 0.25 s,
 at least every 2 s). The page passes its own query string to ``/events`` (``/?max_s=3``)."""
 
 from __future__ import annotations
@@ -37,6 +38,8 @@ def make_server(state: FleetState, host: str = "127.0.0.1", port: int = 8090) ->
                 self._send(200, "text/html; charset=utf-8", _PAGE)
             elif path == "/api/fleet":
                 self._send(200, "application/json", json.dumps(state.snapshot()).encode())
+            elif path == "/metrics":
+                self._send(200, "text/plain; version=0.0.4; charset=utf-8", state.metrics_text().encode())
             elif path == "/events":
                 # ?max_s=N ends the stream after N s (with a long retry): for headless browsers that wait for
                 # the network to go idle, and for proxies that dislike endless responses.

@@ -1,4 +1,11 @@
-"""Zenoh subscriptions feeding a ``FleetState``: fleet frames and views, instance health, liveliness (with history)."""
+"""Zenoh subscriptions feeding a ``FleetState``: fleet frames and views, instance health, liveliness (with history).
+
+Frames, views and health come through Zenoh *advanced subscribers* (``zenoh.ext``), the counterpart of the
+service's advanced publishers (``service.events``): on start each asks the publishers' caches for their past
+(``HistoryConfig``, late publishers too), and it follows their heartbeats to notice a gap and fetch what it
+missed (``RecoveryConfig``), e.g. after a router outage. Samples Zenoh reports unrecoverable are counted
+(``FleetState.on_miss``); duplicates and late (recovered) deliveries are sorted out by ``FleetState``.
+"""
 
 from __future__ import annotations
 
@@ -29,12 +36,26 @@ class ZenohFeed:
 
         self.state = state
         self.prefix = prefix
+        import zenoh.ext as zx
+
         self.session = zenoh.open(zenoh_config(mode, connect or [], listen or []))
         s = self.session
+
+        def advanced(key: str, callback, count_misses: bool = True):
+            sub = zx.declare_advanced_subscriber(
+                s, key, callback, history=zx.HistoryConfig(detect_late_publishers=True),
+                recovery=zx.RecoveryConfig(heartbeat=True), subscriber_detection=True)
+            if count_misses:
+                self._listeners.append(sub.sample_miss_listener(lambda miss: self.state.on_miss(miss.nb)))
+            return sub
+
+        self._listeners: list = []
         self._subs = [
-            s.declare_subscriber(frame_key(prefix, ANY), self._on_frame),
-            s.declare_subscriber(views_key(prefix, ANY), self._on_views),
-            s.declare_subscriber(health_key(prefix, ANY), self._on_health),
+            advanced(frame_key(prefix, ANY), self._on_frame),
+            advanced(views_key(prefix, ANY), self._on_views),
+            # health is state, not events: the service caches only the latest, so an outage's older ones are
+            # skipped on purpose and not counted as missed
+            advanced(health_key(prefix, ANY), self._on_health, count_misses=False),
             s.liveliness().declare_subscriber(alive_key(prefix, ANY), self._on_alive, history=True),
         ]
 
@@ -45,7 +66,8 @@ class ZenohFeed:
     def _on_frame(self, sample) -> None:
         d = _json(sample)
         if d is not None:
-            self.state.on_frame(d)
+            ts = sample.timestamp
+            self.state.on_frame(d, published=ts.get_time().timestamp() if ts is not None else None)
 
     def _on_views(self, sample) -> None:
         d = _json(sample)
@@ -63,7 +85,7 @@ class ZenohFeed:
         self.state.on_alive(self._instance_of(str(sample.key_expr)), sample.kind == zenoh.SampleKind.PUT)
 
     def close(self) -> None:
-        for sub in self._subs:
+        for sub in [*self._listeners, *self._subs]:
             try:
                 sub.undeclare()
             except Exception:  # best effort at exit
