@@ -10,12 +10,14 @@ from service.settings import Settings, add_serve_arguments, given_flags, setting
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
+    from m2occ.ros2 import resolve_domain
     from pydantic import ValidationError
 
     try:
         settings = settings_from_args(args)
     except ValidationError as exc:
         raise usage_error(exc, Settings, given_flags(args)) from None
+    settings = settings.model_copy(update={"ros2_domain": resolve_domain(settings.ros2_domain)})
     from service.server import main
 
     return main(settings)

@@ -25,8 +25,9 @@ cached past. So a sample is published (into the cache) even while no router or p
 is certainly lost is counted in ``m2occ_events_dropped_total``: the queue full, no session at all, or,
 during a disconnection, samples pushed out of a key's cache before anyone could fetch them. Bounds:
 at most ``max_vehicles`` vehicles keep publishers (least recently used first out; its cache with it),
-so the cache holds at most ``2 * max_vehicles * cache_samples`` samples (a frame heartbeat is ~190 bytes
-of JSON, a views event ~330; ``tests/bench/bench_events.py`` measures the resident memory of a full cache).
+so the cache holds at most ``2 * max_vehicles * cache_samples`` samples; each costs ~580 bytes of resident
+memory (payload ~180-280 bytes of JSON plus Zenoh's sample; ``tests/bench/bench_events.py``), so the
+defaults (256 vehicles x 2 keys x 256 samples) bound it at ~75 MiB.
 Each fleet sample also carries ``boot`` (random per process start) and ``seq`` (this boot's count of frames
 published, per vehicle), so a monitor can tell a restarted service from a gap. Vehicle ids are validated by the request schema
 (letters, digits, ``_-.``), and checked again here, so a request cannot publish outside its key space.
@@ -76,7 +77,7 @@ class EventConfig:
     ros2_period_s: float = 1.0
     missing_window_s: float = 60.0
     cache_samples: int = 256  # per key (vehicle x frame/views); see the bound in the module docstring
-    max_vehicles: int = 1024
+    max_vehicles: int = 256  # one instance serves ~10 frames/s: far fewer vehicles publish at once
     heartbeat_s: float = 1.0
 
 

@@ -20,6 +20,7 @@ import ssl
 import sys
 
 import uvicorn
+from m2occ.ros2 import resolve_domain
 
 from model.predictor import CheckpointError, verify_checkpoint
 from service import logs
@@ -48,7 +49,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     events = EventPublisher(
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
-                    ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=settings.ros2_domain,
+                    ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=resolve_domain(settings.ros2_domain),
                     cache_samples=settings.events_cache),
         engine.metrics, engine.health,
     )

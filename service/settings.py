@@ -12,20 +12,11 @@ from __future__ import annotations
 import argparse
 from typing import Annotated, Literal, get_args, get_origin
 
-from m2occ.ros2 import domain_from_env
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 Port = Annotated[int, Field(ge=0, le=65535)]
 Endpoints = Annotated[list[str], NoDecode]
-
-
-def _ros_domain() -> int:
-    """The default ROS 2 domain: ``ROS_DOMAIN_ID``, or 0 when it is unset or not a number."""
-    try:
-        return domain_from_env()
-    except ValueError:
-        return 0
 
 
 class Settings(BaseSettings):
@@ -79,11 +70,12 @@ class Settings(BaseSettings):
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
     events_cache: int = Field(256, ge=1, le=100_000,
                               description="fleet events kept per vehicle and key for monitors to recover after an "
-                                          "outage or fetch when they start (Zenoh advanced publishers; bound: "
-                                          "2 x 1024 vehicles x this many samples of ~200-350 bytes)")
+                                          "outage or fetch when they start (Zenoh advanced publishers; memory bound: "
+                                          "2 keys x 256 vehicles x this many samples x ~580 bytes, ~75 MiB at 256)")
     ros2_diagnostics: bool = Field(False, description="also publish ROS 2 /diagnostics (rmw_zenoh's wire format)")
-    ros2_domain: int = Field(default_factory=_ros_domain, ge=0, le=232,
-                             description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0)")
+    ros2_domain: int | None = Field(None, ge=0, le=232,
+                                    description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0; "
+                                                "a ROS_DOMAIN_ID that is not a number is refused, as by the monitor)")
     log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
 
     @field_validator("zenoh_connect", "zenoh_listen", "allowed_clients", mode="before")

@@ -51,6 +51,25 @@ def domain_from_env() -> int:
     return int(value)
 
 
+def resolve_domain(given: int | None) -> int:
+    """The ROS 2 domain of the service and the monitor alike: ``given`` (the --ros2-domain flag) else
+    ``ROS_DOMAIN_ID`` else 0. A bad value is a ``UsageError`` naming its source (one line and exit 2
+    from ``m2occ``), never a silent fallback to domain 0."""
+    from m2occ.errors import UsageError
+
+    if given is None:
+        try:
+            given = domain_from_env()
+        except ValueError as exc:
+            raise UsageError("ROS_DOMAIN_ID", str(exc)) from None
+        source = "ROS_DOMAIN_ID"
+    else:
+        source = "--ros2-domain"
+    if not 0 <= given <= 232:
+        raise UsageError(source, f"a ROS 2 domain id is 0..232, got {given}")
+    return given
+
+
 @dataclass
 class Status:
     """One ``diagnostic_msgs/msg/DiagnosticStatus``; ``level`` is a name of ``m2occ.vocab.LEVELS``."""

@@ -101,3 +101,11 @@ def test_import_contracts_cover_every_model_module():
                                                                 and (p / "__init__.py").is_file()}
     allowed = {"__init__", "predictor", "config", "errors"}
     assert {f"model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
+
+
+@pytest.mark.parametrize("command", [["serve", "--no-zenoh"], ["monitor", "--no-tui", "--http-port", "0"]])
+def test_a_bad_ros_domain_id_is_refused_alike_by_the_service_and_the_monitor(command):
+    out = _run(*command, env={"ROS_DOMAIN_ID": "seven"})
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "ROS_DOMAIN_ID" in lines[0] and "seven" in lines[0], out.stderr

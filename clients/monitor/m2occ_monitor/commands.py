@@ -19,21 +19,12 @@ def _cmd_monitor(args: argparse.Namespace) -> int:
         raise UsageError("--warn-share", "must be in (0, 1]")
     th = Thresholds(window=args.window, warn_share=args.warn_share, min_frames=args.min_frames,
                     stale_s=args.stale_seconds, rate_window_s=args.rate_window)
-    domain = args.ros2_domain if args.ros2_domain is not None else _ros_domain()
-    if not 0 <= domain <= 232:
-        raise UsageError("--ros2-domain", "a ROS 2 domain id is 0..232")
+    from m2occ.ros2 import resolve_domain
+
+    domain = resolve_domain(args.ros2_domain)
     return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
                               host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th,
                               ros2_diagnostics=args.ros2_diagnostics, ros2_domain=domain))
-
-
-def _ros_domain() -> int:
-    from m2occ.ros2 import domain_from_env
-
-    try:
-        return domain_from_env()
-    except ValueError as exc:
-        raise UsageError("ROS_DOMAIN_ID", str(exc)) from None
 
 
 def add_monitor(sub: Sub) -> None:
