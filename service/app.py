@@ -28,6 +28,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from model.errors import InputError, M2OccError
+from service import SERVER_VERSION
 from service.admission import ADMITTED_PATHS, AdmissionMiddleware
 from service.auth import ClientAllowList
 from service.engine import Engine
@@ -37,8 +38,6 @@ from service.schemas import FRAME_NOTE
 from service.wire import new_request_id
 
 log = logging.getLogger("m2occ.service")
-SERVER_NAME = "m2occ-serve"
-SERVER_VERSION = "0.1.0"
 
 
 class ObserveMiddleware:

@@ -29,7 +29,7 @@ from m2occ.oip import grpc_predict_v2_pb2_grpc as oip_grpc
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 
-from service import wire
+from service import SERVER_NAME, SERVER_VERSION, wire
 from service.auth import AuthInterceptor, grpc_client_identity
 from service.engine import Engine, Ticket
 from service.errors import NotFound, NotReady, classify, retry_after_s
@@ -265,8 +265,6 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
         return oip.ModelReadyResponse(ready=True)
 
     async def ServerMetadata(self, request, context) -> oip.ServerMetadataResponse:
-        from service.app import SERVER_NAME, SERVER_VERSION
-
         return oip.ServerMetadataResponse(name=SERVER_NAME, version=SERVER_VERSION, extensions=wire.OIP_EXTENSIONS)
 
     async def ModelMetadata(self, request: oip.ModelMetadataRequest, context) -> oip.ModelMetadataResponse:

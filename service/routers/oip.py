@@ -15,7 +15,7 @@ from __future__ import annotations
 from fastapi import APIRouter, Depends, Path, Request
 from fastapi.responses import JSONResponse, Response
 
-from service import wire
+from service import SERVER_NAME, SERVER_VERSION, wire
 from service.auth import require_token
 from service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
 from service.schemas import OIPInferRequest, OIPInferResponse, OIPLive, OIPModelMetadata, OIPReady, OIPServerMetadata
@@ -40,7 +40,6 @@ async def ready(request: Request) -> Response:
 
 @router.get("/v2", summary="OIP: server metadata", response_model=OIPServerMetadata)
 async def server_metadata() -> Response:
-    from service.app import SERVER_NAME, SERVER_VERSION
 
     return JSONResponse({"name": SERVER_NAME, "version": SERVER_VERSION, "extensions": list(wire.OIP_EXTENSIONS)})
 
