@@ -11,8 +11,9 @@ class whose best-matching sub-prototype it is): m <- (1 - lambda) m + lambda mea
 Single-prototype memories start at zero (so FMM starts as the identity); multi-prototype ones start
 at small random values so that the cosine assignment can tell the sub-prototypes apart.
 
-Where the memories sit (``ModelConfig.fmm_at``) is ``model.network``'s business; what differs from the
-paper and the authors' code, point by point: docs/fidelity.md.
+Where the memories sit (``ModelConfig.fmm_at``: one per encoder volume before the decoder, as the authors
+wire it) is ``model.network``'s business; what differs from the paper and the authors' code, point by point
+(gate, placement, voxel order, update): docs/fidelity.md.
 """
 
 from __future__ import annotations

@@ -19,6 +19,9 @@ missing too: the decoder then sees only mask tokens and the positional embedding
 prior layout it learned under random view masking (road low in the image, buildings high), which
 still beats leaving those voxels unseen. ``evidence`` tells callers which strips were real. All
 views to reconstruct in a batch go through the decoder as one batch: one pass, whatever the number of missing views.
+
+Paper vs the authors' code vs this module, point by point (strips, widths, tokens, mask tokens, positional
+embedding, decoder, loss, inference; and the authors' bugs we do not copy): docs/fidelity.md.
 """
 
 from __future__ import annotations

@@ -136,7 +136,7 @@ class M2Occ(nn.Module):
         backbone over the present views alone gives: nothing of a masked view leaks into it.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
         ``supervised`` (the output lists the occupancy loss is averaged over: one per decoded copy, the
-        full-view copy first), ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or
+        masked copy first; ``aux_logits`` is the first), ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or
         reconstructed) and ``mmr_loss`` (the batch mean of ``mmr_loss_per_sample`` [B]; 0 without targets).
         """
         cfg = self.cfg
@@ -169,11 +169,13 @@ class M2Occ(nn.Module):
                 loss_mmr = mmr_loss(recons, true_feats, flat, b)
         usable = view_mask | reconstructed
         supervised: list[list[torch.Tensor]] = []
-        if full_feats is not None:  # FMM's prototypes learn from the full views' features
-            supervised.append(self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels))
         if not (self.training and recipe == "split"):
             supervised.append(self._decode(feats, lidar2img, usable, None if full_pass else labels))
-        outs = supervised[-1]
+        if full_feats is not None:
+            # Decoded after the masked copy, so that the prototype update it makes (FMM learns from the full
+            # views' features) cannot reach the masked copy's outputs through the buffers.
+            supervised.append(self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels))
+        outs = supervised[0]
         return {
             "logits": outs[-1],
             "aux_logits": outs,

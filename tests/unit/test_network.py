@@ -3,7 +3,7 @@ import copy
 import pytest
 import torch
 
-from model.config import NUM_CLASSES, VARIANTS, get_config, variant_config
+from model.config import NUM_CLASSES, VARIANTS, ModelConfig, get_config, variant_config
 from model.fmm import FeatureMemory
 from model.losses import occupancy_loss
 from model.mmr import mmr_loss
@@ -244,7 +244,7 @@ def test_fmm_injection_formula_and_multi_weights():
 
 def test_prototypes_are_buffers_in_the_state_dict():
     model = M2Occ(variant_config(get_config("tiny"), "mmr_fmm_multi"))
-    assert "fmm.prototypes" in model.state_dict()
+    assert {"fmm_volumes.0.prototypes", "fmm_volumes.1.prototypes"} <= set(model.state_dict())
     assert all("prototypes" not in n for n, _ in model.named_parameters())
 
 
@@ -268,14 +268,58 @@ def test_one_training_step_moves_every_parameter(variant):
     for n, p in model.named_parameters():
         assert not torch.equal(before[n], p.detach()), f"{variant}: {n} did not move"
     if cfg.use_fmm:
-        assert model.fmm.prototypes.abs().sum() > 0
+        assert all(f.prototypes.abs().sum() > 0 for f in model.fmm_volumes)
 
 
 def test_baseline_has_no_mmr_or_fmm_parameters():
     base = M2Occ(variant_config(get_config("tiny"), "baseline"))
     names = list(base.state_dict())
-    assert base.mmr is None and base.fmm is None
-    assert not any(n.startswith(("mmr.", "fmm.")) for n in names)
+    assert base.mmr is None and base.fmm is None and base.fmm_volumes is None
+    assert not any(n.startswith(("mmr.", "fmm.", "fmm_volumes.")) for n in names)
     full = M2Occ(variant_config(get_config("tiny"), "mmr_fmm"))
     extra = set(full.state_dict()) - set(names)
-    assert extra and all(n.startswith(("mmr.", "fmm.")) for n in extra)
+    assert extra and all(n.startswith(("mmr.", "fmm_volumes.")) for n in extra)
+
+
+@pytest.mark.parametrize("recipe", ["both", "split"])
+def test_recipes_decode_the_copies_they_promise_and_leak_nothing(recipe):
+    """"split": the head sees the full views only (the mask feeds MMR); "both": the masked copy, then the full
+    views. The masked copy's outputs never depend on the masked views' pixels (x10 noise)."""
+    cfg = variant_config(get_config("tiny"), "mmr_fmm")
+    torch.manual_seed(5)
+    model = M2Occ(cfg).train()
+    images, l2i = _inputs(cfg, b=2)
+    mask = _mask(2, 6, [[3], [0, 4]])
+    labels = torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+    noisy = images.clone()
+    noisy[0, 3] += 10 * torch.randn_like(images[0, 3])
+    a = copy.deepcopy(model)(images, l2i, mask, labels=labels, recipe=recipe)
+    b = copy.deepcopy(model)(noisy, l2i, mask, labels=labels, recipe=recipe)
+    assert len(a["supervised"]) == (2 if recipe == "both" else 1)
+    assert a["mmr_loss"].item() > 0  # the mask feeds the reconstruction loss in every recipe
+    if recipe == "both":
+        for x, y in zip(a["supervised"][0], b["supervised"][0], strict=True):  # the masked copy
+            torch.testing.assert_close(x, y, rtol=0, atol=1e-5)
+    # The full-view copy does see the masked view's pixels (it is the full view).
+    full_a, full_b = a["supervised"][-1][-1], b["supervised"][-1][-1]
+    assert not torch.allclose(full_a, full_b)
+
+
+def test_fmm_gate_is_detached():
+    fmm = FeatureMemory(8, NUM_CLASSES, "single", 1, 0.1, 0.1)
+    fmm.prototypes.normal_()
+    x = torch.randn(1, 8, 4, 4, 2, requires_grad=True)
+    coarse = torch.randn(1, NUM_CLASSES, 4, 4, 2, requires_grad=True)
+    fmm(x, coarse).sum().backward()
+    assert x.grad is not None and coarse.grad is None  # the injection never trains the coarse classifier
+
+
+def test_checkpoints_from_before_fmm_at_load_with_fmm_in_the_decoder():
+    d = get_config("tiny").to_dict()
+    del d["fmm_at"]
+    legacy = ModelConfig.from_dict(d)
+    assert legacy.fmm_at == "decoder"
+    m = M2Occ(legacy)
+    assert m.fmm is not None and m.fmm_volumes is None
+    new = M2Occ(get_config("tiny"))
+    assert new.fmm is None and len(new.fmm_volumes) == len(get_config("tiny").volume_dims)
