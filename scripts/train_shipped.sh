@@ -2,8 +2,9 @@
 # How the shipped `small` checkpoints and everything under results/synth-small/ are made, on 2 CPU cores.
 # Usage: bash scripts/train_shipped.sh [DATA_DIR] [RUNS_DIR] [JOB ...]     (resumable: rerun it to continue)
 #
-# One schedule for every job: 2,400 steps of batch 2 in bf16 autocast (AMX), AdamW 5e-4, 50 warm-up steps,
-# cosine. A job is NAME=VARIANT@RECIPE (model.config.VARIANTS, RECIPES): the recipe comparison of issue 16 is
+# One schedule for every job: 2,400 steps of batch 2, AdamW 5e-4, 50 warm-up steps, cosine; bf16 autocast
+# where the CPU has AMX or AVX512-BF16 (there it is ~1.4x faster per step), fp32 elsewhere (an AVX512 Xeon
+# without BF16 emulates it: a step is 2.5x slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU. A job is NAME=VARIANT@RECIPE (model.config.VARIANTS, RECIPES): the recipe comparison of issue 16 is
 # mmr_fmm under each recipe; the ablation variants use the shipped recipe; `baseline` trains on full views.
 # Each finished job leaves results/synth-small/s2400/NAME/: results.json/md/csv + plot (the paper protocol),
 # losses.csv and training.json (the run's record), so the report needs no runs/ folder and a later session on
@@ -22,10 +23,14 @@ M2OCC=.venv/bin/m2occ
 STEPS=${STEPS:-2400}
 MAX_MINUTES=${MAX_MINUTES:-0}   # > 0: each run stops (resumably) after this many minutes
 SHIPPED_RECIPE=${SHIPPED_RECIPE:-both}
+DEVICE=${DEVICE:-cpu}
+if [ -z "${AMP:-}" ]; then
+  if [ "$DEVICE" = cuda ] || grep -qE 'amx_bf16|avx512_bf16' /proc/cpuinfo; then AMP=bf16; else AMP=off; fi
+fi
 [ -f "$DATA/infos_val.pkl" ] || $M2OCC synth --n 200 --split val --out "$DATA"
 [ -f "$DATA/infos_train.pkl" ] || $M2OCC synth --n 1200 --split train --out "$DATA"
 COMMON=(--config small --data "$DATA" --batch-size 2 --lr 5e-4 --backbone-lr-mult 1.0 --warmup 50 --steps "$STEPS"
-        --threads 1 --amp bf16 --max-minutes "$MAX_MINUTES" --no-progress)
+        --threads 1 --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --no-progress)
 
 finished() {  # the run reached its target steps (not stopped early by --max-minutes)
   [ -f "$1/model.json" ] && .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; \

@@ -12,7 +12,7 @@ from model.network import M2Occ
 def test_roundtrip_keeps_weights_and_prototypes(tmp_path):
     cfg = variant_config(get_config("tiny"), "mmr_fmm_multi")
     model = M2Occ(cfg)
-    model.fmm.prototypes.add_(1.5)
+    model.fmm_volumes[0].prototypes.add_(1.5)
     meta = checkpoint.save(model, tmp_path / "m.safetensors", "mmr_fmm_multi", {"steps": 3})
     assert meta["steps"] == 3 and len(meta["sha256"]) == 64
     side = json.loads((tmp_path / "m.json").read_text())

@@ -17,9 +17,10 @@ Everything is a pure function of the events and the clock passed in, so it is te
 Delivery accounting (the events come through Zenoh advanced subscribers, ``m2occ_monitor.zenoh_io``, which
 fetch the cached past when the monitor starts and recover gaps after an outage, so a frame can arrive twice
 or late):
-* **duplicates** are counted once: a frame is known by its number when its ``frame_id`` ends in one
-  (``veh-1-17``: the vehicle's own counter), else by the publishing service boot's sequence number
-  (``boot``/``seq``, ``service.events``);
+* **duplicates** (the same event delivered twice, e.g. history and live) are counted once: an event is
+  known by the publishing service boot's sequence number (``boot``/``seq``, ``service.events``), or, from a
+  service without them, by the number its ``frame_id`` ends in; a client that sends the same frame twice
+  makes two events, and both count;
 * **recovered**: frames that arrived more than ``recovered_after_s`` after they were published (history or
   gap recovery rather than live delivery);
 * **lost**: frames the monitor has not seen although a later frame of the same vehicle shows they exist —
@@ -104,12 +105,15 @@ class _Vehicle:
     recent_views: deque = field(default_factory=lambda: deque(maxlen=512))
 
     def first_time(self, event: dict) -> bool:
-        """Whether this frame is new (False for a duplicate delivery)."""
+        """Whether this frame event is new (False for the same event delivered twice)."""
         m = _NUMBER.search(str(event.get("frame_id", "")))
-        if m:
+        if "boot" in event and isinstance(event.get("seq"), int):  # the publishing boot's own numbering: exact
+            new = self.boots.setdefault(str(event["boot"]), Seen()).add(event["seq"])
+            if new and m:
+                self.numbered.add(int(m.group(1)))
+            return new
+        if m:  # an older service without boot/seq: the frame number is all there is
             return self.numbered.add(int(m.group(1)))
-        if "boot" in event and isinstance(event.get("seq"), int):
-            return self.boots.setdefault(str(event["boot"]), Seen()).add(event["seq"])
         return True  # nothing to tell a duplicate by
 
     @property
