@@ -219,6 +219,12 @@ def _ticket() -> Ticket:
     return ticket
 
 
+def _log_predicted(reply, context: grpc.aio.ServicerContext) -> None:
+    """The access line of an answered inference call, as REST writes it (with the mTLS client identity)."""
+    log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
+                                  "client": grpc_client_identity(context), "missing": reply.prediction.missing})
+
+
 class OccupancyServicer(pb_grpc.OccupancyServiceServicer):
     def __init__(self, engine: Engine) -> None:
         self.engine = engine
@@ -226,6 +232,7 @@ class OccupancyServicer(pb_grpc.OccupancyServiceServicer):
     async def Predict(self, request: pb.PredictRequest, context: grpc.aio.ServicerContext) -> pb.PredictResponse:
         reply = await self.engine.run(_ticket(), lambda: wire.parse_proto(request), _REQUEST_ID.get(),
                                       context.time_remaining())
+        _log_predicted(reply, context)
         return wire.reply_proto(reply)
 
     async def PredictStream(self, request_iterator, context: grpc.aio.ServicerContext):
@@ -283,6 +290,7 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
             return req
 
         reply = await self.engine.run(_ticket(), parse, _REQUEST_ID.get(), context.time_remaining())
+        _log_predicted(reply, context)
         return wire.reply_oip_grpc(reply, wanted, request.id)
 
 

@@ -99,6 +99,19 @@ def test_grpc_connections_that_never_handshake_are_closed(tiny_ckpt):
             grpc.channel_ready_future(ch).result(timeout=20)
 
 
+def test_refused_grpc_calls_never_decode_their_message(tiny_ckpt):
+    """Refusals are decided before the message is read: garbage without the token is UNAUTHENTICATED, not
+    INVALID_ARGUMENT (which would mean it was decoded first)."""
+    with Server(tiny_ckpt, env={"M2OCC_AUTH_TOKEN": "s3cret"}) as s, grpc.insecure_channel(s.grpc_target) as ch:
+        for method in ("/m2occ.v1.OccupancyService/Predict", "/inference.GRPCInferenceService/ModelInfer"):
+            with pytest.raises(grpc.RpcError) as e:
+                ch.unary_unary(method)(b"\xff\xfe garbage", timeout=10)
+            assert e.value.code() == grpc.StatusCode.UNAUTHENTICATED, method
+            with pytest.raises(grpc.RpcError) as e:
+                ch.unary_unary(method)(b"\xff\xfe garbage", timeout=10, metadata=(("authorization", "Bearer s3cret"),))
+            assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT, method
+
+
 # ---- mTLS -------------------------------------------------------------------------------------------------
 def _pki(folder: Path) -> dict[str, Path]:
     """A CA, a server certificate for 127.0.0.1, client certificates (good, second good, expired, other CA)."""
@@ -230,8 +243,11 @@ def test_mtls_allow_list_refuses_other_identities(mtls_server, sample_req, call)
 
 def test_mtls_identity_is_in_the_log(mtls_server, sample_req):
     s, pki = mtls_server
-    _rest(s, pki, "vehicle-1", sample_req)
-    wait_for(lambda: any('"client": "vehicle-1"' in line and "predicted" in line for line in s.stderr_lines), 10)
+    for call in (_rest, _grpc):
+        before = len(s.stderr_lines)
+        call(s, pki, "vehicle-1", sample_req)
+        wait_for(lambda b=before: any('"client": "vehicle-1"' in line and "predicted" in line
+                                      for line in s.stderr_lines[b:]), 10)
 
 
 def test_settings_refuse_mtls_without_tls(tiny_ckpt, tmp_path):
