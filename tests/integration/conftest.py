@@ -31,6 +31,18 @@ def small_ckpt(ckpt_dir: Path) -> Path:
     return make_checkpoint(ckpt_dir, "small")
 
 
+@pytest.fixture(scope="module")
+def sample_req():
+    """The real nuScenes sample as a request with CAM_BACK missing (vehicle veh-1, frame f-1)."""
+    from m2occ_client import request_from_folder
+
+    from tests.conftest import SAMPLE_0061
+
+    if not SAMPLE_0061.is_dir():
+        pytest.skip("shared nuScenes sample missing")
+    return request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-1", frame_id="f-1")
+
+
 @pytest.fixture
 def zenoh_peer() -> Iterator[Callable[[int | None], tuple[object, int]]]:
     """``zenoh_peer(port=None) -> (session, port)``: a peer session connecting to tcp/127.0.0.1:port

@@ -14,10 +14,9 @@ from pathlib import Path
 import grpc
 import httpx
 import pytest
-from m2occ_client import Client, request_from_folder
+from m2occ_client import Client
 from m2occ_client.errors import M2OccClientError
 
-from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, wait_for
 
 pytestmark = pytest.mark.timeout(300)
@@ -183,13 +182,6 @@ def _ready(s: Server, ctx: ssl.SSLContext) -> bool:
         return httpx.get(s.url + "/readyz", verify=ctx, timeout=5).status_code == 200
     except httpx.HTTPError:
         return False
-
-
-@pytest.fixture(scope="module")
-def sample_req():
-    if not SAMPLE_0061.is_dir():
-        pytest.skip("shared nuScenes sample missing")
-    return request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-1", frame_id="f-1")
 
 
 def _rest(s: Server, pki, who: str | None, sample_req):

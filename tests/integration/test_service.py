@@ -18,11 +18,10 @@ import pytest
 from grpc_health.v1 import health_pb2, health_pb2_grpc
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
-from m2occ_client import Client, InvalidArgument, Overloaded, Unauthenticated, request_from_folder
+from m2occ_client import Client, InvalidArgument, Overloaded, Unauthenticated
 from m2occ_client.request import to_json
 from PIL import Image
 
-from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, make_checkpoint
 
 pytestmark = pytest.mark.timeout(300)
@@ -32,13 +31,6 @@ pytestmark = pytest.mark.timeout(300)
 def server(tiny_ckpt):
     with Server(tiny_ckpt, "--max-body-bytes", str(4 * 1024 * 1024)) as s:
         yield s
-
-
-@pytest.fixture(scope="module")
-def sample_req():
-    if not SAMPLE_0061.is_dir():
-        pytest.skip("shared nuScenes sample missing")
-    return request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-1", frame_id="f-1")
 
 
 @pytest.fixture(scope="module")

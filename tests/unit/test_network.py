@@ -88,15 +88,20 @@ def test_missing_view_pixels_do_not_influence_any_output(use_mmr):
     assert not torch.equal(a["logits"], c["logits"])
 
 
+def _training_case(variant: str, seed: int):
+    """A tiny model in training mode and a batch of 2 with views 3 / 0 and 4 masked: (cfg, model, images,
+    lidar2img, mask, labels)."""
+    cfg = variant_config(get_config("tiny"), variant)
+    torch.manual_seed(seed)
+    model = M2Occ(cfg).train()
+    images, l2i = _inputs(cfg, b=2)
+    return cfg, model, images, l2i, _mask(2, 6, [[3], [0, 4]]), torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+
+
 @pytest.mark.parametrize("variant", ["mmr_fmm", "mmr_fmm_multi", "baseline_rvm"])
 def test_masked_pixels_change_nothing_in_training_mode(variant):
     """Training too: masked views' pixels (x10 noise) reach no output, only the MMR loss (its targets)."""
-    cfg = variant_config(get_config("tiny"), variant)
-    torch.manual_seed(4)
-    model = M2Occ(cfg).train()
-    images, l2i = _inputs(cfg, b=2)
-    mask = _mask(2, 6, [[3], [0, 4]])
-    labels = torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+    cfg, model, images, l2i, mask, labels = _training_case(variant, 4)
     noisy = images.clone()
     for bi, ni in ((0, 3), (1, 0), (1, 4)):
         noisy[bi, ni] = images[bi, ni] + 10 * torch.randn_like(images[bi, ni])
@@ -285,12 +290,7 @@ def test_baseline_has_no_mmr_or_fmm_parameters():
 def test_recipes_decode_the_copies_they_promise_and_leak_nothing(recipe):
     """"split": the head sees the full views only (the mask feeds MMR); "both": the masked copy, then the full
     views. The masked copy's outputs never depend on the masked views' pixels (x10 noise)."""
-    cfg = variant_config(get_config("tiny"), "mmr_fmm")
-    torch.manual_seed(5)
-    model = M2Occ(cfg).train()
-    images, l2i = _inputs(cfg, b=2)
-    mask = _mask(2, 6, [[3], [0, 4]])
-    labels = torch.randint(0, NUM_CLASSES, (2, *cfg.grid_size))
+    _, model, images, l2i, mask, labels = _training_case("mmr_fmm", 5)
     noisy = images.clone()
     noisy[0, 3] += 10 * torch.randn_like(images[0, 3])
     a = copy.deepcopy(model)(images, l2i, mask, labels=labels, recipe=recipe)
