@@ -93,6 +93,8 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
         # every frame answered (the rate reached depends on the machine: 20 frames/s asked, ~8 on a busy 2-core one)
         assert stats.errors == {} and stats.ok == stats.sent and stats.ok >= 400, stats.summary()
         sent = stats.vehicles
+        print(f"fleet-sim: {stats.ok} frames answered in 60 s ({stats.ok / 60:.1f}/s), "
+              f"{stats.summary()['p50_ms']} ms p50")  # shown with pytest -s: the rate this machine reached
         wait_for(lambda: early.counts() == sent, 60, step=0.5)
         wait_for(lambda: late.counts() == sent, 60, step=0.5)
         for m in (early, late):
