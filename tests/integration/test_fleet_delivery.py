@@ -133,11 +133,12 @@ def test_a_killed_service_takes_its_cache_and_the_monitor_counts_the_gap(tiny_ck
         sim.join(120)
         stats = out["stats"]
 
-        def settled() -> bool:
-            snap = mon.state.snapshot()["vehicles"]
-            return all(v["last_seen_s_ago"] < 5 for v in snap.values()) and sum(
-                v["frames_total"] for v in snap.values()) >= stats.ok - 60
-        wait_for(settled, 60, step=0.5)
+        history: list[int] = []
+
+        def settled() -> bool:  # fleet-sim has ended: wait until nothing more arrives (recovery done) for 3 s
+            history.append(sum(v["frames_total"] for v in mon.state.snapshot()["vehicles"].values()))
+            return len(history) > 6 and len(set(history[-7:])) == 1
+        wait_for(settled, 90, step=0.5)
         snap = mon.state.snapshot()
         lost = snap["delivery"]["lost"]
         assert lost >= 2 * 5, snap["delivery"]  # >= 1 s of 2 vehicles' frames died with the cache
