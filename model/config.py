@@ -223,8 +223,8 @@ def variant_config(cfg: ModelConfig, variant: str) -> ModelConfig:
 
 
 VARIANTS = ("baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi")
-# Evaluation protocols of model.evaluate (here, with the other names the command line offers as choices).
 # Training recipes (what the occupancy head trains on, model.network.M2Occ.forward): "rvm" the randomly
 # masked views, "split" the full views with masking for the MMR loss only (the authors'), "both" each.
 RECIPES = ("rvm", "split", "both")
+# Evaluation protocols of model.evaluate (here, with the other names the command line offers as choices).
 PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")

@@ -46,7 +46,7 @@ def tolerant_deserializer(des: Callable[[bytes], Any] | None) -> Callable[[bytes
     def deserialize(data: bytes) -> Any:
         try:
             return des(data)
-        except Exception as exc:  # protobuf raises DecodeError (and, for some inputs, RuntimeWarning-free others)
+        except Exception as exc:  # protobuf's DecodeError, or whatever else a message class raises on bad bytes
             return Undecodable(type_name, len(data), (str(exc) or type(exc).__name__)[:200])
 
     return deserialize

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import logging
 import sys
+import threading
 import time
 
 _STD = set(logging.LogRecord("", 0, "", 0, "", (), None).__dict__) | {"message", "asctime", "taskName", "color_message"}
@@ -50,8 +51,6 @@ class ClientErrorLog:
 
     def __init__(self, logger: logging.Logger, burst: int = 20, window_s: float = 60.0,
                  clock=time.monotonic) -> None:
-        import threading
-
         self.logger, self.burst, self.window_s, self.clock = logger, burst, window_s, clock
         self._lock = threading.Lock()
         self._start = clock()
@@ -85,5 +84,4 @@ class ClientErrorLog:
             counts = {f"{r} {s}": n for (r, s), n in sorted(self._suppressed.items())}
             self.logger.warning("refused requests not logged one by one", extra={
                 "window_s": round(now - self._start, 1), "suppressed": sum(counts.values()), "counts": counts})
-        if now - self._start >= self.window_s or force:
-            self._start, self._logged, self._suppressed = now, 0, {}
+        self._start, self._logged, self._suppressed = now, 0, {}

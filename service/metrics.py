@@ -35,8 +35,10 @@ class Metrics:
         self.http_timeouts = Counter("m2occ_http_read_timeouts_total",
                                      "HTTP connections closed for not sending headers or body in time", ["phase"],
                                      registry=r)
-        self.events_dropped = Counter("m2occ_events_dropped_total", "Zenoh events dropped (queue full or no session)",
-                                      registry=r)
+        self.events_dropped = Counter(
+            "m2occ_events_dropped_total",
+            "Zenoh events certainly lost (queue full, no session, or pushed out of a cache while disconnected)",
+            registry=r)
 
     def observe(self, route: str, status: str, seconds: float) -> None:
         self.requests.labels(route, status).inc()

@@ -40,7 +40,6 @@ async def ready(request: Request) -> Response:
 
 @router.get("/v2", summary="OIP: server metadata", response_model=OIPServerMetadata)
 async def server_metadata() -> Response:
-
     return JSONResponse({"name": SERVER_NAME, "version": SERVER_VERSION, "extensions": list(wire.OIP_EXTENSIONS)})
 
 

@@ -125,6 +125,5 @@ def main() -> None:
           f"{len(payloads[0])} / {len(payloads[1])} bytes)")
 
 
-
 if __name__ == "__main__":
     main()
