@@ -50,3 +50,12 @@ def test_a_client_sending_one_frame_id_twice_makes_two_frames():
     st.on_frame({"vehicle": "v", "frame_id": "frame-1", "missing": [], "boot": "b", "seq": 0})
     st.on_frame({"vehicle": "v", "frame_id": "frame-1", "missing": [], "boot": "b", "seq": 1})
     assert st.snapshot()["vehicles"]["v"]["frames_total"] == 2
+
+
+def test_a_gap_that_stays_open_is_settled_as_lost_and_memory_stays_bounded():
+    s = Seen(max_pending=100)
+    s.add(0)
+    for n in range(2, 1002):  # 1 never arrives
+        assert s.add(n)
+    assert len(s.above) <= 100 and s.missing == 1 and s.count == 1001
+    assert not s.add(500)  # still a duplicate after the gap was settled

@@ -57,13 +57,19 @@ _NUMBER = re.compile(r"(\d+)$")
 
 class Seen:
     """The distinct integers seen of a sequence that mostly arrives in order, in bounded memory: the span
-    ``[lo, top]`` known complete, plus the numbers seen above it. ``add`` says whether ``n`` is new."""
+    ``[lo, top]`` settled, plus the numbers seen above it. ``add`` says whether ``n`` is new.
 
-    def __init__(self) -> None:
+    A gap that stays open (a frame really lost) would keep every later number in ``above``; once more than
+    ``max_pending`` wait there, the oldest gap is settled as lost (``skipped``) and the span moves past it,
+    so a number of that gap arriving later still is taken for a duplicate."""
+
+    def __init__(self, max_pending: int = 4096) -> None:
         self.lo: int | None = None
-        self.top = -1  # every number in [lo, top] has been seen
+        self.top = -1  # every number in [lo, top] has been seen, but the ``skipped`` ones
         self.above: set[int] = set()
         self.hi = -1
+        self.skipped = 0
+        self.max_pending = max_pending
 
     def add(self, n: int) -> bool:
         if self.lo is None:
@@ -76,15 +82,24 @@ class Seen:
             return False
         else:
             self.above.add(n)
-        while self.top + 1 in self.above:
-            self.top += 1
-            self.above.discard(self.top)
+        self._advance()
+        while len(self.above) > self.max_pending:  # settle the oldest gap as lost
+            nxt = min(self.above)
+            self.skipped += nxt - self.top - 1
+            self.top = nxt
+            self.above.discard(nxt)
+            self._advance()
         self.hi = max(self.hi, n)
         return True
 
+    def _advance(self) -> None:
+        while self.top + 1 in self.above:
+            self.top += 1
+            self.above.discard(self.top)
+
     @property
     def count(self) -> int:
-        return 0 if self.lo is None else self.top - self.lo + 1 + len(self.above)
+        return 0 if self.lo is None else self.top - self.lo + 1 - self.skipped + len(self.above)
 
     @property
     def missing(self) -> int:
@@ -145,6 +160,10 @@ class FleetState:
         self.duplicates = 0
         self.zenoh_missed = 0
 
+    def _vehicle(self, vid: str) -> _Vehicle:
+        """The state of vehicle ``vid``, made on its first event (call with the lock held)."""
+        return self.vehicles.setdefault(vid, _Vehicle(cameras=set(self.default_cameras)))
+
     # -- inputs ---------------------------------------------------------------------------------------
     def on_frame(self, event: dict, now: float | None = None, published: float | None = None) -> None:
         """A frame heartbeat; ``published`` (epoch s) is when the service published it, if the sample says."""
@@ -152,7 +171,7 @@ class FleetState:
         vid = str(event.get("vehicle", "unknown"))
         missing = frozenset(str(c) for c in event.get("missing", []))
         with self.lock:
-            v = self.vehicles.setdefault(vid, _Vehicle(cameras=set(self.default_cameras)))
+            v = self._vehicle(vid)
             if not v.first_time(event):
                 self.duplicates += 1
                 return
@@ -174,7 +193,7 @@ class FleetState:
         vid = str(event.get("vehicle", "unknown"))
         key = (event.get("frame_id"), event.get("boot"), event.get("seq"))
         with self.lock:
-            v = self.vehicles.setdefault(vid, _Vehicle(cameras=set(self.default_cameras)))
+            v = self._vehicle(vid)
             if key in v.recent_views:  # delivered twice (history + live)
                 return
             v.recent_views.append(key)
