@@ -1,4 +1,4 @@
-"""The model's subcommands of ``m2occ``: info, synth, train, eval, render, score, score-merge.
+"""The model's subcommands of ``m2occ``: info, synth, train, eval, render, score, score-merge, export.
 
 Each ``add_*`` function is an entry point of the ``m2occ.commands`` group (see ``m2occ.cli``): it adds
 one parser and its handler. Building a parser imports nothing heavy (choices come from
@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
+import tempfile
 from pathlib import Path
 
 from model.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 from model.errors import CheckpointError, DataError
-from model.options import AMP_MODES, DEVICES, ScoreOptions, TrainOptions, default, from_args
+from model.options import AMP_MODES, DEVICES, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
 
 Sub = argparse._SubParsersAction
 
@@ -37,6 +39,14 @@ def _dataset(path: str, split: str, flag: str = "--data") -> Path:
     if not (d / f"infos_{split}.pkl").is_file():
         raise DataError(flag, f"{path}: no infos_{split}.pkl there (expected a SurroundOcc-layout dataset folder)")
     return d
+
+
+def _runtime_flags(p: argparse.ArgumentParser, runtime: str = "eager", precision: str = "fp32") -> None:
+    p.add_argument("--runtime", default=runtime, choices=RUNTIMES,
+                   help="where the forward pass runs (model.runtime): eager; compile = inductor on the static graph; "
+                   f"openvino / onnxruntime = the exported ONNX graph; auto = the fastest here (default {runtime})")
+    p.add_argument("--precision", default=precision, choices=PRECISIONS,
+                   help=f"fp32 or bf16 (autocast); auto = bf16 where the hardware computes it (default {precision})")
 
 
 # ---- info ------------------------------------------------------------------------------------------
@@ -172,7 +182,8 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         except (OSError, json.JSONDecodeError) as exc:
             raise DataError("--compare", f"{path}: not a readable results.json ({exc})") from exc
     results = evaluate(args.checkpoint, args.data, args.protocol, args.split, args.limit, args.seed,
-                       progress=not args.no_progress, device=args.device)
+                       progress=not args.no_progress, device=args.device, runtime=args.runtime,
+                       precision=args.precision)
     write_reports(results, args.out, compare)
     _print_settings(results)
     print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
@@ -197,6 +208,7 @@ def add_eval(sub: Sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the random dropout settings")
     p.add_argument("--compare", nargs="*", default=[], help="other results.json files to draw in the plot")
     p.add_argument("--device", default="auto", choices=DEVICES, help="where the model runs (auto: cuda when available)")
+    _runtime_flags(p)
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_eval)
 
@@ -351,8 +363,77 @@ def add_score(sub: Sub) -> None:
     p.add_argument("--seed", type=int, default=default(d, "seed"), help="seed of the dropout settings")
     p.add_argument("--device", default=default(d, "device"), choices=DEVICES,
                    help="where the model runs when scoring in process (auto: cuda when available)")
+    _runtime_flags(p, default(d, "runtime"), default(d, "precision"))
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_score)
+
+
+# ---- export ----------------------------------------------------------------------------------------
+def _cmd_export(args: argparse.Namespace) -> int:
+    from model import checkpoint
+    from model.data.nuscenes import OccupancyDataset, load_infos
+    from model.errors import ConfigError
+    from model.evaluate import setting_mask, settings_for
+    from model.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
+    from model.predictor import default_checkpoint
+
+    if args.max_batch < 1:
+        raise ConfigError("--max-batch", "must be at least 1")
+    ck_path = _existing_file(args.checkpoint, "--checkpoint") if args.checkpoint else default_checkpoint()
+    loaded = checkpoint.load(ck_path)
+    model = loaded.model.eval()
+    out = Path(args.out)
+    if out.suffix != ".onnx":
+        raise ConfigError("--out", f"{args.out}: the ONNX file's name must end in .onnx")
+    samples, masks = [], []
+    if args.check_data:
+        data = _dataset(args.check_data, args.check_split, "--check-data")
+        infos = load_infos(data / f"infos_{args.check_split}.pkl", data)[: args.check_limit]
+        ds = OccupancyDataset(infos, loaded.config)
+        samples = [ds[i] for i in range(len(ds))]
+        cams = list(loaded.config.camera_names)
+        masks = [setting_mask(s, cams, 0) for s in settings_for("ablation", cams)]
+    with tempfile.TemporaryDirectory(dir=out.parent if out.parent.exists() else None) as tmp:
+        staged = export_onnx(model, Path(tmp) / out.name)
+        print(f"exported {ck_path.name} to ONNX opset 17 ({staged.stat().st_size / 2**20:.1f} MiB, "
+              f"{graph_slots(model)} camera slots per voxel)")
+        if samples:
+            agree = check_against_eager(model, staged, samples, masks)
+            print(f"check: {100 * agree:.3f} % of voxels equal to eager on {len(samples)} scenes x "
+                  f"{len(masks)} view masks")
+            if agree < args.min_agreement:
+                raise ConfigError("--min-agreement", f"the graph agrees with eager on {100 * agree:.3f} % of voxels, "
+                                  f"below {100 * args.min_agreement:.2f} %: nothing written")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(staged), out)
+    print(f"wrote {out}")
+    if args.triton_repo:
+        repo = write_triton_repository(out, Path(args.triton_repo), triton_spec(model, args.max_batch))
+        print(f"wrote the Triton model repository {repo} (config.pbtxt + 1/model.onnx)")
+    return 0
+
+
+def add_export(sub: Sub) -> None:
+    p = sub.add_parser(
+        "export", help="export a checkpoint to ONNX (and a Triton model repository), checked against eager",
+        description="Export the network as a static ONNX graph (opset 17): inputs images UINT8 [B,N,3,H,W], "
+        "lidar2img FP32 [B,N,4,4], view_mask BOOL [B,N] (missing views are handled in the graph), outputs labels "
+        "and confidence UINT8 [B,X,Y,Z], as the Open Inference Protocol metadata of m2occ serve. With --check-data "
+        "the graph is compared with eager on those scenes (full view, CAM_BACK missing, 3 and all views missing) "
+        "and nothing is written below --min-agreement. --triton-repo also writes DIR/m2occ/config.pbtxt + "
+        "1/model.onnx (ONNX Runtime backend, dynamic batching). See model/export.py for the decisions.",
+    )
+    p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
+    p.add_argument("--format", default="onnx", choices=["onnx"], help="graph format (onnx)")
+    p.add_argument("--out", required=True, help="the .onnx file to write")
+    p.add_argument("--triton-repo", default=None, help="also write a Triton model repository in this folder")
+    p.add_argument("--max-batch", type=int, default=4, help="Triton max_batch_size (default 4)")
+    p.add_argument("--check-data", default=None, help="dataset folder to check the graph against eager on")
+    p.add_argument("--check-split", default="val")
+    p.add_argument("--check-limit", type=int, default=8, help="scenes of --check-data to check (default 8)")
+    p.add_argument("--min-agreement", type=float, default=0.999,
+                   help="fraction of voxels that must equal eager's (default 0.999)")
+    p.set_defaults(func=_cmd_export)
 
 
 def add_score_merge(sub: Sub) -> None:

@@ -24,6 +24,7 @@ import csv
 import io
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,6 +39,7 @@ from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.metrics import OccupancyMetrics
 from model.network import M2Occ
+from model.runtime import Runtime, make_runtime, resolve_precision
 
 PAPER_ORDER = ("full", "missing", "dropout")
 
@@ -108,6 +110,42 @@ def predict_settings(
     return [labels for labels, _ in predict_settings_full(model, images, lidar2img, masks)]
 
 
+def predict_settings_runtime(
+    rt: Runtime, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
+) -> list[tuple[torch.Tensor, torch.Tensor]]:
+    """``predict_settings_full`` through a ``model.runtime`` runtime (each mask a whole forward pass).
+
+    images uint8 [N, 3, H, W]; lidar2img [N, 4, 4]; masks [N] bool each.
+    """
+    outs = []
+    for m in masks:
+        out = rt.run(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), False)
+        outs.append((out.labels, torch.tensor(out.reconstructed)))
+    return outs
+
+
+SamplePredict = Callable[[dict, list[torch.Tensor]], list[tuple[torch.Tensor, torch.Tensor]]]
+
+
+def sample_predictor(
+    loaded: checkpoint.LoadedCheckpoint, device: str, runtime: str = "eager", precision: str = "fp32"
+) -> tuple[SamplePredict, str, str]:
+    """((sample, masks) -> (labels [X, Y, Z] uint8, reconstructed [N] bool) per mask, runtime, precision).
+
+    ``device`` as ``model.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
+    (``predict_settings_full``); any other runtime or precision runs each mask through ``model.runtime``
+    (what the service would serve).
+    """
+    dev = distributed.device_for(device, distributed.Context())
+    model = loaded.model.to(dev).eval()
+    if runtime == "eager" and resolve_precision(precision, dev) == "fp32":
+        return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
+                                                            sample["lidar2img"], masks)), "eager", "fp32"
+    rt = make_runtime(model, dev, runtime, precision)
+    return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
+            rt.name, rt.precision)
+
+
 def evaluate(
     ckpt_path: str | Path,
     data: str | Path,
@@ -117,10 +155,14 @@ def evaluate(
     seed: int = 0,
     progress: bool = True,
     device: str = "auto",
+    runtime: str = "eager",
+    precision: str = "fp32",
 ) -> dict:
-    """Run the protocol on ``device`` (``model.distributed.DEVICES``); returns the results dict of DESIGN §11."""
+    """Run the protocol on ``device`` (``model.distributed.DEVICES``) in ``runtime`` at ``precision``
+    (``model.runtime``); returns the results dict of DESIGN §11 (with the runtime and precision)."""
     loaded = checkpoint.load(ckpt_path)
-    model, cfg = loaded.model.to(distributed.device_for(device, distributed.Context())), loaded.config
+    cfg = loaded.config
+    predict, runtime_used, precision_used = sample_predictor(loaded, device, runtime, precision)
     data = Path(data)
     infos = load_infos(data / f"infos_{split}.pkl", data)
     if limit:
@@ -134,10 +176,12 @@ def evaluate(
         if "labels" not in sample:
             raise ConfigError("data", f"sample {sample['token']} has no occupancy labels to evaluate against")
         masks = [setting_mask(s, cams, i, seed) for s in settings]
-        preds = predict_settings(model, normalize_images(sample["images"]), sample["lidar2img"], masks)
-        for s, p in zip(settings, preds, strict=True):
+        preds = predict(sample, masks)
+        for s, (p, _) in zip(settings, preds, strict=True):
             metrics[s.name].update(p, sample["labels"])
-    return results_dict(str(ckpt_path), str(data), loaded.variant, loaded.sha256, settings, metrics, cfg)
+    res = results_dict(str(ckpt_path), str(data), loaded.variant, loaded.sha256, settings, metrics, cfg)
+    res["runtime"], res["precision"] = runtime_used, precision_used
+    return res
 
 
 def results_dict(

@@ -56,7 +56,9 @@ class FeatureMemory(nn.Module):
         # A copy: the EMA update below changes the buffer in place, and autograd needs the old values.
         protos = self.prototypes.clone().to(x.dtype)
         alpha = self.weights(feats, protos)
-        mem = torch.einsum("bvk,bvkj,kjd->bvd", p, alpha, protos)
+        k, n_p, _ = protos.shape
+        # sum_k P(k) sum_j alpha_kj m_kj as one matmul (an exported graph would broadcast the three-way einsum)
+        mem = (p.unsqueeze(-1) * alpha).reshape(b, -1, k * n_p) @ protos.reshape(k * n_p, d)  # [B, V, D]
         if self.training and labels is not None:
             self.ema_update(feats.detach(), labels, alpha.detach())
         return x + mem.transpose(1, 2).reshape_as(x)

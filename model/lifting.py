@@ -82,15 +82,19 @@ class DeformableCameraAttention(nn.Module):
         nn.init.zeros_(self.out_proj.bias)
 
     def forward(
-        self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor
+        self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor, slots: int = 0
     ) -> torch.Tensor:
         """query [B, Q, D]; feats [B, N, C, h, w]; uv [B, N, Q, 2]; hit [B, N, Q] -> [B, Q, D].
 
-        Queries seen by no camera get a zero update (the residual keeps their prior).
+        Queries seen by no camera get a zero update (the residual keeps their prior). ``slots`` > 0: shapes
+        that do not depend on the data, for exported graphs (``_by_slot``); the caller guarantees that no
+        query is seen by more than ``slots`` cameras (``views_per_voxel``). 0: rebatching (eager inference).
         """
         b, n, c, fh, fw = feats.shape
         q_len, d = query.shape[1], self.dim
         assert uv.shape == (b, n, q_len, 2) and hit.shape == (b, n, q_len), "uv/hit shape mismatch"
+        if slots:
+            return self._by_slot(query, feats, uv, hit, slots)
         out = query.new_zeros(b * q_len, d)
         counts = hit.sum(1).to(query.dtype)  # [B, Q]
         per_cam = hit.sum(-1)  # [B, N]
@@ -118,10 +122,60 @@ class DeformableCameraAttention(nn.Module):
         agg = (sampled * attn).sum(-1)  # [B*N*H, D/H, L]
         agg = agg.view(b, n, self.heads, d // self.heads, max_len).permute(0, 1, 4, 2, 3).reshape(b, n, max_len, d)
         agg = self.out_proj(agg) * valid.unsqueeze(-1)
-        slots = (order + torch.arange(b, device=order.device).view(b, 1, 1) * q_len).reshape(-1)
-        out.index_add_(0, slots, agg.reshape(-1, d).to(out.dtype))  # autocast may give a lower precision
+        slots_flat = (order + torch.arange(b, device=order.device).view(b, 1, 1) * q_len).reshape(-1)
+        out.index_add_(0, slots_flat, agg.reshape(-1, d).to(out.dtype))  # autocast may give a lower precision
         out = out.view(b, q_len, d) / counts.clamp(min=1).unsqueeze(-1)
         return out
+
+    def _by_slot(
+        self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor, slots: int
+    ) -> torch.Tensor:
+        """``forward`` with static shapes: each query samples ``slots`` camera slots (the cameras that see it,
+        lowest index first; an unused slot weighs 0), all in one ``grid_sample`` over one wide map, the cameras'
+        value maps side by side, each followed by a zero column. Equal to the rebatched result up to float
+        rounding: a tap's bilinear corners outside its camera read zeros there too (the zero column, or the
+        map's own padding above, below and left), and a tap with no corner in its camera (which would read the
+        next camera's pixels) is masked. Offsets and weights depend on the query alone, so they are computed once;
+        the camera mean is folded into the weights, and ``out_proj`` (linear) applied to the mean, its bias
+        counting once as in the rebatched sum divided by the number of cameras.
+        """
+        b, n, _, fh, fw = feats.shape
+        q_len, d, heads, points = query.shape[1], self.dim, self.heads, self.points
+        k = min(slots, n)
+        rank = hit.to(torch.int64) * (2 * n) - torch.arange(n, device=hit.device).view(1, n, 1)
+        cam = rank.topk(k, dim=1).indices  # [B, K, Q]: hit cameras first, lowest index first
+        slot_hit = hit.gather(1, cam).to(query.dtype)  # [B, K, Q]
+        slot_uv = uv.gather(1, cam.unsqueeze(-1).expand(-1, -1, -1, 2))  # [B, K, Q, 2]
+        counts = slot_hit.sum(1, keepdim=True)  # [B, 1, Q]
+        share = slot_hit / counts.clamp(min=1)
+        offs = self.offsets(query).view(b, 1, q_len, heads, points, 2)
+        attn = self.weights(query).view(b, 1, q_len, heads, points).softmax(-1)
+        scale = torch.tensor([fw, fh], dtype=offs.dtype, device=offs.device)
+        loc = slot_uv.view(b, k, q_len, 1, 1, 2) + offs / scale  # [B, K, Q, H, P, 2] in [0, 1] of a camera
+        px = loc[..., 0] * fw - 0.5  # pixel x (align_corners=False)
+        inside = ((px > -1) & (px < fw)).to(attn.dtype)
+        wide_w = n * (fw + 1)
+        x = ((cam.view(b, k, q_len, 1, 1) * (fw + 1)).to(px.dtype) + px + 0.5) * (2.0 / wide_w) - 1
+        grid = torch.stack([x, 2 * loc[..., 1] - 1], -1)  # [B, K, Q, H, P, 2]
+        grid = grid.permute(0, 3, 2, 1, 4, 5).reshape(b * heads, q_len, k * points, 2)
+        weight = (attn * share.view(b, k, q_len, 1, 1) * inside).permute(0, 3, 2, 1, 4)  # [B, H, Q, K, P]
+        value = self.value_proj(feats.flatten(0, 1)).view(b, n, heads, d // heads, fh, fw)
+        wide = F.pad(value, (0, 1)).permute(0, 2, 3, 4, 1, 5).reshape(b * heads, d // heads, fh, wide_w)
+        sampled = F.grid_sample(wide, grid, mode="bilinear", padding_mode="zeros", align_corners=False)
+        # sampled [B*H, D/H, Q, K*P]
+        agg = (sampled * weight.reshape(b * heads, 1, q_len, k * points)).sum(-1)  # [B*H, D/H, Q]
+        agg = agg.view(b, heads, d // heads, q_len).permute(0, 3, 1, 2).reshape(b, q_len, d)
+        return self.out_proj(agg) * (counts.view(b, q_len, 1) > 0).to(agg.dtype)
+
+
+def views_per_voxel(pc_range: tuple[float, ...], sizes: tuple[tuple[int, int, int], ...], lidar2img: torch.Tensor,
+                    image_size: tuple[int, int]) -> int:
+    """The most cameras that see one voxel centre of any of the volumes ``sizes``; lidar2img [B, N, 4, 4]."""
+    most = 0
+    for size in sizes:
+        _, hit = project_points(voxel_centers(pc_range, size), lidar2img, image_size)
+        most = max(most, int(hit.sum(1).max()))
+    return most
 
 
 def group_norm(channels: int, max_groups: int = 16) -> nn.GroupNorm:
@@ -148,9 +202,11 @@ class EncoderLayer(nn.Module):
         self.norm2 = nn.LayerNorm(dim)
         self.conv = nn.Sequential(conv_block(dim, dim), conv_block(dim, dim))
 
-    def forward(self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor) -> torch.Tensor:
-        """query [B, Q, D] -> [B, Q, D]."""
-        x = self.norm1(query + self.attn(query, feats, uv, hit))
+    def forward(
+        self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor, slots: int = 0
+    ) -> torch.Tensor:
+        """query [B, Q, D] -> [B, Q, D]; ``slots`` as in ``DeformableCameraAttention.forward``."""
+        x = self.norm1(query + self.attn(query, feats, uv, hit, slots))
         x = self.norm2(x + self.ffn(x))
         b, q_len, d = x.shape
         vol = x.transpose(1, 2).reshape(b, d, *self.size)
@@ -188,12 +244,15 @@ class VolumeEncoder(nn.Module):
         lidar2img: torch.Tensor,
         usable: torch.Tensor,
         image_size: tuple[int, int],
+        slots: int = 0,
     ) -> torch.Tensor:
-        """feats [B, N, C, h, w]; lidar2img [B, N, 4, 4]; usable [B, N] bool -> volume [B, D, X, Y, Z]."""
+        """feats [B, N, C, h, w]; lidar2img [B, N, 4, 4]; usable [B, N] bool -> volume [B, D, X, Y, Z].
+
+        ``slots`` > 0: data-independent shapes for exported graphs (``DeformableCameraAttention.forward``)."""
         b = feats.shape[0]
         uv, hit = project_points(self.centers, lidar2img, image_size)
         hit = hit & usable.unsqueeze(-1)
         x = (self.query + self.pos(self.unit_centers)).unsqueeze(0).expand(b, -1, -1)
         for layer in self.layers:
-            x = layer(x, feats, uv, hit)
+            x = layer(x, feats, uv, hit, slots)
         return x.transpose(1, 2).reshape(b, -1, *self.size)

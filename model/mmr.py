@@ -44,6 +44,10 @@ class NeighbourTable:
     w_left: tuple[int, ...]
     w_right: tuple[int, ...]
 
+    def tensor(self) -> torch.Tensor:
+        """[N, 4] int64: (left, right, w_left, w_right) per camera, what ``reconstruct_all`` takes."""
+        return torch.tensor([self.left, self.right, self.w_left, self.w_right], dtype=torch.int64).T.contiguous()
+
 
 class DecoderBlock(nn.Module):
     """Pre-norm transformer block with layer scale: x + g1*attn(n1(x)); x + g2*mlp(n2(x))."""
@@ -124,13 +128,51 @@ class MaskedReconstruction(nn.Module):
         src_cam, src_col = src_cam.to(coarse.device), src_col.to(coarse.device)
         strips = tokens[src_cam.clamp(min=0), :, src_col].permute(0, 2, 1, 3)  # [M, w, h, D] -> [M, h, w, D]
         is_mask = (src_cam < 0).view(m, 1, w, 1)
-        x = torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips)
+        return self._predict(torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips))
+
+    def _predict(self, x: torch.Tensor) -> list[torch.Tensor]:
+        """Token maps [M, h, w, D] (strips and mask tokens) -> reconstructions per level, fine to coarse [M, C, h_l, w_l]."""
+        m, h, w, _ = x.shape
         x = x.reshape(m, h * w, -1) + self.pos
         for blk in self.blocks:
             x = blk(x)
         x = self.out_proj(self.norm(x))  # [M, h*w, C]
-        recon = x.transpose(1, 2).reshape(m, c, h, w)
+        recon = x.transpose(1, 2).reshape(m, -1, h, w)
         return [up(recon) for up in self.upsamplers] + [recon]
+
+    def reconstruct_all(
+        self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor
+    ) -> list[torch.Tensor]:
+        """``forward`` with shapes that do not depend on the data, for exported graphs (``model.export``).
+
+        feats per level [B, N, C, h_l, w_l] (zeros where missing); present [B, N] bool; table [N, 4] int64
+        (left, right, w_left, w_right per camera: a ``NeighbourTable`` as a tensor, shared by the batch).
+        Every view is reconstructed, one decoder pass over B*N maps, and the missing ones replace their zeros;
+        a present view's reconstruction is discarded, so the result equals ``forward``'s (which decodes the
+        missing views only). The strip columns are computed from the table in the graph, so one exported graph
+        serves every calibration: the table is an input (``model.export``).
+        """
+        coarse = feats[-1]
+        b, n, c, h, w = coarse.shape
+        assert (h, w) == (self.h, self.w), f"coarse map must be {self.h}x{self.w}, got {h}x{w}"
+        assert table.shape == (n, 4), f"table must be [N,4], got {tuple(table.shape)}"
+        tokens = self.in_proj(coarse.permute(0, 1, 4, 3, 2))  # [B, N, w, h, D]
+        by_column = tokens.reshape(b, n * w, h, -1)
+        col = torch.arange(w, device=coarse.device).view(1, w)
+        left, right, wl, wr = (table[:, i : i + 1] for i in range(4))  # each [N, 1]
+        # The left strip is the left neighbour's last wl columns, the right strip the right neighbour's first wr.
+        left_col = (col + w - wl).clamp(0, w - 1)
+        right_col = (col - (w - wr)).clamp(0, w - 1)
+        left_src = by_column.index_select(1, (left * w + left_col).reshape(-1)).view(b, n, w, h, -1)
+        right_src = by_column.index_select(1, (right * w + right_col).reshape(-1)).view(b, n, w, h, -1)
+        use_left = (col < wl).unsqueeze(0) & present[:, left.view(-1)].unsqueeze(-1)  # [B, N, w]
+        use_right = (col >= w - wr).unsqueeze(0) & present[:, right.view(-1)].unsqueeze(-1)
+        mask_token = self.mask_token.view(1, 1, 1, 1, -1)
+        x = torch.where(use_left.view(b, n, w, 1, 1), left_src, mask_token)
+        x = torch.where(use_right.view(b, n, w, 1, 1), right_src, x)  # the right strip wins, as in ``decode``
+        recons = self._predict(x.permute(0, 1, 3, 2, 4).reshape(b * n, h, w, -1))
+        keep = present.view(b, n, 1, 1, 1)
+        return [torch.where(keep, f, r.view_as(f).to(f.dtype)) for f, r in zip(feats, recons, strict=True)]
 
     def forward(
         self, feats: list[torch.Tensor], present: torch.Tensor, tables: list[NeighbourTable]

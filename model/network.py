@@ -186,18 +186,47 @@ class M2Occ(nn.Module):
             "mmr_loss_per_sample": loss_mmr,
         }
 
+    def forward_graph(
+        self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, table: torch.Tensor, slots: int
+    ) -> torch.Tensor:
+        """Inference with shapes that do not depend on the data: what ``model.export`` turns into a graph.
+
+        images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool; table [N, 4] int64
+        (``NeighbourTable.tensor()`` of the calibration, shared by the batch); ``slots``: the most cameras that
+        see one voxel (``model.lifting.views_per_voxel`` of the calibration must not exceed it) -> final logits
+        [B, 17, X, Y, Z].
+        Equal to ``forward``'s ``logits`` up to float rounding, at a cost: the backbone runs on every view (a
+        missing view's features are zeroed afterwards, and depend on its own pixels only, so nothing of it
+        leaks), MMR decodes every view and keeps the missing ones (``reconstruct_all``; every missing view is
+        reconstructed, as in ``forward``), and the lifting samples a fixed number of camera slots per voxel
+        (``DeformableCameraAttention``).
+        """
+        cfg = self.cfg
+        b, n = view_mask.shape
+        assert images.shape == (b, n, 3, *cfg.image_size), f"images must be [B,N,3,H,W], got {tuple(images.shape)}"
+        view_mask = view_mask.to(torch.bool)
+        feats = _keep([f.view(b, n, *f.shape[1:]) for f in self.backbone(images.flatten(0, 1))], view_mask)
+        usable = view_mask
+        if self.mmr is not None:
+            feats = self.mmr.reconstruct_all(feats, view_mask, table)
+            usable = torch.ones_like(view_mask)
+        return self._decode(feats, lidar2img, usable, None, slots)[-1]
+
     def _decode(
-        self, feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor, labels: torch.Tensor | None
+        self, feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor, labels: torch.Tensor | None,
+        slots: int = 0,
     ) -> list[torch.Tensor]:
         """Lifting, FMM and the 3D decoder: per level feats [B, N, C, h, w] -> logits coarse to fine.
 
         With ``fmm_at="encoder"`` each volume is refined by its memory before the decoder, gated by a first,
         gradient-free decoder pass that stops at the volumes' own grids (the authors run the whole decoder
         twice; its last stage, at 8x the finest volume's voxels, is not needed for a gate: docs/fidelity.md).
-        ``labels`` [B, X, Y, Z] (training) update the prototypes, downsampled to each memory's grid.
+        ``labels`` [B, X, Y, Z] (training) update the prototypes, downsampled to each memory's grid. ``slots``:
+        the lifting without data-dependent shapes (``forward_graph``).
         """
         cfg = self.cfg
-        volumes = [enc(f, lidar2img, usable, cfg.image_size) for enc, f in zip(self.encoders, feats, strict=True)]
+        volumes = [enc(f, lidar2img, usable, cfg.image_size, slots)
+                   for enc, f in zip(self.encoders, feats, strict=True)]
         update = labels is not None and self.training
         if self.fmm_volumes is not None:
             with torch.no_grad():

@@ -13,6 +13,8 @@ from typing import Any, TypeVar
 T = TypeVar("T")
 DEVICES = ("auto", "cpu", "cuda")  # where a model runs; auto: cuda when available
 AMP_MODES = ("off", "bf16", "fp16")  # training precision (autocast; fp16 adds a gradient scaler)
+RUNTIMES = ("auto", "eager", "compile", "openvino", "onnxruntime")  # inference runtimes (model.runtime)
+PRECISIONS = ("auto", "fp32", "bf16")  # inference precision; auto: bf16 where the hardware has it (model.runtime)
 
 
 def from_args(cls: type[T], args: argparse.Namespace) -> T:
@@ -72,3 +74,5 @@ class ScoreOptions:
     seed: int = 0
     progress: bool = True
     device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)
+    runtime: str = "eager"  # in-process scoring: model.runtime (RUNTIMES)
+    precision: str = "fp32"  # in-process scoring: PRECISIONS

@@ -14,6 +14,9 @@ it re-exports what a server needs, loading (``Predictor.load``), the start-up ch
   never what a caller wants and usually means a client bug.
 * The grid is in the LiDAR frame of the calibration (nuScenes: x right, y forward, z up; CAM_FRONT
   looks along +y), ``cfg.grid_size`` voxels over ``cfg.pc_range``, C order x, y, z.
+* The forward pass runs in a ``model.runtime`` runtime (``runtime``, ``precision``: eager, compile, an
+  exported graph in OpenVINO or ONNX Runtime; fp32 or bf16); every one gives eager's answer within the
+  bound of results/runtimes/. ``info()`` says which one serves.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ from model.errors import CheckpointError, InputError
 from model.mmr import evidence
 from model.network import neighbour_table
 from model.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img
+from model.runtime import Runtime, make_runtime
 
 __all__ = ["RIG_PROFILES", "CameraInput", "CameraSet", "CheckpointError", "InputError", "Prediction", "Predictor",
            "ViewResult", "default_checkpoint", "verify_checkpoint", "view_results"]
@@ -131,7 +135,8 @@ def default_checkpoint() -> Path:
 
 
 class Predictor:
-    def __init__(self, loaded: checkpoint.LoadedCheckpoint, device: str = "cpu") -> None:
+    def __init__(self, loaded: checkpoint.LoadedCheckpoint, device: str = "cpu", runtime: str = "eager",
+                 precision: str = "fp32", threads: int | None = None) -> None:
         self.loaded = loaded
         self.model = loaded.model.to(device).eval()
         self.cfg: ModelConfig = loaded.config
@@ -140,11 +145,15 @@ class Predictor:
         self.sha256 = loaded.sha256
         self.variant = loaded.variant
         self._profiles = {"nuscenes": Rig.nuscenes()}
+        self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads)
 
     @staticmethod
-    def load(path: str | Path | None = None, device: str = "cpu") -> Predictor:
-        """Verified load of ``path`` (None = the shipped default model)."""
-        return Predictor(checkpoint.load(path if path is not None else default_checkpoint(), device=device), device)
+    def load(path: str | Path | None = None, device: str = "cpu", runtime: str = "eager", precision: str = "fp32",
+             threads: int | None = None) -> Predictor:
+        """Verified load of ``path`` (None = the shipped default model) into ``runtime`` at ``precision``
+        (``model.runtime.RUNTIMES`` / ``PRECISIONS``; "auto" picks for this machine)."""
+        loaded = checkpoint.load(path if path is not None else default_checkpoint(), device=device)
+        return Predictor(loaded, device, runtime, precision, threads)
 
     def info(self) -> dict:
         cfg = self.cfg
@@ -152,7 +161,7 @@ class Predictor:
             "name": self.name, "sha256": self.sha256, "variant": self.variant, "config": cfg.name,
             "classes": list(CLASS_NAMES), "camera_names": list(cfg.camera_names), "image_size": list(cfg.image_size),
             "grid_shape": list(cfg.grid_size), "pc_range": list(cfg.pc_range), "voxel_size": list(cfg.voxel_size),
-            "frame": "lidar",
+            "frame": "lidar", "runtime": self.runtime.name, "precision": self.runtime.precision,
         }
 
     # -- request -> tensors --------------------------------------------------------------------------
@@ -182,6 +191,11 @@ class Predictor:
 
     def prepare(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig]:
         """Validate and convert: images [1, N, 3, H, W] normalised, lidar2img [1, N, 4, 4], mask [1, N], rig."""
+        images, l2i, mask, rig = self.prepare_uint8(cams)
+        return normalize_images(images), l2i, mask, rig
+
+    def prepare_uint8(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig]:
+        """``prepare`` with the images as uint8 [1, N, 3, H, W] (what a runtime takes; zeros where missing)."""
         cfg = self.cfg
         names = list(cfg.camera_names)
         if cams.rig is not None and cams.rig not in self._profiles:
@@ -214,26 +228,17 @@ class Predictor:
                 images.append(torch.zeros(3, h, w, dtype=torch.uint8))
         rig = Rig(rig_cams)
         l2i = rig.lidar2img(cfg.image_size).unsqueeze(0)
-        imgs = normalize_images(torch.stack(images)).unsqueeze(0)
-        return imgs, l2i, torch.tensor([mask]), rig
+        return torch.stack(images).unsqueeze(0), l2i, torch.tensor([mask]), rig
 
-    @torch.inference_mode()
     def predict(self, cams: CameraSet, return_confidence: bool = False) -> Prediction:
         t0 = time.perf_counter()
-        images, l2i, mask, _ = self.prepare(cams)
+        images, l2i, mask, _ = self.prepare_uint8(cams)
         t1 = time.perf_counter()
-        out = self.model(images.to(self.device), l2i.to(self.device), mask.to(self.device))
-        logits = out["logits"][0]
+        out = self.runtime.run(images, l2i, mask, return_confidence)
         t2 = time.perf_counter()
-        if return_confidence:
-            probs = logits.softmax(0)
-            conf, labels = probs.max(0)
-            confidence = (conf * 255).round().to(torch.uint8).cpu().numpy()
-        else:
-            labels = logits.argmax(0)
-            confidence = None
-        labels = labels.to(torch.uint8).cpu().numpy()
-        views = view_results(self.cfg, mask[0].tolist(), out["reconstructed"][0].cpu().tolist(), l2i[0])
+        labels = out.labels.numpy()
+        confidence = out.confidence.numpy() if out.confidence is not None else None
+        views = view_results(self.cfg, mask[0].tolist(), out.reconstructed, l2i[0])
         t3 = time.perf_counter()
         timings = {"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "postprocess": (t3 - t2) * 1e3}
         return Prediction(labels, views, timings, confidence)

@@ -43,12 +43,12 @@ import torch
 from m2occ.codec import decode, encode
 from tqdm import tqdm
 
-from model import checkpoint, distributed
+from model import checkpoint
 from model.atomic import TMP_SUFFIX, atomic_write_json
 from model.config import ModelConfig
-from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
+from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos
 from model.errors import ConfigError, DataError, M2OccError
-from model.evaluate import Setting, results_dict, setting_mask, settings_for, write_reports
+from model.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
 from model.metrics import OccupancyMetrics
 from model.options import ScoreOptions
 
@@ -112,15 +112,14 @@ def read_verified(path: Path, sha: str, setting: str) -> dict | None:
 
 
 class _InProcess:
-    def __init__(self, ckpt: checkpoint.LoadedCheckpoint, device: str) -> None:
-        self.model = ckpt.model.to(distributed.device_for(device, distributed.Context()))
+    def __init__(self, ckpt: checkpoint.LoadedCheckpoint, device: str, runtime: str, precision: str) -> None:
+        self._predict, _, _ = sample_predictor(ckpt, device, runtime, precision)
         self.cfg = ckpt.config
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
-        from model.evaluate import predict_settings_full
         from model.predictor import view_results
 
-        preds = predict_settings_full(self.model, normalize_images(sample["images"]), sample["lidar2img"], masks)
+        preds = self._predict(sample, masks)
         out = []
         for m, (labels, recon) in zip(masks, preds, strict=True):
             views = view_results(self.cfg, m.tolist(), recon.tolist(), sample["lidar2img"])
@@ -257,7 +256,8 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     ds = OccupancyDataset(infos, cfg)
     out = Path(opts.out)
     mine = [i for i in range(len(infos)) if i % n_shards == shard]
-    backend = _Remote(remote, cfg, opts.batch_size) if remote is not None else _InProcess(ck, opts.device)
+    backend = (_Remote(remote, cfg, opts.batch_size) if remote is not None
+               else _InProcess(ck, opts.device, opts.runtime, opts.precision))
     records: dict[str, dict] = {}
     counts = {s.name: OccupancyMetrics() for s in settings}
     todo: list[int] = []

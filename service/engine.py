@@ -139,7 +139,11 @@ class Engine:
             import torch
 
             torch.set_num_threads(self.settings.threads)
-        predictor = Predictor.load(self.settings.checkpoint, device=self.settings.device)
+        predictor = Predictor.load(self.settings.checkpoint, device=self.settings.device,
+                                   runtime=self.settings.runtime, precision=self.settings.precision,
+                                   threads=self.settings.threads or None)
+        log.info("runtime chosen", extra={"runtime": predictor.runtime.name, "precision": predictor.runtime.precision,
+                                          "asked": f"{self.settings.runtime}/{self.settings.precision}"})
         grey = Image.new("RGB", (64, 36), (128, 128, 128))
         names = list(predictor.cfg.camera_names)
         warm = CameraSet([CameraInput(n, grey if i else None) for i, n in enumerate(names)], rig="nuscenes")

@@ -117,6 +117,8 @@ class ModelInfoJSON(BaseModel):
     pc_range: list[float]
     voxel_size: list[float]
     frame: str
+    runtime: str = Field("eager", description="where the forward pass runs: eager | compile | openvino | onnxruntime")
+    precision: str = Field("fp32", description="fp32 | bf16")
 
 
 class HealthJSON(BaseModel):

@@ -27,6 +27,13 @@ class Settings(BaseSettings):
     grpc_port: Port = Field(50051, description="gRPC port (0 = any free port)")
     checkpoint: str | None = Field(None, description="model .safetensors with its .json sidecar (default: the shipped model)")
     device: str = Field("cpu", description="torch device")
+    runtime: Literal["auto", "eager", "compile", "openvino", "onnxruntime"] = Field(
+        "eager", description="where the forward pass runs (model.runtime): eager torch; compile = inductor on the "
+                             "static graph (fastest here, ~2 min to compile at start); openvino / onnxruntime = the "
+                             "exported ONNX graph; auto = the fastest this machine has")
+    precision: Literal["auto", "fp32", "bf16"] = Field(
+        "auto", description="inference precision: auto = bf16 where the hardware computes it (AMX, AVX512-BF16, "
+                            "CUDA), else fp32")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
     io_nice: int = Field(19, ge=0, le=19,
@@ -120,6 +127,8 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--grpc-port", "grpc_port", {"type": int}),
     ("--checkpoint", "checkpoint", {}),
     ("--device", "device", {}),
+    ("--runtime", "runtime", {}),
+    ("--precision", "precision", {}),
     ("--threads", "threads", {"type": int}),
     ("--decode-threads", "decode_threads", {"type": int}),
     ("--io-nice", "io_nice", {"type": int}),

@@ -210,8 +210,18 @@ def oip_outputs(m: dict) -> list[dict]:
     return [{"name": name, "datatype": "UINT8", "shape": list(m["grid_shape"])} for name in OIP_OUTPUTS]
 
 
+OIP_PLATFORMS = {"eager": "pytorch", "compile": "pytorch_inductor", "openvino": "openvino_onnx",
+                 "onnxruntime": "onnxruntime_onnx"}
+
+
+def oip_platform(m: dict) -> str:
+    """The OIP ``platform``: the runtime (Triton's names where it has one) and, for bf16, the precision."""
+    platform = OIP_PLATFORMS.get(m.get("runtime", "eager"), "pytorch")
+    return platform + ("_bf16" if m.get("precision") == "bf16" else "")
+
+
 def oip_model_metadata(m: dict) -> dict:
-    return {"name": OIP_MODEL, "versions": [oip_version(m)], "platform": "pytorch", "inputs": oip_inputs(m),
+    return {"name": OIP_MODEL, "versions": [oip_version(m)], "platform": oip_platform(m), "inputs": oip_inputs(m),
             "outputs": oip_outputs(m)}
 
 

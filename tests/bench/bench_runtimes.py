@@ -1,0 +1,106 @@
+"""Benchmark: every runtime x precision of ``model.runtime``, k = 0 and 3 missing views, on a real frame.
+
+Latency (median of --repeats after one warm-up) and peak RSS per row, each row in a fresh subprocess so
+its memory is its own; ratios are to fp32 eager **of the same run** (reported, never asserted). The frame
+is the first nuScenes sample of ../shared/data (its six JPEGs and calibration); the k = 3 missing views
+are CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT. Also reports each row's argmax agreement with fp32 eager.
+
+    .venv/bin/python tests/bench/bench_runtimes.py [--checkpoint C] [--threads 2] [--repeats 7] [--json F]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+CHILD = r"""
+import json, resource, sys, time, torch, numpy as np
+from model.predictor import Predictor
+from model.runtime import make_runtime
+from tests.bench.real_frame import real_frame
+ckpt, runtime, precision, k, repeats, threads, ref = sys.argv[1:8]
+k, repeats, threads = int(k), int(repeats), int(threads)
+torch.set_num_threads(threads)
+p = Predictor.load(ckpt or None)
+images, l2i, names = real_frame(p)
+mask = torch.ones(1, len(names), dtype=torch.bool)
+for cam in ["CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT"][:k]:
+    mask[0, names.index(cam)] = False
+rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+t = time.perf_counter()
+rt = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads)
+build_s = time.perf_counter() - t
+out = rt.run(images, l2i, mask, False)
+times = []
+for _ in range(repeats):
+    t = time.perf_counter(); out = rt.run(images, l2i, mask, False); times.append(time.perf_counter() - t)
+times.sort()
+labels = out.labels.numpy()
+agree = float((np.load(ref) == labels).mean()) if ref else 1.0
+print(json.dumps({"runtime": rt.name, "precision": rt.precision, "median_ms": times[len(times) // 2] * 1e3,
+                  "min_ms": times[0] * 1e3, "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+                  "build_s": build_s, "agreement": agree}))
+if not ref:
+    np.save(sys.argv[8], labels)
+"""
+
+
+def run(ckpt: str, runtime: str, precision: str, k: int, repeats: int, threads: int, ref: str, save: str) -> dict:
+    out = subprocess.run([sys.executable, "-c", CHILD, ckpt, runtime, precision, str(k), str(repeats), str(threads),
+                          ref, save], capture_output=True, text=True, cwd=ROOT)
+    if out.returncode != 0:
+        return {"error": out.stderr.strip().splitlines()[-1] if out.stderr.strip() else f"exit {out.returncode}"}
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--checkpoint", default="", help="default: the shipped default model")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--runtimes", default="eager,compile,openvino,onnxruntime")
+    ap.add_argument("--precisions", default="fp32,bf16")
+    ap.add_argument("--json", help="also write the rows here")
+    args = ap.parse_args()
+    import tempfile
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in (0, 3):
+            ref = str(Path(tmp) / f"ref{k}.npy")
+            base = run(args.checkpoint, "eager", "fp32", k, args.repeats, args.threads, "", ref)
+            base.update(k=k)
+            rows.append(base)
+            for runtime in args.runtimes.split(","):
+                for precision in args.precisions.split(","):
+                    if (runtime, precision) == ("eager", "fp32") or (precision == "bf16" and runtime in
+                                                                     ("openvino", "onnxruntime")):
+                        continue
+                    r = run(args.checkpoint, runtime, precision, k, args.repeats, args.threads, ref, "")
+                    r.setdefault("runtime", runtime)
+                    r.setdefault("precision", precision)
+                    r.update(k=k)
+                    rows.append(r)
+                    print(f"  {runtime}/{precision} k={k}: {r.get('median_ms', float('nan')):.0f} ms", file=sys.stderr)
+    print(f"\n{args.threads} threads, median of {args.repeats}, real nuScenes frame; ratios to fp32 eager at the same k\n")
+    print("| runtime | precision | k | latency ms | speed-up vs fp32 eager | peak RSS MB | build s | argmax agreement |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        if "error" in r:
+            print(f"| {r['runtime']} | {r['precision']} | {r['k']} | error: {r['error']} | | | | |")
+            continue
+        base = next(b for b in rows if b["k"] == r["k"] and b.get("runtime") == "eager" and b.get("precision") == "fp32")
+        print(f"| {r['runtime']} | {r['precision']} | {r['k']} | {r['median_ms']:.0f} | "
+              f"{base['median_ms'] / r['median_ms']:.2f}x | {r['peak_rss_mb']:.0f} | {r['build_s']:.1f} | "
+              f"{100 * r['agreement']:.2f} % |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,31 @@
+"""The benchmarks' real frame: the first nuScenes sample of ../shared/data as network tensors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+from m2occ_client import request_from_folder
+from PIL import Image
+
+from model.predictor import CameraInput, CameraSet, Predictor
+
+REPO = Path(__file__).resolve().parents[2]
+SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
+
+
+def real_camera_set() -> CameraSet:
+    """The six JPEGs and calibration of ``SAMPLE`` as a predictor request."""
+    import io
+
+    req = request_from_folder(SAMPLE, vehicle_id="bench")
+    return CameraSet([CameraInput(c.name, Image.open(io.BytesIO(c.image)), c.width, c.height,
+                                  np.reshape(c.intrinsics, (3, 3)), np.reshape(c.sensor2lidar, (4, 4)))
+                      for c in req.cameras])
+
+
+def real_frame(predictor: Predictor) -> tuple[torch.Tensor, torch.Tensor, list[str]]:
+    """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], camera names) of ``SAMPLE`` for ``predictor``."""
+    images, l2i, _, _ = predictor.prepare_uint8(real_camera_set())
+    return images, l2i, list(predictor.cfg.camera_names)
