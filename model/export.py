@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -52,8 +53,10 @@ class GraphModel(nn.Module):
 
     def __init__(self, model: M2Occ, slots: int) -> None:
         super().__init__()
-        self.model = model.eval()
+        self.model = model
         self.slots = slots
+        # Eval as a whole: the exporter restores the wrapper's mode afterwards, recursively, onto ``model``.
+        self.eval()
 
     def forward(
         self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, mmr_table: torch.Tensor
@@ -116,8 +119,10 @@ def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: 
         fastpath = torch.backends.mha.get_fastpath_enabled()
         torch.backends.mha.set_fastpath_enabled(False)  # its fused kernel has no ONNX form; the plain ops do
         try:
-            with torch.inference_mode(False), torch.no_grad():
-                    torch.onnx.export(graph, args, str(raw), input_names=names, output_names=list(GRAPH_OUTPUTS),
+            with torch.inference_mode(False), torch.no_grad(), warnings.catch_warnings():
+                # the tracer's notes on shape asserts and constant folding: the graph is checked instead
+                warnings.simplefilter("ignore")
+                torch.onnx.export(graph, args, str(raw), input_names=names, output_names=list(GRAPH_OUTPUTS),
                                   dynamic_axes=dynamic, opset_version=OPSET, dynamo=False, do_constant_folding=True)
         finally:
             torch.backends.mha.set_fastpath_enabled(fastpath)

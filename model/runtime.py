@@ -220,9 +220,10 @@ class GraphRuntime:
         return labels, conf
 
 
-def make_runtime(model: M2Occ, device: str = "cpu", runtime: str = "auto", precision: str = "auto",
+def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str = "auto", precision: str = "auto",
                  threads: int | None = None) -> Runtime:
     """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``."""
+    device = str(device)
     kind = resolve_runtime(runtime, device)
     prec = resolve_precision(precision, device)
     model = model.to(device).eval()

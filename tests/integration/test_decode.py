@@ -11,6 +11,7 @@ import pytest
 from m2occ_client import request_from_folder
 from PIL import Image
 
+from model.errors import InputError
 from model.predictor import CameraInput, CameraSet, Predictor
 from service.decode import dct_scale, decode_all, decode_image
 from tests.conftest import SAMPLE_0061
@@ -64,3 +65,20 @@ def test_the_grid_from_draft_decoded_images_matches_the_full_decode(sample):
     occ_agree = float(((a > 0) == (b > 0)).mean())
     print(f"draft vs full decode: {100 * agree:.2f} % of voxels equal, {100 * occ_agree:.2f} % same occupancy")
     assert agree > 0.97
+
+
+def test_libjpeg_turbo_decode_equals_pillows_draft_and_still_refuses_corrupt_jpegs(sample, monkeypatch):
+    import service.decode as decode
+
+    if decode.simplejpeg is None:
+        pytest.skip("simplejpeg not installed")
+    cam = next(c for c in sample.cameras if c.image)
+    turbo = decode_image(cam.image, "cameras[0].image", 40_000_000, (288, 160))
+    monkeypatch.setattr(decode, "simplejpeg", None)  # Pillow's own DCT-scaled decode
+    pillow = decode_image(cam.image, "cameras[0].image", 40_000_000, (288, 160))
+    assert turbo.dct_scale == pillow.dct_scale == 4
+    assert np.array_equal(np.asarray(turbo.image), np.asarray(pillow.image))
+    monkeypatch.undo()
+    with pytest.raises(InputError) as err:
+        decode_image(cam.image[: len(cam.image) // 2], "cameras[3].image", 40_000_000, (288, 160))
+    assert err.value.field == "cameras[3].image"

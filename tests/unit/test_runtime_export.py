@@ -1,0 +1,217 @@
+"""The static graph, its ONNX export and the runtimes: every one gives eager's answer, for any rig and view mask."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from model.config import get_config, variant_config
+from model.data.nuscenes import normalize_images
+from model.data.synth import scene_rig
+from model.errors import ConfigError
+from model.export import GraphModel, export_onnx, graph_slots, nominal_table, triton_config, triton_spec, write_triton_repository
+from model.lifting import views_per_voxel
+from model.network import M2Occ, neighbour_table
+from model.rig import Rig
+from model.runtime import GraphRuntime, make_runtime, resolve_precision, resolve_runtime
+
+REPO = Path(__file__).resolve().parents[2]
+MASKS = ([], [0], [3], [1, 2, 4], [0, 1, 2, 3, 4], [0, 1, 2, 3, 4, 5])
+
+
+def _model(variant: str, seed: int = 0) -> M2Occ:
+    torch.manual_seed(seed)
+    model = M2Occ(variant_config(get_config("tiny"), variant)).eval()
+    if model.fmm is not None or model.fmm_volumes is not None:  # FMM starts as the identity: give it memories
+        for buf in model.buffers():
+            if buf.dim() == 3:
+                buf.normal_(0, 0.5)
+    return model
+
+
+def _tilted(model: M2Occ, pitch: float, roll: float) -> torch.Tensor:
+    """lidar2img [1, N, 4, 4] of the nuScenes rig tilted by ``pitch``, ``roll`` radians (as a synthetic scene's;
+    the tests tilt it by tens of degrees, so that strips and camera overlaps really change)."""
+    class _Scene:
+        rig_tilt = (pitch, roll)
+
+    rig = scene_rig(_Scene(), Rig.nuscenes())
+    return rig.subset(list(model.cfg.camera_names)).lidar2img(model.cfg.image_size).unsqueeze(0)
+
+
+def _frame(model: M2Occ, seed: int = 1) -> torch.Tensor:
+    g = torch.Generator().manual_seed(seed)
+    return torch.randint(0, 256, (1, len(model.cfg.camera_names), 3, *model.cfg.image_size), generator=g,
+                         dtype=torch.uint8)
+
+
+def _mask(n: int, missing: list[int]) -> torch.Tensor:
+    m = torch.ones(1, n, dtype=torch.bool)
+    m[0, missing] = False
+    return m
+
+
+@pytest.mark.parametrize("variant", ["baseline", "mmr", "mmr_fmm", "mmr_fmm_multi"])
+def test_the_static_graph_equals_eager_for_every_mask_and_a_tilted_rig(variant):
+    model = _model(variant)
+    images = normalize_images(_frame(model))
+    for l2i in (_tilted(model, 0.0, 0.0), _tilted(model, 0.9, -0.7)):
+        table = neighbour_table(l2i[0], model.cfg.image_size, model.cfg.fpn_strides[-1]).tensor()
+        slots = views_per_voxel(model.cfg.pc_range, model.cfg.volume_sizes, l2i, model.cfg.image_size)
+        for missing in MASKS:
+            mask = _mask(6, missing)
+            with torch.inference_mode():
+                ref = model(images, l2i, mask)["logits"]
+                got = model.forward_graph(images, l2i, mask, table, slots)
+            assert torch.allclose(ref, got, atol=1e-4, rtol=1e-4), (variant, missing, (ref - got).abs().max())
+
+
+def test_the_graph_reads_the_table_it_is_given():
+    model = _model("mmr")
+    images = normalize_images(_frame(model))
+    l2i = _tilted(model, 0.0, 0.0)
+    table = nominal_table(model)
+    wider = table.clone()
+    wider[:, 2:] = torch.clamp(wider[:, 2:] + 2, max=model.mmr.w // 2)
+    mask = _mask(6, [3])
+    with torch.inference_mode():
+        a = model.forward_graph(images, l2i, mask, table, 2)
+        b = model.forward_graph(images, l2i, mask, wider, 2)
+    assert not torch.allclose(a, b)
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory) -> tuple[M2Occ, Path, Path]:
+    model = _model("mmr_fmm")
+    d = tmp_path_factory.mktemp("onnx")
+    return model, export_onnx(model, d / "with-default.onnx"), export_onnx(model, d / "plain.onnx", table_default=False)
+
+
+def test_onnx_runtime_and_openvino_give_eagers_labels_with_each_frames_own_table(exported):
+    import onnxruntime as ort
+    import openvino as ov
+
+    model, with_default, plain = exported
+    images = _frame(model)
+    l2i = _tilted(model, 0.8, 0.6)
+    table = neighbour_table(l2i[0], model.cfg.image_size, model.cfg.fpn_strides[-1]).tensor()
+    assert not torch.equal(table, nominal_table(model))  # the tilt moves a strip: the frame's table is needed
+    session = ort.InferenceSession(str(with_default), providers=["CPUExecutionProvider"])
+    assert [i.name for i in session.get_inputs()] == ["images", "lidar2img", "view_mask"]  # what Triton sees
+    compiled = ov.Core().compile_model(str(plain), "CPU")
+    graph = GraphModel(model, graph_slots(model))
+    for missing in MASKS:
+        mask = _mask(6, missing)
+        with torch.inference_mode():
+            ref_labels, ref_conf = graph(images, l2i, mask, table)
+            eager = model(normalize_images(images), l2i, mask)["logits"][0].argmax(0).to(torch.uint8)
+        assert float((ref_labels[0] == eager).float().mean()) >= 0.999
+        feed = {"images": images.numpy(), "lidar2img": l2i.numpy(), "view_mask": mask.numpy(),
+                "mmr_table": table.numpy()}
+        labels, conf = session.run(["labels", "confidence"], feed)
+        assert float((labels == ref_labels.numpy()).mean()) >= 0.999
+        assert np.abs(conf.astype(int) - ref_conf.numpy().astype(int)).max() <= 1
+        res = compiled.create_infer_request().infer(feed)
+        assert float((np.asarray(res[compiled.outputs[0]]) == ref_labels.numpy()).mean()) >= 0.999
+
+
+def test_the_exported_batch_dimension_is_dynamic(exported):
+    import onnxruntime as ort
+
+    model, with_default, _ = exported
+    session = ort.InferenceSession(str(with_default), providers=["CPUExecutionProvider"])
+    images = torch.cat([_frame(model, 1), _frame(model, 2)])
+    l2i = _tilted(model, 0.0, 0.0).expand(2, -1, -1, -1).contiguous()
+    mask = torch.cat([_mask(6, []), _mask(6, [2, 5])])
+    labels, _ = session.run(None, {"images": images.numpy(), "lidar2img": l2i.numpy(), "view_mask": mask.numpy()})
+    for i in range(2):
+        one, _ = session.run(None, {"images": images[i:i + 1].numpy(), "lidar2img": l2i[i:i + 1].numpy(),
+                                    "view_mask": mask[i:i + 1].numpy()})
+        assert float((labels[i] == one[0]).mean()) >= 0.999
+
+
+def test_the_triton_repository_is_a_valid_model_config_with_our_oip_tensors(exported, tmp_path):
+    from service.wire import oip_inputs, oip_outputs
+
+    model, with_default, _ = exported
+    spec = triton_spec(model, max_batch_size=4)
+    repo = write_triton_repository(with_default, tmp_path / "repo", spec)
+    assert (repo / "1" / "model.onnx").read_bytes() == with_default.read_bytes()
+    text = (repo / "config.pbtxt").read_text()
+    assert text == triton_config(spec)
+    cfg = model.cfg
+    meta = {"camera_names": list(cfg.camera_names), "image_size": list(cfg.image_size),
+            "grid_shape": list(cfg.grid_size)}
+    py = REPO / ".venv-oip" / "bin" / "python"
+    if not py.is_file():
+        pytest.skip("the stock tritonclient environment (.venv-oip, scripts/setup.sh) is missing")
+    # Triton's own ModelConfig message (tritonclient ships it) parses the file: every field name and enum is real
+    code = ("import sys, json; from google.protobuf import text_format; "
+            "from tritonclient.grpc import model_config_pb2 as m; "
+            "c = text_format.Parse(open(sys.argv[1]).read(), m.ModelConfig()); "
+            "t = lambda x: m.DataType.Name(x.data_type)[5:].replace('BOOL', 'BOOL'); "
+            "print(json.dumps({'name': c.name, 'backend': c.backend, 'max_batch_size': c.max_batch_size, "
+            "'inputs': [[i.name, t(i), list(i.dims)] for i in c.input], "
+            "'outputs': [[o.name, t(o), list(o.dims)] for o in c.output], "
+            "'batching': list(c.dynamic_batching.preferred_batch_size)}))")
+    out = subprocess.run([str(py), "-c", code, str(repo / "config.pbtxt")], capture_output=True, text=True,
+                         check=True)
+    import json
+
+    parsed = json.loads(out.stdout)
+    assert parsed["name"] == "m2occ" and parsed["backend"] == "onnxruntime" and parsed["max_batch_size"] == 4
+    assert parsed["inputs"] == [[s["name"], s["datatype"], s["shape"]] for s in oip_inputs(meta)]
+    assert parsed["outputs"] == [[s["name"], s["datatype"], s["shape"]] for s in oip_outputs(meta)]
+    assert parsed["batching"] == [1, 2, 4]
+
+
+@pytest.mark.parametrize("kind", ["openvino", "onnxruntime"])
+def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_cameras_than_slots(kind):
+    model = _model("mmr_fmm")
+    eager = make_runtime(model, runtime="eager", precision="fp32")
+    rt = make_runtime(model, runtime=kind, precision="fp32", threads=2)
+    assert isinstance(rt, GraphRuntime) and rt.name == kind and rt.precision == "fp32"
+    images = _frame(model)
+    l2i = _tilted(model, -0.5, 0.8)
+    for missing in ([], [1, 4]):
+        a = eager.run(images, l2i, _mask(6, missing), True)
+        b = rt.run(images, l2i, _mask(6, missing), True)
+        assert float((a.labels == b.labels).float().mean()) >= 0.999 and a.reconstructed == b.reconstructed
+        assert int((a.confidence.int() - b.confidence.int()).abs().max()) <= 1
+    assert rt.fallbacks == 0
+    rt.slots = 1  # as if the graph had one slot: nuScenes voxels in an overlap are seen by two cameras
+    c = rt.run(images, l2i, _mask(6, [1, 4]), False)
+    assert rt.fallbacks == 1 and torch.equal(c.labels, eager.run(images, l2i, _mask(6, [1, 4]), False).labels)
+
+
+def test_runtime_and_precision_choices():
+    assert resolve_runtime("eager", "cpu") == "eager"
+    assert resolve_runtime("auto", "cpu") in ("compile", "openvino", "eager")
+    with pytest.raises(ConfigError) as err:
+        resolve_runtime("tensorrt", "cpu")
+    assert err.value.field == "runtime"
+    with pytest.raises(ConfigError):
+        resolve_runtime("openvino", "cuda")
+    assert resolve_precision("fp32", "cpu") == "fp32" and resolve_precision("auto", "cuda") == "bf16"
+    with pytest.raises(ConfigError) as err:
+        make_runtime(_model("baseline"), runtime="openvino", precision="bf16")
+    assert err.value.field == "precision"
+
+
+@pytest.mark.skipif(not os.environ.get("M2OCC_TEST_COMPILE"),
+                    reason="inductor compiles for ~3 minutes cold on 2 cores; set M2OCC_TEST_COMPILE=1 to run it "
+                    "(scripts/runtime_accuracy.py checks compile on the val scenes)")
+def test_the_compiled_graph_answers_as_eager():
+    model = _model("mmr_fmm")
+    eager = make_runtime(model, runtime="eager", precision="fp32")
+    rt = make_runtime(model, runtime="compile", precision="fp32")
+    assert rt.name == "compile"
+    images, l2i = _frame(model), _tilted(model, 0.4, -0.2)
+    for missing in ([], [0, 3]):
+        a, b = eager.run(images, l2i, _mask(6, missing), False), rt.run(images, l2i, _mask(6, missing), False)
+        assert float((a.labels == b.labels).float().mean()) >= 0.999 and a.reconstructed == b.reconstructed
