@@ -127,6 +127,12 @@ def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: 
         finally:
             torch.backends.mha.set_fastpath_enabled(fastpath)
         proto = onnx.load(str(raw))
+        grid = model.cfg.grid_size
+        for out_value in proto.graph.output:  # the tracer leaves the grid's dims symbolic: they are the config's
+            dims = out_value.type.tensor_type.shape.dim
+            for d, size in zip(dims[1:], grid, strict=True):
+                d.ClearField("dim_param")
+                d.dim_value = size
         present = {i.name for i in proto.graph.input}
         if "mmr_table" in present and table_default:
             table = nominal_table(model, rig).numpy()

@@ -10,6 +10,9 @@
    latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
    paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
    them one by one; we reconstruct all missing views in one batched pass).
+3. Runtimes (issue 17's table on CUDA): M²-Occ through ``model.runtime`` — eager and compile (inductor on the
+   static graph) in fp32 and bf16, eager in fp16 autocast, and TensorRT (torch-tensorrt on the static graph)
+   when it is installed — at 0 and 3 missing views, latency and the ratio to fp32 eager, argmax agreement.
 Everything is written to ``--out`` (JSON) and printed as Markdown.
 """
 
@@ -139,6 +142,7 @@ def main() -> None:
                              "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
         del net
     report["inference"] = rows
+    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats)
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
 
     print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {torch.__version__}\n")
@@ -150,7 +154,81 @@ def main() -> None:
     for r in rows:
         m = f"{r['peak_memory_mb']:.0f}" if r["peak_memory_mb"] is not None else "n/a"
         print(f"| {r['model']} | {r['precision']} | {r['missing']} | {r['latency_ms']:.1f} | {m} |")
+    print("\n| runtime | precision | missing views | latency ms | vs fp32 eager | argmax agreement |")
+    print("|---|---|---|---|---|---|")
+    for r in report["runtimes"]:
+        if "error" in r:
+            print(f"| {r['runtime']} | {r['precision']} | {r['missing']} | {r['error']} | | |")
+        else:
+            print(f"| {r['runtime']} | {r['precision']} | {r['missing']} | {r['latency_ms']:.1f} | "
+                  f"{r['speedup']:.2f}x | {100 * r['agreement']:.2f} % |")
     print(f"\nwrote {args.out}")
+
+
+def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
+    """Latency of every runtime x precision for M²-Occ (random weights) on ``device``; ratios to fp32 eager."""
+    import torch
+
+    from model.config import variant_config
+    from model.data.nuscenes import normalize_images
+    from model.export import GraphModel, graph_slots, nominal_table
+    from model.network import M2Occ
+    from model.runtime import make_runtime
+
+    torch.manual_seed(0)
+    net = M2Occ(variant_config(cfg, "mmr_fmm")).to(device).eval()
+    n = len(cfg.camera_names)
+    frame = (images.clamp(-2, 2) * 60 + 128).to(torch.uint8)  # any uint8 frame: the check is speed and agreement
+    l2i_cpu = l2i.cpu()
+
+    def timed(run) -> tuple[float, torch.Tensor]:
+        for _ in range(2):
+            out = run()
+        ts = []
+        for _ in range(repeats):
+            _sync(device)
+            t = time.perf_counter()
+            out = run()
+            _sync(device)
+            ts.append(time.perf_counter() - t)
+        return statistics.median(ts) * 1e3, out
+
+    rows, ref = [], {}
+    cases = [("eager", "fp32"), ("eager", "bf16"), ("eager", "fp16"), ("compile", "fp32"), ("compile", "bf16"),
+             ("tensorrt", "fp16")]
+    for k in (0, 3):
+        mask = torch.ones(1, n, dtype=torch.bool)
+        mask[0, [3, 4, 5][:k]] = False
+        for runtime, precision in cases:
+            row = {"runtime": runtime, "precision": precision, "missing": k}
+            try:
+                if runtime == "tensorrt":
+                    import torch_tensorrt  # noqa: F401  (a GPU machine may not have it)
+
+                    graph = GraphModel(net, graph_slots(net))
+                    table = nominal_table(net).to(device)
+                    args_ = (frame.cpu().to(device), l2i_cpu.to(device), mask.to(device), table)
+                    trt = torch_tensorrt.compile(graph, ir="dynamo", inputs=list(args_),
+                                                 enabled_precisions={torch.float16})
+                    ms, out = timed(lambda: trt(*args_)[0][0].cpu())  # noqa: B023
+                elif precision == "fp16":
+                    def run(m=mask):
+                        with torch.inference_mode(), torch.autocast(device.type, torch.float16):
+                            x = normalize_images(frame.to(device))
+                            return net(x, l2i, m.to(device))["logits"][0].argmax(0).to(torch.uint8).cpu()
+                    ms, out = timed(run)
+                else:
+                    rt = make_runtime(net, str(device), runtime, precision)
+                    ms, out = timed(lambda rt=rt: rt.run(frame.cpu(), l2i_cpu, mask, False).labels)  # noqa: B023
+            except Exception as exc:  # a runtime this machine lacks is a row that says so, not a failed check
+                row["error"] = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120] if str(exc) else ''}"
+                rows.append(row)
+                continue
+            if (runtime, precision) == ("eager", "fp32"):
+                ref[k] = (ms, out)
+            row.update(latency_ms=ms, speedup=ref[k][0] / ms, agreement=float((out == ref[k][1]).float().mean()))
+            rows.append(row)
+    return rows
 
 
 if __name__ == "__main__":

@@ -115,6 +115,20 @@ def test_every_encoding_decodes_to_the_same_grid(server, sample_req, encoding):
     assert r.confidence is not None and r.confidence.shape == r.labels.shape and r.confidence.max() > 0
 
 
+@pytest.mark.parametrize("runtime", ["openvino", "onnxruntime"])
+def test_an_exported_graph_runtime_serves_eagers_grid_and_says_so(server, tiny_ckpt, sample_req, runtime):
+    with Server(tiny_ckpt, "--runtime", runtime, "--precision", "auto") as graph_server:
+        m = httpx.get(graph_server.url + "/v1/model").json()
+        assert m["runtime"] == runtime and m["precision"] == "fp32"  # the exported graphs run fp32 whatever auto says
+        platform = httpx.get(graph_server.url + "/v2/models/m2occ").json()["platform"]
+        assert platform == {"openvino": "openvino_onnx", "onnxruntime": "onnxruntime_onnx"}[runtime]
+        with Client(graph_server.url) as c, Client(server.url) as ref:
+            got, want = c.predict(sample_req), ref.predict(sample_req)
+    assert httpx.get(server.url + "/v1/model").json()["runtime"] == "eager"
+    assert float((got.labels == want.labels).mean()) >= 0.999
+    assert got.views == want.views
+
+
 def test_model_info_probes_and_docs(server):
     m = httpx.get(server.url + "/v1/model").json()
     assert m["camera_names"][3] == "CAM_BACK" and m["frame"] == "lidar" and m["grid_shape"] == [40, 40, 4]
