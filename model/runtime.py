@@ -10,11 +10,12 @@ Decisions a user should know:
 * ``--runtime auto`` picks compile (inductor on the static graph; measured fastest here:
   results/runtimes/README.md), else OpenVINO, else eager where no C++ compiler is installed. The
   commands' default is eager: it starts at once, where compile spends ~2 minutes on its first frame.
-* ``--precision auto`` is bf16 where the hardware computes it natively (AMX or AVX512-BF16 on a CPU,
-  CUDA) and fp32 elsewhere: a CPU without them emulates bf16 and runs it slower (measured,
-  results/runtimes/README.md). bf16 is torch autocast (eager and compile); OpenVINO and ONNX Runtime
-  run fp32 (``auto`` gives them fp32; asking for bf16 there is an error). Every runtime x precision
-  that ships is bounded against fp32 eager on the benchmark's scenes (results/runtimes/).
+* ``--precision auto`` would be bf16 where the hardware computes it natively (AMX or AVX512-BF16 on a
+  CPU, CUDA; a CPU without them emulates bf16 and runs it slower), but only for a model whose bf16 meets
+  the accuracy bound, and the shipped one's does not (98.6 % of voxels agree with fp32, the bound is
+  99.5 %: results/runtimes/README.md), so ``auto`` is fp32 today (``BF16_WITHIN_BOUND``). bf16 is torch
+  autocast (eager and compile), there to be asked for; OpenVINO and ONNX Runtime run fp32 (asking for
+  bf16 there is an error).
 * An exported graph is built at start-up from the checkpoint (``model.export``, a few seconds), into a
   temporary folder, so it always matches the weights being served. Its shapes are static: it samples a
   fixed number of cameras per voxel (``model.export.graph_slots``, 2 on nuScenes). A frame whose
@@ -74,11 +75,18 @@ def bf16_native(device: str) -> bool:
     return "amx_bf16" in flags or "avx512_bf16" in flags
 
 
+# Whether bf16 meets the accuracy bound of results/runtimes/ (argmax agreement >= 99.5 % with fp32 eager).
+# Measured for the shipped weights: IoU and mIoU within 0.05 but 98.6 % of voxels agree, so ``auto`` keeps
+# fp32 even where the hardware has bf16; set this when a model's bf16 row meets the bound.
+BF16_WITHIN_BOUND = False
+
+
 def resolve_precision(precision: str, device: str) -> str:
+    """"auto" -> bf16 where the hardware computes it and bf16 meets the accuracy bound, else fp32."""
     if precision not in PRECISIONS:
         raise ConfigError("precision", f"must be one of {list(PRECISIONS)}, got {precision!r}")
     if precision == "auto":
-        return "bf16" if bf16_native(device) else "fp32"
+        return "bf16" if BF16_WITHIN_BOUND and bf16_native(device) else "fp32"
     return precision
 
 

@@ -32,8 +32,8 @@ class Settings(BaseSettings):
                              "static graph (fastest here, ~2 min to compile at start); openvino / onnxruntime = the "
                              "exported ONNX graph; auto = the fastest this machine has")
     precision: Literal["auto", "fp32", "bf16"] = Field(
-        "auto", description="inference precision: auto = bf16 where the hardware computes it (AMX, AVX512-BF16, "
-                            "CUDA), else fp32")
+        "auto", description="inference precision: fp32, or bf16 autocast (eager, compile); auto = bf16 where the "
+                            "hardware computes it and the model's bf16 meets the accuracy bound (today: fp32)")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
     io_nice: int = Field(19, ge=0, le=19,

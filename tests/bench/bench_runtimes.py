@@ -1,7 +1,9 @@
 """Benchmark: every runtime x precision of ``model.runtime``, k = 0 and 3 missing views, on a real frame.
 
-Latency (median of --repeats after one warm-up) and peak RSS per row, each row in a fresh subprocess so
-its memory is its own; ratios are to fp32 eager **of the same run** (reported, never asserted). The frame
+Latency: every runtime of a k is built in one process and timed in interleaved rounds (median of
+--repeats after a warm-up), so the drift of a shared machine hits all alike; ratios are to fp32 eager of
+those same rounds (reported, never asserted). Peak RSS, build time and argmax agreement with fp32 eager:
+each row once more in a fresh subprocess, so that its memory is its own. The frame
 is the first nuScenes sample of ../shared/data (its six JPEGs and calibration); the k = 3 missing views
 are CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT. Also reports each row's argmax agreement with fp32 eager.
 
@@ -50,6 +52,35 @@ if not ref:
 """
 
 
+INTERLEAVED = r"""
+import json, sys, time, torch
+from model.predictor import Predictor
+from model.runtime import make_runtime
+from tests.bench.real_frame import real_frame
+ckpt, rows, k, repeats, threads = sys.argv[1], json.loads(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+torch.set_num_threads(threads)
+p = Predictor.load(ckpt or None)
+images, l2i, names = real_frame(p)
+mask = torch.ones(1, len(names), dtype=torch.bool)
+for cam in ["CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT"][:k]:
+    mask[0, names.index(cam)] = False
+rts = [make_runtime(p.model, runtime=r, precision=q, threads=threads) for r, q in rows]
+for rt in rts:
+    rt.run(images, l2i, mask, False); rt.run(images, l2i, mask, False)
+times = [[] for _ in rts]
+for _ in range(repeats):
+    for i, rt in enumerate(rts):
+        t = time.perf_counter(); rt.run(images, l2i, mask, False); times[i].append(time.perf_counter() - t)
+print(json.dumps([sorted(ts)[len(ts) // 2] * 1e3 for ts in times]))
+"""
+
+
+def interleaved(ckpt: str, rows: list[tuple[str, str]], k: int, repeats: int, threads: int) -> list[float]:
+    out = subprocess.run([sys.executable, "-c", INTERLEAVED, ckpt, json.dumps(rows), str(k), str(repeats),
+                          str(threads)], capture_output=True, text=True, cwd=ROOT, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def run(ckpt: str, runtime: str, precision: str, k: int, repeats: int, threads: int, ref: str, save: str) -> dict:
     out = subprocess.run([sys.executable, "-c", CHILD, ckpt, runtime, precision, str(k), str(repeats), str(threads),
                           ref, save], capture_output=True, text=True, cwd=ROOT)
@@ -70,24 +101,30 @@ def main() -> None:
     import tempfile
 
     rows = []
+    cases = [("eager", "fp32")] + [(r, q) for r in args.runtimes.split(",") for q in args.precisions.split(",")
+                                   if (r, q) != ("eager", "fp32") and not (q == "bf16" and r in ("openvino",
+                                                                                                 "onnxruntime"))]
     with tempfile.TemporaryDirectory() as tmp:
         for k in (0, 3):
             ref = str(Path(tmp) / f"ref{k}.npy")
-            base = run(args.checkpoint, "eager", "fp32", k, args.repeats, args.threads, "", ref)
+            base = run(args.checkpoint, "eager", "fp32", k, 1, args.threads, "", ref)
             base.update(k=k)
-            rows.append(base)
-            for runtime in args.runtimes.split(","):
-                for precision in args.precisions.split(","):
-                    if (runtime, precision) == ("eager", "fp32") or (precision == "bf16" and runtime in
-                                                                     ("openvino", "onnxruntime")):
-                        continue
-                    r = run(args.checkpoint, runtime, precision, k, args.repeats, args.threads, ref, "")
-                    r.setdefault("runtime", runtime)
-                    r.setdefault("precision", precision)
-                    r.update(k=k)
-                    rows.append(r)
-                    print(f"  {runtime}/{precision} k={k}: {r.get('median_ms', float('nan')):.0f} ms", file=sys.stderr)
-    print(f"\n{args.threads} threads, median of {args.repeats}, real nuScenes frame; ratios to fp32 eager at the same k\n")
+            k_rows = [base]
+            for runtime, precision in cases[1:]:
+                r = run(args.checkpoint, runtime, precision, k, 1, args.threads, ref, "")
+                r.setdefault("runtime", runtime)
+                r.setdefault("precision", precision)
+                r.update(k=k)
+                k_rows.append(r)
+            ok = [(r["runtime"], r["precision"]) for r in k_rows if "error" not in r]
+            for (runtime, precision), ms in zip(ok, interleaved(args.checkpoint, ok, k, args.repeats, args.threads),
+                                                strict=True):
+                row = next(r for r in k_rows if (r["runtime"], r["precision"]) == (runtime, precision))
+                row["median_ms"] = ms
+                print(f"  {runtime}/{precision} k={k}: {ms:.0f} ms", file=sys.stderr)
+            rows += k_rows
+    print(f"\n{args.threads} threads, median of {args.repeats} interleaved rounds, real nuScenes frame; ratios to fp32 "
+          "eager at the same k\n")
     print("| runtime | precision | k | latency ms | speed-up vs fp32 eager | peak RSS MB | build s | argmax agreement |")
     print("|---|---|---|---|---|---|---|---|")
     for r in rows:

@@ -197,7 +197,8 @@ def test_runtime_and_precision_choices():
     assert err.value.field == "runtime"
     with pytest.raises(ConfigError):
         resolve_runtime("openvino", "cuda")
-    assert resolve_precision("fp32", "cpu") == "fp32" and resolve_precision("auto", "cuda") == "bf16"
+    assert resolve_precision("fp32", "cpu") == "fp32" and resolve_precision("bf16", "cpu") == "bf16"
+    assert resolve_precision("auto", "cuda") == "fp32"  # the shipped model's bf16 misses the accuracy bound
     with pytest.raises(ConfigError) as err:
         make_runtime(_model("baseline"), runtime="openvino", precision="bf16")
     assert err.value.field == "precision"
