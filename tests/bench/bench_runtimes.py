@@ -22,17 +22,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 CHILD = r"""
 import json, resource, sys, time, torch, numpy as np
-from model.predictor import Predictor
 from model.runtime import make_runtime
-from tests.bench.real_frame import real_frame
+from tests.bench.real_frame import bench_inputs
 ckpt, runtime, precision, k, repeats, threads, ref = sys.argv[1:8]
 k, repeats, threads = int(k), int(repeats), int(threads)
-torch.set_num_threads(threads)
-p = Predictor.load(ckpt or None)
-images, l2i, names = real_frame(p)
-mask = torch.ones(1, len(names), dtype=torch.bool)
-for cam in ["CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT"][:k]:
-    mask[0, names.index(cam)] = False
+p, images, l2i, mask = bench_inputs(ckpt, k, threads)
 rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 t = time.perf_counter()
 rt = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads)
@@ -53,17 +47,11 @@ if not ref:
 
 
 INTERLEAVED = r"""
-import json, sys, time, torch
-from model.predictor import Predictor
+import json, sys, time
 from model.runtime import make_runtime
-from tests.bench.real_frame import real_frame
+from tests.bench.real_frame import bench_inputs
 ckpt, rows, k, repeats, threads = sys.argv[1], json.loads(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
-torch.set_num_threads(threads)
-p = Predictor.load(ckpt or None)
-images, l2i, names = real_frame(p)
-mask = torch.ones(1, len(names), dtype=torch.bool)
-for cam in ["CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT"][:k]:
-    mask[0, names.index(cam)] = False
+p, images, l2i, mask = bench_inputs(ckpt, k, threads)
 rts = [make_runtime(p.model, runtime=r, precision=q, threads=threads) for r, q in rows]
 for rt in rts:
     rt.run(images, l2i, mask, False); rt.run(images, l2i, mask, False)

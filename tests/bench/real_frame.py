@@ -29,3 +29,17 @@ def real_frame(predictor: Predictor) -> tuple[torch.Tensor, torch.Tensor, list[s
     """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], camera names) of ``SAMPLE`` for ``predictor``."""
     images, l2i, _, _ = predictor.prepare_uint8(real_camera_set())
     return images, l2i, list(predictor.cfg.camera_names)
+
+
+BENCH_MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT")  # the benchmarks' k missing views, in order
+
+
+def bench_inputs(checkpoint: str, k: int, threads: int) -> tuple[Predictor, torch.Tensor, torch.Tensor, torch.Tensor]:
+    """(predictor, images, lidar2img, view_mask [1, N]) of the real frame with the first k ``BENCH_MISSING`` missing."""
+    torch.set_num_threads(threads)
+    p = Predictor.load(checkpoint or None)
+    images, l2i, names = real_frame(p)
+    mask = torch.ones(1, len(names), dtype=torch.bool)
+    for cam in BENCH_MISSING[:k]:
+        mask[0, names.index(cam)] = False
+    return p, images, l2i, mask

@@ -55,6 +55,17 @@ class Monitor:
             self.feed.close()
 
 
+def _wait_counts(monitor: Monitor, sent: dict, name: str, timeout: float = 60) -> None:
+    """Wait until ``monitor`` counts exactly what fleet-sim answered; else fail naming the vehicles that differ."""
+    try:
+        wait_for(lambda: monitor.counts() == sent, timeout, step=0.5)
+    except AssertionError:
+        got = monitor.counts()
+        diff = {v: {"sent": sent.get(v), "counted": got.get(v)} for v in set(sent) | set(got) if sent.get(v) != got.get(v)}
+        delivery = monitor.state.snapshot()["delivery"]
+        raise AssertionError(f"{name} monitor after {timeout} s: {diff}; delivery {delivery}") from None
+
+
 def _run_sim(target: dict, out: dict, **kw) -> threading.Thread:
     def go() -> None:
         out["stats"] = simulate(target, **kw)
@@ -95,8 +106,8 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
         sent = stats.vehicles
         print(f"fleet-sim: {stats.ok} frames answered in 60 s ({stats.ok / 60:.1f}/s), "
               f"{stats.summary()['p50_ms']} ms p50")  # shown with pytest -s: the rate this machine reached
-        wait_for(lambda: early.counts() == sent, 60, step=0.5)
-        wait_for(lambda: late.counts() == sent, 60, step=0.5)
+        _wait_counts(early, sent, "early")
+        _wait_counts(late, sent, "late")
         for m in (early, late):
             d = m.state.snapshot()["delivery"]
             assert d["lost"] == 0 and d["zenoh_missed"] == 0, d
