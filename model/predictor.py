@@ -34,7 +34,7 @@ from PIL import Image
 
 from model import checkpoint
 from model.config import CLASS_NAMES, ModelConfig
-from model.data.nuscenes import image_to_tensor, normalize_images
+from model.data.nuscenes import image_to_tensor
 from model.errors import CheckpointError, InputError
 from model.mmr import evidence
 from model.network import neighbour_table
@@ -190,12 +190,8 @@ class Predictor:
         return profile.camera(cam.name)
 
     def prepare(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig]:
-        """Validate and convert: images [1, N, 3, H, W] normalised, lidar2img [1, N, 4, 4], mask [1, N], rig."""
-        images, l2i, mask, rig = self.prepare_uint8(cams)
-        return normalize_images(images), l2i, mask, rig
-
-    def prepare_uint8(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig]:
-        """``prepare`` with the images as uint8 [1, N, 3, H, W] (what a runtime takes; zeros where missing)."""
+        """Validate and convert: images uint8 [1, N, 3, H, W] (zeros where missing; a runtime normalises them),
+        lidar2img [1, N, 4, 4], mask [1, N], rig."""
         cfg = self.cfg
         names = list(cfg.camera_names)
         if cams.rig is not None and cams.rig not in self._profiles:
@@ -232,7 +228,7 @@ class Predictor:
 
     def predict(self, cams: CameraSet, return_confidence: bool = False) -> Prediction:
         t0 = time.perf_counter()
-        images, l2i, mask, _ = self.prepare_uint8(cams)
+        images, l2i, mask, _ = self.prepare(cams)
         t1 = time.perf_counter()
         out = self.runtime.run(images, l2i, mask, return_confidence)
         t2 = time.perf_counter()
