@@ -16,7 +16,7 @@ from pathlib import Path
 
 from model.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 from model.errors import CheckpointError, DataError
-from model.options import AMP_MODES, DEVICES, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
+from model.options import AMP_MODES, DEVICES, FMM_INITS, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
 
 Sub = argparse._SubParsersAction
 
@@ -165,6 +165,16 @@ def add_train(sub: Sub) -> None:
                    help="mixed precision (autocast; fp16 adds a gradient scaler)")
     p.add_argument("--workers", type=int, default=default(d, "workers"),
                    help="DataLoader workers decoding images and labels (-1 = auto: 4 on CUDA, 0 on CPU = in-loop)")
+    p.add_argument("--init", default=default(d, "init"), metavar="CHECKPOINT",
+                   help="warm start: load every tensor of this checkpoint (any variant of the same config) whose "
+                   "name and shape match; modules it lacks (MMR, FMM) start fresh; what was loaded, new and "
+                   "dropped goes to the log, OUT/init.json and the training record. Ignored when resuming")
+    p.add_argument("--fmm-init", default=default(d, "fmm_init"), choices=FMM_INITS,
+                   help="FMM prototypes the init lacks: zero (FMM starts as the identity; the EMA fills them) or "
+                   "class-means (one gradient-free pass over --fmm-init-scenes training scenes) "
+                   f"(default {default(d, 'fmm_init')})")
+    p.add_argument("--fmm-init-scenes", type=int, default=default(d, "fmm_init_scenes"),
+                   help="training scenes of the class-means pass (default %(default)s)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_train)
 
@@ -369,11 +379,21 @@ def add_score(sub: Sub) -> None:
 
 
 # ---- export ----------------------------------------------------------------------------------------
+def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tuple[list[dict], list]:
+    """``limit`` scenes of ``folder``'s ``split`` and the ablation protocol's view masks (export checks)."""
+    from model.data.nuscenes import OccupancyDataset, load_infos
+    from model.evaluate import setting_mask, settings_for
+
+    data = _dataset(folder, split, flag)
+    infos = load_infos(data / f"infos_{split}.pkl", data)[:limit]
+    ds = OccupancyDataset(infos, loaded.config)
+    cams = list(loaded.config.camera_names)
+    return [ds[i] for i in range(len(ds))], [setting_mask(s, cams, 0) for s in settings_for("ablation", cams)]
+
+
 def _cmd_export(args: argparse.Namespace) -> int:
     from model import checkpoint
-    from model.data.nuscenes import OccupancyDataset, load_infos
     from model.errors import ConfigError
-    from model.evaluate import setting_mask, settings_for
     from model.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
     from model.predictor import default_checkpoint
 
@@ -381,18 +401,16 @@ def _cmd_export(args: argparse.Namespace) -> int:
         raise ConfigError("--max-batch", "must be at least 1")
     ck_path = _existing_file(args.checkpoint, "--checkpoint") if args.checkpoint else default_checkpoint()
     loaded = checkpoint.load(ck_path)
+    if args.int8:
+        return _export_int8(args, loaded)
+    if args.out is None:
+        raise ConfigError("--out", "give the .onnx file to write")
     model = loaded.model.eval()
     out = Path(args.out)
     if out.suffix != ".onnx":
         raise ConfigError("--out", f"{args.out}: the ONNX file's name must end in .onnx")
-    samples, masks = [], []
-    if args.check_data:
-        data = _dataset(args.check_data, args.check_split, "--check-data")
-        infos = load_infos(data / f"infos_{args.check_split}.pkl", data)[: args.check_limit]
-        ds = OccupancyDataset(infos, loaded.config)
-        samples = [ds[i] for i in range(len(ds))]
-        cams = list(loaded.config.camera_names)
-        masks = [setting_mask(s, cams, 0) for s in settings_for("ablation", cams)]
+    samples, masks = ([], []) if not args.check_data else _check_scenes(
+        loaded, args.check_data, args.check_split, args.check_limit, "--check-data")
     with tempfile.TemporaryDirectory(dir=out.parent if out.parent.exists() else None) as tmp:
         staged = export_onnx(model, Path(tmp) / out.name)
         print(f"exported {ck_path.name} to ONNX opset 17 ({staged.stat().st_size / 2**20:.1f} MiB, "
@@ -413,27 +431,124 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _export_int8(args: argparse.Namespace, loaded) -> int:
+    """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
+    from model.autoselect import int8_path
+    from model.errors import ConfigError
+    from model.export import calibration_feeds, check_int8, export_onnx, quantize_int8
+
+    if not args.calibration_data:
+        raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
+    out = Path(args.out) if args.out else int8_path(loaded.path)
+    if not out.name.endswith(".xml"):
+        raise ConfigError("--out", f"{out}: the int8 graph is an OpenVINO IR, its name must end in .xml")
+    model = loaded.model.eval()
+    calib, masks = _check_scenes(loaded, args.calibration_data, args.calibration_split, args.calibration_limit,
+                                 "--calibration-data")
+    check, check_masks = _check_scenes(loaded, args.check_data or args.calibration_data, args.check_split,
+                                       args.check_limit, "--check-data")
+    with tempfile.TemporaryDirectory() as tmp:
+        onnx = export_onnx(model, Path(tmp) / "fp32.onnx", table_default=False)
+        staged = quantize_int8(onnx, calibration_feeds(model, calib, masks), Path(tmp) / out.name)
+        res = check_int8(model, staged, check, check_masks)
+        print(f"check on {len(check)} scenes x {len(check_masks)} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
+              f"{res['iou']:.2f} (d {res['diou']:+.2f}), mIoU {res['miou_int8']:.2f} vs {res['miou']:.2f} "
+              f"(d {res['dmiou']:+.2f}); {100 * res['agreement']:.2f} % of voxels agree")
+        worst = max(abs(res["diou"]), abs(res["dmiou"]))
+        if worst > args.max_delta:
+            raise ConfigError("--max-delta", f"int8 moves IoU/mIoU by {worst:.2f} (> {args.max_delta}) on the check "
+                              "scenes: nothing written")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(staged.with_suffix(".bin")), out.with_suffix(".bin"))
+        shutil.move(str(staged), out)
+    print(f"wrote {out} (+ .bin); measure its accuracy bound with: m2occ accuracy --checkpoint {loaded.path} "
+          f"--data {args.check_data or args.calibration_data}")
+    return 0
+
+
 def add_export(sub: Sub) -> None:
     p = sub.add_parser(
-        "export", help="export a checkpoint to ONNX (and a Triton model repository), checked against eager",
+        "export", help="export a checkpoint to ONNX (and a Triton model repository) or int8, checked against eager",
         description="Export the network as a static ONNX graph (opset 17): inputs images UINT8 [B,N,3,H,W], "
         "lidar2img FP32 [B,N,4,4], view_mask BOOL [B,N] (missing views are handled in the graph), outputs labels "
         "and confidence UINT8 [B,X,Y,Z], as the Open Inference Protocol metadata of m2occ serve. With --check-data "
         "the graph is compared with eager on those scenes (full view, CAM_BACK missing, 3 and all views missing) "
         "and nothing is written below --min-agreement. --triton-repo also writes DIR/m2occ/config.pbtxt + "
-        "1/model.onnx (ONNX Runtime backend, dynamic batching). See model/export.py for the decisions.",
+        "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the graph with NNCF "
+        "(post-training, calibrated on --calibration-data scenes; convolutions and matmuls only, the classifiers "
+        "kept fp32) into an OpenVINO IR, by default CHECKPOINT.int8.xml beside the checkpoint where the openvino "
+        "int8 runtime finds it, after checking IoU and mIoU against fp32 eager (--max-delta). See model/export.py.",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--format", default="onnx", choices=["onnx"], help="graph format (onnx)")
-    p.add_argument("--out", required=True, help="the .onnx file to write")
+    p.add_argument("--out", default=None, help="the .onnx file to write (--int8: the .xml, default beside the "
+                   "checkpoint)")
     p.add_argument("--triton-repo", default=None, help="also write a Triton model repository in this folder")
     p.add_argument("--max-batch", type=int, default=4, help="Triton max_batch_size (default 4)")
-    p.add_argument("--check-data", default=None, help="dataset folder to check the graph against eager on")
+    p.add_argument("--check-data", default=None, help="dataset folder to check the graph against eager on "
+                   "(--int8: default the calibration data)")
     p.add_argument("--check-split", default="val")
     p.add_argument("--check-limit", type=int, default=8, help="scenes of --check-data to check (default 8)")
     p.add_argument("--min-agreement", type=float, default=0.999,
-                   help="fraction of voxels that must equal eager's (default 0.999)")
+                   help="fraction of voxels that must equal eager's (default 0.999; not for --int8)")
+    p.add_argument("--int8", action="store_true", help="write the int8 OpenVINO graph (NNCF) instead of ONNX")
+    p.add_argument("--calibration-data", default=None, help="--int8: dataset folder of calibration scenes")
+    p.add_argument("--calibration-split", default="train", help="--int8: its split (default train)")
+    p.add_argument("--calibration-limit", type=int, default=8,
+                   help="--int8: calibration scenes (each under 4 view masks; default 8)")
+    p.add_argument("--max-delta", type=float, default=0.5,
+                   help="--int8: largest |dIoU| / |dmIoU| against fp32 eager on the check scenes (default 0.5; "
+                   "the serving bound, 0.2 on 50 scenes, is m2occ accuracy's)")
     p.set_defaults(func=_cmd_export)
+
+
+# ---- accuracy --------------------------------------------------------------------------------------
+def _cmd_accuracy(args: argparse.Namespace) -> int:
+    from model.accuracy import default_candidates, markdown, measure, store, write_report
+    from model.autoselect import MIN_SCENES, int8_path
+    from model.errors import ConfigError
+    from model.predictor import default_checkpoint
+    from model.runtime import RUNTIME_PRECISIONS
+
+    ck_path = _existing_file(args.checkpoint, "--checkpoint") if args.checkpoint else default_checkpoint()
+    _dataset(args.data, args.split)
+    if args.scenes < 1:
+        raise ConfigError("--scenes", "must be at least 1")
+    int8 = int8_path(ck_path)
+    names = args.candidates.split(",") if args.candidates else default_candidates("cpu", int8 if int8.is_file() else None)
+    for c in names:
+        runtime, _, precision = c.partition("/")
+        if precision not in RUNTIME_PRECISIONS.get(runtime, ()):
+            raise ConfigError("--candidates", f"{c!r} is not a runtime/precision pair (e.g. openvino/bf16)")
+    record = measure(ck_path, args.data, args.scenes, names, args.split, progress=not args.no_progress)
+    path = store(ck_path, record)
+    print(markdown(record), end="")
+    if record["scenes"] < MIN_SCENES:
+        print(f"note: {record['scenes']} scenes < {MIN_SCENES}: auto will not use these rows")
+    if args.report:
+        write_report(record, args.report)
+    print(f"wrote {path}")
+    return 0
+
+
+def add_accuracy(sub: Sub) -> None:
+    p = sub.add_parser(
+        "accuracy", help="measure each runtime x precision against fp32 eager; stored beside the checkpoint for auto",
+        description="The paper protocol (13 settings) on the first --scenes val scenes, fp32 eager and each candidate "
+        "on the same frames: IoU and mIoU per setting, the largest |dIoU| and |dmIoU| against fp32 eager, and the "
+        "argmax agreement. Written to CHECKPOINT.accuracy.json (rows of an earlier record of the same weights and "
+        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (model.autoselect).",
+    )
+    p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
+    p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    p.add_argument("--split", default="val")
+    p.add_argument("--scenes", type=int, default=50, help="scenes measured (default 50, the least auto accepts)")
+    p.add_argument("--candidates", default="",
+                   help="runtime/precision list, e.g. openvino/bf16,openvino/int8 (default: every one this machine "
+                   "runs but compile)")
+    p.add_argument("--report", default=None, help="also write the table as Markdown to this file")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(func=_cmd_accuracy)
 
 
 def add_score_merge(sub: Sub) -> None:

@@ -34,6 +34,7 @@ from tqdm import tqdm
 
 from model import checkpoint, distributed
 from model.atomic import atomic_write_text
+from model.autoselect import int8_path, load_accuracy
 from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
@@ -128,20 +129,25 @@ SamplePredict = Callable[[dict, list[torch.Tensor]], list[tuple[torch.Tensor, to
 
 
 def sample_predictor(
-    loaded: checkpoint.LoadedCheckpoint, device: str, runtime: str = "eager", precision: str = "fp32"
+    loaded: checkpoint.LoadedCheckpoint, device: str, runtime: str = "eager", precision: str = "fp32",
+    int8_ir: Path | None = None,
 ) -> tuple[SamplePredict, str, str]:
     """((sample, masks) -> (labels [X, Y, Z] uint8, reconstructed [N] bool) per mask, runtime, precision).
 
     ``device`` as ``model.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
     (``predict_settings_full``); any other runtime or precision runs each mask through ``model.runtime``
-    (what the service would serve).
+    (what the service would serve; "auto" measures as ``m2occ serve`` does, within the checkpoint's accuracy
+    record). ``int8_ir``: the quantised graph (default: the one beside the checkpoint, if any).
     """
     dev = distributed.device_for(device, distributed.Context())
     model = loaded.model.to(dev).eval()
-    if runtime == "eager" and resolve_precision(precision, dev) == "fp32":
+    if runtime == "eager" and resolve_precision(precision, dev) == "fp32" and precision != "auto":
         return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
                                                             sample["lidar2img"], masks)), "eager", "fp32"
-    rt = make_runtime(model, dev, runtime, precision)
+    beside = int8_path(loaded.path)
+    int8 = int8_ir if int8_ir is not None else (beside if beside.is_file() else None)
+    rt = make_runtime(model, dev, runtime, precision, int8_ir=int8, accuracy=load_accuracy(loaded.path, loaded.sha256),
+                      sha256=loaded.sha256)
     return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
             rt.name, rt.precision)
 

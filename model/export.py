@@ -242,3 +242,88 @@ def check_against_eager(model: M2Occ, onnx_path: Path, samples: list[dict], mask
             equal += int((labels == ref.numpy()).sum())
             total += labels.size
     return equal / max(total, 1)
+
+
+def calibration_feeds(model: M2Occ, samples: list[dict], masks: list[torch.Tensor]) -> list[dict[str, np.ndarray]]:
+    """The graph's inputs (numpy, batch 1) for every sample under every mask: what int8 calibration runs."""
+    cfg = model.cfg
+    feeds = []
+    for sample in samples:
+        images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
+        for mask in masks:
+            feed = {"images": images.numpy(), "lidar2img": l2i.numpy(), "view_mask": mask.unsqueeze(0).numpy()}
+            if model.mmr is not None:
+                feed["mmr_table"] = neighbour_table(l2i[0], cfg.image_size, cfg.fpn_strides[-1]).tensor().numpy()
+            feeds.append(feed)
+    return feeds
+
+
+# Layers int8 quantisation leaves in fp32 (``quantize_int8``): the classifiers that make the labels, whose int8
+# rounding flips the argmax of near-tied voxels. The deformable sampling (grid_sample) and the softmax are not
+# quantised by NNCF at all; the 2D/3D convolutions and the attention matmuls are.
+INT8_KEEP_FP32 = ("classifiers", "final_classifier")
+# The only operation types quantised: OpenVINO's CPU would quantise the inputs of element-wise ops, comparisons
+# and reductions too, and in this graph they compute the sampling coordinates and the cameras' visibility
+# masks (projection, bounds tests, camera-slot indices), which int8 destroys (61 % of voxels agree with fp32).
+INT8_TYPES = ("Convolution", "GroupConvolution", "ConvolutionBackpropData", "MatMul")
+
+
+def quantize_int8(onnx_path: Path, feeds: list[dict[str, np.ndarray]], out: Path,
+                  keep_fp32: tuple[str, ...] = INT8_KEEP_FP32) -> Path:
+    """Post-training int8 quantisation (NNCF) of an fp32 ONNX graph into an OpenVINO IR ``out`` (.xml + .bin).
+
+    ``feeds``: calibration inputs (``calibration_feeds``). Only ``INT8_TYPES`` are quantised, and of them not
+    those whose name contains one of ``keep_fp32``. Written atomically (both files, the .xml last).
+    """
+    import logging
+
+    import nncf
+    import openvino as ov
+
+    nncf.set_log_level(logging.WARNING)  # its per-operation INFO lines would drown the command's output
+    ov_model = ov.Core().read_model(str(onnx_path))
+    ops = ov_model.get_ops()
+    keep = [op.get_friendly_name() for op in ops if any(k in op.get_friendly_name() for k in keep_fp32)]
+    other_types = sorted({op.get_type_name() for op in ops} - set(INT8_TYPES))
+    quantized = nncf.quantize(ov_model, nncf.Dataset(feeds), subset_size=len(feeds),
+                              preset=nncf.QuantizationPreset.MIXED,
+                              ignored_scope=nncf.IgnoredScope(names=keep, types=other_types, validate=False))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=out.parent) as tmp:
+        staged = Path(tmp) / out.name
+        ov.save_model(quantized, str(staged), compress_to_fp16=False)
+        shutil.move(str(staged.with_suffix(".bin")), out.with_suffix(".bin"))
+        shutil.move(str(staged), out)
+    return out
+
+
+def check_int8(model: M2Occ, ir_path: Path, samples: list[dict], masks: list[torch.Tensor],
+               threads: int = 0) -> dict[str, float]:
+    """The int8 graph against fp32 eager on ``samples`` x ``masks``: IoU / mIoU of each over all of them, their
+    differences and the argmax agreement (``{"iou", "miou", "iou_int8", "miou_int8", "diou", "dmiou",
+    "agreement"}``). ``samples`` need labels (``OccupancyDataset`` items)."""
+    import openvino as ov
+
+    from model.metrics import OccupancyMetrics
+
+    config = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
+    if threads:
+        config["INFERENCE_NUM_THREADS"] = threads
+    compiled = ov.Core().compile_model(str(ir_path), "CPU", config)
+    request = compiled.create_infer_request()
+    ref_m, q_m = OccupancyMetrics(), OccupancyMetrics()
+    equal = total = 0
+    for sample in samples:
+        images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
+        feeds = calibration_feeds(model, [sample], masks)
+        for mask, feed in zip(masks, feeds, strict=True):
+            with torch.inference_mode():
+                ref = model(normalize_images(images), l2i, mask.unsqueeze(0))["logits"][0].argmax(0).to(torch.uint8)
+            got = torch.from_numpy(np.array(request.infer(feed)[compiled.outputs[0]])[0])
+            ref_m.update(ref, sample["labels"])
+            q_m.update(got, sample["labels"])
+            equal += int((got == ref).sum())
+            total += got.numel()
+    r, q = ref_m.compute(), q_m.compute()
+    return {"iou": r["iou"], "miou": r["miou"], "iou_int8": q["iou"], "miou_int8": q["miou"],
+            "diou": q["iou"] - r["iou"], "dmiou": q["miou"] - r["miou"], "agreement": equal / max(total, 1)}

@@ -64,8 +64,13 @@ class FeatureMemory(nn.Module):
         return x + mem.transpose(1, 2).reshape_as(x)
 
     @torch.no_grad()
-    def ema_update(self, feats: torch.Tensor, labels: torch.Tensor, alpha: torch.Tensor) -> None:
-        """feats [B, V, D]; labels [B, X, Y, Z] at the same grid; alpha [B, V, K, N_p]."""
+    def class_sums(self, feats: torch.Tensor, labels: torch.Tensor, alpha: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Per (class, sub-prototype) feature sums [K*N_p, D] and voxel counts [K*N_p] of one batch.
+
+        feats [B, V, D]; labels [B, X, Y, Z] at the same grid; alpha [B, V, K, N_p]. A voxel counts for its
+        own class's best-matching sub-prototype; ignored voxels (255) for none. Summed over every rank in
+        data-parallel training, so each rank gets the global batch's sums.
+        """
         k, n_p, d = self.prototypes.shape
         lab = labels.reshape(-1).long()
         f = feats.reshape(-1, d).float()
@@ -81,7 +86,28 @@ class FeatureMemory(nn.Module):
             # same update and the prototypes stay identical (and equal to a one-process run's).
             torch.distributed.all_reduce(sums)
             torch.distributed.all_reduce(counts)
+        return sums, counts
+
+    @torch.no_grad()
+    def ema_update(self, feats: torch.Tensor, labels: torch.Tensor, alpha: torch.Tensor) -> None:
+        """feats [B, V, D]; labels [B, X, Y, Z] at the same grid; alpha [B, V, K, N_p]."""
+        k, n_p, d = self.prototypes.shape
+        sums, counts = self.class_sums(feats, labels, alpha)
         seen = counts > 0
         means = sums[seen] / counts[seen].unsqueeze(-1)
         protos = self.prototypes.view(k * n_p, d)
         protos[seen] = (1 - self.ema_lambda) * protos[seen] + self.ema_lambda * means.to(protos.dtype)
+
+    @torch.no_grad()
+    def set_to_means(self, sums: torch.Tensor, counts: torch.Tensor) -> int:
+        """Prototypes := the class means ``sums / counts`` ([K*N_p, D], [K*N_p]) where a class was seen.
+
+        Multi-prototype memories keep their random offsets on top, so that the sub-prototypes of a class
+        stay apart. Returns the number of (class, sub-prototype) slots set.
+        """
+        k, n_p, d = self.prototypes.shape
+        seen = counts > 0
+        protos = self.prototypes.view(k * n_p, d)
+        offset = protos[seen] if self.mode == "multi" else 0.0
+        protos[seen] = (sums[seen] / counts[seen].unsqueeze(-1)).to(protos.dtype) + offset
+        return int(seen.sum())

@@ -212,6 +212,27 @@ class M2Occ(nn.Module):
             usable = torch.ones_like(view_mask)
         return self._decode(feats, lidar2img, usable, None, slots)[-1]
 
+    @torch.no_grad()
+    def fmm_class_sums(
+        self, images: torch.Tensor, lidar2img: torch.Tensor, labels: torch.Tensor
+    ) -> list[tuple[torch.Tensor, torch.Tensor]]:
+        """Full-view class feature sums and counts of each encoder memory, for ``FeatureMemory.set_to_means``.
+
+        images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; labels [B, X, Y, Z] -> per memory of
+        ``fmm_volumes`` (fine to coarse) (sums [K*N_p, D], counts [K*N_p]) of the encoder volumes, the
+        features each memory refines. Gradient-free; the prototypes are not changed here.
+        """
+        assert self.fmm_volumes is not None, "class means are for FMM at the encoder volumes"
+        b, n = images.shape[:2]
+        mask = torch.ones(b, n, dtype=torch.bool, device=images.device)
+        feats, _ = self._features(images, mask, with_targets=False)
+        out = []
+        for enc, fmm, f in zip(self.encoders, self.fmm_volumes, feats, strict=True):
+            v = enc(f, lidar2img, mask, self.cfg.image_size, 0)
+            flat = v.flatten(2).transpose(1, 2)  # [B, V, D]
+            out.append(fmm.class_sums(flat, _labels_at(labels, v.shape[2:]), fmm.weights(flat)))
+        return out
+
     def _decode(
         self, feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor, labels: torch.Tensor | None,
         slots: int = 0,

@@ -14,7 +14,8 @@ T = TypeVar("T")
 DEVICES = ("auto", "cpu", "cuda")  # where a model runs; auto: cuda when available
 AMP_MODES = ("off", "bf16", "fp16")  # training precision (autocast; fp16 adds a gradient scaler)
 RUNTIMES = ("auto", "eager", "compile", "openvino", "onnxruntime")  # inference runtimes (model.runtime)
-PRECISIONS = ("auto", "fp32", "bf16")  # inference precision; auto: bf16 where the hardware has it (model.runtime)
+FMM_INITS = ("zero", "class-means")  # warm start: how FMM prototypes the init lacks start (model.warm_start)
+PRECISIONS = ("auto", "fp32", "bf16", "int8")  # inference precision; auto: the fastest within the bound (model.autoselect)
 
 
 def from_args(cls: type[T], args: argparse.Namespace) -> T:
@@ -58,6 +59,9 @@ class TrainOptions:
     device: str = "auto"  # cpu | cuda | auto (cuda when available)
     amp: str = "off"  # bf16 | fp16 | off
     workers: int = -1  # DataLoader workers; -1 = auto (4 on CUDA, 0 = in-loop loading on CPU)
+    init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.warm_start)
+    fmm_init: str = "zero"  # FMM prototypes the init lacks: FMM_INITS
+    fmm_init_scenes: int = 8  # training scenes of the class-means pass
 
 
 @dataclass
@@ -74,5 +78,5 @@ class ScoreOptions:
     seed: int = 0
     progress: bool = True
     device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)
-    runtime: str = "eager"  # in-process scoring: model.runtime (RUNTIMES)
-    precision: str = "fp32"  # in-process scoring: PRECISIONS
+    runtime: str = "auto"  # in-process scoring: model.runtime (RUNTIMES); auto measures (model.autoselect)
+    precision: str = "auto"  # in-process scoring: PRECISIONS

@@ -33,6 +33,7 @@ from m2occ.vocab import MISSING, PRESENT, RECONSTRUCTED
 from PIL import Image
 
 from model import checkpoint
+from model.autoselect import int8_path, load_accuracy
 from model.config import CLASS_NAMES, ModelConfig
 from model.data.nuscenes import image_to_tensor
 from model.errors import CheckpointError, InputError
@@ -145,13 +146,19 @@ class Predictor:
         self.sha256 = loaded.sha256
         self.variant = loaded.variant
         self._profiles = {"nuscenes": Rig.nuscenes()}
-        self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads)
+        int8 = int8_path(loaded.path)
+        self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads,
+                                             int8_ir=int8 if int8.is_file() else None,
+                                             accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256)
+        self.asked = f"{runtime}/{precision}"
 
     @staticmethod
     def load(path: str | Path | None = None, device: str = "cpu", runtime: str = "eager", precision: str = "fp32",
              threads: int | None = None) -> Predictor:
         """Verified load of ``path`` (None = the shipped default model) into ``runtime`` at ``precision``
-        (``model.runtime.RUNTIMES`` / ``PRECISIONS``; "auto" picks for this machine)."""
+        (``model.runtime.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
+        checkpoint's accuracy record, ``model.autoselect``). The library's default is the reference, fp32 eager;
+        ``m2occ serve`` and ``m2occ score`` default to auto."""
         loaded = checkpoint.load(path if path is not None else default_checkpoint(), device=device)
         return Predictor(loaded, device, runtime, precision, threads)
 
@@ -162,7 +169,15 @@ class Predictor:
             "classes": list(CLASS_NAMES), "camera_names": list(cfg.camera_names), "image_size": list(cfg.image_size),
             "grid_shape": list(cfg.grid_size), "pc_range": list(cfg.pc_range), "voxel_size": list(cfg.voxel_size),
             "frame": "lidar", "runtime": self.runtime.name, "precision": self.runtime.precision,
+            "runtime_choice": self.choice(),
         }
+
+    def choice(self) -> dict:
+        """How the runtime was chosen: what was asked, and for ``auto`` how and the timings (``model.autoselect``)."""
+        sel = getattr(self.runtime, "selection", None)
+        if sel is None:
+            return {"asked": self.asked, "how": "asked"}
+        return {"asked": self.asked, "how": sel.how, "table": sel.table, "seconds": round(sel.seconds, 2)}
 
     # -- request -> tensors --------------------------------------------------------------------------
     def _calibrated(self, cam: CameraInput, i: int, profile: Rig | None) -> Camera:

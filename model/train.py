@@ -57,7 +57,8 @@ from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.losses import class_weights_from_counts, occupancy_loss
 from model.network import M2Occ
-from model.options import AMP_MODES, TrainOptions
+from model.options import AMP_MODES, FMM_INITS, TrainOptions
+from model.warm_start import InitReport, fmm_class_means, load_matching
 
 
 def parse_rvm(spec: str, n_cams: int) -> np.ndarray:
@@ -231,6 +232,29 @@ def sample_losses(outs: dict, labels: torch.Tensor, weights: torch.Tensor | None
         for i in range(labels.shape[0])])
 
 
+def _warm_start(model: M2Occ, opts: TrainOptions, ds: OccupancyDataset) -> InitReport:
+    """``--init``: the init's matching tensors, then FMM prototypes it lacks per ``--fmm-init``."""
+    if opts.fmm_init not in FMM_INITS:
+        raise ConfigError("--fmm-init", f"must be one of {', '.join(FMM_INITS)}, got {opts.fmm_init!r}")
+    report = load_matching(model, opts.init)
+    if opts.fmm_init == "class-means" and report.fmm_prototypes == "zero":
+        n = min(opts.fmm_init_scenes, len(ds))
+        samples = [ds[i] for i in range(n)]
+        batches = [{"images": normalize_images(s["images"][None]), "lidar2img": s["lidar2img"][None],
+                    "labels": s["labels"][None]} for s in samples]
+        report.fmm_prototypes = f"class-means ({fmm_class_means(model, batches)} scenes)"
+    return report
+
+
+def _init_record(out: Path) -> dict | None:
+    """The init record of a resumed warm-started run (OUT/init.json), or None when it started fresh."""
+    path = out / "init.json"
+    if not path.is_file():
+        return None
+    d = json.loads(path.read_text())
+    return InitReport(**d).summary()
+
+
 def _autocast(device: torch.device, amp: str):
     if amp == "off":
         return contextlib.nullcontext()
@@ -257,8 +281,6 @@ def train(opts: TrainOptions) -> Path:
 def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int) -> Path:
     cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
     out = Path(opts.out)
-    if ctx.is_main:
-        out.mkdir(parents=True, exist_ok=True)
     data = Path(opts.data)
     infos = load_infos(data / f"infos_{opts.split}.pkl", data)
     ds = OccupancyDataset(infos, cfg, cache=workers == 0)  # workers load (and decode) each time
@@ -271,7 +293,18 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
     recipe = "rvm" if probs is None else opts.recipe  # without masking every recipe is plain full-view training
     weights = class_weights_from_counts(label_counts(ds)).to(device) if opts.class_weights else None
     step, elapsed = 0, 0.0
-    if (out / "state.json").is_file():
+    resuming = (out / "state.json").is_file()
+    # A warm start is checked (and refused) before the run writes anything; a resumed run's weights come from
+    # its own state, and its init record from OUT/init.json.
+    init = _warm_start(model, opts, ds) if opts.init and not resuming else None
+    if ctx.is_main:
+        out.mkdir(parents=True, exist_ok=True)
+        if init is not None:
+            atomic_write_json(out / "init.json", init.to_json(), indent=1)
+            for line in init.lines():
+                print(line, flush=True)
+    init_record = init.summary() if init is not None else _init_record(out)
+    if resuming:
         step, elapsed = _load_state(out, model, opt)
     model.to(device)
     for st in opt.state.values():  # optimiser moments follow the parameters to the device
@@ -351,7 +384,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
                 "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
                 "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
-                "recipe": recipe,
+                "recipe": recipe, "warmup": opts.warmup, "init": init_record,
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"

@@ -2,35 +2,59 @@
 # How the shipped `small` checkpoints and everything under results/synth-small/ are made, on 2 CPU cores.
 # Usage: bash scripts/train_shipped.sh [DATA_DIR] [RUNS_DIR] [JOB ...]     (resumable: rerun it to continue)
 #
-# One schedule for every job: 2,400 steps of batch 2, AdamW 5e-4, 50 warm-up steps, cosine; bf16 autocast
-# where the CPU has AMX or AVX512-BF16 (there it is ~1.4x faster per step), fp32 elsewhere (an AVX512 Xeon
-# without BF16 emulates it: a step is 2.5x slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU. A job is NAME=VARIANT@RECIPE (model.config.VARIANTS, RECIPES): the recipe comparison of issue 16 is
-# mmr_fmm under each recipe; the ablation variants use the shipped recipe; `baseline` trains on full views.
-# Each finished job leaves results/synth-small/s2400/NAME/: results.json/md/csv + plot (the paper protocol),
-# losses.csv and training.json (the run's record), so the report needs no runs/ folder and a later session on
-# a fresh machine only trains what is missing. Two lanes run side by side with one thread each (on 2 cores
-# that trains ~35 % faster than one run with two threads); name jobs on the command line to run only those
-# (one lane). Overrides of the paper's optimiser: no pretrained backbone can be downloaded here, so the
-# backbone trains from scratch at the full learning rate, and a higher lr (5e-4) suits the short schedule.
+# Warm start (issue 23): every job starts from one trained SurroundOcc baseline, INIT (the `surroundocc-small`
+# shipped before this schedule: 1,200 steps on full views, sha256 df49418d...; taken from git history when
+# model/checkpoints/ holds another model by then), and continues STEPS steps on one schedule: batch 2, AdamW
+# lr 2e-4 with the backbone at x0.1 and weight decay 0.01 (the paper's optimiser for a pretrained trunk), 50
+# warm-up steps, cosine to 0. The baseline continues too, on full views, for the same STEPS: the row every
+# other is compared with. FMM prototypes start at zero (FMM = identity at step 0; measured against class
+# means in results/synth-small/README.md). bf16 autocast where the CPU has AMX or AVX512-BF16, fp32 elsewhere
+# (an AVX512 Xeon without BF16 emulates it, slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU.
+# A job is NAME=VARIANT@RECIPE (model.config.VARIANTS, RECIPES), run in the priority order of issue 23:
+#   A baseline · B mmr_fmm@both · C mmr@both · D mmr_fmm@split · E mmr_fmm@rvm · F mmr_fmm_multi@both ·
+#   G baseline_rvm@both
+# one after another, one process with 2 threads (so the first jobs finish first and are committed at once).
+# Each finished job leaves results/synth-small/warm$STEPS/NAME/: results.json/md/csv + plot (the paper
+# protocol on the 200 val scenes, fp32 eager), losses.csv and training.json (the run's record), so the
+# report needs no runs/ folder and a later session only trains what is missing. MAX_MINUTES > 0 stops each
+# run resumably after that many minutes of its own training time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:-data-cache/synth2}
 RUNS=${2:-runs}
 shift $(( $# < 2 ? $# : 2 ))
 RESULTS=results/synth-small
-OUTS=$RESULTS/s2400
+STEPS=${STEPS:-600}   # fixed for every job once the first has started (issue 23, point 3)
+OUTS=$RESULTS/warm$STEPS
 M2OCC=.venv/bin/m2occ
-STEPS=${STEPS:-2400}
-MAX_MINUTES=${MAX_MINUTES:-0}   # > 0: each run stops (resumably) after this many minutes
-SHIPPED_RECIPE=${SHIPPED_RECIPE:-both}
+MAX_MINUTES=${MAX_MINUTES:-0}
+THREADS=${THREADS:-2}
 DEVICE=${DEVICE:-cpu}
+INIT_SHA=df49418d03815314021d7ba9e57956e65b605907c86e15e1cebfd2862ae2e666
+INIT_COMMIT=7b4a348   # the last commit whose model/checkpoints/surroundocc-small is the init
+INIT=$RUNS/init/surroundocc-small-1200.safetensors
 if [ -z "${AMP:-}" ]; then
   if [ "$DEVICE" = cuda ] || grep -qE 'amx_bf16|avx512_bf16' /proc/cpuinfo; then AMP=bf16; else AMP=off; fi
 fi
 [ -f "$DATA/infos_val.pkl" ] || $M2OCC synth --n 200 --split val --out "$DATA"
 [ -f "$DATA/infos_train.pkl" ] || $M2OCC synth --n 1200 --split train --out "$DATA"
-COMMON=(--config small --data "$DATA" --batch-size 2 --lr 5e-4 --backbone-lr-mult 1.0 --warmup 50 --steps "$STEPS"
-        --threads 1 --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --no-progress)
+
+if [ ! -f "$INIT" ]; then  # the init, byte for byte: from the checkpoints folder while it holds it, else from git
+  mkdir -p "$(dirname "$INIT")"
+  src=model/checkpoints/surroundocc-small
+  if [ "$(sha256sum $src.safetensors | cut -d' ' -f1)" = "$INIT_SHA" ]; then
+    cp $src.safetensors "$INIT"; cp $src.json "${INIT%.safetensors}.json"
+  else
+    git show "$INIT_COMMIT:$src.safetensors" > "$INIT"; git show "$INIT_COMMIT:$src.json" > "${INIT%.safetensors}.json"
+  fi
+  [ "$(sha256sum "$INIT" | cut -d' ' -f1)" = "$INIT_SHA" ] || { echo "init: sha256 mismatch" >&2; exit 1; }
+  .venv/bin/python -c "import json,sys; p=sys.argv[1]; d=json.load(open(p)); d['file']=sys.argv[2]; \
+json.dump(d, open(p, 'w'), indent=1)" "${INIT%.safetensors}.json" "$(basename "$INIT")"
+fi
+
+COMMON=(--config small --data "$DATA" --batch-size 2 --lr 2e-4 --backbone-lr-mult 0.1 --warmup 50 --steps "$STEPS"
+        --threads "$THREADS" --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --no-progress
+        --init "$INIT" --fmm-init zero)
 
 finished() {  # the run reached its target steps (not stopped early by --max-minutes)
   [ -f "$1/model.json" ] && .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; \
@@ -39,28 +63,26 @@ sys.exit(0 if t['steps'] >= t['target_steps'] else 1)" "$1/model.json"
 
 job() {  # NAME=VARIANT@RECIPE: train, evaluate with the paper protocol, keep the record next to the results
   local name=${1%%=*} spec=${1#*=}
-  local variant=${spec%@*} recipe=${spec#*@} run=$RUNS/small-$name dest=$OUTS/$name
+  local variant=${spec%@*} recipe=${spec#*@} run=$RUNS/warm$STEPS-$name dest=$OUTS/$name
   [ -f "$dest/results.json" ] && [ -f "$dest/training.json" ] && return 0
-  finished "$run" || OMP_NUM_THREADS=1 $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" --out "$run"
+  finished "$run" || OMP_NUM_THREADS=$THREADS $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" \
+    --out "$run"
   finished "$run" || { echo "$name: stopped early; rerun to continue" >&2; return 0; }
-  OMP_NUM_THREADS=1 $M2OCC eval --checkpoint "$run/model.safetensors" --data "$DATA" --protocol paper \
-    --out "$dest" --no-progress
+  local t0=$SECONDS
+  OMP_NUM_THREADS=$THREADS $M2OCC eval --checkpoint "$run/model.safetensors" --data "$DATA" --protocol paper \
+    --out "$dest" --no-progress --device "$DEVICE"
   cp "$run/losses.csv" "$dest/losses.csv"
-  .venv/bin/python -c "import json,sys; json.dump(json.load(open(sys.argv[1]))['training'], open(sys.argv[2], 'w'), \
-indent=1)" "$run/model.json" "$dest/training.json"
+  .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; t['eval_wall_time_s']=int(sys.argv[3]); \
+json.dump(t, open(sys.argv[2], 'w'), indent=1)" "$run/model.json" "$dest/training.json" "$((SECONDS - t0))"
+  echo "$name: done ($dest)"
 }
 
-lane() { for j in "$@"; do job "$j"; done; }
-R=$SHIPPED_RECIPE
-if [ $# -gt 0 ]; then
-  lane "$@"
-else
-  lane baseline=baseline@rvm mmr_fmm-split=mmr_fmm@split mmr-$R=mmr@$R baseline_rvm-$R=baseline_rvm@$R &
-  lane mmr_fmm-both=mmr_fmm@both mmr_fmm-rvm=mmr_fmm@rvm mmr_fmm_multi-$R=mmr_fmm_multi@$R &
-  wait
+if [ $# -gt 0 ]; then JOBS=("$@"); else
+  JOBS=(baseline=baseline@rvm mmr_fmm-both=mmr_fmm@both mmr-both=mmr@both mmr_fmm-split=mmr_fmm@split
+        mmr_fmm-rvm=mmr_fmm@rvm mmr_fmm_multi-both=mmr_fmm_multi@both baseline_rvm-both=baseline_rvm@both)
 fi
-if finished "$RUNS/small-mmr_fmm-$R" && finished "$RUNS/small-baseline"; then
-  .venv/bin/python scripts/ship_models.py "$RUNS/small-mmr_fmm-$R:m2occ-small" "$RUNS/small-baseline:surroundocc-small" \
-    --default m2occ-small --data "$DATA"
-  .venv/bin/python scripts/report.py "$RESULTS" "$DATA" "$RUNS"
-fi
+for j in "${JOBS[@]}"; do job "$j"; done
+# Shipping is a step of its own (it replaces the default model the tests and the service load):
+#   .venv/bin/python scripts/ship_models.py runs/warm600-mmr_fmm-both:m2occ-small \
+#     runs/warm600-baseline:surroundocc-small --default m2occ-small --data data-cache/synth2
+#   .venv/bin/python scripts/report.py results/synth-small data-cache/synth2 runs

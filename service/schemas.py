@@ -19,7 +19,7 @@ one of them.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from m2occ.vocab import DEFAULT_ENCODING, ENCODINGS, VIEW_STATUSES
 from pydantic import BaseModel, ConfigDict, Field
@@ -118,7 +118,10 @@ class ModelInfoJSON(BaseModel):
     voxel_size: list[float]
     frame: str
     runtime: str = Field("eager", description="where the forward pass runs: eager | compile | openvino | onnxruntime")
-    precision: str = Field("fp32", description="fp32 | bf16")
+    precision: str = Field("fp32", description="fp32 | bf16 | int8")
+    runtime_choice: dict[str, Any] | None = Field(
+        None, description="how the runtime was chosen: asked (runtime/precision), how (asked | measured | cached | "
+        "only candidate) and, when measured, the warm-up time of each candidate (ms)")
 
 
 class HealthJSON(BaseModel):

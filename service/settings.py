@@ -28,12 +28,14 @@ class Settings(BaseSettings):
     checkpoint: str | None = Field(None, description="model .safetensors with its .json sidecar (default: the shipped model)")
     device: str = Field("cpu", description="torch device")
     runtime: Literal["auto", "eager", "compile", "openvino", "onnxruntime"] = Field(
-        "eager", description="where the forward pass runs (model.runtime): eager torch; compile = inductor on the "
-                             "static graph (fastest here, ~2 min to compile at start); openvino / onnxruntime = the "
-                             "exported ONNX graph; auto = the fastest this machine has")
-    precision: Literal["auto", "fp32", "bf16"] = Field(
-        "auto", description="inference precision: fp32, or bf16 autocast (eager, compile); auto = bf16 where the "
-                            "hardware computes it and the model's bf16 meets the accuracy bound (today: fp32)")
+        "auto", description="where the forward pass runs (model.runtime): eager torch; compile = inductor on the "
+                            "static graph (~2 min to compile at start); openvino / onnxruntime = the exported ONNX "
+                            "graph; auto = the fastest measured at start-up among those within the model's "
+                            "accuracy record (model.autoselect; the choice is cached)")
+    precision: Literal["auto", "fp32", "bf16", "int8"] = Field(
+        "auto", description="inference precision: fp32; bf16 (autocast on eager/compile, OpenVINO's precision hint; "
+                            "native bf16 only for OpenVINO); int8 (OpenVINO, the checkpoint's quantised graph); "
+                            "auto = measured with the runtime")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
     io_nice: int = Field(19, ge=0, le=19,

@@ -166,7 +166,7 @@ def model_info_proto(m: dict) -> pb.ModelInfo:
     return pb.ModelInfo(name=m["name"], sha256=m["sha256"], variant=m["variant"], config=m["config"],
                         classes=m["classes"], camera_names=m["camera_names"], image_size=m["image_size"],
                         grid_shape=m["grid_shape"], pc_range=m["pc_range"], voxel_size=m["voxel_size"],
-                        frame=m["frame"])
+                        frame=m["frame"], runtime=m.get("runtime", ""), precision=m.get("precision", ""))
 
 
 def reply_proto(r: Reply) -> pb.PredictResponse:
@@ -215,9 +215,10 @@ OIP_PLATFORMS = {"eager": "pytorch", "compile": "pytorch_inductor", "openvino": 
 
 
 def oip_platform(m: dict) -> str:
-    """The OIP ``platform``: the runtime (Triton's names where it has one) and, for bf16, the precision."""
+    """The OIP ``platform``: the runtime (Triton's names where it has one) and, unless fp32, the precision."""
     platform = OIP_PLATFORMS.get(m.get("runtime", "eager"), "pytorch")
-    return platform + ("_bf16" if m.get("precision") == "bf16" else "")
+    precision = m.get("precision", "fp32")
+    return platform + ("" if precision == "fp32" else f"_{precision}")
 
 
 def oip_model_metadata(m: dict) -> dict:

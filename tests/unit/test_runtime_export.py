@@ -18,7 +18,14 @@ from model.export import GraphModel, export_onnx, graph_slots, nominal_table, tr
 from model.lifting import views_per_voxel
 from model.network import M2Occ, neighbour_table
 from model.rig import Rig
-from model.runtime import GraphRuntime, make_runtime, resolve_precision, resolve_runtime
+from model.runtime import (
+    GraphRuntime,
+    make_runtime,
+    openvino_bf16_native,
+    resolve_precision,
+    resolve_runtime,
+    runnable_here,
+)
 
 REPO = Path(__file__).resolve().parents[2]
 MASKS = ([], [0], [3], [1, 2, 4], [0, 1, 2, 3, 4], [0, 1, 2, 3, 4, 5])
@@ -103,7 +110,8 @@ def test_onnx_runtime_and_openvino_give_eagers_labels_with_each_frames_own_table
     assert not torch.equal(table, nominal_table(model))  # the tilt moves a strip: the frame's table is needed
     session = ort.InferenceSession(str(with_default), providers=["CPUExecutionProvider"])
     assert [i.name for i in session.get_inputs()] == ["images", "lidar2img", "view_mask"]  # what Triton sees
-    compiled = ov.Core().compile_model(str(plain), "CPU")
+    # fp32 said explicitly: without a hint OpenVINO runs bf16 on a CPU with AMX
+    compiled = ov.Core().compile_model(str(plain), "CPU", {"INFERENCE_PRECISION_HINT": "f32"})
     graph = GraphModel(model, graph_slots(model))
     for missing in MASKS:
         mask = _mask(6, missing)
@@ -191,17 +199,34 @@ def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_came
 
 def test_runtime_and_precision_choices():
     assert resolve_runtime("eager", "cpu") == "eager"
-    assert resolve_runtime("auto", "cpu") in ("compile", "openvino", "eager")
+    assert resolve_runtime("auto", "cpu") == "auto"  # make_runtime measures (model.autoselect)
     with pytest.raises(ConfigError) as err:
         resolve_runtime("tensorrt", "cpu")
     assert err.value.field == "runtime"
     with pytest.raises(ConfigError):
         resolve_runtime("openvino", "cuda")
     assert resolve_precision("fp32", "cpu") == "fp32" and resolve_precision("bf16", "cpu") == "bf16"
-    assert resolve_precision("auto", "cuda") == "fp32"  # the shipped model's bf16 misses the accuracy bound
-    with pytest.raises(ConfigError) as err:
-        make_runtime(_model("baseline"), runtime="openvino", precision="bf16")
-    assert err.value.field == "precision"
+    for runtime, precision in (("onnxruntime", "bf16"), ("eager", "int8"), ("openvino", "int8")):
+        with pytest.raises(ConfigError) as err:  # not computed there / no quantised graph given
+            make_runtime(_model("baseline"), runtime=runtime, precision=precision)
+        assert err.value.field == "precision"
+
+
+def test_openvino_bf16_runs_where_the_cpu_computes_bf16_and_is_refused_where_it_does_not():
+    model = _model("mmr_fmm")
+    if not openvino_bf16_native():  # OpenVINO would emulate it: one clear refusal
+        with pytest.raises(ConfigError) as err:
+            make_runtime(model, runtime="openvino", precision="bf16", threads=2)
+        assert err.value.field == "precision" and "native bf16" in str(err.value)
+        assert ("openvino", "bf16") not in runnable_here("cpu", None)
+        return
+    rt = make_runtime(model, runtime="openvino", precision="bf16", threads=2)
+    assert rt.precision == "bf16" and ("openvino", "bf16") in runnable_here("cpu", None)
+    eager = make_runtime(model, runtime="eager", precision="fp32")
+    images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
+    a, b = eager.run(images, l2i, _mask(6, [3]), False), rt.run(images, l2i, _mask(6, [3]), False)
+    assert a.reconstructed == b.reconstructed
+    assert float((a.labels == b.labels).float().mean()) > 0.8  # rounded, not broken
 
 
 @pytest.mark.skipif(not os.environ.get("M2OCC_TEST_COMPILE"),

@@ -104,7 +104,7 @@ class View(_message.Message):
     def __init__(self, name: _Optional[str] = ..., status: _Optional[_Union[ViewStatus, str]] = ..., left_evidence: _Optional[bool] = ..., right_evidence: _Optional[bool] = ...) -> None: ...
 
 class ModelInfo(_message.Message):
-    __slots__ = ("name", "sha256", "variant", "config", "classes", "camera_names", "image_size", "grid_shape", "pc_range", "voxel_size", "frame")
+    __slots__ = ("name", "sha256", "variant", "config", "classes", "camera_names", "image_size", "grid_shape", "pc_range", "voxel_size", "frame", "runtime", "precision")
     NAME_FIELD_NUMBER: _ClassVar[int]
     SHA256_FIELD_NUMBER: _ClassVar[int]
     VARIANT_FIELD_NUMBER: _ClassVar[int]
@@ -116,6 +116,8 @@ class ModelInfo(_message.Message):
     PC_RANGE_FIELD_NUMBER: _ClassVar[int]
     VOXEL_SIZE_FIELD_NUMBER: _ClassVar[int]
     FRAME_FIELD_NUMBER: _ClassVar[int]
+    RUNTIME_FIELD_NUMBER: _ClassVar[int]
+    PRECISION_FIELD_NUMBER: _ClassVar[int]
     name: str
     sha256: str
     variant: str
@@ -127,7 +129,9 @@ class ModelInfo(_message.Message):
     pc_range: _containers.RepeatedScalarFieldContainer[float]
     voxel_size: _containers.RepeatedScalarFieldContainer[float]
     frame: str
-    def __init__(self, name: _Optional[str] = ..., sha256: _Optional[str] = ..., variant: _Optional[str] = ..., config: _Optional[str] = ..., classes: _Optional[_Iterable[str]] = ..., camera_names: _Optional[_Iterable[str]] = ..., image_size: _Optional[_Iterable[int]] = ..., grid_shape: _Optional[_Iterable[int]] = ..., pc_range: _Optional[_Iterable[float]] = ..., voxel_size: _Optional[_Iterable[float]] = ..., frame: _Optional[str] = ...) -> None: ...
+    runtime: str
+    precision: str
+    def __init__(self, name: _Optional[str] = ..., sha256: _Optional[str] = ..., variant: _Optional[str] = ..., config: _Optional[str] = ..., classes: _Optional[_Iterable[str]] = ..., camera_names: _Optional[_Iterable[str]] = ..., image_size: _Optional[_Iterable[int]] = ..., grid_shape: _Optional[_Iterable[int]] = ..., pc_range: _Optional[_Iterable[float]] = ..., voxel_size: _Optional[_Iterable[float]] = ..., frame: _Optional[str] = ..., runtime: _Optional[str] = ..., precision: _Optional[str] = ...) -> None: ...
 
 class PredictResponse(_message.Message):
     __slots__ = ("grid", "confidence", "classes", "views", "model", "timing_ms", "request_id", "vehicle_id", "frame_id", "timestamp_us")

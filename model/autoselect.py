@@ -1,0 +1,277 @@
+"""``--runtime auto`` / ``--precision auto``: serve the fastest runtime x precision that keeps the accuracy bound.
+
+The accuracy bound (DESIGN §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
+within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.accuracy``) measures it per checkpoint
+and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
+``choose``:
+
+1. lists the combinations this machine can run (``model.runtime.runnable_here``: bf16 only where it is
+   native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
+   (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
+   always one;
+2. times each on the warm-up frames (a full frame and one with CAM_BACK missing, ``ROUNDS`` times after one
+   untimed run; the median of the pair's sum) and serves the fastest; the table and the choice are logged;
+3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
+   asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
+   ``CACHE/graphs/`` and OpenVINO's compiled models in ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``,
+   else ``$XDG_CACHE_HOME/m2occ``, else ``~/.cache/m2occ``; a cache that cannot be written is skipped.
+
+Without a record (a checkpoint nobody measured) only fp32 eager qualifies, and the log says how to make one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import statistics
+import time
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+import torch
+
+from model.errors import CheckpointError
+from model.network import M2Occ
+from model.runtime import Runtime, build_runtime, cpu_flags, cpu_model, runnable_here
+
+log = logging.getLogger("m2occ.runtime")
+
+BOUND = 0.2  # |dIoU| and |dmIoU| against fp32 eager, in every setting of the paper protocol
+MIN_SCENES = 50  # a record measured on fewer val scenes does not qualify a candidate
+ROUNDS = 3
+REFERENCE = ("eager", "fp32")
+
+
+@dataclass
+class Selection:
+    """What ``choose`` decided: the chosen pair, how ("measured", "cached", "only candidate"), the timings."""
+
+    runtime: str
+    precision: str
+    how: str
+    table: list[dict]  # {"runtime", "precision", "ms"} per candidate timed (cached: the original table)
+    seconds: float  # the choice's own time at start-up (timing and building)
+
+
+def accuracy_path(ckpt: str | Path) -> Path:
+    """Where a checkpoint's accuracy record lives: ``NAME.accuracy.json`` beside ``NAME.safetensors``."""
+    p = Path(ckpt)
+    return p.with_name(p.stem + ".accuracy.json")
+
+
+def int8_path(ckpt: str | Path) -> Path:
+    """Where a checkpoint's quantised OpenVINO graph lives: ``NAME.int8.xml`` (+ ``.bin``) beside it."""
+    p = Path(ckpt)
+    return p.with_name(p.stem + ".int8.xml")
+
+
+def load_accuracy(ckpt: str | Path, sha256: str) -> dict | None:
+    """The accuracy record of the checkpoint with weights ``sha256``, or None (absent, or for other weights)."""
+    path = accuracy_path(ckpt)
+    if not path.is_file():
+        return None
+    try:
+        record = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError("checkpoint", f"{path}: not valid JSON ({exc})") from exc
+    if record.get("sha256") != sha256:
+        log.warning("accuracy record is for other weights: ignored", extra={"path": str(path)})
+        return None
+    return record
+
+
+def within_bound(record: dict | None, runtime: str, precision: str, int8_sha: str | None = None) -> bool:
+    """Whether ``record`` holds ``runtime/precision`` within ``BOUND`` on >= ``MIN_SCENES`` scenes (fp32 eager:
+    always). An int8 row counts only for the quantised graph it measured (``int8_sha``)."""
+    if (runtime, precision) == REFERENCE:
+        return True
+    if not record or record.get("scenes", 0) < MIN_SCENES:
+        return False
+    row = record.get("rows", {}).get(f"{runtime}/{precision}")
+    if row is None:
+        return False
+    if precision == "int8" and row.get("int8_sha256") != int8_sha:
+        return False
+    return row["max_abs_diou"] <= BOUND and row["max_abs_dmiou"] <= BOUND
+
+
+def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.Tensor]]:
+    """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N]): a full frame and one without
+    CAM_BACK (or the middle camera), nuScenes calibration, fixed pseudo-random pixels."""
+    from model.export import rig_lidar2img
+
+    cfg = model.cfg
+    n = len(cfg.camera_names)
+    g = torch.Generator().manual_seed(0)
+    images = torch.randint(0, 256, (1, n, 3, *cfg.image_size), generator=g, dtype=torch.uint8)
+    l2i = rig_lidar2img(model).unsqueeze(0)
+    full = torch.ones(1, n, dtype=torch.bool)
+    missing = full.clone()
+    names = list(cfg.camera_names)
+    missing[0, names.index("CAM_BACK") if "CAM_BACK" in names else n // 2] = False
+    return [(images, l2i, full), (images, l2i, missing)]
+
+
+def time_runtime(rt: Runtime, frames: list, rounds: int = ROUNDS) -> float:
+    """Median over ``rounds`` of the summed latency (ms) of ``frames``, after one untimed pass."""
+    for images, l2i, mask in frames:
+        rt.run(images, l2i, mask, False)
+    totals = []
+    for _ in range(rounds):
+        t = time.perf_counter()
+        for images, l2i, mask in frames:
+            rt.run(images, l2i, mask, False)
+        totals.append((time.perf_counter() - t) * 1e3)
+    return statistics.median(totals)
+
+
+def cache_root(cache_dir: Path | None = None) -> Path:
+    if cache_dir is not None:
+        return Path(cache_dir)
+    if os.environ.get("M2OCC_CACHE_DIR"):
+        return Path(os.environ["M2OCC_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "m2occ"
+
+
+def _versions() -> dict[str, str]:
+    out = {"torch": torch.__version__}
+    for dist in ("openvino", "onnxruntime", "nncf"):
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = ""
+    return out
+
+
+def code_hash() -> str:
+    """sha256 over the model package's Python sources: an exported graph is only as current as the code."""
+    h = hashlib.sha256()
+    root = Path(__file__).resolve().parent
+    for p in sorted(root.rglob("*.py")):
+        h.update(p.relative_to(root).as_posix().encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def _writable(path: Path) -> bool:
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / f".probe-{os.getpid()}"
+        probe.write_text("")
+        probe.unlink()
+        return True
+    except OSError:
+        return False
+
+
+def cached_graph(model: M2Occ, sha256: str, root: Path | None) -> Path | None:
+    """The fp32 ONNX graph of ``model`` from the cache, exported into it on a miss (None without a cache)."""
+    from model.export import export_onnx
+
+    if root is None:
+        return None
+    path = root / "graphs" / f"{sha256[:16]}-{code_hash()[:16]}.onnx"
+    if not path.is_file():
+        export_onnx(model, path, table_default=False)
+    return path
+
+
+def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int, int8_ir: Path | None,
+           accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None) -> Runtime:
+    """The fastest runtime among the candidates (module docstring); ``runtime``/``precision`` "auto" or named.
+
+    ``sha256``: the weights' checksum, the cache key (None: nothing cached). The returned runtime carries the
+    decision as ``selection`` (a ``Selection``).
+    """
+    t0 = time.perf_counter()
+    int8_sha = _sha(int8_ir) if int8_ir is not None and Path(int8_ir).is_file() else None
+    here = runnable_here(device, int8_ir)
+    allowed = [(r, p) for r, p in here
+               if (r == runtime or (runtime == "auto" and r != "compile")) and (precision in ("auto", p))]
+    pool = [c for c in allowed if within_bound(accuracy, *c, int8_sha=int8_sha)]
+    if not pool:  # nothing qualifies: the reference of what was asked
+        pool = [(runtime if runtime != "auto" else "eager", precision if precision != "auto" else "fp32")]
+    if accuracy is None and len(allowed) > 1:
+        log.info("auto: no accuracy record for these weights, so only fp32 eager qualifies; make one with "
+                 "m2occ accuracy --checkpoint CHECKPOINT --data DATA")
+    root = cache_root(cache_dir) if sha256 else None
+    if root is not None and not _writable(root):
+        log.warning("auto: cache folder not writable, nothing cached", extra={"path": str(root)})
+        root = None
+    key = _key(sha256, device, runtime, precision, threads, pool, int8_sha) if root else ""
+    ov_cache = root / "openvino" if root else None
+    graph = None
+
+    def build(r: str, p: str) -> Runtime:
+        nonlocal graph
+        if r in ("openvino", "onnxruntime") and p != "int8" and graph is None:
+            graph = cached_graph(model, sha256 or "", root)
+        return build_runtime(model, device, r, p, threads, int8_ir, graph, ov_cache)
+
+    cached = _read_cached(root, key)
+    if cached is not None and tuple(cached["choice"]) in pool:
+        rt = build(*cached["choice"])
+        sel = Selection(*cached["choice"], "cached", cached["table"], time.perf_counter() - t0)
+    elif len(pool) == 1:
+        rt = build(*pool[0])
+        sel = Selection(*pool[0], "only candidate", [], time.perf_counter() - t0)
+    else:
+        frames = warmup_frames(model)
+        best: tuple[float, Runtime] | None = None
+        table = []
+        for r, p in pool:
+            cand = build(r, p)
+            ms = time_runtime(cand, frames)
+            table.append({"runtime": r, "precision": p, "ms": round(ms, 1)})
+            log.info("auto: timed", extra={"runtime": r, "precision": p, "warmup_ms": round(ms, 1)})
+            if best is None or ms < best[0]:
+                best = (ms, cand)
+            del cand
+        assert best is not None
+        rt = best[1]
+        sel = Selection(rt.name, rt.precision, "measured", table, time.perf_counter() - t0)
+        _write_cached(root, key, sel)
+    rt.selection = sel  # type: ignore[attr-defined]
+    log.info("auto: chosen", extra={"runtime": sel.runtime, "precision": sel.precision, "how": sel.how,
+                                    "candidates": ", ".join(f"{r}/{p}" for r, p in pool),
+                                    "table": json.dumps(sel.table), "seconds": round(sel.seconds, 1)})
+    return rt
+
+
+def _sha(path: Path) -> str:
+    h = hashlib.sha256()
+    for p in (Path(path), Path(path).with_suffix(".bin")):
+        if p.is_file():
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def _key(sha256: str | None, device: str, runtime: str, precision: str, threads: int, pool: list, int8_sha) -> str:
+    ident = {"weights": sha256, "int8": int8_sha, "device": device, "cpu": cpu_model(), "flags": sorted(cpu_flags()),
+             "versions": _versions(), "code": code_hash(), "threads": threads, "asked": [runtime, precision],
+             "pool": pool}
+    return hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
+
+
+def _read_cached(root: Path | None, key: str) -> dict | None:
+    if root is None:
+        return None
+    path = root / "auto" / f"{key}.json"
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
+    if root is None:
+        return
+    from model.atomic import atomic_write_json
+
+    (root / "auto").mkdir(parents=True, exist_ok=True)
+    atomic_write_json(root / "auto" / f"{key}.json", {"choice": [sel.runtime, sel.precision], "table": sel.table,
+                                                       "measured_s": round(sel.seconds, 1)})

@@ -1,0 +1,61 @@
+"""``auto`` chooses by measurement within the accuracy record (model.autoselect), and caches its choice."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+
+from model.autoselect import MIN_SCENES, choose, within_bound
+from model.config import get_config, variant_config
+from model.network import M2Occ
+
+SHA = "0" * 64
+
+
+def _model() -> M2Occ:
+    torch.manual_seed(0)
+    return M2Occ(variant_config(get_config("tiny"), "mmr_fmm")).eval()
+
+
+def _record(scenes: int, rows: dict[str, float]) -> dict:
+    return {"sha256": SHA, "scenes": scenes,
+            "rows": {k: {"max_abs_diou": d, "max_abs_dmiou": d, "agreement": 0.99} for k, d in rows.items()}}
+
+
+def test_within_bound_needs_enough_scenes_and_both_deltas():
+    rec = _record(MIN_SCENES, {"openvino/fp32": 0.0, "openvino/bf16": 0.2, "eager/bf16": 0.21})
+    assert within_bound(rec, "openvino", "fp32") and within_bound(rec, "openvino", "bf16")
+    assert not within_bound(rec, "eager", "bf16") and not within_bound(rec, "onnxruntime", "fp32")
+    assert not within_bound(_record(MIN_SCENES - 1, {"openvino/fp32": 0.0}), "openvino", "fp32")
+    assert within_bound(None, "eager", "fp32")  # the reference needs no record
+    rec["rows"]["openvino/int8"] = {"max_abs_diou": 0.1, "max_abs_dmiou": 0.1, "int8_sha256": "a"}
+    assert within_bound(rec, "openvino", "int8", int8_sha="a") and not within_bound(rec, "openvino", "int8", "b")
+
+
+def test_without_a_record_auto_serves_the_reference(tmp_path):
+    rt = choose(_model(), "cpu", "auto", "auto", 2, None, None, tmp_path, SHA)
+    assert (rt.name, rt.precision) == ("eager", "fp32") and rt.selection.how == "only candidate"
+
+
+def test_auto_times_the_candidates_within_the_bound_serves_the_fastest_and_caches_it(tmp_path):
+    model = _model()
+    rec = _record(MIN_SCENES, {"openvino/fp32": 0.0, "onnxruntime/fp32": 0.5})  # ORT out of the bound
+    rt = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
+    sel = rt.selection
+    timed = {(r["runtime"], r["precision"]): r["ms"] for r in sel.table}
+    assert sel.how == "measured" and set(timed) == {("eager", "fp32"), ("openvino", "fp32")}
+    assert (rt.name, rt.precision) == min(timed, key=timed.get)
+    assert list((tmp_path / "auto").glob("*.json")) and list((tmp_path / "graphs").glob("*.onnx"))
+    again = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
+    assert again.selection.how == "cached" and (again.name, again.precision) == (rt.name, rt.precision)
+    assert again.selection.table == sel.table
+    # another question (a named runtime) is another cache entry: openvino's own precisions only
+    named = choose(model, "cpu", "openvino", "auto", 2, None, rec, tmp_path, SHA)
+    assert named.name == "openvino" and named.precision == "fp32"
+
+
+@pytest.mark.parametrize("cache", [True, False])
+def test_a_named_runtime_without_a_qualifying_record_runs_at_fp32(tmp_path, cache):
+    rt = choose(_model(), "cpu", "onnxruntime", "auto", 2, None, None, tmp_path if cache else None,
+                SHA if cache else None)
+    assert (rt.name, rt.precision) == ("onnxruntime", "fp32")
