@@ -16,7 +16,7 @@ import torch
 from torch import nn
 
 from model.backbone import Backbone
-from model.config import NUM_CLASSES, RECIPES, ModelConfig
+from model.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
 from model.fmm import FeatureMemory
 from model.head import OccupancyHead
 from model.lifting import VolumeEncoder
@@ -168,13 +168,13 @@ class M2Occ(nn.Module):
             if true_feats is not None:
                 loss_mmr = mmr_loss(recons, true_feats, flat, b)
         usable = view_mask | reconstructed
-        supervised: list[list[torch.Tensor]] = []
-        if not (self.training and recipe == "split"):
-            supervised.append(self._decode(feats, lidar2img, usable, None if full_pass else labels))
-        if full_feats is not None:
-            # Decoded after the masked copy, so that the prototype update it makes (FMM learns from the full
-            # views' features) cannot reach the masked copy's outputs through the buffers.
-            supervised.append(self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels))
+        supervised: list[list[torch.Tensor]]
+        if full_feats is not None and recipe == "both":
+            supervised = self._decode_copies(feats, full_feats, lidar2img, usable, labels)
+        elif full_feats is not None:  # split: the full views alone
+            supervised = [self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels)]
+        else:
+            supervised = [self._decode(feats, lidar2img, usable, labels)]
         outs = supervised[0]
         return {
             "logits": outs[-1],
@@ -211,6 +211,24 @@ class M2Occ(nn.Module):
             feats = self.mmr.reconstruct_all(feats, view_mask, table)
             usable = torch.ones_like(view_mask)
         return self._decode(feats, lidar2img, usable, None, slots)[-1]
+
+    def _decode_copies(
+        self, feats: list[torch.Tensor], full_feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor,
+        labels: torch.Tensor | None,
+    ) -> list[list[torch.Tensor]]:
+        """The "both" recipe's two copies (masked first, full second) through one decoder pass of batch 2B.
+
+        Per level feats / full_feats [B, N, C, h, w]; usable [B, N] (the masked copy's). Nothing in the decoder
+        mixes samples (per-sample norms), so this is the two passes of batch B, in one. FMM's prototypes learn
+        from the full copy alone: the masked copy's labels are all ignored (255) in the update, and every memory
+        updates after its own injection, so neither copy sees an update made in this step, as when the masked
+        copy was decoded first. Returns [masked copy outputs, full copy outputs], each coarse to fine [B, ...].
+        """
+        b = usable.shape[0]
+        both = [torch.cat([m, f]) for m, f in zip(feats, full_feats, strict=True)]
+        lab = None if labels is None else torch.cat([torch.full_like(labels, IGNORE_LABEL), labels])
+        outs = self._decode(both, torch.cat([lidar2img, lidar2img]), torch.cat([usable, torch.ones_like(usable)]), lab)
+        return [[o[:b] for o in outs], [o[b:] for o in outs]]
 
     @torch.no_grad()
     def fmm_class_sums(

@@ -1,16 +1,20 @@
-"""The results README of the synthetic benchmark: tables (the paper's Tables I/II style), the targets of issue 9
-with their numbers, the plot, the CAM_BACK strip and the MMR loss curve.
+"""The results README of the synthetic benchmark: the warm-started comparison of issue 23 (jobs A–G, one
+schedule), the paper's Table I layout, the targets with their numbers, the plot, the CAM_BACK strip, the loss
+curves and the recipe comparison.
 
-    .venv/bin/python scripts/report.py [RESULTS_DIR] [DATA_DIR] [RUNS_DIR]
+    .venv/bin/python scripts/report.py [RESULTS_DIR] [DATA_DIR] [RUNS_DIR] [--steps 600]
     # defaults: results/synth-small data-cache/synth2 runs
 
-Reads RESULTS_DIR/{baseline,mmr_fmm}/results.json (paper protocol) and RESULTS_DIR/ablation/<variant>/results.json;
-with DATA_DIR and RUNS_DIR also draws the strip (val sample 0, CAM_BACK missing) and copies the loss curves.
+Reads RESULTS_DIR/warm<STEPS>/<job>/results.json (``scripts/train_shipped.sh``; jobs that have not finished are
+left out and said to be pending), copies the shipped pair's and the ablation variants' results to the stable
+paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/, RESULTS_DIR/ablation/<variant>/), and, with DATA_DIR and
+RUNS_DIR, draws the strip (val sample 0, CAM_BACK missing) and copies the loss curves.
 ``RESULTS_DIR/reading.md``, when present, is the hand-written reading of the numbers, appended verbatim.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import shutil
 import subprocess
@@ -23,8 +27,15 @@ sys.path.insert(0, str(REPO))
 from model.config import CLASS_NAMES  # noqa: E402
 from model.evaluate import plot_missing  # noqa: E402
 
-CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]
-ABLATION = ["baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi"]
+# (job, letter, what it is, the ablation variant it stands for), in issue 23's order of priority
+JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),
+        ("mmr_fmm-both", "B", "M²-Occ (MMR + FMM), recipe both", "mmr_fmm"),
+        ("mmr-both", "C", "MMR only, recipe both", "mmr"),
+        ("mmr_fmm-split", "D", "M²-Occ, recipe split (the authors')", None),
+        ("mmr_fmm-rvm", "E", "M²-Occ, recipe rvm", None),
+        ("mmr_fmm_multi-both", "F", "M²-Occ multi-prototype FMM, recipe both", "mmr_fmm_multi"),
+        ("baseline_rvm-both", "G", "baseline with masking (no MMR), recipe both", "baseline_rvm")]
+RESULT_FILES = ("results.json", "results.md", "results.csv", "iou_vs_missing.png", "training.json", "losses.csv")
 
 
 def _f(x: float) -> str:
@@ -39,92 +50,140 @@ def _met(ok: bool) -> str:
     return "**met**" if ok else "**missed**"
 
 
-def targets(b: dict, m: dict, abl: dict) -> list[str]:
+def targets(a: dict, b: dict, c: dict | None) -> list[str]:
+    """Issue 23's targets, met or missed, from A (continued baseline), B (M²-Occ) and C (MMR only)."""
     out = []
-    full, floor, back = b["full"]["iou"], b["dropout:6"]["iou"], b["missing:CAM_BACK"]["iou"]
-    out.append(f"* The benchmark makes cameras matter — the baseline's `dropout:6` (no camera) IoU is "
-               f"{floor:.2f} = {100 * floor / full:.0f} % of its full-view {full:.2f} (target ≤ 40 %): "
-               f"{_met(floor <= 0.4 * full)}.")
+    di, dm = b["full"]["iou"] - a["full"]["iou"], b["full"]["miou"] - a["full"]["miou"]
+    out.append(f"* Full view: M²-Occ {b['full']['iou']:.2f} / {b['full']['miou']:.2f} vs the continued baseline "
+               f"{a['full']['iou']:.2f} / {a['full']['miou']:.2f} IoU / mIoU (Δ {di:+.2f} / {dm:+.2f}; target within "
+               f"0.5 on both): {_met(di >= -0.5 and dm >= -0.5)}.")
+    full, back = a["full"]["iou"], a["missing:CAM_BACK"]["iou"]
     lost = full - back
-    out.append(f"* Without CAM_BACK the baseline loses {lost:.2f} IoU = {100 * lost / full:.1f} % (target ≥ 15 %; "
-               f"nuScenes: 26 %): {_met(lost >= 0.15 * full)}.")
-    rec = (m["missing:CAM_BACK"]["iou"] - back) / lost if lost > 0 else float("nan")
-    out.append(f"* M²-Occ recovers {100 * rec:.0f} % of the IoU the baseline loses without CAM_BACK "
-               f"({m['missing:CAM_BACK']['iou']:.2f} vs {back:.2f}; target ≥ 60 %, the paper 58 %): {_met(rec >= 0.6)}.")
-    d = m["full"]["iou"] - full
-    out.append(f"* Full view: M²-Occ {m['full']['iou']:.2f} vs baseline {full:.2f} IoU (Δ {d:+.2f}; target within "
-               f"0.5): {_met(abs(d) <= 0.5 or d > 0)}.")
-    worse = [n for n in b if n in m and m[n]["miou"] < b[n]["miou"]]
-    out.append(f"* mIoU never below the baseline in any setting: {_met(not worse)}"
+    rec = (b["missing:CAM_BACK"]["iou"] - back) / lost if lost > 0 else float("nan")
+    out.append(f"* CAM_BACK missing: the baseline loses {lost:.2f} IoU; M²-Occ recovers {100 * rec:.0f} % of it "
+               f"({b['missing:CAM_BACK']['iou']:.2f} vs {back:.2f}; target ≥ 60 %, the paper 58 %): {_met(rec >= 0.6)}.")
+    missing = [n for n in a if n != "full" and n in b]
+    worse = [f"{n} ({b[n]['miou'] - a[n]['miou']:+.2f})" for n in missing if b[n]["miou"] < a[n]["miou"]]
+    out.append(f"* mIoU ≥ the baseline's in every setting with a view missing: {_met(not worse)}"
                + (f" (below in {', '.join(worse)})" if worse else "") + ".")
-    adv = [m[f"dropout:{k}"]["iou"] - b[f"dropout:{k}"]["iou"] for k in range(1, 7)]
-    grows = all(y >= x - 0.05 for x, y in zip(adv[:5], adv[1:5], strict=False))
-    out.append("* IoU advantage by k (M²-Occ − baseline): " + ", ".join(f"k={k}: {a:+.2f}" for k, a in
+    adv = [b[f"dropout:{k}"]["iou"] - a[f"dropout:{k}"]["iou"] for k in range(1, 6)]
+    grows = all(y > x for x, y in zip(adv, adv[1:], strict=False))
+    out.append("* IoU advantage by k (M²-Occ − baseline): " + ", ".join(f"k={k}: {d:+.2f}" for k, d in
                                                                         enumerate(adv, start=1))
-               + f"; grows with k (1..5): {_met(grows)}.")
-    if "baseline_rvm" in abl and "mmr_fmm" in abl:
-        r, f = _by(abl["baseline_rvm"]), _by(abl["mmr_fmm"])
-        gain = f["dropout:3"]["iou"] - r["dropout:3"]["iou"]
-        out.append(f"* MMR + FMM vs RVM alone at k = 3 (same schedule): {f['dropout:3']['iou']:.2f} vs "
-                   f"{r['dropout:3']['iou']:.2f} IoU ({gain:+.2f}; target ≥ +1, the paper +1.4 for MMR): "
-                   f"{_met(gain >= 1.0)}.")
+               + f"; grows with k: {_met(grows)}; at k = 5 ≥ +10: {_met(adv[4] >= 10)}.")
+    if c is not None:
+        f0, f3 = b["full"]["miou"] - c["full"]["miou"], b["dropout:3"]["miou"] - c["dropout:3"]["miou"]
+        out.append(f"* FMM earns its place (B − C): {f0:+.2f} mIoU on full view (target ≥ 0), {f3:+.2f} at k = 3 "
+                   f"(target ≥ +0.3): {_met(f0 >= 0 and f3 >= 0.3)}.")
+    return out
+
+
+def reports(a: dict, b: dict, c: dict | None, g: dict | None) -> list[str]:
+    out = []
+    if c is not None and g is not None:
+        out.append(f"* MMR's gain over masking alone at k = 3 (C − G): {c['dropout:3']['iou'] - g['dropout:3']['iou']:+.2f}"
+                   f" IoU, {c['dropout:3']['miou'] - g['dropout:3']['miou']:+.2f} mIoU.")
+    out.append(f"* M²-Occ's gain over the plain baseline at k = 3 (B − A, the paper's comparison): "
+               f"{b['dropout:3']['iou'] - a['dropout:3']['iou']:+.2f} IoU, "
+               f"{b['dropout:3']['miou'] - a['dropout:3']['miou']:+.2f} mIoU.")
+    share = a["dropout:6"]["iou"] / a["full"]["iou"]
+    out.append(f"* The no-camera prior's share of the full view (A): {a['dropout:6']['iou']:.2f} / {a['full']['iou']:.2f}"
+               f" = {100 * share:.0f} % (a property of the benchmark, not a target).")
     return out
 
 
 def main() -> None:
-    root = Path(sys.argv[1] if len(sys.argv) > 1 else "results/synth-small")
-    data = Path(sys.argv[2]) if len(sys.argv) > 2 else Path("data-cache/synth2")
-    runs = Path(sys.argv[3]) if len(sys.argv) > 3 else Path("runs")
-    main_runs = {v: json.loads((root / v / "results.json").read_text()) for v in ("baseline", "mmr_fmm")
-                 if (root / v / "results.json").is_file()}
-    abl = {v: json.loads((root / "ablation" / v / "results.json").read_text()) for v in ABLATION
-           if (root / "ablation" / v / "results.json").is_file()}
-    lines = ["# Results on the synthetic benchmark v2 (`small` config, 2 CPU cores)", "",
-             "Benchmark v2 (`m2occ synth`): surface labels with Occ3D's camera visibility mask, varied layouts, sloped "
-             "and rolling ground, a tilted rig (statistics: `stats_val.md`). Protocol: `m2occ eval --protocol paper` on "
-             "the same 200 val scenes for every model; `dropout:6` is no camera at all, what the learned prior alone "
-             "gets. How every number here was made: `scripts/train_shipped.sh`.", ""]
-    if main_runs:
-        names = [s["name"] for s in next(iter(main_runs.values()))["settings"]]
-        lines += ["## IoU / mIoU per setting (Table I layout, transposed)", "",
-                  "| setting | " + " | ".join(f"{v} IoU | {v} mIoU" for v in main_runs) + " |",
-                  "|---|" + "---|" * (2 * len(main_runs))]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("root", nargs="?", default="results/synth-small")
+    ap.add_argument("data", nargs="?", default="data-cache/synth2")
+    ap.add_argument("runs", nargs="?", default="runs")
+    ap.add_argument("--steps", type=int, default=600)
+    args = ap.parse_args()
+    root, data, runs = Path(args.root), Path(args.data), Path(args.runs)
+    warm = root / f"warm{args.steps}"
+    res = {j: json.loads((warm / j / "results.json").read_text()) for j, *_ in JOBS
+           if (warm / j / "results.json").is_file()}
+    rec = {j: json.loads((warm / j / "training.json").read_text()) for j in res if (warm / j / "training.json").is_file()}
+    letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
+    for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11
+        if j in res and variant is not None:
+            dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
+            for dest in dests:
+                dest.mkdir(parents=True, exist_ok=True)
+                for f in RESULT_FILES:
+                    if (warm / j / f).is_file():
+                        shutil.copyfile(warm / j / f, dest / f)
+    t = next(iter(rec.values()), {})
+    init = (t.get("init") or {})
+    lines = ["# Results on the synthetic benchmark v2 (`small` config, 2 CPU cores): the warm-started comparison", "",
+             "Every row starts from one trained SurroundOcc baseline (`surroundocc-small` as shipped before: 1,200 steps "
+             f"on full views from scratch; sha256 `{init.get('sha256', '?')[:12]}`, `m2occ train --init`) and "
+             f"continues **{args.steps} steps on one schedule**: batch 2, AdamW lr {t.get('lr', 2e-4):g} with the "
+             f"backbone ×{t.get('backbone_lr_mult', 0.1):g}, {t.get('warmup', 50)} warm-up steps, cosine to 0, "
+             f"{t.get('amp', 'bf16')} autocast; the baseline continues too, on full views (row A), and is what every "
+             "other row is compared with. FMM prototypes start at zero (`warm600/fmm_init.md`). Protocol: `m2occ eval "
+             "--protocol paper` (fp32 eager) on the same 200 val scenes for every model; `dropout:6` is no camera "
+             "at all. Benchmark statistics: `stats_val.md`. How every number here was made: "
+             "`scripts/train_shipped.sh`.", "",
+             "| job | what | steps | train wall s | eval wall s | hardware |", "|---|---|---|---|---|---|"]
+    for j, ltr, what, _ in JOBS:
+        if j in res:
+            r = rec.get(j, {})
+            lines.append(f"| {ltr} `{j}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
+                         f"{r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
+        else:
+            lines.append(f"| {ltr} `{j}` | {what} | pending | | | |")
+    if "baseline" in res:
+        shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both") if j in res]
+        names = [s["name"] for s in res["baseline"]["settings"]]
+        lines += ["", "## IoU / mIoU per setting (Table I layout, transposed)", "",
+                  "| setting | " + " | ".join(f"{letter[j][0]} IoU | {letter[j][0]} mIoU" for j in shown) + " |",
+                  "|---|" + "---|" * (2 * len(shown))]
         for n in names:
             cells = []
-            for res in main_runs.values():
-                r = _by(res)[n]
+            for j in shown:
+                r = _by(res[j])[n]
                 cells += [_f(r["iou"]), _f(r["miou"])]
             lines.append(f"| {n} | " + " | ".join(cells) + " |")
         lines += ["", "## Per-class IoU with CAM_BACK missing", "",
-                  "| variant | " + " | ".join(CLASS_NAMES[1:]) + " |", "|---|" + "---|" * 16]
-        for v, res in main_runs.items():
-            r = _by(res)["missing:CAM_BACK"]
-            lines.append(f"| {v} | " + " | ".join(_f(r["per_class"][c]) for c in CLASS_NAMES[1:]) + " |")
-        plot_missing(root / "iou_vs_missing.png", list(main_runs.values()))
+                  "| job | " + " | ".join(CLASS_NAMES[1:]) + " |", "|---|" + "---|" * 16]
+        for j in shown:
+            r = _by(res[j])["missing:CAM_BACK"]
+            lines.append(f"| {letter[j][0]} | " + " | ".join(_f(r["per_class"][c]) for c in CLASS_NAMES[1:]) + " |")
+        plot_missing(root / "iou_vs_missing.png", [res[j] for j, *_ in JOBS if j in res])
         lines += ["", "![IoU and mIoU against the number of missing views](iou_vs_missing.png)"]
-    if abl:
-        lines += ["", "## Ablation (all five variants, one schedule)", "",
-                  "| variant | full IoU | full mIoU | CAM_BACK IoU | CAM_BACK mIoU | k=3 IoU | k=3 mIoU | k=6 IoU |",
-                  "|---|---|---|---|---|---|---|---|"]
-        for v in [o for o in ABLATION if o in abl]:
-            s = _by(abl[v])
-            lines.append(f"| {v} | {_f(s['full']['iou'])} | {_f(s['full']['miou'])} | "
+        lines += ["", "## Ablation and recipes (one schedule; pending rows run in a later session)", "",
+                  "| job | full IoU | full mIoU | CAM_BACK IoU | CAM_BACK mIoU | k=3 IoU | k=3 mIoU | k=5 IoU | k=6 IoU |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for j, ltr, what, _ in JOBS:
+            if j not in res:
+                lines.append(f"| {ltr} {what} | pending | | | | | | | |")
+                continue
+            s = _by(res[j])
+            lines.append(f"| {ltr} {what} | {_f(s['full']['iou'])} | {_f(s['full']['miou'])} | "
                          f"{_f(s['missing:CAM_BACK']['iou'])} | {_f(s['missing:CAM_BACK']['miou'])} | "
-                         f"{_f(s['dropout:3']['iou'])} | {_f(s['dropout:3']['miou'])} | {_f(s['dropout:6']['iou'])} |")
-    if "baseline" in main_runs and "mmr_fmm" in main_runs:
-        lines += ["", "## Targets (issue 9), from the numbers above", "",
-                  *targets(_by(main_runs["baseline"]), _by(main_runs["mmr_fmm"]), abl)]
-    if (runs / "small-mmr_fmm" / "loss_curve.png").is_file():
-        shutil.copyfile(runs / "small-mmr_fmm" / "loss_curve.png", root / "loss_curve_mmr_fmm.png")
-        lines += ["", "## The MMR loss while training M²-Occ", "",
+                         f"{_f(s['dropout:3']['iou'])} | {_f(s['dropout:3']['miou'])} | {_f(s['dropout:5']['iou'])} | "
+                         f"{_f(s['dropout:6']['iou'])} |")
+    if "baseline" in res and "mmr_fmm-both" in res:
+        a, b = _by(res["baseline"]), _by(res["mmr_fmm-both"])
+        c = _by(res["mmr-both"]) if "mmr-both" in res else None
+        g = _by(res["baseline_rvm-both"]) if "baseline_rvm-both" in res else None
+        lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c),
+                  "", "Reported without a target:", "", *reports(a, b, c, g)]
+    curves = [(j, runs / f"warm{args.steps}-{j}" / "loss_curve.png") for j in ("mmr_fmm-both", "baseline")]
+    for j, png in curves:
+        if png.is_file():
+            shutil.copyfile(png, root / f"loss_curve_{j}.png")
+    if (root / "loss_curve_mmr_fmm-both.png").is_file():
+        lines += ["", "## The losses while training M²-Occ (B)", "",
                   "`mmr` is the normalised reconstruction error (1 = no better than the mean feature; weight 1.0), "
-                  "`occ` the SurroundOcc loss, `loss` their sum:", "", "![loss curves](loss_curve_mmr_fmm.png)"]
-    ckpts = [runs / f"small-{v}" / "model.safetensors" for v in ("baseline", "mmr_fmm")]
+                  "`occ` the SurroundOcc loss, `loss` their sum:", "", "![loss curves](loss_curve_mmr_fmm-both.png)"]
+    ckpts = [runs / f"warm{args.steps}-{j}" / "model.safetensors" for j in ("baseline", "mmr_fmm-both")]
     if all(c.is_file() for c in ckpts) and (data / "infos_val.pkl").is_file():
         subprocess.run([sys.executable, "-m", "m2occ.cli", "render", "--strip", "--data", str(data), "--index", "0",
                         "--missing", "CAM_BACK", "--checkpoints", *map(str, ckpts), "--out",
                         str(root / "strip_cam_back_missing.png")], check=True)
-        lines += ["", "## CAM_BACK missing: cameras, ground truth (255 = not observed, drawn empty), baseline, M²-Occ",
+        lines += ["", "## CAM_BACK missing: cameras, ground truth (255 = not observed, drawn empty), A, B",
                   "", "![CAM_BACK missing](strip_cam_back_missing.png)"]
     if (data / "stats_val.md").is_file():
         shutil.copyfile(data / "stats_val.md", root / "stats_val.md")

@@ -22,14 +22,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 CHILD = r"""
 import json, resource, sys, time, torch, numpy as np
-from model.runtime import make_runtime
-from tests.bench.real_frame import bench_inputs
+from tests.bench.real_frame import bench_inputs, runtime_for
 ckpt, runtime, precision, k, repeats, threads, ref = sys.argv[1:8]
 k, repeats, threads = int(k), int(repeats), int(threads)
 p, images, l2i, mask = bench_inputs(ckpt, k, threads)
 rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 t = time.perf_counter()
-rt = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads)
+rt = runtime_for(p, runtime, precision, threads)
 build_s = time.perf_counter() - t
 out = rt.run(images, l2i, mask, False)
 times = []
@@ -48,11 +47,10 @@ if not ref:
 
 INTERLEAVED = r"""
 import json, sys, time
-from model.runtime import make_runtime
-from tests.bench.real_frame import bench_inputs
+from tests.bench.real_frame import bench_inputs, runtime_for
 ckpt, rows, k, repeats, threads = sys.argv[1], json.loads(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 p, images, l2i, mask = bench_inputs(ckpt, k, threads)
-rts = [make_runtime(p.model, runtime=r, precision=q, threads=threads) for r, q in rows]
+rts = [runtime_for(p, r, q, threads) for r, q in rows]
 for rt in rts:
     rt.run(images, l2i, mask, False); rt.run(images, l2i, mask, False)
 times = [[] for _ in rts]
@@ -82,16 +80,27 @@ def main() -> None:
     ap.add_argument("--checkpoint", default="", help="default: the shipped default model")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=7)
-    ap.add_argument("--runtimes", default="eager,compile,openvino,onnxruntime")
-    ap.add_argument("--precisions", default="fp32,bf16")
+    ap.add_argument("--cases", default="",
+                    help="runtime/precision list (default: every pair this machine runs for the checkpoint, compile "
+                    "only with --compile, plus auto/auto: what the service's default serves)")
+    ap.add_argument("--compile", action="store_true", help="include compile (inductor: minutes to build cold)")
     ap.add_argument("--json", help="also write the rows here")
     args = ap.parse_args()
     import tempfile
 
+    from model.autoselect import int8_path
+    from model.predictor import default_checkpoint
+    from model.runtime import cpu_model, runnable_here
+
+    int8 = int8_path(args.checkpoint or default_checkpoint())
+    here = runnable_here("cpu", int8 if int8.is_file() else None)
+    if args.cases:
+        cases = [tuple(c.split("/")) for c in args.cases.split(",")]
+    else:
+        cases = [c for c in here if args.compile or c[0] != "compile"] + [("auto", "auto")]
+    cases = [("eager", "fp32")] + [c for c in cases if c != ("eager", "fp32")]
+    print(f"CPU: {cpu_model()}; runnable here: {', '.join(f'{r}/{q}' for r, q in here)}", file=sys.stderr)
     rows = []
-    cases = [("eager", "fp32")] + [(r, q) for r in args.runtimes.split(",") for q in args.precisions.split(",")
-                                   if (r, q) != ("eager", "fp32") and not (q == "bf16" and r in ("openvino",
-                                                                                                 "onnxruntime"))]
     with tempfile.TemporaryDirectory() as tmp:
         for k in (0, 3):
             ref = str(Path(tmp) / f"ref{k}.npy")
@@ -104,23 +113,25 @@ def main() -> None:
                 r.setdefault("precision", precision)
                 r.update(k=k)
                 k_rows.append(r)
-            ok = [(r["runtime"], r["precision"]) for r in k_rows if "error" not in r]
-            for (runtime, precision), ms in zip(ok, interleaved(args.checkpoint, ok, k, args.repeats, args.threads),
-                                                strict=True):
-                row = next(r for r in k_rows if (r["runtime"], r["precision"]) == (runtime, precision))
+            for r, (asked_rt, asked_prec) in zip(k_rows, cases, strict=True):
+                r["asked"] = f"{asked_rt}/{asked_prec}"
+            good = [r for r in k_rows if "error" not in r]
+            asked = [tuple(r["asked"].split("/")) for r in good]
+            for row, ms in zip(good, interleaved(args.checkpoint, asked, k, args.repeats, args.threads), strict=True):
                 row["median_ms"] = ms
-                print(f"  {runtime}/{precision} k={k}: {ms:.0f} ms", file=sys.stderr)
+                print(f"  {row['asked']} ({row['runtime']}/{row['precision']}) k={k}: {ms:.0f} ms", file=sys.stderr)
             rows += k_rows
     print(f"\n{args.threads} threads, median of {args.repeats} interleaved rounds, real nuScenes frame; ratios to fp32 "
           "eager at the same k\n")
-    print("| runtime | precision | k | latency ms | speed-up vs fp32 eager | peak RSS MB | build s | argmax agreement |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| asked | runtime | precision | k | latency ms | speed-up vs fp32 eager | peak RSS MB | build s | "
+          "argmax agreement |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if "error" in r:
-            print(f"| {r['runtime']} | {r['precision']} | {r['k']} | error: {r['error']} | | | | |")
+            print(f"| {r['asked']} | {r['runtime']} | {r['precision']} | {r['k']} | error: {r['error']} | | | | |")
             continue
         base = next(b for b in rows if b["k"] == r["k"] and b.get("runtime") == "eager" and b.get("precision") == "fp32")
-        print(f"| {r['runtime']} | {r['precision']} | {r['k']} | {r['median_ms']:.0f} | "
+        print(f"| {r['asked']} | {r['runtime']} | {r['precision']} | {r['k']} | {r['median_ms']:.0f} | "
               f"{base['median_ms'] / r['median_ms']:.2f}x | {r['peak_rss_mb']:.0f} | {r['build_s']:.1f} | "
               f"{100 * r['agreement']:.2f} % |")
     if args.json:

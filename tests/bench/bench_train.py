@@ -1,4 +1,13 @@
-"""Benchmark: training steps per second on this machine — 1 process vs torchrun 2 x 1 thread, in-loop vs workers.
+"""Benchmark: training steps per second on this machine — per recipe, this code vs an earlier commit; and
+1 process vs torchrun 2 x 1 thread, in-loop vs workers.
+
+``--recipes`` (issue 23): the warm-started step of each recipe (baseline, mmr_fmm @ rvm / split / both), bf16
+where the CPU computes it, fp32 elsewhere, batch 2, 2 threads, this working tree against ``--before`` (a
+commit, checked out in a temporary git worktree), runs interleaved (before, after, before, after) so that
+the machine's drift hits both; the step time is the median over the runs of each run's mean step after
+``--skip``. Ratios before/after are reported, never asserted.
+
+    .venv/bin/python tests/bench/bench_train.py --recipes [--before e1e4943] [--steps 12] [--rounds 2]
 
 One synthetic dataset, one config (default ``small``), the same global batch (2) and schedule for every
 row; each row trains ``--steps`` steps from scratch and its rate is taken from losses.csv, leaving out the
@@ -29,8 +38,59 @@ def _rate(out: Path, skip: int) -> float:
     return (len(rows) - skip) / (t1 - t0)
 
 
+RECIPES = (("baseline", "rvm"), ("mmr_fmm", "rvm"), ("mmr_fmm", "split"), ("mmr_fmm", "both"))
+
+
+def _step_s(out: Path, skip: int) -> float:
+    return 1 / _rate(out, skip)
+
+
+def recipes(args: argparse.Namespace) -> None:
+    """Per recipe: this working tree vs ``args.before`` (module docstring)."""
+    import statistics
+
+    from model.data import synth
+    from model.runtime import bf16_native, cpu_model
+
+    tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-recipes-"))
+    synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
+    before = tmp / "before"
+    subprocess.run(["git", "worktree", "add", "--detach", str(before), args.before], cwd=REPO, check=True,
+                   capture_output=True)
+    amp = "bf16" if bf16_native("cpu") else "off"
+    init = REPO / "model" / "checkpoints" / "surroundocc-small.safetensors"
+    try:
+        times: dict[tuple[str, str, str], list[float]] = {}
+        for r in range(args.rounds):
+            for variant, recipe in RECIPES:
+                for which, root in (("before", before), ("after", REPO)):
+                    out = tmp / f"{which}-{variant}-{recipe}-{r}"
+                    cmd = [sys.executable, "-m", "m2occ.cli", "train", "--config", "small", "--variant", variant,
+                           "--recipe", recipe, "--data", str(tmp / "data"), "--steps", str(args.steps),
+                           "--batch-size", "2", "--threads", "2", "--amp", amp, "--device", "cpu", "--no-progress",
+                           "--save-every", "100000", "--init", str(init), "--out", str(out)]
+                    env = {**__import__("os").environ, "PYTHONPATH": str(root), "OMP_NUM_THREADS": "2"}
+                    subprocess.run(cmd, check=True, capture_output=True, cwd=root, env=env)
+                    times.setdefault((variant, recipe, which), []).append(_step_s(out, args.skip))
+                    print(f"  {which} {variant}@{recipe}: {times[(variant, recipe, which)][-1]:.3f} s/step",
+                          file=sys.stderr)
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(before)], cwd=REPO, capture_output=True)
+    print(f"\n{cpu_model()}, 2 threads, amp {amp}, batch 2, {args.steps} steps ({args.skip} left out), median of "
+          f"{args.rounds} interleaved runs; before = {args.before}\n")
+    print("| recipe | before s/step | after s/step | speed-up |")
+    print("|---|---|---|---|")
+    for variant, recipe in RECIPES:
+        b = statistics.median(times[(variant, recipe, "before")])
+        a = statistics.median(times[(variant, recipe, "after")])
+        print(f"| {variant} @ {recipe} | {b:.3f} | {a:.3f} | {b / a:.2f}x |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--recipes", action="store_true", help="per recipe, this code vs --before (issue 23)")
+    ap.add_argument("--before", default="e1e4943", help="the commit to compare with (--recipes)")
+    ap.add_argument("--rounds", type=int, default=2, help="interleaved runs per recipe and side (--recipes)")
     ap.add_argument("--config", default="small")
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--skip", type=int, default=4)
@@ -38,6 +98,9 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
+    if args.recipes:
+        recipes(args)
+        return
 
     from model.data import synth
 

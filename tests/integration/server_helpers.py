@@ -55,8 +55,11 @@ class Server:
                "--grpc-port", "0", "--threads", "1", *([] if zenoh else ["--no-zenoh"]), *args]
         if ckpt is not None:
             cmd += ["--checkpoint", str(ckpt)]
+        # The reference runtime unless a test asks for another: auto would time every runtime at each start
+        # (tests/integration/test_service_runtime_auto.py tests auto itself).
+        pinned = {"M2OCC_RUNTIME": "eager", "M2OCC_PRECISION": "fp32"}
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                     env={**os.environ, **(env or {})})
+                                     env={**os.environ, **pinned, **(env or {})})
         self.stderr_lines: list[str] = []
         threading.Thread(target=self._drain_stderr, daemon=True).start()
         deadline = time.time() + 90

@@ -129,6 +129,37 @@ def test_an_exported_graph_runtime_serves_eagers_grid_and_says_so(server, tiny_c
     assert got.views == want.views
 
 
+def test_the_default_runtime_is_measured_within_the_accuracy_record_and_the_choice_cached(tmp_path, sample_req):
+    import shutil
+
+    from model.autoselect import accuracy_path
+
+    ck = make_checkpoint(tmp_path, "tiny", seed=3)
+    sha = json.loads(ck.with_suffix(".json").read_text())["sha256"]
+    # the record says openvino fp32 keeps the bound and onnxruntime does not: only the former may be timed
+    rows = {"openvino/fp32": 0.0, "onnxruntime/fp32": 0.9}
+    accuracy_path(ck).write_text(json.dumps({"sha256": sha, "scenes": 50, "rows": {
+        k: {"max_abs_diou": d, "max_abs_dmiou": d, "agreement": 1.0} for k, d in rows.items()}}))
+    env = {"M2OCC_RUNTIME": "auto", "M2OCC_PRECISION": "auto", "M2OCC_CACHE_DIR": str(tmp_path / "cache")}
+    with Server(ck, env=env) as first:
+        m = httpx.get(first.url + "/v1/model").json()
+        choice = m["runtime_choice"]
+        timed = {f"{r['runtime']}/{r['precision']}": r["ms"] for r in choice["table"]}
+        assert choice["asked"] == "auto/auto" and choice["how"] == "measured"
+        assert set(timed) == {"eager/fp32", "openvino/fp32"}
+        assert f"{m['runtime']}/{m['precision']}" == min(timed, key=timed.get)
+        with grpc.insecure_channel(f"127.0.0.1:{first.grpc_port}") as ch:
+            info = pb_grpc.OccupancyServiceStub(ch).GetModelInfo(pb.GetModelInfoRequest(), timeout=10)
+        assert (info.runtime, info.precision) == (m["runtime"], m["precision"])
+        with Client(first.url) as c:
+            assert c.predict(sample_req).labels.shape == (40, 40, 4)
+    assert any("auto: chosen" in line for line in first.stderr_lines)
+    with Server(ck, env=env) as second:  # same weights, machine and code: the cached choice, nothing timed
+        again = httpx.get(second.url + "/v1/model").json()
+    assert again["runtime_choice"]["how"] == "cached" and again["runtime"] == m["runtime"]
+    shutil.rmtree(tmp_path / "cache")
+
+
 def test_model_info_probes_and_docs(server):
     m = httpx.get(server.url + "/v1/model").json()
     assert m["camera_names"][3] == "CAM_BACK" and m["frame"] == "lidar" and m["grid_shape"] == [40, 40, 4]
@@ -536,7 +567,9 @@ def test_a_request_admitted_before_sigterm_whose_body_comes_during_the_drain_is_
             while time.time() < end:  # the drain has begun once the listener is closed
                 try:
                     httpx.get(s.url + "/healthz", timeout=2)
-                except httpx.ConnectError:
+                except (httpx.ConnectError, httpx.RemoteProtocolError, httpx.ReadError):
+                    # refused, or (the race a loaded machine shows) accepted just before the listener closed and
+                    # then closed unanswered by the draining server: either way it takes no new request
                     break
             else:
                 raise AssertionError("the server never stopped listening after SIGTERM")

@@ -323,3 +323,34 @@ def test_checkpoints_from_before_fmm_at_load_with_fmm_in_the_decoder():
     assert m.fmm is not None and m.fmm_volumes is None
     new = M2Occ(get_config("tiny"))
     assert new.fmm is None and len(new.fmm_volumes) == len(get_config("tiny").volume_dims)
+
+
+@pytest.mark.parametrize("variant", ["mmr_fmm", "mmr_fmm_multi"])
+def test_both_recipes_copies_in_one_pass_equal_two_passes_masked_first(variant):
+    cfg = variant_config(get_config("tiny"), variant)
+    torch.manual_seed(0)
+    model = M2Occ(cfg).train()
+    for buf in model.buffers():  # FMM with memories, so that the update and the injection both matter
+        if buf.dim() == 3:
+            buf.normal_(0, 0.5)
+    images, l2i = _inputs(cfg, b=2)
+    mask = _mask(2, 6, [[3], [0, 1]])
+    labels = torch.randint(0, 17, (2, *cfg.grid_size))
+    with torch.no_grad():
+        feats = [torch.randn(2, 6, cfg.fpn_channels, *[s // st for s in cfg.image_size]) for st in cfg.fpn_strides]
+    full = [f + 0.1 for f in feats]
+    twin = copy.deepcopy(model)
+    params = [p for p in model.parameters() if p.requires_grad]
+    one = model._decode_copies(feats, full, l2i, mask, labels)
+    # the former way: the masked copy (no update), then the full copy (updating the prototypes)
+    two = [twin._decode(feats, l2i, mask, None), twin._decode(full, l2i, torch.ones_like(mask), labels)]
+    for a, b in zip(one, two, strict=True):
+        for x, y in zip(a, b, strict=True):
+            assert torch.allclose(x, y, atol=1e-5), (x - y).abs().max()
+    for x, y in zip(model.buffers(), twin.buffers(), strict=True):
+        assert torch.allclose(x, y, atol=1e-6)
+    sum(o.sum() for c in one for o in c).backward()
+    sum(o.sum() for c in two for o in c).backward()
+    for p, q in zip(params, [p for p in twin.parameters() if p.requires_grad], strict=True):
+        if p.grad is not None or q.grad is not None:
+            assert torch.allclose(p.grad, q.grad, atol=1e-3, rtol=1e-3)  # sums in another order
