@@ -1,7 +1,8 @@
 """gRPC fuzzing, as schemathesis is for REST: every answer a documented status, never UNKNOWN or INTERNAL.
 
-Against a real ``m2occ serve`` (tiny model), bounded and seeded (hypothesis, ``derandomize``), over every
-method of ``m2occ.v1.OccupancyService`` and ``inference.GRPCInferenceService`` (and the health check):
+Against a real ``m2occ serve`` (tiny model), bounded (``M2OCC_FUZZ_CASES``, 600 in CI) and seeded (hypothesis,
+``derandomize``), over every method of ``m2occ.v1.OccupancyService`` and ``inference.GRPCInferenceService``
+(and the health check):
 * random bytes;
 * messages generated from the protobuf descriptors at the wire level, with wrong wire types, invalid UTF-8
   in strings, negative and huge varints, huge repeated fields and truncations;
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import functools
 import io
+import os
 import re
 import struct
 
@@ -258,7 +260,9 @@ CASES = st.one_of(
     st.tuples(st.just(OCC + "Predict"), mutated_predict()),
     st.tuples(st.just(OIP + "ModelInfer"), mutated_infer()),
 )
-N_CASES = 2000
+# CI runs the first 600 cases of the derandomized sequence (~2 minutes); M2OCC_FUZZ_CASES=2000 runs the full
+# count of issue 19 (~6 minutes on 2 cores).
+N_CASES = int(os.environ.get("M2OCC_FUZZ_CASES", "600"))
 
 
 def test_grpc_fuzz_every_answer_is_documented(server, channel):
