@@ -3,11 +3,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
-# System packages: Debian's chromium for the monitor's headless-browser test (root on CI; skipped if present).
-if ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-  # not fatal: without it the browser test is skipped with its reason, everything else still runs
-  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; } ||
-    echo "setup: could not install chromium; the monitor's browser test will be skipped" >&2
+# System packages (root on CI; skipped when present): Debian's chromium for the monitor's headless-browser test,
+# prometheus (promtool) and prometheus-alertmanager for the alert rules' tests and the alerting end to end.
+NEED=()
+command -v chromium >/dev/null 2>&1 || NEED+=(chromium)
+command -v promtool >/dev/null 2>&1 || NEED+=(prometheus)
+command -v prometheus-alertmanager >/dev/null 2>&1 || NEED+=(prometheus-alertmanager)
+if [ ${#NEED[@]} -gt 0 ] && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  # not fatal: without them the tests that need them are skipped with their reason, everything else still runs
+  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${NEED[@]}" \
+      >/dev/null; } || echo "setup: could not install ${NEED[*]}; the tests that need them will be skipped" >&2
 fi
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv

@@ -110,6 +110,7 @@ class Engine:
     def __init__(self, settings: Settings, metrics: Metrics | None = None) -> None:
         self.settings = settings
         self.metrics = metrics or Metrics()
+        self.metrics.bind_ready(lambda: self.ready)
         self.client_errors = ClientErrorLog(log)  # refusals' log lines, rate-limited (metrics count them all)
         self.predictor: Predictor | None = None
         self.model_info: dict = {}

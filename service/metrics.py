@@ -7,6 +7,8 @@ status (HTTP code or gRPC status name) and latency.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
 
 LATENCY_BUCKETS = (0.01, 0.025, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.5, 5.0, 10.0)
@@ -23,6 +25,8 @@ class Metrics:
         self.inference = Histogram("m2occ_inference_seconds", "Model inference time per frame",
                                    buckets=LATENCY_BUCKETS, registry=r)
         self.queue_depth = Gauge("m2occ_queue_depth", "Requests admitted and not finished", registry=r)
+        # 1 while the instance takes new work (model loaded, not draining); the engine binds it (``bind_ready``)
+        self.ready = Gauge("m2occ_ready", "1 while the instance is ready for new requests, else 0", registry=r)
         self.missing = Counter("m2occ_missing_views_total", "Missing views by camera", ["camera"], registry=r)
         self.reconstructed = Counter("m2occ_reconstructed_views_total", "Views reconstructed by MMR", ["camera"],
                                      registry=r)
@@ -39,6 +43,10 @@ class Metrics:
             "m2occ_events_dropped_total",
             "Zenoh events certainly lost (queue full, no session, or pushed out of a cache while disconnected)",
             registry=r)
+
+    def bind_ready(self, ready: Callable[[], bool]) -> None:
+        """``m2occ_ready`` reads ``ready()`` at every scrape."""
+        self.ready.set_function(lambda: float(ready()))
 
     def observe(self, route: str, status: str, seconds: float) -> None:
         self.requests.labels(route, status).inc()

@@ -11,7 +11,7 @@ import pytest
 from m2occ.cli import COMMANDS, build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
-EXPECTED = {"accuracy", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render", "score", "score-merge",
+EXPECTED = {"accuracy", "alert-rules", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render", "score", "score-merge",
             "serve", "synth", "train"}
 
 

@@ -87,3 +87,38 @@ def add_fleet_sim(sub: Sub) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--token", help="bearer token")
     p.set_defaults(func=_cmd_fleet_sim)
+
+
+def _cmd_alert_rules(args: argparse.Namespace) -> int:
+    from m2occ_monitor.alerts import AlertSettings, render, setting_fields
+
+    values = {name: getattr(args, name) for name, _, _ in setting_fields()}
+    for name in ("dropout_share", "error_ratio", "refusal_share"):
+        if not 0 < values[name] <= 1:
+            raise UsageError(f"--{name.replace('_', '-')}", "must be a share in (0, 1]")
+    text = render(AlertSettings(**values))
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(out.name + ".tmp")
+        tmp.write_text(text)
+        tmp.replace(out)
+        print(f"wrote {out}")
+    else:
+        print(text, end="")
+    return 0
+
+
+def add_alert_rules(sub: Sub) -> None:
+    from m2occ_monitor.alerts import setting_fields
+
+    p = sub.add_parser(
+        "alert-rules", help="write the Prometheus alert rules (fleet dropout, stale vehicles, lost events, service)",
+        description="Render the alert rules Prometheus evaluates for a fleet and its services, with these thresholds "
+        "and windows (durations in Prometheus' notation: 30s, 5m, 1h). deploy/prometheus/alerts.yml is the "
+        "defaults' rendering; see m2occ_monitor/alerts.py for what each rule means.",
+    )
+    p.add_argument("--out", help="file to write (default: standard output)")
+    for name, typ, value in setting_fields():
+        p.add_argument(f"--{name.replace('_', '-')}", type=typ, default=value, help=f"default {value}")
+    p.set_defaults(func=_cmd_alert_rules)
