@@ -11,8 +11,8 @@ import pytest
 from m2occ.cli import COMMANDS, build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
-EXPECTED = {"accuracy", "alert-rules", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render", "score", "score-merge",
-            "serve", "synth", "train"}
+EXPECTED = {"accuracy", "alert-rules", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render", "score",
+            "score-merge", "serve", "synth", "train"}
 
 
 def _run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
