@@ -21,7 +21,7 @@ from tqdm import tqdm
 
 from model import checkpoint
 from model.atomic import atomic_write_json, atomic_write_text
-from model.autoselect import BOUND, _sha, _versions, accuracy_path, int8_path, within_bound
+from model.autoselect import BOUND, _sha, _versions, accuracy_path, int8_for, within_bound
 from model.data.nuscenes import OccupancyDataset, load_infos
 from model.evaluate import results_dict, sample_predictor, setting_mask, settings_for
 from model.metrics import OccupancyMetrics
@@ -41,8 +41,7 @@ def measure(ckpt: str | Path, data: str | Path, scenes: int = 50, candidates: li
     ckpt = Path(ckpt)
     loaded = checkpoint.load(ckpt)
     cfg = loaded.config
-    int8 = int8_path(ckpt)
-    int8_ir = int8 if int8.is_file() else None
+    int8_ir = int8_for(ckpt, loaded.sha256)
     names = candidates if candidates is not None else default_candidates("cpu", int8_ir)
     data = Path(data)
     infos = load_infos(data / f"infos_{split}.pkl", data)[:scenes]

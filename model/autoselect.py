@@ -68,6 +68,27 @@ def int8_path(ckpt: str | Path) -> Path:
     return p.with_name(p.stem + ".int8.xml")
 
 
+def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
+    """The checkpoint's quantised graph when it was made from these weights and is intact, else None.
+
+    ``m2occ export --int8`` writes ``NAME.int8.json`` beside the IR: the weights' sha256 it was quantised from
+    and the IR's own (``_sha`` of .xml + .bin). A graph of other weights (the checkpoint was replaced) or a
+    changed file is never run: it would answer for another model.
+    """
+    ir = int8_path(ckpt)
+    side = ir.with_suffix(".json")
+    if not ir.is_file() or not side.is_file():
+        return None
+    try:
+        meta = json.loads(side.read_text())
+    except json.JSONDecodeError:
+        return None
+    if meta.get("weights_sha256") != sha256 or meta.get("int8_sha256") != _sha(ir):
+        log.warning("int8 graph is not of these weights (or was changed): ignored", extra={"path": str(ir)})
+        return None
+    return ir
+
+
 def load_accuracy(ckpt: str | Path, sha256: str) -> dict | None:
     """The accuracy record of the checkpoint with weights ``sha256``, or None (absent, or for other weights)."""
     path = accuracy_path(ckpt)

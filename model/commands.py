@@ -433,9 +433,10 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
-    from model.autoselect import int8_path
+    from model.atomic import atomic_write_json
+    from model.autoselect import _sha, int8_path
     from model.errors import ConfigError
-    from model.export import calibration_feeds, check_int8, export_onnx, quantize_int8
+    from model.export import INT8_KEEP_FP32, INT8_TYPES, calibration_feeds, check_int8, export_onnx, quantize_int8
 
     if not args.calibration_data:
         raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
@@ -459,9 +460,16 @@ def _export_int8(args: argparse.Namespace, loaded) -> int:
             raise ConfigError("--max-delta", f"int8 moves IoU/mIoU by {worst:.2f} (> {args.max_delta}) on the check "
                               "scenes: nothing written")
         out.parent.mkdir(parents=True, exist_ok=True)
+        side = {"weights_sha256": loaded.sha256, "int8_sha256": _sha(staged), "checkpoint": loaded.path.name,
+                "calibration": {"data": args.calibration_data, "split": args.calibration_split,
+                                "scenes": len(calib), "view_masks": len(masks)},
+                "check": {"data": args.check_data or args.calibration_data, "split": args.check_split,
+                          "scenes": len(check), **{k: round(v, 4) for k, v in res.items()}},
+                "keep_fp32": list(INT8_KEEP_FP32), "quantised_types": list(INT8_TYPES)}
         shutil.move(str(staged.with_suffix(".bin")), out.with_suffix(".bin"))
         shutil.move(str(staged), out)
-    print(f"wrote {out} (+ .bin); measure its accuracy bound with: m2occ accuracy --checkpoint {loaded.path} "
+        atomic_write_json(out.with_suffix(".json"), side, indent=1)
+    print(f"wrote {out} (+ .bin, .json); measure its accuracy bound with: m2occ accuracy --checkpoint {loaded.path} "
           f"--data {args.check_data or args.calibration_data}")
     return 0
 
@@ -504,8 +512,9 @@ def add_export(sub: Sub) -> None:
 
 # ---- accuracy --------------------------------------------------------------------------------------
 def _cmd_accuracy(args: argparse.Namespace) -> int:
+    from model import checkpoint
     from model.accuracy import default_candidates, markdown, measure, store, write_report
-    from model.autoselect import MIN_SCENES, int8_path
+    from model.autoselect import MIN_SCENES, int8_for
     from model.errors import ConfigError
     from model.predictor import default_checkpoint
     from model.runtime import RUNTIME_PRECISIONS
@@ -514,8 +523,8 @@ def _cmd_accuracy(args: argparse.Namespace) -> int:
     _dataset(args.data, args.split)
     if args.scenes < 1:
         raise ConfigError("--scenes", "must be at least 1")
-    int8 = int8_path(ck_path)
-    names = args.candidates.split(",") if args.candidates else default_candidates("cpu", int8 if int8.is_file() else None)
+    names = (args.candidates.split(",") if args.candidates
+             else default_candidates("cpu", int8_for(ck_path, checkpoint.verify(ck_path)[1])))
     for c in names:
         runtime, _, precision = c.partition("/")
         if precision not in RUNTIME_PRECISIONS.get(runtime, ()):

@@ -34,7 +34,7 @@ from tqdm import tqdm
 
 from model import checkpoint, distributed
 from model.atomic import atomic_write_text
-from model.autoselect import int8_path, load_accuracy
+from model.autoselect import int8_for, load_accuracy
 from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
@@ -144,8 +144,7 @@ def sample_predictor(
     if runtime == "eager" and resolve_precision(precision, dev) == "fp32" and precision != "auto":
         return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
                                                             sample["lidar2img"], masks)), "eager", "fp32"
-    beside = int8_path(loaded.path)
-    int8 = int8_ir if int8_ir is not None else (beside if beside.is_file() else None)
+    int8 = int8_ir if int8_ir is not None else int8_for(loaded.path, loaded.sha256)
     rt = make_runtime(model, dev, runtime, precision, int8_ir=int8, accuracy=load_accuracy(loaded.path, loaded.sha256),
                       sha256=loaded.sha256)
     return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),

@@ -33,7 +33,7 @@ from m2occ.vocab import MISSING, PRESENT, RECONSTRUCTED
 from PIL import Image
 
 from model import checkpoint
-from model.autoselect import int8_path, load_accuracy
+from model.autoselect import int8_for, load_accuracy
 from model.config import CLASS_NAMES, ModelConfig
 from model.data.nuscenes import image_to_tensor
 from model.errors import CheckpointError, InputError
@@ -146,9 +146,8 @@ class Predictor:
         self.sha256 = loaded.sha256
         self.variant = loaded.variant
         self._profiles = {"nuscenes": Rig.nuscenes()}
-        int8 = int8_path(loaded.path)
         self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads,
-                                             int8_ir=int8 if int8.is_file() else None,
+                                             int8_ir=int8_for(loaded.path, loaded.sha256),
                                              accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256)
         self.asked = f"{runtime}/{precision}"
 

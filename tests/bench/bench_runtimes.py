@@ -88,12 +88,13 @@ def main() -> None:
     args = ap.parse_args()
     import tempfile
 
-    from model.autoselect import int8_path
+    from model import checkpoint
+    from model.autoselect import int8_for
     from model.predictor import default_checkpoint
     from model.runtime import cpu_model, runnable_here
 
-    int8 = int8_path(args.checkpoint or default_checkpoint())
-    here = runnable_here("cpu", int8 if int8.is_file() else None)
+    ck = args.checkpoint or default_checkpoint()
+    here = runnable_here("cpu", int8_for(ck, checkpoint.verify(ck)[1]))
     if args.cases:
         cases = [tuple(c.split("/")) for c in args.cases.split(",")]
     else:

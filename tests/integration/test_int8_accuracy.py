@@ -9,7 +9,7 @@ import torch
 from m2occ.cli import main
 
 from model import checkpoint
-from model.autoselect import accuracy_path, int8_path, load_accuracy
+from model.autoselect import accuracy_path, int8_for, int8_path, load_accuracy
 from model.config import get_config, variant_config
 from model.network import M2Occ
 from model.predictor import Predictor
@@ -38,6 +38,9 @@ def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tin
     assert "check on 1 scenes x 4 view masks" in out
     ir = int8_path(ck)
     assert ir.is_file() and ir.with_suffix(".bin").stat().st_size > 10_000
+    sha = checkpoint.load(ck).sha256
+    assert int8_for(ck, sha) == ir and json.loads(ir.with_suffix(".json").read_text())["weights_sha256"] == sha
+    assert int8_for(ck, "f" * 64) is None  # a graph of other weights is never run
     assert main(["export", "--int8", "--checkpoint", str(ck), "--out", "x.onnx", "--calibration-data",
                  str(data)]) == 2  # an IR is an .xml
 
