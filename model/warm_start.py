@@ -12,7 +12,7 @@ FMM prototypes that the init lacks start at zero by default (``--fmm-init zero``
 so the warm-started M²-Occ is exactly the init at step 0, and the EMA (lambda 0.1) carries each prototype to
 its class mean within a few dozen steps (0.9^44 < 1 %). ``--fmm-init class-means`` instead sets them from one
 gradient-free pass over a few training scenes (``fmm_class_means``). Which one the shipped schedule uses was
-decided by measuring both (results/synth-small/README.md, "Warm start").
+decided by measuring both (results/synth-small/warm600/fmm_init.md).
 """
 
 from __future__ import annotations
