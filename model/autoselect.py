@@ -9,8 +9,9 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
    native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
-2. times each on the warm-up frames (a full frame and one with CAM_BACK missing, ``ROUNDS`` times after one
-   untimed run; the median of the pair's sum) and serves the fastest; the table and the choice are logged;
+2. times each on the warm-up frames (a full frame and one with CAM_BACK missing; all candidates built, then
+   ``ROUNDS`` rounds in which they take turns, each turn an untimed pass and a timed one; the median of the pair's sum) and serves
+   the fastest; the table and the choice are logged;
 3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
    asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
    ``CACHE/graphs/`` and OpenVINO's compiled models in ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``,
@@ -136,17 +137,24 @@ def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.
     return [(images, l2i, full), (images, l2i, missing)]
 
 
-def time_runtime(rt: Runtime, frames: list, rounds: int = ROUNDS) -> float:
-    """Median over ``rounds`` of the summed latency (ms) of ``frames``, after one untimed pass."""
-    for images, l2i, mask in frames:
-        rt.run(images, l2i, mask, False)
-    totals = []
-    for _ in range(rounds):
-        t = time.perf_counter()
+def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS) -> list[float]:
+    """Per runtime, the median over ``rounds`` of the summed latency (ms) of ``frames``, after one untimed pass;
+    the runtimes take turns in every round, so that the machine's drift hits them alike."""
+    for rt in runtimes:
         for images, l2i, mask in frames:
             rt.run(images, l2i, mask, False)
-        totals.append((time.perf_counter() - t) * 1e3)
-    return statistics.median(totals)
+    totals: list[list[float]] = [[] for _ in runtimes]
+    for _ in range(rounds):
+        for i, rt in enumerate(runtimes):
+            # one untimed pass on each turn: the previous runtime's worker threads (OpenMP, TBB) may still be
+            # spinning, and a switch costs what serving one runtime never pays
+            for images, l2i, mask in frames:
+                rt.run(images, l2i, mask, False)
+            t = time.perf_counter()
+            for images, l2i, mask in frames:
+                rt.run(images, l2i, mask, False)
+            totals[i].append((time.perf_counter() - t) * 1e3)
+    return [statistics.median(ts) for ts in totals]
 
 
 def cache_root(cache_dir: Path | None = None) -> Path:
@@ -242,18 +250,14 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         sel = Selection(*pool[0], "only candidate", [], time.perf_counter() - t0)
     else:
         frames = warmup_frames(model)
-        best: tuple[float, Runtime] | None = None
-        table = []
-        for r, p in pool:
-            cand = build(r, p)
-            ms = time_runtime(cand, frames)
-            table.append({"runtime": r, "precision": p, "ms": round(ms, 1)})
-            log.info("auto: timed", extra={"runtime": r, "precision": p, "warmup_ms": round(ms, 1)})
-            if best is None or ms < best[0]:
-                best = (ms, cand)
-            del cand
-        assert best is not None
-        rt = best[1]
+        built = [build(r, p) for r, p in pool]
+        ms = time_interleaved(built, frames)
+        table = [{"runtime": r, "precision": p, "ms": round(t, 1)} for (r, p), t in zip(pool, ms, strict=True)]
+        for row in table:
+            log.info("auto: timed", extra={"runtime": row["runtime"], "precision": row["precision"],
+                                           "warmup_ms": row["ms"]})
+        rt = built[min(range(len(built)), key=ms.__getitem__)]
+        del built  # only the chosen one stays
         sel = Selection(rt.name, rt.precision, "measured", table, time.perf_counter() - t0)
         _write_cached(root, key, sel)
     rt.selection = sel  # type: ignore[attr-defined]

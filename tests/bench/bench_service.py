@@ -10,7 +10,7 @@ run. Reported:
   at the input size, one thread and in parallel (what it does now);
 * the grid encodings: bytes and encode/decode ms on the real prediction.
 
-    .venv/bin/python tests/bench/bench_service.py [--checkpoint C] [--rounds 15] [--threads 2] [--runtime R]
+    .venv/bin/python tests/bench/bench_service.py [--checkpoint C] [--rounds 15] [--threads 2] [--runtime R] [--precision P]
 
 ``--runtime`` (model.runtime; default eager) is used by the server and the in-process path alike.
 """
@@ -40,6 +40,8 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--runtime", default="eager", help="model.runtime for the server and in-process (default eager)")
+    ap.add_argument("--precision", default="fp32",
+                    help="and its precision (default fp32; --runtime auto --precision auto is the service's default)")
     args = ap.parse_args()
 
     from concurrent.futures import ThreadPoolExecutor
@@ -57,7 +59,7 @@ def main() -> None:
     torch.set_num_threads(args.threads)
     ckpt = Path(args.checkpoint) if args.checkpoint else default_checkpoint()
     req = request_from_folder(SAMPLE, drop=["CAM_BACK"], vehicle_id="bench")
-    predictor = Predictor.load(ckpt, runtime=args.runtime, threads=args.threads)
+    predictor = Predictor.load(ckpt, runtime=args.runtime, precision=args.precision, threads=args.threads)
     h, w = predictor.cfg.image_size
     pool = ThreadPoolExecutor(6)
     present = [c for c in req.cameras if c.image]
@@ -77,7 +79,7 @@ def main() -> None:
 
     times: dict[str, list[float]] = {"in-process": [], "REST (JSON)": [], "REST (protobuf)": [], "gRPC": []}
     stages: dict[str, list[float]] = {}
-    with Server(ckpt, "--threads", str(args.threads), "--runtime", args.runtime) as server:
+    with Server(ckpt, "--threads", str(args.threads), "--runtime", args.runtime, "--precision", args.precision) as server:
         rest = Client(server.url, retry=None)
         rest_pb = Client(server.url, rest_format="protobuf", retry=None)
         grpc_c = Client(grpc=server.grpc_target, retry=None)
@@ -103,7 +105,8 @@ def main() -> None:
             c.close()
 
     base = statistics.median(times["in-process"])
-    print(f"\ncheckpoint {ckpt.name}, runtime {args.runtime}, {args.threads} torch threads, {args.rounds} interleaved "
+    print(f"\ncheckpoint {ckpt.name}, runtime {predictor.runtime.name}/{predictor.runtime.precision} (asked "
+          f"{args.runtime}/{args.precision}), {args.threads} torch threads, {args.rounds} interleaved "
           "rounds\n")
     print("| path | median ms | p90 ms | / in-process |")
     print("|---|---|---|---|")
