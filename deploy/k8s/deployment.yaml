@@ -36,6 +36,9 @@ spec:
             # (and M2OCC_ALLOWED_CLIENTS=veh-1,veh-2 to name who may call); probes then need exec or a sidecar.
             - name: M2OCC_INSTANCE
               valueFrom: {fieldRef: {fieldPath: metadata.name}}
+            # --runtime auto (the default) caches its measured choice, the exported graph and OpenVINO's compiled
+            # model here: a restarted container is ready in ~5 s instead of measuring again (~20 s).
+            - {name: M2OCC_CACHE_DIR, value: /cache}
           envFrom:
             - configMapRef: {name: m2occ-zenoh}
           resources:
@@ -57,6 +60,9 @@ spec:
           securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true}
           volumeMounts:
             - {name: tmp, mountPath: /tmp}  # multipart uploads over 1 MB spool to disk
+            - {name: cache, mountPath: /cache}
       volumes:
         - name: tmp
           emptyDir: {sizeLimit: 256Mi}
+        - name: cache
+          emptyDir: {sizeLimit: 512Mi}

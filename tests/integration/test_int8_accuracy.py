@@ -1,8 +1,14 @@
-"""``m2occ export --int8`` (NNCF, checked before it writes) and ``m2occ accuracy`` (the record auto reads)."""
+"""``m2occ export --int8`` (NNCF, checked before it writes) and ``m2occ accuracy`` (the record auto reads).
+
+The commands run as a user runs them, in their own process (NNCF and OpenVINO's thread pools are kept out of
+the test process, which has run gRPC, Zenoh and torch.distributed by then).
+"""
 
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
 import pytest
 import torch
@@ -12,7 +18,6 @@ from model import checkpoint
 from model.autoselect import accuracy_path, int8_for, int8_path, load_accuracy
 from model.config import get_config, variant_config
 from model.network import M2Occ
-from model.predictor import Predictor
 
 
 @pytest.fixture(scope="module")
@@ -27,44 +32,55 @@ def tiny(tmp_path_factory):
     return ck, d / "data"
 
 
-def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tiny, capsys):
+def m2occ(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "m2occ.cli", *args], capture_output=True, text=True, timeout=600)
+
+
+def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tiny):
     ck, data = tiny
     common = ["export", "--int8", "--checkpoint", str(ck), "--calibration-data", str(data), "--calibration-limit",
               "1", "--check-limit", "1"]
-    assert main([*common, "--max-delta", "-1"]) == 2  # no graph can pass: refused, nothing written
-    assert "nothing written" in capsys.readouterr().err and not int8_path(ck).exists()
-    assert main([*common, "--max-delta", "100"]) == 0  # untrained weights: near-tied logits, the bound is not the point
-    out = capsys.readouterr().out
-    assert "check on 1 scenes x 4 view masks" in out
+    bad = m2occ(*common, "--max-delta", "-1")  # no graph can pass: refused, nothing written
+    assert bad.returncode == 2 and "nothing written" in bad.stderr and not int8_path(ck).exists()
+    ok = m2occ(*common, "--max-delta", "100")  # untrained weights: near-tied logits, the bound is not the point
+    assert ok.returncode == 0, ok.stderr[-2000:]
+    assert "check on 1 scenes x 4 view masks" in ok.stdout
     ir = int8_path(ck)
     assert ir.is_file() and ir.with_suffix(".bin").stat().st_size > 10_000
     sha = checkpoint.load(ck).sha256
     assert int8_for(ck, sha) == ir and json.loads(ir.with_suffix(".json").read_text())["weights_sha256"] == sha
     assert int8_for(ck, "f" * 64) is None  # a graph of other weights is never run
-    assert main(["export", "--int8", "--checkpoint", str(ck), "--out", "x.onnx", "--calibration-data",
-                 str(data)]) == 2  # an IR is an .xml
+    assert m2occ("export", "--int8", "--checkpoint", str(ck), "--out", "x.onnx", "--calibration-data",
+                 str(data)).returncode == 2  # an IR is an .xml
 
 
 def test_accuracy_record_holds_each_candidate_and_the_int8_graph_it_measured(tiny):
     ck, data = tiny
     if not int8_path(ck).is_file():
-        assert main(["export", "--int8", "--checkpoint", str(ck), "--calibration-data", str(data),
-                     "--calibration-limit", "1", "--check-limit", "1", "--max-delta", "100"]) == 0
-    assert main(["accuracy", "--checkpoint", str(ck), "--data", str(data), "--scenes", "2", "--candidates",
-                 "openvino/fp32,openvino/int8", "--no-progress"]) == 0
+        assert m2occ("export", "--int8", "--checkpoint", str(ck), "--calibration-data", str(data),
+                     "--calibration-limit", "1", "--check-limit", "1", "--max-delta", "100").returncode == 0
+    run = m2occ("accuracy", "--checkpoint", str(ck), "--data", str(data), "--scenes", "2", "--candidates",
+                "openvino/fp32,openvino/int8", "--no-progress")
+    assert run.returncode == 0, run.stderr[-2000:]
     rec = json.loads(accuracy_path(ck).read_text())
     assert rec["sha256"] == checkpoint.load(ck).sha256 and rec["scenes"] == 2 and rec["settings"] == 13
     assert set(rec["rows"]) == {"eager/fp32", "openvino/fp32", "openvino/int8"}
     assert rec["rows"]["eager/fp32"]["max_abs_diou"] == 0 and rec["rows"]["eager/fp32"]["agreement"] == 1
     assert rec["rows"]["openvino/fp32"]["max_abs_diou"] < 0.05 and rec["rows"]["openvino/int8"]["int8_sha256"]
     # a second run with another candidate adds its row to the same record
-    assert main(["accuracy", "--checkpoint", str(ck), "--data", str(data), "--scenes", "2", "--candidates",
-                 "onnxruntime/fp32", "--no-progress"]) == 0
+    assert m2occ("accuracy", "--checkpoint", str(ck), "--data", str(data), "--scenes", "2", "--candidates",
+                 "onnxruntime/fp32", "--no-progress").returncode == 0
     assert "openvino/int8" in load_accuracy(ck, rec["sha256"])["rows"]
-    assert main(["accuracy", "--checkpoint", str(ck), "--data", str(data), "--candidates", "onnxruntime/int8"]) == 2
-    # 2 scenes are fewer than auto accepts: it serves the reference, and says how it decided
-    p = Predictor.load(ck, runtime="auto", precision="auto", threads=2)
-    assert (p.runtime.name, p.runtime.precision) == ("eager", "fp32")
-    assert p.info()["runtime_choice"]["asked"] == "auto/auto"
-    q = Predictor.load(ck, runtime="openvino", precision="int8", threads=2)
-    assert (q.runtime.name, q.runtime.precision) == ("openvino", "int8") and q.info()["runtime_choice"]["how"] == "asked"
+    refused = m2occ("accuracy", "--checkpoint", str(ck), "--data", str(data), "--candidates", "onnxruntime/int8")
+    assert refused.returncode == 2 and "--candidates" in refused.stderr
+    # 2 scenes are fewer than auto accepts: it serves the reference, and says how it decided; int8 asked, int8 runs
+    code = ("import json, sys; from model.predictor import Predictor; "
+            "p = Predictor.load(sys.argv[1], runtime='auto', precision='auto', threads=2); "
+            "q = Predictor.load(sys.argv[1], runtime='openvino', precision='int8', threads=2); "
+            "print(json.dumps([p.info()['runtime'], p.info()['precision'], p.info()['runtime_choice'], "
+            "q.info()['runtime'], q.info()['precision'], q.info()['runtime_choice']]))")
+    out = subprocess.run([sys.executable, "-c", code, str(ck)], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    rt, prec, choice, qrt, qprec, qchoice = json.loads(out.stdout.strip().splitlines()[-1])
+    assert (rt, prec) == ("eager", "fp32") and choice["asked"] == "auto/auto"
+    assert (qrt, qprec) == ("openvino", "int8") and qchoice["how"] == "asked"
