@@ -231,7 +231,7 @@ def test_openvino_bf16_runs_where_the_cpu_computes_bf16_and_is_refused_where_it_
 
 @pytest.mark.skipif(not os.environ.get("M2OCC_TEST_COMPILE"),
                     reason="inductor compiles for ~3 minutes cold on 2 cores; set M2OCC_TEST_COMPILE=1 to run it "
-                    "(scripts/runtime_accuracy.py checks compile on the val scenes)")
+                    "(m2occ accuracy --candidates compile/fp32 checks compile on the val scenes)")
 def test_the_compiled_graph_answers_as_eager():
     model = _model("mmr_fmm")
     eager = make_runtime(model, runtime="eager", precision="fp32")
