@@ -137,7 +137,7 @@ def default_checkpoint() -> Path:
 
 class Predictor:
     def __init__(self, loaded: checkpoint.LoadedCheckpoint, device: str = "cpu", runtime: str = "eager",
-                 precision: str = "fp32", threads: int | None = None) -> None:
+                 precision: str = "fp32", threads: int | None = None, cache_dir: str | Path | None = None) -> None:
         self.loaded = loaded
         self.model = loaded.model.to(device).eval()
         self.cfg: ModelConfig = loaded.config
@@ -148,18 +148,20 @@ class Predictor:
         self._profiles = {"nuscenes": Rig.nuscenes()}
         self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads,
                                              int8_ir=int8_for(loaded.path, loaded.sha256),
-                                             accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256)
+                                             accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
+                                             cache_dir=Path(cache_dir) if cache_dir else None)
         self.asked = f"{runtime}/{precision}"
 
     @staticmethod
     def load(path: str | Path | None = None, device: str = "cpu", runtime: str = "eager", precision: str = "fp32",
-             threads: int | None = None) -> Predictor:
+             threads: int | None = None, cache_dir: str | Path | None = None) -> Predictor:
         """Verified load of ``path`` (None = the shipped default model) into ``runtime`` at ``precision``
         (``model.runtime.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
         checkpoint's accuracy record, ``model.autoselect``). The library's default is the reference, fp32 eager;
-        ``m2occ serve`` and ``m2occ score`` default to auto."""
+        ``m2occ serve`` and ``m2occ score`` default to auto. ``cache_dir``: auto's cache (default
+        ``M2OCC_CACHE_DIR``, else the user's cache folder)."""
         loaded = checkpoint.load(path if path is not None else default_checkpoint(), device=device)
-        return Predictor(loaded, device, runtime, precision, threads)
+        return Predictor(loaded, device, runtime, precision, threads, cache_dir)
 
     def info(self) -> dict:
         cfg = self.cfg

@@ -142,6 +142,7 @@ class Engine:
             torch.set_num_threads(self.settings.threads)
         predictor = Predictor.load(self.settings.checkpoint, device=self.settings.device,
                                    runtime=self.settings.runtime, precision=self.settings.precision,
+                                   cache_dir=self.settings.cache_dir,
                                    threads=self.settings.threads or None)
         log.info("runtime chosen", extra={"runtime": predictor.runtime.name, "precision": predictor.runtime.precision,
                                           "asked": f"{self.settings.runtime}/{self.settings.precision}"})

@@ -36,6 +36,9 @@ class Settings(BaseSettings):
         "auto", description="inference precision: fp32; bf16 (autocast on eager/compile, OpenVINO's precision hint; "
                             "native bf16 only for OpenVINO); int8 (OpenVINO, the checkpoint's quantised graph); "
                             "auto = measured with the runtime")
+    cache_dir: str | None = Field(
+        None, description="where --runtime auto caches its measured choice, exported graphs and OpenVINO's compiled "
+                          "models (default $XDG_CACHE_HOME/m2occ or ~/.cache/m2occ; unwritable = nothing cached)")
     threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
     io_nice: int = Field(19, ge=0, le=19,
@@ -131,6 +134,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--device", "device", {}),
     ("--runtime", "runtime", {}),
     ("--precision", "precision", {}),
+    ("--cache-dir", "cache_dir", {}),
     ("--threads", "threads", {"type": int}),
     ("--decode-threads", "decode_threads", {"type": int}),
     ("--io-nice", "io_nice", {"type": int}),
