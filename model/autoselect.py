@@ -29,6 +29,7 @@ import os
 import statistics
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
 
@@ -176,6 +177,7 @@ def _versions() -> dict[str, str]:
     return out
 
 
+@lru_cache(maxsize=1)
 def code_hash() -> str:
     """sha256 over the model package's Python sources: an exported graph is only as current as the code."""
     h = hashlib.sha256()
@@ -268,10 +270,16 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
 
 
 def _sha(path: Path) -> str:
+    """sha256 over an OpenVINO IR's .xml and .bin (megabytes: read once per file version and process)."""
+    files = [p for p in (Path(path), Path(path).with_suffix(".bin")) if p.is_file()]
+    return _sha_of(tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in files))
+
+
+@lru_cache(maxsize=8)
+def _sha_of(files: tuple[tuple[str, int, int], ...]) -> str:
     h = hashlib.sha256()
-    for p in (Path(path), Path(path).with_suffix(".bin")):
-        if p.is_file():
-            h.update(p.read_bytes())
+    for name, _, _ in files:
+        h.update(Path(name).read_bytes())
     return h.hexdigest()
 
 

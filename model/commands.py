@@ -34,6 +34,13 @@ def _existing_file(path: str, flag: str) -> Path:
     return p
 
 
+def _checkpoint_or_default(path: str | None) -> Path:
+    """``--checkpoint`` when given (it must exist), else the shipped default model."""
+    from model.predictor import default_checkpoint
+
+    return _existing_file(path, "--checkpoint") if path else default_checkpoint()
+
+
 def _dataset(path: str, split: str, flag: str = "--data") -> Path:
     d = Path(path)
     if not (d / f"infos_{split}.pkl").is_file():
@@ -395,11 +402,10 @@ def _cmd_export(args: argparse.Namespace) -> int:
     from model import checkpoint
     from model.errors import ConfigError
     from model.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
-    from model.predictor import default_checkpoint
 
     if args.max_batch < 1:
         raise ConfigError("--max-batch", "must be at least 1")
-    ck_path = _existing_file(args.checkpoint, "--checkpoint") if args.checkpoint else default_checkpoint()
+    ck_path = _checkpoint_or_default(args.checkpoint)
     loaded = checkpoint.load(ck_path)
     if args.int8:
         return _export_int8(args, loaded)
@@ -512,20 +518,17 @@ def add_export(sub: Sub) -> None:
 
 # ---- accuracy --------------------------------------------------------------------------------------
 def _cmd_accuracy(args: argparse.Namespace) -> int:
-    from model import checkpoint
-    from model.accuracy import default_candidates, markdown, measure, store, write_report
-    from model.autoselect import MIN_SCENES, int8_for
+    from model.accuracy import markdown, measure, store, write_report
+    from model.autoselect import MIN_SCENES
     from model.errors import ConfigError
-    from model.predictor import default_checkpoint
     from model.runtime import RUNTIME_PRECISIONS
 
-    ck_path = _existing_file(args.checkpoint, "--checkpoint") if args.checkpoint else default_checkpoint()
+    ck_path = _checkpoint_or_default(args.checkpoint)
     _dataset(args.data, args.split)
     if args.scenes < 1:
         raise ConfigError("--scenes", "must be at least 1")
-    names = (args.candidates.split(",") if args.candidates
-             else default_candidates("cpu", int8_for(ck_path, checkpoint.verify(ck_path)[1])))
-    for c in names:
+    names = args.candidates.split(",") if args.candidates else None  # None: measure's defaults
+    for c in names or []:
         runtime, _, precision = c.partition("/")
         if precision not in RUNTIME_PRECISIONS.get(runtime, ()):
             raise ConfigError("--candidates", f"{c!r} is not a runtime/precision pair (e.g. openvino/bf16)")

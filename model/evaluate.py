@@ -141,7 +141,8 @@ def sample_predictor(
     """
     dev = distributed.device_for(device, distributed.Context())
     model = loaded.model.to(dev).eval()
-    if runtime == "eager" and resolve_precision(precision, dev) == "fp32" and precision != "auto":
+    resolve_precision(precision, dev)  # a bad name is refused here, before any model work
+    if (runtime, precision) == ("eager", "fp32"):
         return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
                                                             sample["lidar2img"], masks)), "eager", "fp32"
     int8 = int8_ir if int8_ir is not None else int8_for(loaded.path, loaded.sha256)

@@ -226,22 +226,24 @@ def check_against_eager(model: M2Occ, onnx_path: Path, samples: list[dict], mask
     if threads:
         opts.intra_op_num_threads = threads
     session = ort.InferenceSession(str(onnx_path), opts, providers=["CPUExecutionProvider"])
-    wants_table = "mmr_table" in {i.name for i in session.get_inputs()} | {
-        i.name for i in session.get_overridable_initializers()}
-    cfg = model.cfg
     equal = total = 0
+    for _, ref, got in _eager_and_graph(model, samples, masks, lambda feed: session.run(["labels"], feed)[0]):
+        equal += int((got == ref).sum())
+        total += got.numel()
+    return equal / max(total, 1)
+
+
+def _eager_and_graph(model: M2Occ, samples: list[dict], masks: list[torch.Tensor], infer):
+    """(sample, eager labels, graph labels), both uint8 [X, Y, Z], for every sample under every mask.
+
+    ``infer(feed)``: the graph's ``labels`` output [1, X, Y, Z] for one ``calibration_feeds`` feed.
+    """
     for sample in samples:
         images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
-        for mask in masks:
+        for mask, feed in zip(masks, calibration_feeds(model, [sample], masks), strict=True):
             with torch.inference_mode():
                 ref = model(normalize_images(images), l2i, mask.unsqueeze(0))["logits"][0].argmax(0).to(torch.uint8)
-            feed = {"images": images.numpy(), "lidar2img": l2i.numpy(), "view_mask": mask.unsqueeze(0).numpy()}
-            if wants_table:
-                feed["mmr_table"] = neighbour_table(l2i[0], cfg.image_size, cfg.fpn_strides[-1]).tensor().numpy()
-            labels = session.run(["labels"], feed)[0][0]
-            equal += int((labels == ref.numpy()).sum())
-            total += labels.size
-    return equal / max(total, 1)
+            yield sample, ref, torch.from_numpy(np.asarray(infer(feed))[0])
 
 
 def calibration_feeds(model: M2Occ, samples: list[dict], masks: list[torch.Tensor]) -> list[dict[str, np.ndarray]]:
@@ -313,17 +315,12 @@ def check_int8(model: M2Occ, ir_path: Path, samples: list[dict], masks: list[tor
     request = compiled.create_infer_request()
     ref_m, q_m = OccupancyMetrics(), OccupancyMetrics()
     equal = total = 0
-    for sample in samples:
-        images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
-        feeds = calibration_feeds(model, [sample], masks)
-        for mask, feed in zip(masks, feeds, strict=True):
-            with torch.inference_mode():
-                ref = model(normalize_images(images), l2i, mask.unsqueeze(0))["logits"][0].argmax(0).to(torch.uint8)
-            got = torch.from_numpy(np.array(request.infer(feed)[compiled.outputs[0]])[0])
-            ref_m.update(ref, sample["labels"])
-            q_m.update(got, sample["labels"])
-            equal += int((got == ref).sum())
-            total += got.numel()
+    for sample, ref, got in _eager_and_graph(model, samples, masks,
+                                             lambda feed: request.infer(feed)[compiled.outputs[0]]):
+        ref_m.update(ref, sample["labels"])
+        q_m.update(got, sample["labels"])
+        equal += int((got == ref).sum())
+        total += got.numel()
     r, q = ref_m.compute(), q_m.compute()
     return {"iou": r["iou"], "miou": r["miou"], "iou_int8": q["iou"], "miou_int8": q["miou"],
             "diou": q["iou"] - r["iou"], "dmiou": q["miou"] - r["miou"], "agreement": equal / max(total, 1)}
