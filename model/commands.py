@@ -2,7 +2,7 @@
 
 Each ``add_*`` function is an entry point of the ``m2occ.commands`` group (see ``m2occ.cli``): it adds
 one parser and its handler. Building a parser imports nothing heavy (choices come from
-``model.config``, defaults from ``model.options``); the handler imports its implementation.
+``model.network.config``, defaults from ``model.jobs.options``); the handler imports its implementation.
 Errors users can fix are ``model.errors`` types, which ``m2occ`` prints as one line (exit 2).
 """
 
@@ -14,9 +14,9 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from model.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 from model.errors import CheckpointError, DataError
-from model.options import AMP_MODES, DEVICES, FMM_INITS, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
+from model.jobs.options import AMP_MODES, DEVICES, FMM_INITS, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
+from model.network.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 
 Sub = argparse._SubParsersAction
 
@@ -36,7 +36,7 @@ def _existing_file(path: str, flag: str) -> Path:
 
 def _checkpoint_or_default(path: str | None) -> Path:
     """``--checkpoint`` when given (it must exist), else the shipped default model."""
-    from model.predictor import default_checkpoint
+    from model.inference.predictor import default_checkpoint
 
     return _existing_file(path, "--checkpoint") if path else default_checkpoint()
 
@@ -50,7 +50,7 @@ def _dataset(path: str, split: str, flag: str = "--data") -> Path:
 
 def _runtime_flags(p: argparse.ArgumentParser, runtime: str = "eager", precision: str = "fp32") -> None:
     p.add_argument("--runtime", default=runtime, choices=RUNTIMES,
-                   help="where the forward pass runs (model.runtime): eager; compile = inductor on the static graph; "
+                   help="where the forward pass runs (model.inference.runtime): eager; compile = inductor on the static graph; "
                    f"openvino / onnxruntime = the exported ONNX graph; auto = the fastest here (default {runtime})")
     p.add_argument("--precision", default=precision, choices=PRECISIONS,
                    help=f"fp32 or bf16 (autocast); auto = bf16 where the hardware computes it (default {precision})")
@@ -58,8 +58,8 @@ def _runtime_flags(p: argparse.ArgumentParser, runtime: str = "eager", precision
 
 # ---- info ------------------------------------------------------------------------------------------
 def _cmd_info(args: argparse.Namespace) -> int:
-    from model.config import get_config, variant_config
-    from model.network import M2Occ
+    from model.network.config import get_config, variant_config
+    from model.network.m2occ import M2Occ
 
     cfg = variant_config(get_config(args.config), args.variant)
     model = M2Occ(cfg)
@@ -122,7 +122,7 @@ def add_synth(sub: Sub) -> None:
 
 # ---- train -----------------------------------------------------------------------------------------
 def _cmd_train(args: argparse.Namespace) -> int:
-    from model.train import train
+    from model.training.train import train
 
     _dataset(args.data, args.split)
     path = train(from_args(TrainOptions, args))
@@ -188,7 +188,7 @@ def add_train(sub: Sub) -> None:
 
 # ---- eval ------------------------------------------------------------------------------------------
 def _cmd_eval(args: argparse.Namespace) -> int:
-    from model.evaluate import evaluate, write_reports
+    from model.evaluation.evaluate import evaluate, write_reports
 
     _existing_file(args.checkpoint, "--checkpoint")
     _dataset(args.data, args.split)
@@ -261,9 +261,9 @@ def _render_strip(args: argparse.Namespace) -> int:
     from m2occ import render
     from PIL import Image
 
-    from model import checkpoint
     from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-    from model.evaluate import predict_settings
+    from model.evaluation.evaluate import predict_settings
+    from model.inference import checkpoint
 
     data = _dataset(args.data, args.split)
     infos = load_infos(data / f"infos_{args.split}.pkl", data)
@@ -332,7 +332,7 @@ def add_render(sub: Sub) -> None:
 
 # ---- score -----------------------------------------------------------------------------------------
 def _cmd_score(args: argparse.Namespace) -> int:
-    from model.score import remote_backend, score
+    from model.evaluation.score import remote_backend, score
 
     _dataset(args.data, args.split)
     if args.checkpoint:
@@ -346,7 +346,7 @@ def _cmd_score(args: argparse.Namespace) -> int:
 
 
 def _cmd_score_merge(args: argparse.Namespace) -> int:
-    from model.score import merge
+    from model.evaluation.score import merge
 
     res = merge(args.out, args.shard_dirs or None)
     _print_settings(res)
@@ -389,7 +389,7 @@ def add_score(sub: Sub) -> None:
 def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tuple[list[dict], list]:
     """``limit`` scenes of ``folder``'s ``split`` and the ablation protocol's view masks (export checks)."""
     from model.data.nuscenes import OccupancyDataset, load_infos
-    from model.evaluate import setting_mask, settings_for
+    from model.evaluation.evaluate import setting_mask, settings_for
 
     data = _dataset(folder, split, flag)
     infos = load_infos(data / f"infos_{split}.pkl", data)[:limit]
@@ -399,9 +399,9 @@ def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tup
 
 
 def _cmd_export(args: argparse.Namespace) -> int:
-    from model import checkpoint
     from model.errors import ConfigError
-    from model.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
+    from model.inference import checkpoint
+    from model.inference.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
 
     if args.max_batch < 1:
         raise ConfigError("--max-batch", "must be at least 1")
@@ -439,10 +439,10 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
-    from model.atomic import atomic_write_json
-    from model.autoselect import _sha, int8_path
+    from model.data.atomic import atomic_write_json
     from model.errors import ConfigError
-    from model.export import INT8_KEEP_FP32, INT8_TYPES, calibration_feeds, check_int8, export_onnx, quantize_int8
+    from model.inference.autoselect import _sha, int8_path
+    from model.inference.export import INT8_KEEP_FP32, INT8_TYPES, calibration_feeds, check_int8, export_onnx, quantize_int8
 
     if not args.calibration_data:
         raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
@@ -491,7 +491,7 @@ def add_export(sub: Sub) -> None:
         "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the graph with NNCF "
         "(post-training, calibrated on --calibration-data scenes; convolutions and matmuls only, the classifiers "
         "kept fp32) into an OpenVINO IR, by default CHECKPOINT.int8.xml beside the checkpoint where the openvino "
-        "int8 runtime finds it, after checking IoU and mIoU against fp32 eager (--max-delta). See model/export.py.",
+        "int8 runtime finds it, after checking IoU and mIoU against fp32 eager (--max-delta). See model/inference/export.py.",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--format", default="onnx", choices=["onnx"], help="graph format (onnx)")
@@ -518,10 +518,10 @@ def add_export(sub: Sub) -> None:
 
 # ---- accuracy --------------------------------------------------------------------------------------
 def _cmd_accuracy(args: argparse.Namespace) -> int:
-    from model.accuracy import markdown, measure, store, write_report
-    from model.autoselect import MIN_SCENES
     from model.errors import ConfigError
-    from model.runtime import RUNTIME_PRECISIONS
+    from model.evaluation.accuracy import markdown, measure, store, write_report
+    from model.inference.autoselect import MIN_SCENES
+    from model.inference.names import RUNTIME_PRECISIONS
 
     ck_path = _checkpoint_or_default(args.checkpoint)
     _dataset(args.data, args.split)
@@ -549,7 +549,7 @@ def add_accuracy(sub: Sub) -> None:
         description="The paper protocol (13 settings) on the first --scenes val scenes, fp32 eager and each candidate "
         "on the same frames: IoU and mIoU per setting, the largest |dIoU| and |dmIoU| against fp32 eager, and the "
         "argmax agreement. Written to CHECKPOINT.accuracy.json (rows of an earlier record of the same weights and "
-        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (model.autoselect).",
+        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (model.inference.autoselect).",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")

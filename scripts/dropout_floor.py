@@ -19,11 +19,11 @@ from pathlib import Path
 import torch
 from tqdm import tqdm
 
-from model import checkpoint
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-from model.evaluate import Setting, predict_settings, setting_mask
-from model.lifting import project_points, voxel_centers
-from model.metrics import OccupancyMetrics
+from model.evaluation.evaluate import Setting, predict_settings, setting_mask
+from model.inference import checkpoint
+from model.network.lifting import project_points, voxel_centers
+from model.network.metrics import OccupancyMetrics
 
 
 def main() -> None:

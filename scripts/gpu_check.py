@@ -10,7 +10,7 @@
    latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
    paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
    them one by one; we reconstruct all missing views in one batched pass).
-3. Runtimes (issue 17's table on CUDA): M²-Occ through ``model.runtime`` — eager and compile (inductor on the
+3. Runtimes (issue 17's table on CUDA): M²-Occ through ``model.inference.runtime`` — eager and compile (inductor on the
    static graph) in fp32 and bf16, eager in fp16 autocast, and TensorRT (torch-tensorrt on the static graph)
    when it is installed — at 0 and 3 missing views, latency and the ratio to fp32 eager, argmax agreement.
 Everything is written to ``--out`` (JSON) and printed as Markdown.
@@ -66,12 +66,12 @@ def main() -> None:
 
     import torch
 
-    from model.config import get_config, variant_config
-    from model.losses import occupancy_loss
-    from model.network import M2Occ
-    from model.options import TrainOptions
-    from model.rig import Rig
-    from model.train import parse_rvm, view_masks
+    from model.jobs.options import TrainOptions
+    from model.network.config import get_config, variant_config
+    from model.network.losses import occupancy_loss
+    from model.network.m2occ import M2Occ
+    from model.network.rig import Rig
+    from model.training.train import parse_rvm, view_masks
 
     if args.device == "cuda" and not torch.cuda.is_available():
         sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
@@ -169,11 +169,11 @@ def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
     """Latency of every runtime x precision for M²-Occ (random weights) on ``device``; ratios to fp32 eager."""
     import torch
 
-    from model.config import variant_config
     from model.data.nuscenes import normalize_images
-    from model.export import GraphModel, graph_slots, nominal_table
-    from model.network import M2Occ
-    from model.runtime import make_runtime
+    from model.inference.export import GraphModel, graph_slots, nominal_table
+    from model.inference.runtime import make_runtime
+    from model.network.config import variant_config
+    from model.network.m2occ import M2Occ
 
     torch.manual_seed(0)
     net = M2Occ(variant_config(cfg, "mmr_fmm")).to(device).eval()

@@ -24,8 +24,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from model.config import CLASS_NAMES  # noqa: E402
-from model.evaluate import plot_missing  # noqa: E402
+from model.evaluation.evaluate import plot_missing  # noqa: E402
+from model.network.config import CLASS_NAMES  # noqa: E402
 
 # (job, letter, what it is, the ablation variant it stands for), in issue 23's order of priority
 JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),

@@ -12,7 +12,7 @@ import pickle
 import shutil
 from pathlib import Path
 
-from model import checkpoint
+from model.inference import checkpoint
 
 REPO = Path(__file__).resolve().parents[1]
 DEST = REPO / "model" / "checkpoints"

@@ -28,10 +28,10 @@ class Settings(BaseSettings):
     checkpoint: str | None = Field(None, description="model .safetensors with its .json sidecar (default: the shipped model)")
     device: str = Field("cpu", description="torch device")
     runtime: Literal["auto", "eager", "compile", "openvino", "onnxruntime"] = Field(
-        "auto", description="where the forward pass runs (model.runtime): eager torch; compile = inductor on the "
+        "auto", description="where the forward pass runs (model.inference.runtime): eager torch; compile = inductor on the "
                             "static graph (~2 min to compile at start); openvino / onnxruntime = the exported ONNX "
                             "graph; auto = the fastest measured at start-up among those within the model's "
-                            "accuracy record (model.autoselect; the choice is cached)")
+                            "accuracy record (model.inference.autoselect; the choice is cached)")
     precision: Literal["auto", "fp32", "bf16", "int8"] = Field(
         "auto", description="inference precision: fp32; bf16 (autocast on eager/compile, OpenVINO's precision hint; "
                             "native bf16 only for OpenVINO); int8 (OpenVINO, the checkpoint's quantised graph); "

@@ -32,11 +32,11 @@ import numpy as np
 import torch
 from PIL import Image
 
-from model.config import IGNORE_LABEL, ModelConfig
 from model.data.synth import check_version as check_synth_version
 from model.errors import DataError
-from model.rig import Rig
-from model.voxels import downsample_labels
+from model.network.config import IGNORE_LABEL, ModelConfig
+from model.network.rig import Rig
+from model.network.voxels import downsample_labels
 
 SURROUNDOCC_GRID = (200, 200, 16)
 SURROUNDOCC_RANGE = (-50.0, -50.0, -5.0, 50.0, 50.0, 3.0)

@@ -31,12 +31,12 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from model.atomic import atomic_write
-from model.config import CLASS_NAMES
+from model.data.atomic import atomic_write
 from model.data.synth_render import camera_rays, label_grid, render, scaled_intrinsics
 from model.data.synth_scene import GRID, OBJECT_CLASSES, PC_RANGE, VOXEL, Scene, make_scene
 from model.errors import DataError
-from model.rig import Camera, Rig
+from model.network.config import CLASS_NAMES
+from model.network.rig import Camera, Rig
 
 __all__ = ["GRID", "PC_RANGE", "SYNTH_VERSION", "VOXEL", "generate", "make_scene", "render", "sample_seed",
            "scene_labels", "scene_rig", "token_for", "write_stats"]

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from model.config import CLASS_NAMES
+from model.network.config import CLASS_NAMES
 
 C = {name: i for i, name in enumerate(CLASS_NAMES)}
 GROUND_Z = -1.84  # nominal LiDAR height above the road in nuScenes

@@ -16,9 +16,9 @@ import sys
 
 CHILD = r"""
 import json, resource, sys, time, torch
-from model.config import get_config, variant_config
-from model.network import M2Occ
-from model.rig import Rig
+from model.network.config import get_config, variant_config
+from model.network.m2occ import M2Occ
+from model.network.rig import Rig
 cfg_name, variant, device = sys.argv[1], sys.argv[2], sys.argv[6]
 k, repeats, threads = int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 torch.set_num_threads(threads)

@@ -1,4 +1,4 @@
-"""Benchmark: every runtime x precision of ``model.runtime``, k = 0 and 3 missing views, on a real frame.
+"""Benchmark: every runtime x precision of ``model.inference.runtime``, k = 0 and 3 missing views, on a real frame.
 
 Latency: every runtime of a k is built in one process and timed in interleaved rounds (median of
 --repeats after a warm-up), so the drift of a shared machine hits all alike; ratios are to fp32 eager of
@@ -88,10 +88,10 @@ def main() -> None:
     args = ap.parse_args()
     import tempfile
 
-    from model import checkpoint
-    from model.autoselect import int8_for
+    from model.inference import checkpoint
+    from model.inference.autoselect import int8_for
+    from model.inference.runtime import cpu_model, runnable_here
     from model.predictor import default_checkpoint
-    from model.runtime import cpu_model, runnable_here
 
     ck = args.checkpoint or default_checkpoint()
     here = runnable_here("cpu", int8_for(ck, checkpoint.verify(ck)[1]))

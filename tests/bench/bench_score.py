@@ -31,8 +31,8 @@ def main() -> None:
 
     import torch
 
+    from model.evaluation.score import ScoreOptions, score
     from model.predictor import default_checkpoint
-    from model.score import ScoreOptions, score
     from tests.integration.server_helpers import Server
 
     torch.set_num_threads(args.threads)

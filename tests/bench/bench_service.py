@@ -12,7 +12,7 @@ run. Reported:
 
     .venv/bin/python tests/bench/bench_service.py [--checkpoint C] [--rounds 15] [--threads 2] [--runtime R] [--precision P]
 
-``--runtime`` (model.runtime; default eager) is used by the server and the in-process path alike.
+``--runtime`` (model.inference.runtime; default eager) is used by the server and the in-process path alike.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ def main() -> None:
     ap.add_argument("--checkpoint", default=None)
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--runtime", default="eager", help="model.runtime for the server and in-process (default eager)")
+    ap.add_argument("--runtime", default="eager", help="model.inference.runtime for the server and in-process (default eager)")
     ap.add_argument("--precision", default="fp32",
                     help="and its precision (default fp32; --runtime auto --precision auto is the service's default)")
     args = ap.parse_args()

@@ -26,7 +26,7 @@ def main() -> None:
 
     from model.data import synth
     from model.data.synth_render import camera_rays, label_grid, render
-    from model.rig import Rig
+    from model.network.rig import Rig
 
     with tempfile.TemporaryDirectory() as tmp:
         t = time.perf_counter()

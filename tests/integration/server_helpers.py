@@ -16,9 +16,9 @@ from pathlib import Path
 import httpx
 import torch
 
-from model import checkpoint
-from model.config import get_config
-from model.network import M2Occ
+from model.inference import checkpoint
+from model.network.config import get_config
+from model.network.m2occ import M2Occ
 
 _LINE = re.compile(r"m2occ serve: http (https?)://127\.0\.0\.1:(\d+) grpc 127\.0\.0\.1:(\d+)")
 

@@ -20,12 +20,12 @@ import numpy as np
 import pytest
 import torch
 
-from model import checkpoint
-from model.config import get_config
 from model.data import synth
 from model.data.nuscenes import OccupancyDataset, load_infos
-from model.distributed import Context
-from model.train import StepBatches, parse_rvm
+from model.inference import checkpoint
+from model.jobs.distributed import Context
+from model.network.config import get_config
+from model.training.train import StepBatches, parse_rvm
 
 pytestmark = pytest.mark.timeout(900)
 LR = 5e-4

@@ -31,8 +31,8 @@ from m2occ.oip import grpc_predict_v2_pb2 as oip
 from m2occ.v1 import occupancy_pb2 as pb
 from PIL import Image
 
-from model.config import get_config
-from model.rig import Rig
+from model.network.config import get_config
+from model.network.rig import Rig
 from tests.integration.server_helpers import Server
 
 pytestmark = [pytest.mark.timeout(600), pytest.mark.slow]

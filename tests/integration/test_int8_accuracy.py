@@ -14,10 +14,10 @@ import pytest
 import torch
 from m2occ.cli import main
 
-from model import checkpoint
-from model.autoselect import accuracy_path, int8_for, int8_path, load_accuracy
-from model.config import get_config, variant_config
-from model.network import M2Occ
+from model.inference import checkpoint
+from model.inference.autoselect import accuracy_path, int8_for, int8_path, load_accuracy
+from model.network.config import get_config, variant_config
+from model.network.m2occ import M2Occ
 
 
 @pytest.fixture(scope="module")

@@ -20,8 +20,8 @@ from m2occ_client import Client, camera, request_from_folder
 from m2occ_client.request import make_request
 from PIL import Image
 
-from model.config import get_config
-from model.rig import Rig
+from model.network.config import get_config
+from model.network.rig import Rig
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, wait_for
 

@@ -14,9 +14,9 @@ from pathlib import Path
 import pytest
 from m2occ.cli import main
 
-from model.config import get_config
 from model.data import synth
-from model.evaluate import evaluate, settings_for
+from model.evaluation.evaluate import evaluate, settings_for
+from model.network.config import get_config
 from tests.integration.server_helpers import Server
 
 pytestmark = pytest.mark.timeout(600)
@@ -69,14 +69,14 @@ def test_merge_refuses_missing_shards(data, ckpt, tmp_path):
     out = tmp_path / "partial"
     assert _run("--data", str(data), "--checkpoint", str(ckpt), "--out", str(out), "--shard", "0/3") == 0
     from model.errors import DataError
-    from model.score import merge
+    from model.evaluation.score import merge
 
     with pytest.raises(DataError, match="shards present"):
         merge(out)
 
 
 def test_shard_defaults_from_kubernetes_env(monkeypatch):
-    from model.score import parse_shard
+    from model.evaluation.score import parse_shard
 
     monkeypatch.setenv("JOB_COMPLETION_INDEX", "2")
     monkeypatch.setenv("M2OCC_SHARDS", "5")
@@ -161,7 +161,7 @@ def test_bad_dataset_path_is_a_clear_error(ckpt, tmp_path, capsys):
 
 
 def test_outputs_verify(data, ckpt, tmp_path):
-    from model.score import read_verified
+    from model.evaluation.score import read_verified
 
     out = tmp_path / "v"
     assert _run("--data", str(data), "--checkpoint", str(ckpt), "--out", str(out)) == 0

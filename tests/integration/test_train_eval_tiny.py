@@ -7,8 +7,8 @@ import pytest
 import torch
 from m2occ.cli import main
 
-from model import checkpoint
-from model.config import CLASS_NAMES
+from model.inference import checkpoint
+from model.network.config import CLASS_NAMES
 
 CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]
 
@@ -72,7 +72,7 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
 
 
 def test_eval_settings_are_deterministic_and_shared():
-    from model.evaluate import Setting, setting_mask, settings_for
+    from model.evaluation.evaluate import Setting, setting_mask, settings_for
 
     s = settings_for("dropout", CAMS)
     assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)], "dropout:6"]
@@ -83,10 +83,10 @@ def test_eval_settings_are_deterministic_and_shared():
 
 
 def test_feature_reuse_equals_separate_runs():
-    from model.config import get_config
-    from model.evaluate import predict_settings
-    from model.network import M2Occ
-    from model.rig import Rig
+    from model.evaluation.evaluate import predict_settings
+    from model.network.config import get_config
+    from model.network.m2occ import M2Occ
+    from model.network.rig import Rig
 
     cfg = get_config("tiny")
     model = M2Occ(cfg).eval()

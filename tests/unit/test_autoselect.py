@@ -1,13 +1,13 @@
-"""``auto`` chooses by measurement within the accuracy record (model.autoselect), and caches its choice."""
+"""``auto`` chooses by measurement within the accuracy record (model.inference.autoselect), and caches its choice."""
 
 from __future__ import annotations
 
 import pytest
 import torch
 
-from model.autoselect import MIN_SCENES, choose, within_bound
-from model.config import get_config, variant_config
-from model.network import M2Occ
+from model.inference.autoselect import MIN_SCENES, choose, within_bound
+from model.network.config import get_config, variant_config
+from model.network.m2occ import M2Occ
 
 SHA = "0" * 64
 

@@ -3,10 +3,10 @@ import json
 import pytest
 import torch
 
-from model import checkpoint
-from model.config import get_config, variant_config
 from model.errors import CheckpointError
-from model.network import M2Occ
+from model.inference import checkpoint
+from model.network.config import get_config, variant_config
+from model.network.m2occ import M2Occ
 
 
 def test_roundtrip_keeps_weights_and_prototypes(tmp_path):

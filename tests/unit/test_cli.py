@@ -1,6 +1,7 @@
 """The root ``m2occ`` command: lazy subcommands from every installed part, help, and one-line user errors."""
 
 import os
+import re
 import subprocess
 import sys
 import tomllib
@@ -79,7 +80,7 @@ def test_info_prints_parameter_count(capsys):
 def test_choices_come_from_the_code():
     from m2occ.codec import ENCODINGS
 
-    from model.config import CONFIGS, PROTOCOLS, VARIANTS
+    from model.network.config import CONFIGS, PROTOCOLS, VARIANTS
 
     parser = build_parser()
     sub = next(a for a in parser._actions if a.dest == "command").choices
@@ -94,13 +95,44 @@ def test_choices_come_from_the_code():
 
 
 def test_import_contracts_cover_every_model_module():
-    """service/ may import model.predictor, model.config and model.errors only: every other module is listed."""
+    """service/ may import model.predictor, model.config and model.errors only: every other module and room is listed."""
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
     contract = next(c for c in cfg if c["source_modules"] == ["service"])
     mods = {p.stem for p in (REPO / "model").glob("*.py")} | {p.name for p in (REPO / "model").iterdir() if p.is_dir()
                                                                 and (p / "__init__.py").is_file()}
     allowed = {"__init__", "predictor", "config", "errors"}
     assert {f"model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
+
+
+STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # DESIGN §11's names, re-exported from their rooms
+
+
+def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_and_the_stable_paths():
+    cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
+    layers = next(c for c in cfg if c["type"] == "layers" and c["containers"] == ["model"])["layers"]
+    named = {name.strip() for layer in layers for name in layer.split("|")}
+    model = REPO / "model"
+    rooms = {p.name for p in model.iterdir() if (p / "__init__.py").is_file()}
+    top = {p.stem for p in model.glob("*.py")}
+    assert named == rooms | top - {"__init__"}
+    assert 3 <= len(rooms) <= 6 and top == {"__init__", "commands", "errors"} | STABLE_PATHS, (rooms, top)
+    for name in STABLE_PATHS:  # re-exports only: the code lives in a room
+        source = (model / f"{name}.py").read_text()
+        assert not re.search(r"^(def|class) ", source, re.M), name
+
+
+def test_the_stable_paths_of_design_name_the_rooms_objects():
+    import model.network.m2occ
+    import model.network.rig
+    from model.config import get_config
+    from model.metrics import OccupancyMetrics
+    from model.network import M2Occ
+    from model.network.metrics import OccupancyMetrics as RoomMetrics
+    from model.predictor import Predictor
+    from model.rig import Rig
+
+    assert M2Occ is model.network.m2occ.M2Occ and Rig is model.network.rig.Rig and OccupancyMetrics is RoomMetrics
+    assert Predictor.__module__ == "model.inference.predictor" and get_config("tiny").grid_size == (40, 40, 4)
 
 
 @pytest.mark.parametrize("command", [["serve", "--no-zenoh"], ["monitor", "--no-tui", "--http-port", "0"]])

@@ -10,7 +10,7 @@ from hypothesis.extra.numpy import arrays
 from m2occ.codec import ENCODINGS, CodecError, decode, encode
 
 from model.data import synth
-from model.rig import Rig
+from model.network.rig import Rig
 
 REPO = Path(__file__).resolve().parents[2]
 

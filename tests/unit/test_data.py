@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import torch
 
-from model.config import get_config
 from model.data.nuscenes import (
     OccupancyDataset,
     load_infos,
@@ -13,6 +12,7 @@ from model.data.nuscenes import (
     load_surroundocc_labels,
 )
 from model.errors import DataError
+from model.network.config import get_config
 from tests.conftest import SAMPLE_0916, SHARED_DATA
 
 

@@ -3,12 +3,12 @@ import copy
 import pytest
 import torch
 
-from model.config import NUM_CLASSES, VARIANTS, ModelConfig, get_config, variant_config
-from model.fmm import FeatureMemory
-from model.losses import occupancy_loss
-from model.mmr import mmr_loss
-from model.network import M2Occ, neighbour_table
-from model.rig import Rig
+from model.network.config import NUM_CLASSES, VARIANTS, ModelConfig, get_config, variant_config
+from model.network.fmm import FeatureMemory
+from model.network.losses import occupancy_loss
+from model.network.m2occ import M2Occ, neighbour_table
+from model.network.mmr import mmr_loss
+from model.network.rig import Rig
 
 
 def _inputs(cfg, b=1, seed=0):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from model.errors import CalibrationError
-from model.rig import Rig, decompose_lidar2img
+from model.network.rig import Rig, decompose_lidar2img
 
 
 def _ring_rig(yaws_deg: list[float], fx: float = 500.0, width: int = 1000, height: int = 600) -> Rig:

@@ -10,15 +10,19 @@ import numpy as np
 import pytest
 import torch
 
-from model.config import get_config, variant_config
 from model.data.nuscenes import normalize_images
 from model.data.synth import scene_rig
 from model.errors import ConfigError
-from model.export import GraphModel, export_onnx, graph_slots, nominal_table, triton_config, triton_spec, write_triton_repository
-from model.lifting import views_per_voxel
-from model.network import M2Occ, neighbour_table
-from model.rig import Rig
-from model.runtime import (
+from model.inference.export import (
+    GraphModel,
+    export_onnx,
+    graph_slots,
+    nominal_table,
+    triton_config,
+    triton_spec,
+    write_triton_repository,
+)
+from model.inference.runtime import (
     GraphRuntime,
     make_runtime,
     openvino_bf16_native,
@@ -26,6 +30,10 @@ from model.runtime import (
     resolve_runtime,
     runnable_here,
 )
+from model.network.config import get_config, variant_config
+from model.network.lifting import views_per_voxel
+from model.network.m2occ import M2Occ, neighbour_table
+from model.network.rig import Rig
 
 REPO = Path(__file__).resolve().parents[2]
 MASKS = ([], [0], [3], [1, 2, 4], [0, 1, 2, 3, 4], [0, 1, 2, 3, 4, 5])
@@ -199,7 +207,7 @@ def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_came
 
 def test_runtime_and_precision_choices():
     assert resolve_runtime("eager", "cpu") == "eager"
-    assert resolve_runtime("auto", "cpu") == "auto"  # make_runtime measures (model.autoselect)
+    assert resolve_runtime("auto", "cpu") == "auto"  # make_runtime measures (model.inference.autoselect)
     with pytest.raises(ConfigError) as err:
         resolve_runtime("tensorrt", "cpu")
     assert err.value.field == "runtime"

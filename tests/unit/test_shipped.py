@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from model import checkpoint
+from model.inference import checkpoint
 from model.predictor import Predictor, default_checkpoint
 
 MANIFEST = Path(str(resources.files("model").joinpath("checkpoints/manifest.json")))

@@ -6,13 +6,13 @@ import pickle
 import numpy as np
 import pytest
 
-from model.config import get_config
 from model.data import synth
 from model.data.nuscenes import OccupancyDataset, load_infos, load_surroundocc_labels
 from model.data.synth_render import camera_rays, label_grid, render
 from model.data.synth_scene import GROUND_Z, LAYOUTS, PC_RANGE, VOXEL, C, Road, _box
 from model.errors import DataError
-from model.rig import Rig
+from model.network.config import get_config
+from model.network.rig import Rig
 
 RIG = Rig.nuscenes()
 

@@ -1,4 +1,4 @@
-"""Warm start (model.warm_start, ``m2occ train --init``): what loads, what is new, what is refused."""
+"""Warm start (model.training.warm_start, ``m2occ train --init``): what loads, what is new, what is refused."""
 
 import json
 
@@ -6,12 +6,12 @@ import pytest
 import torch
 from m2occ.cli import main
 
-from model import checkpoint
-from model.config import get_config, variant_config
 from model.errors import ConfigError
-from model.network import M2Occ
-from model.rig import Rig
-from model.warm_start import fmm_class_means, load_matching, modules
+from model.inference import checkpoint
+from model.network.config import get_config, variant_config
+from model.network.m2occ import M2Occ
+from model.network.rig import Rig
+from model.training.warm_start import fmm_class_means, load_matching, modules
 
 
 def _model(config: str, variant: str, seed: int) -> M2Occ:

@@ -1,6 +1,6 @@
 """The SDK as batch scoring's remote backend (``m2occ score --server/--grpc``), entry point ``m2occ.remote``.
 
-``RemoteScorer`` satisfies ``model.score.RemoteBackend`` structurally (this package never imports the
+``RemoteScorer`` satisfies ``model.evaluation.score.RemoteBackend`` structurally (this package never imports the
 model): ``predict(frame)`` takes any object with ``frame_id``, ``vehicle_id`` and ``cameras`` (each
 with ``name``, ``image`` bytes or None, ``intrinsics`` [3, 3], ``sensor2lidar`` [4, 4], ``width``,
 ``height``) and returns the labels and the views. Overload is retried by the client's policy, so a

@@ -21,8 +21,8 @@ from collections.abc import Callable
 import torch
 from torch import nn
 
-from model.config import NUM_CLASSES
-from model.lifting import conv_block, group_norm
+from model.network.config import NUM_CLASSES
+from model.network.lifting import conv_block, group_norm
 
 
 def _up(cin: int, cout: int) -> nn.Sequential:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import torch
 
 from model.errors import ConfigError
-from model.options import DEVICES
+from model.jobs.options import DEVICES
 
 
 @dataclass(frozen=True)

@@ -1,11 +1,11 @@
 """``m2occ accuracy``: the accuracy of every runtime x precision against fp32 eager, stored beside the checkpoint.
 
-For every val scene and every setting of the paper protocol (``model.evaluate``) fp32 eager and each
+For every val scene and every setting of the paper protocol (``model.evaluation.evaluate``) fp32 eager and each
 candidate predict the same frame; per candidate the record holds IoU and mIoU per setting, their largest
 absolute difference from fp32 eager over the settings, and the argmax agreement over all voxels (reported,
 not bounded: on voxels whose 17 logits are near ties a reduced precision flips many argmaxes at no cost to
-the metrics). The bound ``model.autoselect`` applies: |dIoU| and |dmIoU| <= 0.2 in every setting, on
->= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``model.autoselect.accuracy_path``); measuring
+the metrics). The bound ``model.inference.autoselect`` applies: |dIoU| and |dmIoU| <= 0.2 in every setting, on
+>= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``model.inference.autoselect.accuracy_path``); measuring
 again with other candidates adds their rows to a record of the same weights and scenes. A Markdown table
 of it can be written too (``--report``).
 
@@ -19,13 +19,13 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from model import checkpoint
-from model.atomic import atomic_write_json, atomic_write_text
-from model.autoselect import BOUND, _sha, _versions, accuracy_path, int8_for, within_bound
+from model.data.atomic import atomic_write_json, atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos
-from model.evaluate import results_dict, sample_predictor, setting_mask, settings_for
-from model.metrics import OccupancyMetrics
-from model.runtime import cpu_flags, cpu_model, runnable_here
+from model.evaluation.evaluate import results_dict, sample_predictor, setting_mask, settings_for
+from model.inference import checkpoint
+from model.inference.autoselect import BOUND, _sha, _versions, accuracy_path, int8_for, within_bound
+from model.inference.runtime import cpu_flags, cpu_model, runnable_here
+from model.network.metrics import OccupancyMetrics
 
 FLAGS_OF_NOTE = ("avx2", "avx512f", "avx512_bf16", "avx512_vnni", "avx_vnni", "amx_bf16", "amx_int8")
 

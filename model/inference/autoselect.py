@@ -1,11 +1,11 @@
 """``--runtime auto`` / ``--precision auto``: serve the fastest runtime x precision that keeps the accuracy bound.
 
 The accuracy bound (DESIGN §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
-within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.accuracy``) measures it per checkpoint
+within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.evaluation.accuracy``) measures it per checkpoint
 and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
 ``choose``:
 
-1. lists the combinations this machine can run (``model.runtime.runnable_here``: bf16 only where it is
+1. lists the combinations this machine can run (``model.inference.runtime.runnable_here``: bf16 only where it is
    native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
@@ -36,8 +36,8 @@ from pathlib import Path
 import torch
 
 from model.errors import CheckpointError
-from model.network import M2Occ
-from model.runtime import Runtime, build_runtime, cpu_flags, cpu_model, runnable_here
+from model.inference.runtime import Runtime, build_runtime, cpu_flags, cpu_model, runnable_here
+from model.network.m2occ import M2Occ
 
 log = logging.getLogger("m2occ.runtime")
 
@@ -124,7 +124,7 @@ def within_bound(record: dict | None, runtime: str, precision: str, int8_sha: st
 def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.Tensor]]:
     """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N]): a full frame and one without
     CAM_BACK (or the middle camera), nuScenes calibration, fixed pseudo-random pixels."""
-    from model.export import rig_lidar2img
+    from model.inference.export import rig_lidar2img
 
     cfg = model.cfg
     n = len(cfg.camera_names)
@@ -181,7 +181,7 @@ def _versions() -> dict[str, str]:
 def code_hash() -> str:
     """sha256 over the model package's Python sources: an exported graph is only as current as the code."""
     h = hashlib.sha256()
-    root = Path(__file__).resolve().parent
+    root = Path(__file__).resolve().parents[1]  # model/, not this room
     for p in sorted(root.rglob("*.py")):
         h.update(p.relative_to(root).as_posix().encode())
         h.update(p.read_bytes())
@@ -201,7 +201,7 @@ def _writable(path: Path) -> bool:
 
 def cached_graph(model: M2Occ, sha256: str, root: Path | None) -> Path | None:
     """The fp32 ONNX graph of ``model`` from the cache, exported into it on a miss (None without a cache)."""
-    from model.export import export_onnx
+    from model.inference.export import export_onnx
 
     if root is None:
         return None
@@ -303,7 +303,7 @@ def _read_cached(root: Path | None, key: str) -> dict | None:
 def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
     if root is None:
         return
-    from model.atomic import atomic_write_json
+    from model.data.atomic import atomic_write_json
 
     (root / "auto").mkdir(parents=True, exist_ok=True)
     atomic_write_json(root / "auto" / f"{key}.json", {"choice": [sel.runtime, sel.precision], "table": sel.table,

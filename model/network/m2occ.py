@@ -4,7 +4,7 @@ With ``use_mmr = use_fmm = False`` this is the SurroundOcc baseline: missing vie
 seen by any voxel. Every row of the paper's ablation table is this class with other flags.
 
 The neighbour ring and overlap widths MMR needs are derived per sample from ``lidar2img`` (via
-``model.rig``), so the same weights serve any rig the calibration describes.
+``model.network.rig``), so the same weights serve any rig the calibration describes.
 """
 
 from __future__ import annotations
@@ -15,14 +15,14 @@ import numpy as np
 import torch
 from torch import nn
 
-from model.backbone import Backbone
-from model.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
-from model.fmm import FeatureMemory
-from model.head import OccupancyHead
-from model.lifting import VolumeEncoder
-from model.mmr import MaskedReconstruction, NeighbourTable, mmr_loss
-from model.rig import Rig
-from model.voxels import downsample_labels
+from model.network.backbone import Backbone
+from model.network.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
+from model.network.fmm import FeatureMemory
+from model.network.head import OccupancyHead
+from model.network.lifting import VolumeEncoder
+from model.network.mmr import MaskedReconstruction, NeighbourTable, mmr_loss
+from model.network.rig import Rig
+from model.network.voxels import downsample_labels
 
 
 @lru_cache(maxsize=256)
@@ -189,11 +189,11 @@ class M2Occ(nn.Module):
     def forward_graph(
         self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, table: torch.Tensor, slots: int
     ) -> torch.Tensor:
-        """Inference with shapes that do not depend on the data: what ``model.export`` turns into a graph.
+        """Inference with shapes that do not depend on the data: what ``model.inference.export`` turns into a graph.
 
         images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool; table [N, 4] int64
         (``NeighbourTable.tensor()`` of the calibration, shared by the batch); ``slots``: the most cameras that
-        see one voxel (``model.lifting.views_per_voxel`` of the calibration must not exceed it) -> final logits
+        see one voxel (``model.network.lifting.views_per_voxel`` of the calibration must not exceed it) -> final logits
         [B, 17, X, Y, Z].
         Equal to ``forward``'s ``logits`` up to float rounding, at a cost: the backbone runs on every view (a
         missing view's features are zeroed afterwards, and depend on its own pixels only, so nothing of it

@@ -32,15 +32,16 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from model import checkpoint, distributed
-from model.atomic import atomic_write_text
-from model.autoselect import int8_for, load_accuracy
-from model.config import CLASS_NAMES, PROTOCOLS, ModelConfig
+from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
-from model.metrics import OccupancyMetrics
-from model.network import M2Occ
-from model.runtime import Runtime, make_runtime, resolve_precision
+from model.inference import checkpoint
+from model.inference.autoselect import int8_for, load_accuracy
+from model.inference.runtime import Runtime, make_runtime, resolve_precision
+from model.jobs import distributed
+from model.network.config import CLASS_NAMES, PROTOCOLS, ModelConfig
+from model.network.m2occ import M2Occ
+from model.network.metrics import OccupancyMetrics
 
 PAPER_ORDER = ("full", "missing", "dropout")
 
@@ -114,7 +115,7 @@ def predict_settings(
 def predict_settings_runtime(
     rt: Runtime, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
 ) -> list[tuple[torch.Tensor, torch.Tensor]]:
-    """``predict_settings_full`` through a ``model.runtime`` runtime (each mask a whole forward pass).
+    """``predict_settings_full`` through a ``model.inference.runtime`` runtime (each mask a whole forward pass).
 
     images uint8 [N, 3, H, W]; lidar2img [N, 4, 4]; masks [N] bool each.
     """
@@ -134,8 +135,8 @@ def sample_predictor(
 ) -> tuple[SamplePredict, str, str]:
     """((sample, masks) -> (labels [X, Y, Z] uint8, reconstructed [N] bool) per mask, runtime, precision).
 
-    ``device`` as ``model.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
-    (``predict_settings_full``); any other runtime or precision runs each mask through ``model.runtime``
+    ``device`` as ``model.jobs.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
+    (``predict_settings_full``); any other runtime or precision runs each mask through ``model.inference.runtime``
     (what the service would serve; "auto" measures as ``m2occ serve`` does, within the checkpoint's accuracy
     record). ``int8_ir``: the quantised graph (default: the one beside the checkpoint, if any).
     """
@@ -164,8 +165,8 @@ def evaluate(
     runtime: str = "eager",
     precision: str = "fp32",
 ) -> dict:
-    """Run the protocol on ``device`` (``model.distributed.DEVICES``) in ``runtime`` at ``precision``
-    (``model.runtime``); returns the results dict of DESIGN §11 (with the runtime and precision)."""
+    """Run the protocol on ``device`` (``model.jobs.distributed.DEVICES``) in ``runtime`` at ``precision``
+    (``model.inference.runtime``); returns the results dict of DESIGN §11 (with the runtime and precision)."""
     loaded = checkpoint.load(ckpt_path)
     cfg = loaded.config
     predict, runtime_used, precision_used = sample_predictor(loaded, device, runtime, precision)

@@ -1,7 +1,7 @@
 """Exported graphs of a checkpoint: ONNX (opset 17) and the Triton model repository around it.
 
 The graph is ``M2Occ.forward_graph`` behind the Open Inference Protocol's tensors, so a client, Triton or
-our own runtime (``model.runtime``) feeds it what ``/v2/models/m2occ/infer`` takes:
+our own runtime (``model.inference.runtime``) feeds it what ``/v2/models/m2occ/infer`` takes:
 
     inputs   images    UINT8 [B, N, 3, H, W]   (RGB, resized to the config's input; normalised in the graph)
              lidar2img FP32  [B, N, 4, 4]      (for that input size)
@@ -13,11 +13,11 @@ our own runtime (``model.runtime``) feeds it what ``/v2/models/m2occ/infer`` tak
 Decisions a user should know:
 * Shapes are the config's, static except the batch. Missing views are handled inside the graph (no
   data-dependent shapes: ``forward_graph`` documents what that costs).
-* ``mmr_table`` (MMR's neighbour ring and strip widths, ``model.network.neighbour_table``) depends on the
+* ``mmr_table`` (MMR's neighbour ring and strip widths, ``model.network.m2occ.neighbour_table``) depends on the
   calibration through geometry that is no graph op (ring order, edge angles, rounding). It is an ONNX
   initializer that is also a graph input: a runtime that does not feed it (Triton, which sees only the three
   OIP inputs) gets the table of the rig the export was made for (nuScenes, the shipped default, in the
-  exporter's ``--rig``); ``model.runtime`` always feeds the table of the frame's own calibration, so its
+  exporter's ``--rig``); ``model.inference.runtime`` always feeds the table of the frame's own calibration, so its
   results equal eager's for every rig. A baseline checkpoint (no MMR) has no such input.
 * ``m2occ export`` checks the graph against eager on real scenes before it reports success
   (``check_against_eager``) and writes nothing half-done (files land atomically, the repository last).
@@ -36,9 +36,9 @@ import torch
 from torch import nn
 
 from model.data.nuscenes import normalize_images
-from model.lifting import views_per_voxel
-from model.network import M2Occ, neighbour_table
-from model.rig import Rig
+from model.network.lifting import views_per_voxel
+from model.network.m2occ import M2Occ, neighbour_table
+from model.network.rig import Rig
 
 __all__ = ["GRAPH_INPUTS", "GRAPH_OUTPUTS", "OPSET", "GraphModel", "TritonSpec", "export_onnx", "nominal_table",
            "triton_config", "write_triton_repository"]
@@ -102,7 +102,7 @@ def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: 
 
     The batch dimension is dynamic (named ``batch``). ``table_default``: ``mmr_table`` becomes an initializer
     holding ``nominal_table(model, rig)`` that a runtime may override (what Triton gets); without it the
-    input is required (``model.runtime``: OpenVINO folds an initializer-backed input into a constant). Without
+    input is required (``model.inference.runtime``: OpenVINO folds an initializer-backed input into a constant). Without
     MMR the input does not exist.
     """
     import onnx
@@ -306,7 +306,7 @@ def check_int8(model: M2Occ, ir_path: Path, samples: list[dict], masks: list[tor
     "agreement"}``). ``samples`` need labels (``OccupancyDataset`` items)."""
     import openvino as ov
 
-    from model.metrics import OccupancyMetrics
+    from model.network.metrics import OccupancyMetrics
 
     config = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
     if threads:

@@ -26,9 +26,9 @@ import torch
 from safetensors import SafetensorError
 from safetensors.torch import load_file
 
-from model import checkpoint
 from model.errors import CheckpointError, ConfigError
-from model.network import M2Occ
+from model.inference import checkpoint
+from model.network.m2occ import M2Occ
 
 # Config fields that tell variants apart: an init may differ in these (a baseline into M²-Occ) and
 # nothing else is reported about them.

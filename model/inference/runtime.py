@@ -12,16 +12,16 @@ which OpenVINO would emulate) or int8 (the checkpoint's quantised graph, ``CHECK
 by ``m2occ export --int8``; its unquantised layers run fp32); ONNX Runtime runs fp32. Every OpenVINO
 model is compiled with an explicit precision hint: without one OpenVINO runs bf16 on an AMX CPU.
 
-``auto`` (runtime, precision or both) measures (``model.autoselect``): of the combinations this machine
+``auto`` (runtime, precision or both) measures (``model.inference.autoselect``): of the combinations this machine
 can run whose accuracy stored beside the checkpoint (``m2occ accuracy``) is within the bound, it times
 each on a warm-up frame and serves the fastest. Decisions a user should know:
 * compile is a candidate of ``auto`` only when named (``--runtime compile --precision auto``): inductor
   spends ~2 minutes on its first frame, which must not be on the default path.
 * bf16 is a candidate only where the hardware computes it (``bf16_native``): emulated bf16 is slower.
-* An exported graph is built at start-up from the checkpoint (``model.export``, a few seconds) or taken
+* An exported graph is built at start-up from the checkpoint (``model.inference.export``, a few seconds) or taken
   from the cache of earlier starts (keyed by the weights and the code), so it always matches the weights
   being served. Its shapes are static: it samples a fixed number of cameras per voxel
-  (``model.export.graph_slots``, 2 on nuScenes). A frame whose calibration lets a voxel be seen by more
+  (``model.inference.export.graph_slots``, 2 on nuScenes). A frame whose calibration lets a voxel be seen by more
   cameras than that runs in eager instead (same answer, slower; counted in ``fallbacks``) — never a wrong
   answer.
 """
@@ -41,9 +41,9 @@ import torch
 
 from model.data.nuscenes import normalize_images
 from model.errors import ConfigError
-from model.lifting import views_per_voxel
-from model.network import M2Occ, neighbour_table
-from model.options import PRECISIONS, RUNTIMES
+from model.inference.names import PRECISIONS, RUNTIME_PRECISIONS, RUNTIMES
+from model.network.lifting import views_per_voxel
+from model.network.m2occ import M2Occ, neighbour_table
 
 __all__ = ["PRECISIONS", "RUNTIMES", "RUNTIME_PRECISIONS", "EagerRuntime", "GraphRuntime", "RunOutput", "Runtime",
            "bf16_native", "build_runtime", "check_runnable", "make_runtime", "resolve_precision", "resolve_runtime",
@@ -51,11 +51,6 @@ __all__ = ["PRECISIONS", "RUNTIMES", "RUNTIME_PRECISIONS", "EagerRuntime", "Grap
 
 log = logging.getLogger("m2occ.runtime")
 
-# What each runtime computes in (model.options.PRECISIONS without "auto").
-RUNTIME_PRECISIONS: dict[str, tuple[str, ...]] = {
-    "eager": ("fp32", "bf16"), "compile": ("fp32", "bf16"), "openvino": ("fp32", "bf16", "int8"),
-    "onnxruntime": ("fp32",),
-}
 # OpenVINO's INFERENCE_PRECISION_HINT per precision (int8: the quantised layers run int8, the rest fp32).
 OV_HINTS = {"fp32": "f32", "bf16": "bf16", "int8": "f32"}
 
@@ -221,7 +216,7 @@ def _views_cached(key: bytes, n: int, pc_range: tuple[float, ...], sizes: tuple[
 
 
 class GraphRuntime:
-    """The static graph (``M2Occ.forward_graph`` behind ``model.export.GraphModel``) in torch.compile
+    """The static graph (``M2Occ.forward_graph`` behind ``model.inference.export.GraphModel``) in torch.compile
     (inductor; fp32 or bf16 autocast, any device) or, exported to ONNX, in OpenVINO (fp32, bf16, int8) or
     ONNX Runtime (fp32), on the CPU.
 
@@ -234,7 +229,7 @@ class GraphRuntime:
 
     def __init__(self, model: M2Occ, kind: str, precision: str, threads: int, fallback: EagerRuntime,
                  graph: Path | None = None, ov_cache: Path | None = None) -> None:
-        from model.export import GraphModel, export_onnx, graph_slots
+        from model.inference.export import GraphModel, export_onnx, graph_slots
 
         self.name = kind
         self.precision = precision
@@ -267,7 +262,7 @@ class GraphRuntime:
             opts = ort.SessionOptions()
             opts.intra_op_num_threads = threads
             opts.inter_op_num_threads = 1
-            opts.log_severity_level = 3  # the overridable-initializer notice is by design (model.export)
+            opts.log_severity_level = 3  # the overridable-initializer notice is by design (model.inference.export)
             self._ort = ort.InferenceSession(str(graph), opts, providers=["CPUExecutionProvider"])
         log.info("%s %s graph ready: %d camera slots per voxel", kind, precision, self.slots)
 
@@ -327,7 +322,7 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``.
 
     With "auto" in either, the fastest measured of the candidates within the accuracy record ``accuracy``
-    (``model.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
+    (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
     ``int8_ir``: the checkpoint's quantised graph, when it has one; ``sha256``: the weights' checksum, the key
     of the choice's cache (None: nothing cached).
     """
@@ -338,6 +333,6 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     threads = threads or torch.get_num_threads()
     if runtime != "auto" and precision != "auto":
         return build_runtime(model, device, runtime, precision, threads, int8_ir)
-    from model.autoselect import choose
+    from model.inference.autoselect import choose
 
     return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256)

@@ -20,10 +20,10 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
-from model.atomic import atomic_write, atomic_write_json
-from model.config import CLASS_NAMES, ModelConfig
+from model.data.atomic import atomic_write, atomic_write_json
 from model.errors import CheckpointError, ConfigError
-from model.network import M2Occ
+from model.network.config import CLASS_NAMES, ModelConfig
+from model.network.m2occ import M2Occ
 
 
 def sha256_file(path: Path) -> str:

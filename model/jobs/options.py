@@ -10,12 +10,15 @@ import argparse
 from dataclasses import MISSING, dataclass, fields
 from typing import Any, TypeVar
 
+from model.inference.names import PRECISIONS, RUNTIMES
+
+__all__ = ["AMP_MODES", "DEVICES", "FMM_INITS", "PRECISIONS", "RUNTIMES", "ScoreOptions", "TrainOptions", "default",
+           "from_args"]
+
 T = TypeVar("T")
 DEVICES = ("auto", "cpu", "cuda")  # where a model runs; auto: cuda when available
 AMP_MODES = ("off", "bf16", "fp16")  # training precision (autocast; fp16 adds a gradient scaler)
-RUNTIMES = ("auto", "eager", "compile", "openvino", "onnxruntime")  # inference runtimes (model.runtime)
-FMM_INITS = ("zero", "class-means")  # warm start: how FMM prototypes the init lacks start (model.warm_start)
-PRECISIONS = ("auto", "fp32", "bf16", "int8")  # inference precision; auto: the fastest within the bound (model.autoselect)
+FMM_INITS = ("zero", "class-means")  # warm start: how FMM prototypes the init lacks start (model.training.warm_start)
 
 
 def from_args(cls: type[T], args: argparse.Namespace) -> T:
@@ -49,7 +52,7 @@ class TrainOptions:
     warmup: int = 50
     clip: float = 35.0
     rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
-    recipe: str = "rvm"  # rvm | split | both (model.config.RECIPES): what the occupancy head trains on
+    recipe: str = "rvm"  # rvm | split | both (model.network.config.RECIPES): what the occupancy head trains on
     seed: int = 0
     save_every: int = 100
     threads: int = 0
@@ -59,7 +62,7 @@ class TrainOptions:
     device: str = "auto"  # cpu | cuda | auto (cuda when available)
     amp: str = "off"  # bf16 | fp16 | off
     workers: int = -1  # DataLoader workers; -1 = auto (4 on CUDA, 0 = in-loop loading on CPU)
-    init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.warm_start)
+    init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.training.warm_start)
     fmm_init: str = "zero"  # FMM prototypes the init lacks: FMM_INITS
     fmm_init_scenes: int = 8  # training scenes of the class-means pass
 
@@ -78,5 +81,5 @@ class ScoreOptions:
     seed: int = 0
     progress: bool = True
     device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)
-    runtime: str = "auto"  # in-process scoring: model.runtime (RUNTIMES); auto measures (model.autoselect)
+    runtime: str = "auto"  # in-process scoring: model.inference.runtime (RUNTIMES); auto measures (model.inference.autoselect)
     precision: str = "auto"  # in-process scoring: PRECISIONS

@@ -1,7 +1,7 @@
 """Batch scoring of recorded datasets, sharded and resumable: ``m2occ score`` and ``m2occ score-merge``.
 
 A run scores every sample of a dataset (SurroundOcc/nuScenes layout or the synthetic benchmark)
-under a list of settings (``--drop CAM,...`` = one setting; or a protocol of ``model.evaluate``, whose
+under a list of settings (``--drop CAM,...`` = one setting; or a protocol of ``model.evaluation.evaluate``, whose
 masks it reproduces exactly, so the merged numbers equal ``m2occ eval``'s). Sample ``i`` belongs to
 shard ``i % n``; ``--shard i/n`` defaults to Kubernetes' ``JOB_COMPLETION_INDEX`` and
 ``M2OCC_SHARDS`` (set it to the Job's completions), so an Indexed Job needs no per-pod arguments.
@@ -43,14 +43,14 @@ import torch
 from m2occ.codec import decode, encode
 from tqdm import tqdm
 
-from model import checkpoint
-from model.atomic import TMP_SUFFIX, atomic_write_json
-from model.config import ModelConfig
+from model.data.atomic import TMP_SUFFIX, atomic_write_json
 from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos
 from model.errors import ConfigError, DataError, M2OccError
-from model.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
-from model.metrics import OccupancyMetrics
-from model.options import ScoreOptions
+from model.evaluation.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
+from model.inference import checkpoint
+from model.jobs.options import ScoreOptions
+from model.network.config import ModelConfig
+from model.network.metrics import OccupancyMetrics
 
 
 def parse_shard(spec: str) -> tuple[int, int]:
@@ -117,7 +117,7 @@ class _InProcess:
         self.cfg = ckpt.config
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
-        from model.predictor import view_results
+        from model.inference.predictor import view_results
 
         preds = self._predict(sample, masks)
         out = []
@@ -240,7 +240,7 @@ def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator
 
 def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     """Score one shard; returns the index path. With ``remote`` the frames go through a running service."""
-    from model.predictor import default_checkpoint
+    from model.inference.predictor import default_checkpoint
 
     shard, n_shards = parse_shard(opts.shard)
     ck_path = Path(opts.checkpoint) if opts.checkpoint else default_checkpoint()

@@ -1,0 +1,17 @@
+"""The network and its parts: ``config`` (sizes, classes, variants), ``backbone``, ``lifting`` (2D -> voxels),
+``mmr`` (Multi-view Masked Reconstruction), ``fmm`` (Feature Memory Module), ``head``, ``m2occ`` (the assembled
+``M2Occ``), ``rig`` (cameras and calibration), ``voxels``, ``losses`` and ``metrics``.
+
+The bottom room: it imports ``model.errors`` and nothing else of ``model`` (contract), so a change to FMM or
+MMR is read here alone.
+"""
+
+
+def __getattr__(name: str) -> object:
+    # DESIGN §11's stable name ``model.network.M2Occ``, resolved on first use so that importing a torch-free part
+    # (``model.network.config``, the command line's choices) does not load torch.
+    if name == "M2Occ":
+        from model.network.m2occ import M2Occ
+
+        return M2Occ
+    raise AttributeError(f"module 'model.network' has no attribute {name!r}")
