@@ -28,6 +28,7 @@ from collections import deque
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from m2occ.codec import encode
@@ -40,6 +41,7 @@ from service.errors import DeadlineExceeded, NotReady, Overloaded
 from service.logs import ClientErrorLog
 from service.metrics import Metrics
 from service.settings import Settings
+from service.tracing import write_request_spans
 
 log = logging.getLogger("m2occ.service")
 
@@ -86,6 +88,8 @@ class Reply:
     confidence_data: bytes | None
     model: dict
     timings: dict[str, float] = field(default_factory=dict)
+    trace_id: str = ""  # W3C trace id of the request's trace (tracing on), carried in its Zenoh events
+    trace: Any = None  # the request's OpenTelemetry context (tracing on): the parent of the event publish span
 
 
 class Ticket:
@@ -132,6 +136,7 @@ class Engine:
         self.instance = re.sub(r"[^A-Za-z0-9_.\-]", "_", raw)[:128]
         # Called in the inference thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []
+        self.tracer: Any = None  # an OpenTelemetry tracer when tracing is on (service.tracing); None = off
 
     # -- lifecycle ----------------------------------------------------------------------------------
     def load(self) -> None:
@@ -255,10 +260,16 @@ class Engine:
         start = time.monotonic()
         loop = asyncio.get_running_loop()
         ticket.submitted = True
+        trace = None
+        if self.tracer is not None:  # the server span's context (the instrumentation made it current)
+            from opentelemetry import context
+
+            trace = context.get_current()
 
         async def pipeline() -> Reply:
             prepared = await loop.run_in_executor(self.prep_pool, self._prepare, parse)
-            return await loop.run_in_executor(self.infer_pool, self._infer, prepared, request_id, start, deadline_s)
+            return await loop.run_in_executor(self.infer_pool, self._infer, prepared, request_id, start, deadline_s,
+                                              trace)
 
         try:
             task = asyncio.ensure_future(pipeline())
@@ -274,11 +285,17 @@ class Engine:
             self.metrics.rejected.labels("deadline").inc()
             raise DeadlineExceeded(f"deadline of {deadline_s * 1e3:.0f} ms exceeded") from None
 
-    def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, dict[str, float]]:
-        """Parse the body and decode the images in parallel at the model's input size (prep pool)."""
+    def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, dict[str, float], list[int]]:
+        """Parse the body and decode the images in parallel at the model's input size (prep pool).
+
+        Returns the request, its cameras, the stage times (ms) and the stage boundaries (ns since the epoch,
+        for the trace's spans): start, parsed, decoded.
+        """
+        ns0 = time.time_ns()
         t0 = time.perf_counter()
         req = parse()
         t1 = time.perf_counter()
+        ns1 = time.time_ns()
         h, w = self.predictor.cfg.image_size
         todo = [c for c in req.cameras if c.data is not None]
         decoded = decode_all(self.image_pool, [(c.data, f"{c.field}.image") for c in todo],
@@ -298,20 +315,24 @@ class Engine:
             height = c.height or (native[1] if native else None)
             cams.append(CameraInput(c.name, img, width, height, c.intrinsics, c.sensor2lidar, c.lidar2img))
         t2 = time.perf_counter()
-        return req, CameraSet(cams, req.rig), {"parse": (t1 - t0) * 1e3, "decode": (t2 - t1) * 1e3}
+        return (req, CameraSet(cams, req.rig), {"parse": (t1 - t0) * 1e3, "decode": (t2 - t1) * 1e3},
+                [ns0, ns1, time.time_ns()])
 
-    def _infer(self, prepared: tuple[ParsedRequest, CameraSet, dict[str, float]], request_id: str, start: float,
-               deadline_s: float | None) -> Reply:
-        req, cams, prep_ms = prepared
+    def _infer(self, prepared: tuple[ParsedRequest, CameraSet, dict[str, float], list[int]], request_id: str,
+               start: float, deadline_s: float | None, trace: Any = None) -> Reply:
+        req, cams, prep_ms, stamps = prepared
         waited = time.monotonic() - start
         if deadline_s is not None and waited > deadline_s:
             raise DeadlineExceeded("deadline passed while the request waited in the queue")
+        stamps.append(time.time_ns())  # the inference thread took it: the admission wait ends
         t0 = time.perf_counter()
         pred = self.predictor.predict(cams, req.return_confidence)
         t1 = time.perf_counter()
+        stamps.append(time.time_ns())
         grid = encode(pred.labels, req.encoding)
         conf = encode(pred.confidence, req.encoding) if pred.confidence is not None else None
         enc_ms = (time.perf_counter() - t1) * 1e3
+        stamps.append(time.time_ns())
         timings = {"queue": waited * 1e3 - sum(prep_ms.values()), **prep_ms, **pred.timings, "encode": enc_ms}
         self._job_seconds = 0.8 * self._job_seconds + 0.2 * (time.perf_counter() - t0)
         self.metrics.inference.observe(pred.timings["inference"] / 1e3)
@@ -321,6 +342,8 @@ class Engine:
             if v.status == RECONSTRUCTED:
                 self.metrics.reconstructed.labels(v.name).inc()
         reply = Reply(req, req.request_id or request_id, pred, grid, conf, self.model_info, timings)
+        if trace is not None and self.tracer is not None:
+            reply.trace, reply.trace_id = trace, write_request_spans(self.tracer, trace, reply, stamps)
         for cb in self.on_reply:
             try:
                 cb(reply)

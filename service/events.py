@@ -8,6 +8,8 @@ Key expressions, under the prefix (default ``m2occ``):
   demand by a queryable on that key.
 * ``<prefix>/fleet/<vehicle>/views``   one event per request with missing views: vehicle, frame_id,
   timestamp_us, missing, reconstructed, level, instance, request_id. A full request publishes none.
+  With tracing on (``service.tracing``) both fleet events also carry ``trace_id`` (``m2occ.keys.TRACE_ID``),
+  so a monitor can link a dropout to the request's trace; each put is an ``event publish`` span of it.
 * ``<prefix>/fleet/<vehicle>/frame``   one small heartbeat per request (vehicle, frame_id, timestamp_us,
   missing, instance). Without it a monitor could not tell "all cameras fine" from "vehicle gone", nor
   compute the share of frames a camera is missing in; it is not in DESIGN §8, which is silent on that.
@@ -52,11 +54,13 @@ import time
 from collections import OrderedDict, deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
-from m2occ.keys import alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
+from m2occ.keys import TRACE_ID, alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
 
 from service.engine import Reply
 from service.metrics import Metrics
+from service.tracing import publish_span
 
 log = logging.getLogger("m2occ.events")
 
@@ -92,8 +96,9 @@ def views_event(reply: Reply, instance: str) -> dict:
 
 
 class EventPublisher:
-    def __init__(self, cfg: EventConfig, metrics: Metrics, health: Callable[[], dict]) -> None:
+    def __init__(self, cfg: EventConfig, metrics: Metrics, health: Callable[[], dict], tracer: Any = None) -> None:
         self.cfg = cfg
+        self.tracer = tracer  # OpenTelemetry (tracing on): each put is a span of the request's trace
         self.metrics = metrics
         self.health = health
         self._q: queue.Queue = queue.Queue(maxsize=cfg.queue_size)
@@ -119,6 +124,8 @@ class EventPublisher:
         with self._seq_lock:
             seq = self._seq[vid] = self._seq.get(vid, -1) + 1
         tag = {"instance": self.cfg.instance, "boot": self.boot, "seq": seq}
+        if reply.trace_id:
+            tag[TRACE_ID] = reply.trace_id
         items = [(frame_key(self.cfg.prefix, vid), {"vehicle": vid, "frame_id": reply.request.frame_id,
                                           "timestamp_us": reply.request.timestamp_us,
                                           "missing": reply.prediction.missing, **tag})]
@@ -126,9 +133,9 @@ class EventPublisher:
             ev = views_event(reply, self.cfg.instance)
             ev.update(vehicle=vid, **tag)
             items.append((views_key(self.cfg.prefix, vid), ev))
-        for item in items:
+        for key, payload in items:
             try:
-                self._q.put_nowait(item)
+                self._q.put_nowait((key, payload, reply.trace))
             except queue.Full:
                 self.metrics.events_dropped.inc()
 
@@ -243,7 +250,7 @@ class EventPublisher:
                         self.metrics.ros2_dropped.inc()
                     next_diag = now + cfg.ros2_period_s
                 try:
-                    key, payload = self._q.get(timeout=0.1)
+                    key, payload, trace = self._q.get(timeout=0.1)
                 except queue.Empty:
                     continue
                 pub = pubs.get(key)
@@ -253,7 +260,11 @@ class EventPublisher:
                         _quiet(old.undeclare)
                     pub = pubs[key] = self._advanced(session, key, cfg.cache_samples)
                 pubs.move_to_end(key)
-                pub.put(json.dumps(payload))
+                if trace is not None and self.tracer is not None:
+                    with publish_span(self.tracer, trace, key):
+                        pub.put(json.dumps(payload))
+                else:
+                    pub.put(json.dumps(payload))
                 self.metrics.events_published.inc()
                 if not connected:  # no subscriber can have it yet: it lives in the cache until one asks
                     held[key] = held.get(key, 0) + 1

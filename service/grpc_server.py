@@ -316,10 +316,11 @@ def grpc_options(st) -> list[tuple[str, int]]:
     ]
 
 
-def create_grpc_server(engine: Engine) -> tuple[grpc.aio.Server, health.aio.HealthServicer]:
+def create_grpc_server(engine: Engine, outer: list | None = None) -> tuple[grpc.aio.Server, health.aio.HealthServicer]:
+    """The gRPC server; ``outer``: interceptors to run before ours (the tracing one, ``service.tracing``)."""
     st = engine.settings
     server = grpc.aio.server(
-        interceptors=[ErrorsInterceptor(engine), AuthInterceptor(st.auth_token, st.allowed_clients),
+        interceptors=[*(outer or []), ErrorsInterceptor(engine), AuthInterceptor(st.auth_token, st.allowed_clients),
                       AdmissionInterceptor(engine)],
         options=grpc_options(st))
     pb_grpc.add_OccupancyServiceServicer_to_server(OccupancyServicer(engine), server)

@@ -30,6 +30,8 @@ from service.events import EventConfig, EventPublisher
 from service.grpc_server import create_grpc_server, set_serving
 from service.http_protocol import bounded_http_protocol
 from service.settings import Settings
+from service.tracing import TracingError
+from service.tracing import setup as setup_tracing
 
 log = logging.getLogger("m2occ.service")
 
@@ -45,18 +47,21 @@ class _Uvicorn(uvicorn.Server):
 async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
     settings = settings.model_copy(update={"checkpoint": str(verify_checkpoint(settings.checkpoint))})
     engine = Engine(settings)
+    tracing = setup_tracing(engine.instance)  # off unless an OTEL_* endpoint is set
+    engine.tracer = tracing.tracer
     engine.lower_io_priority()  # before the servers (and their threads) start
     events = EventPublisher(
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
                     ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=resolve_domain(settings.ros2_domain),
                     cache_samples=settings.events_cache),
-        engine.metrics, engine.health,
+        engine.metrics, engine.health, tracing.tracer,
     )
     engine.on_reply.append(events.publish_reply)
     events.start()
     app = create_app(engine)
-    grpc_server, health_servicer = create_grpc_server(engine)
+    tracing.instrument_app(app)
+    grpc_server, health_servicer = create_grpc_server(engine, tracing.grpc_interceptors())
     await set_serving(health_servicer, False)
     addr = f"{settings.host}:{settings.grpc_port}"
     if settings.tls_cert:
@@ -130,6 +135,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     engine.client_errors.flush()
     await asyncio.to_thread(engine.shutdown)
     await asyncio.to_thread(events.close)
+    await asyncio.to_thread(tracing.shutdown)  # after the events: their publish spans are flushed too
     log.info("stopped")
 
 
@@ -144,5 +150,8 @@ def main(settings: Settings) -> int:
             asyncio.run(serve(settings))
     except CheckpointError as exc:
         print(f"m2occ serve: refusing to start: {exc.message}", file=sys.stderr)
+        return 2
+    except TracingError as exc:
+        print(f"m2occ serve: {exc}", file=sys.stderr)
         return 2
     return 0

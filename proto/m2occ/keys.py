@@ -2,7 +2,9 @@
 
 Key expressions (prefix default ``m2occ``): ``svc/<instance>/alive`` (liveliness), ``svc/<instance>/health``
 (periodic JSON + queryable), ``fleet/<vehicle>/views`` (requests with missing views) and
-``fleet/<vehicle>/frame`` (one heartbeat per request). ``zenoh_config`` builds the session config both
+``fleet/<vehicle>/frame`` (one heartbeat per request). A fleet event of a traced request carries the field
+``TRACE_ID``: the W3C trace id (32 lowercase hex) of the request's OpenTelemetry trace; absent when the
+service does not trace. ``zenoh_config`` builds the session config both
 ends use: explicit endpoints, multicast scouting off unless asked, and in client mode a router that is
 retried forever instead of failing the open.
 """
@@ -11,6 +13,8 @@ from __future__ import annotations
 
 import json
 import re
+
+TRACE_ID = "trace_id"  # the fleet events' field naming the request's trace (W3C trace id, 32 lowercase hex)
 
 _CHUNK = re.compile(r"^[A-Za-z0-9_.\-]{1,128}$")
 

@@ -58,8 +58,10 @@ class Server:
         # The reference runtime unless a test asks for another: auto would time every runtime at each start
         # (tests/integration/test_service_runtime_auto.py tests auto itself).
         pinned = {"M2OCC_RUNTIME": "eager", "M2OCC_PRECISION": "fp32"}
+        # Tracing only where a test configures it (an OTEL_* endpoint in the caller's environment would trace all).
+        base = {k: v for k, v in os.environ.items() if not k.startswith("OTEL_")}
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                     env={**os.environ, **pinned, **(env or {})})
+                                     env={**base, **pinned, **(env or {})})
         self.stderr_lines: list[str] = []
         threading.Thread(target=self._drain_stderr, daemon=True).start()
         deadline = time.time() + 90

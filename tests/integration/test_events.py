@@ -14,7 +14,7 @@ from pathlib import Path
 import httpx
 import pytest
 import zenoh
-from m2occ.keys import zenoh_config
+from m2occ.keys import TRACE_ID, zenoh_config
 from m2occ_client import Client, request_from_folder
 from m2occ_monitor.aggregate import FleetState, Thresholds
 from m2occ_monitor.web import make_server
@@ -90,6 +90,7 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
             assert body["level"] == "WARN" and body["instance"] == "svc-ev"
             assert body["timestamp_us"] == back.timestamp_us and body["request_id"]
             assert json.loads(frames[1].payload.to_string())["missing"] == []
+            assert TRACE_ID not in body  # tracing off: no trace to name (tests/integration/test_tracing.py)
             # health: periodic and on demand
             replies = list(sub_session.get("m2occ/svc/svc-ev/health", timeout=5))
             health = json.loads(replies[0].ok.payload.to_string())

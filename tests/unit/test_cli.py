@@ -63,6 +63,8 @@ def test_predict_needs_no_torch():
      "m2occ eval: --checkpoint: /nonexistent.safetensors: no such file"),
     (["train", "--data", "/nonexistent", "--out", "/tmp/x"], {}, "m2occ train: --data: /nonexistent: no infos_train.pkl"),
     (["render", "--grid", "/nonexistent.npy"], {}, "m2occ render: --grid: /nonexistent.npy: no such file"),
+    (["serve", "--no-zenoh"], {"OTEL_EXPORTER_OTLP_ENDPOINT": "http://127.0.0.1:9", "OTEL_EXPORTER_OTLP_PROTOCOL": "http/json"},
+     "m2occ serve: OTEL_EXPORTER_OTLP_PROTOCOL: 'http/json' is not supported"),
 ])
 def test_user_errors_are_one_line_and_exit_2(args, env, expected):
     out = _run(*args, env=env)

@@ -99,6 +99,19 @@ def _http_error(resp: httpx.Response) -> M2OccClientError:
     return from_http(resp.status_code, body, dict(resp.headers))
 
 
+def trace_context() -> dict[str, str]:
+    """The caller's current OpenTelemetry span as W3C ``traceparent`` (+ ``tracestate``), sent with each call so
+    the service's spans join the caller's trace. Empty without an active span, or without ``opentelemetry-api``
+    installed (the SDK does not require it: ``pip install m2occ-client[tracing]``)."""
+    try:
+        from opentelemetry import propagate
+    except ImportError:
+        return {}
+    carrier: dict[str, str] = {}
+    propagate.inject(carrier)
+    return carrier
+
+
 class _Base:
     def __init__(self, url: str | None = None, grpc: str | None = None, token: str | None = None,
                  timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json",
@@ -119,13 +132,14 @@ class _Base:
         self.retry = retry
 
     def _headers(self) -> dict:
-        h = {"x-deadline-ms": str(int(self.timeout * 1000))}
+        h = {"x-deadline-ms": str(int(self.timeout * 1000)), **trace_context()}
         if self.token:
             h["authorization"] = f"Bearer {self.token}"
         return h
 
     def _metadata(self) -> tuple:
-        return (("authorization", f"Bearer {self.token}"),) if self.token else ()
+        auth = (("authorization", f"Bearer {self.token}"),) if self.token else ()
+        return auth + tuple(trace_context().items())
 
     def _rest_kwargs(self, req: pb.PredictRequest) -> dict:
         headers = self._headers()
