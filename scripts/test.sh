@@ -11,6 +11,10 @@ set +e
 .venv/bin/pytest "$@"
 rc=$?
 set -e
+if [ "$rc" -gt 128 ] && [ -s .pytest-crash.log ]; then
+  echo "pytest died by signal $((rc - 128)); the Python stacks at the crash (tests/conftest.py):"
+  tail -n 120 .pytest-crash.log
+fi
 if [ "$rc" -eq 5 ]; then
   echo "pytest collected no tests: failing" >&2
   exit 1

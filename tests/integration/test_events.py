@@ -60,18 +60,23 @@ def requests_():
 def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(ckpt, requests_):
     back, full = requests_
     port = free_port()
+    warm = type(back)()
+    warm.CopyFrom(back)
+    warm.frame_id = "warm-up"  # its events may still arrive after the warm-up ends: they are told apart by frame
     with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-ev", zenoh=True) as s:
         sub_session = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{port}"], []))
         views, frames = [], []
+
+        def ours(sample) -> bool:
+            return json.loads(sample.payload.to_string())["frame_id"] != "warm-up"
+
         subs = [sub_session.declare_subscriber("m2occ/fleet/*/views", lambda x: views.append(x)),
                 sub_session.declare_subscriber("m2occ/fleet/*/frame", lambda x: frames.append(x))]
         try:
             with Client(s.url) as c:
-                warm_up(c, back, lambda: bool(views))  # until our subscription has reached the service
-                views.clear()
-                frames.clear()
+                warm_up(c, warm, lambda: bool(views))  # until our subscription has reached the service
                 c.predict(back)
-                wait_for(lambda: len(views) == 1 and len(frames) == 1, 10)
+                wait_for(lambda: len([v for v in views if ours(v)]) == 1 and len([f for f in frames if ours(f)]) == 1, 10)
                 c.predict(full)
                 third = type(back)()
                 third.CopyFrom(back)
@@ -79,7 +84,9 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
                 c.predict(third)
                 # Events leave one publisher in order: once frame-3's views event is in, a views event of the
                 # full request (frame-2) would have arrived before it.
-                wait_for(lambda: len(views) == 2 and len(frames) == 3, 10)
+                wait_for(lambda: len([v for v in views if ours(v)]) == 2 and len([f for f in frames if ours(f)]) == 3, 10)
+            views = [v for v in views if ours(v)]
+            frames = [f for f in frames if ours(f)]
             assert [json.loads(v.payload.to_string())["frame_id"] for v in views] == ["frame-1", "frame-3"]
             ev = views[0]
             assert str(ev.key_expr) == "m2occ/fleet/veh-7/views"
