@@ -1,4 +1,4 @@
-# Service + Zenoh router + fleet monitor on one host:  docker compose -f deploy/compose.yaml up
+# Service + Zenoh router + fleet monitor + Prometheus, Alertmanager and Grafana on one host:  docker compose -f deploy/compose.yaml up
 services:
   zenoh-router:
     image: m2occ-serve:0.1.0
@@ -21,3 +21,28 @@ services:
               "--http-port", "8090", "--no-tui"]
     ports: ["8090:8090"]
     depends_on: [zenoh-router]
+  # Operating it (README "Operating it"): Prometheus scrapes the service and the monitor and evaluates the alert
+  # rules, Alertmanager says who is told (deploy/alertmanager/alertmanager.yml), Grafana shows the dashboard
+  # (deploy/grafana/dashboard.py) on the provisioned Prometheus datasource.
+  prometheus:
+    image: prom/prometheus:v2.53.5
+    volumes:
+      - ./prometheus/prometheus.yml:/etc/prometheus/prometheus.yml:ro
+      - ./prometheus/alerts.yml:/etc/prometheus/alerts.yml:ro
+    ports: ["9090:9090"]
+    depends_on: [m2occ, monitor, alertmanager]
+  alertmanager:
+    image: prom/alertmanager:v0.28.1
+    volumes:
+      - ./alertmanager/alertmanager.yml:/etc/alertmanager/alertmanager.yml:ro
+    ports: ["9093:9093"]
+  grafana:
+    image: grafana/grafana:12.0.2
+    environment:
+      GF_AUTH_ANONYMOUS_ENABLED: "true"
+      GF_AUTH_ANONYMOUS_ORG_ROLE: Viewer
+    volumes:
+      - ./grafana/provisioning:/etc/grafana/provisioning:ro
+      - ./grafana/dashboards:/var/lib/grafana/dashboards:ro
+    ports: ["3000:3000"]
+    depends_on: [prometheus]

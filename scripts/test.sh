@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/ruff check model service clients tests proto scripts
+.venv/bin/ruff check model service clients tests proto scripts deploy
 # The layer contracts of docs/architecture.md (what may import what), from pyproject.toml [tool.importlinter].
 .venv/bin/lint-imports
 set +e

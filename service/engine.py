@@ -159,6 +159,8 @@ class Engine:
         self._job_seconds = time.perf_counter() - t
         self.predictor = predictor
         self.model_info = predictor.info()
+        self.metrics.model_info.labels(self.model_info["name"], self.model_info["variant"], self.model_info["runtime"],
+                                       self.model_info["precision"]).set(1)
         self.ready = True
         log.info("model ready", extra={"model": self.model_info["name"], "sha256": self.model_info["sha256"],
                                        "warmup_ms": round(self._job_seconds * 1e3, 1)})

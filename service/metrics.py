@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
 
+REJECT_REASONS = ("overloaded", "deadline", "too_large")  # m2occ_rejected_total's reasons
 LATENCY_BUCKETS = (0.01, 0.025, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.5, 5.0, 10.0)
 
 
@@ -27,10 +28,16 @@ class Metrics:
         self.queue_depth = Gauge("m2occ_queue_depth", "Requests admitted and not finished", registry=r)
         # 1 while the instance takes new work (model loaded, not draining); the engine binds it (``bind_ready``)
         self.ready = Gauge("m2occ_ready", "1 while the instance is ready for new requests, else 0", registry=r)
+        # 1 for the model this instance serves, labelled with what runs it (set once loaded; the dashboard's
+        # "runtime in use")
+        self.model_info = Gauge("m2occ_model_info", "The served model and the runtime and precision it runs in",
+                                ["model", "variant", "runtime", "precision"], registry=r)
         self.missing = Counter("m2occ_missing_views_total", "Missing views by camera", ["camera"], registry=r)
         self.reconstructed = Counter("m2occ_reconstructed_views_total", "Views reconstructed by MMR", ["camera"],
                                      registry=r)
         self.rejected = Counter("m2occ_rejected_total", "Requests refused before inference", ["reason"], registry=r)
+        for reason in REJECT_REASONS:  # every series from the start, at 0: a rate over it is 0, not "no data"
+            self.rejected.labels(reason)
         self.body_bytes = Counter("m2occ_request_body_bytes_total", "Request body bytes the server read", ["route"],
                                   registry=r)
         self.events_published = Counter("m2occ_events_published_total", "Zenoh events published", registry=r)

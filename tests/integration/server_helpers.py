@@ -129,3 +129,39 @@ class Server:
 
     def __exit__(self, *exc) -> None:
         self.kill()
+
+
+def http_ok(url: str) -> bool:
+    """Whether ``url`` answers 200 now."""
+    try:
+        return httpx.get(url, timeout=2).status_code == 200
+    except httpx.HTTPError:
+        return False
+
+
+def start_process(cmd: list[str], log: Path) -> subprocess.Popen:
+    """A server process (Prometheus, Alertmanager, a monitor) logging to ``log``; stop it with ``stop_processes``."""
+    return subprocess.Popen(cmd, stdout=log.open("w"), stderr=subprocess.STDOUT)
+
+
+def stop_processes(*procs: subprocess.Popen | None) -> None:
+    """SIGTERM all, then wait (SIGKILL what does not stop within 20 s)."""
+    for p in procs:
+        if p is not None and p.poll() is None:
+            p.terminate()
+    for p in procs:
+        if p is not None:
+            try:
+                p.wait(20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def start_monitor(zenoh_port: int, http_port: int, log: Path) -> subprocess.Popen:
+    """A real ``m2occ monitor`` (peer, connected to a service's Zenoh endpoint), its /metrics on ``http_port``."""
+    proc = start_process([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--host", "127.0.0.1",
+                          "--http-port", str(http_port), "--connect", f"tcp/127.0.0.1:{zenoh_port}"], log)
+    wait_for(lambda: http_ok(f"http://127.0.0.1:{http_port}/metrics") or proc.poll() is not None, 60)
+    if proc.poll() is not None:
+        raise RuntimeError(f"monitor exited {proc.returncode}: {log.read_text()[-2000:]}")
+    return proc

@@ -8,18 +8,24 @@ from __future__ import annotations
 
 import json
 import shutil
-import subprocess
 import sys
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-from pathlib import Path
 
 import httpx
 import pytest
 import yaml
 from m2occ_monitor.alerts import AlertSettings, render
 
-from tests.integration.server_helpers import Server, free_port, wait_for
+from tests.integration.server_helpers import (
+    Server,
+    free_port,
+    http_ok,
+    start_monitor,
+    start_process,
+    stop_processes,
+    wait_for,
+)
 
 PROMETHEUS, ALERTMANAGER = shutil.which("prometheus"), shutil.which("prometheus-alertmanager")
 pytestmark = [
@@ -63,29 +69,6 @@ class Webhook:
         return [a for a in list(self.alerts) if a["status"] == status]
 
 
-def _start(cmd: list[str], log: Path) -> subprocess.Popen:
-    return subprocess.Popen(cmd, stdout=log.open("w"), stderr=subprocess.STDOUT)
-
-
-def _stop(*procs: subprocess.Popen | None) -> None:
-    for p in procs:
-        if p is not None and p.poll() is None:
-            p.terminate()
-    for p in procs:
-        if p is not None:
-            try:
-                p.wait(20)
-            except subprocess.TimeoutExpired:
-                p.kill()
-
-
-def _up(url: str) -> bool:
-    try:
-        return httpx.get(url, timeout=2).status_code == 200
-    except httpx.HTTPError:
-        return False
-
-
 def test_a_dropout_pages_for_exactly_that_vehicle_and_camera_and_resolves(tiny_ckpt, tmp_path):
     hook = Webhook()
     zport, mon_port, am_port, prom_port = (free_port() for _ in range(4))
@@ -99,10 +82,7 @@ def test_a_dropout_pages_for_exactly_that_vehicle_and_camera_and_resolves(tiny_c
     monitor = prometheus = alertmanager = sim = None
     with Server(tiny_ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{zport}", "--instance", "svc-al", zenoh=True) as svc:
         try:
-            monitor = _start([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--host", "127.0.0.1",
-                              "--http-port", str(mon_port), "--connect", f"tcp/127.0.0.1:{zport}"],
-                             tmp_path / "monitor.log")
-            wait_for(lambda: _up(f"http://127.0.0.1:{mon_port}/metrics"), 60)
+            monitor = start_monitor(zport, mon_port, tmp_path / "monitor.log")
             (tmp_path / "prometheus.yml").write_text(yaml.safe_dump({
                 "global": {"scrape_interval": "1s", "evaluation_interval": "1s"},
                 "rule_files": [str(tmp_path / "rules.yml")],
@@ -113,14 +93,14 @@ def test_a_dropout_pages_for_exactly_that_vehicle_and_camera_and_resolves(tiny_c
                     {"job_name": SETTINGS.monitor_job, "static_configs": [{"targets": [f"127.0.0.1:{mon_port}"]}]},
                 ],
             }))
-            alertmanager = _start([ALERTMANAGER, f"--config.file={tmp_path / 'alertmanager.yml'}",
+            alertmanager = start_process([ALERTMANAGER, f"--config.file={tmp_path / 'alertmanager.yml'}",
                                    f"--storage.path={tmp_path / 'am'}", f"--web.listen-address=127.0.0.1:{am_port}",
                                    "--cluster.listen-address="], tmp_path / "alertmanager.log")
-            prometheus = _start([PROMETHEUS, f"--config.file={tmp_path / 'prometheus.yml'}",
+            prometheus = start_process([PROMETHEUS, f"--config.file={tmp_path / 'prometheus.yml'}",
                                  f"--storage.tsdb.path={tmp_path / 'tsdb'}",
                                  f"--web.listen-address=127.0.0.1:{prom_port}"], tmp_path / "prometheus.log")
-            wait_for(lambda: _up(f"http://127.0.0.1:{am_port}/-/ready"), 60)
-            wait_for(lambda: _up(f"http://127.0.0.1:{prom_port}/-/ready"), 60)
+            wait_for(lambda: http_ok(f"http://127.0.0.1:{am_port}/-/ready"), 60)
+            wait_for(lambda: http_ok(f"http://127.0.0.1:{prom_port}/-/ready"), 60)
 
             def targets_up() -> bool:
                 r = httpx.get(f"http://127.0.0.1:{prom_port}/api/v1/targets", timeout=2).json()
@@ -129,14 +109,14 @@ def test_a_dropout_pages_for_exactly_that_vehicle_and_camera_and_resolves(tiny_c
             wait_for(targets_up, 30)
             (tmp_path / "script.json").write_text(json.dumps(
                 [{"vehicle": "veh-1", "camera": "CAM_BACK", "mode": "dark", "start_s": 0.0, "end_s": DROP_S}]))
-            sim = _start([sys.executable, "-m", "m2occ.cli", "fleet-sim", "--server", svc.url, "--vehicles", "2",
+            sim = start_process([sys.executable, "-m", "m2occ.cli", "fleet-sim", "--server", svc.url, "--vehicles", "2",
                           "--rate", "2", "--duration", "150", "--script", str(tmp_path / "script.json")],
                          tmp_path / "fleet-sim.log")
             wait_for(lambda: hook.seen("firing"), 90, step=0.2)
             assert not hook.seen("resolved")
             wait_for(lambda: hook.seen("resolved"), 120, step=0.2)
         finally:
-            _stop(sim, prometheus, alertmanager, monitor)
+            stop_processes(sim, prometheus, alertmanager, monitor)
     about = {(a["labels"]["alertname"], a["labels"].get("vehicle"), a["labels"].get("camera")) for a in hook.alerts}
     assert about == {("M2OccCameraDropout", "veh-1", "CAM_BACK")}, hook.alerts
     firing = hook.seen("firing")[0]

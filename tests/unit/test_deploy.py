@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import re
 import shlex
+import shutil
+import subprocess
 from pathlib import Path
 
 import kubernetes_validate
@@ -118,3 +120,39 @@ def test_training_job_is_torchrun_over_an_indexed_job():
     assert int(c["resources"]["limits"]["nvidia.com/gpu"]) == per_node
     claims = {v["persistentVolumeClaim"]["claimName"] for v in pod["volumes"] if "persistentVolumeClaim" in v}
     assert claims <= set(n.split("/")[1] for n in _all() if n.startswith("PersistentVolumeClaim/"))
+
+
+def test_compose_runs_prometheus_alertmanager_and_grafana_on_the_shipped_files(tmp_path):
+    from m2occ_monitor.alerts import AlertSettings
+
+    deploy = REPO / "deploy"
+    services = yaml.safe_load((deploy / "compose.yaml").read_text())["services"]
+    for name in ("prometheus", "alertmanager", "grafana"):
+        for volume in services[name]["volumes"]:
+            assert (deploy / volume.split(":")[0]).exists(), volume  # every mounted file is in the repo
+    prom = yaml.safe_load((deploy / "prometheus" / "prometheus.yml").read_text())
+    jobs = {j["job_name"]: j["static_configs"][0]["targets"] for j in prom["scrape_configs"]}
+    settings = AlertSettings()  # the rules select these jobs: the scrape config must name them so
+    ports = {name: services[name]["ports"][0].split(":")[-1] for name in ("m2occ", "monitor")}
+    assert jobs == {settings.service_job: [f"m2occ:{ports['m2occ']}"], settings.monitor_job: [f"monitor:{ports['monitor']}"]}
+    mounted_rules = next(v for v in services["prometheus"]["volumes"] if v.startswith("./prometheus/alerts.yml"))
+    assert prom["rule_files"] == [mounted_rules.split(":")[1]]
+    grafana = services["grafana"]["volumes"]
+    assert "./grafana/dashboards:/var/lib/grafana/dashboards:ro" in grafana
+    provider = yaml.safe_load((deploy / "grafana" / "provisioning" / "dashboards" / "m2occ.yml").read_text())
+    assert provider["providers"][0]["options"]["path"] == "/var/lib/grafana/dashboards"
+
+
+@pytest.mark.skipif(shutil.which("promtool") is None or shutil.which("amtool") is None,
+                    reason="promtool / amtool (Debian's prometheus, prometheus-alertmanager) are not installed; "
+                           "scripts/setup.sh installs them as root")
+def test_prometheus_and_alertmanager_accept_the_compose_configs(tmp_path):
+    deploy = REPO / "deploy"
+    prom = (deploy / "prometheus" / "prometheus.yml").read_text()
+    (tmp_path / "prometheus.yml").write_text(prom.replace("/etc/prometheus/alerts.yml",
+                                                          str(deploy / "prometheus" / "alerts.yml")))
+    out = subprocess.run(["promtool", "check", "config", str(tmp_path / "prometheus.yml")], capture_output=True, text=True)
+    assert out.returncode == 0 and "9 rules found" in out.stdout, out.stdout + out.stderr
+    am = subprocess.run(["amtool", "check-config", str(deploy / "alertmanager" / "alertmanager.yml")],
+                        capture_output=True, text=True)
+    assert am.returncode == 0, am.stdout + am.stderr
