@@ -15,6 +15,7 @@ from pathlib import Path
 
 import httpx
 import torch
+from opentelemetry.proto.collector.trace.v1 import trace_service_pb2, trace_service_pb2_grpc
 
 from model.inference import checkpoint
 from model.network.config import get_config
@@ -165,3 +166,45 @@ def start_monitor(zenoh_port: int, http_port: int, log: Path) -> subprocess.Pope
     if proc.poll() is not None:
         raise RuntimeError(f"monitor exited {proc.returncode}: {log.read_text()[-2000:]}")
     return proc
+
+
+class OtlpReceiver(trace_service_pb2_grpc.TraceServiceServicer):
+    """What an OTLP collector receives: every span, with its resource's attributes."""
+
+    def __init__(self) -> None:
+        self.spans: list[tuple[dict, object]] = []
+        self.lock = threading.Lock()
+
+    def Export(self, request, context):  # noqa: N802 (the OTLP service's method name)
+        with self.lock:
+            for rs in request.resource_spans:
+                resource = {a.key: otlp_value(a.value) for a in rs.resource.attributes}
+                for ss in rs.scope_spans:
+                    self.spans += [(resource, s) for s in ss.spans]
+        return trace_service_pb2.ExportTraceServiceResponse()
+
+    def of_trace(self, trace_id: int) -> list:
+        with self.lock:
+            return [s for _, s in self.spans if s.trace_id == trace_id.to_bytes(16, "big")]
+
+
+def otlp_value(v):
+    """An OTLP ``AnyValue`` as Python (arrays as lists)."""
+    kind = v.WhichOneof("value")
+    if kind == "array_value":
+        return [otlp_value(x) for x in v.array_value.values]
+    return getattr(v, kind) if kind else None
+
+
+def start_otlp_receiver():
+    """A real OTLP/gRPC trace receiver (the collector's TraceService) on 127.0.0.1: (receiver, server, port)."""
+    from concurrent import futures
+
+    import grpc
+
+    rec = OtlpReceiver()
+    server = grpc.server(futures.ThreadPoolExecutor(max_workers=2))
+    trace_service_pb2_grpc.add_TraceServiceServicer_to_server(rec, server)
+    port = server.add_insecure_port("127.0.0.1:0")
+    server.start()
+    return rec, server, port

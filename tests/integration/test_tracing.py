@@ -5,20 +5,16 @@ collector's TraceService from ``opentelemetry-proto``, run here on 127.0.0.1); t
 from __future__ import annotations
 
 import json
-import threading
-from concurrent import futures
 
-import grpc
 import pytest
 import zenoh
 from m2occ.keys import TRACE_ID, zenoh_config
 from m2occ_client import Client, request_from_folder
 from opentelemetry import trace
-from opentelemetry.proto.collector.trace.v1 import trace_service_pb2, trace_service_pb2_grpc
 from opentelemetry.trace import NonRecordingSpan, SpanContext, TraceFlags
 
 from tests.conftest import SAMPLE_0061
-from tests.integration.server_helpers import Server, free_port, wait_for
+from tests.integration.server_helpers import Server, free_port, otlp_value, start_otlp_receiver, wait_for
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -26,44 +22,13 @@ STAGES = ["parse", "decode", "admission wait", "preprocess", "forward", "postpro
 SERVER_KIND = 2  # opentelemetry.proto.trace.v1.Span.SPAN_KIND_SERVER
 
 
-class Receiver(trace_service_pb2_grpc.TraceServiceServicer):
-    """What an OTLP collector receives: every span, with its resource's attributes."""
-
-    def __init__(self) -> None:
-        self.spans: list[tuple[dict, object]] = []
-        self.lock = threading.Lock()
-
-    def Export(self, request, context):  # noqa: N802 (the OTLP service's method name)
-        with self.lock:
-            for rs in request.resource_spans:
-                resource = {a.key: _value(a.value) for a in rs.resource.attributes}
-                for ss in rs.scope_spans:
-                    self.spans += [(resource, s) for s in ss.spans]
-        return trace_service_pb2.ExportTraceServiceResponse()
-
-    def of_trace(self, trace_id: int) -> list:
-        with self.lock:
-            return [s for _, s in self.spans if s.trace_id == trace_id.to_bytes(16, "big")]
-
-
-def _value(v):
-    kind = v.WhichOneof("value")
-    if kind == "array_value":
-        return [_value(x) for x in v.array_value.values]
-    return getattr(v, kind) if kind else None
-
-
 def _attrs(span) -> dict:
-    return {a.key: _value(a.value) for a in span.attributes}
+    return {a.key: otlp_value(a.value) for a in span.attributes}
 
 
 @pytest.fixture(scope="module")
 def receiver():
-    rec = Receiver()
-    server = grpc.server(futures.ThreadPoolExecutor(max_workers=2))
-    trace_service_pb2_grpc.add_TraceServiceServicer_to_server(rec, server)
-    port = server.add_insecure_port("127.0.0.1:0")
-    server.start()
+    rec, server, port = start_otlp_receiver()
     yield rec, port
     server.stop(0)
 
