@@ -5,11 +5,14 @@ collector's TraceService from ``opentelemetry-proto``, run here on 127.0.0.1); t
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
+import m2occ_monitor
 import pytest
 import zenoh
 from m2occ.keys import TRACE_ID, zenoh_config
 from m2occ_client import Client, request_from_folder
+from m2occ_monitor.aggregate import FleetState, Thresholds
 from opentelemetry import trace
 from opentelemetry.trace import NonRecordingSpan, SpanContext, TraceFlags
 
@@ -105,6 +108,17 @@ def test_a_request_is_one_trace_from_the_callers_span_to_its_zenoh_event(traced,
     finally:
         sub.undeclare()
         sub_session.close()
+
+
+def test_the_monitor_lists_a_dropout_with_its_trace():
+    state = FleetState(Thresholds())
+    event = {"vehicle": "veh-tr", "frame_id": "f1", "missing": ["CAM_BACK"], "reconstructed": ["CAM_BACK"],
+             "request_id": "r1", TRACE_ID: "ab" * 16, "boot": "b", "seq": 0}
+    state.on_views(event, now=1.0)
+    recent = state.snapshot()["recent"][0]
+    assert recent[TRACE_ID] == "ab" * 16 and recent["request_id"] == "r1"
+    page = (Path(m2occ_monitor.__file__).parent / "index.html").read_text()
+    assert "e.trace_id" in page  # the page's recent-events table shows it
 
 
 def test_a_request_without_a_callers_span_starts_its_own_trace(traced, receiver, back_request):
