@@ -27,6 +27,9 @@ def _json(sample) -> dict | None:
         return None
 
 
+HISTORY_QUERY_TIMEOUT_MS = 60_000
+
+
 class ZenohFeed:
     """Opens a session and keeps ``state`` up to date until ``close``."""
 
@@ -38,7 +41,12 @@ class ZenohFeed:
         self.prefix = prefix
         import zenoh.ext as zx
 
-        self.session = zenoh.open(zenoh_config(mode, connect or [], listen or []))
+        cfg = zenoh_config(mode, connect or [], listen or [])
+        # History and recovery are queries to the services' caches; a busy service (or a router that just came
+        # back to every publisher at once) can answer after Zenoh's default 10 s, and a timed-out history query
+        # is not retried: the monitor would silently miss a vehicle's past. Wait longer instead.
+        cfg.insert_json5("queries_default_timeout", str(HISTORY_QUERY_TIMEOUT_MS))
+        self.session = zenoh.open(cfg)
         s = self.session
 
         def advanced(key: str, callback, count_misses: bool = True):
