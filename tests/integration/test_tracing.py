@@ -99,7 +99,9 @@ def test_a_request_is_one_trace_from_the_callers_span_to_its_zenoh_event(traced,
             frames.clear()
             _call_in_trace(lambda: c.predict(back_request), trace_id, span_id)
         wait_for(lambda: any(f.get(TRACE_ID) == f"{trace_id:032x}" for f in frames), 15)
-        wait_for(lambda: {"event publish", *STAGES} <= {x.name for x in rec.of_trace(trace_id)}, 20)
+        # every span in: the stages end (and may be exported) before the server span, which ends with the response
+        wait_for(lambda: {"event publish", *STAGES} <= {x.name for x in rec.of_trace(trace_id)}
+                 and any(x.kind == SERVER_KIND for x in rec.of_trace(trace_id)), 20)
         name = "POST /v1/occupancy" if transport == "rest" else "/m2occ.v1.OccupancyService/Predict"
         _check_trace(rec.of_trace(trace_id), span_id, name)
         with rec.lock:
