@@ -146,6 +146,33 @@ def _monitor_feed(port_or_eps, mode="peer"):
     return state, ZenohFeed(state, mode=mode, connect=eps)
 
 
+def test_a_monitor_fetches_a_new_vehicles_cached_past_itself(ckpt, requests_):
+    """The monitor's own query of the services' caches (``ZenohFeed._fetch_past``, the answer to zenoh-ext's
+    history race): on a state that has seen nothing, it brings every cached frame and views event, once."""
+    back, _ = requests_
+    port = free_port()
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", zenoh=True) as s:
+        with Client(s.url) as c:
+            for i in range(5):
+                req = type(back)()
+                req.CopyFrom(back)
+                req.vehicle_id, req.frame_id = "veh-past", f"veh-past-{i}"
+                c.predict(req)
+        state, feed = _monitor_feed(port)
+        try:
+            wait_for(lambda: state.snapshot()["vehicles"].get("veh-past", {}).get("frames_total") == 5, 20)
+            fresh = FleetState(Thresholds(stale_s=30))
+            feed.state = fresh  # as if the subscriber's own history had been dropped
+            feed._fetch_past("veh-past")
+            fresh_vehicle = fresh.snapshot()["vehicles"]["veh-past"]
+            assert fresh_vehicle["frames_total"] == 5 and fresh_vehicle["cameras"]["CAM_BACK"]["missing_total"] == 5
+            assert len([e for e in fresh.snapshot()["recent"] if e["vehicle"] == "veh-past"]) == 5
+            feed._fetch_past("veh-past")  # asked again: all duplicates, counted once
+            assert fresh.snapshot()["vehicles"]["veh-past"]["frames_total"] == 5
+        finally:
+            feed.close()
+
+
 @pytest.mark.parametrize("how", ["SIGKILL", "SIGTERM"])
 def test_monitor_sees_a_dead_service(ckpt, how):
     """The liveliness token goes with the process; how fast is measured by tests/bench/bench_events.py."""

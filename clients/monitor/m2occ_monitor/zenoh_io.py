@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import json
 import logging
+from concurrent.futures import ThreadPoolExecutor
 
-from m2occ.keys import ANY, alive_key, frame_key, health_key, views_key, zenoh_config
+from m2occ.keys import ANY, alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
 
 from m2occ_monitor.aggregate import FleetState
 
@@ -27,7 +28,7 @@ def _json(sample) -> dict | None:
         return None
 
 
-HISTORY_QUERY_TIMEOUT_MS = 60_000
+PAST_QUERY_TIMEOUT_S = 30.0
 
 
 class ZenohFeed:
@@ -41,13 +42,10 @@ class ZenohFeed:
         self.prefix = prefix
         import zenoh.ext as zx
 
-        cfg = zenoh_config(mode, connect or [], listen or [])
-        # History and recovery are queries to the services' caches; a busy service (or a router that just came
-        # back to every publisher at once) can answer after Zenoh's default 10 s, and a timed-out history query
-        # is not retried: the monitor would silently miss a vehicle's past. Wait longer instead.
-        cfg.insert_json5("queries_default_timeout", str(HISTORY_QUERY_TIMEOUT_MS))
-        self.session = zenoh.open(cfg)
+        self.session = zenoh.open(zenoh_config(mode, connect or [], listen or []))
         s = self.session
+        self._fetched: set[str] = set()  # vehicles whose cached past this feed has asked for
+        self._fetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="m2occ-monitor-past")
 
         def advanced(key: str, callback, count_misses: bool = True):
             sub = zx.declare_advanced_subscriber(
@@ -76,6 +74,31 @@ class ZenohFeed:
         if d is not None:
             ts = sample.timestamp
             self.state.on_frame(d, published=ts.get_time().timestamp() if ts is not None else None)
+            vid = str(d.get("vehicle", ""))
+            if vid and vid not in self._fetched and safe_chunk(vid):
+                self._fetched.add(vid)
+                self._fetcher.submit(self._fetch_past, vid)
+
+    def _fetch_past(self, vid: str) -> None:
+        """Ask the services' caches for everything they hold of vehicle ``vid`` (frame and views events).
+
+        The advanced subscriber's own history query can lose this race: when a vehicle's live sample reaches
+        it before the publisher's liveliness token (a monitor that starts during a router outage, then both
+        arrive at once), zenoh-ext delivers the live sample and then drops every older one its history
+        query returns. So the first frame of each vehicle triggers this query of the same caches (their queryable,
+        ``<key>/@adv/**``); what was already delivered is a duplicate and counted once
+        (``FleetState``: the service boot's sequence numbers)."""
+        import zenoh
+
+        for key, handle in ((frame_key(self.prefix, vid), self._on_frame), (views_key(self.prefix, vid), self._on_views)):
+            try:
+                replies = self.session.get(f"{key}/@adv/**", consolidation=zenoh.ConsolidationMode.NONE,
+                                           accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=PAST_QUERY_TIMEOUT_S)
+                for reply in replies:
+                    if reply.ok is not None:
+                        handle(reply.ok)
+            except Exception:  # a closed session at shutdown: nothing more to fetch
+                return
 
     def _on_views(self, sample) -> None:
         d = _json(sample)
@@ -93,6 +116,7 @@ class ZenohFeed:
         self.state.on_alive(self._instance_of(str(sample.key_expr)), sample.kind == zenoh.SampleKind.PUT)
 
     def close(self) -> None:
+        self._fetcher.shutdown(wait=False, cancel_futures=True)
         for sub in [*self._listeners, *self._subs]:
             try:
                 sub.undeclare()
