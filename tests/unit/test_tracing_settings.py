@@ -23,3 +23,20 @@ def test_tracing_is_on_only_with_an_endpoint_and_not_disabled(env, on):
 def test_an_unsupported_protocol_is_refused_naming_the_variable():
     with pytest.raises(TracingError, match="OTEL_EXPORTER_OTLP_PROTOCOL: 'http/protobuf'"):
         setup("inst", {"OTEL_EXPORTER_OTLP_ENDPOINT": "http://127.0.0.1:4318", "OTEL_EXPORTER_OTLP_PROTOCOL": "http/protobuf"})
+
+
+def test_the_sdk_sends_the_callers_span_and_nothing_without_one_or_without_opentelemetry():
+    import subprocess
+    import sys
+
+    from m2occ_client.client import trace_context
+    from opentelemetry import trace
+    from opentelemetry.trace import NonRecordingSpan, SpanContext, TraceFlags
+
+    assert trace_context() == {}  # no active span: nothing to join
+    ctx = SpanContext(trace_id=0xABC, span_id=0xDEF, is_remote=False, trace_flags=TraceFlags(TraceFlags.SAMPLED))
+    with trace.use_span(NonRecordingSpan(ctx)):
+        assert trace_context()["traceparent"] == f"00-{0xABC:032x}-{0xDEF:016x}-01"
+    code = ("import sys; sys.modules['opentelemetry'] = None; from m2occ_client.client import trace_context; "
+            "assert trace_context() == {}")
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=60)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import ssl
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import grpc
 import httpx
@@ -103,13 +104,22 @@ def trace_context() -> dict[str, str]:
     """The caller's current OpenTelemetry span as W3C ``traceparent`` (+ ``tracestate``), sent with each call so
     the service's spans join the caller's trace. Empty without an active span, or without ``opentelemetry-api``
     installed (the SDK does not require it: ``pip install m2occ-client[tracing]``)."""
-    try:
-        from opentelemetry import propagate
-    except ImportError:
+    propagate = _propagate()
+    if propagate is None:
         return {}
     carrier: dict[str, str] = {}
     propagate.inject(carrier)
     return carrier
+
+
+@lru_cache(maxsize=1)
+def _propagate():
+    """``opentelemetry.propagate``, or None without it (looked up once, not at every call)."""
+    try:
+        from opentelemetry import propagate
+    except ImportError:
+        return None
+    return propagate
 
 
 class _Base:
