@@ -3,7 +3,8 @@
 On when ``OTEL_EXPORTER_OTLP_TRACES_ENDPOINT`` or ``OTEL_EXPORTER_OTLP_ENDPOINT`` is set (and neither
 ``OTEL_SDK_DISABLED=true`` nor ``OTEL_TRACES_EXPORTER=none``); every other ``OTEL_*`` variable (headers, TLS,
 timeout, ``OTEL_SERVICE_NAME``, ``OTEL_RESOURCE_ATTRIBUTES``, ``OTEL_TRACES_SAMPLER``, the batch processor's
-``OTEL_BSP_*``) is read by the SDK itself. Export is OTLP over gRPC (``OTEL_EXPORTER_OTLP_PROTOCOL`` other than
+``OTEL_BSP_*``) is read by the SDK itself. The resource defaults to service.name ``m2occ-serve``, the server's
+version and its instance id; what the operator sets wins. Export is OTLP over gRPC (``OTEL_EXPORTER_OTLP_PROTOCOL`` other than
 ``grpc`` is refused at start-up with one line, not silently ignored).
 
 What a trace holds, per request (REST through the FastAPI instrumentation, gRPC through its aio server
@@ -91,15 +92,16 @@ def setup(instance: str, env: Mapping[str, str] = os.environ) -> Tracing:
         raise TracingError(f"OTEL_EXPORTER_OTLP_PROTOCOL: {protocol!r} is not supported; this service exports "
                            "OTLP over gRPC (unset it or set it to grpc)")
     from opentelemetry.exporter.otlp.proto.grpc.trace_exporter import OTLPSpanExporter
-    from opentelemetry.sdk.resources import Resource
+    from opentelemetry.sdk.resources import OTELResourceDetector, Resource
     from opentelemetry.sdk.trace import TracerProvider
     from opentelemetry.sdk.trace.export import BatchSpanProcessor
 
     from service import SERVER_VERSION
 
-    # Resource.create merges OTEL_RESOURCE_ATTRIBUTES and OTEL_SERVICE_NAME over these defaults.
-    resource = Resource.create({"service.name": env.get("OTEL_SERVICE_NAME") or "m2occ-serve",
-                                "service.version": SERVER_VERSION, "service.instance.id": instance})
+    # Our defaults, then what the operator set (OTEL_RESOURCE_ATTRIBUTES, OTEL_SERVICE_NAME) over them: merge's
+    # argument wins, and Resource.create would otherwise let our defaults override the operator's.
+    ours = Resource({"service.name": "m2occ-serve", "service.version": SERVER_VERSION, "service.instance.id": instance})
+    resource = Resource.create(ours.merge(OTELResourceDetector().detect()).attributes)
     provider = TracerProvider(resource=resource)
     provider.add_span_processor(BatchSpanProcessor(OTLPSpanExporter()))
     log.info("tracing on", extra={"endpoint": env.get("OTEL_EXPORTER_OTLP_TRACES_ENDPOINT")

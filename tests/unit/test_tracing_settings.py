@@ -40,3 +40,17 @@ def test_the_sdk_sends_the_callers_span_and_nothing_without_one_or_without_opent
     code = ("import sys; sys.modules['opentelemetry'] = None; from m2occ_client.client import trace_context; "
             "assert trace_context() == {}")
     subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
+
+
+def test_the_operators_resource_attributes_win_over_our_defaults(monkeypatch):
+    env = {"OTEL_EXPORTER_OTLP_ENDPOINT": "http://127.0.0.1:4317"}
+    monkeypatch.setenv("OTEL_RESOURCE_ATTRIBUTES", "service.name=fleet-a,deployment.environment=prod")
+    tracing = setup("inst-1", env)
+    attrs = tracing.provider.resource.attributes
+    assert attrs["service.name"] == "fleet-a" and attrs["deployment.environment"] == "prod"
+    assert attrs["service.instance.id"] == "inst-1"
+    tracing.shutdown()
+    monkeypatch.delenv("OTEL_RESOURCE_ATTRIBUTES")
+    tracing = setup("inst-1", env)
+    assert tracing.provider.resource.attributes["service.name"] == "m2occ-serve"
+    tracing.shutdown()
