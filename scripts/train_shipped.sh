@@ -10,7 +10,7 @@
 # other is compared with. FMM prototypes start at zero (FMM = identity at step 0; measured against class
 # means in results/synth-small/README.md). bf16 autocast where the CPU has AMX or AVX512-BF16, fp32 elsewhere
 # (an AVX512 Xeon without BF16 emulates it, slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU.
-# A job is NAME=VARIANT@RECIPE (model.config.VARIANTS, RECIPES), run in the priority order of issue 23:
+# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), run in the priority order of issue 23:
 #   A baseline · B mmr_fmm@both · C mmr@both · D mmr_fmm@split · E mmr_fmm@rvm · F mmr_fmm_multi@both ·
 #   G baseline_rvm@both
 # one after another, one process with 2 threads (so the first jobs finish first and are committed at once).
