@@ -287,17 +287,15 @@ class Engine:
             self.metrics.rejected.labels("deadline").inc()
             raise DeadlineExceeded(f"deadline of {deadline_s * 1e3:.0f} ms exceeded") from None
 
-    def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, dict[str, float], list[int]]:
+    def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, list[float]]:
         """Parse the body and decode the images in parallel at the model's input size (prep pool).
 
-        Returns the request, its cameras, the stage times (ms) and the stage boundaries (ns since the epoch,
-        for the trace's spans): start, parsed, decoded.
+        Returns the request, its cameras and the stage boundaries (``time.perf_counter``): start, parsed,
+        decoded; the reply's timings and the trace's spans are both derived from them.
         """
-        ns0 = time.time_ns()
         t0 = time.perf_counter()
         req = parse()
         t1 = time.perf_counter()
-        ns1 = time.time_ns()
         h, w = self.predictor.cfg.image_size
         todo = [c for c in req.cameras if c.data is not None]
         decoded = decode_all(self.image_pool, [(c.data, f"{c.field}.image") for c in todo],
@@ -316,27 +314,24 @@ class Engine:
             width = c.width or (native[0] if native else None)
             height = c.height or (native[1] if native else None)
             cams.append(CameraInput(c.name, img, width, height, c.intrinsics, c.sensor2lidar, c.lidar2img))
-        t2 = time.perf_counter()
-        return (req, CameraSet(cams, req.rig), {"parse": (t1 - t0) * 1e3, "decode": (t2 - t1) * 1e3},
-                [ns0, ns1, time.time_ns()])
+        return req, CameraSet(cams, req.rig), [t0, t1, time.perf_counter()]
 
-    def _infer(self, prepared: tuple[ParsedRequest, CameraSet, dict[str, float], list[int]], request_id: str,
+    def _infer(self, prepared: tuple[ParsedRequest, CameraSet, list[float]], request_id: str,
                start: float, deadline_s: float | None, trace: Any = None) -> Reply:
-        req, cams, prep_ms, stamps = prepared
+        req, cams, stamps = prepared
         waited = time.monotonic() - start
         if deadline_s is not None and waited > deadline_s:
             raise DeadlineExceeded("deadline passed while the request waited in the queue")
-        stamps.append(time.time_ns())  # the inference thread took it: the admission wait ends
-        t0 = time.perf_counter()
+        t0 = time.perf_counter()  # the inference thread took it: the admission wait ends
         pred = self.predictor.predict(cams, req.return_confidence)
         t1 = time.perf_counter()
-        stamps.append(time.time_ns())
         grid = encode(pred.labels, req.encoding)
         conf = encode(pred.confidence, req.encoding) if pred.confidence is not None else None
-        enc_ms = (time.perf_counter() - t1) * 1e3
-        stamps.append(time.time_ns())
-        timings = {"queue": waited * 1e3 - sum(prep_ms.values()), **prep_ms, **pred.timings, "encode": enc_ms}
-        self._job_seconds = 0.8 * self._job_seconds + 0.2 * (time.perf_counter() - t0)
+        t2 = time.perf_counter()
+        stamps += [t0, t1, t2]
+        prep_ms = {"parse": (stamps[1] - stamps[0]) * 1e3, "decode": (stamps[2] - stamps[1]) * 1e3}
+        timings = {"queue": waited * 1e3 - sum(prep_ms.values()), **prep_ms, **pred.timings, "encode": (t2 - t1) * 1e3}
+        self._job_seconds = 0.8 * self._job_seconds + 0.2 * (t2 - t0)
         self.metrics.inference.observe(pred.timings["inference"] / 1e3)
         for v in pred.views:
             if v.status != PRESENT:

@@ -45,6 +45,7 @@ Without a router or ROS 2 peer it costs a counter (``m2occ_ros2_dropped_total``)
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
@@ -260,10 +261,8 @@ class EventPublisher:
                         _quiet(old.undeclare)
                     pub = pubs[key] = self._advanced(session, key, cfg.cache_samples)
                 pubs.move_to_end(key)
-                if trace is not None and self.tracer is not None:
-                    with publish_span(self.tracer, trace, key):
-                        pub.put(json.dumps(payload))
-                else:
+                traced = trace is not None and self.tracer is not None
+                with publish_span(self.tracer, trace, key) if traced else contextlib.nullcontext():
                     pub.put(json.dumps(payload))
                 self.metrics.events_published.inc()
                 if not connected:  # no subscriber can have it yet: it lives in the cache until one asks

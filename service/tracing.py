@@ -28,9 +28,12 @@ from __future__ import annotations
 
 import logging
 import os
+import time
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
+
+from m2occ.vocab import PRESENT
 
 log = logging.getLogger("m2occ.service")
 
@@ -118,17 +121,20 @@ def trace_id_hex(span_context: Any) -> str:
 # [prepare start, parsed, decoded, inference thread took it, predicted, encoded]; preprocess / forward /
 # postprocess split [3, 4] by the predictor's own timings.
 _STAGES = (("parse", 0, 1), ("decode", 1, 2), ("admission wait", 2, 3))
+# ``time.perf_counter`` (what the engine times its stages with) to ns since the epoch (what spans carry)
+_EPOCH_NS = time.time_ns() - round(time.perf_counter() * 1e9)
 
 
-def write_request_spans(tracer: Any, parent: Any, reply: Any, stamps: list[int]) -> str:
+def write_request_spans(tracer: Any, parent: Any, reply: Any, perf_stamps: list[float]) -> str:
     """The stage spans of one request under ``parent`` (an OTel context) and the request's attributes on the
-    server span; returns the trace id (hex). ``stamps``: the six boundaries above, ns since the epoch."""
+    server span; returns the trace id (hex). ``perf_stamps``: the six boundaries above, ``time.perf_counter``."""
     from opentelemetry import trace
 
-    assert len(stamps) == 6, stamps
+    assert len(perf_stamps) == 6, perf_stamps
+    stamps = [_EPOCH_NS + round(s * 1e9) for s in perf_stamps]
     server = trace.get_current_span(parent)
     pred, model = reply.prediction, reply.model
-    present = [v.name for v in pred.views if v.status == "present"]
+    present = [v.name for v in pred.views if v.status == PRESENT]
     server.set_attributes({
         "m2occ.model": model.get("name", ""), "m2occ.runtime": model.get("runtime", ""),
         "m2occ.precision": model.get("precision", ""), "m2occ.request_id": reply.request_id,

@@ -110,8 +110,8 @@ def span_cost_us(n: int = 2000) -> float:
                             request_id="r", request=SimpleNamespace(vehicle_id="v", frame_id="f"))
     with tracer.start_as_current_span("request"):
         parent = context.get_current()
-        now = time.time_ns()
-        stamps = [now + i * 1000 for i in range(6)]
+        now = time.perf_counter()
+        stamps = [now + i * 1e-6 for i in range(6)]
         t = time.perf_counter()
         for _ in range(n):
             write_request_spans(tracer, parent, reply, stamps)
