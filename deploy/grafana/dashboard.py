@@ -21,11 +21,11 @@ from pathlib import Path
 
 from grafanalib._gen import DashboardEncoder
 from grafanalib.core import Dashboard, GridPos, RowPanel, Stat, Table, Target, Template, Templating, TimeSeries
+from m2occ_monitor.alerts import INFERENCE_ROUTES, AlertSettings
 
 OUT = Path(__file__).resolve().parent / "dashboards" / "m2occ.json"
 DATASOURCE = {"type": "prometheus", "uid": "${datasource}"}
-WINDOW = "5m"  # the dropout share's window: the alert rules' default (m2occ_monitor.alerts.AlertSettings)
-INFERENCE_ROUTES = "/v1/occupancy|/v2/models/m2occ/infer|grpc:Predict|grpc:PredictStream|grpc:ModelInfer"
+WINDOW = AlertSettings().dropout_window  # the dropout share's window, the alert rule's own
 
 
 def _target(expr: str, legend: str = "", ref: str = "A", instant: bool = False) -> Target:
