@@ -106,11 +106,6 @@ def render() -> str:
     return json.dumps(dashboard().to_json_data(), cls=DashboardEncoder, indent=2, sort_keys=True) + "\n"
 
 
-def queries(data: dict) -> list[str]:
-    """Every PromQL expression of a rendered dashboard's panels."""
-    return [t["expr"] for p in data["panels"] for t in p.get("targets", [])]
-
-
 if __name__ == "__main__":
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(render())
