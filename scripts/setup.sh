@@ -4,8 +4,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
 # System packages (root on CI; skipped when present): Debian's chromium for the monitor's headless-browser test,
-# prometheus (promtool) and prometheus-alertmanager for the alert rules' tests and the alerting end to end.
+# prometheus (promtool) and prometheus-alertmanager for the alert rules' tests and the alerting end to end,
+# gdb for scripts/test.sh's native stack of a crash.
 NEED=()
+command -v gdb >/dev/null 2>&1 || NEED+=(gdb)
 command -v chromium >/dev/null 2>&1 || NEED+=(chromium)
 command -v promtool >/dev/null 2>&1 || NEED+=(prometheus)
 command -v prometheus-alertmanager >/dev/null 2>&1 || NEED+=(prometheus-alertmanager)

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import faulthandler
 import gc
-import os
 from pathlib import Path
 
 import pytest
@@ -16,17 +14,6 @@ SAMPLE_0061 = SHARED_DATA / "scene-0061_ca9a282c_mmdet3d-demo"
 SAMPLE_0916 = SHARED_DATA / "scene-0916_b5989651_mini-val"
 
 torch.set_num_threads(2)
-
-# A native crash (the suite runs torch, OpenVINO, ONNX Runtime, gRPC and Zenoh in one process) leaves every
-# thread's Python stack in this file; scripts/test.sh prints it when pytest dies by a signal. pytest's own
-# faulthandler writes to a stderr that CI may cut short.
-CRASH_LOG = Path(os.environ.get("M2OCC_CRASH_LOG", REPO / ".pytest-crash.log"))
-_crash_file = CRASH_LOG.open("w")
-faulthandler.enable(file=_crash_file, all_threads=True)
-
-
-def pytest_configure(config: pytest.Config) -> None:
-    faulthandler.enable(file=_crash_file, all_threads=True)  # after pytest's plugin took the handler
 
 
 @pytest.fixture(autouse=True)

@@ -27,9 +27,11 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+import threading
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -66,6 +68,28 @@ class GraphModel(nn.Module):
         logits = self.model.forward_graph(normalize_images(images), lidar2img, view_mask, mmr_table, self.slots)
         conf, labels = logits.softmax(1).max(1)
         return labels.to(torch.uint8), (conf * 255).round().to(torch.uint8)
+
+
+_CORE_LOCK = threading.Lock()
+_CORE: list[Any] = []
+
+
+def openvino_core() -> Any:
+    """The process's one ``openvino.Core``, made on first use and held until the process exits.
+
+    Why one, never a fresh ``ov.Core()`` per graph: every Core loads its own plugin instances, and OpenVINO
+    crashes the process natively when several Cores come and go in one process (openvinotoolkit/openvino#35338;
+    ultralytics#25864 saw it after ~20 loads), or when an object a plugin made (a compiled model, its output
+    ports, a runtime model) is freed after its Core and the plugin library are gone (openvinotoolkit/openvino#18388).
+    A server that swaps runtimes, ``auto`` timing its candidates and the test suite all compile many graphs in one
+    process. OpenVINO's Core is thread-safe; the per-graph options (threads, precision, cache folder) go to
+    ``compile_model``, so one Core serves every caller."""
+    with _CORE_LOCK:
+        if not _CORE:
+            import openvino as ov
+
+            _CORE.append(ov.Core())
+        return _CORE[0]
 
 
 def rig_lidar2img(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
@@ -283,7 +307,7 @@ def quantize_int8(onnx_path: Path, feeds: list[dict[str, np.ndarray]], out: Path
     import openvino as ov
 
     nncf.set_log_level(logging.WARNING)  # its per-operation INFO lines would drown the command's output
-    ov_model = ov.Core().read_model(str(onnx_path))
+    ov_model = openvino_core().read_model(str(onnx_path))
     ops = ov_model.get_ops()
     keep = [op.get_friendly_name() for op in ops if any(k in op.get_friendly_name() for k in keep_fp32)]
     other_types = sorted({op.get_type_name() for op in ops} - set(INT8_TYPES))
@@ -304,14 +328,12 @@ def check_int8(model: M2Occ, ir_path: Path, samples: list[dict], masks: list[tor
     """The int8 graph against fp32 eager on ``samples`` x ``masks``: IoU / mIoU of each over all of them, their
     differences and the argmax agreement (``{"iou", "miou", "iou_int8", "miou_int8", "diou", "dmiou",
     "agreement"}``). ``samples`` need labels (``OccupancyDataset`` items)."""
-    import openvino as ov
-
     from model.network.metrics import OccupancyMetrics
 
     config = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
     if threads:
         config["INFERENCE_NUM_THREADS"] = threads
-    compiled = ov.Core().compile_model(str(ir_path), "CPU", config)
+    compiled = openvino_core().compile_model(str(ir_path), "CPU", config)
     request = compiled.create_infer_request()
     ref_m, q_m = OccupancyMetrics(), OccupancyMetrics()
     equal = total = 0

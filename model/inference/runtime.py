@@ -107,9 +107,9 @@ def openvino_capabilities() -> tuple[str, ...]:
     """OpenVINO's ``OPTIMIZATION_CAPABILITIES`` of the CPU plugin (``()`` without OpenVINO)."""
     if not _installed("openvino"):
         return ()
-    import openvino as ov
+    from model.inference.export import openvino_core
 
-    return tuple(ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES"))
+    return tuple(openvino_core().get_property("CPU", "OPTIMIZATION_CAPABILITIES"))
 
 
 def openvino_bf16_native() -> bool:
@@ -229,7 +229,7 @@ class GraphRuntime:
 
     def __init__(self, model: M2Occ, kind: str, precision: str, threads: int, fallback: EagerRuntime,
                  graph: Path | None = None, ov_cache: Path | None = None) -> None:
-        from model.inference.export import GraphModel, export_onnx, graph_slots
+        from model.inference.export import GraphModel, export_onnx, graph_slots, openvino_core
 
         self.name = kind
         self.precision = precision
@@ -248,13 +248,11 @@ class GraphRuntime:
             self._tmp = tempfile.TemporaryDirectory(prefix="m2occ-graph-")
             graph = export_onnx(model, Path(self._tmp.name) / "model.onnx", table_default=False)
         if kind == "openvino":
-            import openvino as ov
-
             config = {"INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY",
                       "INFERENCE_PRECISION_HINT": OV_HINTS[precision]}
             if ov_cache is not None:
                 config["CACHE_DIR"] = str(ov_cache)
-            self._ov = ov.Core().compile_model(str(graph), "CPU", config)
+            self._ov = openvino_core().compile_model(str(graph), "CPU", config)
             self._request = self._ov.create_infer_request()
         else:
             import onnxruntime as ort

@@ -18,6 +18,7 @@ from model.inference.export import (
     export_onnx,
     graph_slots,
     nominal_table,
+    openvino_core,
     triton_config,
     triton_spec,
     write_triton_repository,
@@ -109,7 +110,6 @@ def exported(tmp_path_factory) -> tuple[M2Occ, Path, Path]:
 
 def test_onnx_runtime_and_openvino_give_eagers_labels_with_each_frames_own_table(exported):
     import onnxruntime as ort
-    import openvino as ov
 
     model, with_default, plain = exported
     images = _frame(model)
@@ -119,7 +119,7 @@ def test_onnx_runtime_and_openvino_give_eagers_labels_with_each_frames_own_table
     session = ort.InferenceSession(str(with_default), providers=["CPUExecutionProvider"])
     assert [i.name for i in session.get_inputs()] == ["images", "lidar2img", "view_mask"]  # what Triton sees
     # fp32 said explicitly: without a hint OpenVINO runs bf16 on a CPU with AMX
-    compiled = ov.Core().compile_model(str(plain), "CPU", {"INFERENCE_PRECISION_HINT": "f32"})
+    compiled = openvino_core().compile_model(str(plain), "CPU", {"INFERENCE_PRECISION_HINT": "f32"})
     graph = GraphModel(model, graph_slots(model))
     for missing in MASKS:
         mask = _mask(6, missing)
@@ -203,6 +203,22 @@ def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_came
     rt.slots = 1  # as if the graph had one slot: nuScenes voxels in an overlap are seen by two cameras
     c = rt.run(images, l2i, _mask(6, [1, 4]), False)
     assert rt.fallbacks == 1 and torch.equal(c.labels, eager.run(images, l2i, _mask(6, [1, 4]), False).labels)
+
+
+def test_every_openvino_graph_is_compiled_by_the_processs_one_core(monkeypatch):
+    """A Core per graph crashes the process natively once several have come and gone (openvino_core's docs)."""
+    import openvino
+
+    core = openvino_core()
+
+    def second_core(*args, **kwargs):
+        raise AssertionError("a second openvino.Core was made")
+
+    monkeypatch.setattr(openvino, "Core", second_core)
+    model = _model("baseline")
+    first = make_runtime(model, runtime="openvino", precision="fp32", threads=2)
+    second = make_runtime(model, runtime="openvino", precision="fp32", threads=1)
+    assert first.name == second.name == "openvino" and openvino_core() is core
 
 
 def test_runtime_and_precision_choices():
