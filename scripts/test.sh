@@ -23,7 +23,10 @@ crash_report() {  # $1: the signal number
   for core in core /tmp/pytest-of-"$(id -un)"/pytest-current/*/core; do
     if [ -s "$core" ] && command -v gdb >/dev/null; then
       echo "the native stack of the crashing thread ($core):"
-      gdb -batch -nx -ex "bt 16" -ex "info threads" .venv/bin/python "$core" 2>/dev/null | grep -v "^\[New LWP" | head -n 60
+      # the native frames, the fault (si_code 128: a wild pointer), the threads, then the Python frames (python-gdb)
+      gdb -batch -nx -iex "add-auto-load-safe-path /" -ex "bt 10" -ex "p \$_siginfo.si_code" \
+        -ex "p \$_siginfo._sifields._sigfault.si_addr" -ex "info threads" -ex "py-bt" .venv/bin/python "$core" \
+        2>/dev/null | grep -v "^\[New LWP" | head -n 110
     fi
     rm -f "$core"
   done
