@@ -83,9 +83,9 @@ def openvino_core() -> Any:
     ports, a runtime model) is freed after its Core and the plugin library are gone (openvinotoolkit/openvino#18388).
     A server that swaps runtimes, ``auto`` timing its candidates and the test suite all compile many graphs in one
     process; the suite's did crash so (a wild pointer in the interpreter, seconds after ``auto``'s Cores were
-    dropped) with OpenVINO on AVX-512 kernels — CI's CPU, and this AMX machine with ``ONEDNN_MAX_CPU_ISA=AVX512_CORE``
-    — and does not with one Core. OpenVINO's Core is thread-safe; the per-graph options (threads, precision, cache folder) go to
-    ``compile_model``, so one Core serves every caller."""
+    dropped), twice in CI and on an AMX machine with OpenVINO held to a Skylake-SP's kernels
+    (``ONEDNN_MAX_CPU_ISA=AVX512_CORE``), and does not with one Core. OpenVINO's Core is thread-safe; the
+    per-graph options (threads, precision, cache folder) go to ``compile_model``, so one Core serves every caller."""
     with _CORE_LOCK:
         if not _CORE:
             import openvino as ov
