@@ -67,8 +67,8 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
         sub_session = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{port}"], []))
         views, frames = [], []
 
-        def ours(sample) -> bool:
-            return json.loads(sample.payload.to_string())["frame_id"] != "warm-up"
+        def ours(samples: list) -> list:
+            return [x for x in samples if json.loads(x.payload.to_string())["frame_id"] != "warm-up"]
 
         subs = [sub_session.declare_subscriber("m2occ/fleet/*/views", lambda x: views.append(x)),
                 sub_session.declare_subscriber("m2occ/fleet/*/frame", lambda x: frames.append(x))]
@@ -76,7 +76,7 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
             with Client(s.url) as c:
                 warm_up(c, warm, lambda: bool(views))  # until our subscription has reached the service
                 c.predict(back)
-                wait_for(lambda: len([v for v in views if ours(v)]) == 1 and len([f for f in frames if ours(f)]) == 1, 10)
+                wait_for(lambda: len(ours(views)) == 1 and len(ours(frames)) == 1, 10)
                 c.predict(full)
                 third = type(back)()
                 third.CopyFrom(back)
@@ -84,9 +84,8 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
                 c.predict(third)
                 # Events leave one publisher in order: once frame-3's views event is in, a views event of the
                 # full request (frame-2) would have arrived before it.
-                wait_for(lambda: len([v for v in views if ours(v)]) == 2 and len([f for f in frames if ours(f)]) == 3, 10)
-            views = [v for v in views if ours(v)]
-            frames = [f for f in frames if ours(f)]
+                wait_for(lambda: len(ours(views)) == 2 and len(ours(frames)) == 3, 10)
+            views, frames = ours(views), ours(frames)
             assert [json.loads(v.payload.to_string())["frame_id"] for v in views] == ["frame-1", "frame-3"]
             ev = views[0]
             assert str(ev.key_expr) == "m2occ/fleet/veh-7/views"
