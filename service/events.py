@@ -6,34 +6,52 @@ Key expressions, under the prefix (default ``m2occ``):
 * ``<prefix>/svc/<instance>/health``  health JSON every ``health_period_s`` (level OK/WARN/ERROR/STALE as ROS
   diagnostics, model, uptime, requests, errors, queue depth, p50/p99 latency); the same answered on
   demand by a queryable on that key.
-* ``<prefix>/fleet/<vehicle>/views``   one event per request with missing views: vehicle, frame_id,
-  timestamp_us, missing, reconstructed, level, instance, request_id. A full request publishes none.
-  With tracing on (``service.tracing``) both fleet events also carry ``trace_id`` (``m2occ.keys.TRACE_ID``),
-  so a monitor can link a dropout to the request's trace; each put is an ``event publish`` span of it.
-* ``<prefix>/fleet/<vehicle>/frame``   one small heartbeat per request (vehicle, frame_id, timestamp_us,
-  missing, instance). Without it a monitor could not tell "all cameras fine" from "vehicle gone", nor
-  compute the share of frames a camera is missing in; it is not in DESIGN §8, which is silent on that.
+* ``<prefix>/fleet/frames/<partition>/<instance>``   the frame stream fleet monitors count: one record per
+  request (vehicle, frame_id, timestamp_us, missing; with missing views also reconstructed, level, request_id;
+  ``trace_id`` when traced), batched per partition of the vehicle ids (``m2occ.keys.partition_of``, default
+  16 partitions) every ``batch_s`` (50 ms) or ``max_batch`` (64) records, whichever comes first. A batch is
+  ``{"instance", "boot", "partition", "partitions", "seq", "frames": [...]}``: ``boot`` is random per process
+  start and ``seq`` the number, in this boot and partition, of the batch's first frame (the frames are
+  ``seq``, ``seq + 1``, ...). So what a monitor lost is exactly the gaps in a boot's numbering, whatever the
+  clients' ``frame_id``s look like (timestamps, hex tokens, UUIDs, repeats: never parsed).
+* ``<prefix>/fleet/<vehicle>/views``   one event per request with missing views (the batch record plus
+  ``instance``), a plain put for whoever watches one vehicle. Monitors do not need it (the stream has it), and
+  a put nobody subscribes to is not sent (Zenoh's write-side filtering). A full request publishes none.
+With tracing on (``service.tracing``) each request's record carries ``trace_id`` (``m2occ.keys.TRACE_ID``),
+so a monitor can link a dropout to the request's trace; the put of its batch is an ``event publish`` span of it.
 
 All payloads are JSON with the Zenoh encoding ``application/json``. Requests never wait for Zenoh:
 ``publish_reply`` only puts onto a bounded queue (a full queue drops and counts); the thread opens the
-session (retrying while no router answers) and publishes.
+session (retrying while no router answers), batches and publishes.
 
-Nothing is lost to a router outage or a monitor restart within the cache's bound: the fleet keys and the
-health key are published with Zenoh's *advanced publishers* (``zenoh.ext``): each key keeps its last
-``cache_samples`` samples (``--events-cache``), numbers them, announces itself (publisher detection) and
-sends a heartbeat with its last sequence number every ``heartbeat_s``, so an advanced subscriber (the
-monitor) notices a gap, asks this cache for what it missed, and a monitor that starts late asks it for the
-cached past. So a sample is published (into the cache) even while no router or peer is connected; what
-is certainly lost is counted in ``m2occ_events_dropped_total``: the queue full, no session at all, or,
-during a disconnection, samples pushed out of a key's cache before anyone could fetch them. Bounds:
-at most ``max_vehicles`` vehicles keep publishers (least recently used first out; its cache with it),
-so the cache holds at most ``2 * max_vehicles * cache_samples`` samples; each costs ~580 bytes of resident
-memory (payload ~180-280 bytes of JSON plus Zenoh's sample; ``tests/bench/bench_events.py``), so the
-defaults (256 vehicles x 2 keys x 256 samples) bound it at ~75 MiB.
-Each fleet sample also carries ``boot`` (random per process start) and ``seq`` (this boot's count of frames
-published, per vehicle), so a monitor can tell a restarted service from a gap. Vehicle ids are validated by the request schema
-(letters, digits, ``_-.``), and checked again here, so a request cannot publish outside its key space.
-``close`` undeclares everything and closes the session within a bounded time.
+**Why per-instance partition publishers** (issue 29, measured by ``tests/bench/bench_monitor.py``,
+``results/monitor/README.md``): a stateless instance behind a balancer sees every vehicle, and one zenoh-ext
+advanced publisher per vehicle (what this module did before) makes the monitor follow thousands of them,
+which it cannot (DESIGN §8: 1,900 samples/s, 18 % delivered, from 2,000 advanced publishers); their caches
+churned once a fleet outgrew ``max_vehicles``. Now an instance holds at most ``partitions`` advanced
+publishers whatever the fleet's size, a monitor follows ``partitions x instances`` of them, batching divides
+the samples by the records a batch holds, and the partition in the key is what monitor shards split the fleet
+by (``m2occ monitor --shard i/n`` subscribes to its partitions' keys only).
+
+Nothing is lost to a router outage or a monitor restart within the cache's bound: each partition's publisher
+is a Zenoh *advanced publisher* (``zenoh.ext``): it keeps its last ``cache_samples`` batches
+(``--events-cache``), numbers them, announces itself (publisher detection) and sends a heartbeat with its
+last sequence number every ``heartbeat_s``, so an advanced subscriber (the monitor) notices a gap, asks this
+cache for what it missed, and a monitor that starts late asks it for the cached past. So a batch is
+published (into the cache) even while no router or peer is connected; what is certainly lost is counted, in
+frames, in ``m2occ_events_dropped_total``: the queue full, no session at all, or, during a disconnection,
+batches pushed out of a partition's cache before anyone could fetch them (as this thread sees the link, checked
+every 0.5 s: within that much of the fleet's frames of the truth at either end of an outage; the monitor's
+count, from the numbering, is exact). Bounds: the cache holds at most
+``partitions x cache_samples`` batches of at most ``max_batch`` records (~250 bytes of JSON each), so the
+defaults (16 x 256 x 64) bound it at ~65 MiB under a full load and far less at an instance's real rate
+(~10 frames/s: one record a batch). How long an outage the cache bridges depends on the load: at 10
+frames/s an instance's 16 partitions hold ~400 s; at 2,500 frames/s (the benchmark's) ~13 s.
+The monitor also learns what a killed instance had published only from what reached it: frames still in the
+cache of an instance SIGKILLed during an outage are gone without a trace anyone could count.
+Vehicle ids are validated by the request schema (letters, digits, ``_-.``), and checked again here, so a
+request cannot publish outside its key space. ``close`` flushes the pending batches, undeclares everything and
+closes the session within a bounded time.
 
 ROS 2 (``ros2_diagnostics``, off by default): on the same session, a ``diagnostic_msgs/msg/DiagnosticArray``
 on ``/diagnostics`` every second, exactly as rmw_zenoh writes it (``m2occ.ros2``), with one status per
@@ -52,12 +70,22 @@ import os
 import queue
 import threading
 import time
-from collections import OrderedDict, deque
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from m2occ.keys import TRACE_ID, alive_key, frame_key, health_key, safe_chunk, views_key, zenoh_config
+from m2occ.keys import (
+    PARTITIONS,
+    TRACE_ID,
+    alive_key,
+    frames_key,
+    health_key,
+    partition_of,
+    safe_chunk,
+    views_key,
+    zenoh_config,
+)
 
 from service.engine import Reply
 from service.metrics import Metrics
@@ -75,25 +103,42 @@ class EventConfig:
     prefix: str = "m2occ"
     instance: str = "m2occ"
     health_period_s: float = 2.0
-    queue_size: int = 1024
+    queue_size: int = 8192  # records waiting for the event thread (~1 s of a fleet's frames on one instance)
     multicast_scouting: bool = False
     ros2_diagnostics: bool = False
     ros2_domain: int = 0
     ros2_period_s: float = 1.0
     missing_window_s: float = 60.0
-    cache_samples: int = 256  # per key (vehicle x frame/views); see the bound in the module docstring
-    max_vehicles: int = 256  # one instance serves ~10 frames/s: far fewer vehicles publish at once
+    cache_samples: int = 256  # batches kept per partition; see the bound in the module docstring
+    partitions: int = PARTITIONS  # of the vehicle ids; the monitors' --partitions must be the same
+    batch_s: float = 0.05  # a record waits at most this long for its batch
+    max_batch: int = 64  # records per batch at most (a full batch leaves at once)
     heartbeat_s: float = 1.0
 
 
-def views_event(reply: Reply, instance: str) -> dict:
+def frame_record(reply: Reply) -> dict:
+    """One request's record of the frame stream (and, with ``instance``, its views event)."""
     p = reply.prediction
-    missing = p.missing
-    recon = p.reconstructed
-    level = "ERROR" if len(missing) >= len(p.views) - 1 else "WARN"
-    return {"vehicle": reply.request.vehicle_id, "frame_id": reply.request.frame_id,
-            "timestamp_us": reply.request.timestamp_us, "missing": missing, "reconstructed": recon,
-            "level": level, "instance": instance, "request_id": reply.request_id}
+    rec: dict[str, Any] = {"vehicle": reply.request.vehicle_id or "unknown", "frame_id": reply.request.frame_id,
+                           "timestamp_us": reply.request.timestamp_us, "missing": p.missing}
+    if p.missing:
+        rec.update(reconstructed=p.reconstructed, level="ERROR" if len(p.missing) >= len(p.views) - 1 else "WARN",
+                   request_id=reply.request_id)
+    if reply.trace_id:
+        rec[TRACE_ID] = reply.trace_id
+    return rec
+
+
+@dataclass
+class _Partition:
+    """One partition's batch being filled, its publisher, and what its cache holds while disconnected."""
+
+    publisher: Any = None
+    records: list = field(default_factory=list)
+    traces: list = field(default_factory=list)  # the traced records' contexts: their publish spans
+    due: float = 0.0  # monotonic time the batch must leave by
+    next_seq: int = 0  # number of the next frame published in this boot and partition
+    held: deque = field(default_factory=deque)  # sizes of the batches put while disconnected (still cached)
 
 
 class EventPublisher:
@@ -110,35 +155,23 @@ class EventPublisher:
         self._missing: deque[tuple[float, tuple[str, ...]]] = deque()  # (monotonic t, missing cameras), last minute
         self._missing_lock = threading.Lock()
         self.boot = os.urandom(4).hex()
-        self._seq: dict[str, int] = {}  # vehicle -> frames published by this boot (touched by the request path)
-        self._seq_lock = threading.Lock()
 
     # -- request path (any thread): never blocks ------------------------------------------------------
     def publish_reply(self, reply: Reply) -> None:
         if reply.prediction.missing and self.cfg.ros2_diagnostics:
             with self._missing_lock:
                 self._missing.append((time.monotonic(), tuple(reply.prediction.missing)))
-        vid = reply.request.vehicle_id or "unknown"
-        if not safe_chunk(vid):
+        self.publish_record(frame_record(reply), reply.trace)
+
+    def publish_record(self, record: dict, trace: Any = None) -> None:
+        """Queue one frame record (``frame_record``) for its partition's next batch; never blocks."""
+        if not safe_chunk(record["vehicle"]):
             self.metrics.events_dropped.inc()
             return
-        with self._seq_lock:
-            seq = self._seq[vid] = self._seq.get(vid, -1) + 1
-        tag = {"instance": self.cfg.instance, "boot": self.boot, "seq": seq}
-        if reply.trace_id:
-            tag[TRACE_ID] = reply.trace_id
-        items = [(frame_key(self.cfg.prefix, vid), {"vehicle": vid, "frame_id": reply.request.frame_id,
-                                          "timestamp_us": reply.request.timestamp_us,
-                                          "missing": reply.prediction.missing, **tag})]
-        if reply.prediction.missing:
-            ev = views_event(reply, self.cfg.instance)
-            ev.update(vehicle=vid, **tag)
-            items.append((views_key(self.cfg.prefix, vid), ev))
-        for key, payload in items:
-            try:
-                self._q.put_nowait((key, payload, reply.trace))
-            except queue.Full:
-                self.metrics.events_dropped.inc()
+        try:
+            self._q.put_nowait((record, trace))
+        except queue.Full:
+            self.metrics.events_dropped.inc()
 
     # -- lifecycle ------------------------------------------------------------------------------------
     def start(self) -> None:
@@ -228,52 +261,50 @@ class EventPublisher:
 
             diag = DiagnosticsPublisher(session, f"m2occ_{cfg.instance}", cfg.ros2_domain)
         next_diag = 0.0
-        pubs: OrderedDict[str, object] = OrderedDict()  # least recently used first
-        held: dict[str, int] = {}  # samples put on each key while disconnected (the cache must hold them)
+        parts = [_Partition() for _ in range(cfg.partitions)]
         next_health = 0.0
-        last_check, connected = 0.0, False
+        last_check = 0.0
         try:
             while not self._stop.is_set():
                 now = time.monotonic()
                 if now - last_check > 0.5:
-                    connected = self._is_connected(session)
-                    if connected:
-                        held.clear()
-                    self.connected = connected
+                    self.connected = self._is_connected(session)
+                    if self.connected:
+                        for part in parts:
+                            part.held.clear()
                     last_check = now
                 if now >= next_health:
                     health_pub.put(json.dumps(self.health()))
                     next_health = now + cfg.health_period_s
                 if diag is not None and now >= next_diag:
-                    if connected:
+                    if self.connected:
                         diag.publish([self.ros2_status()])
                     else:
                         self.metrics.ros2_dropped.inc()
                     next_diag = now + cfg.ros2_period_s
+                due = min((p.due for p in parts if p.records), default=now + 0.1)
                 try:
-                    key, payload, trace = self._q.get(timeout=0.1)
+                    item = self._q.get(timeout=max(0.0, min(0.1, due - now)))
                 except queue.Empty:
-                    continue
-                pub = pubs.get(key)
-                if pub is None:
-                    while len(pubs) >= 2 * cfg.max_vehicles:  # bounded: the least recently used vehicle goes
-                        _, old = pubs.popitem(last=False)
-                        _quiet(old.undeclare)
-                    pub = pubs[key] = self._advanced(session, key, cfg.cache_samples)
-                pubs.move_to_end(key)
-                traced = trace is not None and self.tracer is not None
-                with publish_span(self.tracer, trace, key) if traced else contextlib.nullcontext():
-                    pub.put(json.dumps(payload))
-                self.metrics.events_published.inc()
-                if not connected:  # no subscriber can have it yet: it lives in the cache until one asks
-                    held[key] = held.get(key, 0) + 1
-                    if held[key] > cfg.cache_samples:  # it pushed an older, never fetched sample out
-                        self.metrics.events_dropped.inc()
+                    item = None
+                while item is not None:  # take what is queued in one go: a busy instance fills its batches
+                    self._add(session, parts, *item)
+                    try:
+                        item = self._q.get_nowait()
+                    except queue.Empty:
+                        item = None
+                now = time.monotonic()
+                for i, part in enumerate(parts):
+                    if part.records and (part.due <= now or len(part.records) >= cfg.max_batch):
+                        self._flush(session, i, part)
         except Exception:
             log.exception("event thread failed")
         finally:
-            for p in pubs.values():
-                _quiet(p.undeclare)
+            for i, part in enumerate(parts):
+                if part.records:
+                    _quiet(lambda i=i, part=part: self._flush(session, i, part))
+                if part.publisher is not None:
+                    _quiet(part.publisher.undeclare)
             if diag is not None:
                 _quiet(diag.close)
             _quiet(health_pub.undeclare)
@@ -282,6 +313,45 @@ class EventPublisher:
             _quiet(session.close)
             self.session = None
             self._drain_as_dropped()
+
+    def _add(self, session, parts: list[_Partition], record: dict, trace: Any) -> None:
+        """One record into its partition's batch (a full batch leaves at once); its views event put now."""
+        cfg = self.cfg
+        i = partition_of(record["vehicle"], cfg.partitions)
+        part = parts[i]
+        if not part.records:
+            part.due = time.monotonic() + cfg.batch_s
+        part.records.append(record)
+        if trace is not None and self.tracer is not None:
+            part.traces.append(trace)
+        if record["missing"]:
+            import zenoh
+
+            session.put(views_key(cfg.prefix, record["vehicle"]), json.dumps({**record, "instance": cfg.instance}),
+                        encoding=zenoh.Encoding.APPLICATION_JSON)
+        if len(part.records) >= cfg.max_batch:
+            self._flush(session, i, part)
+
+    def _flush(self, session, index: int, part: _Partition) -> None:
+        """Publish partition ``index``'s batch on its advanced publisher (declared on first use)."""
+        cfg = self.cfg
+        key = frames_key(cfg.prefix, index, cfg.instance)
+        if part.publisher is None:
+            part.publisher = self._advanced(session, key, cfg.cache_samples)
+        n = len(part.records)
+        batch = {"instance": cfg.instance, "boot": self.boot, "partition": index, "partitions": cfg.partitions,
+                 "seq": part.next_seq, "frames": part.records}
+        with contextlib.ExitStack() as spans:
+            for trace in part.traces:
+                spans.enter_context(publish_span(self.tracer, trace, key))
+            part.publisher.put(json.dumps(batch))
+        part.next_seq += n
+        part.records, part.traces = [], []
+        self.metrics.events_published.inc(n)
+        if not self.connected:  # no subscriber can have it yet: it lives in the cache until one asks
+            part.held.append(n)
+            if len(part.held) > cfg.cache_samples:  # it pushed an older, never fetched batch out
+                self.metrics.events_dropped.inc(part.held.popleft())
 
     def _advanced(self, session, key: str, cache: int):
         """An advanced publisher on ``key``: a cache of ``cache`` samples, sequence numbers, heartbeats."""

@@ -54,7 +54,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
                     ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=resolve_domain(settings.ros2_domain),
-                    cache_samples=settings.events_cache),
+                    cache_samples=settings.events_cache, partitions=settings.events_partitions),
         engine.metrics, engine.health, engine.tracer,
     )
     engine.on_reply.append(events.publish_reply)

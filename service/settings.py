@@ -81,9 +81,14 @@ class Settings(BaseSettings):
     zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
     events_cache: int = Field(256, ge=1, le=100_000,
-                              description="fleet events kept per vehicle and key for monitors to recover after an "
-                                          "outage or fetch when they start (Zenoh advanced publishers; memory bound: "
-                                          "2 keys x 256 vehicles x this many samples x ~580 bytes, ~75 MiB at 256)")
+                              description="batches of fleet frames kept per partition for monitors to recover after "
+                                          "an outage or fetch when they start (Zenoh advanced publishers; memory "
+                                          "bound: partitions x this many x 64 records x ~250 bytes, ~65 MiB at 256 "
+                                          "under full load; service.events)")
+    events_partitions: int = Field(16, ge=1, le=1024,
+                                   description="partitions of the vehicle ids in the fleet frame stream "
+                                               "(m2occ/fleet/frames/<partition>/<instance>): what monitor shards "
+                                               "split the fleet by; every monitor's --partitions must be the same")
     ros2_diagnostics: bool = Field(False, description="also publish ROS 2 /diagnostics (rmw_zenoh's wire format)")
     ros2_domain: int | None = Field(None, ge=0, le=232,
                                     description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0; "
@@ -159,6 +164,7 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--zenoh-prefix", "zenoh_prefix", {}),
     ("--instance", "instance", {}),
     ("--events-cache", "events_cache", {"type": int}),
+    ("--events-partitions", "events_partitions", {"type": int}),
     ("--ros2-domain", "ros2_domain", {"type": int}),
     ("--log-level", "log_level", {}),
 ]

@@ -20,13 +20,13 @@ groups:
       summary: Vehicle {{ $labels.vehicle }} sent no frame for 2m
       description: 'The fleet monitor counted no frame of vehicle {{ $labels.vehicle }} for 2m while at least one service instance is up: the vehicle, its uplink or its client stopped.'
   - alert: M2OccEventsLost
-    expr: max_over_time(m2occ_monitor_frames_lost[10m]) - min_over_time(m2occ_monitor_frames_lost[10m]) > 0
+    expr: sum by (source) (max_over_time(m2occ_monitor_frames_lost[10m]) - min_over_time(m2occ_monitor_frames_lost[10m])) > 0
     for: 0m
     labels:
       severity: ticket
     annotations:
-      summary: 'Vehicle {{ $labels.vehicle }}: {{ $value }} frame events lost'
-      description: 'Frames of vehicle {{ $labels.vehicle }} are known to exist (frame numbers, sequence) but never reached the monitor {{ $labels.instance }} within 10m: more than the Zenoh caches hold was missed (a long router outage, or a service killed while disconnected).'
+      summary: 'Fleet events of {{ $labels.source }}: {{ $value }} frames lost'
+      description: 'Frames that service instance {{ $labels.source }} published (its own numbering: boot and sequence) never reached the fleet monitors within 10m: more than the Zenoh caches hold was missed (a long router outage, a monitor whose backlog overflowed), so the dropout picture of its vehicles is incomplete. Summed over the monitor shards.'
 - name: m2occ-service
   rules:
   - alert: M2OccServiceDown

@@ -86,21 +86,25 @@ tests:
         alertname: M2OccVehicleStale
         exp_alerts: []
 
-  # --- M2OccEventsLost: the monitor's lost count grows within 10m --------------------------------------------
+  # --- M2OccEventsLost: lost frames of one source grow within 10m, summed over two monitor shards ---------
   - interval: 1m
     input_series:
-      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon:8090",vehicle="v1"}'
-        values: '0x5 3x30'
-      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon:8090",vehicle="v2"}'
+      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon-0:8090",source="svc-a"}'
+        values: '0x5 2x30'
+      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon-1:8090",source="svc-a"}'
+        values: '0x5 1x30'         # the other shard lost one more of svc-a's frames: 3 in all
+      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon-0:8090",source="svc-b"}'
         values: '2x35'             # lost long ago, constant: nothing new
+      - series: 'm2occ_monitor_frames_lost{job="m2occ-monitor",instance="mon-1:8090",source="svc-b"}'
+        values: '0x35'
     alert_rule_test:
       - eval_time: 8m
         alertname: M2OccEventsLost
         exp_alerts:
-          - exp_labels: {severity: ticket, vehicle: v1, instance: "mon:8090", job: m2occ-monitor}
+          - exp_labels: {severity: ticket, source: svc-a}
             exp_annotations:
-              summary: 'Vehicle v1: 3 frame events lost'
-              description: 'Frames of vehicle v1 are known to exist (frame numbers, sequence) but never reached the monitor mon:8090 within 10m: more than the Zenoh caches hold was missed (a long router outage, or a service killed while disconnected).'
+              summary: 'Fleet events of svc-a: 3 frames lost'
+              description: 'Frames that service instance svc-a published (its own numbering: boot and sequence) never reached the fleet monitors within 10m: more than the Zenoh caches hold was missed (a long router outage, a monitor whose backlog overflowed), so the dropout picture of its vehicles is incomplete. Summed over the monitor shards.'
       - eval_time: 30m             # nothing lost in the last 10 minutes
         alertname: M2OccEventsLost
         exp_alerts: []

@@ -1,8 +1,12 @@
 """The Zenoh side of the wire contract, shared by the service and the fleet monitor.
 
 Key expressions (prefix default ``m2occ``): ``svc/<instance>/alive`` (liveliness), ``svc/<instance>/health``
-(periodic JSON + queryable), ``fleet/<vehicle>/views`` (requests with missing views) and
-``fleet/<vehicle>/frame`` (one heartbeat per request). A fleet event of a traced request carries the field
+(periodic JSON + queryable), ``fleet/<vehicle>/views`` (one event per request with missing views, for whoever
+watches one vehicle) and ``fleet/frames/<partition>/<instance>`` (the frame stream fleet monitors count: every
+request, batched per partition of the vehicle ids, numbered by the publishing boot). A vehicle's partition is
+``partition_of(vehicle, partitions)``: a stable hash (CRC-32 of the id's UTF-8 bytes, modulo the partition
+count), so any process in any language finds the same one, and a monitor shard subscribes to its partitions'
+keys only (``shard_partitions``). A fleet event of a traced request carries the field
 ``TRACE_ID``: the W3C trace id (32 lowercase hex) of the request's OpenTelemetry trace; absent when the
 service does not trace. ``zenoh_config`` builds the session config both
 ends use: explicit endpoints, multicast scouting off unless asked, and in client mode a router that is
@@ -13,6 +17,7 @@ from __future__ import annotations
 
 import json
 import re
+import zlib
 
 TRACE_ID = "trace_id"  # the fleet events' field naming the request's trace (W3C trace id, 32 lowercase hex)
 
@@ -36,8 +41,24 @@ def views_key(prefix: str, vehicle: str) -> str:
     return f"{prefix}/fleet/{vehicle}/views"
 
 
-def frame_key(prefix: str, vehicle: str) -> str:
-    return f"{prefix}/fleet/{vehicle}/frame"
+def frames_key(prefix: str, partition: int | str, instance: str) -> str:
+    """The frame stream of one partition from one service instance (``ANY`` for either: a pattern)."""
+    return f"{prefix}/fleet/frames/{partition}/{instance}"
+
+
+PARTITIONS = 16  # the default number of partitions of the fleet's frame stream (service and monitor must agree)
+
+
+def partition_of(vehicle: str, partitions: int = PARTITIONS) -> int:
+    """The partition of ``vehicle``'s frames: CRC-32 of its UTF-8 bytes modulo ``partitions``."""
+    return zlib.crc32(vehicle.encode("utf-8")) % partitions
+
+
+def shard_partitions(shard: int, shards: int, partitions: int = PARTITIONS) -> list[int]:
+    """The partitions monitor shard ``shard`` of ``shards`` follows: those congruent to it modulo ``shards``."""
+    if not 0 <= shard < shards <= partitions:
+        raise ValueError(f"shard {shard}/{shards} needs 0 <= shard < shards <= partitions ({partitions})")
+    return list(range(shard, partitions, shards))
 
 
 ANY = "*"  # one key chunk, any value: alive_key(prefix, ANY) is the pattern of every instance's token

@@ -14,7 +14,7 @@ from pathlib import Path
 import httpx
 import pytest
 import zenoh
-from m2occ.keys import TRACE_ID, zenoh_config
+from m2occ.keys import TRACE_ID, frames_key, partition_of, zenoh_config
 from m2occ_client import Client, request_from_folder
 from m2occ_monitor.aggregate import FleetState, Thresholds
 from m2occ_monitor.web import make_server
@@ -65,18 +65,23 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
     warm.frame_id = "warm-up"  # its events may still arrive after the warm-up ends: they are told apart by frame
     with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-ev", zenoh=True) as s:
         sub_session = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{port}"], []))
-        views, frames = [], []
+        views: list = []
 
         def ours(samples: list) -> list:
             return [x for x in samples if json.loads(x.payload.to_string())["frame_id"] != "warm-up"]
 
+        def records() -> list[dict]:  # the frame stream's records of this test's requests, in order
+            out = [r for b in list(batches) for r in json.loads(b.payload.to_string())["frames"]]
+            return [r for r in out if r["frame_id"] != "warm-up"]
+
+        batches: list = []
         subs = [sub_session.declare_subscriber("m2occ/fleet/*/views", lambda x: views.append(x)),
-                sub_session.declare_subscriber("m2occ/fleet/*/frame", lambda x: frames.append(x))]
+                sub_session.declare_subscriber("m2occ/fleet/frames/*/*", lambda x: batches.append(x))]
         try:
             with Client(s.url) as c:
-                warm_up(c, warm, lambda: bool(views))  # until our subscription has reached the service
+                warm_up(c, warm, lambda: bool(views) and bool(batches))  # until our subscriptions reached the service
                 c.predict(back)
-                wait_for(lambda: len(ours(views)) == 1 and len(ours(frames)) == 1, 10)
+                wait_for(lambda: len(ours(views)) == 1 and len(records()) == 1, 10)
                 c.predict(full)
                 third = type(back)()
                 third.CopyFrom(back)
@@ -84,8 +89,8 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
                 c.predict(third)
                 # Events leave one publisher in order: once frame-3's views event is in, a views event of the
                 # full request (frame-2) would have arrived before it.
-                wait_for(lambda: len(ours(views)) == 2 and len(ours(frames)) == 3, 10)
-            views, frames = ours(views), ours(frames)
+                wait_for(lambda: len(ours(views)) == 2 and len(records()) == 3, 10)
+            views = ours(views)
             assert [json.loads(v.payload.to_string())["frame_id"] for v in views] == ["frame-1", "frame-3"]
             ev = views[0]
             assert str(ev.key_expr) == "m2occ/fleet/veh-7/views"
@@ -95,7 +100,14 @@ def test_missing_view_event_reaches_a_subscriber_and_full_requests_publish_none(
             assert body["missing"] == ["CAM_BACK"] and body["reconstructed"] == ["CAM_BACK"]
             assert body["level"] == "WARN" and body["instance"] == "svc-ev"
             assert body["timestamp_us"] == back.timestamp_us and body["request_id"]
-            assert json.loads(frames[1].payload.to_string())["missing"] == []
+            # the frame stream: every request, on its partition's key, numbered by this boot
+            recs = records()
+            assert [r["frame_id"] for r in recs] == ["frame-1", "frame-2", "frame-3"]
+            assert recs[1]["missing"] == [] and "request_id" not in recs[1]
+            last = json.loads(batches[-1].payload.to_string())
+            assert str(batches[-1].key_expr) == f"m2occ/fleet/frames/{partition_of('veh-7')}/svc-ev"
+            assert last["instance"] == "svc-ev" and last["partition"] == partition_of("veh-7")
+            assert last["partitions"] == 16 and isinstance(last["seq"], int) and len(last["boot"]) == 8
             assert TRACE_ID not in body  # tracing off: no trace to name (tests/integration/test_tracing.py)
             # health: periodic and on demand
             replies = list(sub_session.get("m2occ/svc/svc-ev/health", timeout=5))
@@ -145,12 +157,12 @@ def _monitor_feed(port_or_eps, mode="peer"):
     return state, ZenohFeed(state, mode=mode, connect=eps)
 
 
-def test_a_monitor_fetches_a_new_vehicles_cached_past_itself(ckpt, requests_):
-    """The monitor's own query of the services' caches (``ZenohFeed._fetch_past``, the answer to zenoh-ext's
-    history race): on a state that has seen nothing, it brings every cached frame and views event, once."""
+def test_a_monitor_fetches_a_sources_cached_past_itself(ckpt, requests_):
+    """The monitor's own query of a publisher's cache (``ZenohFeed._fetch_past``, the answer to zenoh-ext's
+    history race): on a state that has seen nothing, it brings every cached frame, once."""
     back, _ = requests_
     port = free_port()
-    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", zenoh=True) as s:
+    with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-past", zenoh=True) as s:
         with Client(s.url) as c:
             for i in range(5):
                 req = type(back)()
@@ -162,11 +174,14 @@ def test_a_monitor_fetches_a_new_vehicles_cached_past_itself(ckpt, requests_):
             wait_for(lambda: state.snapshot()["vehicles"].get("veh-past", {}).get("frames_total") == 5, 20)
             fresh = FleetState(Thresholds(stale_s=30))
             feed.state = fresh  # as if the subscriber's own history had been dropped
-            feed._fetch_past("veh-past")
+            key = frames_key("m2occ", partition_of("veh-past"), "svc-past")
+            feed._fetch_past(key)
+            wait_for(lambda: fresh.snapshot()["vehicles"].get("veh-past", {}).get("frames_total") == 5, 10)
             fresh_vehicle = fresh.snapshot()["vehicles"]["veh-past"]
-            assert fresh_vehicle["frames_total"] == 5 and fresh_vehicle["cameras"]["CAM_BACK"]["missing_total"] == 5
+            assert fresh_vehicle["cameras"]["CAM_BACK"]["missing_total"] == 5
             assert len([e for e in fresh.snapshot()["recent"] if e["vehicle"] == "veh-past"]) == 5
-            feed._fetch_past("veh-past")  # asked again: all duplicates, counted once
+            feed._fetch_past(key)  # asked again: all duplicates, counted once
+            wait_for(lambda: fresh.duplicates >= 5 and feed.backlog() == 0, 10)
             assert fresh.snapshot()["vehicles"]["veh-past"]["frames_total"] == 5
         finally:
             feed.close()

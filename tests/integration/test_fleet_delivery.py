@@ -121,45 +121,108 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
         kill(router)
 
 
-def test_a_killed_service_takes_its_cache_and_the_monitor_counts_the_gap(tiny_ckpt):
-    """During a router outage the service caches its events; SIGKILLed before the router returns, they die with
-    it. The monitor counts them as lost (gaps in the vehicles' frame numbers), not silently."""
+def _metric(url: str, name: str) -> float:
+    import httpx
+
+    for line in httpx.get(url + "/metrics").text.splitlines():
+        if line.startswith(name + " ") or line.startswith(name + "{"):
+            return float(line.split()[-1])
+    return 0.0
+
+
+def _settled(monitor: Monitor, timeout: float = 90) -> dict:
+    """Wait until the monitor's frame count has not changed for 3 s (recovery done); its snapshot."""
+    history: list[int] = []
+
+    def quiet() -> bool:
+        history.append(monitor.state.snapshot(limit=0)["summary"]["frames"])
+        return len(history) > 6 and len(set(history[-7:])) == 1
+
+    wait_for(quiet, timeout, step=0.5)
+    return monitor.state.snapshot()
+
+
+def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly(tiny_ckpt):
+    """A cache of 2 batches per partition and an 8 s router outage under load: most of the outage's frames are
+    really gone. The monitor counts exactly those (published and never received: gaps in the service boot's own
+    numbering, not frame ids), nothing twice, and the service's own count of what it pushed out agrees."""
     ep = f"tcp/127.0.0.1:{free_port()}"
-    http, grpc_port = free_port(), free_port()
-    args = ("--zenoh-mode", "client", "--zenoh-connect", ep, "--http-port", str(http), "--grpc-port", str(grpc_port))
     router = start_router(ep)
-    s = Server(tiny_ckpt, *args, "--instance", "svc-k", zenoh=True)
+    s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-c",
+               "--events-cache", "2", zenoh=True)
     mon = Monitor(ep)
-    s2 = None
     try:
-        wait_for(lambda: mon.state.snapshot()["instances"].get("svc-k", {}).get("up"), 30)
+        wait_for(lambda: s.url and mon.state.snapshot()["instances"].get("svc-c", {}).get("up"), 30)
         out: dict = {}
-        sim = _run_sim({"url": s.url}, out, vehicles=2, rate=5.0, duration=24.0)
+        sim = _run_sim({"url": s.url}, out, vehicles=2, rate=5.0, duration=30.0)
         wait_for(lambda: (v := mon.counts()) and min(x["ok"] for x in v.values()) >= 10, 30, step=0.1)
         kill(router)
         wait_for(lambda: all(x["level"] == "STALE" for x in mon.state.snapshot()["vehicles"].values()), 14, step=0.2)
-        s.kill()  # SIGKILL, its cache of the outage's events with it
-        s2 = Server(tiny_ckpt, *args, "--instance", "svc-k2", zenoh=True)
+        t_out = time.monotonic()
+        wait_for(lambda: time.monotonic() - t_out >= 8, 20, step=0.2)
         router = start_router(ep)
         sim.join(120)
         stats = out["stats"]
-
-        history: list[int] = []
-
-        def settled() -> bool:  # fleet-sim has ended: wait until nothing more arrives (recovery done) for 3 s
-            history.append(sum(v["frames_total"] for v in mon.state.snapshot()["vehicles"].values()))
-            return len(history) > 6 and len(set(history[-7:])) == 1
-        wait_for(settled, 90, step=0.5)
-        snap = mon.state.snapshot()
+        assert stats.errors == {} and stats.ok == stats.sent, stats.summary()
+        snap = _settled(mon)
+        counted = sum(v["frames_total"] for v in snap["vehicles"].values())
         lost = snap["delivery"]["lost"]
-        assert lost >= 2 * 5, snap["delivery"]  # >= 1 s of 2 vehicles' frames died with the cache
-        seen = sum(v["frames_total"] for v in snap["vehicles"].values())
-        assert seen < stats.ok  # answered frames are missing from the monitor ...
-        assert seen + lost <= stats.sent  # ... and each one it lacks is counted (failed requests are gaps too)
-        assert snap["instances"]["svc-k2"]["up"] and not snap["instances"]["svc-k"]["up"]
+        print(f"answered {stats.ok}, counted {counted}, lost {lost}, service dropped "
+              f"{_metric(s.url, 'm2occ_events_dropped_total')}")
+        assert lost >= 20, snap["delivery"]  # the outage's frames beyond the cache are gone ...
+        assert counted + lost == stats.ok  # ... and exactly those are counted, each once
+        assert snap["delivery"]["lost_by_source"] == {"svc-c": lost}
+        dropped = _metric(s.url, "m2occ_events_dropped_total")
+        # the service's own count is the outage as its link check saw it (every 0.5 s, so up to ~0.5 s of the
+        # fleet's 10 frames/s early or late at either end); the monitor's is exact
+        assert dropped > 0 and abs(dropped - lost) <= 10, (dropped, lost)
     finally:
         s.kill()
-        if s2 is not None:
-            s2.kill()
         mon.close()
+        kill(router)
+
+
+def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly():
+    """2,000 vehicles x 5 frames through 2 instances' events layer (round robin, as a balancer spreads a fleet),
+    2 monitor shards behind the router: each vehicle is counted by exactly the shard of its partition, and the
+    shards' counts add up to what was published, nothing lost."""
+    from m2occ.keys import partition_of, shard_partitions
+
+    from service.events import EventConfig, EventPublisher
+    from service.metrics import Metrics
+
+    ep = f"tcp/127.0.0.1:{free_port()}"
+    router = start_router(ep)
+    shards = [FleetState(), FleetState()]
+    feeds = [ZenohFeed(st, mode="client", connect=[ep], shard=(i, 2)) for i, st in enumerate(shards)]
+    pubs = [EventPublisher(EventConfig(mode="client", connect=[ep], instance=f"svc-{i}"), Metrics(),
+                           lambda: {"level": "OK"}) for i in range(2)]
+    try:
+        for p in pubs:
+            p.start()
+        wait_for(lambda: all(st.snapshot()["instances"].get(f"svc-{i}", {}).get("up") for st in shards for i in (0, 1)),
+                 20)
+        vehicles = [f"veh-{v:04d}" for v in range(2000)]
+        n = 0
+        for k in range(5):
+            for v in vehicles:
+                pubs[n % 2].publish_record({"vehicle": v, "frame_id": f"{v}-{k}", "timestamp_us": n,
+                                            "missing": ["CAM_BACK"] if k == 0 else []})
+                n += 1
+        wait_for(lambda: sum(st.snapshot(limit=0)["summary"]["frames"] for st in shards) >= n, 60, step=0.5)
+        snaps = [st.snapshot() for st in shards]
+        assert [sum(x["frames_total"] for x in sn["vehicles"].values()) for sn in snaps] == \
+            [5 * sum(partition_of(v) in shard_partitions(i, 2) for v in vehicles) for i in range(2)]
+        assert sum(len(sn["vehicles"]) for sn in snaps) == 2000
+        assert not set(snaps[0]["vehicles"]) & set(snaps[1]["vehicles"])
+        for i, sn in enumerate(snaps):
+            assert all(partition_of(v) % 2 == i for v in sn["vehicles"])
+            assert all(x["cameras"]["CAM_BACK"]["missing_total"] == 1 for x in sn["vehicles"].values())
+            assert sn["delivery"]["lost"] == 0 and sn["delivery"]["backlog_dropped"] == 0
+        assert sum(p.metrics.events_published._value.get() for p in pubs) == n
+    finally:
+        for p in pubs:
+            p.close()
+        for f in feeds:
+            f.close()
         kill(router)

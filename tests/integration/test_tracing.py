@@ -76,7 +76,8 @@ def _check_trace(spans: list, span_id: int, server_name: str) -> None:
     assert a["m2occ.views.missing"] == ["CAM_BACK"] and a["m2occ.views.reconstructed"] == ["CAM_BACK"]
     assert "CAM_FRONT" in a["m2occ.views.present"] and a["m2occ.vehicle_id"] == "veh-tr"
     assert a["m2occ.runtime"] == "eager" and a["m2occ.precision"] == "fp32" and a["m2occ.model"]
-    assert _attrs(by_name["event publish"])["messaging.destination.name"].startswith("m2occ/fleet/veh-tr/")
+    # the put of the frame-stream batch that carries this request's record
+    assert _attrs(by_name["event publish"])["messaging.destination.name"].startswith("m2occ/fleet/frames/")
     for s in spans:  # no image data, no token, no header in any span
         for key, value in _attrs(s).items():
             assert len(str(value)) < 512, key
@@ -90,7 +91,7 @@ def test_a_request_is_one_trace_from_the_callers_span_to_its_zenoh_event(traced,
     trace_id, span_id = (0x5EED << 64) + (1 if transport == "rest" else 2), 0xC0FFEE + len(transport)
     frames: list = []
     sub_session = zenoh.open(zenoh_config("peer", [f"tcp/127.0.0.1:{zport}"], []))
-    sub = sub_session.declare_subscriber("m2occ/fleet/veh-tr/frame", lambda x: frames.append(json.loads(x.payload.to_string())))
+    sub = sub_session.declare_subscriber("m2occ/fleet/veh-tr/views", lambda x: frames.append(json.loads(x.payload.to_string())))
     try:
         kw = {"grpc": s.grpc_target} if transport == "grpc" else {"url": s.url}
         with Client(**kw) as c:
@@ -115,8 +116,8 @@ def test_a_request_is_one_trace_from_the_callers_span_to_its_zenoh_event(traced,
 def test_the_monitor_lists_a_dropout_with_its_trace():
     state = FleetState(Thresholds())
     event = {"vehicle": "veh-tr", "frame_id": "f1", "missing": ["CAM_BACK"], "reconstructed": ["CAM_BACK"],
-             "request_id": "r1", TRACE_ID: "ab" * 16, "boot": "b", "seq": 0}
-    state.on_views(event, now=1.0)
+             "request_id": "r1", TRACE_ID: "ab" * 16}
+    state.on_batch({"instance": "svc-tr", "boot": "b", "partition": 0, "seq": 0, "frames": [event]}, now=1.0)
     recent = state.snapshot()["recent"][0]
     assert recent[TRACE_ID] == "ab" * 16 and recent["request_id"] == "r1"
     page = (Path(m2occ_monitor.__file__).parent / "index.html").read_text()

@@ -13,6 +13,9 @@ Decisions an operator should know:
 * A vehicle is stale when the monitor counted no frame of it for ``stale_after`` while at least one service
   instance is up (scrape job ``service_job``); a fleet whose services are all down pages once, as
   ``M2OccServiceDown``, not once per vehicle.
+* Fleet metrics are summed over monitor shards (``m2occ monitor --shard i/n``): each vehicle is counted by exactly
+  one shard, so ``sum by (vehicle)`` adds nothing twice; lost frames are per publishing instance (``source``) and
+  summed over the shards, each of which counts only its own partitions of that instance's frames.
 * Service errors are the server's own failures (HTTP 5xx but 503, gRPC INTERNAL, UNKNOWN, DATA_LOSS): a
   client's bad request is not an error of the service, and refusals under load have their own rule.
 """
@@ -76,13 +79,14 @@ def rule_groups(s: AlertSettings = AlertSettings()) -> dict[str, Any]:
                f"The fleet monitor counted no frame of vehicle {{{{ $labels.vehicle }}}} for {s.stale_after} while "
                "at least one service instance is up: the vehicle, its uplink or its client stopped."),
         _alert("M2OccEventsLost",
-               f"max_over_time(m2occ_monitor_frames_lost[{s.lost_window}])"
-               f" - min_over_time(m2occ_monitor_frames_lost[{s.lost_window}]) > 0",
+               f"sum by (source) (max_over_time(m2occ_monitor_frames_lost[{s.lost_window}])"
+               f" - min_over_time(m2occ_monitor_frames_lost[{s.lost_window}])) > 0",
                "0m", "ticket",
-               "Vehicle {{ $labels.vehicle }}: {{ $value }} frame events lost",
-               f"Frames of vehicle {{{{ $labels.vehicle }}}} are known to exist (frame numbers, sequence) but never "
-               f"reached the monitor {{{{ $labels.instance }}}} within {s.lost_window}: more than the Zenoh caches "
-               "hold was missed (a long router outage, or a service killed while disconnected)."),
+               "Fleet events of {{ $labels.source }}: {{ $value }} frames lost",
+               f"Frames that service instance {{{{ $labels.source }}}} published (its own numbering: boot and "
+               f"sequence) never reached the fleet monitors within {s.lost_window}: more than the Zenoh caches hold "
+               "was missed (a long router outage, a monitor whose backlog overflowed), so the dropout picture of "
+               "its vehicles is incomplete. Summed over the monitor shards."),
     ]
     errors = (f'sum by (instance) (rate(m2occ_requests_total{{{svc},status=~"{SERVER_ERRORS}",status!="503"}}'
               f"[{s.error_window}]))")

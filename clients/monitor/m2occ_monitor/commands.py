@@ -22,9 +22,27 @@ def _cmd_monitor(args: argparse.Namespace) -> int:
     from m2occ.ros2 import resolve_domain
 
     domain = resolve_domain(args.ros2_domain)
+    if not 1 <= args.partitions <= 1024:
+        raise UsageError("--partitions", "must be in 1..1024")
+    shard = _shard(args.shard, args.partitions)
+    if args.backlog < 1:
+        raise UsageError("--backlog", "must be at least 1")
     return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
                               host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th,
-                              ros2_diagnostics=args.ros2_diagnostics, ros2_domain=domain))
+                              ros2_diagnostics=args.ros2_diagnostics, ros2_domain=domain, shard=shard,
+                              partitions=args.partitions, backlog=args.backlog))
+
+
+def _shard(text: str, partitions: int) -> tuple[int, int]:
+    """``--shard i/n`` as (i, n), checked against the partition count."""
+    from m2occ.keys import shard_partitions
+
+    try:
+        i, n = (int(x) for x in text.split("/"))
+        shard_partitions(i, n, partitions)
+    except ValueError as exc:
+        raise UsageError("--shard", f"{text!r}: want i/n with 0 <= i < n <= --partitions ({partitions})") from exc
+    return i, n
 
 
 def add_monitor(sub: Sub) -> None:
@@ -47,6 +65,13 @@ def add_monitor(sub: Sub) -> None:
     p.add_argument("--stale-seconds", type=float, default=10.0, help="STALE after this long without frames")
     p.add_argument("--rate-window", type=float, default=60.0, help="seconds of the rate window")
     p.add_argument("--no-tui", action="store_true", help="no terminal table (web page and API only)")
+    p.add_argument("--shard", default="0/1", metavar="I/N",
+                   help="follow only shard I of N of the fleet: the frame-stream partitions P with P %% N == I "
+                        "(N monitors behind one Zenoh router split a fleet; Prometheus sums their /metrics)")
+    p.add_argument("--partitions", type=int, default=16,
+                   help="partitions of the fleet frame stream: the services' --events-partitions (default 16)")
+    p.add_argument("--backlog", type=int, default=100_000,
+                   help="samples waiting to be aggregated, at most (a full backlog drops and counts)")
     p.add_argument("--ros2-diagnostics", action="store_true",
                    help="also publish one ROS 2 DiagnosticStatus per vehicle on /diagnostics (rmw_zenoh's format)")
     p.add_argument("--ros2-domain", type=int, default=None, help="ROS 2 domain id (default ROS_DOMAIN_ID, else 0)")

@@ -7,6 +7,8 @@ import sys
 import threading
 from dataclasses import dataclass, field
 
+from m2occ.keys import PARTITIONS
+
 from m2occ_monitor.aggregate import FleetState, Thresholds
 from m2occ_monitor.web import make_server
 from m2occ_monitor.zenoh_io import ZenohFeed
@@ -24,11 +26,15 @@ class MonitorOptions:
     thresholds: Thresholds = field(default_factory=Thresholds)
     ros2_diagnostics: bool = False
     ros2_domain: int = 0
+    shard: tuple[int, int] = (0, 1)  # (i, n): this monitor follows partitions i, i+n, i+2n, ... of the fleet
+    partitions: int = PARTITIONS  # the services' --events-partitions
+    backlog: int = 100_000  # samples waiting to be aggregated, at most
 
 
 def run(opts: MonitorOptions) -> int:
     state = FleetState(opts.thresholds)
-    feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen)
+    feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
+                     partitions=opts.partitions, backlog=opts.backlog)
     diagnostics = None
     if opts.ros2_diagnostics:
         from m2occ_monitor.ros2_diag import FleetDiagnostics
@@ -38,7 +44,8 @@ def run(opts: MonitorOptions) -> int:
     port = server.server_address[1]
     web = threading.Thread(target=server.serve_forever, daemon=True)
     web.start()
-    print(f"m2occ monitor: http://{opts.host}:{port}/", flush=True)
+    part = "" if opts.shard[1] == 1 else f" (shard {opts.shard[0]}/{opts.shard[1]} of {opts.partitions} partitions)"
+    print(f"m2occ monitor: http://{opts.host}:{port}/{part}", flush=True)
     stop = threading.Event()
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
