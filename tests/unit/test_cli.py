@@ -65,6 +65,10 @@ def test_predict_needs_no_torch():
     (["render", "--grid", "/nonexistent.npy"], {}, "m2occ render: --grid: /nonexistent.npy: no such file"),
     (["serve", "--no-zenoh"], {"OTEL_EXPORTER_OTLP_ENDPOINT": "http://127.0.0.1:9", "OTEL_EXPORTER_OTLP_PROTOCOL": "http/json"},
      "m2occ serve: OTEL_EXPORTER_OTLP_PROTOCOL: 'http/json' is not supported"),
+    (["monitor", "--shard", "2/2"], {}, "m2occ monitor: --shard: '2/2': want i/n with 0 <= i < n <= --partitions (16)"),
+    (["monitor", "--shard", "first"], {}, "m2occ monitor: --shard: 'first': want i/n"),
+    (["monitor", "--partitions", "0"], {}, "m2occ monitor: --partitions: must be in 1..1024"),
+    (["serve", "--events-partitions", "0"], {}, "m2occ serve: --events-partitions: Input should be greater"),
 ])
 def test_user_errors_are_one_line_and_exit_2(args, env, expected):
     out = _run(*args, env=env)

@@ -1,4 +1,4 @@
-"""Live terminal table (rich) of the fleet aggregate."""
+"""Live terminal table (rich) of the fleet aggregate: the ``TABLE_VEHICLES`` worst vehicles, every level counted."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ from rich.table import Table
 
 from m2occ_monitor.aggregate import NUSCENES_CAMERAS, FleetState
 
+TABLE_VEHICLES = 40  # rows a terminal shows; the caption counts the rest
 _STYLE = {"OK": "green", "WARN": "yellow", "ERROR": "bold red", "STALE": "dim"}
 
 
@@ -14,7 +15,7 @@ def _short(cam: str) -> str:
 
 
 def fleet_table(state: FleetState) -> Table:
-    snap = state.snapshot()
+    snap = state.snapshot(limit=TABLE_VEHICLES)
     cams = list(NUSCENES_CAMERAS)
     for v in snap["vehicles"].values():
         cams += [c for c in v["cameras"] if c not in cams]
@@ -38,6 +39,9 @@ def fleet_table(state: FleetState) -> Table:
                   *cells)
     up = [f"{'[green]up' if i['up'] else '[red]down'}[/] {iid} ({i['level']})" for iid, i in snap["instances"].items()]
     d = snap.get("delivery", {})
-    t.caption = ("instances: " + (", ".join(up) if up else "none seen")
+    summary = snap["summary"]
+    more = summary["vehicles"] - summary["shown"]
+    t.caption = ((f"{more} more vehicles (" + ", ".join(f"{n} {lvl}" for lvl, n in summary["levels"].items()) + ") · "
+                  if more else "") + "instances: " + (", ".join(up) if up else "none seen")
                  + f" · recovered {d.get('recovered', 0)}, lost {d.get('lost', 0)}")
     return t
