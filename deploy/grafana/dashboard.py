@@ -56,7 +56,7 @@ def fleet_panels(y: int) -> list:
              gridPos=GridPos(h=9, w=8, x=16, y=y + 1), thresholdType="absolute"),
         _series("Frames per vehicle", [_target("sum by (vehicle) (rate(m2occ_monitor_frames_total[1m]))", "{{vehicle}}")],
                 (0, y + 10, 12, 8), "fps"),
-        _series("Fleet events: lost (per publishing instance), recovered, duplicates, monitor backlog drops", [
+        _series("Fleet events: lost, recovered, duplicates, backlog drops (lost: per publishing instance)", [
             _target("sum by (source) (m2occ_monitor_frames_lost)", "lost from {{source}}", "A"),
             _target("sum(rate(m2occ_monitor_recovered_total[5m]))", "recovered", "B"),
             _target("sum(rate(m2occ_monitor_duplicates_total[5m]))", "duplicates", "C"),

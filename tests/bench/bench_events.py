@@ -4,8 +4,10 @@
    (what the service used before) and through the advanced publisher the service uses now (cache, sequence
    numbers, heartbeats, publisher detection), with a live subscriber on loopback; ratio advanced / plain.
    The request path itself only enqueues (``EventPublisher.publish_reply``); its cost is reported too.
-2. Memory: a fresh process fills the caches of VEHICLES vehicles (frame + views keys, CACHE samples each,
-   the service's defaults) and reports its resident memory growth against the bound the service documents.
+2. Memory: a fresh process fills the caches of VEHICLES advanced publishers (two keys each, CACHE samples each)
+   and reports its resident memory growth per cached sample: the primitive the service's partition caches are
+   made of (``service.events`` bounds them by partitions x cache x batch). What a fleet costs the monitor, and
+   why the service no longer keeps a publisher per vehicle: ``tests/bench/bench_monitor.py``.
 
     .venv/bin/python tests/bench/bench_events.py [--events 3000] [--vehicles 1024] [--cache 256]
 """
@@ -100,7 +102,7 @@ def main() -> None:
         class prediction:  # noqa: N801
             missing, reconstructed, views = ["CAM_BACK"], ["CAM_BACK"], [0] * 6
 
-        request_id = "r"
+        request_id, trace_id, trace = "r", "", None
 
     ev = EventPublisher(EventConfig(enabled=False, queue_size=10 * args.events), Metrics(), dict)
     t = time.perf_counter()
@@ -109,7 +111,7 @@ def main() -> None:
     enqueue = (time.perf_counter() - t) / args.events
     print(f"per event: plain publisher {best['plain'] * 1e6:.1f} us, advanced {best['advanced'] * 1e6:.1f} us "
           f"(ratio {best['advanced'] / best['plain']:.2f}, events thread); request path enqueue "
-          f"{enqueue * 1e6:.1f} us per request (frame + views), received {got[0]}")
+          f"{enqueue * 1e6:.1f} us per request (its frame record), received {got[0]}")
     for x in (sub, plain, adv):
         x.undeclare()
     pub_s.close()
