@@ -182,6 +182,9 @@ def add_train(sub: Sub) -> None:
                    f"(default {default(d, 'fmm_init')})")
     p.add_argument("--fmm-init-scenes", type=int, default=default(d, "fmm_init_scenes"),
                    help="training scenes of the class-means pass (default %(default)s)")
+    p.add_argument("--mmr-strip-skip", action="store_true",
+                   help="MMR's coarse reconstruction adds the neighbours' overlap strips themselves, so the decoder "
+                   "learns a correction there (MMRConfig.strip_skip; scripts/mmr_regions.py measures why)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_train)
 

@@ -65,6 +65,7 @@ class TrainOptions:
     init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.training.warm_start)
     fmm_init: str = "zero"  # FMM prototypes the init lacks: FMM_INITS
     fmm_init_scenes: int = 8  # training scenes of the class-means pass
+    mmr_strip_skip: bool = False  # model.network.config.MMRConfig.strip_skip for a fresh MMR (issue 32)
 
 
 @dataclass

@@ -92,6 +92,7 @@ class MaskedReconstruction(nn.Module):
             layers.append(nn.Conv2d(c, c, 3, padding=1))
             ups.append(nn.Sequential(*layers))
         self.upsamplers = nn.ModuleList(ups)
+        self.strip_skip = cfg.mmr.strip_skip
 
     def targets(self, present: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Which views to reconstruct (every missing one): flat indices b*N+n [M], sample b [M], camera n [M]."""
@@ -128,16 +129,26 @@ class MaskedReconstruction(nn.Module):
         src_cam, src_col = src_cam.to(coarse.device), src_col.to(coarse.device)
         strips = tokens[src_cam.clamp(min=0), :, src_col].permute(0, 2, 1, 3)  # [M, w, h, D] -> [M, h, w, D]
         is_mask = (src_cam < 0).view(m, 1, w, 1)
-        return self._predict(torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips))
+        skip = None
+        if self.strip_skip:  # the raw strips [M, C, h, w], zero where mask tokens stand
+            raw = coarse.reshape(b * n, c, h, w).permute(0, 3, 1, 2)[src_cam.clamp(min=0), src_col]  # [M, w, C, h]
+            skip = torch.where(is_mask.view(m, w, 1, 1), 0.0, raw).permute(0, 2, 3, 1)
+        return self._predict(torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips), skip)
 
-    def _predict(self, x: torch.Tensor) -> list[torch.Tensor]:
-        """Token maps [M, h, w, D] (strips and mask tokens) -> reconstructions per level, fine to coarse [M, C, h_l, w_l]."""
+    def _predict(self, x: torch.Tensor, skip: torch.Tensor | None = None) -> list[torch.Tensor]:
+        """Token maps [M, h, w, D] (strips and mask tokens) -> reconstructions per level, fine to coarse [M, C, h_l, w_l].
+
+        ``skip`` [M, C, h, w] (``MMRConfig.strip_skip``): the raw strips, zero elsewhere, added to the coarse output.
+        """
         m, h, w, _ = x.shape
         x = x.reshape(m, h * w, -1) + self.pos
         for blk in self.blocks:
             x = blk(x)
         x = self.out_proj(self.norm(x))  # [M, h*w, C]
         recon = x.transpose(1, 2).reshape(m, -1, h, w)
+        if skip is not None:
+            assert skip.shape == recon.shape, f"skip {tuple(skip.shape)} vs reconstruction {tuple(recon.shape)}"
+            recon = recon + skip.to(recon.dtype)
         return [up(recon) for up in self.upsamplers] + [recon]
 
     def reconstruct_all(
@@ -170,7 +181,15 @@ class MaskedReconstruction(nn.Module):
         mask_token = self.mask_token.view(1, 1, 1, 1, -1)
         x = torch.where(use_left.view(b, n, w, 1, 1), left_src, mask_token)
         x = torch.where(use_right.view(b, n, w, 1, 1), right_src, x)  # the right strip wins, as in ``decode``
-        recons = self._predict(x.permute(0, 1, 3, 2, 4).reshape(b * n, h, w, -1))
+        skip = None
+        if self.strip_skip:  # the same selection over the raw features [B, N, w, h, C] -> [B*N, C, h, w]
+            raw = coarse.permute(0, 1, 4, 3, 2).reshape(b, n * w, h, c)
+            raw_l = raw.index_select(1, (left * w + left_col).reshape(-1)).view(b, n, w, h, c)
+            raw_r = raw.index_select(1, (right * w + right_col).reshape(-1)).view(b, n, w, h, c)
+            sk = torch.where(use_left.view(b, n, w, 1, 1), raw_l, torch.zeros_like(raw_l))
+            sk = torch.where(use_right.view(b, n, w, 1, 1), raw_r, sk)
+            skip = sk.permute(0, 1, 4, 3, 2).reshape(b * n, c, h, w)
+        recons = self._predict(x.permute(0, 1, 3, 2, 4).reshape(b * n, h, w, -1), skip)
         keep = present.view(b, n, 1, 1, 1)
         return [torch.where(keep, f, r.view_as(f).to(f.dtype)) for f, r in zip(feats, recons, strict=True)]
 

@@ -37,6 +37,8 @@ workers (pinned memory on CUDA, persistent workers, prefetch); ``0`` loads in th
 
 from __future__ import annotations
 
+import dataclasses
+
 import contextlib
 import csv
 import json
@@ -281,6 +283,8 @@ def train(opts: TrainOptions) -> Path:
 
 def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int) -> Path:
     cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
+    if opts.mmr_strip_skip:
+        cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
     out = Path(opts.out)
     data = Path(opts.data)
     infos = load_infos(data / f"infos_{opts.split}.pkl", data)

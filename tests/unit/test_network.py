@@ -354,3 +354,39 @@ def test_both_recipes_copies_in_one_pass_equal_two_passes_masked_first(variant):
     for p, q in zip(params, [p for p in twin.parameters() if p.requires_grad], strict=True):
         if p.grad is not None or q.grad is not None:
             assert torch.allclose(p.grad, q.grad, atol=1e-3, rtol=1e-3)  # sums in another order
+
+
+def test_mmr_strip_skip_adds_the_neighbours_strips_and_both_paths_agree():
+    """``MMRConfig.strip_skip``: with the decoder's output at zero, the coarse reconstruction of CAM_BACK is
+    exactly its neighbours' strips (zero in the interior); ``reconstruct_all`` (exported graphs) gives what
+    ``forward`` gives, with CAM_BACK_LEFT missing too (its strip: a mask token, nothing added)."""
+    import dataclasses
+
+    cfg = get_config("tiny")
+    cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
+    torch.manual_seed(0)
+    mmr = M2Occ(cfg).eval().mmr
+    b, n = 1, 6
+    shapes = [(cfg.image_height // s, cfg.image_width // s) for s in cfg.fpn_strides]
+    feats = [torch.randn(b, n, cfg.fpn_channels, h, w) for h, w in shapes]
+    l2i = Rig.nuscenes().lidar2img(cfg.image_size)
+    table = neighbour_table(l2i, cfg.image_size, cfg.fpn_strides[-1])
+    h, w = shapes[-1]
+    wl, wr = table.w_left[3], table.w_right[3]
+    with torch.no_grad():
+        zeroed = copy.deepcopy(mmr)
+        zeroed.out_proj.weight.zero_()
+        zeroed.out_proj.bias.zero_()
+        present = _mask(1, 6, [[3]])
+        masked = [f * present.view(b, n, 1, 1, 1) for f in feats]
+        _, _, _, recons = zeroed(masked, present, [table])
+        coarse = recons[-1][0]
+        assert torch.equal(coarse[..., :wl], feats[-1][0, 5, ..., w - wl:])
+        assert torch.equal(coarse[..., w - wr:], feats[-1][0, 4, ..., :wr])
+        assert torch.count_nonzero(coarse[..., wl:w - wr]) == 0
+        present = _mask(1, 6, [[3, 4]])
+        masked = [f * present.view(b, n, 1, 1, 1) for f in feats]
+        filled, _, _, _ = mmr(masked, present, [table])
+        graph = mmr.reconstruct_all(masked, present, table.tensor())
+        for a, g in zip(filled, graph, strict=True):
+            assert torch.allclose(a, g, atol=1e-5)
