@@ -37,10 +37,9 @@ workers (pinned memory on CUDA, persistent workers, prefetch); ``0`` loads in th
 
 from __future__ import annotations
 
-import dataclasses
-
 import contextlib
 import csv
+import dataclasses
 import json
 import math
 import platform
