@@ -442,44 +442,31 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
-    from model.data.atomic import atomic_write_json
     from model.errors import ConfigError
-    from model.inference.autoselect import _sha, int8_path
-    from model.inference.export import INT8_KEEP_FP32, INT8_TYPES, calibration_feeds, check_int8, export_onnx, quantize_int8
+    from model.inference.checkpoint import int8_path
+    from model.inference.export import export_int8
 
     if not args.calibration_data:
         raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
     out = Path(args.out) if args.out else int8_path(loaded.path)
-    if not out.name.endswith(".xml"):
-        raise ConfigError("--out", f"{out}: the int8 graph is an OpenVINO IR, its name must end in .xml")
-    model = loaded.model.eval()
-    calib, masks = _check_scenes(loaded, args.calibration_data, args.calibration_split, args.calibration_limit,
-                                 "--calibration-data")
-    check, check_masks = _check_scenes(loaded, args.check_data or args.calibration_data, args.check_split,
-                                       args.check_limit, "--check-data")
-    with tempfile.TemporaryDirectory() as tmp:
-        onnx = export_onnx(model, Path(tmp) / "fp32.onnx", table_default=False)
-        staged = quantize_int8(onnx, calibration_feeds(model, calib, masks), Path(tmp) / out.name)
-        res = check_int8(model, staged, check, check_masks)
-        print(f"check on {len(check)} scenes x {len(check_masks)} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
-              f"{res['iou']:.2f} (d {res['diou']:+.2f}), mIoU {res['miou_int8']:.2f} vs {res['miou']:.2f} "
-              f"(d {res['dmiou']:+.2f}); {100 * res['agreement']:.2f} % of voxels agree")
-        worst = max(abs(res["diou"]), abs(res["dmiou"]))
-        if worst > args.max_delta:
-            raise ConfigError("--max-delta", f"int8 moves IoU/mIoU by {worst:.2f} (> {args.max_delta}) on the check "
-                              "scenes: nothing written")
-        out.parent.mkdir(parents=True, exist_ok=True)
-        side = {"weights_sha256": loaded.sha256, "int8_sha256": _sha(staged), "checkpoint": loaded.path.name,
-                "calibration": {"data": args.calibration_data, "split": args.calibration_split,
-                                "scenes": len(calib), "view_masks": len(masks)},
-                "check": {"data": args.check_data or args.calibration_data, "split": args.check_split,
-                          "scenes": len(check), **{k: round(v, 4) for k, v in res.items()}},
-                "keep_fp32": list(INT8_KEEP_FP32), "quantised_types": list(INT8_TYPES)}
-        shutil.move(str(staged.with_suffix(".bin")), out.with_suffix(".bin"))
-        shutil.move(str(staged), out)
-        atomic_write_json(out.with_suffix(".json"), side, indent=1)
+    calib = _check_scenes(loaded, args.calibration_data, args.calibration_split, args.calibration_limit,
+                          "--calibration-data")
+    check_data = args.check_data or args.calibration_data
+    check = _check_scenes(loaded, check_data, args.check_split, args.check_limit, "--check-data")
+    details = {"calibration": {"data": args.calibration_data, "split": args.calibration_split,
+                               "scenes": len(calib[0]), "view_masks": len(calib[1])},
+               "check": {"data": check_data, "split": args.check_split, "scenes": len(check[0])}}
+    try:
+        res = export_int8(loaded.model.eval(), loaded.sha256, loaded.path.name, out, calib, check, args.max_delta,
+                          details)
+    except ConfigError as exc:  # the library's fields, as this command's flags
+        flag = {"out": "--out", "max_delta": "--max-delta"}.get(exc.field, exc.field)
+        raise ConfigError(flag, exc.message) from exc
+    print(f"check on {len(check[0])} scenes x {len(check[1])} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
+          f"{res['iou']:.2f} (d {res['diou']:+.2f}), mIoU {res['miou_int8']:.2f} vs {res['miou']:.2f} "
+          f"(d {res['dmiou']:+.2f}); {100 * res['agreement']:.2f} % of voxels agree")
     print(f"wrote {out} (+ .bin, .json); measure its accuracy bound with: m2occ accuracy --checkpoint {loaded.path} "
-          f"--data {args.check_data or args.calibration_data}")
+          f"--data {check_data}")
     return 0
 
 
@@ -522,8 +509,9 @@ def add_export(sub: Sub) -> None:
 # ---- accuracy --------------------------------------------------------------------------------------
 def _cmd_accuracy(args: argparse.Namespace) -> int:
     from model.errors import ConfigError
-    from model.evaluation.accuracy import markdown, measure, store, write_report
+    from model.evaluation.accuracy import markdown, measure, write_report
     from model.inference.autoselect import MIN_SCENES
+    from model.inference.checkpoint import store_accuracy
     from model.inference.names import RUNTIME_PRECISIONS
 
     ck_path = _checkpoint_or_default(args.checkpoint)
@@ -536,7 +524,7 @@ def _cmd_accuracy(args: argparse.Namespace) -> int:
         if precision not in RUNTIME_PRECISIONS.get(runtime, ()):
             raise ConfigError("--candidates", f"{c!r} is not a runtime/precision pair (e.g. openvino/bf16)")
     record = measure(ck_path, args.data, args.scenes, names, args.split, progress=not args.no_progress)
-    path = store(ck_path, record)
+    path = store_accuracy(ck_path, record)
     print(markdown(record), end="")
     if record["scenes"] < MIN_SCENES:
         print(f"note: {record['scenes']} scenes < {MIN_SCENES}: auto will not use these rows")

@@ -170,8 +170,8 @@ def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
     import torch
 
     from model.data.nuscenes import normalize_images
+    from model.inference.autoselect import make_runtime
     from model.inference.export import GraphModel, graph_slots, nominal_table
-    from model.inference.runtime import make_runtime
     from model.network.config import variant_config
     from model.network.m2occ import M2Occ
 
@@ -218,7 +218,7 @@ def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
                             return net(x, l2i, m.to(device))["logits"][0].argmax(0).to(torch.uint8).cpu()
                     ms, out = timed(run)
                 else:
-                    rt = make_runtime(net, str(device), runtime, precision)
+                    rt, _ = make_runtime(net, str(device), runtime, precision)
                     ms, out = timed(lambda rt=rt: rt.run(frame.cpu(), l2i_cpu, mask, False).labels)  # noqa: B023
             except Exception as exc:  # a runtime this machine lacks is a row that says so, not a failed check
                 row["error"] = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120] if str(exc) else ''}"

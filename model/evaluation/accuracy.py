@@ -5,7 +5,7 @@ candidate predict the same frame; per candidate the record holds IoU and mIoU pe
 absolute difference from fp32 eager over the settings, and the argmax agreement over all voxels (reported,
 not bounded: on voxels whose 17 logits are near ties a reduced precision flips many argmaxes at no cost to
 the metrics). The bound ``model.inference.autoselect`` applies: |dIoU| and |dmIoU| <= 0.2 in every setting, on
->= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``model.inference.autoselect.accuracy_path``); measuring
+>= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``model.inference.checkpoint.accuracy_path``); measuring
 again with other candidates adds their rows to a record of the same weights and scenes. A Markdown table
 of it can be written too (``--report``).
 
@@ -14,17 +14,17 @@ of it can be written too (``--report``).
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from tqdm import tqdm
 
-from model.data.atomic import atomic_write_json, atomic_write_text
+from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos
 from model.evaluation.evaluate import results_dict, sample_predictor, setting_mask, settings_for
 from model.inference import checkpoint
-from model.inference.autoselect import BOUND, _sha, _versions, accuracy_path, int8_for, within_bound
-from model.inference.runtime import cpu_flags, cpu_model, runnable_here
+from model.inference.autoselect import BOUND, within_bound
+from model.inference.capabilities import cpu_flags, cpu_model, runnable_here, versions
+from model.inference.checkpoint import int8_for, ir_sha256
 from model.network.metrics import OccupancyMetrics
 
 FLAGS_OF_NOTE = ("avx2", "avx512f", "avx512_bf16", "avx512_vnni", "avx_vnni", "amx_bf16", "amx_int8")
@@ -77,26 +77,14 @@ def measure(ckpt: str | Path, data: str | Path, scenes: int = 50, candidates: li
         r["max_abs_diou"] = max(abs(v["iou"] - base[k]["iou"]) for k, v in r["settings"].items())
         r["max_abs_dmiou"] = max(abs(v["miou"] - base[k]["miou"]) for k, v in r["settings"].items())
         if c.endswith("/int8") and int8_ir is not None:
-            r["int8_sha256"] = _sha(int8_ir)
+            r["int8_sha256"] = ir_sha256(int8_ir)
     flags = cpu_flags()
     return {"checkpoint": ckpt.name, "sha256": loaded.sha256, "data": str(data), "split": split,
             "scenes": len(ds), "protocol": "paper", "settings": len(settings), "bound": BOUND,
             "reference": "eager/fp32",
             "measured_on": {"cpu": cpu_model(), "flags": [f for f in FLAGS_OF_NOTE if f in flags],
-                            "versions": _versions()},
+                            "versions": versions()},
             "rows": rows}
-
-
-def store(ckpt: str | Path, record: dict) -> Path:
-    """Write ``record`` beside ``ckpt``, keeping the rows of an earlier record of the same weights and scenes."""
-    path = accuracy_path(ckpt)
-    if path.is_file():
-        old = json.loads(path.read_text())
-        same = all(old.get(k) == record[k] for k in ("sha256", "data", "split", "scenes"))
-        if same:
-            record = {**record, "rows": {**old.get("rows", {}), **record["rows"]}}
-    atomic_write_json(path, record, indent=1)
-    return path
 
 
 def markdown(record: dict) -> str:

@@ -36,8 +36,10 @@ from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.inference import checkpoint
-from model.inference.autoselect import int8_for, load_accuracy
-from model.inference.runtime import Runtime, make_runtime, resolve_precision
+from model.inference.autoselect import make_runtime
+from model.inference.capabilities import resolve_precision
+from model.inference.checkpoint import int8_for, load_accuracy
+from model.inference.runtime import Runtime
 from model.jobs import distributed
 from model.network.config import CLASS_NAMES, PROTOCOLS, ModelConfig
 from model.network.m2occ import M2Occ
@@ -142,13 +144,13 @@ def sample_predictor(
     """
     dev = distributed.device_for(device, distributed.Context())
     model = loaded.model.to(dev).eval()
-    resolve_precision(precision, dev)  # a bad name is refused here, before any model work
+    resolve_precision(precision)  # a bad name is refused here, before any model work
     if (runtime, precision) == ("eager", "fp32"):
         return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
                                                             sample["lidar2img"], masks)), "eager", "fp32"
     int8 = int8_ir if int8_ir is not None else int8_for(loaded.path, loaded.sha256)
-    rt = make_runtime(model, dev, runtime, precision, int8_ir=int8, accuracy=load_accuracy(loaded.path, loaded.sha256),
-                      sha256=loaded.sha256)
+    rt, _ = make_runtime(model, dev, runtime, precision, int8_ir=int8,
+                         accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256)
     return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
             rt.name, rt.precision)
 

@@ -5,7 +5,7 @@ within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.evaluatio
 and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
 ``choose``:
 
-1. lists the combinations this machine can run (``model.inference.runtime.runnable_here``: bf16 only where it is
+1. lists the combinations this machine can run (``model.inference.capabilities.runnable_here``: bf16 only where it is
    native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
@@ -30,13 +30,13 @@ import statistics
 import time
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import metadata
 from pathlib import Path
 
 import torch
 
-from model.errors import CheckpointError
-from model.inference.runtime import Runtime, build_runtime, cpu_flags, cpu_model, runnable_here
+from model.inference import checkpoint
+from model.inference.capabilities import cpu_flags, cpu_model, resolve_precision, resolve_runtime, runnable_here, versions
+from model.inference.runtime import Runtime, build_runtime
 from model.network.m2occ import M2Occ
 
 log = logging.getLogger("m2occ.runtime")
@@ -56,54 +56,6 @@ class Selection:
     how: str
     table: list[dict]  # {"runtime", "precision", "ms"} per candidate timed (cached: the original table)
     seconds: float  # the choice's own time at start-up (timing and building)
-
-
-def accuracy_path(ckpt: str | Path) -> Path:
-    """Where a checkpoint's accuracy record lives: ``NAME.accuracy.json`` beside ``NAME.safetensors``."""
-    p = Path(ckpt)
-    return p.with_name(p.stem + ".accuracy.json")
-
-
-def int8_path(ckpt: str | Path) -> Path:
-    """Where a checkpoint's quantised OpenVINO graph lives: ``NAME.int8.xml`` (+ ``.bin``) beside it."""
-    p = Path(ckpt)
-    return p.with_name(p.stem + ".int8.xml")
-
-
-def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
-    """The checkpoint's quantised graph when it was made from these weights and is intact, else None.
-
-    ``m2occ export --int8`` writes ``NAME.int8.json`` beside the IR: the weights' sha256 it was quantised from
-    and the IR's own (``_sha`` of .xml + .bin). A graph of other weights (the checkpoint was replaced) or a
-    changed file is never run: it would answer for another model.
-    """
-    ir = int8_path(ckpt)
-    side = ir.with_suffix(".json")
-    if not ir.is_file() or not side.is_file():
-        return None
-    try:
-        meta = json.loads(side.read_text())
-    except json.JSONDecodeError:
-        return None
-    if meta.get("weights_sha256") != sha256 or meta.get("int8_sha256") != _sha(ir):
-        log.warning("int8 graph is not of these weights (or was changed): ignored", extra={"path": str(ir)})
-        return None
-    return ir
-
-
-def load_accuracy(ckpt: str | Path, sha256: str) -> dict | None:
-    """The accuracy record of the checkpoint with weights ``sha256``, or None (absent, or for other weights)."""
-    path = accuracy_path(ckpt)
-    if not path.is_file():
-        return None
-    try:
-        record = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise CheckpointError("checkpoint", f"{path}: not valid JSON ({exc})") from exc
-    if record.get("sha256") != sha256:
-        log.warning("accuracy record is for other weights: ignored", extra={"path": str(path)})
-        return None
-    return record
 
 
 def within_bound(record: dict | None, runtime: str, precision: str, int8_sha: str | None = None) -> bool:
@@ -167,16 +119,6 @@ def cache_root(cache_dir: Path | None = None) -> Path:
     return Path(base) / "m2occ"
 
 
-def _versions() -> dict[str, str]:
-    out = {"torch": torch.__version__}
-    for dist in ("openvino", "onnxruntime", "nncf"):
-        try:
-            out[dist] = metadata.version(dist)
-        except metadata.PackageNotFoundError:
-            out[dist] = ""
-    return out
-
-
 @lru_cache(maxsize=1)
 def code_hash() -> str:
     """sha256 over the model package's Python sources: an exported graph is only as current as the code."""
@@ -212,14 +154,13 @@ def cached_graph(model: M2Occ, sha256: str, root: Path | None) -> Path | None:
 
 
 def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int, int8_ir: Path | None,
-           accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None) -> Runtime:
-    """The fastest runtime among the candidates (module docstring); ``runtime``/``precision`` "auto" or named.
-
-    ``sha256``: the weights' checksum, the cache key (None: nothing cached). The returned runtime carries the
-    decision as ``selection`` (a ``Selection``).
+           accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None
+           ) -> tuple[Runtime, Selection]:
+    """The fastest runtime among the candidates (module docstring) and the decision; ``runtime``/``precision``
+    "auto" or named. ``sha256``: the weights' checksum, the cache key (None: nothing cached).
     """
     t0 = time.perf_counter()
-    int8_sha = _sha(int8_ir) if int8_ir is not None and Path(int8_ir).is_file() else None
+    int8_sha = checkpoint.ir_sha256(int8_ir) if int8_ir is not None and Path(int8_ir).is_file() else None
     here = runnable_here(device, int8_ir)
     allowed = [(r, p) for r, p in here
                if (r == runtime or (runtime == "auto" and r != "compile")) and (precision in ("auto", p))]
@@ -262,30 +203,15 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         del built  # only the chosen one stays
         sel = Selection(rt.name, rt.precision, "measured", table, time.perf_counter() - t0)
         _write_cached(root, key, sel)
-    rt.selection = sel  # type: ignore[attr-defined]
     log.info("auto: chosen", extra={"runtime": sel.runtime, "precision": sel.precision, "how": sel.how,
                                     "candidates": ", ".join(f"{r}/{p}" for r, p in pool),
                                     "table": json.dumps(sel.table), "seconds": round(sel.seconds, 1)})
-    return rt
-
-
-def _sha(path: Path) -> str:
-    """sha256 over an OpenVINO IR's .xml and .bin (megabytes: read once per file version and process)."""
-    files = [p for p in (Path(path), Path(path).with_suffix(".bin")) if p.is_file()]
-    return _sha_of(tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in files))
-
-
-@lru_cache(maxsize=8)
-def _sha_of(files: tuple[tuple[str, int, int], ...]) -> str:
-    h = hashlib.sha256()
-    for name, _, _ in files:
-        h.update(Path(name).read_bytes())
-    return h.hexdigest()
+    return rt, sel
 
 
 def _key(sha256: str | None, device: str, runtime: str, precision: str, threads: int, pool: list, int8_sha) -> str:
     ident = {"weights": sha256, "int8": int8_sha, "device": device, "cpu": cpu_model(), "flags": sorted(cpu_flags()),
-             "versions": _versions(), "code": code_hash(), "threads": threads, "asked": [runtime, precision],
+             "versions": versions(), "code": code_hash(), "threads": threads, "asked": [runtime, precision],
              "pool": pool}
     return hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
 
@@ -308,3 +234,25 @@ def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
     (root / "auto").mkdir(parents=True, exist_ok=True)
     atomic_write_json(root / "auto" / f"{key}.json", {"choice": [sel.runtime, sel.precision], "table": sel.table,
                                                        "measured_s": round(sel.seconds, 1)})
+
+
+def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str = "auto", precision: str = "auto",
+                 threads: int | None = None, int8_ir: Path | None = None, accuracy: dict | None = None,
+                 cache_dir: Path | None = None, sha256: str | None = None) -> tuple[Runtime, Selection]:
+    """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``, and how it
+    was chosen (a named pair: ``Selection(how="asked")``, nothing measured).
+
+    With "auto" in either, the fastest measured of the candidates within the accuracy record ``accuracy``
+    (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
+    ``int8_ir``: the checkpoint's quantised graph, when it has one; ``sha256``: the weights' checksum, the key
+    of the choice's cache (None: nothing cached).
+    """
+    device = str(device)
+    resolve_runtime(runtime, device)
+    resolve_precision(precision)
+    model = model.to(device).eval()
+    threads = threads or torch.get_num_threads()
+    if runtime != "auto" and precision != "auto":
+        return build_runtime(model, device, runtime, precision, threads, int8_ir), Selection(runtime, precision, "asked",
+                                                                                             [], 0.0)
+    return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256)

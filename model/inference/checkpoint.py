@@ -6,13 +6,19 @@ prototypes, with the config JSON also in the safetensors header) and ``path.with
 training record). ``load(path, expect_config=None)`` checks the sha256 and that the config in the
 sidecar, the header and (when given) the caller's config agree, and refuses with a
 ``CheckpointError`` naming the file and the expected checksum otherwise.
+
+Every other file beside a checkpoint is read and written here too (the section at the end): the accuracy record
+``NAME.accuracy.json`` (``load_accuracy``, ``store_accuracy``), the quantised graph ``NAME.int8.xml`` and its record
+``NAME.int8.json`` (``int8_for``, ``write_int8_record``, ``ir_sha256``).
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import logging
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +30,8 @@ from model.data.atomic import atomic_write, atomic_write_json
 from model.errors import CheckpointError, ConfigError
 from model.network.config import CLASS_NAMES, ModelConfig
 from model.network.m2occ import M2Occ
+
+log = logging.getLogger("m2occ.checkpoint")
 
 
 def sha256_file(path: Path) -> str:
@@ -135,3 +143,91 @@ def load(path: str | Path, expect_config: ModelConfig | None = None, device: str
 def state_equal(a: M2Occ, b: M2Occ) -> bool:
     sa, sb = a.state_dict(), b.state_dict()
     return sa.keys() == sb.keys() and all(torch.equal(sa[k], sb[k]) for k in sa)
+
+
+# ---- sidecar files beside a checkpoint: every format read and written here --------------------------------
+# NAME.json (the sidecar above), NAME.accuracy.json (model.evaluation.accuracy's record of each runtime x
+# precision against fp32 eager), NAME.int8.xml + .bin (the quantised OpenVINO graph) and NAME.int8.json (what
+# it was quantised from, and how it was checked).
+
+
+def accuracy_path(ckpt: str | Path) -> Path:
+    """Where a checkpoint's accuracy record lives: ``NAME.accuracy.json`` beside ``NAME.safetensors``."""
+    p = Path(ckpt)
+    return p.with_name(p.stem + ".accuracy.json")
+
+
+def load_accuracy(ckpt: str | Path, sha256: str) -> dict | None:
+    """The accuracy record of the checkpoint with weights ``sha256``, or None (absent, or for other weights)."""
+    path = accuracy_path(ckpt)
+    if not path.is_file():
+        return None
+    try:
+        record = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError("checkpoint", f"{path}: not valid JSON ({exc})") from exc
+    if record.get("sha256") != sha256:
+        log.warning("accuracy record is for other weights: ignored", extra={"path": str(path)})
+        return None
+    return record
+
+
+def store_accuracy(ckpt: str | Path, record: dict) -> Path:
+    """Write ``record`` beside ``ckpt``, keeping the rows of an earlier record of the same weights and scenes."""
+    path = accuracy_path(ckpt)
+    if path.is_file():
+        old = json.loads(path.read_text())
+        same = all(old.get(k) == record[k] for k in ("sha256", "data", "split", "scenes"))
+        if same:
+            record = {**record, "rows": {**old.get("rows", {}), **record["rows"]}}
+    atomic_write_json(path, record, indent=1)
+    return path
+
+
+def int8_path(ckpt: str | Path) -> Path:
+    """Where a checkpoint's quantised OpenVINO graph lives: ``NAME.int8.xml`` (+ ``.bin``) beside it."""
+    p = Path(ckpt)
+    return p.with_name(p.stem + ".int8.xml")
+
+
+def ir_sha256(path: str | Path) -> str:
+    """sha256 over an OpenVINO IR's .xml and .bin (megabytes: read once per file version and process)."""
+    files = [p for p in (Path(path), Path(path).with_suffix(".bin")) if p.is_file()]
+    return _sha_of(tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in files))
+
+
+@lru_cache(maxsize=8)
+def _sha_of(files: tuple[tuple[str, int, int], ...]) -> str:
+    h = hashlib.sha256()
+    for name, _, _ in files:
+        h.update(Path(name).read_bytes())
+    return h.hexdigest()
+
+
+def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
+    """The checkpoint's quantised graph when it was made from these weights and is intact, else None.
+
+    ``write_int8_record`` keeps ``NAME.int8.json`` beside the IR: the weights' sha256 it was quantised from and
+    the IR's own (``ir_sha256`` of .xml + .bin). A graph of other weights (the checkpoint was replaced) or a
+    changed file is never run: it would answer for another model.
+    """
+    ir = int8_path(ckpt)
+    side = ir.with_suffix(".json")
+    if not ir.is_file() or not side.is_file():
+        return None
+    try:
+        meta = json.loads(side.read_text())
+    except json.JSONDecodeError:
+        return None
+    if meta.get("weights_sha256") != sha256 or meta.get("int8_sha256") != ir_sha256(ir):
+        log.warning("int8 graph is not of these weights (or was changed): ignored", extra={"path": str(ir)})
+        return None
+    return ir
+
+
+def write_int8_record(ir: Path, weights_sha256: str, checkpoint_name: str, details: dict[str, Any]) -> Path:
+    """Write ``IR.json`` (the int8 record ``int8_for`` checks) for the IR at ``ir``; ``details``: how it was made."""
+    side = {"weights_sha256": weights_sha256, "int8_sha256": ir_sha256(ir), "checkpoint": checkpoint_name, **details}
+    path = Path(ir).with_suffix(".json")
+    atomic_write_json(path, side, indent=1)
+    return path

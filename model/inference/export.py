@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-import threading
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,6 +37,7 @@ import torch
 from torch import nn
 
 from model.data.nuscenes import normalize_images
+from model.inference.capabilities import openvino_core
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ, neighbour_table
 from model.network.rig import Rig
@@ -68,30 +68,6 @@ class GraphModel(nn.Module):
         logits = self.model.forward_graph(normalize_images(images), lidar2img, view_mask, mmr_table, self.slots)
         conf, labels = logits.softmax(1).max(1)
         return labels.to(torch.uint8), (conf * 255).round().to(torch.uint8)
-
-
-_CORE_LOCK = threading.Lock()
-_CORE: list[Any] = []
-
-
-def openvino_core() -> Any:
-    """The process's one ``openvino.Core``, made on first use and held until the process exits.
-
-    Why one, never a fresh ``ov.Core()`` per graph: every Core loads its own plugin instances, and OpenVINO
-    crashes the process natively when several Cores come and go in one process (openvinotoolkit/openvino#35338;
-    ultralytics#25864 saw it after ~20 loads), or when an object a plugin made (a compiled model, its output
-    ports, a runtime model) is freed after its Core and the plugin library are gone (openvinotoolkit/openvino#18388).
-    A server that swaps runtimes, ``auto`` timing its candidates and the test suite all compile many graphs in one
-    process; the suite's did crash so (a wild pointer in the interpreter, seconds after ``auto``'s Cores were
-    dropped), twice in CI and on an AMX machine with OpenVINO held to a Skylake-SP's kernels
-    (``ONEDNN_MAX_CPU_ISA=AVX512_CORE``), and does not with one Core. OpenVINO's Core is thread-safe; the
-    per-graph options (threads, precision, cache folder) go to ``compile_model``, so one Core serves every caller."""
-    with _CORE_LOCK:
-        if not _CORE:
-            import openvino as ov
-
-            _CORE.append(ov.Core())
-        return _CORE[0]
 
 
 def rig_lidar2img(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
@@ -348,3 +324,33 @@ def check_int8(model: M2Occ, ir_path: Path, samples: list[dict], masks: list[tor
     r, q = ref_m.compute(), q_m.compute()
     return {"iou": r["iou"], "miou": r["miou"], "iou_int8": q["iou"], "miou_int8": q["miou"],
             "diou": q["iou"] - r["iou"], "dmiou": q["miou"] - r["miou"], "agreement": equal / max(total, 1)}
+
+
+def export_int8(model: M2Occ, weights_sha256: str, checkpoint_name: str, out: Path,
+                calibration: tuple[list[dict], list[torch.Tensor]], check: tuple[list[dict], list[torch.Tensor]],
+                max_delta: float, details: dict[str, Any] | None = None) -> dict[str, float]:
+    """Quantise ``model``'s graph to int8 (NNCF, ``quantize_int8``) on the ``calibration`` (samples, view masks),
+    check it against fp32 eager on ``check`` (``check_int8``), and only within ``max_delta`` (|dIoU|, |dmIoU|)
+    write ``out`` (an OpenVINO IR: .xml + .bin) and its record (``checkpoint.write_int8_record``, with
+    ``details``). Nothing is written otherwise (``ConfigError`` on ``max_delta``). Returns the check's numbers."""
+    from model.errors import ConfigError
+    from model.inference import checkpoint
+
+    if not out.name.endswith(".xml"):
+        raise ConfigError("out", f"{out}: the int8 graph is an OpenVINO IR, its name must end in .xml")
+    with tempfile.TemporaryDirectory() as tmp:
+        onnx = export_onnx(model, Path(tmp) / "fp32.onnx", table_default=False)
+        staged = quantize_int8(onnx, calibration_feeds(model, *calibration), Path(tmp) / out.name)
+        res = check_int8(model, staged, *check)
+        worst = max(abs(res["diou"]), abs(res["dmiou"]))
+        if worst > max_delta:
+            raise ConfigError("max_delta", f"int8 moves IoU/mIoU by {worst:.2f} (> {max_delta}) on the check scenes: "
+                              "nothing written")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(staged.with_suffix(".bin")), out.with_suffix(".bin"))
+        shutil.move(str(staged), out)
+    record = {**(details or {}), "check": {**(details or {}).get("check", {}),
+                                           **{k: round(v, 4) for k, v in res.items()}},
+              "keep_fp32": list(INT8_KEEP_FP32), "quantised_types": list(INT8_TYPES)}
+    checkpoint.write_int8_record(out, weights_sha256, checkpoint_name, record)
+    return res

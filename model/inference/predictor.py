@@ -35,8 +35,9 @@ from PIL import Image
 from model.data.nuscenes import image_to_tensor
 from model.errors import CheckpointError, InputError
 from model.inference import checkpoint
-from model.inference.autoselect import int8_for, load_accuracy
-from model.inference.runtime import Runtime, make_runtime
+from model.inference.autoselect import Selection, make_runtime
+from model.inference.checkpoint import int8_for, load_accuracy
+from model.inference.runtime import Runtime
 from model.network.config import CLASS_NAMES, ModelConfig
 from model.network.m2occ import neighbour_table
 from model.network.mmr import evidence
@@ -146,17 +147,19 @@ class Predictor:
         self.sha256 = loaded.sha256
         self.variant = loaded.variant
         self._profiles = {"nuscenes": Rig.nuscenes()}
-        self.runtime: Runtime = make_runtime(self.model, device, runtime, precision, threads,
-                                             int8_ir=int8_for(loaded.path, loaded.sha256),
-                                             accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
-                                             cache_dir=Path(cache_dir) if cache_dir else None)
+        chosen = make_runtime(self.model, device, runtime, precision, threads,
+                              int8_ir=int8_for(loaded.path, loaded.sha256),
+                              accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
+                              cache_dir=Path(cache_dir) if cache_dir else None)
+        self.runtime: Runtime = chosen[0]
+        self.selection: Selection = chosen[1]
         self.asked = f"{runtime}/{precision}"
 
     @staticmethod
     def load(path: str | Path | None = None, device: str = "cpu", runtime: str = "eager", precision: str = "fp32",
              threads: int | None = None, cache_dir: str | Path | None = None) -> Predictor:
         """Verified load of ``path`` (None = the shipped default model) into ``runtime`` at ``precision``
-        (``model.inference.runtime.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
+        (``model.inference.names.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
         checkpoint's accuracy record, ``model.inference.autoselect``). The library's default is the reference, fp32 eager;
         ``m2occ serve`` and ``m2occ score`` default to auto. ``cache_dir``: auto's cache (default
         ``M2OCC_CACHE_DIR``, else the user's cache folder)."""
@@ -175,8 +178,8 @@ class Predictor:
 
     def choice(self) -> dict:
         """How the runtime was chosen: what was asked, and for ``auto`` how and the timings (``model.inference.autoselect``)."""
-        sel = getattr(self.runtime, "selection", None)
-        if sel is None:
+        sel = self.selection
+        if sel.how == "asked":
             return {"asked": self.asked, "how": "asked"}
         return {"asked": self.asked, "how": sel.how, "table": sel.table, "seconds": round(sel.seconds, 2)}
 

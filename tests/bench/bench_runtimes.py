@@ -89,8 +89,8 @@ def main() -> None:
     import tempfile
 
     from model.inference import checkpoint
-    from model.inference.autoselect import int8_for
-    from model.inference.runtime import cpu_model, runnable_here
+    from model.inference.capabilities import cpu_model, runnable_here
+    from model.inference.checkpoint import int8_for
     from model.predictor import default_checkpoint
 
     ck = args.checkpoint or default_checkpoint()

@@ -50,7 +50,7 @@ def recipes(args: argparse.Namespace) -> None:
     import statistics
 
     from model.data import synth
-    from model.inference.runtime import bf16_native, cpu_model
+    from model.inference.capabilities import bf16_native, cpu_model
 
     tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-recipes-"))
     synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)

@@ -46,11 +46,12 @@ def bench_inputs(checkpoint: str, k: int, threads: int) -> tuple[Predictor, torc
 
 
 def runtime_for(p: Predictor, runtime: str, precision: str, threads: int):
-    """``model.inference.runtime.make_runtime`` for the predictor's checkpoint as the service builds it (its int8 graph and
+    """``model.inference.autoselect.make_runtime`` for the predictor's checkpoint as the service builds it (its int8 graph and
     accuracy record beside it; "auto" measures and may use the choice cached by an earlier start)."""
-    from model.inference.autoselect import int8_for, load_accuracy
-    from model.inference.runtime import make_runtime
+    from model.inference.autoselect import make_runtime
+    from model.inference.checkpoint import int8_for, load_accuracy
 
-    return make_runtime(p.model, runtime=runtime, precision=precision, threads=threads,
-                        int8_ir=int8_for(p.loaded.path, p.sha256), accuracy=load_accuracy(p.loaded.path, p.sha256),
-                        sha256=p.sha256)
+    rt, _ = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads,
+                         int8_ir=int8_for(p.loaded.path, p.sha256), accuracy=load_accuracy(p.loaded.path, p.sha256),
+                         sha256=p.sha256)
+    return rt

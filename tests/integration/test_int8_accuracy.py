@@ -15,7 +15,7 @@ import torch
 from m2occ.cli import main
 
 from model.inference import checkpoint
-from model.inference.autoselect import accuracy_path, int8_for, int8_path, load_accuracy
+from model.inference.checkpoint import accuracy_path, int8_for, int8_path, load_accuracy
 from model.network.config import get_config, variant_config
 from model.network.m2occ import M2Occ
 

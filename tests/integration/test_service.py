@@ -132,7 +132,7 @@ def test_an_exported_graph_runtime_serves_eagers_grid_and_says_so(server, tiny_c
 def test_the_default_runtime_is_measured_within_the_accuracy_record_and_the_choice_cached(tmp_path, sample_req):
     import shutil
 
-    from model.inference.autoselect import accuracy_path
+    from model.inference.checkpoint import accuracy_path
 
     ck = make_checkpoint(tmp_path, "tiny", seed=3)
     sha = json.loads(ck.with_suffix(".json").read_text())["sha256"]

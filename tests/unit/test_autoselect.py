@@ -33,29 +33,28 @@ def test_within_bound_needs_enough_scenes_and_both_deltas():
 
 
 def test_without_a_record_auto_serves_the_reference(tmp_path):
-    rt = choose(_model(), "cpu", "auto", "auto", 2, None, None, tmp_path, SHA)
-    assert (rt.name, rt.precision) == ("eager", "fp32") and rt.selection.how == "only candidate"
+    rt, sel = choose(_model(), "cpu", "auto", "auto", 2, None, None, tmp_path, SHA)
+    assert (rt.name, rt.precision) == ("eager", "fp32") and sel.how == "only candidate"
 
 
 def test_auto_times_the_candidates_within_the_bound_serves_the_fastest_and_caches_it(tmp_path):
     model = _model()
     rec = _record(MIN_SCENES, {"openvino/fp32": 0.0, "onnxruntime/fp32": 0.5})  # ORT out of the bound
-    rt = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
-    sel = rt.selection
+    rt, sel = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
     timed = {(r["runtime"], r["precision"]): r["ms"] for r in sel.table}
     assert sel.how == "measured" and set(timed) == {("eager", "fp32"), ("openvino", "fp32")}
     assert (rt.name, rt.precision) == min(timed, key=timed.get)
     assert list((tmp_path / "auto").glob("*.json")) and list((tmp_path / "graphs").glob("*.onnx"))
-    again = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
-    assert again.selection.how == "cached" and (again.name, again.precision) == (rt.name, rt.precision)
-    assert again.selection.table == sel.table
+    again, again_sel = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
+    assert again_sel.how == "cached" and (again.name, again.precision) == (rt.name, rt.precision)
+    assert again_sel.table == sel.table
     # another question (a named runtime) is another cache entry: openvino's own precisions only
-    named = choose(model, "cpu", "openvino", "auto", 2, None, rec, tmp_path, SHA)
+    named, _ = choose(model, "cpu", "openvino", "auto", 2, None, rec, tmp_path, SHA)
     assert named.name == "openvino" and named.precision == "fp32"
 
 
 @pytest.mark.parametrize("cache", [True, False])
 def test_a_named_runtime_without_a_qualifying_record_runs_at_fp32(tmp_path, cache):
-    rt = choose(_model(), "cpu", "onnxruntime", "auto", 2, None, None, tmp_path if cache else None,
-                SHA if cache else None)
+    rt, _ = choose(_model(), "cpu", "onnxruntime", "auto", 2, None, None, tmp_path if cache else None,
+                   SHA if cache else None)
     assert (rt.name, rt.precision) == ("onnxruntime", "fp32")

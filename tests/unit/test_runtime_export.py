@@ -13,24 +13,24 @@ import torch
 from model.data.nuscenes import normalize_images
 from model.data.synth import scene_rig
 from model.errors import ConfigError
+from model.inference.autoselect import make_runtime
+from model.inference.capabilities import (
+    openvino_bf16_native,
+    openvino_core,
+    resolve_precision,
+    resolve_runtime,
+    runnable_here,
+)
 from model.inference.export import (
     GraphModel,
     export_onnx,
     graph_slots,
     nominal_table,
-    openvino_core,
     triton_config,
     triton_spec,
     write_triton_repository,
 )
-from model.inference.runtime import (
-    GraphRuntime,
-    make_runtime,
-    openvino_bf16_native,
-    resolve_precision,
-    resolve_runtime,
-    runnable_here,
-)
+from model.inference.runtime import GraphRuntime
 from model.network.config import get_config, variant_config
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ, neighbour_table
@@ -189,8 +189,8 @@ def test_the_triton_repository_is_a_valid_model_config_with_our_oip_tensors(expo
 @pytest.mark.parametrize("kind", ["openvino", "onnxruntime"])
 def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_cameras_than_slots(kind):
     model = _model("mmr_fmm")
-    eager = make_runtime(model, runtime="eager", precision="fp32")
-    rt = make_runtime(model, runtime=kind, precision="fp32", threads=2)
+    eager = make_runtime(model, runtime="eager", precision="fp32")[0]
+    rt = make_runtime(model, runtime=kind, precision="fp32", threads=2)[0]
     assert isinstance(rt, GraphRuntime) and rt.name == kind and rt.precision == "fp32"
     images = _frame(model)
     l2i = _tilted(model, -0.5, 0.8)
@@ -216,8 +216,8 @@ def test_every_openvino_graph_is_compiled_by_the_processs_one_core(monkeypatch):
 
     monkeypatch.setattr(openvino, "Core", second_core)
     model = _model("baseline")
-    first = make_runtime(model, runtime="openvino", precision="fp32", threads=2)
-    second = make_runtime(model, runtime="openvino", precision="fp32", threads=1)
+    first = make_runtime(model, runtime="openvino", precision="fp32", threads=2)[0]
+    second = make_runtime(model, runtime="openvino", precision="fp32", threads=1)[0]
     assert first.name == second.name == "openvino" and openvino_core() is core
 
 
@@ -229,10 +229,10 @@ def test_runtime_and_precision_choices():
     assert err.value.field == "runtime"
     with pytest.raises(ConfigError):
         resolve_runtime("openvino", "cuda")
-    assert resolve_precision("fp32", "cpu") == "fp32" and resolve_precision("bf16", "cpu") == "bf16"
+    assert resolve_precision("fp32") == "fp32" and resolve_precision("bf16") == "bf16"
     for runtime, precision in (("onnxruntime", "bf16"), ("eager", "int8"), ("openvino", "int8")):
         with pytest.raises(ConfigError) as err:  # not computed there / no quantised graph given
-            make_runtime(_model("baseline"), runtime=runtime, precision=precision)
+            make_runtime(_model("baseline"), runtime=runtime, precision=precision)[0]
         assert err.value.field == "precision"
 
 
@@ -240,13 +240,13 @@ def test_openvino_bf16_runs_where_the_cpu_computes_bf16_and_is_refused_where_it_
     model = _model("mmr_fmm")
     if not openvino_bf16_native():  # OpenVINO would emulate it: one clear refusal
         with pytest.raises(ConfigError) as err:
-            make_runtime(model, runtime="openvino", precision="bf16", threads=2)
+            make_runtime(model, runtime="openvino", precision="bf16", threads=2)[0]
         assert err.value.field == "precision" and "native bf16" in str(err.value)
         assert ("openvino", "bf16") not in runnable_here("cpu", None)
         return
-    rt = make_runtime(model, runtime="openvino", precision="bf16", threads=2)
+    rt = make_runtime(model, runtime="openvino", precision="bf16", threads=2)[0]
     assert rt.precision == "bf16" and ("openvino", "bf16") in runnable_here("cpu", None)
-    eager = make_runtime(model, runtime="eager", precision="fp32")
+    eager = make_runtime(model, runtime="eager", precision="fp32")[0]
     images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
     a, b = eager.run(images, l2i, _mask(6, [3]), False), rt.run(images, l2i, _mask(6, [3]), False)
     assert a.reconstructed == b.reconstructed
@@ -258,8 +258,8 @@ def test_openvino_bf16_runs_where_the_cpu_computes_bf16_and_is_refused_where_it_
                     "(m2occ accuracy --candidates compile/fp32 checks compile on the val scenes)")
 def test_the_compiled_graph_answers_as_eager():
     model = _model("mmr_fmm")
-    eager = make_runtime(model, runtime="eager", precision="fp32")
-    rt = make_runtime(model, runtime="compile", precision="fp32")
+    eager = make_runtime(model, runtime="eager", precision="fp32")[0]
+    rt = make_runtime(model, runtime="compile", precision="fp32")[0]
     assert rt.name == "compile"
     images, l2i = _frame(model), _tilted(model, 0.4, -0.2)
     for missing in ([], [0, 3]):

@@ -1,0 +1,161 @@
+"""What this machine can run: CPU probes, installed runtimes, the process's one OpenVINO Core, library versions.
+
+The bottom of ``model.inference`` (beside ``checkpoint`` and above ``names`` only): the backends
+(``model.inference.runtime``), the choice among them (``model.inference.autoselect``) and the accuracy
+measurement (``model.evaluation.accuracy``) all ask here, and nothing here imports them.
+"""
+
+from __future__ import annotations
+
+import shutil
+import threading
+from functools import lru_cache
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from model.errors import ConfigError
+from model.inference.names import PRECISIONS, RUNTIME_PRECISIONS, RUNTIMES
+
+_core: Any = None
+_core_lock = threading.Lock()
+
+
+def openvino_core() -> Any:
+    """The process's one ``openvino.Core``, made on first use and held until the process exits.
+
+    Why one, never a fresh ``ov.Core()`` per graph: every Core loads its own plugin instances, and OpenVINO
+    crashes the process natively when several Cores come and go in one process (openvinotoolkit/openvino#35338;
+    ultralytics#25864 saw it after ~20 loads), or when an object a plugin made (a compiled model, its output
+    ports, a runtime model) is freed after its Core and the plugin library are gone (openvinotoolkit/openvino#18388).
+    A server that swaps runtimes, ``auto`` timing its candidates and the test suite all compile many graphs in one
+    process; the suite's did crash so (a wild pointer in the interpreter, seconds after ``auto``'s Cores were
+    dropped), twice in CI and on an AMX machine with OpenVINO held to a Skylake-SP's kernels
+    (``ONEDNN_MAX_CPU_ISA=AVX512_CORE``), and does not with one Core. OpenVINO's Core is thread-safe; the
+    per-graph options (threads, precision, cache folder) go to ``compile_model``, so one Core serves every caller."""
+    global _core
+    with _core_lock:  # two threads asking first still make one
+        if _core is None:
+            import openvino as ov
+
+            _core = ov.Core()
+        return _core
+
+
+def versions() -> dict[str, str]:
+    """The versions of the libraries a runtime's answer depends on ("" where not installed)."""
+    import torch
+
+    out = {"torch": torch.__version__}
+    for dist in ("openvino", "onnxruntime", "nncf"):
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = ""
+    return out
+
+
+def bf16_native(device: str) -> bool:
+    """Whether ``device`` computes bf16 in hardware (CUDA; a CPU with AMX-BF16 or AVX512-BF16)."""
+    if device.startswith("cuda"):
+        return True
+    return bool({"amx_bf16", "avx512_bf16"} & cpu_flags())
+
+
+@lru_cache(maxsize=1)
+def cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags (/proc/cpuinfo; empty where there is none)."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return frozenset()
+    line = next((ln for ln in text.splitlines() if ln.startswith(("flags", "Features"))), "")
+    return frozenset(line.split(":", 1)[-1].split())
+
+
+@lru_cache(maxsize=1)
+def cpu_model() -> str:
+    """The CPU's model name (/proc/cpuinfo), or the platform's processor string."""
+    try:
+        for ln in Path("/proc/cpuinfo").read_text().splitlines():
+            if ln.startswith("model name"):
+                return ln.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    import platform
+
+    return platform.processor() or platform.machine()
+
+
+@lru_cache(maxsize=1)
+def openvino_capabilities() -> tuple[str, ...]:
+    """OpenVINO's ``OPTIMIZATION_CAPABILITIES`` of the CPU plugin (``()`` without OpenVINO)."""
+    if not _installed("openvino"):
+        return ()
+    return tuple(openvino_core().get_property("CPU", "OPTIMIZATION_CAPABILITIES"))
+
+
+def openvino_bf16_native() -> bool:
+    """OpenVINO computes bf16 natively here: the CPU has AMX-BF16 / AVX512-BF16 and the plugin reports BF16."""
+    return bf16_native("cpu") and "BF16" in openvino_capabilities()
+
+
+def resolve_precision(precision: str) -> str:
+    """The precision an eager/compile runtime computes in; "auto" is fp32 there (``make_runtime`` measures)."""
+    if precision not in PRECISIONS:
+        raise ConfigError("precision", f"must be one of {list(PRECISIONS)}, got {precision!r}")
+    return "fp32" if precision == "auto" else precision
+
+
+def _installed(module: str) -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec(module) is not None
+
+
+def _has_compiler() -> bool:
+    return bool(shutil.which("c++") or shutil.which("g++"))
+
+
+def resolve_runtime(runtime: str, device: str) -> str:
+    """A runtime name checked for this device ("auto" stays "auto": ``make_runtime`` measures)."""
+    if runtime not in RUNTIMES:
+        raise ConfigError("runtime", f"must be one of {list(RUNTIMES)}, got {runtime!r}")
+    if runtime in ("openvino", "onnxruntime"):
+        if device != "cpu":
+            raise ConfigError("runtime", f"{runtime} runs here on the CPU only; use eager or compile on {device}")
+        if not _installed(runtime):
+            raise ConfigError("runtime", f"{runtime} is not installed (pip install {runtime})")
+    return runtime
+
+
+def check_runnable(runtime: str, precision: str, device: str, int8_ir: Path | None) -> None:
+    """Refuse (``ConfigError`` on ``precision``) a runtime x precision this machine cannot run as asked."""
+    if precision not in RUNTIME_PRECISIONS[runtime]:
+        where = [r for r, ps in RUNTIME_PRECISIONS.items() if precision in ps]
+        raise ConfigError("precision", f"{runtime} does not run {precision}; {precision} runs on {', '.join(where)}")
+    if runtime == "openvino" and precision == "bf16" and not openvino_bf16_native():
+        raise ConfigError("precision", f"openvino bf16 needs native bf16 (AMX-BF16 or AVX512-BF16); this CPU "
+                          f"({cpu_model()}) has none: use fp32")
+    if precision == "int8" and (int8_ir is None or not Path(int8_ir).is_file()):
+        raise ConfigError("precision", f"int8 needs the checkpoint's quantised graph ({int8_ir or 'CHECKPOINT.int8.xml'}"
+                          "); make it with: m2occ export --int8 --calibration-data DATA --checkpoint CHECKPOINT")
+
+
+def runnable_here(device: str, int8_ir: Path | None) -> list[tuple[str, str]]:
+    """Every (runtime, precision) this machine can run for this checkpoint, compile only with a C++ compiler."""
+    out = []
+    for rt, precs in RUNTIME_PRECISIONS.items():
+        if rt in ("openvino", "onnxruntime") and (device != "cpu" or not _installed(rt)):
+            continue
+        if rt == "compile" and device == "cpu" and not _has_compiler():
+            continue
+        for prec in precs:
+            if prec == "bf16" and not bf16_native(device):
+                continue  # emulated bf16 is slower than fp32: never a candidate
+            try:
+                check_runnable(rt, prec, device, int8_ir)
+            except ConfigError:
+                continue
+            out.append((rt, prec))
+    return out
