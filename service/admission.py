@@ -15,7 +15,7 @@ import re
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from service.engine import Engine
-from service.errors import PayloadTooLarge, rest_error_response
+from service.errors import rest_error_response
 
 ADMITTED_PATHS = re.compile(r"^(/v1/occupancy|/v2/models/[^/]+(/versions/[^/]+)?/infer)$")
 
@@ -30,20 +30,11 @@ class AdmissionMiddleware:
             await self.app(scope, receive, send)
             return
         engine = self.engine
-        refusal: BaseException | None = None
         length = dict(scope["headers"]).get(b"content-length")
-        if length is not None and length.isdigit() and int(length) > engine.settings.max_body_bytes:
-            refusal = PayloadTooLarge(f"body of {int(length)} bytes is over the limit of "
-                                      f"{engine.settings.max_body_bytes}", "body")
-            engine.metrics.rejected.labels("too_large").inc()
-        elif not engine.ready:
-            try:
-                engine.check_ready()
-            except Exception as exc:  # NotReady
-                refusal = exc
+        refusal = engine.refusal(int(length) if length is not None and length.isdigit() else None)
         ticket = None
         if refusal is None:
-            ticket = engine.try_admit()
+            ticket = engine.try_admit()  # the queue may have filled since (counted there)
             if ticket is None:
                 refusal = engine.overloaded()
         if refusal is not None:

@@ -32,7 +32,7 @@ from service import SERVER_VERSION
 from service.admission import ADMITTED_PATHS, AdmissionMiddleware
 from service.auth import ClientAllowList
 from service.engine import Engine
-from service.errors import ServiceError, classify, rest_error_response
+from service.errors import ServiceError, rest_error_response
 from service.routers import occupancy, oip, probes
 from service.schemas import FRAME_NOTE
 from service.wire import new_request_id
@@ -51,7 +51,7 @@ class ObserveMiddleware:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        given = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")[:128]
+        given = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")
         rid = new_request_id(given)
         scope.setdefault("state", {})["request_id"] = rid
         t = time.perf_counter()
@@ -109,13 +109,7 @@ def create_app(engine: Engine) -> FastAPI:
 
     def respond(request: Request, exc: BaseException) -> Response:
         rid = getattr(request.state, "request_id", "")
-        c = classify(exc)
-        if c.http >= 500 and c.http not in (503, 504):
-            log.error("request failed", extra={"request_id": rid}, exc_info=exc)
-        else:
-            request.app.state.engine.client_errors.refused(request.url.path, str(c.http), request_id=rid,
-                                                           client=request.scope.get("state", {}).get("client", ""),
-                                                           field=c.field, reason=c.message)
+        request.app.state.engine.report(exc, request.url.path, rid, request.scope.get("state", {}).get("client", ""))
         return rest_error_response(exc, request.url.path, rid)
 
     @app.exception_handler(RequestValidationError)

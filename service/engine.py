@@ -1,9 +1,12 @@
 """The data plane both front ends share: admission tickets, the two-stage pipeline, deadlines, counters.
 
-Admission is decided before any work: ``try_admit`` hands out at most ``queue_size`` tickets (running
-+ waiting requests); the REST middleware and the gRPC interceptor call it on the request line and
-headers alone, so a refusal (429 / RESOURCE_EXHAUSTED with a Retry-After estimate) never reads or
-parses a body and cannot starve the model. A ticket is held until its request's inference finishes.
+Admission is decided before any work, once for every transport: ``refusal`` says on the request line and
+headers alone whether a request is refused (too large, not ready, or ``queue_size`` running + waiting requests
+already admitted; counted here), and ``try_admit`` hands out the ticket; the REST middleware and the gRPC
+interceptor call them, so a refusal (429 / RESOURCE_EXHAUSTED with a Retry-After estimate) never reads or
+parses a body and cannot starve the model. A ticket is held until its request's inference finishes. What
+every transport also shares is written here once: the access line of an answered request (``run``) and the
+error-report policy (``report``).
 
 Pipeline of an admitted request (nothing runs on the asyncio loop that serves REST, gRPC and health):
 1. *prepare*, on the prep pool: parse the body (JSON / protobuf / multipart / OIP tensors, ``service.wire``),
@@ -20,76 +23,39 @@ import asyncio
 import logging
 import math
 import os
-import re
 import socket
 import threading
 import time
 from collections import deque
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from m2occ.codec import encode
+from m2occ.keys import as_chunk
 from m2occ.vocab import PRESENT, RECONSTRUCTED
 from PIL import Image
 
-from model.predictor import CameraInput, CameraSet, Prediction, Predictor
+from model.errors import M2OccError
+from model.predictor import CameraInput, CameraSet, Predictor
 from service.decode import decode_all
-from service.errors import DeadlineExceeded, NotReady, Overloaded
+from service.errors import (
+    Classified,
+    DeadlineExceeded,
+    NotReady,
+    Overloaded,
+    PayloadTooLarge,
+    ServiceError,
+    classify,
+)
 from service.logs import ClientErrorLog
+from service.messages import ParsedRequest, Reply
 from service.metrics import Metrics
 from service.settings import Settings
 from service.tracing import write_request_spans
 
 log = logging.getLogger("m2occ.service")
-
-
-@dataclass
-class RawCamera:
-    """One camera as it arrived: encoded image bytes (or, from OIP, pixels already at the model's input size)."""
-
-    name: str
-    field: str  # where it came from, for error messages: "cameras[2]", "images[2]"
-    data: bytes | None = None
-    pixels: np.ndarray | None = None  # uint8 [H, W, 3]
-    width: int | None = None
-    height: int | None = None
-    intrinsics: np.ndarray | None = None
-    sensor2lidar: np.ndarray | None = None
-    lidar2img: np.ndarray | None = None
-
-    @property
-    def present(self) -> bool:
-        return self.data is not None or self.pixels is not None
-
-
-@dataclass
-class ParsedRequest:
-    vehicle_id: str
-    frame_id: str
-    timestamp_us: int
-    encoding: str
-    return_confidence: bool
-    request_id: str
-    cameras: list[RawCamera]
-    rig: str | None = None
-
-
-@dataclass
-class Reply:
-    """Everything a response carries, independent of the wire format."""
-
-    request: ParsedRequest
-    request_id: str
-    prediction: Prediction
-    grid_data: bytes
-    confidence_data: bytes | None
-    model: dict
-    timings: dict[str, float] = field(default_factory=dict)
-    trace_id: str = ""  # W3C trace id of the request's trace (tracing on), carried in its Zenoh events
-    trace: Any = None  # the request's OpenTelemetry context (tracing on): the parent of the event publish span
 
 
 class Ticket:
@@ -131,9 +97,8 @@ class Engine:
         self.errors = 0
         self.latencies: deque[float] = deque(maxlen=2048)
         self._job_seconds = 1.0  # running mean of one inference, for Retry-After
-        # the instance id is a Zenoh key chunk: keep it to letters, digits, '_', '-', '.'
-        raw = settings.instance or f"{socket.gethostname()}-{os.getpid()}"
-        self.instance = re.sub(r"[^A-Za-z0-9_.\-]", "_", raw)[:128]
+        # the instance id is a Zenoh key chunk (m2occ.keys' rule)
+        self.instance = as_chunk(settings.instance or f"{socket.gethostname()}-{os.getpid()}")
         # Called in the inference thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []
         self.tracer: Any = None  # an OpenTelemetry tracer when tracing is on (service.tracing); None = off
@@ -219,11 +184,28 @@ class Engine:
         """
         return max(1, math.ceil(self._job_seconds * self.inflight / 2))
 
+    def refusal(self, body_bytes: int | None = None) -> M2OccError | ServiceError | None:
+        """What refuses a new inference request on its headers alone, or None: the one admission decision of
+        REST, OIP and gRPC (counted here, once). ``body_bytes``: the declared body length, when known."""
+        if body_bytes is not None and body_bytes > self.settings.max_body_bytes:
+            self.metrics.reject("too_large")
+            return PayloadTooLarge(f"body of {body_bytes} bytes is over the limit of {self.settings.max_body_bytes}",
+                                   "body")
+        if not self.ready or self.predictor is None:
+            return NotReady(self.not_ready_reason())
+        return self._overloaded_now()
+
+    def _overloaded_now(self) -> Overloaded | None:
+        """``Overloaded`` (counted) when ``queue_size`` requests are already admitted, else None."""
+        if self.inflight >= self.settings.queue_size:
+            self.metrics.reject("overloaded")
+            return self.overloaded()
+        return None
+
     def try_admit(self) -> Ticket | None:
         """A ticket, or None when ``queue_size`` requests are already admitted (counted as a refusal)."""
         with self._lock:
-            if self.inflight >= self.settings.queue_size:
-                self.metrics.rejected.labels("overloaded").inc()
+            if self._overloaded_now() is not None:
                 return None
             self.inflight += 1
             self.metrics.queue_depth.set(self.inflight)
@@ -253,10 +235,12 @@ class Engine:
 
     # -- requests -----------------------------------------------------------------------------------
     async def run(self, ticket: Ticket, parse: Callable[[], ParsedRequest], request_id: str,
-                  deadline_s: float | None) -> Reply:
+                  deadline_s: float | None, client: str = "") -> Reply:
         """Run an admitted request: ``parse`` + decode, then the model + encoding; honour the deadline (s from now).
 
-        Admission decided readiness; a request admitted before a SIGTERM still runs during the drain.
+        Admission decided readiness; a request admitted before a SIGTERM still runs during the drain. An answered
+        request writes the one access line (``predicted``: request id, vehicle, ``client`` = the caller's mTLS
+        identity, missing views) for every transport.
         """
         self.check_loaded()
         start = time.monotonic()
@@ -280,12 +264,29 @@ class Engine:
             raise NotReady("the server is shutting down") from None
         task.add_done_callback(ticket.release)
         if deadline_s is None:
-            return await task
-        try:
-            return await asyncio.wait_for(asyncio.shield(task), timeout=max(0.0, deadline_s))
-        except TimeoutError:
-            self.metrics.rejected.labels("deadline").inc()
-            raise DeadlineExceeded(f"deadline of {deadline_s * 1e3:.0f} ms exceeded") from None
+            reply = await task
+        else:
+            try:
+                reply = await asyncio.wait_for(asyncio.shield(task), timeout=max(0.0, deadline_s))
+            except TimeoutError:
+                self.metrics.reject("deadline")
+                raise DeadlineExceeded(f"deadline of {deadline_s * 1e3:.0f} ms exceeded") from None
+        log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
+                                      "client": client, "missing": reply.prediction.missing})
+        return reply
+
+    def report(self, exc: BaseException, route: str, request_id: str, client: str, grpc_status: bool = False
+               ) -> Classified:
+        """The one error-report policy of every transport: a server failure (5xx but 503 / 504) is logged with its
+        traceback; a refusal (4xx, 503, 504) goes to the bounded-rate refusal log (``client_errors``), status as
+        the transport names it (HTTP code, or the gRPC status with ``grpc_status``). Returns the classification."""
+        c = classify(exc)
+        if c.http >= 500 and c.http not in (503, 504):
+            log.error("request failed", extra={"request_id": request_id, "route": route}, exc_info=exc)
+        else:
+            self.client_errors.refused(route, c.grpc.name if grpc_status else str(c.http), request_id=request_id,
+                                       client=client, field=c.field, reason=c.message)
+        return c
 
     def _prepare(self, parse: Callable[[], ParsedRequest]) -> tuple[ParsedRequest, CameraSet, list[float]]:
         """Parse the body and decode the images in parallel at the model's input size (prep pool).

@@ -87,7 +87,7 @@ from m2occ.keys import (
     zenoh_config,
 )
 
-from service.engine import Reply
+from service.messages import Reply
 from service.metrics import Metrics
 from service.tracing import publish_span
 

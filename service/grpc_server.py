@@ -66,13 +66,8 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
         self.engine = engine
 
     async def _abort(self, context: grpc.aio.ServicerContext, exc: BaseException, route: str) -> str:
-        c = classify(exc)
         rid = _REQUEST_ID.get()
-        if c.http >= 500 and c.http not in (503, 504):
-            log.error("grpc request failed", extra={"request_id": rid}, exc_info=exc)
-        else:
-            self.engine.client_errors.refused(route, c.grpc.name, request_id=rid, client=grpc_client_identity(context),
-                                              field=c.field, reason=c.message)
+        c = self.engine.report(exc, route, rid, grpc_client_identity(context), grpc_status=True)
         md = [("m2occ-field", c.field), ("x-request-id", rid)]
         wait = retry_after_s(exc)
         if c.grpc == grpc.StatusCode.RESOURCE_EXHAUSTED and wait is not None:
@@ -110,7 +105,7 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
             inner_stream = behaviour(handler)
 
             async def stream(request, context):
-                _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")[:128]))
+                _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")))
                 t, status = time.perf_counter(), "OK"
                 try:
                     async for item in inner_stream(checked(request), context):
@@ -125,7 +120,7 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
         inner = behaviour(handler)
 
         async def unary(request, context):
-            _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")[:128]))
+            _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")))
             t, status = time.perf_counter(), "OK"
             try:
                 return await inner(checked(request), context)
@@ -194,11 +189,9 @@ class AdmissionInterceptor(grpc.aio.ServerInterceptor):
             return handler
         engine = self.engine
         # Decided on the call's headers: a refusal never deserializes (or even waits for) the request body.
-        if not engine.ready:
-            return raising_handler(handler, NotReady(engine.not_ready_reason()))
-        if engine.inflight >= engine.settings.queue_size:
-            engine.metrics.rejected.labels("overloaded").inc()
-            return raising_handler(handler, engine.overloaded())
+        refusal = engine.refusal()
+        if refusal is not None:
+            return raising_handler(handler, refusal)
         inner = behaviour(handler)
 
         async def admitted(request, context):
@@ -219,20 +212,13 @@ def _ticket() -> Ticket:
     return ticket
 
 
-def _log_predicted(reply, context: grpc.aio.ServicerContext) -> None:
-    """The access line of an answered inference call, as REST writes it (with the mTLS client identity)."""
-    log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
-                                  "client": grpc_client_identity(context), "missing": reply.prediction.missing})
-
-
 class OccupancyServicer(pb_grpc.OccupancyServiceServicer):
     def __init__(self, engine: Engine) -> None:
         self.engine = engine
 
     async def Predict(self, request: pb.PredictRequest, context: grpc.aio.ServicerContext) -> pb.PredictResponse:
         reply = await self.engine.run(_ticket(), lambda: wire.parse_proto(request), _REQUEST_ID.get(),
-                                      context.time_remaining())
-        _log_predicted(reply, context)
+                                      context.time_remaining(), grpc_client_identity(context))
         return wire.reply_proto(reply)
 
     async def PredictStream(self, request_iterator, context: grpc.aio.ServicerContext):
@@ -241,7 +227,7 @@ class OccupancyServicer(pb_grpc.OccupancyServiceServicer):
             try:
                 ticket = self.engine.admit()
                 reply = await self.engine.run(ticket, lambda r=request: wire.parse_proto(r), _REQUEST_ID.get(),
-                                              context.time_remaining())
+                                              context.time_remaining(), grpc_client_identity(context))
             except Exception as exc:
                 raise _prefixed(exc, f"requests[{i}].") from None
             yield wire.reply_proto(reply)
@@ -282,16 +268,9 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
 
     async def ModelInfer(self, request: oip.ModelInferRequest, context) -> oip.ModelInferResponse:
         m = wire.oip_model(self.engine, request.model_name, request.model_version, admitted=True)
-        wanted: list[str] = []
-
-        def parse():
-            req, outs = wire.parse_oip_grpc(m, request)
-            wanted.extend(outs)
-            return req
-
-        reply = await self.engine.run(_ticket(), parse, _REQUEST_ID.get(), context.time_remaining())
-        _log_predicted(reply, context)
-        return wire.reply_oip_grpc(reply, wanted, request.id)
+        reply = await self.engine.run(_ticket(), lambda: wire.parse_oip_grpc(m, request), _REQUEST_ID.get(),
+                                      context.time_remaining(), grpc_client_identity(context))
+        return wire.reply_oip_grpc(reply)
 
 
 def grpc_options(st) -> list[tuple[str, int]]:

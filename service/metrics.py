@@ -61,3 +61,8 @@ class Metrics:
 
     def render(self) -> bytes:
         return generate_latest(self.registry)
+
+    def reject(self, reason: str) -> None:
+        """Count one request refused before inference, for one of ``REJECT_REASONS`` (the one list of them)."""
+        assert reason in REJECT_REASONS, f"unknown refusal reason {reason!r}"
+        self.rejected.labels(reason).inc()

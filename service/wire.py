@@ -27,15 +27,21 @@ from m2occ.vocab import DEFAULT_ENCODING, ENCODING_FROM_PB, ENCODING_TO_PB, OIP_
 from pydantic import ValidationError
 
 from model.errors import InputError
-from service.engine import Engine, ParsedRequest, RawCamera, Reply
+from service.engine import Engine
 from service.errors import BadRequest, NotFound
+from service.messages import OipOutputs, ParsedRequest, RawCamera, Reply
 from service.schemas import OIPInferRequest, PredictRequestJSON
 
 PROTOBUF = "application/x-protobuf"
 
 
+REQUEST_ID_MAX = 128  # characters of a client's x-request-id kept (a longer one is cut, never refused)
+
+
 def new_request_id(given: str) -> str:
-    return given or uuid.uuid4().hex
+    """The request's id, one rule for every transport: the client's ``x-request-id`` (its first
+    ``REQUEST_ID_MAX`` characters), else a fresh uuid4 hex."""
+    return given[:REQUEST_ID_MAX] or uuid.uuid4().hex
 
 
 # ---- the one camera builder -----------------------------------------------------------------------------
@@ -314,8 +320,9 @@ def _wanted_outputs(names: list[str] | None) -> list[str]:
     return names
 
 
-def parse_oip_rest(m: dict, body: bytes, header_length: str | None) -> tuple[ParsedRequest, list[str], set[str]]:
-    """(request, outputs to return, outputs to return as binary) from a REST infer body (JSON or binary extension)."""
+def parse_oip_rest(m: dict, body: bytes, header_length: str | None) -> ParsedRequest:
+    """The request of a REST infer body (JSON or binary extension), with the outputs to return (and which as
+    binary) in its ``outputs``."""
     if header_length is not None:
         try:
             n = int(header_length)
@@ -352,7 +359,9 @@ def parse_oip_rest(m: dict, body: bytes, header_length: str | None) -> tuple[Par
     binary = {o.name for o in outs if (o.parameters or {}).get("binary_data", all_binary)}
     if not outs and all_binary:
         binary = set(wanted)
-    return oip_request(m, tensors, req.id or "", "confidence" in wanted, req.parameters), wanted, binary
+    parsed = oip_request(m, tensors, req.id or "", "confidence" in wanted, req.parameters)
+    parsed.outputs = OipOutputs(tuple(wanted), frozenset(binary), parsed.request_id)
+    return parsed
 
 
 def _output_array(r: Reply, name: str) -> np.ndarray:
@@ -361,10 +370,14 @@ def _output_array(r: Reply, name: str) -> np.ndarray:
     return np.ascontiguousarray(arr, dtype=np.uint8)
 
 
-def reply_oip_rest(r: Reply, wanted: list[str], binary: set[str], request_id: str) -> tuple[bytes, int | None]:
-    """(body, JSON header length or None): JSON outputs, binary ones appended after the JSON (the extension)."""
+def reply_oip_rest(r: Reply) -> tuple[bytes, int | None]:
+    """(body, JSON header length or None): JSON outputs, binary ones appended after the JSON (the extension); the
+    outputs are those the request asked for (``r.request.outputs``)."""
+    asked = r.request.outputs
+    assert asked is not None, "an OIP reply answers an OIP request"
+    binary, request_id = asked.binary, asked.id
     outputs, blobs = [], []
-    for name in wanted:
+    for name in asked.names:
         arr = _output_array(r, name)
         out: dict[str, Any] = {"name": name, "datatype": "UINT8", "shape": list(arr.shape)}
         if name in binary:
@@ -381,7 +394,8 @@ def reply_oip_rest(r: Reply, wanted: list[str], binary: set[str], request_id: st
     return head + b"".join(blobs), len(head)
 
 
-def parse_oip_grpc(m: dict, msg: oip.ModelInferRequest) -> tuple[ParsedRequest, list[str]]:
+def parse_oip_grpc(m: dict, msg: oip.ModelInferRequest) -> ParsedRequest:
+    """The request of a gRPC ModelInfer message, with the outputs to return in its ``outputs``."""
     specs = {s["name"]: s for s in oip_inputs(m)}
     use_raw = len(msg.raw_input_contents) > 0
     if use_raw and len(msg.raw_input_contents) != len(msg.inputs):
@@ -397,12 +411,16 @@ def parse_oip_grpc(m: dict, msg: oip.ModelInferRequest) -> tuple[ParsedRequest, 
     wanted = _wanted_outputs([o.name for o in msg.outputs])
     params = {k: getattr(v, v.WhichOneof("parameter_choice")) for k, v in msg.parameters.items()
               if v.WhichOneof("parameter_choice")}
-    return oip_request(m, tensors, msg.id, "confidence" in wanted, params), wanted
+    parsed = oip_request(m, tensors, msg.id, "confidence" in wanted, params)
+    parsed.outputs = OipOutputs(tuple(wanted), id=msg.id)
+    return parsed
 
 
-def reply_oip_grpc(r: Reply, wanted: list[str], request_id: str) -> oip.ModelInferResponse:
-    resp = oip.ModelInferResponse(model_name=OIP_MODEL, model_version=oip_version(r.model), id=request_id)
-    for name in wanted:
+def reply_oip_grpc(r: Reply) -> oip.ModelInferResponse:
+    asked = r.request.outputs
+    assert asked is not None, "an OIP reply answers an OIP request"
+    resp = oip.ModelInferResponse(model_name=OIP_MODEL, model_version=oip_version(r.model), id=asked.id)
+    for name in asked.names:
         arr = _output_array(r, name)
         resp.outputs.append(oip.ModelInferResponse.InferOutputTensor(name=name, datatype="UINT8", shape=list(arr.shape)))
         resp.raw_output_contents.append(arr.tobytes())

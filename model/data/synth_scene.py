@@ -403,8 +403,36 @@ def _roads(layout: str, rng: np.random.Generator) -> tuple[list[Road], list[Lot]
     return roads, lots
 
 
+class _Site:
+    """A scene being filled: its roads, the placer that keeps objects apart, the random stream, the prims so far,
+    and the three questions every placement asks (ground height, on a road or sidewalk, inside the grid)."""
+
+    def __init__(self, scene: Scene, rng: np.random.Generator) -> None:
+        self.scene = scene
+        self.rng = rng
+        self.placer = _Placer()
+        self.prims: list[Prim] = []
+
+    def ground_z(self, x: float, y: float) -> float:
+        xa, ya = np.array([x]), np.array([y])
+        return float(self.scene.ground_height(xa, ya, self.scene.ground_class(xa, ya))[0])
+
+    def on_road_or_walk(self, x: float, y: float, margin: float = 0.0) -> bool:
+        for r in self.scene.roads:
+            u, _ = r.coords(np.array([x]), np.array([y]))
+            if abs(u[0]) < r.half + r.walk + margin:
+                return True
+        return False
+
+    @staticmethod
+    def in_grid(x: float, y: float, pad: float = 8.0) -> bool:
+        return abs(x) < 50 + pad and abs(y) < 50 + pad
+
+
 def make_scene(seed: int) -> Scene:
-    """A random street scene, a pure function of ``seed``."""
+    """A random street scene, a pure function of ``seed`` (every piece below draws from one random stream, in
+    this order: the layout and ground, then per road its traffic, both sides, a work zone and crossings, then the
+    parking lots)."""
     rng = np.random.default_rng(seed)
     layout = LAYOUTS[int(rng.choice(len(LAYOUTS), p=LAYOUT_P))]
     roads, lots = _roads(layout, rng)
@@ -426,171 +454,205 @@ def make_scene(seed: int) -> Scene:
         grass=np.clip(np.array([0.3, 0.5, 0.2]) * rng.uniform(0.6, 1.3) + rng.normal(0, 0.04, 3), 0, 1),
         flat_color=np.clip(np.full(3, rng.uniform(0.35, 0.6)) + rng.normal(0, 0.05, 3), 0, 1),
     )
-    placer = _Placer()
-    prims: list[Prim] = []
-
-    def ground_z(x: float, y: float) -> float:
-        xa, ya = np.array([x]), np.array([y])
-        return float(scene.ground_height(xa, ya, scene.ground_class(xa, ya))[0])
-
-    def on_road_or_walk(x: float, y: float, margin: float = 0.0) -> bool:
-        for r in roads:
-            u, _ = r.coords(np.array([x]), np.array([y]))
-            if abs(u[0]) < r.half + r.walk + margin:
-                return True
-        return False
-
-    def in_grid(x: float, y: float, pad: float = 8.0) -> bool:
-        return abs(x) < 50 + pad and abs(y) < 50 + pad
-
+    site = _Site(scene, rng)
     for ri, road in enumerate(roads):
         v_lo, v_hi = road.v_range()
         v_lo, v_hi = max(v_lo, -60.0), min(v_hi, 60.0)
-        length = v_hi - v_lo
-        # Traffic in both directions, ahead of and behind the ego (uniform along the road).
-        density = rng.uniform(0.06, 0.25) if layout != "lot" else rng.uniform(0.0, 0.05)
-        kinds = ["car"] * 10 + ["truck"] * 2 + ["bus", "trailer", "construction_vehicle"] + ["motorcycle", "bicycle"] * 2
-        for _ in range(int(rng.poisson(density * length * (road.half / 5.0)))):
-            kind = kinds[rng.integers(len(kinds))]
-            lane = int(rng.choice([-1, 1]))
-            if kind in ("motorcycle", "bicycle"):
-                u = lane * rng.uniform(road.half - 1.2, road.half - 0.5)
-            else:
-                u = lane * rng.uniform(1.2, max(1.3, road.half - 1.6))
-            x, y, h = road.at(rng.uniform(v_lo, v_hi), u)
-            if not in_grid(x, y) or not placer.take(x, y, VEHICLE_RADIUS[kind]):
-                continue
-            # Right-hand traffic: the lane right of the centreline (u < 0) drives along +v.
-            yaw = h + (0.0 if lane < 0 else math.pi) + rng.normal(0, 0.05)
-            prims += _vehicle(kind, x, y, ground_z(x, y), yaw, rng)
+        _traffic(site, road, v_lo, v_hi)
         for side in (-1, 1):
-            kind = rng.choice(SIDE_KINDS, p=SIDE_P_OPEN if layout in ("open", "lot") else SIDE_P_STREET)
-            edge = road.half + road.walk
-            if kind == "parked" or (rng.random() < 0.3 and layout != "open"):
-                # A row of parked cars along the kerb over a stretch of the road.
-                v0 = rng.uniform(v_lo, v_hi - 20)
-                v = v0
-                while v < min(v0 + rng.uniform(20, 80), v_hi):
-                    if rng.random() < 0.8:
-                        x, y, h = road.at(v, side * (road.half - 1.1))
-                        if in_grid(x, y) and placer.take(x, y, 2.3):
-                            prims += _vehicle("car", x, y, ground_z(x, y), h + rng.choice([0, math.pi]) + rng.normal(0, 0.03),
-                                              rng)
-                    v += rng.uniform(5.2, 7.0)
-            if kind == "buildings":
-                v = v_lo
-                while v < v_hi:
-                    width = rng.uniform(6, 25) if road.kind != "arc" else rng.uniform(6, min(25.0, road.radius / 2))
-                    gap = rng.uniform(0, 6)
-                    depth = rng.uniform(6, 20)
-                    setback = rng.uniform(0.3, 5.0)
-                    x, y, h = road.at(v + width / 2, side * (edge + setback + depth / 2))
-                    corners_ok = in_grid(x, y, 15) and not any(
-                        on_road_or_walk(*road.at(v + width / 2 + dv, side * (edge + setback + dd))[:2], 0.3)
-                        for dv in (-width / 2, width / 2) for dd in (0.0, depth))
-                    if corners_ok and rng.random() < 0.9:
-                        col = _shared_palette(rng) if rng.random() < 0.5 else _rgb(rng, 0.3, 0.9)
-                        z = ground_z(x, y)
-                        hgt = rng.uniform(3.5, 25)
-                        prims.append(_box([x, y, z + hgt / 2 - 0.5], [width / 2, depth / 2, hgt / 2 + 0.5], h,
-                                          C["manmade"], col, 1, rng.uniform(0.5, 1.2)))
-                    v += width + gap
-            elif kind == "wall":
-                v0 = rng.uniform(v_lo, 0)
-                run = rng.uniform(20, 90)
-                off = side * (edge + rng.uniform(0.3, 3.0))
-                hw = rng.uniform(0.8, 2.5)
-                col = _rgb(rng, 0.3, 0.8)
-                for vv in np.arange(v0, min(v0 + run, v_hi), 4.0):
-                    x, y, h = road.at(vv + 2.0, off)
-                    if in_grid(x, y) and not on_road_or_walk(x, y, 0.1):
-                        prims.append(_box([x, y, ground_z(x, y) + hw / 2 - 0.2], [2.0, 0.15, hw / 2 + 0.2], h,
-                                          C["manmade"], col, 2))
-            elif kind in ("park", "open", "hedge"):
-                if kind == "hedge":  # a continuous hedge along the outer edge of the sidewalk
-                    hh, hd = rng.uniform(0.8, 2.2), rng.uniform(0.4, 1.2)
-                    leaf = _leaf(rng)
-                    for vv in np.arange(rng.uniform(v_lo, v_lo + 20), v_hi, 3.0):
-                        x, y, h = road.at(vv + 1.5, side * (edge + hd / 2 + 0.1))
-                        if in_grid(x, y) and not on_road_or_walk(x, y, 0.05):
-                            prims.append(_box([x, y, ground_z(x, y) + hh / 2 - 0.1], [1.55, hd / 2, hh / 2 + 0.1], h,
-                                              C["vegetation"], leaf, 3))
-                n_trees = {"park": (6, 26), "open": (0, 6), "hedge": (0, 10)}[kind]
-                for _ in range(int(rng.integers(*n_trees))):
-                    x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (edge + rng.uniform(0.8, 18.0)))
-                    if in_grid(x, y) and not on_road_or_walk(x, y, 0.5) and placer.take(x, y, 1.6):
-                        prims += _tree(x, y, ground_z(x, y), rng)
-                if kind == "open" and rng.random() < 0.6:  # a tree line (forest edge) further out
-                    dist = edge + rng.uniform(8.0, 30.0)
-                    for vv in np.arange(v_lo, v_hi, rng.uniform(3.0, 6.0)):
-                        x, y, _ = road.at(vv, side * (dist + rng.uniform(-1.5, 1.5)))
-                        if in_grid(x, y) and not on_road_or_walk(x, y, 1.0) and placer.take(x, y, 1.2):
-                            prims += _tree(x, y, ground_z(x, y), rng)
-                for _ in range(int(rng.integers(0, 4 if kind == "open" else 2))):  # grassy mounds / embankments
-                    rx, ry, rz = rng.uniform(3, 12), rng.uniform(3, 12), rng.uniform(1.0, 3.0)
-                    x, y, h = road.at(rng.uniform(v_lo, v_hi), side * (edge + max(rx, ry) + rng.uniform(0.5, 12.0)))
-                    if in_grid(x, y, 10) and not on_road_or_walk(x, y, max(rx, ry)):
-                        prims.append(_ell([x, y, ground_z(x, y) - 0.45 * rz], [rx, ry, rz], h, C["terrain"],
-                                          np.clip(scene.grass * rng.uniform(0.85, 1.15), 0, 1)))
-            # Kerbside furniture: trees, poles, pedestrians, barriers on this side.
-            if road.walk > 0:
-                for _ in range(int(rng.integers(0, 6))):
-                    x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + rng.uniform(0.5, road.walk - 0.3)))
-                    if in_grid(x, y) and placer.take(x, y, 1.4):
-                        prims += _tree(x, y, ground_z(x, y), rng)
-                for _ in range(int(rng.integers(0, 5))):
-                    x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + 0.4))
-                    if in_grid(x, y) and placer.take(x, y, 0.3):
-                        hp = rng.uniform(3, 8)
-                        prims.append(_box([x, y, ground_z(x, y) + hp / 2], [0.1, 0.1, hp / 2], 0.0, C["manmade"],
-                                          _rgb(rng, 0.2, 0.6)))
-                for _ in range(int(rng.integers(0, 8))):
-                    x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + rng.uniform(0.4, road.walk - 0.2)))
-                    if in_grid(x, y) and placer.take(x, y, 0.45):
-                        prims += _pedestrian(x, y, ground_z(x, y), rng)
-            if rng.random() < 0.2:
-                v0 = rng.uniform(v_lo, v_hi - 15)
-                u = side * (road.half + rng.uniform(-0.6, 0.2))
-                for i in range(int(rng.integers(2, 7))):
-                    x, y, h = road.at(v0 + i * 2.6, u)
-                    if in_grid(x, y) and placer.take(x, y, 1.2):
-                        col = _shared_palette(rng) if rng.random() < 0.6 else np.array([0.9, 0.9, 0.9])
-                        prims.append(_box([x, y, ground_z(x, y) + 0.5], [1.25, 0.25, 0.5], h, C["barrier"], col, 2, 2.0))
-        # A work zone of cones on the road edge; pedestrians crossing.
-        if rng.random() < 0.5:
-            side = rng.choice([-1, 1])
-            v0 = rng.uniform(v_lo, v_hi - 20)
-            for i in range(int(rng.integers(3, 10))):
-                x, y, _ = road.at(v0 + i * rng.uniform(1.5, 3.0), side * (road.half - rng.uniform(0.3, 1.5)))
-                if in_grid(x, y) and placer.take(x, y, 0.3):
-                    col = np.array([1.0, 0.45, 0.05]) if rng.random() < 0.7 else _shared_palette(rng)
-                    hc = rng.uniform(0.3, 0.4)
-                    prims.append(_box([x, y, ground_z(x, y) + hc], [0.17, 0.17, hc], rng.uniform(0, 1), C["traffic_cone"],
-                                      col, 2, 6.0))
-        for _ in range(int(rng.integers(0, 3)) if ri == 0 else 0):
+            _roadside(site, road, side, v_lo, v_hi)
+        _work_zone(site, road, v_lo, v_hi)
+        for _ in range(int(rng.integers(0, 3)) if ri == 0 else 0):  # pedestrians crossing the first road
             x, y, _ = road.at(rng.uniform(v_lo, v_hi), rng.uniform(-road.half, road.half))
-            if in_grid(x, y) and placer.take(x, y, 0.45):
-                prims += _pedestrian(x, y, ground_z(x, y), rng)
+            if site.in_grid(x, y) and site.placer.take(x, y, 0.45):
+                site.prims += _pedestrian(x, y, site.ground_z(x, y), rng)
     for lot in lots:
-        # Rows of parked cars facing each other across bays, on both sides of the aisle.
-        c, s = math.cos(lot.yaw), math.sin(lot.yaw)
-        fill = rng.uniform(0.4, 0.95)
-        for a in (-6.0, 6.0, -11.5, 11.5, -17.5, 17.5):
-            if abs(a) + 2.5 > lot.half[0]:
-                continue
-            for b in np.arange(-lot.half[1] + 1.3, lot.half[1] - 1.3, 2.6):
-                if rng.random() > fill:
-                    continue
-                x = lot.center[0] + a * c - b * s
-                y = lot.center[1] + a * s + b * c
-                if in_grid(x, y) and not on_road_or_walk(x, y, -0.5) and placer.take(x, y, 1.25):
-                    kind = "car" if rng.random() < 0.93 else str(rng.choice(["truck", "motorcycle"]))
-                    prims += _vehicle(kind, x, y, ground_z(x, y), lot.yaw + rng.choice([0, math.pi]) + rng.normal(0, 0.04),
-                                      rng)
-        for _ in range(int(rng.integers(1, 6))):
-            x = lot.center[0] + rng.uniform(-lot.half[0], lot.half[0])
-            y = lot.center[1] + rng.uniform(-lot.half[1], lot.half[1])
-            if in_grid(x, y) and placer.take(x, y, 0.4):
-                prims += _pedestrian(x, y, ground_z(x, y), rng)
-    scene.prims = prims
+        _parking_lot(site, lot)
+    scene.prims = site.prims
     return scene
+
+
+def _traffic(site: _Site, road: Road, v_lo: float, v_hi: float) -> None:
+    """Traffic in both directions, ahead of and behind the ego (uniform along the road)."""
+    rng = site.rng
+    length = v_hi - v_lo
+    density = rng.uniform(0.06, 0.25) if site.scene.layout != "lot" else rng.uniform(0.0, 0.05)
+    kinds = ["car"] * 10 + ["truck"] * 2 + ["bus", "trailer", "construction_vehicle"] + ["motorcycle", "bicycle"] * 2
+    for _ in range(int(rng.poisson(density * length * (road.half / 5.0)))):
+        kind = kinds[rng.integers(len(kinds))]
+        lane = int(rng.choice([-1, 1]))
+        if kind in ("motorcycle", "bicycle"):
+            u = lane * rng.uniform(road.half - 1.2, road.half - 0.5)
+        else:
+            u = lane * rng.uniform(1.2, max(1.3, road.half - 1.6))
+        x, y, h = road.at(rng.uniform(v_lo, v_hi), u)
+        if not site.in_grid(x, y) or not site.placer.take(x, y, VEHICLE_RADIUS[kind]):
+            continue
+        # Right-hand traffic: the lane right of the centreline (u < 0) drives along +v.
+        yaw = h + (0.0 if lane < 0 else math.pi) + rng.normal(0, 0.05)
+        site.prims += _vehicle(kind, x, y, site.ground_z(x, y), yaw, rng)
+
+
+def _roadside(site: _Site, road: Road, side: int, v_lo: float, v_hi: float) -> None:
+    """One side of a road: what lines it (parked cars, buildings, a wall, greenery), its kerbside furniture and
+    sometimes a row of barriers."""
+    rng = site.rng
+    layout = site.scene.layout
+    kind = rng.choice(SIDE_KINDS, p=SIDE_P_OPEN if layout in ("open", "lot") else SIDE_P_STREET)
+    edge = road.half + road.walk
+    if kind == "parked" or (rng.random() < 0.3 and layout != "open"):
+        _parked_row(site, road, side, v_lo, v_hi)
+    if kind == "buildings":
+        _buildings(site, road, side, edge, v_lo, v_hi)
+    elif kind == "wall":
+        _wall(site, road, side, edge, v_lo, v_hi)
+    elif kind in ("park", "open", "hedge"):
+        _greenery(site, road, side, edge, str(kind), v_lo, v_hi)
+    if road.walk > 0:
+        _kerbside(site, road, side, v_lo, v_hi)
+    if rng.random() < 0.2:
+        v0 = rng.uniform(v_lo, v_hi - 15)
+        u = side * (road.half + rng.uniform(-0.6, 0.2))
+        for i in range(int(rng.integers(2, 7))):
+            x, y, h = road.at(v0 + i * 2.6, u)
+            if site.in_grid(x, y) and site.placer.take(x, y, 1.2):
+                col = _shared_palette(rng) if rng.random() < 0.6 else np.array([0.9, 0.9, 0.9])
+                site.prims.append(_box([x, y, site.ground_z(x, y) + 0.5], [1.25, 0.25, 0.5], h, C["barrier"], col, 2,
+                                       2.0))
+
+
+def _parked_row(site: _Site, road: Road, side: int, v_lo: float, v_hi: float) -> None:
+    """A row of parked cars along the kerb over a stretch of the road."""
+    rng = site.rng
+    v0 = rng.uniform(v_lo, v_hi - 20)
+    v = v0
+    while v < min(v0 + rng.uniform(20, 80), v_hi):
+        if rng.random() < 0.8:
+            x, y, h = road.at(v, side * (road.half - 1.1))
+            if site.in_grid(x, y) and site.placer.take(x, y, 2.3):
+                site.prims += _vehicle("car", x, y, site.ground_z(x, y),
+                                       h + rng.choice([0, math.pi]) + rng.normal(0, 0.03), rng)
+        v += rng.uniform(5.2, 7.0)
+
+
+def _buildings(site: _Site, road: Road, side: int, edge: float, v_lo: float, v_hi: float) -> None:
+    rng = site.rng
+    v = v_lo
+    while v < v_hi:
+        width = rng.uniform(6, 25) if road.kind != "arc" else rng.uniform(6, min(25.0, road.radius / 2))
+        gap = rng.uniform(0, 6)
+        depth = rng.uniform(6, 20)
+        setback = rng.uniform(0.3, 5.0)
+        x, y, h = road.at(v + width / 2, side * (edge + setback + depth / 2))
+        corners_ok = site.in_grid(x, y, 15) and not any(
+            site.on_road_or_walk(*road.at(v + width / 2 + dv, side * (edge + setback + dd))[:2], 0.3)
+            for dv in (-width / 2, width / 2) for dd in (0.0, depth))
+        if corners_ok and rng.random() < 0.9:
+            col = _shared_palette(rng) if rng.random() < 0.5 else _rgb(rng, 0.3, 0.9)
+            z = site.ground_z(x, y)
+            hgt = rng.uniform(3.5, 25)
+            site.prims.append(_box([x, y, z + hgt / 2 - 0.5], [width / 2, depth / 2, hgt / 2 + 0.5], h,
+                                   C["manmade"], col, 1, rng.uniform(0.5, 1.2)))
+        v += width + gap
+
+
+def _wall(site: _Site, road: Road, side: int, edge: float, v_lo: float, v_hi: float) -> None:
+    rng = site.rng
+    v0 = rng.uniform(v_lo, 0)
+    run = rng.uniform(20, 90)
+    off = side * (edge + rng.uniform(0.3, 3.0))
+    hw = rng.uniform(0.8, 2.5)
+    col = _rgb(rng, 0.3, 0.8)
+    for vv in np.arange(v0, min(v0 + run, v_hi), 4.0):
+        x, y, h = road.at(vv + 2.0, off)
+        if site.in_grid(x, y) and not site.on_road_or_walk(x, y, 0.1):
+            site.prims.append(_box([x, y, site.ground_z(x, y) + hw / 2 - 0.2], [2.0, 0.15, hw / 2 + 0.2], h,
+                                   C["manmade"], col, 2))
+
+
+def _greenery(site: _Site, road: Road, side: int, edge: float, kind: str, v_lo: float, v_hi: float) -> None:
+    """A park, open land or a hedge: trees, a tree line further out (open land), grassy mounds."""
+    rng = site.rng
+    if kind == "hedge":  # a continuous hedge along the outer edge of the sidewalk
+        hh, hd = rng.uniform(0.8, 2.2), rng.uniform(0.4, 1.2)
+        leaf = _leaf(rng)
+        for vv in np.arange(rng.uniform(v_lo, v_lo + 20), v_hi, 3.0):
+            x, y, h = road.at(vv + 1.5, side * (edge + hd / 2 + 0.1))
+            if site.in_grid(x, y) and not site.on_road_or_walk(x, y, 0.05):
+                site.prims.append(_box([x, y, site.ground_z(x, y) + hh / 2 - 0.1], [1.55, hd / 2, hh / 2 + 0.1], h,
+                                       C["vegetation"], leaf, 3))
+    n_trees = {"park": (6, 26), "open": (0, 6), "hedge": (0, 10)}[kind]
+    for _ in range(int(rng.integers(*n_trees))):
+        x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (edge + rng.uniform(0.8, 18.0)))
+        if site.in_grid(x, y) and not site.on_road_or_walk(x, y, 0.5) and site.placer.take(x, y, 1.6):
+            site.prims += _tree(x, y, site.ground_z(x, y), rng)
+    if kind == "open" and rng.random() < 0.6:  # a tree line (forest edge) further out
+        dist = edge + rng.uniform(8.0, 30.0)
+        for vv in np.arange(v_lo, v_hi, rng.uniform(3.0, 6.0)):
+            x, y, _ = road.at(vv, side * (dist + rng.uniform(-1.5, 1.5)))
+            if site.in_grid(x, y) and not site.on_road_or_walk(x, y, 1.0) and site.placer.take(x, y, 1.2):
+                site.prims += _tree(x, y, site.ground_z(x, y), rng)
+    for _ in range(int(rng.integers(0, 4 if kind == "open" else 2))):  # grassy mounds / embankments
+        rx, ry, rz = rng.uniform(3, 12), rng.uniform(3, 12), rng.uniform(1.0, 3.0)
+        x, y, h = road.at(rng.uniform(v_lo, v_hi), side * (edge + max(rx, ry) + rng.uniform(0.5, 12.0)))
+        if site.in_grid(x, y, 10) and not site.on_road_or_walk(x, y, max(rx, ry)):
+            site.prims.append(_ell([x, y, site.ground_z(x, y) - 0.45 * rz], [rx, ry, rz], h, C["terrain"],
+                                   np.clip(site.scene.grass * rng.uniform(0.85, 1.15), 0, 1)))
+
+
+def _kerbside(site: _Site, road: Road, side: int, v_lo: float, v_hi: float) -> None:
+    """Kerbside furniture on one side: trees, poles, pedestrians."""
+    rng = site.rng
+    for _ in range(int(rng.integers(0, 6))):
+        x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + rng.uniform(0.5, road.walk - 0.3)))
+        if site.in_grid(x, y) and site.placer.take(x, y, 1.4):
+            site.prims += _tree(x, y, site.ground_z(x, y), rng)
+    for _ in range(int(rng.integers(0, 5))):
+        x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + 0.4))
+        if site.in_grid(x, y) and site.placer.take(x, y, 0.3):
+            hp = rng.uniform(3, 8)
+            site.prims.append(_box([x, y, site.ground_z(x, y) + hp / 2], [0.1, 0.1, hp / 2], 0.0, C["manmade"],
+                                   _rgb(rng, 0.2, 0.6)))
+    for _ in range(int(rng.integers(0, 8))):
+        x, y, _ = road.at(rng.uniform(v_lo, v_hi), side * (road.half + rng.uniform(0.4, road.walk - 0.2)))
+        if site.in_grid(x, y) and site.placer.take(x, y, 0.45):
+            site.prims += _pedestrian(x, y, site.ground_z(x, y), rng)
+
+
+def _work_zone(site: _Site, road: Road, v_lo: float, v_hi: float) -> None:
+    """Half of the roads: a work zone of cones on one edge."""
+    rng = site.rng
+    if rng.random() < 0.5:
+        side = rng.choice([-1, 1])
+        v0 = rng.uniform(v_lo, v_hi - 20)
+        for i in range(int(rng.integers(3, 10))):
+            x, y, _ = road.at(v0 + i * rng.uniform(1.5, 3.0), side * (road.half - rng.uniform(0.3, 1.5)))
+            if site.in_grid(x, y) and site.placer.take(x, y, 0.3):
+                col = np.array([1.0, 0.45, 0.05]) if rng.random() < 0.7 else _shared_palette(rng)
+                hc = rng.uniform(0.3, 0.4)
+                site.prims.append(_box([x, y, site.ground_z(x, y) + hc], [0.17, 0.17, hc], rng.uniform(0, 1),
+                                       C["traffic_cone"], col, 2, 6.0))
+
+
+def _parking_lot(site: _Site, lot: Lot) -> None:
+    """Rows of parked cars facing each other across bays, on both sides of the aisle; a few pedestrians."""
+    rng = site.rng
+    c, s = math.cos(lot.yaw), math.sin(lot.yaw)
+    fill = rng.uniform(0.4, 0.95)
+    for a in (-6.0, 6.0, -11.5, 11.5, -17.5, 17.5):
+        if abs(a) + 2.5 > lot.half[0]:
+            continue
+        for b in np.arange(-lot.half[1] + 1.3, lot.half[1] - 1.3, 2.6):
+            if rng.random() > fill:
+                continue
+            x = lot.center[0] + a * c - b * s
+            y = lot.center[1] + a * s + b * c
+            if site.in_grid(x, y) and not site.on_road_or_walk(x, y, -0.5) and site.placer.take(x, y, 1.25):
+                kind = "car" if rng.random() < 0.93 else str(rng.choice(["truck", "motorcycle"]))
+                site.prims += _vehicle(kind, x, y, site.ground_z(x, y),
+                                       lot.yaw + rng.choice([0, math.pi]) + rng.normal(0, 0.04), rng)
+    for _ in range(int(rng.integers(1, 6))):
+        x = lot.center[0] + rng.uniform(-lot.half[0], lot.half[0])
+        y = lot.center[1] + rng.uniform(-lot.half[1], lot.half[1])
+        if site.in_grid(x, y) and site.placer.take(x, y, 0.4):
+            site.prims += _pedestrian(x, y, site.ground_z(x, y), rng)

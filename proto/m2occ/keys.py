@@ -29,6 +29,13 @@ def safe_chunk(value: str) -> bool:
     return bool(_CHUNK.match(value)) and value not in (".", "..")
 
 
+def as_chunk(value: str) -> str:
+    """``value`` made one key chunk (the rule ``safe_chunk`` checks): other characters become '_', at most 128;
+    "." and ".." (and an empty value) become '_' too."""
+    chunk = re.sub(r"[^A-Za-z0-9_.\-]", "_", value)[:128]
+    return chunk if safe_chunk(chunk) else "_" * max(1, len(chunk))
+
+
 def alive_key(prefix: str, instance: str) -> str:
     return f"{prefix}/svc/{instance}/alive"
 

@@ -112,11 +112,9 @@ async def predict(request: Request) -> Response:
 
         def parse():
             return wire.parse_json(meta, images)
-    reply = await engine.run(ticket, parse, request.state.request_id, deadline)
+    reply = await engine.run(ticket, parse, request.state.request_id, deadline,
+                             request.scope.get("state", {}).get("client", ""))
     headers = {"x-request-id": reply.request_id}
-    log.info("predicted", extra={"request_id": reply.request_id, "vehicle_id": reply.request.vehicle_id,
-                                  "client": request.scope.get("state", {}).get("client", ""),
-                                  "missing": reply.prediction.missing})
     if PROTOBUF in request.headers.get("accept", ""):
         return Response(wire.reply_proto(reply).SerializeToString(), media_type=PROTOBUF, headers=headers)
     return JSONResponse(wire.reply_json(reply), headers=headers)

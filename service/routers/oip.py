@@ -89,15 +89,9 @@ async def infer(request: Request, name: str = ModelName, version: str | None = N
     deadline = deadline_s(request.headers.get("x-deadline-ms"))
     body = await read_body(request, engine.settings.max_body_bytes, "/v2/infer")
     header = request.headers.get(HEADER)
-    parsed: dict = {}
-
-    def parse():
-        req, wanted, binary = wire.parse_oip_rest(m, body, header)
-        parsed.update(wanted=wanted, binary=binary, id=req.request_id)
-        return req
-
-    reply = await engine.run(ticket, parse, request.state.request_id, deadline)
-    data, json_length = wire.reply_oip_rest(reply, parsed["wanted"], parsed["binary"], parsed["id"])
+    reply = await engine.run(ticket, lambda: wire.parse_oip_rest(m, body, header), request.state.request_id,
+                             deadline, request.scope.get("state", {}).get("client", ""))
+    data, json_length = wire.reply_oip_rest(reply)
     if json_length is None:
         return Response(data, media_type="application/json")
     return Response(data, media_type=OCTET, headers={HEADER: str(json_length)})
