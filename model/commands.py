@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
-import tempfile
 from pathlib import Path
 
 from model.errors import CheckpointError, DataError
@@ -404,7 +402,7 @@ def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tup
 def _cmd_export(args: argparse.Namespace) -> int:
     from model.errors import ConfigError
     from model.inference import checkpoint
-    from model.inference.export import check_against_eager, export_onnx, graph_slots, triton_spec, write_triton_repository
+    from model.inference.export import export_checked, graph_slots, triton_spec, write_triton_repository
 
     if args.max_batch < 1:
         raise ConfigError("--max-batch", "must be at least 1")
@@ -418,21 +416,17 @@ def _cmd_export(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.suffix != ".onnx":
         raise ConfigError("--out", f"{args.out}: the ONNX file's name must end in .onnx")
-    samples, masks = ([], []) if not args.check_data else _check_scenes(
+    check = None if not args.check_data else _check_scenes(
         loaded, args.check_data, args.check_split, args.check_limit, "--check-data")
-    with tempfile.TemporaryDirectory(dir=out.parent if out.parent.exists() else None) as tmp:
-        staged = export_onnx(model, Path(tmp) / out.name)
-        print(f"exported {ck_path.name} to ONNX opset 17 ({staged.stat().st_size / 2**20:.1f} MiB, "
-              f"{graph_slots(model)} camera slots per voxel)")
-        if samples:
-            agree = check_against_eager(model, staged, samples, masks)
-            print(f"check: {100 * agree:.3f} % of voxels equal to eager on {len(samples)} scenes x "
-                  f"{len(masks)} view masks")
-            if agree < args.min_agreement:
-                raise ConfigError("--min-agreement", f"the graph agrees with eager on {100 * agree:.3f} % of voxels, "
-                                  f"below {100 * args.min_agreement:.2f} %: nothing written")
-        out.parent.mkdir(parents=True, exist_ok=True)
-        shutil.move(str(staged), out)
+    try:
+        agree = export_checked(model, out, check, args.min_agreement)
+    except ConfigError as exc:  # the library's field, as this command's flag
+        raise ConfigError("--min-agreement" if exc.field == "min_agreement" else exc.field, exc.message) from exc
+    print(f"exported {ck_path.name} to ONNX opset 17 ({out.stat().st_size / 2**20:.1f} MiB, "
+          f"{graph_slots(model)} camera slots per voxel)")
+    if agree is not None:
+        print(f"check: {100 * agree:.3f} % of voxels equal to eager on {len(check[0])} scenes x "
+              f"{len(check[1])} view masks")
     print(f"wrote {out}")
     if args.triton_repo:
         repo = write_triton_repository(out, Path(args.triton_repo), triton_spec(model, args.max_batch))

@@ -17,6 +17,7 @@ in order; a bad request ends the stream with its status, naming its index (``req
 
 from __future__ import annotations
 
+import contextlib
 import contextvars
 import logging
 import time
@@ -101,34 +102,31 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
         def checked(request):
             return decoded_stream(request) if streaming_in else decoded(request)
 
-        if handler.response_streaming:
-            inner_stream = behaviour(handler)
-
-            async def stream(request, context):
-                _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")))
-                t, status = time.perf_counter(), "OK"
-                try:
-                    async for item in inner_stream(checked(request), context):
-                        yield item
-                except Exception as exc:
-                    status = classify(exc).grpc.name
-                    await self._abort(context, exc, route)
-                finally:
-                    finish(t, status)
-
-            return rebuild(handler, stream, deserializer=des)
-        inner = behaviour(handler)
-
-        async def unary(request, context):
+        @contextlib.asynccontextmanager
+        async def guarded(context):
+            """The call's request id, its status and time observed, and an error aborted as its status."""
             _REQUEST_ID.set(wire.new_request_id(md.get("x-request-id", "")))
             t, status = time.perf_counter(), "OK"
             try:
-                return await inner(checked(request), context)
+                yield
             except Exception as exc:
                 status = classify(exc).grpc.name
-                await self._abort(context, exc, route)
+                await self._abort(context, exc, route)  # raises: the call ends with that status
             finally:
                 finish(t, status)
+
+        inner = behaviour(handler)
+        if handler.response_streaming:
+            async def stream(request, context):
+                async with guarded(context):
+                    async for item in inner(checked(request), context):
+                        yield item
+
+            return rebuild(handler, stream, deserializer=des)
+
+        async def unary(request, context):
+            async with guarded(context):
+                return await inner(checked(request), context)
 
         return rebuild(handler, unary, deserializer=des)
 

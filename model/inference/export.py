@@ -354,3 +354,23 @@ def export_int8(model: M2Occ, weights_sha256: str, checkpoint_name: str, out: Pa
               "keep_fp32": list(INT8_KEEP_FP32), "quantised_types": list(INT8_TYPES)}
     checkpoint.write_int8_record(out, weights_sha256, checkpoint_name, record)
     return res
+
+
+def export_checked(model: M2Occ, out: Path, check: tuple[list[dict], list[torch.Tensor]] | None = None,
+                   min_agreement: float = 0.999) -> float | None:
+    """Export ``model`` to the ONNX file ``out``, compared first with eager on ``check`` (samples, view masks) when
+    given: below ``min_agreement`` of voxels equal, nothing is written (``ConfigError`` on ``min_agreement``).
+    The file lands whole or not at all (staged beside it, then moved). Returns the agreement (None unchecked)."""
+    from model.errors import ConfigError
+
+    with tempfile.TemporaryDirectory(dir=out.parent if out.parent.exists() else None) as tmp:
+        staged = export_onnx(model, Path(tmp) / out.name)
+        agree = None
+        if check is not None and check[0]:
+            agree = check_against_eager(model, staged, *check)
+            if agree < min_agreement:
+                raise ConfigError("min_agreement", f"the graph agrees with eager on {100 * agree:.3f} % of voxels, "
+                                  f"below {100 * min_agreement:.2f} %: nothing written")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(staged), out)
+    return agree

@@ -54,6 +54,18 @@ def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tin
                  str(data)).returncode == 2  # an IR is an .xml
 
 
+def test_onnx_export_is_checked_against_eager_and_writes_nothing_below_the_bound(tiny, tmp_path):
+    ck, data = tiny
+    out = tmp_path / "m.onnx"
+    common = ["export", "--checkpoint", str(ck), "--out", str(out), "--check-data", str(data), "--check-limit", "1"]
+    bad = m2occ(*common, "--min-agreement", "1.01")  # no graph can agree on more than every voxel
+    assert bad.returncode == 2 and bad.stderr.startswith("m2occ export: --min-agreement:") and not out.exists()
+    assert list(tmp_path.iterdir()) == []  # nothing staged left behind either
+    ok = m2occ(*common)
+    assert ok.returncode == 0, ok.stderr[-2000:]
+    assert "% of voxels equal to eager on 1 scenes" in ok.stdout and out.stat().st_size > 10_000
+
+
 def test_accuracy_record_holds_each_candidate_and_the_int8_graph_it_measured(tiny):
     ck, data = tiny
     if not int8_path(ck).is_file():
