@@ -10,6 +10,8 @@ left out and said to be pending), copies the shipped pair's and the ablation var
 paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/, RESULTS_DIR/ablation/<variant>/), and, with DATA_DIR and
 RUNS_DIR, draws the strip (val sample 0, CAM_BACK missing) and copies the loss curves.
 ``RESULTS_DIR/reading.md``, when present, is the hand-written reading of the numbers, appended verbatim.
+Also writes ``RESULTS_DIR/comparison.json`` (``write_comparison``): every finished row of every schedule
+(``warm<STEPS>/``) machine-readable.
 """
 
 from __future__ import annotations
@@ -191,6 +193,29 @@ def main() -> None:
         lines += ["", (root / "reading.md").read_text().strip()]
     (root / "README.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+    write_comparison(root)
+
+
+def write_comparison(root: Path) -> Path:
+    """``root/comparison.json``: per schedule folder ``warm<STEPS>`` and finished job, the row letter, job, variant,
+    recipe, init (sha256), steps, precision of the training, MMR's strip skip, and every setting's IoU / mIoU."""
+    letters = {j: (ltr, what) for j, ltr, what, _ in JOBS}
+    rows = []
+    for sched in sorted(root.glob("warm*"), key=lambda d: int(d.name[4:]) if d.name[4:].isdigit() else 0):
+        for j, (ltr, what) in letters.items():
+            res_path, rec_path = sched / j / "results.json", sched / j / "training.json"
+            if not res_path.is_file():
+                continue
+            res = json.loads(res_path.read_text())
+            rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
+            rows.append({"schedule": sched.name, "row": ltr, "job": j, "what": what, "variant": res.get("variant"),
+                         "recipe": rec.get("recipe"), "init_sha256": (rec.get("init") or {}).get("sha256"),
+                         "steps": rec.get("steps"), "amp": rec.get("amp"), "lr": rec.get("lr"),
+                         "strip_skip": rec.get("mmr_strip_skip", False),
+                         "settings": {r["name"]: {"iou": r["iou"], "miou": r["miou"]} for r in res["settings"]}})
+    out = root / "comparison.json"
+    out.write_text(json.dumps({"rows": rows}, indent=1) + "\n")
+    return out
 
 
 if __name__ == "__main__":

@@ -388,7 +388,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
                 "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
                 "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
-                "recipe": recipe, "warmup": opts.warmup, "init": init_record,
+                "recipe": recipe, "warmup": opts.warmup, "init": init_record, "mmr_strip_skip": opts.mmr_strip_skip,
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"
