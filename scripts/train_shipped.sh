@@ -10,7 +10,8 @@
 # other is compared with. FMM prototypes start at zero (FMM = identity at step 0; measured against class
 # means in results/synth-small/README.md). bf16 autocast where the CPU has AMX or AVX512-BF16, fp32 elsewhere
 # (an AVX512 Xeon without BF16 emulates it, slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU.
-# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), run in the priority order of issue 23:
+# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), with +skip for MMR's strip skip (issue 32:
+# MMRConfig.strip_skip, train --mmr-strip-skip), run in the priority order of issue 23:
 #   A baseline · B mmr_fmm@both · C mmr@both · D mmr_fmm@split · E mmr_fmm@rvm · F mmr_fmm_multi@both ·
 #   G baseline_rvm@both
 # one after another, one process with 2 threads (so the first jobs finish first and are committed at once).
@@ -61,12 +62,13 @@ finished() {  # the run reached its target steps (not stopped early by --max-min
 sys.exit(0 if t['steps'] >= t['target_steps'] else 1)" "$1/model.json"
 }
 
-job() {  # NAME=VARIANT@RECIPE: train, evaluate with the paper protocol, keep the record next to the results
-  local name=${1%%=*} spec=${1#*=}
+job() {  # NAME=VARIANT@RECIPE[+skip]: train, evaluate with the paper protocol, keep the record next to the results
+  local name=${1%%=*} spec=${1#*=} extra=()
+  if [ "${spec%+skip}" != "$spec" ]; then spec=${spec%+skip}; extra=(--mmr-strip-skip); fi  # MMRConfig.strip_skip
   local variant=${spec%@*} recipe=${spec#*@} run=$RUNS/warm$STEPS-$name dest=$OUTS/$name
   [ -f "$dest/results.json" ] && [ -f "$dest/training.json" ] && return 0
   finished "$run" || OMP_NUM_THREADS=$THREADS $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" \
-    --out "$run"
+    "${extra[@]}" --out "$run"
   finished "$run" || { echo "$name: stopped early; rerun to continue" >&2; return 0; }
   local t0=$SECONDS
   OMP_NUM_THREADS=$THREADS $M2OCC eval --checkpoint "$run/model.safetensors" --data "$DATA" --protocol paper \
