@@ -93,6 +93,10 @@ class MaskedReconstruction(nn.Module):
             ups.append(nn.Sequential(*layers))
         self.upsamplers = nn.ModuleList(ups)
         self.strip_skip = cfg.mmr.strip_skip
+        if self.strip_skip:  # the outputs start at zero: a fresh MMR reconstructs the strips as they are
+            for layer in (self.out_proj, *(up[-1] for up in self.upsamplers)):
+                nn.init.zeros_(layer.weight)
+                nn.init.zeros_(layer.bias)
 
     def targets(self, present: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Which views to reconstruct (every missing one): flat indices b*N+n [M], sample b [M], camera n [M]."""
@@ -101,11 +105,13 @@ class MaskedReconstruction(nn.Module):
         return idx, idx // n, idx % n
 
     def decode(
-        self, coarse: torch.Tensor, present: torch.Tensor, tables: list[NeighbourTable], flat: torch.Tensor
+        self, coarse: torch.Tensor, present: torch.Tensor, tables: list[NeighbourTable], flat: torch.Tensor,
+        feats: list[torch.Tensor] | None = None,
     ) -> list[torch.Tensor]:
         """Reconstruct the views ``flat`` (b*N+n) in one decoder pass.
 
-        coarse [B, N, C, h, w] coarsest-level features (zeros where missing); present [B, N] bool.
+        coarse [B, N, C, h, w] coarsest-level features (zeros where missing); present [B, N] bool; ``feats``: every
+        level (fine to coarse, [B, N, C, h_l, w_l]), for ``MMRConfig.strip_skip`` (default: the coarse one only).
         Returns one map per FPN level, fine to coarse, each [M, C, h_l, w_l].
         """
         b, n, c, h, w = coarse.shape
@@ -129,16 +135,18 @@ class MaskedReconstruction(nn.Module):
         src_cam, src_col = src_cam.to(coarse.device), src_col.to(coarse.device)
         strips = tokens[src_cam.clamp(min=0), :, src_col].permute(0, 2, 1, 3)  # [M, w, h, D] -> [M, h, w, D]
         is_mask = (src_cam < 0).view(m, 1, w, 1)
-        skip = None
-        if self.strip_skip:  # the raw strips [M, C, h, w], zero where mask tokens stand
-            raw = coarse.reshape(b * n, c, h, w).permute(0, 3, 1, 2)[src_cam.clamp(min=0), src_col]  # [M, w, C, h]
-            skip = torch.where(is_mask.view(m, w, 1, 1), 0.0, raw).permute(0, 2, 3, 1)
-        return self._predict(torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips), skip)
+        skips = None
+        if self.strip_skip:  # per level, the strips themselves of the views reconstructed [M, C, h_l, w_l]
+            table = torch.stack([t.tensor() for t in tables]).to(coarse.device)  # [B, N, 4]
+            skips = [self.strip_copy(f, present, table, f.shape[-1] // self.w).flatten(0, 1).index_select(0, flat)
+                     for f in (feats if feats is not None else [coarse])]
+        return self._predict(torch.where(is_mask, self.mask_token.view(1, 1, 1, -1), strips), skips)
 
-    def _predict(self, x: torch.Tensor, skip: torch.Tensor | None = None) -> list[torch.Tensor]:
+    def _predict(self, x: torch.Tensor, skips: list[torch.Tensor] | None = None) -> list[torch.Tensor]:
         """Token maps [M, h, w, D] (strips and mask tokens) -> reconstructions per level, fine to coarse [M, C, h_l, w_l].
 
-        ``skip`` [M, C, h, w] (``MMRConfig.strip_skip``): the raw strips, zero elsewhere, added to the coarse output.
+        ``skips`` (``MMRConfig.strip_skip``): per level, fine to coarse, the neighbours' strips themselves [M, C, h_l,
+        w_l] (zero elsewhere), added to that level's output: the decoder and upsamplers predict a correction.
         """
         m, h, w, _ = x.shape
         x = x.reshape(m, h * w, -1) + self.pos
@@ -146,10 +154,34 @@ class MaskedReconstruction(nn.Module):
             x = blk(x)
         x = self.out_proj(self.norm(x))  # [M, h*w, C]
         recon = x.transpose(1, 2).reshape(m, -1, h, w)
-        if skip is not None:
-            assert skip.shape == recon.shape, f"skip {tuple(skip.shape)} vs reconstruction {tuple(recon.shape)}"
-            recon = recon + skip.to(recon.dtype)
-        return [up(recon) for up in self.upsamplers] + [recon]
+        outs = [up(recon) for up in self.upsamplers] + [recon]
+        if skips is not None:
+            for o, sk in zip(outs, skips, strict=True):
+                assert sk.shape == o.shape, f"skip {tuple(sk.shape)} vs reconstruction {tuple(o.shape)}"
+            outs = [o + sk.to(o.dtype) for o, sk in zip(outs, skips, strict=True)]
+        return outs
+
+    def strip_copy(self, f: torch.Tensor, present: torch.Tensor, table: torch.Tensor, scale: int) -> torch.Tensor:
+        """f [B, N, C, h, w] one level's features (``scale`` = its columns per coarse column); table [N, 4] or
+        [B, N, 4] (left, right, w_left, w_right at the coarse level) -> [B, N, C, h, w]: each view's neighbours'
+        overlap strips at the columns they cover — the left neighbour's last ``w_left * scale`` columns on the left,
+        the right neighbour's first ``w_right * scale`` on the right (the right one wins where they meet, as in
+        the token map) — zero elsewhere and where that neighbour is missing."""
+        b, n, c, h, w = f.shape
+        table = table.expand(b, n, 4) if table.dim() == 2 else table
+        col = torch.arange(w, device=f.device).view(1, 1, w)
+        left, right, wl, wr = (table[..., i : i + 1] for i in range(4))  # each [B, N, 1]
+        wl, wr = wl * scale, wr * scale
+        by_col = f.permute(0, 1, 4, 2, 3).reshape(b, n * w, c, h)  # [B, N*w, C, h]
+        lidx = (left * w + (col + w - wl).clamp(0, w - 1)).reshape(b, n * w)
+        ridx = (right * w + (col - (w - wr)).clamp(0, w - 1)).reshape(b, n * w)
+        lsrc = torch.gather(by_col, 1, lidx.view(b, n * w, 1, 1).expand(b, n * w, c, h)).view(b, n, w, c, h)
+        rsrc = torch.gather(by_col, 1, ridx.view(b, n * w, 1, 1).expand(b, n * w, c, h)).view(b, n, w, c, h)
+        use_l = (col < wl) & torch.gather(present, 1, left.view(b, n)).view(b, n, 1)  # [B, N, w]
+        use_r = (col >= w - wr) & torch.gather(present, 1, right.view(b, n)).view(b, n, 1)
+        out = torch.where(use_l.view(b, n, w, 1, 1), lsrc, torch.zeros_like(lsrc))
+        out = torch.where(use_r.view(b, n, w, 1, 1), rsrc, out)
+        return out.permute(0, 1, 3, 4, 2)  # [B, N, C, h, w]
 
     def reconstruct_all(
         self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor
@@ -181,15 +213,10 @@ class MaskedReconstruction(nn.Module):
         mask_token = self.mask_token.view(1, 1, 1, 1, -1)
         x = torch.where(use_left.view(b, n, w, 1, 1), left_src, mask_token)
         x = torch.where(use_right.view(b, n, w, 1, 1), right_src, x)  # the right strip wins, as in ``decode``
-        skip = None
-        if self.strip_skip:  # the same selection over the raw features [B, N, w, h, C] -> [B*N, C, h, w]
-            raw = coarse.permute(0, 1, 4, 3, 2).reshape(b, n * w, h, c)
-            raw_l = raw.index_select(1, (left * w + left_col).reshape(-1)).view(b, n, w, h, c)
-            raw_r = raw.index_select(1, (right * w + right_col).reshape(-1)).view(b, n, w, h, c)
-            sk = torch.where(use_left.view(b, n, w, 1, 1), raw_l, torch.zeros_like(raw_l))
-            sk = torch.where(use_right.view(b, n, w, 1, 1), raw_r, sk)
-            skip = sk.permute(0, 1, 4, 3, 2).reshape(b * n, c, h, w)
-        recons = self._predict(x.permute(0, 1, 3, 2, 4).reshape(b * n, h, w, -1), skip)
+        skips = None
+        if self.strip_skip:
+            skips = [self.strip_copy(f, present, table, f.shape[-1] // self.w).flatten(0, 1) for f in feats]
+        recons = self._predict(x.permute(0, 1, 3, 2, 4).reshape(b * n, h, w, -1), skips)
         keep = present.view(b, n, 1, 1, 1)
         return [torch.where(keep, f, r.view_as(f).to(f.dtype)) for f, r in zip(feats, recons, strict=True)]
 
@@ -206,7 +233,7 @@ class MaskedReconstruction(nn.Module):
         reconstructed = torch.zeros(b * n, dtype=torch.bool, device=present.device)
         if flat.numel() == 0:
             return feats, reconstructed.view(b, n), flat, []
-        recons = self.decode(feats[-1], present, tables, flat)
+        recons = self.decode(feats[-1], present, tables, flat, feats)
         reconstructed[flat] = True
         out = []
         for f, r in zip(feats, recons, strict=True):

@@ -357,9 +357,10 @@ def test_both_recipes_copies_in_one_pass_equal_two_passes_masked_first(variant):
 
 
 def test_mmr_strip_skip_adds_the_neighbours_strips_and_both_paths_agree():
-    """``MMRConfig.strip_skip``: with the decoder's output at zero, the coarse reconstruction of CAM_BACK is
-    exactly its neighbours' strips (zero in the interior); ``reconstruct_all`` (exported graphs) gives what
-    ``forward`` gives, with CAM_BACK_LEFT missing too (its strip: a mask token, nothing added)."""
+    """``MMRConfig.strip_skip``: a fresh MMR's reconstruction of CAM_BACK is exactly its neighbours' strips at every
+    level (zero in the interior; the outputs start at zero); trained weights add a correction, and
+    ``reconstruct_all`` (exported graphs) gives what ``forward`` gives, with CAM_BACK_LEFT missing too (its
+    strip: a mask token, nothing added)."""
     import dataclasses
 
     cfg = get_config("tiny")
@@ -371,22 +372,23 @@ def test_mmr_strip_skip_adds_the_neighbours_strips_and_both_paths_agree():
     feats = [torch.randn(b, n, cfg.fpn_channels, h, w) for h, w in shapes]
     l2i = Rig.nuscenes().lidar2img(cfg.image_size)
     table = neighbour_table(l2i, cfg.image_size, cfg.fpn_strides[-1])
-    h, w = shapes[-1]
-    wl, wr = table.w_left[3], table.w_right[3]
+    wl_c, wr_c = table.w_left[3], table.w_right[3]
     with torch.no_grad():
-        zeroed = copy.deepcopy(mmr)
-        zeroed.out_proj.weight.zero_()
-        zeroed.out_proj.bias.zero_()
         present = _mask(1, 6, [[3]])
         masked = [f * present.view(b, n, 1, 1, 1) for f in feats]
-        _, _, _, recons = zeroed(masked, present, [table])
-        coarse = recons[-1][0]
-        assert torch.equal(coarse[..., :wl], feats[-1][0, 5, ..., w - wl:])
-        assert torch.equal(coarse[..., w - wr:], feats[-1][0, 4, ..., :wr])
-        assert torch.count_nonzero(coarse[..., wl:w - wr]) == 0
+        _, _, _, recons = mmr(masked, present, [table])
+        for f, r in zip(feats, recons, strict=True):
+            w = f.shape[-1]
+            scale = w // shapes[-1][1]
+            wl, wr = wl_c * scale, wr_c * scale
+            assert torch.equal(r[0][..., :wl], f[0, 5, ..., w - wl:])
+            assert torch.equal(r[0][..., w - wr:], f[0, 4, ..., :wr])
+            assert torch.count_nonzero(r[0][..., wl:w - wr]) == 0
+        for prm in mmr.parameters():  # as if trained: every output layer non-zero
+            prm.add_(torch.randn_like(prm) * 0.05)
         present = _mask(1, 6, [[3, 4]])
         masked = [f * present.view(b, n, 1, 1, 1) for f in feats]
         filled, _, _, _ = mmr(masked, present, [table])
         graph = mmr.reconstruct_all(masked, present, table.tensor())
         for a, g in zip(filled, graph, strict=True):
-            assert torch.allclose(a, g, atol=1e-5)
+            assert torch.allclose(a, g, atol=1e-4)
