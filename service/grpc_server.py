@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import inspect
 import logging
 import time
 
@@ -148,10 +149,19 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
                     await refuse(context, r)  # abort raises inside the library's own loop
                 yield r
 
+        async def replies(result):
+            # a library servicer may write its replies itself (grpc's aio health Watch: ``await context.write``)
+            # instead of yielding them: a coroutine then, awaited, not iterated
+            if inspect.isawaitable(result):
+                await result
+                return
+            async for item in result:
+                yield item
+
         if handler.request_streaming:
             if handler.response_streaming:
                 async def stream_stream(requests, context):
-                    async for item in inner(checked_stream(requests, context), context):
+                    async for item in replies(inner(checked_stream(requests, context), context)):
                         yield item
 
                 return rebuild(handler, stream_stream, deserializer=des)
@@ -164,7 +174,7 @@ class ErrorsInterceptor(grpc.aio.ServerInterceptor):
             async def unary_stream(request, context):
                 if isinstance(request, Undecodable):
                     await refuse(context, request)
-                async for item in inner(request, context):
+                async for item in replies(inner(request, context)):
                     yield item
 
             return rebuild(handler, unary_stream, deserializer=des)

@@ -1,7 +1,9 @@
 """``Client`` (sync) and ``AsyncClient``: one API over REST (httpx) and gRPC (grpcio), decoding replies.
 
 ``Client("http://host:8080")`` talks REST (JSON bodies by default; ``rest_format="protobuf"`` or
-``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC. ``token`` adds the bearer token,
+``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC; ``Client(grpc=["a:50051", "b:50051"])`` (or
+``"a:50051,b:50051"``, or ``"dns:///m2occ-headless:50051"``, a name resolving to several pods) spreads its calls
+over the instances with grpc-core's ``round_robin``, skipping those whose health check says NOT_SERVING. ``token`` adds the bearer token,
 ``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``cert`` + ``key`` (PEM paths) a client
 certificate for servers that require one (mTLS, ``m2occ serve --tls-client-ca``), ``timeout`` (seconds)
 is also sent as the request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
@@ -32,7 +34,7 @@ from m2occ.vocab import ENCODING_FROM_PB, STATUS_FROM_PB
 
 from m2occ_client.errors import M2OccClientError, Unavailable, from_grpc, from_http
 from m2occ_client.request import to_json
-from m2occ_client.retry import DEFAULT_RETRY, RetryPolicy, async_retrying, grpc_channel_options, retrying
+from m2occ_client.retry import DEFAULT_RETRY, RetryPolicy, async_retrying, grpc_channel_options, grpc_target, retrying
 
 PROTOBUF = "application/x-protobuf"
 
@@ -123,7 +125,7 @@ def _propagate():
 
 
 class _Base:
-    def __init__(self, url: str | None = None, grpc: str | None = None, token: str | None = None,
+    def __init__(self, url: str | None = None, grpc: str | list[str] | None = None, token: str | None = None,
                  timeout: float = 30.0, tls_ca: str | None = None, rest_format: str = "json",
                  retry: RetryPolicy | None = DEFAULT_RETRY, cert: str | None = None, key: str | None = None) -> None:
         if (url is None) == (grpc is None):
@@ -133,7 +135,8 @@ class _Base:
         if rest_format not in ("json", "protobuf", "multipart"):
             raise ValueError("rest_format must be json, protobuf or multipart")
         self.url = url.rstrip("/") if url else None
-        self.grpc_target = grpc
+        # several targets (or a name resolving to several): grpc-core's round robin over the healthy ones
+        self.grpc_target, self._balanced = grpc_target(grpc) if grpc is not None else (None, False)
         self.token = token
         self.timeout = timeout
         self.tls_ca = tls_ca
@@ -183,7 +186,8 @@ class _Base:
         self._channel = None
         if not self.grpc_target:
             return
-        opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024), *grpc_channel_options(self.retry)]
+        opts = [("grpc.max_receive_message_length", 64 * 1024 * 1024),
+                *grpc_channel_options(self.retry, self._balanced)]
         if self.tls_ca is not None or self.cert is not None:
             def read(path: str | None) -> bytes | None:
                 if path is None:

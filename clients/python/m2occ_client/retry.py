@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import json
 import random
+import socket
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from tenacity import AsyncRetrying, RetryCallState, Retrying, retry_if_exception_type, stop_after_attempt
@@ -82,14 +84,45 @@ def grpc_service_config(policy: RetryPolicy) -> dict:
     }]}
 
 
-def grpc_channel_options(policy: RetryPolicy | None) -> list[tuple[str, object]]:
-    """Channel options: the retry service config, and retry buffers big enough for camera frames."""
+BALANCED = {"loadBalancingConfig": [{"round_robin": {}}],
+            # grpc-core asks each address's grpc.health.v1 service and sends calls only to SERVING ones (a draining
+            # or loading instance says NOT_SERVING)
+            "healthCheckConfig": {"serviceName": GRPC_SERVICES[0]}}
+
+
+def grpc_channel_options(policy: RetryPolicy | None, balanced: bool = False) -> list[tuple[str, object]]:
+    """Channel options: the retry service config, retry buffers big enough for camera frames, and with ``balanced``
+    (several addresses) grpc-core's ``round_robin`` over the healthy ones: calls, not the connection, are spread."""
+    config: dict = dict(BALANCED) if balanced else {}
     if policy is None or policy.attempts <= 1:
-        return [("grpc.enable_retries", 0)]
-    return [
-        ("grpc.enable_retries", 1),
-        ("grpc.service_config", json.dumps(grpc_service_config(policy))),
-        # grpc-core only retries a call whose messages fit its retry buffer (256 KiB by default): six JPEGs do not.
-        ("grpc.per_rpc_retry_buffer_size", 64 * 1024 * 1024),
-        ("grpc.retry_buffer_size", 256 * 1024 * 1024),
-    ]
+        opts: list[tuple[str, object]] = [("grpc.enable_retries", 0)]
+    else:
+        config.update(grpc_service_config(policy))
+        opts = [
+            ("grpc.enable_retries", 1),
+            # grpc-core only retries a call whose messages fit its retry buffer (256 KiB by default): six JPEGs do not.
+            ("grpc.per_rpc_retry_buffer_size", 64 * 1024 * 1024),
+            ("grpc.retry_buffer_size", 256 * 1024 * 1024),
+        ]
+    if config:
+        opts.append(("grpc.service_config", json.dumps(config)))
+    return opts
+
+
+def grpc_target(targets: str | Sequence[str]) -> tuple[str, bool]:
+    """(the channel's target, whether to balance) for ``targets``: one ``host:port``; several, as a list or
+    comma-separated (each host resolved to its IPv4 address: one ``ipv4:`` target, round robin over them); or a
+    name grpc-core resolves to several addresses (``dns:///m2occ-headless.ns.svc:50051``, a Kubernetes headless
+    Service: round robin over its pods)."""
+    items = [t.strip() for t in (targets.split(",") if isinstance(targets, str) else targets) if t.strip()]
+    if not items:
+        raise ValueError("grpc: give host:port, several of them, or dns:///name:port")
+    if len(items) == 1:
+        return items[0], items[0].startswith("dns:")
+    addrs = []
+    for t in items:
+        host, sep, port = t.rpartition(":")
+        if not sep or not port.isdigit():
+            raise ValueError(f"grpc: {t!r} is not host:port")
+        addrs.append(f"{socket.gethostbyname(host)}:{port}")
+    return "ipv4:" + ",".join(addrs), True

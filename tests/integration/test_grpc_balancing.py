@@ -1,0 +1,55 @@
+"""One SDK client's gRPC calls spread over several real instances (grpc-core's round_robin with health checks),
+not pinned to the first connection, and a draining instance is left out."""
+
+from __future__ import annotations
+
+import httpx
+import pytest
+from m2occ_client import Client, request_from_folder
+
+from tests.conftest import SAMPLE_0061
+from tests.integration.server_helpers import Server
+
+pytestmark = pytest.mark.timeout(300)
+
+
+def _grpc_predicts(url: str) -> float:
+    for line in httpx.get(url + "/metrics").text.splitlines():
+        if line.startswith("m2occ_requests_total{") and 'route="grpc:Predict"' in line and 'status="OK"' in line:
+            return float(line.split()[-1])
+    return 0.0
+
+
+@pytest.mark.parametrize("form", ["list", "comma"])
+def test_one_grpc_client_spreads_its_calls_over_two_instances(tiny_ckpt, form):
+    if not SAMPLE_0061.is_dir():
+        pytest.skip("shared nuScenes sample missing")
+    req = request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-rr")
+    with Server(tiny_ckpt) as a, Server(tiny_ckpt) as b:
+        targets = [a.grpc_target, b.grpc_target]
+        with Client(grpc=targets if form == "list" else ",".join(targets)) as c:
+            for _ in range(20):
+                assert c.predict(req).views["CAM_BACK"] == "reconstructed"
+        served = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
+        assert sum(served) == 20
+        assert 0.4 <= served[0] / 20 <= 0.6, served  # per call, not per connection (pick_first would give 20 / 0)
+
+
+def test_targets_are_checked():
+    with pytest.raises(ValueError):
+        Client(grpc="")
+    with pytest.raises(ValueError):
+        Client(grpc=["127.0.0.1:1", "nohostport"])
+
+
+def test_health_watch_streams_the_serving_status(tiny_ckpt):
+    """grpc.health.v1 Watch (what grpc-core's client-side health checking calls) answers through our interceptors:
+    grpc's aio servicer writes its replies itself, and the guard of library services lets it."""
+    import grpc
+    from grpc_health.v1 import health_pb2, health_pb2_grpc
+
+    with Server(tiny_ckpt) as s, grpc.insecure_channel(s.grpc_target) as ch:
+        watch = health_pb2_grpc.HealthStub(ch).Watch(health_pb2.HealthCheckRequest(service="m2occ.v1.OccupancyService"),
+                                                     timeout=10)
+        assert next(iter(watch)).status == health_pb2.HealthCheckResponse.SERVING
+        watch.cancel()
