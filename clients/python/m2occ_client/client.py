@@ -3,8 +3,8 @@
 ``Client("http://host:8080")`` talks REST (JSON bodies by default; ``rest_format="protobuf"`` or
 ``"multipart"``); ``Client(grpc="host:50051")`` talks gRPC; ``Client(grpc=["a:50051", "b:50051"])`` (or
 ``"a:50051,b:50051"``, or ``"dns:///m2occ-headless:50051"``, a name resolving to several pods) spreads its calls
-over the instances with grpc-core's ``round_robin``, skipping those whose health check says NOT_SERVING. ``token`` adds the bearer token,
-``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``cert`` + ``key`` (PEM paths) a client
+over the instances with grpc-core's ``round_robin``, skipping those whose health check says NOT_SERVING.
+``token`` adds the bearer token, ``tls_ca`` a CA bundle (PEM path) for https / TLS gRPC, ``cert`` + ``key`` (PEM paths) a client
 certificate for servers that require one (mTLS, ``m2occ serve --tls-client-ca``), ``timeout`` (seconds)
 is also sent as the request deadline. Errors are typed (``m2occ_client.errors``) with the server's message and field.
 
