@@ -166,10 +166,15 @@ class Engine:
             return "the model failed to load"
         return "the server is shutting down" if self.predictor is not None else "the model is still loading"
 
-    def check_ready(self) -> None:
+    def _not_ready(self) -> NotReady | None:
         """``NotReady`` unless new work is accepted: the model is loaded and the server is not draining."""
-        if not self.ready or self.predictor is None:
-            raise NotReady(self.not_ready_reason())
+        return NotReady(self.not_ready_reason()) if not self.ready or self.predictor is None else None
+
+    def check_ready(self) -> None:
+        """Raise ``_not_ready``'s refusal, if any."""
+        refusal = self._not_ready()
+        if refusal is not None:
+            raise refusal
 
     def check_loaded(self) -> None:
         """``NotReady`` unless the model is loaded. For work admitted earlier: a drain lets it finish."""
@@ -191,9 +196,7 @@ class Engine:
             self.metrics.reject("too_large")
             return PayloadTooLarge(f"body of {body_bytes} bytes is over the limit of {self.settings.max_body_bytes}",
                                    "body")
-        if not self.ready or self.predictor is None:
-            return NotReady(self.not_ready_reason())
-        return self._overloaded_now()
+        return self._not_ready() or self._overloaded_now()
 
     def _overloaded_now(self) -> Overloaded | None:
         """``Overloaded`` (counted) when ``queue_size`` requests are already admitted, else None."""

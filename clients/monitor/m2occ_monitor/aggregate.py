@@ -306,6 +306,11 @@ class FleetState:
             self.zenoh_missed += count
             self.version += 1
 
+    def on_malformed(self) -> None:
+        """A sample that was not a JSON object."""
+        with self.lock:
+            self.malformed += 1
+
     def on_backlog_full(self) -> None:
         """The feed dropped a sample: its backlog was full."""
         with self.lock:

@@ -120,7 +120,7 @@ class ZenohFeed:
                 payload, published = self._backlog.popleft()
                 batch = _json(payload)
                 if batch is None:
-                    self.state.on_batch({}, published=published)  # counted as malformed
+                    self.state.on_malformed()
                     continue
                 self.state.on_batch(batch, now=time.time(), published=published)
                 self._first_of_source(batch)
