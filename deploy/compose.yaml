@@ -1,4 +1,4 @@
-# Service + Zenoh router + fleet monitor + Prometheus, Alertmanager and Grafana on one host:  docker compose -f deploy/compose.yaml up
+# Two service instances behind HAProxy + Zenoh router + fleet monitor + Prometheus, Alertmanager and Grafana on one host:  docker compose -f deploy/compose.yaml up
 services:
   zenoh-router:
     image: m2occ-serve:0.1.0
@@ -6,15 +6,27 @@ services:
     volumes:
       - ./zenoh:/etc/zenoh:ro
     ports: ["7447:7447"]
-  m2occ:
+  # Two instances behind HAProxy (deploy/haproxy/haproxy.cfg, the configuration tests/integration/test_failover.py
+  # runs): clients use the balancer's ports, 8080 (REST) and 50051 (gRPC, balanced per call); the instances' own
+  # ports stay inside the compose network. More replicas: copy m2occ-b and add its server lines to haproxy.cfg.
+  m2occ-a: &m2occ
     image: m2occ-serve:0.1.0
     build: {context: .., dockerfile: deploy/Dockerfile}
-    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tcp/zenoh-router:7447"]
-    ports: ["8080:8080", "50051:50051"]
+    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tcp/zenoh-router:7447", "--instance", "m2occ-a"]
+    expose: ["8080", "50051"]
     environment:
       M2OCC_QUEUE_SIZE: "4"
     depends_on: [zenoh-router]
     stop_grace_period: 45s
+  m2occ-b:
+    <<: *m2occ
+    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tcp/zenoh-router:7447", "--instance", "m2occ-b"]
+  balancer:
+    image: haproxy:2.6
+    volumes:
+      - ./haproxy/haproxy.cfg:/usr/local/etc/haproxy/haproxy.cfg:ro
+    ports: ["8080:8080", "50051:50051", "8404:8404"]
+    depends_on: [m2occ-a, m2occ-b]
   monitor:
     image: m2occ-serve:0.1.0
     command: ["monitor", "--mode", "client", "--connect", "tcp/zenoh-router:7447", "--host", "0.0.0.0",
@@ -30,7 +42,7 @@ services:
       - ./prometheus/prometheus.yml:/etc/prometheus/prometheus.yml:ro
       - ./prometheus/alerts.yml:/etc/prometheus/alerts.yml:ro
     ports: ["9090:9090"]
-    depends_on: [m2occ, monitor, alertmanager]
+    depends_on: [m2occ-a, m2occ-b, balancer, monitor, alertmanager]
   alertmanager:
     image: prom/alertmanager:v0.28.1
     volumes:

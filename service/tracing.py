@@ -121,8 +121,6 @@ def trace_id_hex(span_context: Any) -> str:
 # [prepare start, parsed, decoded, inference thread took it, predicted, encoded]; preprocess / forward /
 # postprocess split [3, 4] by the predictor's own timings.
 _STAGES = (("parse", 0, 1), ("decode", 1, 2), ("admission wait", 2, 3))
-# ``time.perf_counter`` (what the engine times its stages with) to ns since the epoch (what spans carry)
-_EPOCH_NS = time.time_ns() - round(time.perf_counter() * 1e9)
 
 
 def write_request_spans(tracer: Any, parent: Any, reply: Any, perf_stamps: list[float]) -> str:
@@ -131,7 +129,11 @@ def write_request_spans(tracer: Any, parent: Any, reply: Any, perf_stamps: list[
     from opentelemetry import trace
 
     assert len(perf_stamps) == 6, perf_stamps
-    stamps = [_EPOCH_NS + round(s * 1e9) for s in perf_stamps]
+    # ``time.perf_counter`` (what the engine times its stages with) to ns since the epoch (what spans carry),
+    # taken now: the wall clock is slewed or stepped by NTP against the monotonic one, and an offset taken once at
+    # import drifts (20 ms seen on a CI machine, which put the stages before their own server span).
+    epoch_ns = time.time_ns() - round(time.perf_counter() * 1e9)
+    stamps = [epoch_ns + round(s * 1e9) for s in perf_stamps]
     server = trace.get_current_span(parent)
     pred, model = reply.prediction, reply.model
     present = [v.name for v in pred.views if v.status == PRESENT]

@@ -208,3 +208,58 @@ def start_otlp_receiver():
     port = server.add_insecure_port("127.0.0.1:0")
     server.start()
     return rec, server, port
+
+
+HAPROXY_CFG = Path(__file__).resolve().parents[2] / "deploy" / "haproxy" / "haproxy.cfg"
+
+
+class Balancer:
+    """The shipped HAProxy configuration (deploy/haproxy/haproxy.cfg) in front of two instances ``a`` and ``b``
+    on 127.0.0.1: ``ports`` maps a_rest, a_grpc, b_rest, b_grpc to the instances' ports; the balancer's own REST,
+    gRPC and stats ports are free ones."""
+
+    def __init__(self, haproxy: str, ports: dict[str, int], log: Path) -> None:
+        self.rest_port, self.grpc_port, self.stats_port = free_port(), free_port(), free_port()
+        env = {**os.environ, "M2OCC_LB_REST": f"127.0.0.1:{self.rest_port}",
+               "M2OCC_LB_GRPC": f"127.0.0.1:{self.grpc_port}", "M2OCC_LB_STATS": f"127.0.0.1:{self.stats_port}"}
+        for name in ("a", "b"):
+            env[f"M2OCC_{name.upper()}_REST"] = f"127.0.0.1:{ports[name + '_rest']}"
+            env[f"M2OCC_{name.upper()}_GRPC"] = f"127.0.0.1:{ports[name + '_grpc']}"
+            env[f"M2OCC_{name.upper()}_REST_PORT"] = str(ports[name + "_rest"])
+        # -db: in the foreground, not a daemon; -W: master-worker, so SIGTERM stops it cleanly
+        self.proc = subprocess.Popen([haproxy, "-db", "-W", "-f", str(HAPROXY_CFG)], env=env,
+                                     stdout=log.open("w"), stderr=subprocess.STDOUT)
+        wait_for(lambda: bool(self.states()) or self.proc.poll() is not None, 20)
+        if self.proc.poll() is not None:
+            raise RuntimeError(f"haproxy exited {self.proc.returncode}: {log.read_text()[-2000:]}")
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.rest_port}"
+
+    @property
+    def grpc_target(self) -> str:
+        return f"127.0.0.1:{self.grpc_port}"
+
+    def states(self) -> dict[tuple[str, str], str]:
+        """(backend, server) -> its check state (UP, DOWN, ...) from the stats CSV; {} while it does not answer."""
+        try:
+            text = httpx.get(f"http://127.0.0.1:{self.stats_port}/stats;csv", timeout=2).text
+        except httpx.HTTPError:
+            return {}
+        rows = [line.split(",") for line in text.splitlines() if line and not line.startswith("#")]
+        return {(r[0], r[1]): r[17] for r in rows if r[1] not in ("FRONTEND", "BACKEND")}
+
+    def wait_state(self, server: str, state: str, timeout: float = 60) -> None:
+        """Until ``server`` (m2occ-a / m2occ-b) is ``state`` (UP / DOWN ...) in both backends."""
+        def reached() -> bool:
+            seen = [s for (_, name), s in self.states().items() if name == server]
+            return len(seen) == 2 and all(s.startswith(state) for s in seen)
+
+        wait_for(reached, timeout)
+
+    def __enter__(self) -> Balancer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        stop_processes(self.proc)

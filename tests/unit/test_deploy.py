@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import shlex
 import shutil
@@ -95,7 +96,7 @@ def test_dockerfile_sources_exist_and_entrypoint():
 
 def test_compose_commands_parse():
     comp = yaml.safe_load((REPO / "deploy" / "compose.yaml").read_text())
-    for name in ("m2occ", "monitor"):
+    for name in ("m2occ-a", "m2occ-b", "monitor"):
         args = build_parser().parse_args(comp["services"][name]["command"])
         assert args.command in ("serve", "monitor")
     assert (REPO / "deploy" / "zenoh" / "router.py").is_file()
@@ -133,14 +134,38 @@ def test_compose_runs_prometheus_alertmanager_and_grafana_on_the_shipped_files(t
     prom = yaml.safe_load((deploy / "prometheus" / "prometheus.yml").read_text())
     jobs = {j["job_name"]: j["static_configs"][0]["targets"] for j in prom["scrape_configs"]}
     settings = AlertSettings()  # the rules select these jobs: the scrape config must name them so
-    ports = {name: services[name]["ports"][0].split(":")[-1] for name in ("m2occ", "monitor")}
-    assert jobs == {settings.service_job: [f"m2occ:{ports['m2occ']}"], settings.monitor_job: [f"monitor:{ports['monitor']}"]}
+    instances = [f"{name}:{services[name]['expose'][0]}" for name in ("m2occ-a", "m2occ-b")]
+    monitor = f"monitor:{services['monitor']['ports'][0].split(':')[-1]}"
+    stats = f"balancer:{services['balancer']['ports'][2].split(':')[-1]}"
+    assert jobs == {settings.service_job: instances, settings.monitor_job: [monitor], "haproxy": [stats]}
     mounted_rules = next(v for v in services["prometheus"]["volumes"] if v.startswith("./prometheus/alerts.yml"))
     assert prom["rule_files"] == [mounted_rules.split(":")[1]]
     grafana = services["grafana"]["volumes"]
     assert "./grafana/dashboards:/var/lib/grafana/dashboards:ro" in grafana
     provider = yaml.safe_load((deploy / "grafana" / "provisioning" / "dashboards" / "m2occ.yml").read_text())
     assert provider["providers"][0]["options"]["path"] == "/var/lib/grafana/dashboards"
+
+
+def test_compose_balances_its_instances_with_the_shipped_haproxy_config():
+    services = yaml.safe_load((REPO / "deploy" / "compose.yaml").read_text())["services"]
+    lb = services["balancer"]
+    assert "./haproxy/haproxy.cfg:/usr/local/etc/haproxy/haproxy.cfg:ro" in lb["volumes"]
+    cfg = (REPO / "deploy" / "haproxy" / "haproxy.cfg").read_text()
+    # the configuration's defaults (what compose runs) name exactly the compose instances and their ports
+    named = set(re.findall(r'"\$\{M2OCC_[AB]_(?:REST|GRPC)-([\w-]+:\d+)\}"', cfg))
+    assert named == {f"{n}:{p}" for n in ("m2occ-a", "m2occ-b") for p in services[n]["expose"]}
+    bound = set(re.findall(r'bind "\$\{M2OCC_LB_\w+-:(\d+)\}"', cfg))
+    assert bound == {p.split(":")[-1] for p in lb["ports"]}
+    assert all("ports" not in services[n] for n in ("m2occ-a", "m2occ-b"))  # clients reach them through it only
+
+
+@pytest.mark.skipif(shutil.which("haproxy") is None, reason="Debian's haproxy is missing (scripts/setup.sh installs it)")
+def test_haproxy_accepts_the_shipped_config():
+    out = subprocess.run(["haproxy", "-c", "-f", str(REPO / "deploy" / "haproxy" / "haproxy.cfg")], capture_output=True,
+                         text=True, env={**os.environ, **{f"M2OCC_{n}_{k}": f"127.0.0.1:{i + 1}" for i, (n, k) in
+                                                          enumerate((n, k) for n in "AB" for k in ("REST", "GRPC"))},
+                                         "M2OCC_A_REST_PORT": "1", "M2OCC_B_REST_PORT": "3"})
+    assert out.returncode == 0 and "Configuration file is valid" in out.stdout + out.stderr, out.stdout + out.stderr
 
 
 @pytest.mark.skipif(shutil.which("promtool") is None or shutil.which("amtool") is None,

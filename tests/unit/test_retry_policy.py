@@ -29,3 +29,21 @@ def test_a_policy_needs_at_least_one_attempt_and_ordered_backoffs() -> None:
         RetryPolicy(attempts=0)
     with pytest.raises(ValueError):
         RetryPolicy(initial_backoff_s=2.0, max_backoff_s=1.0)
+
+
+def test_a_balancers_502_is_retried_and_its_504_is_not() -> None:
+    from m2occ_client.errors import DeadlineExceeded, Unavailable, from_http
+    from m2occ_client.retry import RETRYABLE
+
+    lost = from_http(502, None, {})  # HAProxy: the instance died or closed before it answered
+    assert isinstance(lost, Unavailable) and isinstance(lost, RETRYABLE)
+    assert isinstance(from_http(504, None, {}), DeadlineExceeded) and not isinstance(from_http(504, None, {}), RETRYABLE)
+    assert not isinstance(from_http(500, None, {}), RETRYABLE)
+
+
+def test_the_requests_own_id_is_sent_as_x_request_id() -> None:
+    from m2occ_client import Client
+
+    with Client(url="http://127.0.0.1:9") as c:
+        assert c._headers("frame-7")["x-request-id"] == "frame-7" and "x-request-id" not in c._headers()
+        assert ("x-request-id", "frame-7") in c._metadata("frame-7")

@@ -144,18 +144,21 @@ class _Base:
         self.rest_format = rest_format
         self.retry = retry
 
-    def _headers(self) -> dict:
+    def _headers(self, request_id: str = "") -> dict:
         h = {"x-deadline-ms": str(int(self.timeout * 1000)), **trace_context()}
         if self.token:
             h["authorization"] = f"Bearer {self.token}"
+        if request_id:  # the request's own id names it in the server's logs and errors (else the server makes one)
+            h["x-request-id"] = request_id
         return h
 
-    def _metadata(self) -> tuple:
+    def _metadata(self, request_id: str = "") -> tuple:
         auth = (("authorization", f"Bearer {self.token}"),) if self.token else ()
-        return auth + tuple(trace_context().items())
+        rid = (("x-request-id", request_id),) if request_id else ()
+        return auth + rid + tuple(trace_context().items())
 
     def _rest_kwargs(self, req: pb.PredictRequest) -> dict:
-        headers = self._headers()
+        headers = self._headers(req.request_id)
         if self.rest_format == "protobuf":
             headers.update({"content-type": PROTOBUF, "accept": PROTOBUF})
             return {"content": req.SerializeToString(), "headers": headers}
@@ -222,7 +225,7 @@ class Client(_Base):
                         raise Unavailable(f"cannot reach {self.url}: {exc}") from None
                     return self._rest_result(resp)
         try:
-            return result_from_proto(self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
+            return result_from_proto(self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata(req.request_id)))
         except grpc.RpcError as exc:
             raise from_grpc(exc) from None
 
@@ -280,7 +283,7 @@ class AsyncClient(_Base):
                         raise Unavailable(f"cannot reach {self.url}: {exc}") from None
                     return self._rest_result(resp)
         try:
-            return result_from_proto(await self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata()))
+            return result_from_proto(await self._stub.Predict(req, timeout=self.timeout, metadata=self._metadata(req.request_id)))
         except grpc.aio.AioRpcError as exc:
             raise from_grpc(exc) from None
 

@@ -38,7 +38,8 @@ class DeadlineExceeded(M2OccClientError):
 
 
 class Unavailable(M2OccClientError):
-    """503 / UNAVAILABLE: not ready yet, shutting down, or not reachable."""
+    """503 / UNAVAILABLE: not ready yet, shutting down, or not reachable; 502 from a balancer in front (the
+    instance it sent the request to died or closed the connection before answering)."""
 
     def __init__(self, message: str, status: int | str = 503, field: str = "", request_id: str = "",
                  retry_after_s: float = 0.0) -> None:
@@ -68,7 +69,7 @@ def from_http(status: int, body: dict | None, headers: dict) -> M2OccClientError
         return PermissionDenied(msg, status, field, rid)
     if status == 504:
         return DeadlineExceeded(msg, status, field, rid)
-    if status == 503:
+    if status in (502, 503):  # 502: a balancer's instance was lost mid-request; a predict is safe to repeat
         return Unavailable(msg, status, field, rid, _seconds(headers.get("retry-after"), 0.0))
     if 400 <= status < 500:
         return InvalidArgument(msg, status, field, rid)
