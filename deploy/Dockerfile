@@ -1,8 +1,20 @@
 # M²-Occ Serve, CPU image. Build from the repository root:
 #   docker build -f deploy/Dockerfile -t m2occ-serve:0.1.0 .
+# Offline or behind a mirror, only the two build arguments change (scripts/image_check.sh builds and checks it so):
+#   BASE         a Debian bookworm image with Python 3.11 and its venv module (default: the slim Python image;
+#                scripts/image_check.sh makes one with debootstrap where no registry answers)
+#   TORCH_INDEX  where torch and torchvision come from (default: the CPU wheel index; PyPI's default index has the
+#                CUDA wheels, which also run on CPU and make the image ~4 GB larger)
 # Multi-stage: wheels are built in the first stage; the runtime stage has only what the service needs
 # (no compilers, no tests), runs as a non-root user, and carries the shipped model inside the package.
-FROM python:3.11-slim AS build
+# Everything lives in a venv at /opt/venv: the same on both bases (Debian's own Python refuses system-wide pip).
+# pip's downloads are kept in a build cache (RUN --mount=type=cache; BuildKit and podman/buildah), not in a layer.
+ARG BASE=python:3.11-slim
+ARG TORCH_INDEX=https://download.pytorch.org/whl/cpu
+
+FROM ${BASE} AS build
+RUN python3 -m venv /opt/venv
+ENV PATH=/opt/venv/bin:$PATH
 WORKDIR /src
 COPY pyproject.toml README.md ./
 COPY model ./model
@@ -10,22 +22,33 @@ COPY service ./service
 COPY proto ./proto
 COPY clients/python ./clients/python
 COPY clients/monitor ./clients/monitor
-RUN pip install --no-cache-dir --upgrade pip wheel \
- && pip wheel --no-cache-dir --wheel-dir /wheels ./proto ./clients/python ./clients/monitor \
- && pip wheel --no-cache-dir --wheel-dir /wheels --no-deps .
+RUN --mount=type=cache,target=/root/.cache/pip \
+    pip install --upgrade pip wheel \
+ && pip wheel --wheel-dir /wheels --no-deps ./proto ./clients/python ./clients/monitor . \
+ && ls /wheels/m2occ-0.1.0-*.whl
 
-FROM python:3.11-slim AS runtime
-ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 \
-    M2OCC_HOST=0.0.0.0 M2OCC_HTTP_PORT=8080 M2OCC_GRPC_PORT=50051
-# CPU-only torch wheels keep the image small; the GPU variant (deploy/README.md) uses the CUDA wheels instead.
-RUN pip install --no-cache-dir --index-url https://download.pytorch.org/whl/cpu torch==2.15.0 torchvision==0.29.2
+FROM ${BASE} AS runtime
+ARG TORCH_INDEX
+ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PATH=/opt/venv/bin:$PATH \
+    M2OCC_HOST=0.0.0.0 M2OCC_HTTP_PORT=8080 M2OCC_GRPC_PORT=50051 \
+    M2OCC_CACHE_DIR=/cache
+RUN python3 -m venv /opt/venv
+# torch first, from its own index: the wheels' other dependencies then come from the default index (PyPI).
+RUN --mount=type=cache,target=/root/.cache/pip \
+    pip install --index-url "${TORCH_INDEX}" torch==2.15.0 torchvision==0.29.2
 COPY --from=build /wheels /wheels
-RUN pip install --no-cache-dir /wheels/*.whl && rm -rf /wheels \
- && useradd --create-home --uid 10001 m2occ
+# The user exists before its cache folder: /cache is the one writable place the service needs (auto's measured
+# choice, exported graphs, OpenVINO's compiled models); mount a volume there to keep it across restarts.
+RUN --mount=type=cache,target=/root/.cache/pip \
+    pip install /wheels/*.whl && rm -rf /wheels \
+ && useradd --create-home --uid 10001 m2occ \
+ && mkdir -p /cache && chown 10001:10001 /cache \
+ && m2occ --help > /dev/null
 USER 10001
 WORKDIR /home/m2occ
 EXPOSE 8080 50051
+# liveness on the port the service listens on (M2OCC_HTTP_PORT may be changed at run time)
 HEALTHCHECK --interval=15s --timeout=3s --start-period=60s --retries=3 \
-  CMD python -c "import urllib.request,sys; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8080/healthz', timeout=2).status == 200 else 1)"
+  CMD python -c "import os,sys,urllib.request as u; p=os.environ.get('M2OCC_HTTP_PORT','8080'); sys.exit(0 if u.urlopen(f'http://127.0.0.1:{p}/healthz', timeout=2).status == 200 else 1)"
 ENTRYPOINT ["m2occ"]
 CMD ["serve"]

@@ -8,10 +8,13 @@ Each minute it samples the server process: resident memory, open file descriptor
 client latencies (p50 / p99) and errors. Written to OUT (default results/soak/): soak.json (every minute),
 README.md (the table, the targets and whether each held, the CPU), soak.png (the plot).
 
+The default load (0.4 requests/s) is about a quarter of what one 2-core instance serves (~0.65 s per
+inference on a Zen 1 EPYC): a soak measures what steady use leaks, not a queue that grows.
+
 Targets (issue 30): 0 errors; RSS growth after the first 5 minutes <= 5 %; fds and threads flat; p99 of the last
 10 minutes <= 1.2x the first 10.
 
-    .venv/bin/python tests/bench/bench_soak.py                       # 60 minutes, 4 clients at 0.25 req/s each
+    .venv/bin/python tests/bench/bench_soak.py                       # 60 minutes, 4 clients at 0.1 req/s each
     .venv/bin/python tests/bench/bench_soak.py --minutes 3 --out /tmp/soak
 """
 
@@ -139,7 +142,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--minutes", type=int, default=60)
     ap.add_argument("--clients", type=int, default=4, help="SDK clients, half REST and half gRPC (default 4)")
-    ap.add_argument("--rate", type=float, default=0.25, help="requests/s per client (default 0.25)")
+    ap.add_argument("--rate", type=float, default=0.1, help="requests/s per client (default 0.1)")
     ap.add_argument("--checkpoint", default=None, help="default: the shipped model")
     ap.add_argument("--runtime", default="auto")
     ap.add_argument("--precision", default="auto")

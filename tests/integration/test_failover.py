@@ -93,6 +93,17 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
         with Balancer(HAPROXY, ports, tmp_path / "haproxy.log") as lb:
             lb.wait_state("m2occ-a", "UP")
             lb.wait_state("m2occ-b", "UP")
+            # one client alone, one call at a time: per call, not per connection (a gRPC channel is one connection)
+            for t in TRANSPORTS:
+                with Client(url=lb.url) if t == "rest" else Client(grpc=lb.grpc_target) as one:
+                    for n in range(20):
+                        req = pb.PredictRequest()
+                        req.CopyFrom(base)
+                        req.request_id = f"alone-{t}-{n}"
+                        one.predict(req)
+            ids = [f"alone-{t}-{n}" for t in TRANSPORTS for n in range(20)]
+            wait_for(lambda: sum((_answers(a) + _answers(b))[r] for r in ids) == len(ids), 10)  # log lines read
+            alone = {t: sum(_answers(a)[f"alone-{t}-{n}"] for n in range(20)) for t in TRANSPORTS}
             clients = [(t, i, Client(url=lb.url) if t == "rest" else Client(grpc=lb.grpc_target))
                        for t in TRANSPORTS for i in range(2)]
             threads = [threading.Thread(target=_calls, args=(load, t, i, c, base), daemon=True) for t, i, c in clients]
@@ -141,13 +152,15 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
             fails = sum(1 for p, tt, _ in load.failed if p == phase and tt == t)
             table.append(f"{phase:<12} {t:<9} {len(rids):>9} {fails:>7}  {on_a} / {len(rids) - on_a}")
     with capsys.disabled():
-        print("\nfailover behind deploy/haproxy/haproxy.cfg:\n" + "\n".join(table))
+        print("\nfailover behind deploy/haproxy/haproxy.cfg:\n" + "\n".join(table)
+              + f"\none client alone, 20 calls: served by a: REST {alone['rest']}, gRPC {alone['grpc']}")
 
     assert load.failed == [], load.failed[:5]
     sent = [r for _, _, r in load.answered]
     assert all(answers[r] >= 1 for r in sent)  # every answer the clients got came from an instance's access line
     # at most one repeat per client: a request the killed instance ran to its access line but never sent back
     assert sum(n - 1 for n in answers.values() if n > 1) <= len(clients), [r for r, n in answers.items() if n > 1]
+    assert all(8 <= alone[t] <= 12 for t in TRANSPORTS), alone  # 40-60 % of one client's calls on each
     for t in TRANSPORTS:  # balanced per call while both are up (gRPC: over each client's one connection)
         rids = [r for p, tt, r in load.answered if tt == t and p in ("both", "both again")]
         share = sum(1 for r in rids if served_by.get(r) == "a") / len(rids)

@@ -7,6 +7,7 @@ import re
 import shlex
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import kubernetes_validate
@@ -85,13 +86,43 @@ def test_deployment_probes_ports_and_drain():
 
 def test_dockerfile_sources_exist_and_entrypoint():
     text = (REPO / "deploy" / "Dockerfile").read_text()
+    let_through = {line[1:] for line in (REPO / ".dockerignore").read_text().splitlines() if line.startswith("!")}
     for line in text.splitlines():
         m = re.match(r"COPY (?!--from)(.+) \S+$", line)
         if m:
             for src in shlex.split(m.group(1)):
                 assert (REPO / src).exists(), src
+                assert src.rstrip("/") in let_through, f"{src} is left out of the build context by .dockerignore"
     assert 'ENTRYPOINT ["m2occ"]' in text and "/healthz" in text and "USER 10001" in text
     assert (REPO / "model" / "checkpoints" / "manifest.json").is_file(), "the image ships the default model"
+    # one image for compose and Kubernetes: the tag compose builds is the one the manifests run
+    services = yaml.safe_load((REPO / "deploy" / "compose.yaml").read_text())["services"]
+    assert services["m2occ-a"]["build"] == {"context": "..", "dockerfile": "deploy/Dockerfile"}
+    tag = services["m2occ-a"]["image"]
+    for name in ("Deployment/m2occ", "Job/m2occ-score"):
+        assert _container(_all()[name])["image"] == tag, name
+    assert "ARG BASE=python:3.11-slim" in text and "ARG TORCH_INDEX=https://download.pytorch.org/whl/cpu" in text
+
+
+def test_the_wheel_the_image_installs_carries_the_shipped_model(tmp_path):
+    """What the image's ``pip wheel .`` packs: every shipped checkpoint file (weights, config, int8 graph and its
+    record, accuracy records, manifest), so a container serves and picks its runtime as the host does."""
+    import zipfile
+
+    # setuptools' build folder in tmp_path (DIST_EXTRA_CONFIG), not the work tree: a stale build/lib there would
+    # put files in the wheel that the sources no longer have
+    (tmp_path / "build.cfg").write_text(f"[build]\nbuild_base = {tmp_path / 'build'}\n")
+    out = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
+                          "--wheel-dir", str(tmp_path), str(REPO)], capture_output=True, text=True,
+                         env={**os.environ, "DIST_EXTRA_CONFIG": str(tmp_path / "build.cfg")})
+    assert out.returncode == 0, out.stderr[-2000:]
+    wheel = next(tmp_path.glob("m2occ-*.whl"))
+    names = set(zipfile.ZipFile(wheel).namelist())
+    shipped = subprocess.run(["git", "ls-files", "model/checkpoints", "model/rigs"], cwd=REPO, capture_output=True,
+                             text=True).stdout.split()
+    assert shipped and "model/checkpoints/manifest.json" in shipped
+    missing = [f for f in shipped if f not in names]
+    assert not missing, f"not in the wheel (pyproject [tool.setuptools.package-data]): {missing}"
 
 
 def test_compose_commands_parse():
