@@ -9,6 +9,8 @@
 # (no compilers, no tests), runs as a non-root user, and carries the shipped model inside the package.
 # Everything lives in a venv at /opt/venv: the same on both bases (Debian's own Python refuses system-wide pip).
 # pip's downloads are kept in a build cache (RUN --mount=type=cache; BuildKit and podman/buildah), not in a layer.
+# Behind a TLS-inspecting proxy, give pip the proxy's CA bundle as a build secret (never stored in the image):
+#   docker build --secret id=pip_cert,src=/etc/ssl/certs/ca-certificates.crt ...
 ARG BASE=python:3.11-slim
 ARG TORCH_INDEX=https://download.pytorch.org/whl/cpu
 
@@ -22,8 +24,9 @@ COPY service ./service
 COPY proto ./proto
 COPY clients/python ./clients/python
 COPY clients/monitor ./clients/monitor
-RUN --mount=type=cache,target=/root/.cache/pip \
-    pip install --upgrade pip wheel \
+RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
+    if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
+ && pip install --upgrade pip wheel \
  && pip wheel --wheel-dir /wheels --no-deps ./proto ./clients/python ./clients/monitor . \
  && ls /wheels/m2occ-0.1.0-*.whl
 
@@ -34,13 +37,15 @@ ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PATH=/opt/venv/bin:$PATH \
     M2OCC_CACHE_DIR=/cache
 RUN python3 -m venv /opt/venv
 # torch first, from its own index: the wheels' other dependencies then come from the default index (PyPI).
-RUN --mount=type=cache,target=/root/.cache/pip \
-    pip install --index-url "${TORCH_INDEX}" torch==2.15.0 torchvision==0.29.2
+RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
+    if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
+ && pip install --index-url "${TORCH_INDEX}" torch==2.15.0 torchvision==0.29.2
 COPY --from=build /wheels /wheels
 # The user exists before its cache folder: /cache is the one writable place the service needs (auto's measured
 # choice, exported graphs, OpenVINO's compiled models); mount a volume there to keep it across restarts.
-RUN --mount=type=cache,target=/root/.cache/pip \
-    pip install /wheels/*.whl && rm -rf /wheels \
+RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
+    if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
+ && pip install /wheels/*.whl && rm -rf /wheels \
  && useradd --create-home --uid 10001 m2occ \
  && mkdir -p /cache && chown 10001:10001 /cache \
  && m2occ --help > /dev/null

@@ -40,7 +40,11 @@ if [ ${#NEED[@]} -gt 0 ]; then
 fi
 [ -x "$PY" ] || bash scripts/setup.sh
 # No systemd here: cgroupfs and a file event log. Overlay storage where the kernel has it, else vfs (slow, big).
-PODMAN=(podman --cgroup-manager=cgroupfs --events-backend=file)
+PODMAN=(podman --runtime runc --cgroup-manager=cgroupfs --events-backend=file)
+# Limits the container may have where the host lacks CAP_SYS_RESOURCE (a sandboxed VM: podman's defaults, and even
+# the host's own values, are refused by runc's prlimit; lower ones are not), and no healthcheck timer (podman
+# schedules those with systemd, absent here); the check runs the HEALTHCHECK itself.
+RUN=(run --ulimit nofile=16384:16384 --ulimit nproc=8192:8192)
 if ! grep -qw overlay /proc/filesystems; then PODMAN+=(--storage-driver=vfs); fi
 CONTAINERS=()
 cleanup() {
@@ -82,8 +86,12 @@ fi
 TORCH_INDEX=https://download.pytorch.org/whl/cpu
 curl -fsS -m 10 -o /dev/null "$TORCH_INDEX/torch/" 2>/dev/null || TORCH_INDEX=https://pypi.org/simple
 say "building $TAG from $BASE, torch from $TORCH_INDEX"
-# --format docker keeps HEALTHCHECK (OCI images have none); host network for pip (no bridge is set up here)
-timeout 1800 "${PODMAN[@]}" build --format docker --network host --build-arg "BASE=$BASE" \
+# --format docker keeps HEALTHCHECK (OCI images have none); host network for pip (no bridge is set up here);
+# pip inside trusts what the host's pip trusts (a TLS-inspecting proxy's CA), as a build secret
+SECRET=()
+CERT=${PIP_CERT:-$(python3 -m pip config get global.cert 2>/dev/null || true)}
+[ -n "$CERT" ] && [ -s "$CERT" ] && SECRET=(--secret "id=pip_cert,src=$CERT")
+timeout 1800 "${PODMAN[@]}" build --format docker --network host "${SECRET[@]}" --build-arg "BASE=$BASE" \
   --build-arg "TORCH_INDEX=$TORCH_INDEX" -f deploy/Dockerfile -t "$TAG" . >"$WORK/build.log" 2>&1 \
   || { tail -40 "$WORK/build.log"; fail "podman build"; }
 say "built"
@@ -94,7 +102,7 @@ mkdir -p "$WORK/cache" && chown 10001:10001 "$WORK/cache"
 SERVE=m2occ-check-serve-$$
 CONTAINERS+=("$SERVE")
 T0=$SECONDS
-"${PODMAN[@]}" run -d --name "$SERVE" --network host --read-only --tmpfs /tmp -v "$WORK/cache:/cache" \
+"${PODMAN[@]}" "${RUN[@]}" -d --health-interval disable --name "$SERVE" --network host --read-only --tmpfs /tmp -v "$WORK/cache:/cache" \
   -e M2OCC_HOST=127.0.0.1 -e M2OCC_HTTP_PORT="$HP" -e M2OCC_GRPC_PORT="$GP" \
   -e M2OCC_ZENOH_LISTEN="tcp/127.0.0.1:$ZP" "$TAG" >/dev/null
 if ! wait_http "http://127.0.0.1:$HP/readyz" 600 >/dev/null; then
@@ -129,8 +137,9 @@ HOST_PID=$!
 wait_http "http://127.0.0.1:$HHP/readyz" 600 >/dev/null || { tail -20 "$WORK/host-serve.log"; fail "host serve"; }
 ON_HOST=$(curl -fsS "http://127.0.0.1:$HHP/v1/model" | "$PY" -c 'import json,sys; m=json.load(sys.stdin); print(m["runtime"], m["precision"])')
 kill "$HOST_PID"; wait "$HOST_PID" 2>/dev/null || true; HOST_PID=
-[ "$IN_CONTAINER" = "$ON_HOST" ] || {
-  grep -h "runtime chosen" "$WORK/host-serve.log" | tail -1
+[ "$IN_CONTAINER" = "$ON_HOST" ] || {  # auto's measured tables, to tell a real difference from timing noise
+  echo "container:"; "${PODMAN[@]}" logs "$SERVE" 2>&1 | grep -E "runtime chosen|candidate|ms" | tail -12
+  echo "host:"; grep -E "runtime chosen|candidate|ms" "$WORK/host-serve.log" | tail -12
   fail "auto picked '$IN_CONTAINER' in the container and '$ON_HOST' on the host"; }
 say "serve: auto picks '$IN_CONTAINER' in the container and on the host"
 
@@ -140,7 +149,7 @@ mkdir -p "$WORK/out" && chown 10001:10001 "$WORK/out"
 SCORE=m2occ-check-score-$$
 CONTAINERS+=("$SCORE")
 SCORE_ARGS=(score --data /data --out /out --drop CAM_BACK --runtime eager --precision fp32 --no-progress)
-"${PODMAN[@]}" run -d --name "$SCORE" --network none --read-only --tmpfs /tmp -v "$WORK/data:/data:ro" \
+"${PODMAN[@]}" "${RUN[@]}" -d --name "$SCORE" --network none --read-only --tmpfs /tmp -v "$WORK/data:/data:ro" \
   -v "$WORK/out:/out" "$TAG" "${SCORE_ARGS[@]}" >/dev/null
 # killed once it has written its first sample
 for _ in $(seq 1200); do
@@ -154,14 +163,14 @@ find "$WORK/out/samples" -name '*.json' -printf '%p %T@\n' 2>/dev/null | sort >"
 "${PODMAN[@]}" rm -f "$SCORE" >/dev/null
 [ "$BEFORE" -ge 1 ] && [ "$BEFORE" -lt 6 ] || fail "score was not killed mid-run ($BEFORE of 6 samples written)"
 say "score: killed with $BEFORE of 6 samples written; resuming"
-timeout 900 "${PODMAN[@]}" run --name "$SCORE" --network none --read-only --tmpfs /tmp -v "$WORK/data:/data:ro" \
+timeout 900 "${PODMAN[@]}" "${RUN[@]}" --name "$SCORE" --network none --read-only --tmpfs /tmp -v "$WORK/data:/data:ro" \
   -v "$WORK/out:/out" "$TAG" "${SCORE_ARGS[@]}" >"$WORK/score.log" 2>&1 || { tail -20 "$WORK/score.log"; fail "score"; }
 "${PODMAN[@]}" rm -f "$SCORE" >/dev/null
 # resumed: what the killed run wrote is kept (verified, not written again)
 while read -r path stamp; do
   [ "$(find "$path" -printf '%T@')" = "$stamp" ] || fail "score wrote $path again instead of resuming"
 done <"$WORK/before.txt"
-timeout 300 "${PODMAN[@]}" run --rm --network none -v "$WORK/out:/out" "$TAG" score-merge --out /out >/dev/null
+timeout 300 "${PODMAN[@]}" "${RUN[@]}" --rm --network none -v "$WORK/out:/out" "$TAG" score-merge --out /out >/dev/null
 [ -s "$WORK/out/results.json" ] || fail "no results.json in the mounted folder"
 "$REPO/.venv/bin/m2occ" score --data "$WORK/data" --out "$WORK/host-out" --drop CAM_BACK --runtime eager \
   --precision fp32 --no-progress >/dev/null

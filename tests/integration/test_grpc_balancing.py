@@ -3,6 +3,8 @@ not pinned to the first connection, and a draining instance is left out."""
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import httpx
 import pytest
 from m2occ_client import Client, request_from_folder
@@ -20,19 +22,29 @@ def _grpc_predicts(url: str) -> float:
     return 0.0
 
 
+@pytest.fixture(scope="module")
+def two(tiny_ckpt):
+    """Two instances, started together (each start is mostly waiting on its own imports)."""
+    with ThreadPoolExecutor(2) as pool:
+        a, b = pool.map(lambda _: Server(tiny_ckpt), range(2))
+    with a, b:
+        yield a, b
+
+
 @pytest.mark.parametrize("form", ["list", "comma"])
-def test_one_grpc_client_spreads_its_calls_over_two_instances(tiny_ckpt, form):
+def test_one_grpc_client_spreads_its_calls_over_two_instances(two, form):
     if not SAMPLE_0061.is_dir():
         pytest.skip("shared nuScenes sample missing")
+    a, b = two
     req = request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-rr")
-    with Server(tiny_ckpt) as a, Server(tiny_ckpt) as b:
-        targets = [a.grpc_target, b.grpc_target]
-        with Client(grpc=targets if form == "list" else ",".join(targets)) as c:
-            for _ in range(20):
-                assert c.predict(req).views["CAM_BACK"] == "reconstructed"
-        served = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
-        assert sum(served) == 20
-        assert 0.4 <= served[0] / 20 <= 0.6, served  # per call, not per connection (pick_first would give 20 / 0)
+    before = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
+    targets = [a.grpc_target, b.grpc_target]
+    with Client(grpc=targets if form == "list" else ",".join(targets)) as c:
+        for _ in range(20):
+            assert c.predict(req).views["CAM_BACK"] == "reconstructed"
+    served = [_grpc_predicts(a.url) - before[0], _grpc_predicts(b.url) - before[1]]
+    assert sum(served) == 20
+    assert 0.4 <= served[0] / 20 <= 0.6, served  # per call, not per connection (pick_first would give 20 / 0)
 
 
 def test_targets_are_checked():
@@ -42,13 +54,13 @@ def test_targets_are_checked():
         Client(grpc=["127.0.0.1:1", "nohostport"])
 
 
-def test_health_watch_streams_the_serving_status(tiny_ckpt):
+def test_health_watch_streams_the_serving_status(two):
     """grpc.health.v1 Watch (what grpc-core's client-side health checking calls) answers through our interceptors:
     grpc's aio servicer writes its replies itself, and the guard of library services lets it."""
     import grpc
     from grpc_health.v1 import health_pb2, health_pb2_grpc
 
-    with Server(tiny_ckpt) as s, grpc.insecure_channel(s.grpc_target) as ch:
+    with grpc.insecure_channel(two[0].grpc_target) as ch:
         watch = health_pb2_grpc.HealthStub(ch).Watch(health_pb2.HealthCheckRequest(service="m2occ.v1.OccupancyService"),
                                                      timeout=10)
         assert next(iter(watch)).status == health_pb2.HealthCheckResponse.SERVING
