@@ -55,7 +55,9 @@ def test_paper_builds_and_runs_on_cpu():
     print(f"paper: {n_params / 1e6:.1f} M parameters, ResNet-101 trunk {n_backbone / 1e6:.1f} M")
     assert 42e6 < n_backbone < 43e6  # torchvision ResNet-101 without the fc layer: 42.5 M
     images, l2i = _inputs(cfg)
-    mask = _mask(1, 6, [[3]])
+    # one camera present: the ResNet-101 runs once (~15 s of the ~2 min six views cost on 2 cores), and MMR and
+    # the decoder still run at the paper's full size
+    mask = _mask(1, 6, [[1, 2, 3, 4, 5]])
     with torch.no_grad():
         out = model(images, l2i, mask)
     assert out["logits"].shape == (1, NUM_CLASSES, 200, 200, 16)
