@@ -105,11 +105,13 @@ T0=$SECONDS
 "${PODMAN[@]}" "${RUN[@]}" -d --health-interval disable --name "$SERVE" --network host --read-only --tmpfs /tmp -v "$WORK/cache:/cache" \
   -e M2OCC_HOST=127.0.0.1 -e M2OCC_HTTP_PORT="$HP" -e M2OCC_GRPC_PORT="$GP" \
   -e M2OCC_ZENOH_LISTEN="tcp/127.0.0.1:$ZP" "$TAG" >/dev/null
+LIVE_S=$(wait_http "http://127.0.0.1:$HP/healthz" 120) || { "${PODMAN[@]}" logs "$SERVE" 2>&1 | tail -30; fail "no /healthz"; }
 if ! wait_http "http://127.0.0.1:$HP/readyz" 600 >/dev/null; then
   "${PODMAN[@]}" logs "$SERVE" 2>&1 | tail -30; fail "the container was not ready in 600 s"
 fi
 READY_S=$((SECONDS - T0))
-say "serve: ready ${READY_S} s after podman run (first start, empty cache)"
+# deploy/k8s/deployment.yaml's startupProbe allows 120 s to /healthz; readiness has no limit (it only routes)
+say "serve: /healthz ${LIVE_S} s and ready (/readyz) ${READY_S} s after podman run (first start, empty cache)"
 UID_IN=$("${PODMAN[@]}" exec "$SERVE" id -u)
 [ "$UID_IN" = 10001 ] || fail "runs as uid $UID_IN, not 10001"
 "${PODMAN[@]}" exec "$SERVE" sh -c 'touch /opt/venv/x 2>/dev/null' && fail "the root file system is writable"

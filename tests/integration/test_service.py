@@ -7,9 +7,13 @@ import concurrent.futures
 import copy
 import io
 import json
+import os
+import re
 import signal
 import socket
+import subprocess
 import time
+from pathlib import Path
 
 import grpc
 import httpx
@@ -22,7 +26,7 @@ from m2occ_client import Client, InvalidArgument, Overloaded, Unauthenticated
 from m2occ_client.request import to_json
 from PIL import Image
 
-from tests.integration.server_helpers import Server, make_checkpoint
+from tests.integration.server_helpers import Server, free_port, make_checkpoint
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -178,6 +182,17 @@ def test_model_info_probes_and_docs(server):
         assert h.status == health_pb2.HealthCheckResponse.SERVING
         info = pb_grpc.OccupancyServiceStub(ch).GetModelInfo(pb.GetModelInfoRequest())
         assert list(info.grid_shape) == [40, 40, 4]
+
+
+def test_the_images_healthcheck_asks_the_port_the_service_listens_on(server):
+    """deploy/Dockerfile's HEALTHCHECK command, run as the container runs it, against a real server on another
+    port than 8080 (M2OCC_HTTP_PORT set at run time): healthy; a port nothing listens on: unhealthy."""
+    text = (Path(__file__).resolve().parents[2] / "deploy" / "Dockerfile").read_text()
+    cmd = re.search(r"^HEALTHCHECK .*?\\\n\s*CMD (.+)$", text, re.M).group(1)
+    env = {**os.environ, "M2OCC_HTTP_PORT": str(server.http_port)}
+    assert subprocess.run(["sh", "-c", cmd], env=env, capture_output=True, timeout=30).returncode == 0
+    env["M2OCC_HTTP_PORT"] = str(free_port())
+    assert subprocess.run(["sh", "-c", cmd], env=env, capture_output=True, timeout=30).returncode != 0
 
 
 def test_grpc_reflection_lists_the_services(server):
