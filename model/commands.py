@@ -202,9 +202,9 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     results = evaluate(args.checkpoint, args.data, args.protocol, args.split, args.limit, args.seed,
                        progress=not args.no_progress, device=args.device, runtime=args.runtime,
                        precision=args.precision)
-    write_reports(results, args.out, compare)
+    written = write_reports(results, args.out, compare)
     _print_settings(results)
-    print(f"wrote {args.out}/results.json, results.md, results.csv, iou_vs_missing.png")
+    print(f"wrote {args.out}/" + ", ".join(written))
     return 0
 
 
@@ -349,10 +349,9 @@ def _cmd_score(args: argparse.Namespace) -> int:
 def _cmd_score_merge(args: argparse.Namespace) -> int:
     from model.evaluation.score import merge
 
-    res = merge(args.out, args.shard_dirs or None)
+    res, written = merge(args.out, args.shard_dirs or None)
     _print_settings(res)
-    print(f"{len(res['errors'])} samples failed; wrote {args.out}/results.json, results.md, results.csv, "
-          "iou_vs_missing.png")
+    print(f"{len(res['errors'])} samples failed; wrote {args.out}/" + ", ".join(written))
     return 0
 
 

@@ -216,8 +216,9 @@ def _fmt(x: float) -> str:
     return "—" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2f}"
 
 
-def write_reports(results: dict, out: str | Path, compare: list[dict] | None = None) -> None:
-    """results.json, results.md (Table I layout), results.csv and the IoU-vs-missing-views plot."""
+def write_reports(results: dict, out: str | Path, compare: list[dict] | None = None) -> list[str]:
+    """results.json, results.md (Table I layout), results.csv and, where the settings make a curve (the full views
+    or a ``dropout:k`` setting were scored), the IoU-vs-missing-views plot; returns the names written."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     clean = json.loads(json.dumps(results, allow_nan=True))
@@ -237,19 +238,21 @@ def write_reports(results: dict, out: str | Path, compare: list[dict] | None = N
         lines.append("| " + " | ".join([r["name"], _fmt(r["iou"]), _fmt(r["miou"]),
                                         *[_fmt(r["per_class"][c]) for c in classes]]) + " |")
     atomic_write_text(out / "results.md", "\n".join(lines) + "\n")
-    plot_missing(out / "iou_vs_missing.png", [results, *(compare or [])])
+    written = ["results.json", "results.md", "results.csv"]
+    curves = [r for r in [results, *(compare or [])] if curve(r)[0]]
+    if curves:  # a --drop run (one named setting) has no k axis to draw
+        plot_missing(out / "iou_vs_missing.png", curves)
+        written.append("iou_vs_missing.png")
+    return written
 
 
 def curve(results: dict) -> tuple[list[int], list[float], list[float]]:
-    """(k, IoU, mIoU) for k = 0 (full) and every ``dropout:k`` setting present (k = N: no camera at all)."""
+    """(k, IoU, mIoU) for k = 0 (``full``) and every ``dropout:k`` setting present (k = N: no camera at all);
+    empty lists where neither was scored (``--drop`` names its cameras: no k axis)."""
     by = {r["name"]: r for r in results["settings"]}
-    ks, ious, mious = [0], [by["full"]["iou"]], [by["full"]["miou"]]
-    for k in range(1, 17):
-        if f"dropout:{k}" in by:
-            ks.append(k)
-            ious.append(by[f"dropout:{k}"]["iou"])
-            mious.append(by[f"dropout:{k}"]["miou"])
-    return ks, ious, mious
+    points = [by[name] for name in ["full", *(f"dropout:{k}" for k in range(1, 17))] if name in by]
+    ks = [0 if r["name"] == "full" else int(r["name"].split(":")[1]) for r in points]
+    return ks, [r["iou"] for r in points], [r["miou"] for r in points]
 
 
 def plot_missing(path: Path, all_results: list[dict]) -> None:

@@ -329,8 +329,9 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     return index_path
 
 
-def merge(out: str | Path, dirs: list[str | Path] | None = None) -> dict:
-    """Sum the shard indexes of a run into the results of ``m2occ eval`` (written to ``out``)."""
+def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, list[str]]:
+    """Sum the shard indexes of a run into the results of ``m2occ eval``, written to ``out``: (the results, the
+    names of the files written)."""
     out = Path(out)
     paths = sorted(p for d in (dirs or [out]) for p in Path(d).glob("index-*-of-*.json"))
     if not paths:
@@ -360,5 +361,4 @@ def merge(out: str | Path, dirs: list[str | Path] | None = None) -> dict:
         raise DataError("checkpoint", f"{first['checkpoint']}: needed for the config of the report")
     res["shards"] = n
     res["errors"] = errors
-    write_reports(res, out)
-    return res
+    return res, write_reports(res, out)

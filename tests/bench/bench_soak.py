@@ -25,6 +25,7 @@ import json
 import platform
 import statistics
 import sys
+import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
@@ -163,7 +164,7 @@ def main() -> None:
     with Server(ckpt, "--threads", str(args.threads), "--zenoh-listen", f"tcp/127.0.0.1:{zport}",
                 "--instance", "svc-soak", zenoh=True, env=env, wait_ready=False) as server:
         server.wait_ready(timeout=900)  # auto times its candidates at start: minutes on 2 busy cores
-        monitor = start_monitor(zport, mport, args.out / "monitor.log")
+        monitor = start_monitor(zport, mport, Path(tempfile.mkdtemp(prefix="m2occ-soak-")) / "monitor.log")
         proc = psutil.Process(server.proc.pid)
         with Client(url=server.url) as c:
             model = c.model_info()

@@ -130,6 +130,10 @@ def test_server_mode_gives_the_same_grids(data, ckpt, tmp_path):
     d = json.loads(next((remote / "samples").rglob("*.json")).read_text())
     assert {v["name"]: v["status"] for v in d["views"]}["CAM_BACK"] == "reconstructed"
     assert d["missing"] == ["CAM_BACK"]
+    # a --drop run merges to its one setting; no k axis, so no plot (it once failed on the missing "full")
+    assert main(["score-merge", "--out", str(remote)]) == 0
+    names = [r["name"] for r in json.loads((remote / "results.json").read_text())["settings"]]
+    assert names == ["missing:CAM_BACK"] and not (remote / "iou_vs_missing.png").exists()
 
 
 def test_bad_samples_are_recorded_and_the_run_continues(data, ckpt, tmp_path):
