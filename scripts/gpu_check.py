@@ -58,7 +58,8 @@ def main() -> None:
     ap.add_argument("--amp", default="bf16", choices=["bf16", "fp16"])
     ap.add_argument("--train-steps", type=int, default=6)
     ap.add_argument("--repeats", type=int, default=10)
-    ap.add_argument("--quick", action="store_true", help="1 training step, 2 repeats (a smoke test)")
+    ap.add_argument("--quick", action="store_true",
+                    help="1 training step, 2 repeats, runtimes at k = 0 only (a smoke test)")
     ap.add_argument("--out", default="gpu_check.json")
     args = ap.parse_args()
     if args.quick:
@@ -142,7 +143,8 @@ def main() -> None:
                              "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
         del net
     report["inference"] = rows
-    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats)
+    # --quick (the smoke run in CI): k = 0 only, so inductor compiles each precision once, not twice
+    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3))
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
 
     print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {torch.__version__}\n")
@@ -165,8 +167,9 @@ def main() -> None:
     print(f"\nwrote {args.out}")
 
 
-def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
-    """Latency of every runtime x precision for M²-Occ (random weights) on ``device``; ratios to fp32 eager."""
+def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ...] = (0, 3)) -> list[dict]:
+    """Latency of every runtime x precision for M²-Occ (random weights) on ``device`` with each number of missing
+    views in ``missing``; ratios to fp32 eager."""
     import torch
 
     from model.data.nuscenes import normalize_images
@@ -196,7 +199,7 @@ def runtime_table(cfg, device, images, l2i, repeats: int) -> list[dict]:
     rows, ref = [], {}
     cases = [("eager", "fp32"), ("eager", "bf16"), ("eager", "fp16"), ("compile", "fp32"), ("compile", "bf16"),
              ("tensorrt", "fp16")]
-    for k in (0, 3):
+    for k in missing:
         mask = torch.ones(1, n, dtype=torch.bool)
         mask[0, [3, 4, 5][:k]] = False
         for runtime, precision in cases:
