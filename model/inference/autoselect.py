@@ -10,8 +10,8 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
 2. times each on the warm-up frames (a full frame and one with CAM_BACK missing; all candidates built, then
-   ``ROUNDS`` rounds in which they take turns, each turn an untimed pass and a timed one; the median of the pair's sum) and serves
-   the fastest; the table and the choice are logged;
+   ``ROUNDS`` rounds in which they take turns, each turn an untimed frame and a timed pass over both; the median
+   of the pair's sum) and serves the fastest; the table and the choice are logged;
 3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
    asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
    ``CACHE/graphs/`` and OpenVINO's compiled models in ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``,
@@ -99,10 +99,11 @@ def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS
     totals: list[list[float]] = [[] for _ in runtimes]
     for _ in range(rounds):
         for i, rt in enumerate(runtimes):
-            # one untimed pass on each turn: the previous runtime's worker threads (OpenMP, TBB) may still be
-            # spinning, and a switch costs what serving one runtime never pays
-            for images, l2i, mask in frames:
-                rt.run(images, l2i, mask, False)
+            # one untimed frame on each turn: the previous runtime's worker threads (OpenMP, TBB) may still be
+            # spinning, and a switch costs what serving one runtime never pays; one frame absorbs it (the whole
+            # set again cost a fifth of a first start's time to ready)
+            images, l2i, mask = frames[0]
+            rt.run(images, l2i, mask, False)
             t = time.perf_counter()
             for images, l2i, mask in frames:
                 rt.run(images, l2i, mask, False)
