@@ -13,7 +13,7 @@
 # 3. Serve: the container (uid 10001, read-only root, a writable /cache volume, a tmpfs /tmp) answers /readyz
 #    (time to ready on a first start, empty cache), a real predict (the nuScenes sample, CAM_BACK missing: 200,
 #    CAM_BACK reconstructed), names in /v1/model the runtime and precision the host picks on this CPU (or, where
-#    auto's timings are a near tie, one within 10 % of the other's best on both sides),
+#    auto's timings are a near tie, one within 15 % of the other's best on both sides),
 #    passes its HEALTHCHECK, and exits 0 on SIGTERM.
 # 4. Score: `score` over a small synthetic benchmark split into a mounted folder is killed once mid-run, resumes,
 #    and `score-merge` writes results.json there; IoU / mIoU equal the host's on the same split (to 0.01).
@@ -140,8 +140,10 @@ HOST_PID=$!
 wait_http "http://127.0.0.1:$HHP/readyz" 600 >/dev/null || { tail -20 "$WORK/host-serve.log"; fail "host serve"; }
 ON_HOST=$(curl -fsS "http://127.0.0.1:$HHP/v1/model" | "$PY" -c 'import json,sys; m=json.load(sys.stdin); print(m["runtime"], m["precision"])')
 kill "$HOST_PID"; wait "$HOST_PID" 2>/dev/null || true; HOST_PID=
-# The same choice, or where the two differ, a near tie: auto times its candidates, and two within a few per cent
-# of each other may swap between any two starts; each side's pick must then be within 10 % of the other's best.
+# The same candidates (what the image's capabilities and accuracy records allow), and the same choice or, where
+# the two differ, a near tie: auto times its candidates, and on a shared 2-core machine one candidate's timing
+# varies by up to ~12 % between starts (seen: 1127 and 1251 ms), so candidates that close may swap; each side's
+# pick must then be within 15 % of the other side's best.
 "${PODMAN[@]}" logs "$SERVE" 2>&1 | grep '"auto: chosen"' >"$WORK/container-choice.log" || true
 grep '"auto: chosen"' "$WORK/host-serve.log" >"$WORK/host-choice.log" || true
 "$PY" - "$WORK/container-choice.log" "$WORK/host-choice.log" "$IN_CONTAINER" "$ON_HOST" <<'EOF' || fail "auto's choice"
@@ -155,7 +157,7 @@ fmt = lambda t: ", ".join(f"{k} {v:.0f} ms" for k, v in sorted(t.items(), key=la
 print(f"[image_check] auto's timings: container {fmt(ours) or '(cached)'}; host {fmt(host) or '(cached)'}")
 if pick != host_pick:
     assert ours and host and set(ours) == set(host), "not the same candidates"
-    assert host[pick] <= 1.10 * min(host.values()) and ours[host_pick] <= 1.10 * min(ours.values()), \
+    assert host[pick] <= 1.15 * min(host.values()) and ours[host_pick] <= 1.15 * min(ours.values()), \
         f"container picked {pick}, host {host_pick}: not a near tie"
     print(f"[image_check] a near tie: the container picked {pick}, the host {host_pick}")
 EOF
