@@ -45,12 +45,21 @@ class Load:
         wait_for(lambda: all(self.count(phase, t) >= calls for t in TRANSPORTS) or bool(self.failed), timeout)
 
 
+def _with_id(base: pb.PredictRequest, request_id: str) -> pb.PredictRequest:
+    req = pb.PredictRequest()
+    req.CopyFrom(base)
+    req.request_id = request_id
+    return req
+
+
+def _client(lb: Balancer, transport: str) -> Client:
+    return Client(url=lb.url) if transport == "rest" else Client(grpc=lb.grpc_target)
+
+
 def _calls(load: Load, transport: str, index: int, client: Client, base: pb.PredictRequest) -> None:
     n = 0
     while not load.stop.is_set():
-        req = pb.PredictRequest()
-        req.CopyFrom(base)
-        req.request_id = f"{transport}{index}-{n}"
+        req = _with_id(base, f"{transport}{index}-{n}")
         n += 1
         phase = load.phase
         try:
@@ -95,16 +104,13 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
             lb.wait_state("m2occ-b", "UP")
             # one client alone, one call at a time: per call, not per connection (a gRPC channel is one connection)
             for t in TRANSPORTS:
-                with Client(url=lb.url) if t == "rest" else Client(grpc=lb.grpc_target) as one:
+                with _client(lb, t) as one:
                     for n in range(20):
-                        req = pb.PredictRequest()
-                        req.CopyFrom(base)
-                        req.request_id = f"alone-{t}-{n}"
-                        one.predict(req)
+                        one.predict(_with_id(base, f"alone-{t}-{n}"))
             ids = [f"alone-{t}-{n}" for t in TRANSPORTS for n in range(20)]
             wait_for(lambda: sum((_answers(a) + _answers(b))[r] for r in ids) == len(ids), 10)  # log lines read
             alone = {t: sum(_answers(a)[f"alone-{t}-{n}"] for n in range(20)) for t in TRANSPORTS}
-            clients = [(t, i, Client(url=lb.url) if t == "rest" else Client(grpc=lb.grpc_target))
+            clients = [(t, i, _client(lb, t))
                        for t in TRANSPORTS for i in range(2)]
             threads = [threading.Thread(target=_calls, args=(load, t, i, c, base), daemon=True) for t, i, c in clients]
             for th in threads:
