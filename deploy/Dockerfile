@@ -49,6 +49,9 @@ RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
  && useradd --create-home --uid 10001 m2occ \
  && mkdir -p /cache && chown 10001:10001 /cache \
  && m2occ --help > /dev/null
+# The shipped model's fp32 stage graphs, exported once here (read-only beside the checkpoint, keyed by the weights
+# and the code): a first start reads them instead of exporting them (model.inference.autoselect.cached_graphs).
+RUN m2occ export --stages
 USER 10001
 WORKDIR /home/m2occ
 EXPOSE 8080 50051

@@ -409,6 +409,8 @@ def _cmd_export(args: argparse.Namespace) -> int:
     loaded = checkpoint.load(ck_path)
     if args.int8:
         return _export_int8(args, loaded)
+    if args.stages:
+        return _export_stages(args, loaded)
     if args.out is None:
         raise ConfigError("--out", "give the .onnx file to write")
     model = loaded.model.eval()
@@ -433,6 +435,19 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _export_stages(args: argparse.Namespace, loaded) -> int:
+    """``--stages``: the fp32 stage graphs the runtimes serve, where a start reads them before exporting its own."""
+    from model.inference.autoselect import graphs_key
+    from model.inference.checkpoint import graphs_dir
+    from model.inference.export import export_stages
+
+    folder = (Path(args.out) if args.out else graphs_dir(loaded.path)) / graphs_key(loaded.sha256)
+    paths = export_stages(loaded.model.eval(), folder)
+    print(f"wrote {', '.join(str(p) for p in paths.values())} (read at start-up before the cache: "
+          "model.inference.autoselect.cached_graphs)")
+    return 0
+
+
 def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
     from model.errors import ConfigError
@@ -447,7 +462,7 @@ def _export_int8(args: argparse.Namespace, loaded) -> int:
     check_data = args.check_data or args.calibration_data
     check = _check_scenes(loaded, check_data, args.check_split, args.check_limit, "--check-data")
     details = {"calibration": {"data": args.calibration_data, "split": args.calibration_split,
-                               "scenes": len(calib[0]), "view_masks": len(calib[1])},
+                               "scenes": len(calib[0]), "view_masks": sum(bool(m.any()) for m in calib[1])},
                "check": {"data": check_data, "split": args.check_split, "scenes": len(check[0])}}
     try:
         res = export_int8(loaded.model.eval(), loaded.sha256, loaded.path.name, out, calib, check, args.max_delta,
@@ -455,10 +470,12 @@ def _export_int8(args: argparse.Namespace, loaded) -> int:
     except ConfigError as exc:  # the library's fields, as this command's flags
         flag = {"out": "--out", "max_delta": "--max-delta"}.get(exc.field, exc.field)
         raise ConfigError(flag, exc.message) from exc
-    print(f"check on {len(check[0])} scenes x {len(check[1])} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
+    staged_masks = sum(bool(m.any()) for m in check[1])  # a frame without a camera runs in eager, not these graphs
+    print(f"check on {len(check[0])} scenes x {staged_masks} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
           f"{res['iou']:.2f} (d {res['diou']:+.2f}), mIoU {res['miou_int8']:.2f} vs {res['miou']:.2f} "
           f"(d {res['dmiou']:+.2f}); {100 * res['agreement']:.2f} % of voxels agree")
-    print(f"wrote {out} (+ .bin, .json); measure its accuracy bound with: m2occ accuracy --checkpoint {loaded.path} "
+    print(f"wrote {out} and the stage graphs it names (.xml + .bin each); measure its accuracy bound with: "
+          f"m2occ accuracy --checkpoint {loaded.path} "
           f"--data {check_data}")
     return 0
 
@@ -471,15 +488,17 @@ def add_export(sub: Sub) -> None:
         "and confidence UINT8 [B,X,Y,Z], as the Open Inference Protocol metadata of m2occ serve. With --check-data "
         "the graph is compared with eager on those scenes (full view, CAM_BACK missing, 3 and all views missing) "
         "and nothing is written below --min-agreement. --triton-repo also writes DIR/m2occ/config.pbtxt + "
-        "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the graph with NNCF "
-        "(post-training, calibrated on --calibration-data scenes; convolutions and matmuls only, the classifiers "
-        "kept fp32) into an OpenVINO IR, by default CHECKPOINT.int8.xml beside the checkpoint where the openvino "
-        "int8 runtime finds it, after checking IoU and mIoU against fp32 eager (--max-delta). See model/inference/export.py.",
+        "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the two graphs the "
+        "service runs (the backbone over the present views, the lifting + decoder) with NNCF (post-training, "
+        "calibrated on --calibration-data scenes; convolutions and matmuls only, the classifiers kept fp32) into "
+        "OpenVINO IRs CHECKPOINT.int8.backbone.xml and CHECKPOINT.int8.decoder.xml, named by their record "
+        "CHECKPOINT.int8.json beside the checkpoint where the openvino int8 runtime finds them, after checking IoU "
+        "and mIoU against fp32 eager (--max-delta). See model/inference/export.py.",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--format", default="onnx", choices=["onnx"], help="graph format (onnx)")
-    p.add_argument("--out", default=None, help="the .onnx file to write (--int8: the .xml, default beside the "
-                   "checkpoint)")
+    p.add_argument("--out", default=None, help="the .onnx file to write (--int8: the record NAME.int8.json, "
+                   "its graphs beside it; default beside the checkpoint)")
     p.add_argument("--triton-repo", default=None, help="also write a Triton model repository in this folder")
     p.add_argument("--max-batch", type=int, default=4, help="Triton max_batch_size (default 4)")
     p.add_argument("--check-data", default=None, help="dataset folder to check the graph against eager on "
@@ -488,7 +507,11 @@ def add_export(sub: Sub) -> None:
     p.add_argument("--check-limit", type=int, default=8, help="scenes of --check-data to check (default 8)")
     p.add_argument("--min-agreement", type=float, default=0.999,
                    help="fraction of voxels that must equal eager's (default 0.999; not for --int8)")
-    p.add_argument("--int8", action="store_true", help="write the int8 OpenVINO graph (NNCF) instead of ONNX")
+    p.add_argument("--int8", action="store_true", help="write the int8 OpenVINO stage graphs (NNCF) instead of ONNX")
+    p.add_argument("--stages", action="store_true",
+                   help="write the fp32 stage graphs the service runs (backbone over the present views, lifting + "
+                   "decoder) into CHECKPOINT.graphs/KEY/ beside the checkpoint (--out: another folder for KEY/), "
+                   "where a start reads them instead of exporting them: the container image does this at build time")
     p.add_argument("--calibration-data", default=None, help="--int8: dataset folder of calibration scenes")
     p.add_argument("--calibration-split", default="train", help="--int8: its split (default train)")
     p.add_argument("--calibration-limit", type=int, default=8,

@@ -24,7 +24,7 @@ from model.evaluation.evaluate import results_dict, sample_predictor, setting_ma
 from model.inference import checkpoint
 from model.inference.autoselect import BOUND, within_bound
 from model.inference.capabilities import cpu_flags, cpu_model, runnable_here, versions
-from model.inference.checkpoint import int8_for, ir_sha256
+from model.inference.checkpoint import int8_for, int8_sha256
 from model.network.metrics import OccupancyMetrics
 
 FLAGS_OF_NOTE = ("avx2", "avx512f", "avx512_bf16", "avx512_vnni", "avx_vnni", "amx_bf16", "amx_int8")
@@ -77,7 +77,7 @@ def measure(ckpt: str | Path, data: str | Path, scenes: int = 50, candidates: li
         r["max_abs_diou"] = max(abs(v["iou"] - base[k]["iou"]) for k, v in r["settings"].items())
         r["max_abs_dmiou"] = max(abs(v["miou"] - base[k]["miou"]) for k, v in r["settings"].items())
         if c.endswith("/int8") and int8_ir is not None:
-            r["int8_sha256"] = ir_sha256(int8_ir)
+            r["int8_sha256"] = int8_sha256(int8_ir)
     flags = cpu_flags()
     return {"checkpoint": ckpt.name, "sha256": loaded.sha256, "data": str(data), "split": split,
             "scenes": len(ds), "protocol": "paper", "settings": len(settings), "bound": BOUND,

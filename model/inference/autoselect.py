@@ -9,13 +9,18 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
    native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
-2. times each on the warm-up frames (a full frame and one with CAM_BACK missing; all candidates built, then
-   ``ROUNDS`` rounds in which they take turns, each turn an untimed frame and a timed pass over both; the median
-   of the pair's sum) and serves the fastest; the table and the choice are logged;
+2. times each on the warm-up frames, one per number of missing views in ``TRAFFIC_MIX`` (a full frame, CAM_BACK
+   missing, three missing: the staged graphs' cost falls with the views missing, and by how much differs between
+   runtimes), all candidates built, then ``ROUNDS`` rounds in which they take turns, each turn an untimed frame and
+   a timed pass over every frame; per frame the median over the rounds, and the candidate's cost is the mean over
+   the frames weighted by ``TRAFFIC_MIX``; it serves the cheapest. The table (each k and the weighted mean) and the
+   choice are logged and shown in ``/v1/model``;
 3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
    asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
-   ``CACHE/graphs/`` and OpenVINO's compiled models in ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``,
-   else ``$XDG_CACHE_HOME/m2occ``, else ``~/.cache/m2occ``; a cache that cannot be written is skipped.
+   ``CACHE/graphs/`` (or read from the checkpoint's ``NAME.graphs/``, exported ahead of time by ``m2occ export
+   --stages``, as the container image does at build time) and OpenVINO's compiled models in
+   ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``, else ``$XDG_CACHE_HOME/m2occ``, else ``~/.cache/m2occ``;
+   a cache that cannot be written is skipped.
 
 Without a record (a checkpoint nobody measured) only fp32 eager qualifies, and the log says how to make one.
 """
@@ -45,6 +50,12 @@ BOUND = 0.2  # |dIoU| and |dmIoU| against fp32 eager, in every setting of the pa
 MIN_SCENES = 50  # a record measured on fewer val scenes does not qualify a candidate
 ROUNDS = 3
 REFERENCE = ("eager", "fp32")
+# The traffic auto weighs its timings by: (missing views k, share of frames). A fleet's frames are mostly complete,
+# a single camera out is the common failure and several at once the rare one; the weights say so without
+# letting the full frame decide alone (where runtimes differ most at k >= 1, issue 31). Missing views per k:
+# BENCH_MISSING's first k (CAM_BACK first, the view every benchmark of this project drops).
+TRAFFIC_MIX = ((0, 0.6), (1, 0.3), (3, 0.1))
+BENCH_MISSING = ("CAM_BACK", "CAM_FRONT_LEFT", "CAM_BACK_RIGHT")
 
 
 @dataclass
@@ -74,8 +85,9 @@ def within_bound(record: dict | None, runtime: str, precision: str, int8_sha: st
 
 
 def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.Tensor]]:
-    """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N]): a full frame and one without
-    CAM_BACK (or the middle camera), nuScenes calibration, fixed pseudo-random pixels."""
+    """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N]) per k of ``TRAFFIC_MIX``, in its
+    order: the first k of ``BENCH_MISSING`` missing (cameras the rig lacks replaced by its middle ones), nuScenes
+    calibration, fixed pseudo-random pixels."""
     from model.inference.export import rig_lidar2img
 
     cfg = model.cfg
@@ -83,32 +95,39 @@ def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.
     g = torch.Generator().manual_seed(0)
     images = torch.randint(0, 256, (1, n, 3, *cfg.image_size), generator=g, dtype=torch.uint8)
     l2i = rig_lidar2img(model).unsqueeze(0)
-    full = torch.ones(1, n, dtype=torch.bool)
-    missing = full.clone()
     names = list(cfg.camera_names)
-    missing[0, names.index("CAM_BACK") if "CAM_BACK" in names else n // 2] = False
-    return [(images, l2i, full), (images, l2i, missing)]
+    order = [names.index(c) for c in BENCH_MISSING if c in names]
+    order += [i for i in (n // 2, n // 2 + 1, n // 2 - 1, *range(n)) if i not in order]
+    frames = []
+    for k, _ in TRAFFIC_MIX:
+        mask = torch.ones(1, n, dtype=torch.bool)
+        mask[0, order[:k]] = False
+        frames.append((images, l2i, mask))
+    return frames
 
 
-def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS) -> list[float]:
-    """Per runtime, the median over ``rounds`` of the summed latency (ms) of ``frames``, after one untimed pass;
-    the runtimes take turns in every round, so that the machine's drift hits them alike."""
-    for rt in runtimes:
-        for images, l2i, mask in frames:
-            rt.run(images, l2i, mask, False)
-    totals: list[list[float]] = [[] for _ in runtimes]
+def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS) -> list[list[float]]:
+    """Per runtime, per frame the median latency (ms) over ``rounds``; the runtimes take turns in every round, so
+    that the machine's drift hits them alike, and each turn starts with an untimed frame: the previous runtime's
+    worker threads (OpenMP, TBB) may still be spinning, and a switch costs what serving one runtime never pays (one
+    frame absorbs it; the whole set again cost a fifth of a first start's time to ready). The last frame (the one
+    with most views missing, the cheapest) is the untimed one."""
+    times: list[list[list[float]]] = [[[] for _ in frames] for _ in runtimes]
     for _ in range(rounds):
         for i, rt in enumerate(runtimes):
-            # one untimed frame on each turn: the previous runtime's worker threads (OpenMP, TBB) may still be
-            # spinning, and a switch costs what serving one runtime never pays; one frame absorbs it (the whole
-            # set again cost a fifth of a first start's time to ready)
-            images, l2i, mask = frames[0]
+            images, l2i, mask = frames[-1]
             rt.run(images, l2i, mask, False)
-            t = time.perf_counter()
-            for images, l2i, mask in frames:
+            for j, (images, l2i, mask) in enumerate(frames):
+                t = time.perf_counter()
                 rt.run(images, l2i, mask, False)
-            totals[i].append((time.perf_counter() - t) * 1e3)
-    return [statistics.median(ts) for ts in totals]
+                times[i][j].append((time.perf_counter() - t) * 1e3)
+    return [[statistics.median(ts) for ts in per_frame] for per_frame in times]
+
+
+def weighted_ms(per_frame: list[float]) -> float:
+    """The traffic-weighted mean latency (ms) of one runtime's per-frame medians (in ``TRAFFIC_MIX``'s order)."""
+    total = sum(w for _, w in TRAFFIC_MIX)
+    return sum(ms * w for ms, (_, w) in zip(per_frame, TRAFFIC_MIX, strict=True)) / total
 
 
 def cache_root(cache_dir: Path | None = None) -> Path:
@@ -142,26 +161,38 @@ def _writable(path: Path) -> bool:
         return False
 
 
-def cached_graph(model: M2Occ, sha256: str, root: Path | None) -> Path | None:
-    """The fp32 ONNX graph of ``model`` from the cache, exported into it on a miss (None without a cache)."""
-    from model.inference.export import export_onnx
+def graphs_key(sha256: str) -> str:
+    """The folder name of exported stage graphs: the weights' and the code's checksums (an exported graph is only as
+    current as both)."""
+    return f"{sha256[:16]}-{code_hash()[:16]}"
 
+
+def cached_graphs(model: M2Occ, sha256: str, root: Path | None, prebuilt: Path | None = None) -> dict[str, Path] | None:
+    """The fp32 stage graphs of ``model`` ({stage: ONNX file}): from ``prebuilt`` (graphs exported ahead of time,
+    ``checkpoint.graphs_dir``; read only) when it holds them for this key, else from the cache, exported into it on
+    a miss (None without a cache and prebuilt graphs)."""
+    from model.inference.export import STAGES, export_stages
+
+    key = graphs_key(sha256)
+    for folder in [f for f in (prebuilt, root and root / "graphs") if f is not None]:
+        paths = {s: folder / key / f"{s}.onnx" for s in STAGES}
+        if all(p.is_file() for p in paths.values()):
+            return paths
     if root is None:
         return None
-    path = root / "graphs" / f"{sha256[:16]}-{code_hash()[:16]}.onnx"
-    if not path.is_file():
-        export_onnx(model, path, table_default=False)
-    return path
+    export_stages(model, root / "graphs" / key)
+    return {s: root / "graphs" / key / f"{s}.onnx" for s in STAGES}
 
 
 def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int, int8_ir: Path | None,
-           accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None
-           ) -> tuple[Runtime, Selection]:
+           accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None,
+           prebuilt: Path | None = None) -> tuple[Runtime, Selection]:
     """The fastest runtime among the candidates (module docstring) and the decision; ``runtime``/``precision``
-    "auto" or named. ``sha256``: the weights' checksum, the cache key (None: nothing cached).
+    "auto" or named. ``sha256``: the weights' checksum, the cache key (None: nothing cached); ``prebuilt``: stage graphs
+    exported ahead of time (``cached_graphs``).
     """
     t0 = time.perf_counter()
-    int8_sha = checkpoint.ir_sha256(int8_ir) if int8_ir is not None and Path(int8_ir).is_file() else None
+    int8_sha = checkpoint.int8_sha256(int8_ir) if int8_ir is not None and Path(int8_ir).is_file() else None
     here = runnable_here(device, int8_ir)
     allowed = [(r, p) for r, p in here
                if (r == runtime or (runtime == "auto" and r != "compile")) and (precision in ("auto", p))]
@@ -177,13 +208,13 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         root = None
     key = _key(sha256, device, runtime, precision, threads, pool, int8_sha) if root else ""
     ov_cache = root / "openvino" if root else None
-    graph = None
+    graphs = None
 
     def build(r: str, p: str) -> Runtime:
-        nonlocal graph
-        if r in ("openvino", "onnxruntime") and p != "int8" and graph is None:
-            graph = cached_graph(model, sha256 or "", root)
-        return build_runtime(model, device, r, p, threads, int8_ir, graph, ov_cache)
+        nonlocal graphs
+        if r in ("openvino", "onnxruntime") and p != "int8" and graphs is None:
+            graphs = cached_graphs(model, sha256 or "", root, prebuilt if sha256 else None)
+        return build_runtime(model, device, r, p, threads, int8_ir, graphs, ov_cache)
 
     cached = _read_cached(root, key)
     if cached is not None and tuple(cached["choice"]) in pool:
@@ -195,11 +226,14 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
     else:
         frames = warmup_frames(model)
         built = [build(r, p) for r, p in pool]
-        ms = time_interleaved(built, frames)
-        table = [{"runtime": r, "precision": p, "ms": round(t, 1)} for (r, p), t in zip(pool, ms, strict=True)]
+        per_frame = time_interleaved(built, frames)
+        ms = [weighted_ms(f) for f in per_frame]
+        table = [{"runtime": r, "precision": p, "ms": round(t, 1),
+                  "ms_by_missing": {str(k): round(v, 1) for (k, _), v in zip(TRAFFIC_MIX, f, strict=True)}}
+                 for (r, p), t, f in zip(pool, ms, per_frame, strict=True)]
         for row in table:
             log.info("auto: timed", extra={"runtime": row["runtime"], "precision": row["precision"],
-                                           "warmup_ms": row["ms"]})
+                                           "warmup_ms": row["ms"], "ms_by_missing": json.dumps(row["ms_by_missing"])})
         rt = built[min(range(len(built)), key=ms.__getitem__)]
         del built  # only the chosen one stays
         sel = Selection(rt.name, rt.precision, "measured", table, time.perf_counter() - t0)
@@ -213,7 +247,7 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
 def _key(sha256: str | None, device: str, runtime: str, precision: str, threads: int, pool: list, int8_sha) -> str:
     ident = {"weights": sha256, "int8": int8_sha, "device": device, "cpu": cpu_model(), "flags": sorted(cpu_flags()),
              "versions": versions(), "code": code_hash(), "threads": threads, "asked": [runtime, precision],
-             "pool": pool}
+             "pool": pool, "mix": TRAFFIC_MIX}
     return hashlib.sha256(json.dumps(ident, sort_keys=True).encode()).hexdigest()
 
 
@@ -239,14 +273,16 @@ def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
 
 def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str = "auto", precision: str = "auto",
                  threads: int | None = None, int8_ir: Path | None = None, accuracy: dict | None = None,
-                 cache_dir: Path | None = None, sha256: str | None = None) -> tuple[Runtime, Selection]:
+                 cache_dir: Path | None = None, sha256: str | None = None,
+                 prebuilt: Path | None = None) -> tuple[Runtime, Selection]:
     """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``, and how it
     was chosen (a named pair: ``Selection(how="asked")``, nothing measured).
 
     With "auto" in either, the fastest measured of the candidates within the accuracy record ``accuracy``
     (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
-    ``int8_ir``: the checkpoint's quantised graph, when it has one; ``sha256``: the weights' checksum, the key
-    of the choice's cache (None: nothing cached).
+    ``int8_ir``: the checkpoint's int8 record, when it has one; ``sha256``: the weights' checksum, the key
+    of the choice's cache (None: nothing cached); ``prebuilt``: the checkpoint's stage graphs exported ahead of
+    time (``checkpoint.graphs_dir``), read before the cache.
     """
     device = str(device)
     resolve_runtime(runtime, device)
@@ -256,4 +292,4 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     if runtime != "auto" and precision != "auto":
         return build_runtime(model, device, runtime, precision, threads, int8_ir), Selection(runtime, precision, "asked",
                                                                                              [], 0.0)
-    return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256)
+    return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256, prebuilt)

@@ -138,7 +138,7 @@ def check_runnable(runtime: str, precision: str, device: str, int8_ir: Path | No
         raise ConfigError("precision", f"openvino bf16 needs native bf16 (AMX-BF16 or AVX512-BF16); this CPU "
                           f"({cpu_model()}) has none: use fp32")
     if precision == "int8" and (int8_ir is None or not Path(int8_ir).is_file()):
-        raise ConfigError("precision", f"int8 needs the checkpoint's quantised graph ({int8_ir or 'CHECKPOINT.int8.xml'}"
+        raise ConfigError("precision", f"int8 needs the checkpoint's quantised graphs ({int8_ir or 'CHECKPOINT.int8.json'}"
                           "); make it with: m2occ export --int8 --calibration-data DATA --checkpoint CHECKPOINT")
 
 

@@ -8,8 +8,8 @@ sidecar, the header and (when given) the caller's config agree, and refuses with
 ``CheckpointError`` naming the file and the expected checksum otherwise.
 
 Every other file beside a checkpoint is read and written here too (the section at the end): the accuracy record
-``NAME.accuracy.json`` (``load_accuracy``, ``store_accuracy``), the quantised graph ``NAME.int8.xml`` and its record
-``NAME.int8.json`` (``int8_for``, ``write_int8_record``, ``ir_sha256``).
+``NAME.accuracy.json`` (``load_accuracy``, ``store_accuracy``), the quantised stage graphs ``NAME.int8.STAGE.xml`` and
+their record ``NAME.int8.json`` (``int8_for``, ``int8_graphs``, ``write_int8_record``, ``int8_sha256``).
 """
 
 from __future__ import annotations
@@ -147,8 +147,13 @@ def state_equal(a: M2Occ, b: M2Occ) -> bool:
 
 # ---- sidecar files beside a checkpoint: every format read and written here --------------------------------
 # NAME.json (the sidecar above), NAME.accuracy.json (model.evaluation.accuracy's record of each runtime x
-# precision against fp32 eager), NAME.int8.xml + .bin (the quantised OpenVINO graph) and NAME.int8.json (what
-# it was quantised from, and how it was checked).
+# precision against fp32 eager), NAME.int8.backbone.xml / NAME.int8.decoder.xml + .bin (the quantised OpenVINO
+# graphs of the two stages our runtimes serve, model.inference.export) and NAME.int8.json (their record: what they
+# were quantised from, and how they were checked); NAME.graphs/ (the fp32 stage graphs exported ahead of time).
+# The int8 record is what names "the int8 graphs": ``int8_for`` returns its path, and the stage files are found
+# beside it (``int8_graphs``).
+
+INT8_STAGES = ("backbone", "decoder")  # model.inference.export.STAGES, in the order they run
 
 
 def accuracy_path(ckpt: str | Path) -> Path:
@@ -184,15 +189,31 @@ def store_accuracy(ckpt: str | Path, record: dict) -> Path:
     return path
 
 
-def int8_path(ckpt: str | Path) -> Path:
-    """Where a checkpoint's quantised OpenVINO graph lives: ``NAME.int8.xml`` (+ ``.bin``) beside it."""
+def graphs_dir(ckpt: str | Path) -> Path:
+    """Where the checkpoint's fp32 stage graphs exported ahead of time live (``m2occ export --stages``, e.g. at image
+    build time): ``NAME.graphs/`` beside it, one subfolder per (weights, code) key
+    (``model.inference.autoselect.graphs_key``). Only read at start-up, so it may be read-only."""
     p = Path(ckpt)
-    return p.with_name(p.stem + ".int8.xml")
+    return p.with_name(p.stem + ".graphs")
 
 
-def ir_sha256(path: str | Path) -> str:
-    """sha256 over an OpenVINO IR's .xml and .bin (megabytes: read once per file version and process)."""
-    files = [p for p in (Path(path), Path(path).with_suffix(".bin")) if p.is_file()]
+def int8_path(ckpt: str | Path) -> Path:
+    """Where a checkpoint's int8 record lives, ``NAME.int8.json``; its stage graphs lie beside it (``int8_graphs``)."""
+    p = Path(ckpt)
+    return p.with_name(p.stem + ".int8.json")
+
+
+def int8_graphs(record: str | Path) -> dict[str, Path]:
+    """{stage: IR .xml} of the int8 record ``NAME.int8.json``: ``NAME.int8.STAGE.xml`` (+ .bin) beside it."""
+    r = Path(record)
+    assert r.name.endswith(".int8.json"), f"an int8 record is NAME.int8.json, got {r.name}"
+    base = r.name[: -len(".json")]
+    return {stage: r.with_name(f"{base}.{stage}.xml") for stage in INT8_STAGES}
+
+
+def int8_sha256(record: str | Path) -> str:
+    """sha256 over the int8 stage graphs' .xml and .bin (megabytes: read once per file version and process)."""
+    files = [p for xml in int8_graphs(record).values() for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
     return _sha_of(tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in files))
 
 
@@ -205,29 +226,29 @@ def _sha_of(files: tuple[tuple[str, int, int], ...]) -> str:
 
 
 def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
-    """The checkpoint's quantised graph when it was made from these weights and is intact, else None.
+    """The checkpoint's int8 record when its graphs were made from these weights and are intact, else None.
 
-    ``write_int8_record`` keeps ``NAME.int8.json`` beside the IR: the weights' sha256 it was quantised from and
-    the IR's own (``ir_sha256`` of .xml + .bin). A graph of other weights (the checkpoint was replaced) or a
-    changed file is never run: it would answer for another model.
+    ``write_int8_record`` keeps in ``NAME.int8.json`` the weights' sha256 the graphs were quantised from and the
+    graphs' own (``int8_sha256``). Graphs of other weights (the checkpoint was replaced), a changed file or a
+    missing stage are never run: they would answer for another model.
     """
-    ir = int8_path(ckpt)
-    side = ir.with_suffix(".json")
-    if not ir.is_file() or not side.is_file():
+    record = int8_path(ckpt)
+    if not record.is_file() or not all(p.is_file() for p in int8_graphs(record).values()):
         return None
     try:
-        meta = json.loads(side.read_text())
+        meta = json.loads(record.read_text())
     except json.JSONDecodeError:
         return None
-    if meta.get("weights_sha256") != sha256 or meta.get("int8_sha256") != ir_sha256(ir):
-        log.warning("int8 graph is not of these weights (or was changed): ignored", extra={"path": str(ir)})
+    if meta.get("weights_sha256") != sha256 or meta.get("int8_sha256") != int8_sha256(record):
+        log.warning("int8 graphs are not of these weights (or were changed): ignored", extra={"path": str(record)})
         return None
-    return ir
+    return record
 
 
-def write_int8_record(ir: Path, weights_sha256: str, checkpoint_name: str, details: dict[str, Any]) -> Path:
-    """Write ``IR.json`` (the int8 record ``int8_for`` checks) for the IR at ``ir``; ``details``: how it was made."""
-    side = {"weights_sha256": weights_sha256, "int8_sha256": ir_sha256(ir), "checkpoint": checkpoint_name, **details}
-    path = Path(ir).with_suffix(".json")
-    atomic_write_json(path, side, indent=1)
-    return path
+def write_int8_record(record: Path, weights_sha256: str, checkpoint_name: str, details: dict[str, Any]) -> Path:
+    """Write the int8 record ``record`` (``NAME.int8.json``, what ``int8_for`` checks) for the stage graphs beside
+    it; ``details``: how they were made."""
+    side = {"weights_sha256": weights_sha256, "int8_sha256": int8_sha256(record), "checkpoint": checkpoint_name,
+            "graphs": {s: p.name for s, p in int8_graphs(record).items()}, **details}
+    atomic_write_json(Path(record), side, indent=1)
+    return Path(record)

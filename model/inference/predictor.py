@@ -150,7 +150,8 @@ class Predictor:
         chosen = make_runtime(self.model, device, runtime, precision, threads,
                               int8_ir=int8_for(loaded.path, loaded.sha256),
                               accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
-                              cache_dir=Path(cache_dir) if cache_dir else None)
+                              cache_dir=Path(cache_dir) if cache_dir else None,
+                              prebuilt=checkpoint.graphs_dir(loaded.path))
         self.runtime: Runtime = chosen[0]
         self.selection: Selection = chosen[1]
         self.asked = f"{runtime}/{precision}"

@@ -8,8 +8,8 @@ changes. Every runtime takes the network's inputs as the service has them and gi
 
 Runtimes x precisions (``RUNTIME_PRECISIONS``): eager and compile run fp32 or bf16 (torch autocast);
 OpenVINO runs fp32, bf16 (its ``INFERENCE_PRECISION_HINT``; refused where the CPU has no native bf16,
-which OpenVINO would emulate) or int8 (the checkpoint's quantised graph, ``CHECKPOINT.int8.xml`` written
-by ``m2occ export --int8``; its unquantised layers run fp32); ONNX Runtime runs fp32. Every OpenVINO
+which OpenVINO would emulate) or int8 (the checkpoint's quantised stage graphs, ``CHECKPOINT.int8.json`` and the
+graphs it names, written by ``m2occ export --int8``; their unquantised layers run fp32); ONNX Runtime runs fp32. Every OpenVINO
 model is compiled with an explicit precision hint: without one OpenVINO runs bf16 on an AMX CPU.
 
 ``auto`` (runtime, precision or both) measures (``model.inference.autoselect``): of the combinations this machine
@@ -18,12 +18,15 @@ each on a warm-up frame and serves the fastest. Decisions a user should know:
 * compile is a candidate of ``auto`` only when named (``--runtime compile --precision auto``): inductor
   spends ~2 minutes on its first frame, which must not be on the default path.
 * bf16 is a candidate only where the hardware computes it (``bf16_native``): emulated bf16 is slower.
-* An exported graph is built at start-up from the checkpoint (``model.inference.export``, a few seconds) or taken
-  from the cache of earlier starts (keyed by the weights and the code), so it always matches the weights
-  being served. Its shapes are static: it samples a fixed number of cameras per voxel
-  (``model.inference.export.graph_slots``, 2 on nuScenes). A frame whose calibration lets a voxel be seen by more
-  cameras than that runs in eager instead (same answer, slower; counted in ``fallbacks``) — never a wrong
-  answer.
+* The graph runtimes serve the staged graphs (``model.inference.export``, "staged graphs"): the backbone over the
+  present views only (its batch is the number of views), MMR in torch fp32 for the missing views only, and the
+  lifting + decoder on fixed shapes. So a frame with cameras missing costs less, as in eager (issue 31; the whole
+  graph ``m2occ export`` writes for Triton runs every camera slot and does not).
+* The graphs are built at start-up from the checkpoint (a few seconds) or taken from the cache of earlier starts
+  (keyed by the weights and the code), so they always match the weights being served. The decoder's shapes are
+  static: it samples a fixed number of cameras per voxel (``model.inference.export.graph_slots``, 2 on nuScenes).
+  A frame whose calibration lets a voxel be seen by more cameras than that, or that has no camera at all, runs in
+  eager instead (same answer, slower; counted in ``fallbacks``) — never a wrong answer.
 """
 
 from __future__ import annotations
@@ -39,9 +42,9 @@ import numpy as np
 import torch
 
 from model.data.nuscenes import normalize_images
-from model.inference.capabilities import check_runnable, openvino_core, resolve_runtime
+from model.inference.capabilities import check_runnable, resolve_runtime
 from model.network.lifting import views_per_voxel
-from model.network.m2occ import M2Occ, neighbour_table
+from model.network.m2occ import M2Occ
 
 __all__ = ["CompiledGraph", "EagerRuntime", "GraphRuntime", "OpenVINOGraph", "OrtGraph", "RunOutput", "Runtime",
            "build_runtime"]
@@ -105,10 +108,12 @@ def _views_cached(key: bytes, n: int, pc_range: tuple[float, ...], sizes: tuple[
 
 
 class GraphRuntime:
-    """The static graph (``M2Occ.forward_graph`` behind ``model.inference.export.GraphModel``), the part every
-    backend shares: the frame's own neighbour table is fed to the graph (``mmr_table``), so the answer is eager's
-    for any rig, and a frame that needs more camera slots than the graph has runs in ``fallback`` (eager fp32).
-    A backend (``CompiledGraph``, ``OpenVINOGraph``, ``OrtGraph``) supplies ``_infer``."""
+    """The staged graphs (``model.inference.export.run_stages``: the backbone over the present views, MMR in torch
+    for the missing ones, the lifting and decoder on fixed shapes), the part every backend shares: a frame's cost
+    follows the cameras it has, and the answer is eager's for any rig (the neighbour table is the frame's own). A
+    frame that needs more camera slots than the decoder graph has, or has no camera at all, runs in ``fallback``
+    (eager fp32; counted in ``fallbacks``). A backend (``CompiledGraph``, ``OpenVINOGraph``, ``OrtGraph``)
+    supplies ``_backbone`` and ``_decoder`` (``run_stages``'s callables)."""
 
     name = ""
 
@@ -116,12 +121,12 @@ class GraphRuntime:
         from model.inference.export import graph_slots
 
         self.precision = precision
+        self.model = model
         self.cfg = model.cfg
         self.device = fallback.device
         self.fallback = fallback
         self.fallbacks = 0
         self.slots = graph_slots(model)
-        self._feeds_table = model.mmr is not None
 
     def _views(self, lidar2img: torch.Tensor) -> int:
         mats = lidar2img.detach().to("cpu", torch.float32).contiguous().numpy()
@@ -130,118 +135,135 @@ class GraphRuntime:
 
     def run(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
             confidence: bool) -> RunOutput:
-        if self._views(lidar2img) > self.slots:
+        from model.inference.export import run_stages
+
+        if self._views(lidar2img) > self.slots or not bool(view_mask.any()):
             self.fallbacks += 1
             return self.fallback.run(images, lidar2img, view_mask, confidence)
-        table = neighbour_table(lidar2img[0], self.cfg.image_size, self.cfg.fpn_strides[-1]).tensor()
-        labels, conf = self._infer(images, lidar2img, view_mask, table)
-        reconstructed = [not m and self._feeds_table for m in view_mask[0].tolist()]
-        return RunOutput(labels, conf if confidence else None, reconstructed)
+        labels, conf, rec = run_stages(self.model, images, lidar2img.to(torch.float32), view_mask.to(torch.bool),
+                                       self._backbone, self._decoder)
+        return RunOutput(labels, conf if confidence else None, rec.tolist())
 
-    def _infer(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-               table: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N], table [N, 4] ->
-        (labels uint8 [X, Y, Z], confidence uint8 [X, Y, Z]) on the CPU."""
+    def _backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
+        """images uint8 [V, 3, H, W] -> per level [V, C, h, w] on the CPU."""
         raise NotImplementedError
 
-    def _feed(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-              table: torch.Tensor) -> dict[str, np.ndarray]:
-        """The exported graph's inputs by name (``model.inference.export``)."""
-        feed = {"images": images.numpy(), "lidar2img": lidar2img.to(torch.float32).numpy(),
-                "view_mask": view_mask.to(torch.bool).numpy()}
-        if self._feeds_table:
-            feed["mmr_table"] = table.numpy()
-        return feed
+    def _decoder(self, feats: list[torch.Tensor], lidar2img: torch.Tensor,
+                 usable: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """per level [1, N, C, h, w], lidar2img [1, N, 4, 4], usable [1, N] -> (labels, confidence) uint8 [X, Y, Z]."""
+        raise NotImplementedError
 
 
 class CompiledGraph(GraphRuntime):
-    """The graph in torch.compile (inductor; fp32 or bf16 autocast, any device)."""
+    """The stage graphs in torch.compile (inductor; fp32 or bf16 autocast, any device; the backbone's number of
+    views is a dynamic dimension)."""
 
     name = "compile"
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime) -> None:
-        from model.inference.export import GraphModel
+        from model.inference.export import BackboneGraph, DecoderGraph
 
         super().__init__(model, precision, fallback)
-        self._compiled = torch.compile(GraphModel(model, self.slots))
-        log.info("compile graph: %d camera slots per voxel (inductor compiles on the first frame)", self.slots)
+        self._bb = torch.compile(BackboneGraph(model), dynamic=True)
+        self._dec = torch.compile(DecoderGraph(model, self.slots))
+        log.info("compile graphs: %d camera slots per voxel (inductor compiles on the first frames)", self.slots)
 
-    def _infer(self, images, lidar2img, view_mask, table):
+    def _backbone(self, images):
         dev = self.device
         with torch.inference_mode(), _autocast(dev, self.precision):
-            out = self._compiled(images.to(dev), lidar2img.to(dev), view_mask.to(dev), table.to(dev))
+            return [f.float().cpu() for f in self._bb(images.to(dev))]
+
+    def _decoder(self, feats, lidar2img, usable):
+        dev = self.device
+        with torch.inference_mode(), _autocast(dev, self.precision):
+            out = self._dec(*(f.to(dev) for f in feats), lidar2img.to(dev), usable.to(dev))
         labels, conf = (t[0].cpu() for t in out)
         return labels, conf
 
 
 class _ExportedGraph(GraphRuntime):
-    """An exported graph on the CPU: ``graph`` the ONNX file to run (default: exported now, into a temporary
-    folder; for int8 the quantised OpenVINO IR)."""
+    """Exported stage graphs on the CPU: ``graphs`` {stage: file} to run (default: exported now, into a temporary
+    folder; for int8 the quantised OpenVINO IRs)."""
 
-    def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime, graph: Path | None) -> None:
-        from model.inference.export import export_onnx
+    def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime, graphs: dict[str, Path] | None) -> None:
+        from model.inference.export import export_stages
 
         super().__init__(model, precision, fallback)
         self._tmp = None
-        if graph is None:
+        if graphs is None:
             self._tmp = tempfile.TemporaryDirectory(prefix="m2occ-graph-")
-            graph = export_onnx(model, Path(self._tmp.name) / "model.onnx", table_default=False)
-        self.graph = graph
+            graphs = export_stages(model, Path(self._tmp.name))
+        self.graphs = graphs
 
 
 class OpenVINOGraph(_ExportedGraph):
-    """The exported graph in OpenVINO (fp32, bf16 by its precision hint, int8 from the quantised IR).
-    ``ov_cache``: OpenVINO's compiled-model cache folder (a later start with the same graph and settings loads
+    """The stage graphs in OpenVINO (fp32, bf16 by its precision hint, int8 from the quantised IRs).
+    ``ov_cache``: OpenVINO's compiled-model cache folder (a later start with the same graphs and settings loads
     instead of compiling)."""
 
     name = "openvino"
 
-    def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime, graph: Path | None = None,
-                 ov_cache: Path | None = None) -> None:
-        super().__init__(model, precision, fallback, graph)
+    def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime,
+                 graphs: dict[str, Path] | None = None, ov_cache: Path | None = None) -> None:
+        from model.inference.export import OpenVINOStages
+
+        super().__init__(model, precision, fallback, graphs)
         config = {"INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY",
                   "INFERENCE_PRECISION_HINT": OV_HINTS[precision]}
         if ov_cache is not None:
             config["CACHE_DIR"] = str(ov_cache)
-        self._ov = openvino_core().compile_model(str(self.graph), "CPU", config)
-        self._request = self._ov.create_infer_request()
-        log.info("openvino %s graph ready: %d camera slots per voxel", precision, self.slots)
+        self._stages = OpenVINOStages(model, self.graphs, config)
+        log.info("openvino %s graphs ready: %d camera slots per voxel", precision, self.slots)
 
-    def _infer(self, images, lidar2img, view_mask, table):
-        res = self._request.infer(self._feed(images, lidar2img, view_mask, table))
-        labels, conf = (torch.from_numpy(np.array(res[self._ov.outputs[i]])[0]) for i in (0, 1))
-        return labels, conf
+    def _backbone(self, images):
+        return self._stages.backbone(images)
+
+    def _decoder(self, feats, lidar2img, usable):
+        return self._stages.decoder(feats, lidar2img, usable)
 
 
 class OrtGraph(_ExportedGraph):
-    """The exported graph in ONNX Runtime (fp32, CPU execution provider)."""
+    """The stage graphs in ONNX Runtime (fp32, CPU execution provider)."""
 
     name = "onnxruntime"
 
     def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime,
-                 graph: Path | None = None) -> None:
+                 graphs: dict[str, Path] | None = None) -> None:
         import onnxruntime as ort
 
-        super().__init__(model, precision, fallback, graph)
+        from model.inference.export import STAGES, level_names
+
+        super().__init__(model, precision, fallback, graphs)
         opts = ort.SessionOptions()
         opts.intra_op_num_threads = threads
         opts.inter_op_num_threads = 1
-        opts.log_severity_level = 3  # the overridable-initializer notice is by design (model.inference.export)
-        self._ort = ort.InferenceSession(str(self.graph), opts, providers=["CPUExecutionProvider"])
-        log.info("onnxruntime %s graph ready: %d camera slots per voxel", precision, self.slots)
+        opts.log_severity_level = 3
+        self._levels = level_names(model)
+        self._ort = {s: ort.InferenceSession(str(self.graphs[s]), opts, providers=["CPUExecutionProvider"])
+                     for s in STAGES}
+        log.info("onnxruntime %s graphs ready: %d camera slots per voxel", precision, self.slots)
 
-    def _infer(self, images, lidar2img, view_mask, table):
-        labels, conf = self._ort.run(["labels", "confidence"], self._feed(images, lidar2img, view_mask, table))
+    def _backbone(self, images):
+        return [torch.from_numpy(f) for f in self._ort["backbone"].run(self._levels, {"images": images.numpy()})]
+
+    def _decoder(self, feats, lidar2img, usable):
+        feed = {**{k: f.numpy() for k, f in zip(self._levels, feats, strict=True)},
+                "lidar2img": lidar2img.numpy(), "usable": usable.numpy()}
+        labels, conf = self._ort["decoder"].run(["labels", "confidence"], feed)
         return torch.from_numpy(labels[0]), torch.from_numpy(conf[0])
 
 
 def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threads: int,
-                  int8_ir: Path | None = None, graph: Path | None = None, ov_cache: Path | None = None) -> Runtime:
+                  int8_ir: Path | None = None, graphs: dict[str, Path] | None = None,
+                  ov_cache: Path | None = None) -> Runtime:
     """One named runtime x precision (neither "auto"), checked runnable here first (``check_runnable``).
 
-    ``graph``: an exported fp32 ONNX graph of ``model`` to use instead of exporting one (OpenVINO fp32 /
-    bf16, ONNX Runtime); int8 always runs ``int8_ir``.
+    ``graphs``: the exported fp32 stage graphs of ``model`` ({stage: ONNX file}, ``export.export_stages``) to use
+    instead of exporting them (OpenVINO fp32 / bf16, ONNX Runtime); int8 always runs the stage graphs of the int8
+    record ``int8_ir`` (``checkpoint.int8_graphs``).
     """
+    from model.inference.checkpoint import int8_graphs
+
     resolve_runtime(runtime, device)
     check_runnable(runtime, precision, device, int8_ir)
     eager = EagerRuntime(model, device, precision if runtime == "eager" else "fp32")
@@ -250,5 +272,8 @@ def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threa
     if runtime == "compile":
         return CompiledGraph(model, precision, EagerRuntime(model, device, precision))
     if runtime == "onnxruntime":
-        return OrtGraph(model, precision, threads, eager, graph)
-    return OpenVINOGraph(model, precision, threads, eager, int8_ir if precision == "int8" else graph, ov_cache)
+        return OrtGraph(model, precision, threads, eager, graphs)
+    if precision == "int8":
+        assert int8_ir is not None  # check_runnable refused it otherwise
+        graphs = int8_graphs(int8_ir)
+    return OpenVINOGraph(model, precision, threads, eager, graphs, ov_cache)

@@ -210,7 +210,21 @@ class M2Occ(nn.Module):
         if self.mmr is not None:
             feats = self.mmr.reconstruct_all(feats, view_mask, table)
             usable = torch.ones_like(view_mask)
-        return self._decode(feats, lidar2img, usable, None, slots)[-1]
+        return self.decode_graph(feats, lidar2img, usable, slots)
+
+    def decode_graph(
+        self, feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor, slots: int
+    ) -> torch.Tensor:
+        """Lifting, FMM and the 3D decoder with shapes that do not depend on the data (``slots`` camera slots per
+        voxel, as in ``forward_graph``): per level feats [B, N, C, h, w] (zeros where not ``usable``), lidar2img
+        [B, N, 4, 4], usable [B, N] bool -> final logits [B, 17, X, Y, Z]. The decoder stage of the staged graphs
+        (``model.inference.export.DecoderGraph``)."""
+        b, n = usable.shape
+        for f, s in zip(feats, self.cfg.fpn_strides, strict=True):
+            h, w = self.cfg.image_height // s, self.cfg.image_width // s
+            assert f.shape == (b, n, self.cfg.fpn_channels, h, w), f"level of stride {s} must be [B,N,C,{h},{w}], " \
+                f"got {tuple(f.shape)}"
+        return self._decode(feats, lidar2img, usable.to(torch.bool), None, slots)[-1]
 
     def _decode_copies(
         self, feats: list[torch.Tensor], full_feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor,

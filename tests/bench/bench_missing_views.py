@@ -1,10 +1,19 @@
-"""Benchmark: latency and peak memory for k = 0..5 missing views, SurroundOcc baseline vs M²-Occ.
+"""Benchmark: latency as cameras go missing (k = 0, 1, 3, 5), for every runtime x precision and for the variants.
 
-Every (variant, k) runs in a fresh subprocess so that peak RSS is its own. Reported, not asserted:
-ratios are to the full-view baseline of the same run. Missing views are the first k cameras of a fixed
-random permutation (seed 0), the same for both variants.
+Default (issue 31): the shipped checkpoint on the real nuScenes frame (``real_frame``), every runtime x precision
+this machine runs (``runnable_here``; compile with --compile) and ``auto/auto`` (what ``m2occ serve`` serves),
+each in a fresh process of its own (as the service runs one runtime; no other runtime's threads beside it), k
+interleaved in rounds inside it (median of --repeats after a warm-up). The missing views are the first k of
+CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT, CAM_FRONT, CAM_BACK_LEFT. Reported per row and k: latency, its ratio to
+the row's own k = 0 (the cost should fall with the views missing) and the speed-up over fp32 eager at that k.
+Reported, never asserted; the CPU is printed.
 
-    .venv/bin/python tests/bench/bench_missing_views.py --config small [--repeats 5] [--threads 2]
+--variants: the older table, SurroundOcc baseline vs M²-Occ in eager with random weights at k = 0..5, each
+(variant, k) in a fresh subprocess so that peak RSS is its own; missing views the first k cameras of a fixed
+random permutation (seed 0).
+
+    .venv/bin/python tests/bench/bench_missing_views.py [--repeats 7] [--threads 2] [--json F] [--compile]
+    .venv/bin/python tests/bench/bench_missing_views.py --variants --config small [--repeats 5]
 """
 
 from __future__ import annotations
@@ -13,6 +22,9 @@ import argparse
 import json
 import subprocess
 import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
 
 CHILD = r"""
 import json, resource, sys, time, torch
@@ -50,6 +62,68 @@ print(json.dumps({"median_s": times[len(times)//2], "min_s": times[0], "peak_rss
 """
 
 
+RUNTIME_CHILD = r"""
+import json, sys, time, torch
+from tests.bench.real_frame import bench_inputs, runtime_for
+runtime, precision, repeats, threads = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+order = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT", "CAM_FRONT", "CAM_BACK_LEFT")
+p, images, l2i, _ = bench_inputs("", 0, threads)
+names = list(p.cfg.camera_names)
+ks = (0, 1, 3, 5)
+masks = []
+for k in ks:
+    m = torch.ones(1, len(names), dtype=torch.bool)
+    for cam in order[:k]:
+        m[0, names.index(cam)] = False
+    masks.append(m)
+rt = runtime_for(p, runtime, precision, threads)
+for m in masks:
+    rt.run(images, l2i, m, False)
+times = [[] for _ in ks]
+for _ in range(repeats):
+    for i, m in enumerate(masks):
+        t = time.perf_counter(); rt.run(images, l2i, m, False); times[i].append((time.perf_counter() - t) * 1e3)
+print(json.dumps({"runtime": rt.name, "precision": rt.precision,
+                  "ms": {str(k): sorted(ts)[len(ts) // 2] for k, ts in zip(ks, times)}}))
+"""
+
+
+def runtime_rows(repeats: int, threads: int, compile_too: bool) -> list[dict]:
+    """One row per runtime x precision runnable here (+ auto/auto), each measured in its own process."""
+    from model.inference.capabilities import runnable_here
+    from model.inference.checkpoint import int8_for, verify
+    from model.predictor import default_checkpoint
+
+    ck = default_checkpoint()
+    here = [(r, p) for r, p in runnable_here("cpu", int8_for(ck, verify(ck)[1])) if compile_too or r != "compile"]
+    rows = []
+    for runtime, precision in [*here, ("auto", "auto")]:
+        out = subprocess.run([sys.executable, "-c", RUNTIME_CHILD, runtime, precision, str(repeats), str(threads)],
+                             capture_output=True, text=True, check=True, cwd=ROOT)
+        row = json.loads(out.stdout.strip().splitlines()[-1])
+        row["asked"] = f"{runtime}/{precision}"
+        rows.append(row)
+        print(f"  {row['asked']:18s} -> {row['runtime']}/{row['precision']}: "
+              + ", ".join(f"k={k} {v:.0f} ms" for k, v in row["ms"].items()), file=sys.stderr)
+    return rows
+
+
+def print_runtime_table(rows: list[dict], threads: int, repeats: int) -> None:
+    from model.inference.capabilities import cpu_model
+
+    eager = next(r for r in rows if r["asked"] == "eager/fp32")["ms"]
+    ks = list(eager)
+    print(f"\nCPU {cpu_model()}, {threads} threads, shipped checkpoint, real nuScenes frame, median of {repeats}\n")
+    print("| asked | runs | " + " | ".join(f"k={k} ms" for k in ks) + " | " + " | ".join(f"k={k}/k=0" for k in ks[1:])
+          + " | " + " | ".join(f"vs eager k={k}" for k in ks) + " |")
+    print("|---|---|" + "---|" * (3 * len(ks) - 1))
+    for r in rows:
+        ms = r["ms"]
+        print(f"| {r['asked']} | {r['runtime']}/{r['precision']} | " + " | ".join(f"{ms[k]:.0f}" for k in ks) + " | "
+              + " | ".join(f"{ms[k] / ms[ks[0]]:.2f}" for k in ks[1:]) + " | "
+              + " | ".join(f"{eager[k] / ms[k]:.2f}x" for k in ks) + " |")
+
+
 def run(cfg: str, variant: str, k: int, repeats: int, threads: int, device: str) -> dict:
     out = subprocess.run(
         [sys.executable, "-c", CHILD, cfg, variant, str(k), str(repeats), str(threads), device],
@@ -60,12 +134,21 @@ def run(cfg: str, variant: str, k: int, repeats: int, threads: int, device: str)
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--config", default="small")
+    ap.add_argument("--config", default="small", help="--variants: the config (default small)")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--json", help="also write the rows here")
+    ap.add_argument("--variants", action="store_true", help="the eager baseline-vs-M2Occ table instead")
+    ap.add_argument("--compile", action="store_true", help="also time torch.compile (minutes to build)")
     args = ap.parse_args()
+    if not args.variants:
+        repeats = max(args.repeats, 3)
+        rows = runtime_rows(repeats, args.threads, args.compile)
+        print_runtime_table(rows, args.threads, repeats)
+        if args.json:
+            Path(args.json).write_text(json.dumps(rows, indent=1))
+        return
     rows = []
     for variant in ("baseline", "mmr_fmm"):
         for k in range(6):

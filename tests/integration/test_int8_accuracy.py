@@ -15,7 +15,7 @@ import torch
 from m2occ.cli import main
 
 from model.inference import checkpoint
-from model.inference.checkpoint import accuracy_path, int8_for, int8_path, load_accuracy
+from model.inference.checkpoint import accuracy_path, int8_for, int8_graphs, int8_path, load_accuracy
 from model.network.config import get_config, variant_config
 from model.network.m2occ import M2Occ
 
@@ -44,14 +44,26 @@ def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tin
     assert bad.returncode == 2 and "nothing written" in bad.stderr and not int8_path(ck).exists()
     ok = m2occ(*common, "--max-delta", "100")  # untrained weights: near-tied logits, the bound is not the point
     assert ok.returncode == 0, ok.stderr[-2000:]
-    assert "check on 1 scenes x 4 view masks" in ok.stdout
-    ir = int8_path(ck)
-    assert ir.is_file() and ir.with_suffix(".bin").stat().st_size > 10_000
+    assert "check on 1 scenes x 3 view masks" in ok.stdout
+    record = int8_path(ck)
+    graphs = int8_graphs(record)
+    assert record.name == "tiny.int8.json" and sorted(graphs) == ["backbone", "decoder"]
+    for xml in graphs.values():  # one IR per stage the runtimes serve, beside the record that names them
+        assert xml.is_file() and xml.with_suffix(".bin").stat().st_size > 10_000
     sha = checkpoint.load(ck).sha256
-    assert int8_for(ck, sha) == ir and json.loads(ir.with_suffix(".json").read_text())["weights_sha256"] == sha
-    assert int8_for(ck, "f" * 64) is None  # a graph of other weights is never run
+    meta = json.loads(record.read_text())
+    assert int8_for(ck, sha) == record and meta["weights_sha256"] == sha
+    assert meta["graphs"] == {s: p.name for s, p in graphs.items()}
+    assert meta["calibration"]["view_masks"] == 3  # the all-missing mask has no staged run (eager serves it)
+    assert int8_for(ck, "f" * 64) is None  # graphs of other weights are never run
+    decoder_bin = graphs["decoder"].with_suffix(".bin")
+    kept = decoder_bin.read_bytes()
+    decoder_bin.write_bytes(kept[:-1] + bytes([kept[-1] ^ 1]))  # one changed byte: not the graph it checked
+    assert int8_for(ck, sha) is None
+    decoder_bin.write_bytes(kept)
+    assert int8_for(ck, sha) == record
     assert m2occ("export", "--int8", "--checkpoint", str(ck), "--out", "x.onnx", "--calibration-data",
-                 str(data)).returncode == 2  # an IR is an .xml
+                 str(data)).returncode == 2  # the int8 graphs are named by their record, NAME.int8.json
 
 
 def test_onnx_export_is_checked_against_eager_and_writes_nothing_below_the_bound(tiny, tmp_path):

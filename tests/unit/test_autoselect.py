@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from model.inference.autoselect import MIN_SCENES, choose, within_bound
+from model.inference.autoselect import MIN_SCENES, TRAFFIC_MIX, choose, warmup_frames, weighted_ms, within_bound
 from model.network.config import get_config, variant_config
 from model.network.m2occ import M2Occ
 
@@ -44,13 +44,49 @@ def test_auto_times_the_candidates_within_the_bound_serves_the_fastest_and_cache
     timed = {(r["runtime"], r["precision"]): r["ms"] for r in sel.table}
     assert sel.how == "measured" and set(timed) == {("eager", "fp32"), ("openvino", "fp32")}
     assert (rt.name, rt.precision) == min(timed, key=timed.get)
-    assert list((tmp_path / "auto").glob("*.json")) and list((tmp_path / "graphs").glob("*.onnx"))
+    for row in sel.table:  # each number of missing views timed, and the cost is their traffic-weighted mean
+        by_k = row["ms_by_missing"]
+        assert list(by_k) == [str(k) for k, _ in TRAFFIC_MIX] and all(v > 0 for v in by_k.values())
+        assert row["ms"] == pytest.approx(weighted_ms(list(by_k.values())), abs=0.2)
+    assert list((tmp_path / "auto").glob("*.json")) and len(list((tmp_path / "graphs").glob("*/*.onnx"))) == 2
     again, again_sel = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
     assert again_sel.how == "cached" and (again.name, again.precision) == (rt.name, rt.precision)
     assert again_sel.table == sel.table
     # another question (a named runtime) is another cache entry: openvino's own precisions only
     named, _ = choose(model, "cpu", "openvino", "auto", 2, None, rec, tmp_path, SHA)
     assert named.name == "openvino" and named.precision == "fp32"
+
+
+def test_the_warmup_frames_miss_the_views_of_the_traffic_mix_and_its_weights_average():
+    frames = warmup_frames(_model())
+    names = list(_model().cfg.camera_names)
+    assert [int((~mask).sum()) for _, _, mask in frames] == [k for k, _ in TRAFFIC_MIX]
+    assert [names[i] for i in (~frames[1][2][0]).nonzero().flatten().tolist()] == ["CAM_BACK"]
+    assert weighted_ms([100.0] * len(TRAFFIC_MIX)) == pytest.approx(100.0)
+    assert weighted_ms([100.0] + [0.0] * (len(TRAFFIC_MIX) - 1)) == pytest.approx(100 * TRAFFIC_MIX[0][1])
+
+
+def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_path):
+    from m2occ.cli import main
+
+    from model.inference import checkpoint
+    from model.inference.autoselect import graphs_key
+
+    model = _model()
+    ck = tmp_path / "tiny.safetensors"
+    checkpoint.save(model, ck, "mmr_fmm")
+    sha = checkpoint.load(ck).sha256
+    assert main(["export", "--stages", "--checkpoint", str(ck)]) == 0  # beside the checkpoint, as the image does
+    prebuilt = checkpoint.graphs_dir(ck)
+    files = sorted(p.name for p in (prebuilt / graphs_key(sha)).iterdir())
+    assert files == ["backbone.onnx", "decoder.onnx"]
+    (prebuilt / graphs_key(sha)).chmod(0o555)  # read-only, as in the image
+    rec = _record(MIN_SCENES, {"openvino/fp32": 0.0})
+    rt, _ = choose(model, "cpu", "openvino", "fp32", 2, None, rec, tmp_path / "cache", sha, prebuilt)
+    assert rt.graphs["decoder"].parent == prebuilt / graphs_key(sha)
+    assert not list((tmp_path / "cache").glob("graphs/*/*.onnx"))  # nothing exported again
+    other, _ = choose(model, "cpu", "openvino", "fp32", 2, None, rec, tmp_path / "cache", "1" * 64, prebuilt)
+    assert other.graphs["decoder"].parent == tmp_path / "cache" / "graphs" / graphs_key("1" * 64)  # another key
 
 
 @pytest.mark.parametrize("cache", [True, False])

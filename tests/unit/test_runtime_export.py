@@ -22,10 +22,17 @@ from model.inference.capabilities import (
     runnable_here,
 )
 from model.inference.export import (
+    STAGES,
+    BackboneGraph,
+    DecoderGraph,
     GraphModel,
+    OpenVINOStages,
     export_onnx,
+    export_stages,
     graph_slots,
+    level_names,
     nominal_table,
+    run_stages,
     triton_config,
     triton_spec,
     write_triton_repository,
@@ -99,6 +106,80 @@ def test_the_graph_reads_the_table_it_is_given():
         a = model.forward_graph(images, l2i, mask, table, 2)
         b = model.forward_graph(images, l2i, mask, wider, 2)
     assert not torch.allclose(a, b)
+
+
+@pytest.mark.parametrize("variant", ["baseline", "mmr_fmm"])
+def test_the_staged_graphs_equal_eager_and_the_backbone_sees_only_the_present_views(variant):
+    model = _model(variant)
+    images = _frame(model)
+    backbone, decoder = BackboneGraph(model), DecoderGraph(model, 4)  # 4 slots: enough for the tilted rig
+    for l2i in (_tilted(model, 0.0, 0.0), _tilted(model, 0.9, -0.7)):
+        for missing in MASKS[:-1]:  # a frame without any camera runs in eager (GraphRuntime)
+            mask = _mask(6, missing)
+            seen: list[int] = []
+
+            def bb(imgs: torch.Tensor, seen: list[int] = seen) -> list[torch.Tensor]:
+                seen.append(imgs.shape[0])
+                with torch.inference_mode():
+                    return list(backbone(imgs))
+
+            def dec(feats, l2i_, usable):
+                with torch.inference_mode():
+                    labels, conf = decoder(*feats, l2i_, usable)
+                return labels[0], conf[0]
+
+            labels, _, rec = run_stages(model, images, l2i, mask, bb, dec)
+            with torch.inference_mode():
+                ref = model(normalize_images(images), l2i, mask)
+            assert seen == [6 - len(missing)]  # the missing views' backbone is never run
+            assert rec.tolist() == ref["reconstructed"][0].tolist()
+            agree = float((labels == ref["logits"][0].argmax(0)).float().mean())
+            assert agree >= 0.999, (variant, missing, agree)
+
+
+@pytest.fixture(scope="module")
+def stages(tmp_path_factory) -> tuple[M2Occ, dict[str, Path]]:
+    model = _model("mmr_fmm")
+    return model, export_stages(model, tmp_path_factory.mktemp("stages"))
+
+
+def test_the_exported_backbone_takes_any_number_of_views_and_the_decoder_fixed_shapes(stages):
+    import onnxruntime as ort
+
+    model, paths = stages
+    assert sorted(paths) == sorted(STAGES) and all(p.is_file() for p in paths.values())
+    bb = ort.InferenceSession(str(paths["backbone"]), providers=["CPUExecutionProvider"])
+    dec = ort.InferenceSession(str(paths["decoder"]), providers=["CPUExecutionProvider"])
+    assert [i.name for i in bb.get_inputs()] == ["images"] and [o.name for o in bb.get_outputs()] == level_names(model)
+    assert [i.name for i in dec.get_inputs()] == [*level_names(model), "lidar2img", "usable"]
+    assert all(isinstance(d, int) for i in dec.get_inputs() for d in i.shape)  # static: no symbolic dimension
+    images = _frame(model)[0]
+    with torch.inference_mode():
+        ref = model.backbone(normalize_images(images))
+    for v in (1, 4, 6):
+        outs = bb.run(None, {"images": images[:v].numpy()})
+        for got, want in zip(outs, ref, strict=True):
+            assert got.shape[0] == v and np.allclose(got, want[:v].numpy(), atol=1e-3)
+
+
+def test_openvino_runs_the_exported_stages_as_the_torch_stages(stages):
+    model, paths = stages
+    ov = OpenVINOStages(model, paths, {"INFERENCE_PRECISION_HINT": "f32"})
+    images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
+    decoder = DecoderGraph(model, graph_slots(model))
+
+    def dec(feats, l2i_, usable):
+        with torch.inference_mode():
+            labels, conf = decoder(*feats, l2i_, usable)
+        return labels[0], conf[0]
+
+    for missing in ([], [3], [0, 1, 2, 3, 4]):
+        mask = _mask(6, missing)
+        got, conf, rec = run_stages(model, images, l2i, mask, ov.backbone, ov.decoder)
+        want, want_conf, want_rec = run_stages(model, images, l2i, mask,
+                                               lambda x: list(BackboneGraph(model)(x)), dec)
+        assert torch.equal(rec, want_rec) and float((got == want).float().mean()) >= 0.999
+        assert int((conf.int() - want_conf.int()).abs().max()) <= 1
 
 
 @pytest.fixture(scope="module")
@@ -194,15 +275,17 @@ def test_graph_runtimes_answer_as_eager_and_fall_back_when_a_voxel_has_more_came
     assert isinstance(rt, GraphRuntime) and rt.name == kind and rt.precision == "fp32"
     images = _frame(model)
     l2i = _tilted(model, -0.5, 0.8)
-    for missing in ([], [1, 4]):
+    for missing in ([], [1, 4], [0, 1, 2, 3, 4]):
         a = eager.run(images, l2i, _mask(6, missing), True)
         b = rt.run(images, l2i, _mask(6, missing), True)
         assert float((a.labels == b.labels).float().mean()) >= 0.999 and a.reconstructed == b.reconstructed
         assert int((a.confidence.int() - b.confidence.int()).abs().max()) <= 1
     assert rt.fallbacks == 0
+    none = rt.run(images, l2i, _mask(6, list(range(6))), False)  # no camera: nothing for the backbone graph
+    assert rt.fallbacks == 1 and torch.equal(none.labels, eager.run(images, l2i, _mask(6, list(range(6))), False).labels)
     rt.slots = 1  # as if the graph had one slot: nuScenes voxels in an overlap are seen by two cameras
     c = rt.run(images, l2i, _mask(6, [1, 4]), False)
-    assert rt.fallbacks == 1 and torch.equal(c.labels, eager.run(images, l2i, _mask(6, [1, 4]), False).labels)
+    assert rt.fallbacks == 2 and torch.equal(c.labels, eager.run(images, l2i, _mask(6, [1, 4]), False).labels)
 
 
 def test_every_openvino_graph_is_compiled_by_the_processs_one_core(monkeypatch):
