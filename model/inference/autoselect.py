@@ -12,8 +12,9 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
 2. times each on the warm-up frames, one per number of missing views in ``TRAFFIC_MIX`` (a full frame, CAM_BACK
    missing, three missing: the staged graphs' cost falls with the views missing, and by how much differs between
    runtimes), all candidates built, then ``ROUNDS`` rounds in which they take turns, each turn an untimed frame and
-   a timed pass over every frame; per frame the median over the rounds, and the candidate's cost is the mean over
-   the frames weighted by ``TRAFFIC_MIX``; it serves the cheapest. The table (each k and the weighted mean) and the
+   a timed pass over every frame (a candidate ``OUT_OF_RACE`` behind the best after a round is not timed again);
+   per frame the median over the rounds, and the candidate's cost is the mean over the frames weighted by
+   ``TRAFFIC_MIX``; it serves the cheapest. The table (each k and the weighted mean) and the
    choice are logged and shown in ``/v1/model``;
 3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
    asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
@@ -48,7 +49,12 @@ log = logging.getLogger("m2occ.runtime")
 
 BOUND = 0.2  # |dIoU| and |dmIoU| against fp32 eager, in every setting of the paper protocol
 MIN_SCENES = 50  # a record measured on fewer val scenes does not qualify a candidate
-ROUNDS = 3
+# Rounds of auto's timing, and how much slower than the best a candidate may be and still be timed again. Two
+# rounds (the mean of two turns per frame) rank candidates that differ by more than a few per cent; closer ones
+# are near ties, where either choice serves as fast. A first start's time to ready is mostly these frames
+# (issue 34: ready <= 30 s in the container), so a candidate 25 % behind after a round is not timed again.
+ROUNDS = 2
+OUT_OF_RACE = 1.25
 REFERENCE = ("eager", "fp32")
 # The traffic auto weighs its timings by: (missing views k, share of frames). A fleet's frames are mostly complete,
 # a single camera out is the common failure and several at once the rare one; the weights say so without
@@ -107,20 +113,27 @@ def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.
 
 
 def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS) -> list[list[float]]:
-    """Per runtime, per frame the median latency (ms) over ``rounds``; the runtimes take turns in every round, so
+    """Per runtime, per frame the median latency (ms) over its rounds; the runtimes take turns in every round, so
     that the machine's drift hits them alike, and each turn starts with an untimed frame: the previous runtime's
     worker threads (OpenMP, TBB) may still be spinning, and a switch costs what serving one runtime never pays (one
     frame absorbs it; the whole set again cost a fifth of a first start's time to ready). The last frame (the one
-    with most views missing, the cheapest) is the untimed one."""
+    with most views missing, the cheapest) is the untimed one. After each round a runtime more than ``OUT_OF_RACE``
+    times the best (``weighted_ms`` so far) stops being timed: it cannot win, and on a first start its frames are
+    time to ready."""
     times: list[list[list[float]]] = [[[] for _ in frames] for _ in runtimes]
+    racing = list(range(len(runtimes)))
     for _ in range(rounds):
-        for i, rt in enumerate(runtimes):
+        for i in racing:
+            rt = runtimes[i]
             images, l2i, mask = frames[-1]
             rt.run(images, l2i, mask, False)
             for j, (images, l2i, mask) in enumerate(frames):
                 t = time.perf_counter()
                 rt.run(images, l2i, mask, False)
                 times[i][j].append((time.perf_counter() - t) * 1e3)
+        cost = {i: weighted_ms([statistics.median(ts) for ts in times[i]]) for i in racing}
+        best = min(cost.values())
+        racing = [i for i in racing if cost[i] <= OUT_OF_RACE * best]
     return [[statistics.median(ts) for ts in per_frame] for per_frame in times]
 
 

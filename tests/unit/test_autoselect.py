@@ -5,7 +5,17 @@ from __future__ import annotations
 import pytest
 import torch
 
-from model.inference.autoselect import MIN_SCENES, TRAFFIC_MIX, choose, warmup_frames, weighted_ms, within_bound
+from model.inference import autoselect
+from model.inference.autoselect import (
+    MIN_SCENES,
+    OUT_OF_RACE,
+    TRAFFIC_MIX,
+    choose,
+    time_interleaved,
+    warmup_frames,
+    weighted_ms,
+    within_bound,
+)
 from model.network.config import get_config, variant_config
 from model.network.m2occ import M2Occ
 
@@ -87,6 +97,27 @@ def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_pa
     assert not list((tmp_path / "cache").glob("graphs/*/*.onnx"))  # nothing exported again
     other, _ = choose(model, "cpu", "openvino", "fp32", 2, None, rec, tmp_path / "cache", "1" * 64, prebuilt)
     assert other.graphs["decoder"].parent == tmp_path / "cache" / "graphs" / graphs_key("1" * 64)  # another key
+
+
+def test_a_candidate_far_behind_after_a_round_is_not_timed_again(monkeypatch):
+    clock = [0.0]  # a fake clock the fake runtimes advance: the ranking logic, not this machine's speed
+    monkeypatch.setattr(autoselect.time, "perf_counter", lambda: clock[0])
+
+    class Fake:
+        def __init__(self, ms: float) -> None:
+            self.ms, self.calls = ms, 0
+
+        def run(self, images, l2i, mask, confidence):
+            self.calls += 1
+            clock[0] += self.ms / 1e3 * (1 + 0.5 * int((~mask).sum()) / 6)  # fewer views, cheaper
+
+    frames = warmup_frames(_model())
+    near, best, far = Fake(105.0), Fake(100.0), Fake(100.0 * OUT_OF_RACE * 1.1)
+    ms = time_interleaved([near, best, far], frames, rounds=2)
+    per_turn = 1 + len(frames)  # an untimed frame, then each frame timed
+    assert best.calls == near.calls == 2 * per_turn and far.calls == per_turn  # out after the first round
+    assert weighted_ms(ms[1]) < weighted_ms(ms[0]) < weighted_ms(ms[2])
+    assert ms[1][0] == pytest.approx(100.0)  # the full frame at the fake cost, as measured
 
 
 @pytest.mark.parametrize("cache", [True, False])
