@@ -143,8 +143,10 @@ def main() -> None:
                              "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
         del net
     report["inference"] = rows
-    # --quick (the smoke run in CI): k = 0 only, so inductor compiles each precision once, not twice
-    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3))
+    # --quick (the smoke run in CI): k = 0 only and compile at fp32 only: inductor compiles the two stage graphs
+    # (the backbone with a dynamic number of views) once, which is the path under test; bf16 is the same code
+    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3),
+                                       skip=(("compile", "bf16"),) if args.quick else ())
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
 
     print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {torch.__version__}\n")
@@ -167,9 +169,10 @@ def main() -> None:
     print(f"\nwrote {args.out}")
 
 
-def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ...] = (0, 3)) -> list[dict]:
-    """Latency of every runtime x precision for M²-Occ (random weights) on ``device`` with each number of missing
-    views in ``missing``; ratios to fp32 eager."""
+def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ...] = (0, 3),
+                  skip: tuple[tuple[str, str], ...] = ()) -> list[dict]:
+    """Latency of every runtime x precision (but those in ``skip``) for M²-Occ (random weights) on ``device`` with
+    each number of missing views in ``missing``; ratios to fp32 eager."""
     import torch
 
     from model.data.nuscenes import normalize_images
@@ -197,8 +200,8 @@ def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ..
         return statistics.median(ts) * 1e3, out
 
     rows, ref = [], {}
-    cases = [("eager", "fp32"), ("eager", "bf16"), ("eager", "fp16"), ("compile", "fp32"), ("compile", "bf16"),
-             ("tensorrt", "fp16")]
+    cases = [c for c in (("eager", "fp32"), ("eager", "bf16"), ("eager", "fp16"), ("compile", "fp32"),
+                         ("compile", "bf16"), ("tensorrt", "fp16")) if c not in skip]
     for k in missing:
         mask = torch.ones(1, n, dtype=torch.bool)
         mask[0, [3, 4, 5][:k]] = False
