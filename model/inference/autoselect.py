@@ -41,7 +41,15 @@ from pathlib import Path
 import torch
 
 from model.inference import checkpoint
-from model.inference.capabilities import cpu_flags, cpu_model, resolve_precision, resolve_runtime, runnable_here, versions
+from model.inference.capabilities import (
+    check_runnable,
+    cpu_flags,
+    cpu_model,
+    resolve_precision,
+    resolve_runtime,
+    runnable_here,
+    versions,
+)
 from model.inference.runtime import Runtime, build_runtime
 from model.network.m2occ import M2Occ
 
@@ -180,6 +188,15 @@ def graphs_key(sha256: str) -> str:
     return f"{sha256[:16]}-{code_hash()[:16]}"
 
 
+def usable_cache(cache_dir: Path | None, sha256: str | None) -> Path | None:
+    """The cache folder (``cache_root``) when there is a key to cache under (``sha256``) and it can be written."""
+    root = cache_root(cache_dir) if sha256 else None
+    if root is not None and not _writable(root):
+        log.warning("auto: cache folder not writable, nothing cached", extra={"path": str(root)})
+        return None
+    return root
+
+
 def cached_graphs(model: M2Occ, sha256: str, root: Path | None, prebuilt: Path | None = None) -> dict[str, Path] | None:
     """The fp32 stage graphs of ``model`` ({stage: ONNX file}): from ``prebuilt`` (graphs exported ahead of time,
     ``checkpoint.graphs_dir``; read only) when it holds them for this key, else from the cache, exported into it on
@@ -215,10 +232,7 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
     if accuracy is None and len(allowed) > 1:
         log.info("auto: no accuracy record for these weights, so only fp32 eager qualifies; make one with "
                  "m2occ accuracy --checkpoint CHECKPOINT --data DATA")
-    root = cache_root(cache_dir) if sha256 else None
-    if root is not None and not _writable(root):
-        log.warning("auto: cache folder not writable, nothing cached", extra={"path": str(root)})
-        root = None
+    root = usable_cache(cache_dir, sha256)
     key = _key(sha256, device, runtime, precision, threads, pool, int8_sha) if root else ""
     ov_cache = root / "openvino" if root else None
     graphs = None
@@ -289,7 +303,8 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
                  cache_dir: Path | None = None, sha256: str | None = None,
                  prebuilt: Path | None = None) -> tuple[Runtime, Selection]:
     """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``, and how it
-    was chosen (a named pair: ``Selection(how="asked")``, nothing measured).
+    was chosen (a named pair: ``Selection(how="asked")``, nothing measured; its exported graphs and OpenVINO's
+    compiled models come from the cache and ``prebuilt`` as auto's do).
 
     With "auto" in either, the fastest measured of the candidates within the accuracy record ``accuracy``
     (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
@@ -302,7 +317,13 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     resolve_precision(precision)
     model = model.to(device).eval()
     threads = threads or torch.get_num_threads()
-    if runtime != "auto" and precision != "auto":
-        return build_runtime(model, device, runtime, precision, threads, int8_ir), Selection(runtime, precision, "asked",
-                                                                                             [], 0.0)
+    if runtime != "auto" and precision != "auto":  # asked by name: nothing timed, but the graphs still cached
+        check_runnable(runtime, precision, device, int8_ir)
+        root = usable_cache(cache_dir, sha256)
+        graphs = None
+        if runtime in ("openvino", "onnxruntime") and precision != "int8" and sha256:
+            graphs = cached_graphs(model, sha256, root, prebuilt)
+        rt = build_runtime(model, device, runtime, precision, threads, int8_ir, graphs,
+                           root / "openvino" if root else None)
+        return rt, Selection(runtime, precision, "asked", [], 0.0)
     return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256, prebuilt)

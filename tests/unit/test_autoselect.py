@@ -11,6 +11,7 @@ from model.inference.autoselect import (
     OUT_OF_RACE,
     TRAFFIC_MIX,
     choose,
+    make_runtime,
     time_interleaved,
     warmup_frames,
     weighted_ms,
@@ -97,6 +98,12 @@ def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_pa
     assert not list((tmp_path / "cache").glob("graphs/*/*.onnx"))  # nothing exported again
     other, _ = choose(model, "cpu", "openvino", "fp32", 2, None, rec, tmp_path / "cache", "1" * 64, prebuilt)
     assert other.graphs["decoder"].parent == tmp_path / "cache" / "graphs" / graphs_key("1" * 64)  # another key
+    # asked by name (no timing), the same graphs: from the prebuilt folder, or exported once into the cache
+    named, sel = make_runtime(model, "cpu", "onnxruntime", "fp32", 2, cache_dir=tmp_path / "cache", sha256=sha,
+                              prebuilt=prebuilt)
+    assert sel.how == "asked" and named.graphs["backbone"].parent == prebuilt / graphs_key(sha)
+    again, _ = make_runtime(model, "cpu", "openvino", "fp32", 2, cache_dir=tmp_path / "cache", sha256="1" * 64)
+    assert again.graphs["backbone"].parent == tmp_path / "cache" / "graphs" / graphs_key("1" * 64)
 
 
 def test_a_candidate_far_behind_after_a_round_is_not_timed_again(monkeypatch):
