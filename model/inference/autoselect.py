@@ -34,6 +34,7 @@ import logging
 import os
 import statistics
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -214,6 +215,22 @@ def cached_graphs(model: M2Occ, sha256: str, root: Path | None, prebuilt: Path |
     return {s: root / "graphs" / key / f"{s}.onnx" for s in STAGES}
 
 
+def builder(model: M2Occ, device: str, threads: int, int8_ir: Path | None, sha256: str | None, root: Path | None,
+            prebuilt: Path | None) -> Callable[[str, str], Runtime]:
+    """``build(runtime, precision) -> Runtime``: ``build_runtime`` with the fp32 stage graphs from ``cached_graphs``
+    (looked up once, shared by every graph runtime it builds) and OpenVINO's compiled-model cache under ``root``."""
+    graphs: dict[str, Path] | None = None
+    ov_cache = root / "openvino" if root else None
+
+    def build(r: str, p: str) -> Runtime:
+        nonlocal graphs
+        if r in ("openvino", "onnxruntime") and p != "int8" and graphs is None and sha256:
+            graphs = cached_graphs(model, sha256, root, prebuilt)
+        return build_runtime(model, device, r, p, threads, int8_ir, graphs, ov_cache)
+
+    return build
+
+
 def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int, int8_ir: Path | None,
            accuracy: dict | None, cache_dir: Path | None = None, sha256: str | None = None,
            prebuilt: Path | None = None) -> tuple[Runtime, Selection]:
@@ -234,14 +251,7 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
                  "m2occ accuracy --checkpoint CHECKPOINT --data DATA")
     root = usable_cache(cache_dir, sha256)
     key = _key(sha256, device, runtime, precision, threads, pool, int8_sha) if root else ""
-    ov_cache = root / "openvino" if root else None
-    graphs = None
-
-    def build(r: str, p: str) -> Runtime:
-        nonlocal graphs
-        if r in ("openvino", "onnxruntime") and p != "int8" and graphs is None:
-            graphs = cached_graphs(model, sha256 or "", root, prebuilt if sha256 else None)
-        return build_runtime(model, device, r, p, threads, int8_ir, graphs, ov_cache)
+    build = builder(model, device, threads, int8_ir, sha256, root, prebuilt)
 
     cached = _read_cached(root, key)
     if cached is not None and tuple(cached["choice"]) in pool:
@@ -318,12 +328,7 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     model = model.to(device).eval()
     threads = threads or torch.get_num_threads()
     if runtime != "auto" and precision != "auto":  # asked by name: nothing timed, but the graphs still cached
-        check_runnable(runtime, precision, device, int8_ir)
-        root = usable_cache(cache_dir, sha256)
-        graphs = None
-        if runtime in ("openvino", "onnxruntime") and precision != "int8" and sha256:
-            graphs = cached_graphs(model, sha256, root, prebuilt)
-        rt = build_runtime(model, device, runtime, precision, threads, int8_ir, graphs,
-                           root / "openvino" if root else None)
-        return rt, Selection(runtime, precision, "asked", [], 0.0)
+        check_runnable(runtime, precision, device, int8_ir)  # before anything is exported for it
+        build = builder(model, device, threads, int8_ir, sha256, usable_cache(cache_dir, sha256), prebuilt)
+        return build(runtime, precision), Selection(runtime, precision, "asked", [], 0.0)
     return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256, prebuilt)

@@ -277,8 +277,8 @@ def run_stages(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view
     present = view_mask[0].to(torch.bool)
     idx = present.nonzero().squeeze(1)
     assert idx.numel() > 0, "the staged pipeline needs one present view (a frame without any runs in eager)"
-    levels = backbone(images[0].index_select(0, idx))
-    feats = [lv.float().new_zeros(n, *lv.shape[1:]).index_copy(0, idx, lv.float()).unsqueeze(0) for lv in levels]
+    levels = [lv.float() for lv in backbone(images[0].index_select(0, idx))]
+    feats = [lv.new_zeros(n, *lv.shape[1:]).index_copy(0, idx, lv).unsqueeze(0) for lv in levels]
     reconstructed = torch.zeros_like(present)
     if model.mmr is not None and idx.numel() < n:
         table = neighbour_table(lidar2img[0], cfg.image_size, cfg.fpn_strides[-1])
