@@ -43,6 +43,16 @@ import torch
 
 from model.data.nuscenes import normalize_images
 from model.inference.capabilities import check_runnable, resolve_runtime
+from model.inference.export import (
+    STAGES,
+    BackboneGraph,
+    DecoderGraph,
+    OpenVINOStages,
+    export_stages,
+    graph_slots,
+    level_names,
+    run_stages,
+)
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ
 
@@ -118,8 +128,6 @@ class GraphRuntime:
     name = ""
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime) -> None:
-        from model.inference.export import graph_slots
-
         self.precision = precision
         self.model = model
         self.cfg = model.cfg
@@ -135,8 +143,6 @@ class GraphRuntime:
 
     def run(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
             confidence: bool) -> RunOutput:
-        from model.inference.export import run_stages
-
         if self._views(lidar2img) > self.slots or not bool(view_mask.any()):
             self.fallbacks += 1
             return self.fallback.run(images, lidar2img, view_mask, confidence)
@@ -161,8 +167,6 @@ class CompiledGraph(GraphRuntime):
     name = "compile"
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime) -> None:
-        from model.inference.export import BackboneGraph, DecoderGraph
-
         super().__init__(model, precision, fallback)
         self._bb = torch.compile(BackboneGraph(model), dynamic=True)
         self._dec = torch.compile(DecoderGraph(model, self.slots))
@@ -186,8 +190,6 @@ class _ExportedGraph(GraphRuntime):
     folder; for int8 the quantised OpenVINO IRs)."""
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime, graphs: dict[str, Path] | None) -> None:
-        from model.inference.export import export_stages
-
         super().__init__(model, precision, fallback)
         self._tmp = None
         if graphs is None:
@@ -205,8 +207,6 @@ class OpenVINOGraph(_ExportedGraph):
 
     def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime,
                  graphs: dict[str, Path] | None = None, ov_cache: Path | None = None) -> None:
-        from model.inference.export import OpenVINOStages
-
         super().__init__(model, precision, fallback, graphs)
         config = {"INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY",
                   "INFERENCE_PRECISION_HINT": OV_HINTS[precision]}
@@ -230,8 +230,6 @@ class OrtGraph(_ExportedGraph):
     def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime,
                  graphs: dict[str, Path] | None = None) -> None:
         import onnxruntime as ort
-
-        from model.inference.export import STAGES, level_names
 
         super().__init__(model, precision, fallback, graphs)
         opts = ort.SessionOptions()
