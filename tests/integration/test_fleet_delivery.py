@@ -101,8 +101,10 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
         router = start_router(ep)
         sim.join(120)
         stats = out["stats"]
-        # every frame answered (the rate reached depends on the machine: 20 frames/s asked, ~8 on a busy 2-core one)
-        assert stats.errors == {} and stats.ok == stats.sent and stats.ok >= 400, stats.summary()
+        # every frame answered. The rate reached depends on the machine (20 frames/s asked, 6.6-8 on a busy 2-core
+        # one) and is not what this test checks; the floor only makes sure frames flowed before, during and after
+        # the 15 s outage (2 frames/s over the run). It was 400, and a run at 6.6 frames/s failed on it.
+        assert stats.errors == {} and stats.ok == stats.sent and stats.ok >= 120, stats.summary()
         sent = stats.vehicles
         print(f"fleet-sim: {stats.ok} frames answered in 60 s ({stats.ok / 60:.1f}/s), "
               f"{stats.summary()['p50_ms']} ms p50")  # shown with pytest -s: the rate this machine reached
