@@ -289,6 +289,13 @@ def run_stages(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view
     return labels, conf, reconstructed
 
 
+def decoder_feed(names: list[str], feats: list[torch.Tensor], lidar2img: torch.Tensor,
+                 usable: torch.Tensor) -> dict[str, np.ndarray]:
+    """The decoder graph's inputs by name (``names``: ``level_names``), shapes as in ``run_stages``."""
+    return {**{k: f.numpy() for k, f in zip(names, feats, strict=True)},
+            "lidar2img": lidar2img.to(torch.float32).numpy(), "usable": usable.numpy()}
+
+
 def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor,
                 view_mask: torch.Tensor) -> dict[str, dict[str, np.ndarray]]:
     """Each stage's inputs (numpy, by name) for one frame (shapes as in ``run_stages``), computed in eager fp32:
@@ -302,8 +309,7 @@ def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor,
             return model.backbone(normalize_images(imgs))
 
     def decoder(feats: list[torch.Tensor], l2i: torch.Tensor, usable: torch.Tensor):
-        feeds["decoder"] = {**{k: f.numpy() for k, f in zip(names, feats, strict=True)},
-                            "lidar2img": l2i.to(torch.float32).numpy(), "usable": usable.numpy()}
+        feeds["decoder"] = decoder_feed(names, feats, l2i, usable)
         return torch.empty(0), torch.empty(0)
 
     run_stages(model, images, lidar2img, view_mask, backbone, decoder)
@@ -326,9 +332,7 @@ class OpenVINOStages:
 
     def decoder(self, feats: list[torch.Tensor], lidar2img: torch.Tensor,
                 usable: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        feed = {**{k: f.numpy() for k, f in zip(self._levels, feats, strict=True)},
-                "lidar2img": lidar2img.to(torch.float32).numpy(), "usable": usable.numpy()}
-        res = self._requests["decoder"].infer(feed)
+        res = self._requests["decoder"].infer(decoder_feed(self._levels, feats, lidar2img, usable))
         labels, conf = (torch.from_numpy(np.array(res[self._compiled["decoder"].outputs[i]])[0]) for i in (0, 1))
         return labels, conf
 

@@ -48,6 +48,7 @@ from model.inference.export import (
     BackboneGraph,
     DecoderGraph,
     OpenVINOStages,
+    decoder_feed,
     export_stages,
     graph_slots,
     level_names,
@@ -245,8 +246,7 @@ class OrtGraph(_ExportedGraph):
         return [torch.from_numpy(f) for f in self._ort["backbone"].run(self._levels, {"images": images.numpy()})]
 
     def _decoder(self, feats, lidar2img, usable):
-        feed = {**{k: f.numpy() for k, f in zip(self._levels, feats, strict=True)},
-                "lidar2img": lidar2img.numpy(), "usable": usable.numpy()}
+        feed = decoder_feed(self._levels, feats, lidar2img, usable)
         labels, conf = self._ort["decoder"].run(["labels", "confidence"], feed)
         return torch.from_numpy(labels[0]), torch.from_numpy(conf[0])
 

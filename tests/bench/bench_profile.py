@@ -115,7 +115,7 @@ def ov_profile(graphs: dict[str, Path], run_frame, threads: int, repeats: int,
 
 def staged_runner(p, images, l2i, mask):
     """``run_frame`` for the staged graphs (``model.inference.export.run_stages``)."""
-    from model.inference.export import level_names, run_stages
+    from model.inference.export import decoder_feed, level_names, run_stages
 
     names = level_names(p.model)
 
@@ -127,9 +127,7 @@ def staged_runner(p, images, l2i, mask):
             return [torch.from_numpy(np.array(res[o])) for o in bb.outputs]
 
         def decoder(feats, l2i_, usable):
-            feed = {**{k: f.numpy() for k, f in zip(names, feats, strict=True)}, "lidar2img": l2i_.numpy(),
-                    "usable": usable.numpy()}
-            res = dec_req.infer(feed)
+            res = dec_req.infer(decoder_feed(names, feats, l2i_, usable))
             return torch.from_numpy(np.array(res[dec.outputs[0]])[0]), None
 
         run_stages(p.model, images, l2i, mask, backbone, decoder)
