@@ -183,6 +183,11 @@ def add_train(sub: Sub) -> None:
     p.add_argument("--mmr-strip-skip", action="store_true",
                    help="MMR's coarse reconstruction adds the neighbours' overlap strips themselves, so the decoder "
                    "learns a correction there (MMRConfig.strip_skip; scripts/mmr_regions.py measures why)")
+    p.add_argument("--compile", action="store_true",
+                   help="torch.compile (inductor) the backbone, the lifting and the 3D head, the lifting on a fixed "
+                   "number of camera slots so every step has the same shapes; the same training up to float rounding. "
+                   "The first step compiles (minutes on a CPU); tests/bench/bench_train.py --compile measures "
+                   "whether it pays on this machine")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_train)
 

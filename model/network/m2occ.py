@@ -120,6 +120,7 @@ class M2Occ(nn.Module):
         labels: torch.Tensor | None = None,
         features: list[torch.Tensor] | None = None,
         recipe: str = "rvm",
+        slots: int = 0,
     ) -> dict[str, torch.Tensor | list[torch.Tensor]]:
         """images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool (True = present).
 
@@ -134,6 +135,9 @@ class M2Occ(nn.Module):
         MMR targets are that pass's features, so they cost nothing more). A view's features depend on its
         own pixels only (per-image norms), so the masked copy's present views are exactly what a
         backbone over the present views alone gives: nothing of a masked view leaks into it.
+        ``slots`` > 0: the lifting with shapes that do not depend on the data (``decode_graph``; no voxel may be
+        seen by more cameras than that, ``model.network.lifting.views_per_voxel``), equal up to float rounding;
+        what a compiled training step runs (``model.training.train``, ``--compile``). 0: rebatching.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
         ``supervised`` (the output lists the occupancy loss is averaged over: one per decoded copy, the
         masked copy first; ``aux_logits`` is the first), ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or
@@ -170,11 +174,11 @@ class M2Occ(nn.Module):
         usable = view_mask | reconstructed
         supervised: list[list[torch.Tensor]]
         if full_feats is not None and recipe == "both":
-            supervised = self._decode_copies(feats, full_feats, lidar2img, usable, labels)
+            supervised = self._decode_copies(feats, full_feats, lidar2img, usable, labels, slots)
         elif full_feats is not None:  # split: the full views alone
-            supervised = [self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels)]
+            supervised = [self._decode(full_feats, lidar2img, torch.ones_like(view_mask), labels, slots)]
         else:
-            supervised = [self._decode(feats, lidar2img, usable, labels)]
+            supervised = [self._decode(feats, lidar2img, usable, labels, slots)]
         outs = supervised[0]
         return {
             "logits": outs[-1],
@@ -228,7 +232,7 @@ class M2Occ(nn.Module):
 
     def _decode_copies(
         self, feats: list[torch.Tensor], full_feats: list[torch.Tensor], lidar2img: torch.Tensor, usable: torch.Tensor,
-        labels: torch.Tensor | None,
+        labels: torch.Tensor | None, slots: int = 0,
     ) -> list[list[torch.Tensor]]:
         """The "both" recipe's two copies (masked first, full second) through one decoder pass of batch 2B.
 
@@ -241,7 +245,8 @@ class M2Occ(nn.Module):
         b = usable.shape[0]
         both = [torch.cat([m, f]) for m, f in zip(feats, full_feats, strict=True)]
         lab = None if labels is None else torch.cat([torch.full_like(labels, IGNORE_LABEL), labels])
-        outs = self._decode(both, torch.cat([lidar2img, lidar2img]), torch.cat([usable, torch.ones_like(usable)]), lab)
+        outs = self._decode(both, torch.cat([lidar2img, lidar2img]), torch.cat([usable, torch.ones_like(usable)]), lab,
+                            slots)
         return [[o[:b] for o in outs], [o[b:] for o in outs]]
 
     @torch.no_grad()

@@ -31,7 +31,12 @@ one-process model:
 * rank 0 alone writes checkpoints, losses.csv and plots; logged values are averaged over ranks; the
   ``--max-minutes`` stop is shared: once any rank is past it, every rank stops at the same step.
 Devices and precision: ``--device cpu|cuda|auto``, ``--amp bf16|fp16|off`` (autocast; fp16 adds a
-GradScaler), cudnn.benchmark on CUDA. Loading: ``--workers N`` decodes images and labels in DataLoader
+GradScaler), cudnn.benchmark on CUDA. ``--compile``: inductor on the backbone, the lifting and the 3D head
+(``compile_parts``), the lifting on a fixed number of camera slots (``M2Occ.forward``'s ``slots``: the most
+cameras that see one voxel in any batch so far, ``views_per_voxel``), so a step's shapes do not depend on the
+data; MMR, FMM's prototype update and the losses stay eager (MMR decodes the missing views only, the update
+keeps the labelled voxels). The same training up to float rounding (tested); whether it pays is
+``tests/bench/bench_train.py --compile``. Loading: ``--workers N`` decodes images and labels in DataLoader
 workers (pinned memory on CUDA, persistent workers, prefetch); ``0`` loads in the loop with a cache.
 """
 
@@ -58,6 +63,7 @@ from model.inference import checkpoint
 from model.jobs import distributed
 from model.jobs.options import AMP_MODES, FMM_INITS, TrainOptions
 from model.network.config import NUM_CLASSES, RECIPES, ModelConfig, get_config, variant_config
+from model.network.lifting import views_per_voxel
 from model.network.losses import class_weights_from_counts, occupancy_loss
 from model.network.m2occ import M2Occ
 from model.training.warm_start import InitReport, fmm_class_means, load_matching
@@ -257,6 +263,17 @@ def _init_record(out: Path) -> dict | None:
     return InitReport(**d).summary()
 
 
+def compile_parts(model: M2Occ) -> None:
+    """``--compile``: torch.compile (inductor) the backbone, each volume encoder and the head, in place (the
+    state dict keeps its names, so checkpoints and resumes are those of an eager run). Each compiles at its
+    first call; a shape it has not seen (the backbone over another number of present views under the ``rvm``
+    recipe) compiles again, dynamic from the second."""
+    model.backbone.compile()
+    for enc in model.encoders:
+        enc.compile()
+    model.head.compile()
+
+
 def _autocast(device: torch.device, amp: str):
     if amp == "off":
         return contextlib.nullcontext()
@@ -315,6 +332,9 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         for k, v in st.items():
             if torch.is_tensor(v) and k != "step":
                 st[k] = v.to(device)
+    if opts.compile:
+        compile_parts(model)
+    slots = 0  # --compile: the lifting's camera slots, the most any batch so far needs (never fewer: no recompile)
     net = model
     if ctx.distributed:
         net = torch.nn.parallel.DistributedDataParallel(
@@ -355,8 +375,10 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         f = lr_factor(step, opts.steps, opts.warmup)
         for g in opt.param_groups:
             g["lr"] = g["base_lr"] * f
+        if opts.compile:
+            slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, l2i, cfg.image_size))
         with _autocast(device, opts.amp):
-            outs = net(images, l2i, mask, labels=labels, recipe=recipe)
+            outs = net(images, l2i, mask, labels=labels, recipe=recipe, slots=slots)
         occ = sample_losses(outs, labels, weights).mean()
         mmr = outs["mmr_loss_per_sample"].float().mean() * cfg.mmr.loss_weight
         loss = occ + mmr
@@ -389,6 +411,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
                 "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
                 "recipe": recipe, "warmup": opts.warmup, "init": init_record, "mmr_strip_skip": opts.mmr_strip_skip,
+                "compile": opts.compile,
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"

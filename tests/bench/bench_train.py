@@ -9,6 +9,14 @@ the machine's drift hits both; the step time is the median over the runs of each
 
     .venv/bin/python tests/bench/bench_train.py --recipes [--before e1e4943] [--steps 12] [--rounds 2]
 
+``--compile`` (issue 32): the shipped recipe (``mmr_fmm @ both``, MMR strip skip, warm-started from the
+shipped baseline), eager against ``m2occ train --compile`` (inductor on the backbone, lifting and head, the
+lifting on static camera slots), interleaved runs of this working tree; the step time after ``--skip`` (the
+compiled runs' first steps compile), the first step's time (compilation) and the loss of the last step of
+each (the same training up to float rounding).
+
+    .venv/bin/python tests/bench/bench_train.py --compile [--steps 14] [--rounds 2]
+
 One synthetic dataset, one config (default ``small``), the same global batch (2) and schedule for every
 row; each row trains ``--steps`` steps from scratch and its rate is taken from losses.csv, leaving out the
 first ``--skip`` steps (start-up, first decode of the images). Rows:
@@ -23,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import os
 import subprocess
 import sys
 import tempfile
@@ -86,9 +95,44 @@ def recipes(args: argparse.Namespace) -> None:
         print(f"| {variant} @ {recipe} | {b:.3f} | {a:.3f} | {b / a:.2f}x |")
 
 
+def compiled(args: argparse.Namespace) -> None:
+    """The shipped recipe, eager vs ``--compile``, this working tree (module docstring)."""
+    import statistics
+
+    from model.data import synth
+    from model.inference.capabilities import bf16_native, cpu_model
+
+    tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-compile-"))
+    synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
+    amp = "bf16" if bf16_native("cpu") else "off"
+    init = REPO / "model" / "checkpoints" / "surroundocc-small.safetensors"
+    rows: dict[str, list[tuple[float, float, float]]] = {"eager": [], "compile": []}
+    for r in range(args.rounds):
+        for which in rows:
+            out = tmp / f"{which}-{r}"
+            cmd = [sys.executable, "-m", "m2occ.cli", "train", "--config", "small", "--variant", "mmr_fmm", "--recipe",
+                   "both", "--mmr-strip-skip", "--data", str(tmp / "data"), "--steps", str(args.steps), "--batch-size",
+                   "2", "--threads", "2", "--amp", amp, "--device", "cpu", "--no-progress", "--save-every", "100000",
+                   "--init", str(init), "--out", str(out), *(["--compile"] if which == "compile" else [])]
+            subprocess.run(cmd, check=True, capture_output=True, cwd=REPO, env={**os.environ, "OMP_NUM_THREADS": "2"})
+            losses = list(csv.DictReader(open(out / "losses.csv")))
+            rows[which].append((_step_s(out, args.skip), float(losses[0]["seconds"]), float(losses[-1]["loss"])))
+            print(f"  {which}: {rows[which][-1][0]:.3f} s/step, first step {rows[which][-1][1]:.0f} s", file=sys.stderr)
+    print(f"\n{cpu_model()}, 2 threads, amp {amp}, batch 2, mmr_fmm @ both (+ strip skip), {args.steps} steps "
+          f"({args.skip} left out), median of {args.rounds} interleaved runs\n")
+    print("| step | s/step | first step s | last loss | speed-up |")
+    print("|---|---|---|---|---|")
+    base = statistics.median(t[0] for t in rows["eager"])
+    for which, runs in rows.items():
+        step = statistics.median(t[0] for t in runs)
+        print(f"| {which} | {step:.3f} | {statistics.median(t[1] for t in runs):.0f} | {runs[-1][2]:.4f} | "
+              f"{base / step:.2f}x |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--recipes", action="store_true", help="per recipe, this code vs --before (issue 23)")
+    ap.add_argument("--compile", action="store_true", help="the shipped recipe, eager vs --compile (issue 32)")
     ap.add_argument("--before", default="e1e4943", help="the commit to compare with (--recipes)")
     ap.add_argument("--rounds", type=int, default=2, help="interleaved runs per recipe and side (--recipes)")
     ap.add_argument("--config", default="small")
@@ -100,6 +144,9 @@ def main() -> None:
     args = ap.parse_args()
     if args.recipes:
         recipes(args)
+        return
+    if args.compile:
+        compiled(args)
         return
 
     from model.data import synth

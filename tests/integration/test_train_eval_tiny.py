@@ -9,6 +9,7 @@ from m2occ.cli import main
 
 from model.inference import checkpoint
 from model.network.config import CLASS_NAMES
+from model.network.m2occ import M2Occ
 
 CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]
 
@@ -99,3 +100,33 @@ def test_feature_reuse_equals_separate_runs():
         with torch.no_grad():
             alone = model(images[None], l2i[None], m[None])["logits"][0].argmax(0).to(torch.uint8)
         assert torch.equal(alone, p)
+
+
+@pytest.mark.slow
+def test_compiled_training_is_the_eager_training(dataset, tmp_path):
+    """``--compile`` (inductor, the lifting on static slots) trains what eager trains, up to float rounding: the
+    same losses step by step and the same weights after, and its record says it was compiled."""
+    runs = {}
+    for which in ("eager", "compile"):
+        run = tmp_path / which
+        assert main(["train", "--config", "tiny", "--data", str(dataset), "--out", str(run), "--batch-size", "2",
+                     "--warmup", "1", "--steps", "2", "--no-progress", "--variant", "mmr_fmm", "--recipe", "both",
+                     "--threads", "2", *(["--compile"] if which == "compile" else [])]) == 0
+        runs[which] = ([float(r["loss"]) for r in csv.DictReader(open(run / "losses.csv"))],
+                       checkpoint.load(run / "model.safetensors"))
+    (eager_loss, eager), (comp_loss, comp) = runs["eager"], runs["compile"]
+    assert len(comp_loss) == 2
+    assert comp_loss == pytest.approx(eager_loss, rel=1e-4)
+    assert comp.meta["training"]["compile"] is True and eager.meta["training"]["compile"] is False
+    a, b = eager.model.state_dict(), comp.model.state_dict()
+    assert a.keys() == b.keys()  # compiled in place: the checkpoint has an eager run's names
+    # What the two steps changed, compared over all weights at once: AdamW moves a weight by about lr a step
+    # whatever the size of its gradient, so the gradients that round to the other side of zero (a few per cent
+    # of them here) move their weights the other way; elementwise bounds would be either loose or flaky.
+    torch.manual_seed(0)  # the runs' init (seed 0)
+    init = M2Occ(eager.model.cfg).state_dict()
+    floats = [n for n, _ in eager.model.named_parameters()]  # the buffers (FMM's prototypes) move by EMA, not lr
+    de = torch.cat([(a[n] - init[n]).flatten() for n in floats])
+    dc = torch.cat([(b[n] - init[n]).flatten() for n in floats])
+    assert 0 < float(de.abs().max()) < 10 * 2e-4  # two AdamW steps at lr 2e-4 from that init
+    assert float((dc - de).norm() / de.norm()) < 0.05  # 1e-3 measured

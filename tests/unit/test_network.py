@@ -394,3 +394,34 @@ def test_mmr_strip_skip_adds_the_neighbours_strips_and_both_paths_agree():
         graph = mmr.reconstruct_all(masked, present, table.tensor())
         for a, g in zip(filled, graph, strict=True):
             assert torch.allclose(a, g, atol=1e-4)
+
+
+@pytest.mark.parametrize("recipe", ["rvm", "both"])
+def test_training_on_static_slots_gives_the_rebatched_losses_gradients_and_prototypes(recipe):
+    """``slots`` (what ``m2occ train --compile`` runs) is the same training step as rebatching, up to rounding:
+    the outputs, the MMR loss, every parameter's gradient and FMM's updated prototypes."""
+    from model.network.lifting import views_per_voxel
+
+    cfg, model, images, l2i, mask, labels = _training_case("mmr_fmm", 6)
+    slots = views_per_voxel(cfg.pc_range, cfg.volume_sizes, l2i, cfg.image_size)
+    assert 0 < slots < len(cfg.camera_names)  # the slots path really takes fewer cameras than the rig has
+    runs = []
+    for s in (0, slots):
+        m = copy.deepcopy(model)
+        out = m(images, l2i, mask, labels=labels, recipe=recipe, slots=s)
+        loss = sum(occupancy_loss(c, labels)[0] for c in out["supervised"]) + out["mmr_loss"]
+        loss.backward()
+        runs.append((out, loss, {n: p.grad for n, p in m.named_parameters()}, m))
+    (a, la, ga, ma), (b, lb, gb, mb) = runs
+    torch.testing.assert_close(lb, la, rtol=1e-5, atol=1e-5)
+    for x, y in zip(a["aux_logits"], b["aux_logits"], strict=True):
+        torch.testing.assert_close(y, x, rtol=1e-4, atol=1e-4)
+    # Per tensor, the gradients' relative difference. The full copy's gradients of this random tiny net are
+    # ill-conditioned (ReLU kinks: a 1e-5 change of the images moves them by ~1 %), so "both" gets that bound;
+    # the masked copy's agree to rounding.
+    bound = 1e-2 if recipe == "both" else 1e-4
+    for n, g in ga.items():
+        rel = float((gb[n] - g).norm() / g.norm().clamp(min=1e-12))
+        assert rel < bound, f"{n}: gradients differ by {rel:.2e} (relative norm)"
+    for fa, fb in zip(ma.fmm_volumes, mb.fmm_volumes, strict=True):
+        torch.testing.assert_close(fb.prototypes, fa.prototypes, rtol=1e-4, atol=1e-5)
