@@ -185,6 +185,7 @@ def main() -> None:
         subprocess.run([sys.executable, "-m", "m2occ.cli", "render", "--strip", "--data", str(data), "--index", "0",
                         "--missing", "CAM_BACK", "--checkpoints", *map(str, ckpts), "--out",
                         str(root / "strip_cam_back_missing.png")], check=True)
+    if (root / "strip_cam_back_missing.png").is_file():  # drawn now, or by the session that had the runs
         lines += ["", "## CAM_BACK missing: cameras, ground truth (255 = not observed, drawn empty), A, B",
                   "", "![CAM_BACK missing](strip_cam_back_missing.png)"]
     if (data / "stats_val.md").is_file():

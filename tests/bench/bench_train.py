@@ -95,6 +95,36 @@ def recipes(args: argparse.Namespace) -> None:
         print(f"| {variant} @ {recipe} | {b:.3f} | {a:.3f} | {b / a:.2f}x |")
 
 
+def step_flops(data: Path) -> tuple[float, float]:
+    """(all, convolution) FLOPs of one shipped-recipe training step (forward + backward, batch 2, two views
+    masked; ``torch.utils.flop_counter``): the work a faster step must do in less time."""
+    import dataclasses
+
+    import torch
+    from torch.utils.flop_counter import FlopCounterMode
+
+    from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+    from model.network.config import get_config, variant_config
+    from model.network.m2occ import M2Occ
+    from model.training.train import sample_losses
+
+    cfg = variant_config(get_config("small"), "mmr_fmm")
+    cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
+    ds = OccupancyDataset(load_infos(data / "infos_train.pkl", data)[:2], cfg, cache=False)
+    s = [ds[0], ds[1]]
+    mask = torch.ones(2, 6, dtype=torch.bool)
+    mask[0, 3] = mask[1, 1] = False
+    model = M2Occ(cfg).train()
+    labels = torch.stack([x["labels"] for x in s])
+    counter = FlopCounterMode(display=False)
+    with counter:
+        outs = model(normalize_images(torch.stack([x["images"] for x in s])), torch.stack([x["lidar2img"] for x in s]),
+                     mask, labels=labels, recipe="both")
+        (sample_losses(outs, labels, None).mean() + outs["mmr_loss"]).backward()
+    conv = sum(v for k, v in counter.get_flop_counts()["Global"].items() if "conv" in str(k))
+    return float(counter.get_total_flops()), float(conv)
+
+
 def compiled(args: argparse.Namespace) -> None:
     """The shipped recipe, eager vs ``--compile``, this working tree (module docstring)."""
     import statistics
@@ -120,13 +150,16 @@ def compiled(args: argparse.Namespace) -> None:
             print(f"  {which}: {rows[which][-1][0]:.3f} s/step, first step {rows[which][-1][1]:.0f} s", file=sys.stderr)
     print(f"\n{cpu_model()}, 2 threads, amp {amp}, batch 2, mmr_fmm @ both (+ strip skip), {args.steps} steps "
           f"({args.skip} left out), median of {args.rounds} interleaved runs\n")
-    print("| step | s/step | first step s | last loss | speed-up |")
-    print("|---|---|---|---|---|")
+    flops, conv = step_flops(tmp / "data")
+    print(f"A step is {flops / 1e9:.1f} GFLOP, {100 * conv / flops:.0f} % of it convolutions; 1.5x faster than "
+          f"eager needs {1.5 * flops / 1e9 / statistics.median(t[0] for t in rows['eager']):.0f} GFLOPS sustained.\n")
+    print("| step | s/step | GFLOPS | first step s | last loss | speed-up |")
+    print("|---|---|---|---|---|---|")
     base = statistics.median(t[0] for t in rows["eager"])
     for which, runs in rows.items():
         step = statistics.median(t[0] for t in runs)
-        print(f"| {which} | {step:.3f} | {statistics.median(t[1] for t in runs):.0f} | {runs[-1][2]:.4f} | "
-              f"{base / step:.2f}x |")
+        print(f"| {which} | {step:.3f} | {flops / 1e9 / step:.0f} | {statistics.median(t[1] for t in runs):.0f} | "
+              f"{runs[-1][2]:.4f} | {base / step:.2f}x |")
 
 
 def main() -> None:
