@@ -21,6 +21,10 @@
 # run resumably after that many minutes of its own training time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
+# saves and exits (m2occ train), then this script stops instead of starting the next job; rerun it to continue.
+trap 'echo "train_shipped: stopped by SIGTERM; rerun to continue" >&2; exit 143' TERM
+trap 'echo "train_shipped: stopped by SIGINT; rerun to continue" >&2; exit 130' INT
 DATA=${1:-data-cache/synth2}
 RUNS=${2:-runs}
 shift $(( $# < 2 ? $# : 2 ))

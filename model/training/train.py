@@ -11,7 +11,9 @@ masked copy, their occupancy losses averaged, one backbone pass shared (the resu
 RVM (``baseline_rvm`` is the baseline network trained with RVM, which the paper never separates).
 
 Resumable: ``OUT/state.safetensors`` + ``OUT/state.json`` (model, optimiser moments, step) are
-written every ``--save-every`` steps and at the end; a rerun with the same ``--out`` continues from
+written every ``--save-every`` steps and at the end, and when the run is stopped: by ``--max-minutes``, or by
+SIGTERM / SIGINT (a pre-empted pod, an ended session, Ctrl-C), which finish the step in progress, save and exit
+0 (``stop_signals``; a second signal acts as it would have); a rerun with the same ``--out`` continues from
 there. The sample order and the masks are a pure function of (seed, step) (``StepBatches``), so a
 resumed run draws what the uninterrupted one would have. Losses go to ``OUT/losses.csv`` and
 ``OUT/loss_curve.png``; the final weights to ``OUT/model.safetensors`` (+ sidecar JSON with the training
@@ -48,7 +50,10 @@ import dataclasses
 import json
 import math
 import platform
+import signal
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -274,6 +279,35 @@ def compile_parts(model: M2Occ) -> None:
     model.head.compile()
 
 
+@contextlib.contextmanager
+def stop_signals() -> Iterator[list[int]]:
+    """SIGTERM and SIGINT, while training, ask the run to stop after the step in progress (saved and resumable,
+    as ``--max-minutes`` stops): the yielded list receives the signal. The first one restores the handlers that
+    were there, so a second acts as it would have (Ctrl-C twice interrupts at once). Outside the main thread
+    (no handlers can be set there) the list stays empty."""
+    got: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield got
+        return
+    signals = (signal.SIGTERM, signal.SIGINT)
+    before = {s: signal.getsignal(s) for s in signals}
+
+    def restore() -> None:
+        for s, h in before.items():
+            signal.signal(s, h)
+
+    def handler(signum: int, _frame: object) -> None:
+        got.append(signum)
+        restore()
+
+    for s in signals:
+        signal.signal(s, handler)
+    try:
+        yield got
+    finally:
+        restore()
+
+
 def _autocast(device: torch.device, amp: str):
     if amp == "off":
         return contextlib.nullcontext()
@@ -292,12 +326,14 @@ def train(opts: TrainOptions) -> Path:
     workers = opts.workers if opts.workers >= 0 else (4 if device.type == "cuda" else 0)
     distributed.init(ctx, device)
     try:
-        return _train(opts, ctx, device, workers)
+        with stop_signals() as signalled:
+            return _train(opts, ctx, device, workers, signalled)
     finally:
         distributed.shutdown(ctx)
 
 
-def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int) -> Path:
+def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int,
+           signalled: list[int]) -> Path:
     cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
     if opts.mmr_strip_skip:
         cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
@@ -364,9 +400,12 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
     stopped_early = False
     stream = batches(ds, range(step, opts.steps), opts, ctx, probs, n_cams, device, workers)
     for item in stream:
-        over = bool(opts.max_minutes) and (time.perf_counter() - t_start) > opts.max_minutes * 60
+        over = bool(signalled) or (bool(opts.max_minutes) and (time.perf_counter() - t_start) > opts.max_minutes * 60)
         if distributed.mean([float(over)], ctx, device)[0] > 0:  # every rank stops at the same step
             stopped_early = True
+            if signalled and ctx.is_main:
+                print(f"{signal.Signals(signalled[0]).name}: stopping at step {step}, saved; rerun to continue",
+                      flush=True)
             break
         images = normalize_images(item["images"].to(device, non_blocking=True))
         l2i = item["lidar2img"].to(device, non_blocking=True)

@@ -130,3 +130,36 @@ def test_compiled_training_is_the_eager_training(dataset, tmp_path):
     dc = torch.cat([(b[n] - init[n]).flatten() for n in floats])
     assert 0 < float(de.abs().max()) < 10 * 2e-4  # two AdamW steps at lr 2e-4 from that init
     assert float((dc - de).norm() / de.norm()) < 0.05  # 1e-3 measured
+
+
+@pytest.mark.slow
+def test_sigterm_saves_the_finished_steps_and_the_run_resumes_from_them(dataset, tmp_path):
+    """A pre-empted run (SIGTERM) finishes its step, saves resumably and exits 0; the rerun continues there."""
+    import subprocess
+    import sys
+    import time
+
+    run = tmp_path / "run"
+    common = [sys.executable, "-m", "m2occ.cli", "train", "--config", "tiny", "--data", str(dataset), "--out",
+              str(run), "--batch-size", "1", "--warmup", "1", "--save-every", "100000", "--no-progress",
+              "--variant", "mmr_fmm", "--threads", "1"]
+    proc = subprocess.Popen([*common, "--steps", "100000"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        deadline = time.monotonic() + 300
+        while not ((run / "losses.csv").is_file() and len((run / "losses.csv").read_text().splitlines()) > 2):
+            assert proc.poll() is None and time.monotonic() < deadline, "training did not start"
+            time.sleep(0.2)  # polling a file the run writes: no event to wait on across processes
+        proc.send_signal(15)
+        out, _ = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, out
+    assert "SIGTERM: stopping at step" in out
+    step = json.loads((run / "state.json").read_text())["step"]
+    rows = list(csv.DictReader(open(run / "losses.csv")))
+    assert step >= 2 and len(rows) == step  # every finished step was saved: the save every 100000 never came
+    assert checkpoint.load(run / "model.safetensors").meta["training"]["stopped_early"] is True
+    assert main(["train", "--config", "tiny", "--data", str(dataset), "--out", str(run), "--batch-size", "1",
+                 "--warmup", "1", "--no-progress", "--variant", "mmr_fmm", "--steps", str(step + 1)]) == 0
+    rows = list(csv.DictReader(open(run / "losses.csv")))
+    assert [int(r["step"]) for r in rows] == list(range(1, step + 2))
