@@ -28,6 +28,7 @@ sys.path.insert(0, str(REPO))
 
 from model.evaluation.evaluate import plot_missing  # noqa: E402
 from model.network.config import CLASS_NAMES  # noqa: E402
+from model.training.train import median_step_s  # noqa: E402
 
 # (job, letter, what it is, the ablation variant it stands for), in issue 23's order of priority
 JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),
@@ -106,6 +107,9 @@ def main() -> None:
     res = {j: json.loads((warm / j / "results.json").read_text()) for j, *_ in JOBS
            if (warm / j / "results.json").is_file()}
     rec = {j: json.loads((warm / j / "training.json").read_text()) for j in res if (warm / j / "training.json").is_file()}
+    for j, r in rec.items():  # rows trained before the record had it: from their losses.csv
+        if r.get("median_step_s") is None and (warm / j / "losses.csv").is_file():
+            r["median_step_s"] = median_step_s(warm / j / "losses.csv")
     letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
     for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11
         if j in res and variant is not None:
@@ -127,14 +131,15 @@ def main() -> None:
              "--protocol paper` (fp32 eager) on the same 200 val scenes for every model; `dropout:6` is no camera "
              "at all. Benchmark statistics: `stats_val.md`. How every number here was made: "
              "`scripts/train_shipped.sh`.", "",
-             "| job | what | steps | train wall s | eval wall s | hardware |", "|---|---|---|---|---|---|"]
+             "| job | what | steps | train wall s | median s/step | eval wall s | hardware |",
+             "|---|---|---|---|---|---|---|"]
     for j, ltr, what, _ in JOBS:
         if j in res:
             r = rec.get(j, {})
             lines.append(f"| {ltr} `{j}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
-                         f"{r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
+                         f"{r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
         else:
-            lines.append(f"| {ltr} `{j}` | {what} | pending | | | |")
+            lines.append(f"| {ltr} `{j}` | {what} | pending | | | | |")
     if "baseline" in res:
         shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both") if j in res]
         names = [s["name"] for s in res["baseline"]["settings"]]

@@ -155,6 +155,14 @@ def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer) -> tuple[in
     return int(meta["step"]), float(meta["elapsed_s"])
 
 
+def median_step_s(csv_path: Path) -> float | None:
+    """The median time of one step, from losses.csv's cumulative ``seconds``: what a step costs, unlike the run's
+    wall time, which also counts the time a paused (SIGSTOP) or throttled run sat idle. None under two rows."""
+    seconds = [float(r["seconds"]) for r in csv.DictReader(open(csv_path))]
+    steps = [b - a for a, b in zip(seconds, seconds[1:], strict=False)]
+    return round(float(np.median(steps)), 3) if steps else None
+
+
 def plot_losses(csv_path: Path, png_path: Path) -> None:
     import matplotlib
 
@@ -452,6 +460,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "recipe": recipe, "warmup": opts.warmup, "init": init_record, "mmr_strip_skip": opts.mmr_strip_skip,
                 "compile": opts.compile,
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
+                "median_step_s": median_step_s(csv_path),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"
                             f" x {ctx.world_size} process(es)",
