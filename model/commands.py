@@ -183,6 +183,9 @@ def add_train(sub: Sub) -> None:
     p.add_argument("--mmr-strip-skip", action="store_true",
                    help="MMR's coarse reconstruction adds the neighbours' overlap strips themselves, so the decoder "
                    "learns a correction there (MMRConfig.strip_skip; scripts/mmr_regions.py measures why)")
+    p.add_argument("--keep-every", type=int, default=default(d, "keep_every"), metavar="N",
+                   help="also keep the weights every N steps as OUT/snapshots/step-NNNNNN.safetensors (+ .json), to "
+                   "measure something over training (scripts/mmr_regions.py --over-steps); 0 = never")
     p.add_argument("--compile", action="store_true",
                    help="torch.compile (inductor) the backbone, the lifting and the 3D head, the lifting on a fixed "
                    "number of camera slots so every step has the same shapes; the same training up to float rounding. "

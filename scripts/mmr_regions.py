@@ -16,6 +16,13 @@ beside the real one (the first 3 principal components of the channels as RGB).
 
     .venv/bin/python scripts/mmr_regions.py --checkpoint model/checkpoints/m2occ-small.safetensors \\
         --data data-cache/synth2 --scenes 20 --out results/synth-small/mmr_regions
+
+Over training steps (``--over-steps RUN``): every snapshot a run kept (``m2occ train --keep-every N``:
+RUN/snapshots/step-*.safetensors) and its final weights, measured the same way; writes OUT/over_steps.json, .md
+and .png: per step, the error in the strips and in the interior averaged over the six views, beside the copy's.
+
+    .venv/bin/python scripts/mmr_regions.py --over-steps runs/warm2400-mmr-both-skip \\
+        --data data-cache/synth2 --scenes 20 --out results/synth-small/mmr_regions/warm2400-mmr-both-skip
 """
 
 from __future__ import annotations
@@ -128,14 +135,70 @@ def pca_rgb(maps: list[torch.Tensor]) -> list[np.ndarray]:
     return out
 
 
+def summary(res: dict) -> dict[str, float]:
+    """One checkpoint's measurement averaged over the views: MMR's error in the strips (left and right pooled) and
+    in the interior, and the copy's in the strips."""
+    def mean(keys: tuple[str, ...]) -> float:
+        vals = [d[k] for d in res["per_camera"].values() for k in keys if d[k] is not None]
+        return float(np.mean(vals))
+
+    return {"mmr_strips": mean(("mmr_left", "mmr_right")), "mmr_interior": mean(("mmr_interior",)),
+            "copy_strips": mean(("copy_left", "copy_right"))}
+
+
+def over_steps(run: Path, data: str, scenes: int, out: Path) -> None:
+    """``--over-steps``: the run's snapshots and final weights, one row per training step (module docstring)."""
+    ckpts = sorted((run / "snapshots").glob("step-*.safetensors"))
+    if (run / "model.safetensors").is_file():
+        ckpts.append(run / "model.safetensors")
+    if not ckpts:
+        raise SystemExit(f"{run}: no snapshots/step-*.safetensors nor model.safetensors (train with --keep-every)")
+    rows = {}
+    for ckpt in ckpts:
+        step = int(checkpoint.read_sidecar(ckpt)["training"]["steps"])
+        rows[step] = summary(measure(str(ckpt), data, scenes)[0])
+        print(f"step {step}: " + ", ".join(f"{k} {v:.3f}" for k, v in rows[step].items()), flush=True)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "over_steps.json").write_text(json.dumps({"run": str(run), "scenes": scenes, "steps": rows}, indent=1))
+    lines = [f"MMR's normalised error over training ({run.name}, {scenes} val scenes, the six views averaged, FPN levels "
+             "averaged; `copy` = the neighbours' strips themselves).", "",
+             "| step | MMR strips | MMR interior | copy strips |", "|---|---|---|---|"]
+    lines += [f"| {step} | {r['mmr_strips']:.3f} | {r['mmr_interior']:.3f} | {r['copy_strips']:.3f} |"
+              for step, r in sorted(rows.items())]
+    (out / "over_steps.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = sorted(rows)
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for key, label in (("mmr_strips", "MMR, overlap strips"), ("mmr_interior", "MMR, interior"),
+                       ("copy_strips", "copy of the strips")):
+        ax.plot(steps, [rows[s][key] for s in steps], marker="o", label=label)
+    ax.axhline(0.5, color="grey", ls=":", lw=1)
+    ax.set_xlabel("training step")
+    ax.set_ylabel("normalised error (1 = the view's mean)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(run.name, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out / "over_steps.png", dpi=110)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--checkpoint", default=str(REPO / "model" / "checkpoints" / "m2occ-small.safetensors"))
+    ap.add_argument("--over-steps", metavar="RUN", help="measure every snapshot of this run folder instead")
     ap.add_argument("--data", default="data-cache/synth2")
     ap.add_argument("--scenes", type=int, default=20)
     ap.add_argument("--out", default="results/synth-small/mmr_regions")
     args = ap.parse_args()
     torch.set_num_threads(1)
+    if args.over_steps:
+        over_steps(Path(args.over_steps), args.data, args.scenes, Path(args.out))
+        return
     res, extra = measure(args.checkpoint, args.data, args.scenes)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

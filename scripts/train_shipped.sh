@@ -18,7 +18,10 @@
 # Each finished job leaves results/synth-small/warm$STEPS/NAME/: results.json/md/csv + plot (the paper
 # protocol on the 200 val scenes, fp32 eager), losses.csv and training.json (the run's record), so the
 # report needs no runs/ folder and a later session only trains what is missing. MAX_MINUTES > 0 stops each
-# run resumably after that many minutes of its own training time.
+# run resumably after that many minutes of its own training time; KEEP_EVERY > 0 keeps the weights every that
+# many steps (RUN/snapshots/, what scripts/mmr_regions.py --over-steps reads). Issue 32's long rows:
+#   STEPS=2400 KEEP_EVERY=600 bash scripts/train_shipped.sh DATA RUNS baseline_rvm-both=baseline_rvm@both \
+#     mmr-both-skip=mmr@both+skip mmr_fmm-both-skip=mmr_fmm@both+skip baseline=baseline@rvm
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -33,6 +36,7 @@ STEPS=${STEPS:-600}   # fixed for every job once the first has started (issue 23
 OUTS=$RESULTS/warm$STEPS
 M2OCC=.venv/bin/m2occ
 MAX_MINUTES=${MAX_MINUTES:-0}
+KEEP_EVERY=${KEEP_EVERY:-0}   # > 0: RUN/snapshots/ every that many steps (scripts/mmr_regions.py --over-steps RUN)
 THREADS=${THREADS:-2}
 DEVICE=${DEVICE:-cpu}
 INIT_SHA=df49418d03815314021d7ba9e57956e65b605907c86e15e1cebfd2862ae2e666
@@ -58,7 +62,7 @@ json.dump(d, open(p, 'w'), indent=1)" "${INIT%.safetensors}.json" "$(basename "$
 fi
 
 COMMON=(--config small --data "$DATA" --batch-size 2 --lr 2e-4 --backbone-lr-mult 0.1 --warmup 50 --steps "$STEPS"
-        --threads "$THREADS" --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --no-progress
+        --threads "$THREADS" --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --keep-every "$KEEP_EVERY" --no-progress
         --init "$INIT" --fmm-init zero)
 
 finished() {  # the run reached its target steps (not stopped early by --max-minutes)

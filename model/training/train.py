@@ -155,6 +155,17 @@ def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer) -> tuple[in
     return int(meta["step"]), float(meta["elapsed_s"])
 
 
+def snapshot(model: M2Occ, out: Path, opts: TrainOptions, step: int) -> Path:
+    """``--keep-every``: the weights at ``step`` as OUT/snapshots/step-NNNNNN.safetensors, a checkpoint like the
+    final one (its sidecar's ``training`` says the step), so anything that reads a checkpoint can follow a
+    quantity over training (``scripts/mmr_regions.py --over-steps``)."""
+    path = out / "snapshots" / f"step-{step:06d}.safetensors"
+    checkpoint.save(model, path, opts.variant, {"training": {"config": opts.config, "variant": opts.variant,
+                                                             "steps": step, "target_steps": opts.steps,
+                                                             "snapshot": True}})
+    return path
+
+
 def median_step_s(csv_path: Path) -> float | None:
     """The median time of one step, from losses.csv's cumulative ``seconds``: what a step costs, unlike the run's
     wall time, which also counts the time a paused (SIGSTOP) or throttled run sat idle. None under two rows."""
@@ -445,6 +456,8 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
         if step % opts.save_every == 0 and step < opts.steps and ctx.is_main:
             _save_state(out, model, opt, step, time.perf_counter() - t_start)
+        if opts.keep_every and step % opts.keep_every == 0 and ctx.is_main:
+            snapshot(model, out, opts, step)
     bar.close()
     wall = time.perf_counter() - t_start
     path = out / "model.safetensors"

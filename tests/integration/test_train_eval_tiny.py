@@ -28,7 +28,7 @@ def dataset(tmp_path_factory):
 def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
     run = tmp_path / "run"
     common = ["train", "--config", "tiny", "--data", str(dataset), "--out", str(run), "--batch-size", "1",
-              "--warmup", "1", "--save-every", "1", "--no-progress", "--variant", "mmr_fmm"]
+              "--warmup", "1", "--save-every", "1", "--no-progress", "--variant", "mmr_fmm", "--keep-every", "2"]
     assert main([*common, "--steps", "2"]) == 0
     first = checkpoint.load(run / "model.safetensors")
     # resume to 4 steps: continues from step 2, the CSV has one row per step
@@ -39,6 +39,22 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
     ck = checkpoint.load(run / "model.safetensors")
     assert ck.meta["training"]["steps"] == 4 and ck.variant == "mmr_fmm"
     assert not checkpoint.state_equal(first.model, ck.model)
+    # --keep-every 2: the weights at steps 2 and 4 kept as checkpoints of their own, across the resume
+    kept = sorted(p.name for p in (run / "snapshots").glob("*.safetensors"))
+    assert kept == ["step-000002.safetensors", "step-000004.safetensors"]
+    assert checkpoint.state_equal(checkpoint.load(run / "snapshots" / kept[0]).model, first.model)
+    assert checkpoint.state_equal(checkpoint.load(run / "snapshots" / kept[1]).model, ck.model)
+    # ... which scripts/mmr_regions.py follows over training
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    regions = tmp_path / "regions"
+    subprocess.run([sys.executable, str(Path(__file__).resolve().parents[2] / "scripts" / "mmr_regions.py"),
+                    "--over-steps", str(run), "--data", str(dataset), "--scenes", "1", "--out", str(regions)],
+                   check=True, capture_output=True)
+    assert set(json.loads((regions / "over_steps.json").read_text())["steps"]) == {"2", "4"}
+    assert (regions / "over_steps.png").stat().st_size > 1000
 
     out = tmp_path / "eval"
     assert main(["eval", "--checkpoint", str(run / "model.safetensors"), "--data", str(dataset), "--protocol",
