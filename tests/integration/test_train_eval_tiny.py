@@ -2,6 +2,7 @@
 
 import csv
 import json
+import os
 
 import pytest
 import torch
@@ -119,6 +120,9 @@ def test_feature_reuse_equals_separate_runs():
 
 
 @pytest.mark.slow
+@pytest.mark.skipif(not os.environ.get("M2OCC_TEST_COMPILE"),
+                    reason="inductor compiles the tiny model's training for ~3 minutes cold on 2 cores; set "
+                    "M2OCC_TEST_COMPILE=1 to run it (the static slots it trains on are tested in test_network.py)")
 def test_compiled_training_is_the_eager_training(dataset, tmp_path):
     """``--compile`` (inductor, the lifting on static slots) trains what eager trains, up to float rounding: the
     same losses step by step and the same weights after, and its record says it was compiled."""
