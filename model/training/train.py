@@ -434,7 +434,8 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         for g in opt.param_groups:
             g["lr"] = g["base_lr"] * f
         if opts.compile:
-            slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, l2i, cfg.image_size))
+            # on the host copy: voxel_centers are built on the CPU, and a GPU run would sync here anyway
+            slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, item["lidar2img"], cfg.image_size))
         with _autocast(device, opts.amp):
             outs = net(images, l2i, mask, labels=labels, recipe=recipe, slots=slots)
         occ = sample_losses(outs, labels, weights).mean()

@@ -47,6 +47,14 @@ def _rate(out: Path, skip: int) -> float:
     return (len(rows) - skip) / (t1 - t0)
 
 
+def _train_cmd(variant: str, recipe: str, data: Path, steps: int, amp: str, init: Path, out: Path,
+               extra: list[str] | None = None) -> list[str]:
+    """One warm-started `small` training run of the comparisons: batch 2, 2 threads, on the CPU, no saves."""
+    return [sys.executable, "-m", "m2occ.cli", "train", "--config", "small", "--variant", variant, "--recipe", recipe,
+            "--data", str(data), "--steps", str(steps), "--batch-size", "2", "--threads", "2", "--amp", amp, "--device",
+            "cpu", "--no-progress", "--save-every", "100000", "--init", str(init), "--out", str(out), *(extra or [])]
+
+
 RECIPES = (("baseline", "rvm"), ("mmr_fmm", "rvm"), ("mmr_fmm", "split"), ("mmr_fmm", "both"))
 
 
@@ -74,10 +82,7 @@ def recipes(args: argparse.Namespace) -> None:
             for variant, recipe in RECIPES:
                 for which, root in (("before", before), ("after", REPO)):
                     out = tmp / f"{which}-{variant}-{recipe}-{r}"
-                    cmd = [sys.executable, "-m", "m2occ.cli", "train", "--config", "small", "--variant", variant,
-                           "--recipe", recipe, "--data", str(tmp / "data"), "--steps", str(args.steps),
-                           "--batch-size", "2", "--threads", "2", "--amp", amp, "--device", "cpu", "--no-progress",
-                           "--save-every", "100000", "--init", str(init), "--out", str(out)]
+                    cmd = _train_cmd(variant, recipe, tmp / "data", args.steps, amp, init, out)
                     env = {**__import__("os").environ, "PYTHONPATH": str(root), "OMP_NUM_THREADS": "2"}
                     subprocess.run(cmd, check=True, capture_output=True, cwd=root, env=env)
                     times.setdefault((variant, recipe, which), []).append(_step_s(out, args.skip))
@@ -140,10 +145,8 @@ def compiled(args: argparse.Namespace) -> None:
     for r in range(args.rounds):
         for which in rows:
             out = tmp / f"{which}-{r}"
-            cmd = [sys.executable, "-m", "m2occ.cli", "train", "--config", "small", "--variant", "mmr_fmm", "--recipe",
-                   "both", "--mmr-strip-skip", "--data", str(tmp / "data"), "--steps", str(args.steps), "--batch-size",
-                   "2", "--threads", "2", "--amp", amp, "--device", "cpu", "--no-progress", "--save-every", "100000",
-                   "--init", str(init), "--out", str(out), *(["--compile"] if which == "compile" else [])]
+            cmd = _train_cmd("mmr_fmm", "both", tmp / "data", args.steps, amp, init, out,
+                             ["--mmr-strip-skip", *(["--compile"] if which == "compile" else [])])
             subprocess.run(cmd, check=True, capture_output=True, cwd=REPO, env={**os.environ, "OMP_NUM_THREADS": "2"})
             losses = list(csv.DictReader(open(out / "losses.csv")))
             rows[which].append((_step_s(out, args.skip), float(losses[0]["seconds"]), float(losses[-1]["loss"])))
