@@ -28,6 +28,10 @@ spec:
     spec:
       subdomain: m2occ-train
       restartPolicy: Never
+      # A deleted or pre-empted pod gets SIGTERM (torchrun passes it to the ranks): every rank finishes the step
+      # in progress and rank 0 saves the run's state before exiting; the default 30 s may not cover a paper-config
+      # step plus the save.
+      terminationGracePeriodSeconds: 180
       securityContext: {runAsNonRoot: true, runAsUser: 10001}
       containers:
         - name: train
