@@ -156,6 +156,8 @@ def over_steps(run: Path, data: str, scenes: int, out: Path) -> None:
     rows = {}
     for ckpt in ckpts:
         step = int(checkpoint.read_sidecar(ckpt)["training"]["steps"])
+        if step in rows:  # the final weights of a run whose last step was also kept as a snapshot
+            continue
         rows[step] = summary(measure(str(ckpt), data, scenes)[0])
         print(f"step {step}: " + ", ".join(f"{k} {v:.3f}" for k, v in rows[step].items()), flush=True)
     out.mkdir(parents=True, exist_ok=True)

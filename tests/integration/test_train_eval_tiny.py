@@ -3,6 +3,10 @@
 import csv
 import json
 import os
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 import torch
@@ -46,10 +50,6 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
     assert checkpoint.state_equal(checkpoint.load(run / "snapshots" / kept[0]).model, first.model)
     assert checkpoint.state_equal(checkpoint.load(run / "snapshots" / kept[1]).model, ck.model)
     # ... which scripts/mmr_regions.py follows over training
-    import subprocess
-    import sys
-    from pathlib import Path
-
     regions = tmp_path / "regions"
     subprocess.run([sys.executable, str(Path(__file__).resolve().parents[2] / "scripts" / "mmr_regions.py"),
                     "--over-steps", str(run), "--data", str(dataset), "--scenes", "1", "--out", str(regions)],
@@ -155,10 +155,6 @@ def test_compiled_training_is_the_eager_training(dataset, tmp_path):
 @pytest.mark.slow
 def test_sigterm_saves_the_finished_steps_and_the_run_resumes_from_them(dataset, tmp_path):
     """A pre-empted run (SIGTERM) finishes its step, saves resumably and exits 0; the rerun continues there."""
-    import subprocess
-    import sys
-    import time
-
     run = tmp_path / "run"
     common = [sys.executable, "-m", "m2occ.cli", "train", "--config", "tiny", "--data", str(dataset), "--out",
               str(run), "--batch-size", "1", "--warmup", "1", "--save-every", "100000", "--no-progress",
