@@ -20,6 +20,8 @@ beside the real one (the first 3 principal components of the channels as RGB).
 Over training steps (``--over-steps RUN``): every snapshot a run kept (``m2occ train --keep-every N``:
 RUN/snapshots/step-*.safetensors) and its final weights, measured the same way; writes OUT/over_steps.json, .md
 and .png: per step, the error in the strips and in the interior averaged over the six views, beside the copy's.
+A step already in OUT/over_steps.json is kept, not measured again, so a run that moves between machines (its
+snapshots left behind, ``train_shipped.sh``'s PARK) is measured snapshot by snapshot as it goes.
 
     .venv/bin/python scripts/mmr_regions.py --over-steps runs/warm2400-mmr-both-skip \\
         --data data-cache/synth2 --scenes 20 --out results/synth-small/mmr_regions/warm2400-mmr-both-skip
@@ -147,21 +149,33 @@ def summary(res: dict) -> dict[str, float]:
 
 
 def over_steps(run: Path, data: str, scenes: int, out: Path) -> None:
-    """``--over-steps``: the run's snapshots and final weights, one row per training step (module docstring)."""
+    """``--over-steps``: the run's snapshots and final weights, one row per training step (module docstring).
+
+    Rows already in OUT/over_steps.json for this run (by name) and scene count are kept and their steps not
+    measured again unless a snapshot of that step is here with another file (its sha256 differs): a long run
+    spans machines, and a snapshot measured on one need not travel to the next (issue 32)."""
     ckpts = sorted((run / "snapshots").glob("step-*.safetensors"))
     if (run / "model.safetensors").is_file():
         ckpts.append(run / "model.safetensors")
-    if not ckpts:
+    rows: dict[int, dict] = {}
+    known = out / "over_steps.json"
+    if known.is_file():
+        prev = json.loads(known.read_text())
+        if Path(prev["run"]).name == run.name and prev["scenes"] == scenes:
+            rows = {int(k): v for k, v in prev["steps"].items()}
+    if not ckpts and not rows:
         raise SystemExit(f"{run}: no snapshots/step-*.safetensors nor model.safetensors (train with --keep-every)")
-    rows = {}
     for ckpt in ckpts:
         step = int(checkpoint.read_sidecar(ckpt)["training"]["steps"])
-        if step in rows:  # the final weights of a run whose last step was also kept as a snapshot
-            continue
-        rows[step] = summary(measure(str(ckpt), data, scenes)[0])
-        print(f"step {step}: " + ", ".join(f"{k} {v:.3f}" for k, v in rows[step].items()), flush=True)
+        sha = checkpoint.sha256_file(ckpt)
+        final = ckpt.name == "model.safetensors"  # its file differs from the snapshot of the same step (sidecar)
+        if step in rows and (final or rows[step].get("sha256") in (sha, None)):
+            continue  # measured before, or as the snapshot of the run's last step
+        rows[step] = {**summary(measure(str(ckpt), data, scenes)[0]), "sha256": sha}
+        print(f"step {step}: " + ", ".join(f"{k} {v:.3f}" for k, v in rows[step].items() if k != "sha256"), flush=True)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "over_steps.json").write_text(json.dumps({"run": str(run), "scenes": scenes, "steps": rows}, indent=1))
+    (out / "over_steps.json").write_text(json.dumps({"run": run.name, "scenes": scenes,
+                                                    "steps": {str(k): v for k, v in sorted(rows.items())}}, indent=1))
     lines = [f"MMR's normalised error over training ({run.name}, {scenes} val scenes, the six views averaged, FPN levels "
              "averaged; `copy` = the neighbours' strips themselves).", "",
              "| step | MMR strips | MMR interior | copy strips |", "|---|---|---|---|"]

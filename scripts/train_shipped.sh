@@ -19,9 +19,15 @@
 # protocol on the 200 val scenes, fp32 eager), losses.csv and training.json (the run's record), so the
 # report needs no runs/ folder and a later session only trains what is missing. MAX_MINUTES > 0 stops each
 # run resumably after that many minutes of its own training time; KEEP_EVERY > 0 keeps the weights every that
-# many steps (RUN/snapshots/, what scripts/mmr_regions.py --over-steps reads). Issue 32's long rows:
-#   STEPS=2400 KEEP_EVERY=600 bash scripts/train_shipped.sh DATA RUNS baseline_rvm-both=baseline_rvm@both \
+# many steps (RUN/snapshots/, what scripts/mmr_regions.py --over-steps reads). Issue 32's long rows, in bf16
+# autocast on every CPU (one precision for every row; a run resumes only in the one it started in, and a CPU
+# without native bf16 emulates it, slowly):
+#   AMP=bf16 STEPS=2400 KEEP_EVERY=600 bash scripts/train_shipped.sh DATA RUNS baseline_rvm-both=baseline_rvm@both \
 #     mmr-both-skip=mmr@both+skip mmr_fmm-both-skip=mmr_fmm@both+skip baseline=baseline@rvm
+# A run longer than one machine's life is carried in git: PARK=out copies each unfinished run's resumable state
+# (state.*, losses.csv, init.json; not its snapshots) to $RESULTS/warm$STEPS/parked/NAME/ and trains nothing (commit
+# it); a job whose RUN has no state starts from its parked one (PARK=in only restores them), and a finished job
+# removes it. Snapshots stay behind: measure them first (scripts/mmr_regions.py --over-steps keeps what it measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -31,10 +37,16 @@ trap 'echo "train_shipped: stopped by SIGINT; rerun to continue" >&2; exit 130' 
 DATA=${1:-data-cache/synth2}
 RUNS=${2:-runs}
 shift $(( $# < 2 ? $# : 2 ))
-RESULTS=results/synth-small
+if [ $# -gt 0 ]; then JOBS=("$@"); else
+  JOBS=(baseline=baseline@rvm mmr_fmm-both=mmr_fmm@both mmr-both=mmr@both mmr_fmm-split=mmr_fmm@split
+        mmr_fmm-rvm=mmr_fmm@rvm mmr_fmm_multi-both=mmr_fmm_multi@both baseline_rvm-both=baseline_rvm@both)
+fi
+RESULTS=${RESULTS:-results/synth-small}
 STEPS=${STEPS:-600}   # fixed for every job once the first has started (issue 23, point 3)
 OUTS=$RESULTS/warm$STEPS
 M2OCC=.venv/bin/m2occ
+PARK=${PARK:-}   # out | in (see the header)
+PARKED=$OUTS/parked
 MAX_MINUTES=${MAX_MINUTES:-0}
 KEEP_EVERY=${KEEP_EVERY:-0}   # > 0: RUN/snapshots/ every that many steps (scripts/mmr_regions.py --over-steps RUN)
 THREADS=${THREADS:-2}
@@ -42,6 +54,36 @@ DEVICE=${DEVICE:-cpu}
 INIT_SHA=df49418d03815314021d7ba9e57956e65b605907c86e15e1cebfd2862ae2e666
 INIT_COMMIT=7b4a348   # the last commit whose model/checkpoints/surroundocc-small is the init
 INIT=$RUNS/init/surroundocc-small-1200.safetensors
+finished() {  # the run reached its target steps (not stopped early by --max-minutes)
+  [ -f "$1/model.json" ] && .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; \
+sys.exit(0 if t['steps'] >= t['target_steps'] else 1)" "$1/model.json"
+}
+
+PARK_FILES=(state.safetensors state.json losses.csv init.json)
+park() {  # NAME RUN: an unfinished run's resumable state into $PARKED/NAME (whole or not at all)
+  [ -f "$2/state.json" ] && ! finished "$2" || return 0
+  local tmp="$PARKED/.$1.tmp" f
+  rm -rf "$tmp"; mkdir -p "$tmp"
+  for f in "${PARK_FILES[@]}"; do [ ! -f "$2/$f" ] || cp "$2/$f" "$tmp/"; done
+  rm -rf "${PARKED:?}/$1"; mv "$tmp" "$PARKED/$1"
+  echo "$1: parked at step $(.venv/bin/python -c "import json,sys; print(json.load(open(sys.argv[1]))['step'])" \
+"$PARKED/$1/state.json") in $PARKED/$1"
+}
+unpark() {  # NAME RUN: a run with no state of its own continues from its parked one
+  [ ! -f "$2/state.json" ] && [ -f "$PARKED/$1/state.json" ] || return 0
+  mkdir -p "$2"; cp "$PARKED/$1"/* "$2/"
+  echo "$1: resumed from $PARKED/$1"
+}
+
+if [ "$PARK" = out ] || [ "$PARK" = in ]; then
+  for j in "${JOBS[@]}"; do
+    name=${j%%=*}
+    if [ "$PARK" = out ]; then park "$name" "$RUNS/warm$STEPS-$name"; else unpark "$name" "$RUNS/warm$STEPS-$name"; fi
+  done
+  exit 0
+elif [ -n "$PARK" ]; then echo "PARK must be out or in, got '$PARK'" >&2; exit 2
+fi
+
 if [ -z "${AMP:-}" ]; then
   if [ "$DEVICE" = cuda ] || grep -qE 'amx_bf16|avx512_bf16' /proc/cpuinfo; then AMP=bf16; else AMP=off; fi
 fi
@@ -65,16 +107,12 @@ COMMON=(--config small --data "$DATA" --batch-size 2 --lr 2e-4 --backbone-lr-mul
         --threads "$THREADS" --amp "$AMP" --device "$DEVICE" --max-minutes "$MAX_MINUTES" --keep-every "$KEEP_EVERY" --no-progress
         --init "$INIT" --fmm-init zero)
 
-finished() {  # the run reached its target steps (not stopped early by --max-minutes)
-  [ -f "$1/model.json" ] && .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; \
-sys.exit(0 if t['steps'] >= t['target_steps'] else 1)" "$1/model.json"
-}
-
 job() {  # NAME=VARIANT@RECIPE[+skip]: train, evaluate with the paper protocol, keep the record next to the results
   local name=${1%%=*} spec=${1#*=} extra=()
   if [ "${spec%+skip}" != "$spec" ]; then spec=${spec%+skip}; extra=(--mmr-strip-skip); fi  # MMRConfig.strip_skip
   local variant=${spec%@*} recipe=${spec#*@} run=$RUNS/warm$STEPS-$name dest=$OUTS/$name
   [ -f "$dest/results.json" ] && [ -f "$dest/training.json" ] && return 0
+  unpark "$name" "$run"
   finished "$run" || OMP_NUM_THREADS=$THREADS $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" \
     "${extra[@]}" --out "$run"
   finished "$run" || { echo "$name: stopped early; rerun to continue" >&2; return 0; }
@@ -84,13 +122,10 @@ job() {  # NAME=VARIANT@RECIPE[+skip]: train, evaluate with the paper protocol, 
   cp "$run/losses.csv" "$dest/losses.csv"
   .venv/bin/python -c "import json,sys; t=json.load(open(sys.argv[1]))['training']; t['eval_wall_time_s']=int(sys.argv[3]); \
 json.dump(t, open(sys.argv[2], 'w'), indent=1)" "$run/model.json" "$dest/training.json" "$((SECONDS - t0))"
+  rm -rf "${PARKED:?}/$name"
   echo "$name: done ($dest)"
 }
 
-if [ $# -gt 0 ]; then JOBS=("$@"); else
-  JOBS=(baseline=baseline@rvm mmr_fmm-both=mmr_fmm@both mmr-both=mmr@both mmr_fmm-split=mmr_fmm@split
-        mmr_fmm-rvm=mmr_fmm@rvm mmr_fmm_multi-both=mmr_fmm_multi@both baseline_rvm-both=baseline_rvm@both)
-fi
 for j in "${JOBS[@]}"; do job "$j"; done
 # Shipping is a step of its own (it replaces the default model the tests and the service load):
 #   .venv/bin/python scripts/ship_models.py runs/warm600-mmr_fmm-both:m2occ-small \

@@ -75,11 +75,18 @@ def cpu_flags() -> frozenset[str]:
 
 @lru_cache(maxsize=1)
 def cpu_model() -> str:
-    """The CPU's model name (/proc/cpuinfo), or the platform's processor string."""
+    """The CPU's model name with its family and model numbers (/proc/cpuinfo: a KVM guest's name is often just
+    "AMD EPYC", which hides whether it is a Zen 1 or a Zen 4), or the platform's processor string."""
     try:
+        fields: dict[str, str] = {}
         for ln in Path("/proc/cpuinfo").read_text().splitlines():
-            if ln.startswith("model name"):
-                return ln.split(":", 1)[1].strip()
+            if not ln.strip():
+                break  # the first processor's block
+            key, _, value = ln.partition(":")
+            fields.setdefault(key.strip(), value.strip())
+        if "model name" in fields:
+            ids = f" (family {fields['cpu family']} model {fields['model']})" if "cpu family" in fields else ""
+            return fields["model name"] + ids
     except OSError:
         pass
     import platform

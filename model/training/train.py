@@ -49,7 +49,6 @@ import csv
 import dataclasses
 import json
 import math
-import platform
 import signal
 import threading
 import time
@@ -65,6 +64,7 @@ from model.data.atomic import atomic_write, atomic_write_json
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
 from model.errors import ConfigError
 from model.inference import checkpoint
+from model.inference.capabilities import cpu_model
 from model.jobs import distributed
 from model.jobs.options import AMP_MODES, FMM_INITS, TrainOptions
 from model.network.config import NUM_CLASSES, RECIPES, ModelConfig, get_config, variant_config
@@ -130,18 +130,24 @@ def make_optimizer(model: M2Occ, opts: TrainOptions) -> torch.optim.AdamW:
     )
 
 
-def _save_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer, step: int, elapsed: float) -> None:
+def _save_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer, step: int, elapsed: float, amp: str) -> None:
     tensors = {f"model.{k}": v.detach().contiguous() for k, v in model.state_dict().items()}
     for pid, st in opt.state_dict()["state"].items():
         for k, v in st.items():
             if torch.is_tensor(v):
                 tensors[f"opt.{pid}.{k}"] = v.detach().contiguous() if v.dim() else v.reshape(1)
     atomic_write(out / "state.safetensors", lambda tmp: save_file(tensors, str(tmp)))
-    atomic_write_json(out / "state.json", {"step": step, "elapsed_s": elapsed})
+    atomic_write_json(out / "state.json", {"step": step, "elapsed_s": elapsed, "amp": amp})
 
 
-def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer) -> tuple[int, float]:
+def _load_state(out: Path, model: M2Occ, opt: torch.optim.Optimizer, amp: str) -> tuple[int, float]:
+    """Resume from OUT/state.*: (step, elapsed seconds). A run resumes in the precision it started in (a state
+    from before the precision was recorded resumes in any): a run carried to a CPU that picks another one would
+    otherwise train the rest of its schedule differently from its start, unseen in its record."""
     meta = json.loads((out / "state.json").read_text())
+    if meta.get("amp", amp) != amp:
+        raise ConfigError("amp", f"{out} was trained with --amp {meta['amp']} up to step {meta['step']}; resume it "
+                          f"with --amp {meta['amp']} (asked: {amp})")
     tensors = load_file(str(out / "state.safetensors"))
     model.load_state_dict({k[6:]: v for k, v in tensors.items() if k.startswith("model.")})
     sd = opt.state_dict()
@@ -381,7 +387,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 print(line, flush=True)
     init_record = init.summary() if init is not None else _init_record(out)
     if resuming:
-        step, elapsed = _load_state(out, model, opt)
+        step, elapsed = _load_state(out, model, opt, opts.amp)
     model.to(device)
     for st in opt.state.values():  # optimiser moments follow the parameters to the device
         for k, v in st.items():
@@ -456,7 +462,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         bar.update()
         bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
         if step % opts.save_every == 0 and step < opts.steps and ctx.is_main:
-            _save_state(out, model, opt, step, time.perf_counter() - t_start)
+            _save_state(out, model, opt, step, time.perf_counter() - t_start, opts.amp)
         if opts.keep_every and step % opts.keep_every == 0 and ctx.is_main:
             snapshot(model, out, opts, step)
     bar.close()
@@ -464,7 +470,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
     path = out / "model.safetensors"
     if ctx.is_main:
         log_f.close()
-        _save_state(out, model, opt, step, wall)
+        _save_state(out, model, opt, step, wall, opts.amp)
         plot_losses(csv_path, out / "loss_curve.png")
         record = {
             "training": {
@@ -476,7 +482,8 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "median_step_s": median_step_s(csv_path),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
-                "hardware": f"{platform.processor() or platform.machine()}, {torch.get_num_threads()} torch threads"
+                "hardware": f"{cpu_model() if device.type == 'cpu' else torch.cuda.get_device_name(device)}, "
+                            f"{torch.get_num_threads()} torch threads"
                             f" x {ctx.world_size} process(es)",
             }
         }

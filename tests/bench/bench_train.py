@@ -13,7 +13,8 @@ the machine's drift hits both; the step time is the median over the runs of each
 shipped baseline), eager against ``m2occ train --compile`` (inductor on the backbone, lifting and head, the
 lifting on static camera slots), interleaved runs of this working tree; the step time after ``--skip`` (the
 compiled runs' first steps compile), the first step's time (compilation) and the loss of the last step of
-each (the same training up to float rounding).
+each (the same training up to float rounding). Both in the precision ``train_shipped.sh`` picks on this CPU
+(bf16 autocast with AVX512-BF16 / AMX, fp32 elsewhere); where that is bf16, an fp32 eager row as well.
 
     .venv/bin/python tests/bench/bench_train.py --compile [--steps 14] [--rounds 2]
 
@@ -141,27 +142,31 @@ def compiled(args: argparse.Namespace) -> None:
     synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
     amp = "bf16" if bf16_native("cpu") else "off"
     init = REPO / "model" / "checkpoints" / "surroundocc-small.safetensors"
-    rows: dict[str, list[tuple[float, float, float]]] = {"eager": [], "compile": []}
+    # (row, amp, compile): the first row is today's step (the precision train_shipped.sh picks on this CPU); where
+    # that is bf16, the fp32 eager step is a row too, so the table shows what the precision alone gives.
+    sides = [("eager", amp, False), ("compile", amp, True)] + ([("eager fp32", "off", False)] if amp != "off" else [])
+    rows: dict[str, list[tuple[float, float, float]]] = {name: [] for name, _, _ in sides}
     for r in range(args.rounds):
-        for which in rows:
-            out = tmp / f"{which}-{r}"
-            cmd = _train_cmd("mmr_fmm", "both", tmp / "data", args.steps, amp, init, out,
-                             ["--mmr-strip-skip", *(["--compile"] if which == "compile" else [])])
+        for name, side_amp, comp in sides:
+            out = tmp / f"{name.replace(' ', '-')}-{r}"
+            cmd = _train_cmd("mmr_fmm", "both", tmp / "data", args.steps, side_amp, init, out,
+                             ["--mmr-strip-skip", *(["--compile"] if comp else [])])
             subprocess.run(cmd, check=True, capture_output=True, cwd=REPO, env={**os.environ, "OMP_NUM_THREADS": "2"})
             losses = list(csv.DictReader(open(out / "losses.csv")))
-            rows[which].append((_step_s(out, args.skip), float(losses[0]["seconds"]), float(losses[-1]["loss"])))
-            print(f"  {which}: {rows[which][-1][0]:.3f} s/step, first step {rows[which][-1][1]:.0f} s", file=sys.stderr)
-    print(f"\n{cpu_model()}, 2 threads, amp {amp}, batch 2, mmr_fmm @ both (+ strip skip), {args.steps} steps "
-          f"({args.skip} left out), median of {args.rounds} interleaved runs\n")
+            rows[name].append((_step_s(out, args.skip), float(losses[0]["seconds"]), float(losses[-1]["loss"])))
+            print(f"  {name}: {rows[name][-1][0]:.3f} s/step, first step {rows[name][-1][1]:.0f} s", file=sys.stderr)
+    print(f"\n{cpu_model()}, 2 threads, amp {amp} (unless the row says), batch 2, mmr_fmm @ both (+ strip skip), "
+          f"{args.steps} steps ({args.skip} left out), median of {args.rounds} interleaved runs\n")
     flops, conv = step_flops(tmp / "data")
-    print(f"A step is {flops / 1e9:.1f} GFLOP, {100 * conv / flops:.0f} % of it convolutions; 1.5x faster than "
-          f"eager needs {1.5 * flops / 1e9 / statistics.median(t[0] for t in rows['eager']):.0f} GFLOPS sustained.\n")
-    print("| step | s/step | GFLOPS | first step s | last loss | speed-up |")
-    print("|---|---|---|---|---|---|")
     base = statistics.median(t[0] for t in rows["eager"])
-    for which, runs in rows.items():
+    print(f"A step is {flops / 1e9:.1f} GFLOP, {100 * conv / flops:.0f} % of it convolutions; 1.5x faster than "
+          f"eager needs {1.5 * flops / 1e9 / base:.0f} GFLOPS sustained.\n")
+    print("| step | amp | s/step | GFLOPS | first step s | last loss | speed-up |")
+    print("|---|---|---|---|---|---|---|")
+    for name, side_amp, _ in sides:
+        runs = rows[name]
         step = statistics.median(t[0] for t in runs)
-        print(f"| {which} | {step:.3f} | {flops / 1e9 / step:.0f} | {statistics.median(t[1] for t in runs):.0f} | "
+        print(f"| {name} | {side_amp} | {step:.3f} | {flops / 1e9 / step:.0f} | {statistics.median(t[1] for t in runs):.0f} | "
               f"{runs[-1][2]:.4f} | {base / step:.2f}x |")
 
 

@@ -54,8 +54,20 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
     subprocess.run([sys.executable, str(Path(__file__).resolve().parents[2] / "scripts" / "mmr_regions.py"),
                     "--over-steps", str(run), "--data", str(dataset), "--scenes", "1", "--out", str(regions)],
                    check=True, capture_output=True)
-    assert set(json.loads((regions / "over_steps.json").read_text())["steps"]) == {"2", "4"}
+    measured = json.loads((regions / "over_steps.json").read_text())["steps"]
+    assert set(measured) == {"2", "4"}
     assert (regions / "over_steps.png").stat().st_size > 1000
+    # a later call (the run carried to another machine without its early snapshots) keeps what was measured
+    (run / "snapshots" / kept[0]).unlink()
+    subprocess.run([sys.executable, str(Path(__file__).resolve().parents[2] / "scripts" / "mmr_regions.py"),
+                    "--over-steps", str(run), "--data", str(dataset), "--scenes", "1", "--out", str(regions)],
+                   check=True, capture_output=True)
+    assert json.loads((regions / "over_steps.json").read_text())["steps"] == measured
+    # a resume in another precision than the run trained in is refused (exit 2), nothing written
+    state = (run / "state.json").read_text()
+    assert json.loads(state)["amp"] == "off"
+    assert main([*common, "--steps", "5", "--amp", "bf16"]) == 2
+    assert (run / "state.json").read_text() == state and len(list(csv.DictReader(open(run / "losses.csv")))) == 4
 
     out = tmp_path / "eval"
     assert main(["eval", "--checkpoint", str(run / "model.safetensors"), "--data", str(dataset), "--protocol",
