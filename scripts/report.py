@@ -41,6 +41,12 @@ JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),
 RESULT_FILES = ("results.json", "results.md", "results.csv", "iou_vs_missing.png", "training.json", "losses.csv")
 
 
+def job_folders(sched: Path, job: str) -> list[str]:
+    """The finished folders of ``job`` in a schedule folder: ``job`` itself and ``job-skip``, the same row trained
+    with MMR's strip skip (``train_shipped.sh``'s ``+skip``; issue 32's long rows)."""
+    return [f for f in (job, f"{job}-skip") if (sched / f / "results.json").is_file()]
+
+
 def _f(x: float) -> str:
     return "—" if x != x else f"{x:.2f}"
 
@@ -104,12 +110,14 @@ def main() -> None:
     args = ap.parse_args()
     root, data, runs = Path(args.root), Path(args.data), Path(args.runs)
     warm = root / f"warm{args.steps}"
-    res = {j: json.loads((warm / j / "results.json").read_text()) for j, *_ in JOBS
-           if (warm / j / "results.json").is_file()}
-    rec = {j: json.loads((warm / j / "training.json").read_text()) for j in res if (warm / j / "training.json").is_file()}
+    # each row from its folder: the job's own, else its strip-skip variant's (the first of job_folders)
+    folder = {j: fs[0] for j, *_ in JOBS if (fs := job_folders(warm, j))}
+    res = {j: json.loads((warm / f / "results.json").read_text()) for j, f in folder.items()}
+    rec = {j: json.loads((warm / f / "training.json").read_text()) for j, f in folder.items()
+           if (warm / f / "training.json").is_file()}
     for j, r in rec.items():  # rows trained before the record had it: from their losses.csv
-        if r.get("median_step_s") is None and (warm / j / "losses.csv").is_file():
-            r["median_step_s"] = median_step_s(warm / j / "losses.csv")
+        if r.get("median_step_s") is None and (warm / folder[j] / "losses.csv").is_file():
+            r["median_step_s"] = median_step_s(warm / folder[j] / "losses.csv")
     letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
     for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11
         if j in res and variant is not None:
@@ -117,8 +125,8 @@ def main() -> None:
             for dest in dests:
                 dest.mkdir(parents=True, exist_ok=True)
                 for f in RESULT_FILES:
-                    if (warm / j / f).is_file():
-                        shutil.copyfile(warm / j / f, dest / f)
+                    if (warm / folder[j] / f).is_file():
+                        shutil.copyfile(warm / folder[j] / f, dest / f)
     t = next(iter(rec.values()), {})
     init = (t.get("init") or {})
     lines = ["# Results on the synthetic benchmark v2 (`small` config, 2 CPU cores): the warm-started comparison", "",
@@ -136,7 +144,7 @@ def main() -> None:
     for j, ltr, what, _ in JOBS:
         if j in res:
             r = rec.get(j, {})
-            lines.append(f"| {ltr} `{j}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
+            lines.append(f"| {ltr} `{folder[j]}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
                          f"{r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
         else:
             lines.append(f"| {ltr} `{j}` | {what} | pending | | | | |")
@@ -209,16 +217,15 @@ def write_comparison(root: Path) -> Path:
     rows = []
     for sched in sorted(root.glob("warm*"), key=lambda d: int(d.name[4:]) if d.name[4:].isdigit() else 0):
         for j, (ltr, what) in letters.items():
-            res_path, rec_path = sched / j / "results.json", sched / j / "training.json"
-            if not res_path.is_file():
-                continue
-            res = json.loads(res_path.read_text())
-            rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
-            rows.append({"schedule": sched.name, "row": ltr, "job": j, "what": what, "variant": res.get("variant"),
-                         "recipe": rec.get("recipe"), "init_sha256": (rec.get("init") or {}).get("sha256"),
-                         "steps": rec.get("steps"), "amp": rec.get("amp"), "lr": rec.get("lr"),
-                         "strip_skip": rec.get("mmr_strip_skip", False),
-                         "settings": {r["name"]: {"iou": r["iou"], "miou": r["miou"]} for r in res["settings"]}})
+            for f in job_folders(sched, j):
+                res = json.loads((sched / f / "results.json").read_text())
+                rec_path = sched / f / "training.json"
+                rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
+                rows.append({"schedule": sched.name, "row": ltr, "job": f, "what": what, "variant": res.get("variant"),
+                             "recipe": rec.get("recipe"), "init_sha256": (rec.get("init") or {}).get("sha256"),
+                             "steps": rec.get("steps"), "amp": rec.get("amp"), "lr": rec.get("lr"),
+                             "strip_skip": rec.get("mmr_strip_skip", False),
+                             "settings": {r["name"]: {"iou": r["iou"], "miou": r["miou"]} for r in res["settings"]}})
     out = root / "comparison.json"
     out.write_text(json.dumps({"rows": rows}, indent=1) + "\n")
     return out

@@ -1,0 +1,36 @@
+"""scripts/report.py's comparison.json: every finished row of every schedule, the strip-skip rows included."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _report():
+    spec = importlib.util.spec_from_file_location("report", REPO / "scripts" / "report.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _row(folder: Path, variant: str, iou: float, steps: int, skip: bool) -> None:
+    folder.mkdir(parents=True)
+    (folder / "results.json").write_text(json.dumps({"variant": variant, "settings": [
+        {"name": "full", "iou": iou, "miou": iou / 2}, {"name": "dropout:3", "iou": iou - 5, "miou": iou / 3}]}))
+    (folder / "training.json").write_text(json.dumps({"recipe": "both", "steps": steps, "amp": "bf16", "lr": 2e-4,
+                                                      "mmr_strip_skip": skip, "init": {"sha256": "df49"}}))
+
+
+def test_comparison_has_every_schedules_rows_with_their_letters_and_strip_skip(tmp_path):
+    report = _report()
+    _row(tmp_path / "warm600" / "mmr-both", "mmr", 40.0, 600, False)
+    _row(tmp_path / "warm2400" / "mmr-both-skip", "mmr", 42.0, 2400, True)
+    _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.0, 2400, False)
+    (tmp_path / "warm2400" / "mmr_fmm-both-skip").mkdir()  # not finished: no results.json, no row
+    rows = json.loads(report.write_comparison(tmp_path).read_text())["rows"]
+    got = [(r["schedule"], r["row"], r["job"], r["steps"], r["strip_skip"]) for r in rows]
+    assert got == [("warm600", "C", "mmr-both", 600, False), ("warm2400", "C", "mmr-both-skip", 2400, True),
+                   ("warm2400", "G", "baseline_rvm-both", 2400, False)]
+    assert rows[1]["settings"]["dropout:3"] == {"iou": 37.0, "miou": 14.0}
+    assert report.job_folders(tmp_path / "warm2400", "mmr-both") == ["mmr-both-skip"]
