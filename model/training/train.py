@@ -429,7 +429,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         if distributed.mean([float(over)], ctx, device)[0] > 0:  # every rank stops at the same step
             stopped_early = True
             if signalled and ctx.is_main:
-                print(f"{signal.Signals(signalled[0]).name}: stopping at step {step}, saved; rerun to continue",
+                print(f"{signal.Signals(signalled[0]).name}: stopping at step {step}, saving it; rerun to continue",
                       flush=True)
             break
         images = normalize_images(item["images"].to(device, non_blocking=True))
