@@ -6,9 +6,12 @@ curves and the recipe comparison.
     # defaults: results/synth-small data-cache/synth2 runs
 
 Reads RESULTS_DIR/warm<STEPS>/<job>/results.json (``scripts/train_shipped.sh``; jobs that have not finished are
-left out and said to be pending), copies the shipped pair's and the ablation variants' results to the stable
-paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/, RESULTS_DIR/ablation/<variant>/), and, with DATA_DIR and
-RUNS_DIR, draws the strip (val sample 0, CAM_BACK missing) and copies the loss curves.
+left out and said to be pending; a job's folder may be its strip-skip variant, ``<job>-skip``). For the schedule
+of the shipped pair (the steps in model/checkpoints/m2occ-small.json) it writes RESULTS_DIR/README.md, copies the
+pair's and the ablation variants' results to the stable paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/,
+RESULTS_DIR/ablation/<variant>/), and, with DATA_DIR and RUNS_DIR, draws the strip (val sample 0, CAM_BACK
+missing) and copies the loss curves; for any other schedule (issue 32's ``warm2400`` until it ships) it writes
+RESULTS_DIR/warm<STEPS>/README.md with the same tables and touches nothing else.
 ``RESULTS_DIR/reading.md``, when present, is the hand-written reading of the numbers, appended verbatim.
 Also writes ``RESULTS_DIR/comparison.json`` (``write_comparison``): every finished row of every schedule
 (``warm<STEPS>/``) machine-readable.
@@ -39,6 +42,11 @@ JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),
         ("mmr_fmm_multi-both", "F", "M²-Occ multi-prototype FMM, recipe both", "mmr_fmm_multi"),
         ("baseline_rvm-both", "G", "baseline with masking (no MMR), recipe both", "baseline_rvm")]
 RESULT_FILES = ("results.json", "results.md", "results.csv", "iou_vs_missing.png", "training.json", "losses.csv")
+
+
+def shipped_steps() -> int:
+    """The schedule (training steps) of the shipped M²-Occ, from its sidecar."""
+    return int(json.loads((REPO / "model" / "checkpoints" / "m2occ-small.json").read_text())["training"]["steps"])
 
 
 def job_folders(sched: Path, job: str) -> list[str]:
@@ -110,6 +118,7 @@ def main() -> None:
     args = ap.parse_args()
     root, data, runs = Path(args.root), Path(args.data), Path(args.runs)
     warm = root / f"warm{args.steps}"
+    shipped = args.steps == shipped_steps()
     # each row from its folder: the job's own, else its strip-skip variant's (the first of job_folders)
     folder = {j: fs[0] for j, *_ in JOBS if (fs := job_folders(warm, j))}
     res = {j: json.loads((warm / f / "results.json").read_text()) for j, f in folder.items()}
@@ -119,8 +128,8 @@ def main() -> None:
         if r.get("median_step_s") is None and (warm / folder[j] / "losses.csv").is_file():
             r["median_step_s"] = median_step_s(warm / folder[j] / "losses.csv")
     letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
-    for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11
-        if j in res and variant is not None:
+    for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11: the shipped schedule's rows
+        if j in res and variant is not None and shipped:
             dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
             for dest in dests:
                 dest.mkdir(parents=True, exist_ok=True)
@@ -185,7 +194,15 @@ def main() -> None:
         g = _by(res["baseline_rvm-both"]) if "baseline_rvm-both" in res else None
         lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c),
                   "", "Reported without a target:", "", *reports(a, b, c, g)]
-    curves = [(j, runs / f"warm{args.steps}-{j}" / "loss_curve.png") for j in ("mmr_fmm-both", "baseline")]
+    if not shipped:  # another schedule's tables and targets, beside its rows
+        lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables are in "
+                  "`../README.md`."]
+        (warm / "README.md").write_text("\n".join(lines) + "\n")
+        print("\n".join(lines))
+        write_comparison(root)
+        return
+    curves = [(j, runs / f"warm{args.steps}-{folder[j]}" / "loss_curve.png") for j in ("mmr_fmm-both", "baseline")
+              if j in folder]
     for j, png in curves:
         if png.is_file():
             shutil.copyfile(png, root / f"loss_curve_{j}.png")
@@ -193,7 +210,7 @@ def main() -> None:
         lines += ["", "## The losses while training M²-Occ (B)", "",
                   "`mmr` is the normalised reconstruction error (1 = no better than the mean feature; weight 1.0), "
                   "`occ` the SurroundOcc loss, `loss` their sum:", "", "![loss curves](loss_curve_mmr_fmm-both.png)"]
-    ckpts = [runs / f"warm{args.steps}-{j}" / "model.safetensors" for j in ("baseline", "mmr_fmm-both")]
+    ckpts = [runs / f"warm{args.steps}-{folder.get(j, j)}" / "model.safetensors" for j in ("baseline", "mmr_fmm-both")]
     if all(c.is_file() for c in ckpts) and (data / "infos_val.pkl").is_file():
         subprocess.run([sys.executable, "-m", "m2occ.cli", "render", "--strip", "--data", str(data), "--index", "0",
                         "--missing", "CAM_BACK", "--checkpoints", *map(str, ckpts), "--out",

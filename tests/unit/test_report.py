@@ -34,3 +34,17 @@ def test_comparison_has_every_schedules_rows_with_their_letters_and_strip_skip(t
                    ("warm2400", "G", "baseline_rvm-both", 2400, False)]
     assert rows[1]["settings"]["dropout:3"] == {"iou": 37.0, "miou": 14.0}
     assert report.job_folders(tmp_path / "warm2400", "mmr-both") == ["mmr-both-skip"]
+
+
+def test_a_schedule_other_than_the_shipped_ones_gets_its_own_readme_and_leaves_the_stable_paths(tmp_path, monkeypatch):
+    report = _report()
+    _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.0, 2400, False)
+    assert report.shipped_steps() != 2400
+    monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
+                                     "--steps", "2400"])
+    report.main()
+    md = (tmp_path / "warm2400" / "README.md").read_text()
+    assert "| G `baseline_rvm-both` | baseline with masking (no MMR), recipe both | 2400 |" in md
+    assert "| C `mmr-both` | MMR only, recipe both | pending |" in md
+    assert not (tmp_path / "README.md").exists() and not (tmp_path / "ablation").exists()
+    assert [r["job"] for r in json.loads((tmp_path / "comparison.json").read_text())["rows"]] == ["baseline_rvm-both"]
