@@ -155,8 +155,13 @@ def main() -> None:
             r = rec.get(j, {})
             lines.append(f"| {ltr} `{folder[j]}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
                          f"{r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
-        else:
+        elif parked := [f for f in (j, f"{j}-skip") if (warm / "parked" / f / "state.json").is_file()]:
+            step = json.loads((warm / "parked" / parked[0] / "state.json").read_text())["step"]
+            lines.append(f"| {ltr} `{parked[0]}` | {what} | in progress: {step} (parked) | | | | |")
+        elif shipped:
             lines.append(f"| {ltr} `{j}` | {what} | pending | | | | |")
+    if not shipped:
+        lines += ["", "Rows not listed have not finished on this schedule (or not started)."]
     if "baseline" in res:
         shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both") if j in res]
         names = [s["name"] for s in res["baseline"]["settings"]]

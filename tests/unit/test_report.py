@@ -39,12 +39,15 @@ def test_comparison_has_every_schedules_rows_with_their_letters_and_strip_skip(t
 def test_a_schedule_other_than_the_shipped_ones_gets_its_own_readme_and_leaves_the_stable_paths(tmp_path, monkeypatch):
     report = _report()
     _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.0, 2400, False)
+    (tmp_path / "warm2400" / "parked" / "mmr-both-skip").mkdir(parents=True)  # train_shipped.sh PARK=out
+    (tmp_path / "warm2400" / "parked" / "mmr-both-skip" / "state.json").write_text('{"step": 700}')
     assert report.shipped_steps() != 2400
     monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
                                      "--steps", "2400"])
     report.main()
     md = (tmp_path / "warm2400" / "README.md").read_text()
     assert "| G `baseline_rvm-both` | baseline with masking (no MMR), recipe both | 2400 |" in md
-    assert "| C `mmr-both` | MMR only, recipe both | pending |" in md
+    assert "| C `mmr-both-skip` | MMR only, recipe both | in progress: 700 (parked) |" in md
+    assert "mmr_fmm-split" not in md  # a row this schedule never ran is not listed
     assert not (tmp_path / "README.md").exists() and not (tmp_path / "ablation").exists()
     assert [r["job"] for r in json.loads((tmp_path / "comparison.json").read_text())["rows"]] == ["baseline_rvm-both"]
