@@ -74,21 +74,23 @@ def cpu_flags() -> frozenset[str]:
 
 
 @lru_cache(maxsize=1)
-def cpu_model() -> str:
-    """The CPU's model name with its family and model numbers (/proc/cpuinfo: a KVM guest's name is often just
-    "AMD EPYC", which hides whether it is a Zen 1 or a Zen 4), or the platform's processor string."""
+def cpu_model(cpuinfo: str | None = None) -> str:
+    """The CPU's model name with its family and model numbers (``cpuinfo``, default /proc/cpuinfo: a KVM guest's
+    name is often just "AMD EPYC", which hides whether it is a Zen 1 or a Zen 4), or the platform's processor
+    string."""
     try:
-        fields: dict[str, str] = {}
-        for ln in Path("/proc/cpuinfo").read_text().splitlines():
-            if not ln.strip():
-                break  # the first processor's block
-            key, _, value = ln.partition(":")
-            fields.setdefault(key.strip(), value.strip())
-        if "model name" in fields:
-            ids = f" (family {fields['cpu family']} model {fields['model']})" if "cpu family" in fields else ""
-            return fields["model name"] + ids
+        text = Path("/proc/cpuinfo").read_text() if cpuinfo is None else cpuinfo
     except OSError:
-        pass
+        text = ""
+    fields: dict[str, str] = {}
+    for ln in text.splitlines():
+        if not ln.strip():
+            break  # the first processor's block
+        key, _, value = ln.partition(":")
+        fields.setdefault(key.strip(), value.strip())
+    if "model name" in fields:
+        ids = f" (family {fields['cpu family']} model {fields['model']})" if "cpu family" in fields else ""
+        return fields["model name"] + ids
     import platform
 
     return platform.processor() or platform.machine()

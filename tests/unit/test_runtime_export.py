@@ -15,6 +15,7 @@ from model.data.synth import scene_rig
 from model.errors import ConfigError
 from model.inference.autoselect import make_runtime
 from model.inference.capabilities import (
+    cpu_model,
     openvino_bf16_native,
     openvino_core,
     resolve_precision,
@@ -348,3 +349,11 @@ def test_the_compiled_graph_answers_as_eager():
     for missing in ([], [0, 3]):
         a, b = eager.run(images, l2i, _mask(6, missing), False), rt.run(images, l2i, _mask(6, missing), False)
         assert float((a.labels == b.labels).float().mean()) >= 0.999 and a.reconstructed == b.reconstructed
+
+
+def test_cpu_model_names_family_and_model_of_the_first_processor():
+    info = ("processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: AMD EPYC\n\n"
+            "processor\t: 1\ncpu family\t: 23\nmodel\t\t: 1\nmodel name\t: other\n")
+    assert cpu_model(info) == "AMD EPYC (family 25 model 17)"
+    assert cpu_model("model name\t: Neoverse\n") == "Neoverse"  # no family line (ARM): the name alone
+    assert cpu_model("") != ""  # no cpuinfo: the platform's string
