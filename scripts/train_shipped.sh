@@ -26,8 +26,9 @@
 #     mmr-both-skip=mmr@both+skip mmr_fmm-both-skip=mmr_fmm@both+skip baseline=baseline@rvm
 # A run longer than one machine's life is carried in git: PARK=out copies each unfinished run's resumable state
 # (state.*, losses.csv, init.json; not its snapshots) to $RESULTS/warm$STEPS/parked/NAME/ and trains nothing (commit
-# it); a job whose RUN has no state starts from its parked one (PARK=in only restores them), and a finished job
-# removes it. Snapshots stay behind: measure them first (scripts/mmr_regions.py --over-steps keeps what it measured).
+# it); a job whose RUN has no state, or an older one, starts from its parked one (PARK=in only restores them), and
+# a finished job removes it. Snapshots stay behind: measure them first (scripts/mmr_regions.py --over-steps keeps
+# what it measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -60,19 +61,20 @@ sys.exit(0 if t['steps'] >= t['target_steps'] else 1)" "$1/model.json"
 }
 
 PARK_FILES=(state.safetensors state.json losses.csv init.json)
+state_step() { .venv/bin/python -c "import json,sys; print(json.load(open(sys.argv[1]))['step'])" "$1/state.json"; }
 park() {  # NAME RUN: an unfinished run's resumable state into $PARKED/NAME (whole or not at all)
   [ -f "$2/state.json" ] && ! finished "$2" || return 0
   local tmp="$PARKED/.$1.tmp" f
   rm -rf "$tmp"; mkdir -p "$tmp"
   for f in "${PARK_FILES[@]}"; do [ ! -f "$2/$f" ] || cp "$2/$f" "$tmp/"; done
   rm -rf "${PARKED:?}/$1"; mv "$tmp" "$PARKED/$1"
-  echo "$1: parked at step $(.venv/bin/python -c "import json,sys; print(json.load(open(sys.argv[1]))['step'])" \
-"$PARKED/$1/state.json") in $PARKED/$1"
+  echo "$1: parked at step $(state_step "$PARKED/$1") in $PARKED/$1"
 }
-unpark() {  # NAME RUN: a run with no state of its own continues from its parked one
-  [ ! -f "$2/state.json" ] && [ -f "$PARKED/$1/state.json" ] || return 0
+unpark() {  # NAME RUN: a run with no state of its own, or an older one, continues from its parked one
+  [ -f "$PARKED/$1/state.json" ] || return 0
+  if [ -f "$2/state.json" ] && [ "$(state_step "$2")" -ge "$(state_step "$PARKED/$1")" ]; then return 0; fi
   mkdir -p "$2"; cp "$PARKED/$1"/* "$2/"
-  echo "$1: resumed from $PARKED/$1"
+  echo "$1: resumed from $PARKED/$1 (step $(state_step "$2"))"
 }
 
 if [ "$PARK" = out ] || [ "$PARK" = in ]; then

@@ -36,10 +36,14 @@ def test_an_unfinished_run_is_parked_and_restored_byte_for_byte_and_a_finished_o
     assert out.returncode == 0, out.stderr
     assert {p.name: p.read_bytes() for p in (fresh / "warm2400-c").iterdir()} == STATE
     assert not (fresh / "warm2400-a").exists()
-    # a run with a state of its own is never overwritten by the parked one
+    # a run's own state at a later step is kept; an older one gives way to the parked one
     (fresh / "warm2400-c" / "state.json").write_bytes(b'{"step": 1300}')
     assert _park("in", fresh, results, "c=mmr@both+skip").returncode == 0
     assert (fresh / "warm2400-c" / "state.json").read_bytes() == b'{"step": 1300}'
+    (fresh / "warm2400-c" / "state.json").write_bytes(b'{"step": 100}')
+    out = _park("in", fresh, results, "c=mmr@both+skip")
+    assert out.returncode == 0 and "resumed from" in out.stdout and "(step 1234)" in out.stdout
+    assert {p.name: p.read_bytes() for p in (fresh / "warm2400-c").iterdir()} == STATE
 
 
 def test_an_unknown_park_mode_is_refused():
