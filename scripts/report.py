@@ -49,10 +49,11 @@ def shipped_steps() -> int:
     return int(json.loads((REPO / "model" / "checkpoints" / "m2occ-small.json").read_text())["training"]["steps"])
 
 
-def job_folders(sched: Path, job: str) -> list[str]:
-    """The finished folders of ``job`` in a schedule folder: ``job`` itself and ``job-skip``, the same row trained
-    with MMR's strip skip (``train_shipped.sh``'s ``+skip``; issue 32's long rows)."""
-    return [f for f in (job, f"{job}-skip") if (sched / f / "results.json").is_file()]
+def job_folders(sched: Path, job: str, marker: str = "results.json") -> list[str]:
+    """The folders of ``job`` in ``sched`` that hold ``marker`` (finished: results.json; parked: state.json):
+    ``job`` itself and ``job-skip``, the same row trained with MMR's strip skip (``train_shipped.sh``'s ``+skip``;
+    issue 32's long rows)."""
+    return [f for f in (job, f"{job}-skip") if (sched / f / marker).is_file()]
 
 
 def _f(x: float) -> str:
@@ -155,7 +156,7 @@ def main() -> None:
             r = rec.get(j, {})
             lines.append(f"| {ltr} `{folder[j]}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
                          f"{r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
-        elif parked := [f for f in (j, f"{j}-skip") if (warm / "parked" / f / "state.json").is_file()]:
+        elif parked := job_folders(warm / "parked", j, "state.json"):
             step = json.loads((warm / "parked" / parked[0] / "state.json").read_text())["step"]
             lines.append(f"| {ltr} `{parked[0]}` | {what} | in progress: {step} (parked) | | | | |")
         elif shipped:
