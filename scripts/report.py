@@ -56,6 +56,14 @@ def job_folders(sched: Path, job: str, marker: str = "results.json") -> list[str
     return [f for f in (job, f"{job}-skip") if (sched / f / marker).is_file()]
 
 
+NAN = float("nan")
+
+
+def with_skip(what: str, folder: str) -> str:
+    """A row's description, saying so when its folder is the strip-skip variant (``job_folders``)."""
+    return f"{what}, MMR strip skip" if folder.endswith("-skip") else what
+
+
 def _f(x: float) -> str:
     return "—" if x != x else f"{x:.2f}"
 
@@ -96,11 +104,20 @@ def targets(a: dict, b: dict, c: dict | None) -> list[str]:
     return out
 
 
+def mmr_gain(c: dict, g: dict) -> list[str]:
+    """Issue 32's targets for MMR's own gain over masking alone (C − G, the same masked training without MMR):
+    ≥ +1.0 IoU at k = 3 and ≥ +0.5 mIoU at k = 5, met or missed, and C − G at every k both were scored at."""
+    i3 = c["dropout:3"]["iou"] - g["dropout:3"]["iou"]
+    m5 = c["dropout:5"]["miou"] - g["dropout:5"]["miou"]
+    ks = [n for n in ("full", *(f"dropout:{k}" for k in range(1, 7))) if n in c and n in g]
+    return [f"* MMR's own gain over masking alone (C − G): {i3:+.2f} IoU at k = 3 (target ≥ +1.0): {_met(i3 >= 1.0)}; "
+            f"{m5:+.2f} mIoU at k = 5 (target ≥ +0.5): {_met(m5 >= 0.5)}.",
+            "* C − G IoU / mIoU by setting: " + ", ".join(
+                f"{n} {c[n]['iou'] - g[n]['iou']:+.2f} / {c[n]['miou'] - g[n]['miou']:+.2f}" for n in ks) + "."]
+
+
 def reports(a: dict, b: dict, c: dict | None, g: dict | None) -> list[str]:
-    out = []
-    if c is not None and g is not None:
-        out.append(f"* MMR's gain over masking alone at k = 3 (C − G): {c['dropout:3']['iou'] - g['dropout:3']['iou']:+.2f}"
-                   f" IoU, {c['dropout:3']['miou'] - g['dropout:3']['miou']:+.2f} mIoU.")
+    out = mmr_gain(c, g) if c is not None and g is not None else []
     out.append(f"* M²-Occ's gain over the plain baseline at k = 3 (B − A, the paper's comparison): "
                f"{b['dropout:3']['iou'] - a['dropout:3']['iou']:+.2f} IoU, "
                f"{b['dropout:3']['miou'] - a['dropout:3']['miou']:+.2f} mIoU.")
@@ -129,6 +146,7 @@ def main() -> None:
         if r.get("median_step_s") is None and (warm / folder[j] / "losses.csv").is_file():
             r["median_step_s"] = median_step_s(warm / folder[j] / "losses.csv")
     letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
+    out_dir = root if shipped else warm  # where this schedule's README and plot go
     for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11: the shipped schedule's rows
         if j in res and variant is not None and shipped:
             dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
@@ -154,18 +172,21 @@ def main() -> None:
     for j, ltr, what, _ in JOBS:
         if j in res:
             r = rec.get(j, {})
-            lines.append(f"| {ltr} `{folder[j]}` | {what} | {r.get('steps', '?')} | {r.get('wall_time_s', '?')} | "
-                         f"{r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | {r.get('hardware', '?')} |")
+            lines.append(f"| {ltr} `{folder[j]}` | {with_skip(what, folder[j])} | {r.get('steps', '?')} | "
+                         f"{r.get('wall_time_s', '?')} | {r.get('median_step_s', '?')} | {r.get('eval_wall_time_s', '?')} | "
+                         f"{r.get('hardware', '?')} |")
         elif parked := job_folders(warm / "parked", j, "state.json"):
             step = json.loads((warm / "parked" / parked[0] / "state.json").read_text())["step"]
-            lines.append(f"| {ltr} `{parked[0]}` | {what} | in progress: {step} (parked) | | | | |")
+            lines.append(f"| {ltr} `{parked[0]}` | {with_skip(what, parked[0])} | in progress: {step} (parked) | | | | |")
         elif shipped:
             lines.append(f"| {ltr} `{j}` | {what} | pending | | | | |")
     if not shipped:
         lines += ["", "Rows not listed have not finished on this schedule (or not started)."]
-    if "baseline" in res:
-        shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both") if j in res]
-        names = [s["name"] for s in res["baseline"]["settings"]]
+    # the tables' rows: the paper's three (A, B, C); on a schedule not shipped also G, issue 32's comparison (C − G)
+    shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both", *(() if shipped else ("baseline_rvm-both",)))
+             if j in res]
+    if shown:
+        names = [s["name"] for s in res[shown[0]]["settings"]]
         lines += ["", "## IoU / mIoU per setting (Table I layout, transposed)", "",
                   "| setting | " + " | ".join(f"{letter[j][0]} IoU | {letter[j][0]} mIoU" for j in shown) + " |",
                   "|---|" + "---|" * (2 * len(shown))]
@@ -178,28 +199,29 @@ def main() -> None:
         lines += ["", "## Per-class IoU with CAM_BACK missing", "",
                   "| job | " + " | ".join(CLASS_NAMES[1:]) + " |", "|---|" + "---|" * 16]
         for j in shown:
-            r = _by(res[j])["missing:CAM_BACK"]
-            lines.append(f"| {letter[j][0]} | " + " | ".join(_f(r["per_class"][c]) for c in CLASS_NAMES[1:]) + " |")
-        plot_missing(root / "iou_vs_missing.png", [res[j] for j, *_ in JOBS if j in res])
+            per_class = _by(res[j]).get("missing:CAM_BACK", {}).get("per_class", {})
+            lines.append(f"| {letter[j][0]} | " + " | ".join(_f(per_class.get(c, NAN)) for c in CLASS_NAMES[1:]) + " |")
+        plot_missing(out_dir / "iou_vs_missing.png", [res[j] for j, *_ in JOBS if j in res])
         lines += ["", "![IoU and mIoU against the number of missing views](iou_vs_missing.png)"]
         lines += ["", "## Ablation and recipes (one schedule; pending rows run in a later session)", "",
                   "| job | full IoU | full mIoU | CAM_BACK IoU | CAM_BACK mIoU | k=3 IoU | k=3 mIoU | k=5 IoU | k=6 IoU |",
                   "|---|---|---|---|---|---|---|---|---|"]
         for j, ltr, what, _ in JOBS:
             if j not in res:
-                lines.append(f"| {ltr} {what} | pending | | | | | | | |")
+                if shipped:
+                    lines.append(f"| {ltr} {what} | pending | | | | | | | |")
                 continue
             s = _by(res[j])
-            lines.append(f"| {ltr} {what} | {_f(s['full']['iou'])} | {_f(s['full']['miou'])} | "
-                         f"{_f(s['missing:CAM_BACK']['iou'])} | {_f(s['missing:CAM_BACK']['miou'])} | "
-                         f"{_f(s['dropout:3']['iou'])} | {_f(s['dropout:3']['miou'])} | {_f(s['dropout:5']['iou'])} | "
-                         f"{_f(s['dropout:6']['iou'])} |")
-    if "baseline" in res and "mmr_fmm-both" in res:
-        a, b = _by(res["baseline"]), _by(res["mmr_fmm-both"])
-        c = _by(res["mmr-both"]) if "mmr-both" in res else None
-        g = _by(res["baseline_rvm-both"]) if "baseline_rvm-both" in res else None
+            cells = [(n, m) for n in ("full", "missing:CAM_BACK", "dropout:3") for m in ("iou", "miou")]
+            cells += [("dropout:5", "iou"), ("dropout:6", "iou")]
+            lines.append(f"| {ltr} {with_skip(what, folder[j])} | "
+                         + " | ".join(_f(s.get(n, {}).get(m, NAN)) for n, m in cells) + " |")
+    a, b, c, g = (_by(res[j]) if j in res else None for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both"))
+    if a is not None and b is not None:
         lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c),
-                  "", "Reported without a target:", "", *reports(a, b, c, g)]
+                  "", "Reported without an issue-23 target:", "", *reports(a, b, c, g)]
+    elif c is not None and g is not None:  # issue 32's long rows, before A and B are there
+        lines += ["", "## MMR against masking alone (issue 32's targets), from the numbers above", "", *mmr_gain(c, g)]
     if not shipped:  # another schedule's tables and targets, beside its rows
         lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables are in "
                   "`../README.md`."]

@@ -15,9 +15,11 @@ def _report():
 
 
 def _row(folder: Path, variant: str, iou: float, steps: int, skip: bool) -> None:
+    """A finished row: full views at ``iou`` / ``iou / 2``, k missing views at ``iou - k`` / ``iou / (k + 1)``."""
     folder.mkdir(parents=True)
-    (folder / "results.json").write_text(json.dumps({"variant": variant, "settings": [
-        {"name": "full", "iou": iou, "miou": iou / 2}, {"name": "dropout:3", "iou": iou - 5, "miou": iou / 3}]}))
+    settings = [{"name": "full", "iou": iou, "miou": iou / 2}]
+    settings += [{"name": f"dropout:{k}", "iou": iou - k, "miou": iou / (k + 1)} for k in range(1, 7)]
+    (folder / "results.json").write_text(json.dumps({"variant": variant, "settings": settings}))
     (folder / "training.json").write_text(json.dumps({"recipe": "both", "steps": steps, "amp": "bf16", "lr": 2e-4,
                                                       "mmr_strip_skip": skip, "init": {"sha256": "df49"}}))
 
@@ -32,7 +34,7 @@ def test_comparison_has_every_schedules_rows_with_their_letters_and_strip_skip(t
     got = [(r["schedule"], r["row"], r["job"], r["steps"], r["strip_skip"]) for r in rows]
     assert got == [("warm600", "C", "mmr-both", 600, False), ("warm2400", "C", "mmr-both-skip", 2400, True),
                    ("warm2400", "G", "baseline_rvm-both", 2400, False)]
-    assert rows[1]["settings"]["dropout:3"] == {"iou": 37.0, "miou": 14.0}
+    assert rows[1]["settings"]["dropout:3"] == {"iou": 39.0, "miou": 10.5}
     assert report.job_folders(tmp_path / "warm2400", "mmr-both") == ["mmr-both-skip"]
 
 
@@ -47,7 +49,23 @@ def test_a_schedule_other_than_the_shipped_ones_gets_its_own_readme_and_leaves_t
     report.main()
     md = (tmp_path / "warm2400" / "README.md").read_text()
     assert "| G `baseline_rvm-both` | baseline with masking (no MMR), recipe both | 2400 |" in md
-    assert "| C `mmr-both-skip` | MMR only, recipe both | in progress: 700 (parked) |" in md
+    assert "| C `mmr-both-skip` | MMR only, recipe both, MMR strip skip | in progress: 700 (parked) |" in md
     assert "mmr_fmm-split" not in md  # a row this schedule never ran is not listed
     assert not (tmp_path / "README.md").exists() and not (tmp_path / "ablation").exists()
     assert [r["job"] for r in json.loads((tmp_path / "comparison.json").read_text())["rows"]] == ["baseline_rvm-both"]
+
+
+def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_issue_32s_targets_in_its_own_folder(tmp_path, monkeypatch):
+    report = _report()
+    _row(tmp_path / "warm2400" / "mmr-both-skip", "mmr", 42.0, 2400, True)
+    _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.5, 2400, False)
+    monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
+                                     "--steps", "2400"])
+    report.main()
+    md = (tmp_path / "warm2400" / "README.md").read_text()
+    # C − G: +0.50 IoU at k = 3 (below +1.0), 42/6 − 41.5/6 = +0.08 mIoU at k = 5 (below +0.5)
+    assert "C − G): +0.50 IoU at k = 3 (target ≥ +1.0): **missed**; +0.08 mIoU at k = 5 (target ≥ +0.5): **missed**" in md
+    assert "| setting | C IoU | C mIoU | G IoU | G mIoU |" in md and "| dropout:3 | 39.00 | 10.50 | 38.50 | 10.38 |" in md
+    assert "| C MMR only, recipe both, MMR strip skip | 42.00 | 21.00 |" in md
+    assert (tmp_path / "warm2400" / "iou_vs_missing.png").is_file() and not (tmp_path / "iou_vs_missing.png").exists()
+    assert "Targets (issue 23)" not in md  # no A and B on this schedule yet
