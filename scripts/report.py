@@ -41,6 +41,7 @@ JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),
         ("mmr_fmm-rvm", "E", "M²-Occ, recipe rvm", None),
         ("mmr_fmm_multi-both", "F", "M²-Occ multi-prototype FMM, recipe both", "mmr_fmm_multi"),
         ("baseline_rvm-both", "G", "baseline with masking (no MMR), recipe both", "baseline_rvm")]
+LETTER = {j: ltr for j, ltr, _, _ in JOBS}
 RESULT_FILES = ("results.json", "results.md", "results.csv", "iou_vs_missing.png", "training.json", "losses.csv")
 
 
@@ -145,7 +146,7 @@ def main() -> None:
     for j, r in rec.items():  # rows trained before the record had it: from their losses.csv
         if r.get("median_step_s") is None and (warm / folder[j] / "losses.csv").is_file():
             r["median_step_s"] = median_step_s(warm / folder[j] / "losses.csv")
-    letter = {j: (ltr, what) for j, ltr, what, _ in JOBS}
+    by = {j: _by(r) for j, r in res.items()}  # each row's settings by name
     out_dir = root if shipped else warm  # where this schedule's README and plot go
     for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11: the shipped schedule's rows
         if j in res and variant is not None and shipped:
@@ -188,35 +189,34 @@ def main() -> None:
     if shown:
         names = [s["name"] for s in res[shown[0]]["settings"]]
         lines += ["", "## IoU / mIoU per setting (Table I layout, transposed)", "",
-                  "| setting | " + " | ".join(f"{letter[j][0]} IoU | {letter[j][0]} mIoU" for j in shown) + " |",
+                  "| setting | " + " | ".join(f"{LETTER[j]} IoU | {LETTER[j]} mIoU" for j in shown) + " |",
                   "|---|" + "---|" * (2 * len(shown))]
         for n in names:
             cells = []
             for j in shown:
-                r = _by(res[j])[n]
+                r = by[j][n]
                 cells += [_f(r["iou"]), _f(r["miou"])]
             lines.append(f"| {n} | " + " | ".join(cells) + " |")
         lines += ["", "## Per-class IoU with CAM_BACK missing", "",
                   "| job | " + " | ".join(CLASS_NAMES[1:]) + " |", "|---|" + "---|" * 16]
         for j in shown:
-            per_class = _by(res[j]).get("missing:CAM_BACK", {}).get("per_class", {})
-            lines.append(f"| {letter[j][0]} | " + " | ".join(_f(per_class.get(c, NAN)) for c in CLASS_NAMES[1:]) + " |")
+            per_class = by[j].get("missing:CAM_BACK", {}).get("per_class", {})
+            lines.append(f"| {LETTER[j]} | " + " | ".join(_f(per_class.get(c, NAN)) for c in CLASS_NAMES[1:]) + " |")
         plot_missing(out_dir / "iou_vs_missing.png", [res[j] for j, *_ in JOBS if j in res])
         lines += ["", "![IoU and mIoU against the number of missing views](iou_vs_missing.png)"]
         lines += ["", "## Ablation and recipes (one schedule; pending rows run in a later session)", "",
                   "| job | full IoU | full mIoU | CAM_BACK IoU | CAM_BACK mIoU | k=3 IoU | k=3 mIoU | k=5 IoU | k=6 IoU |",
                   "|---|---|---|---|---|---|---|---|---|"]
+        cells = [(n, m) for n in ("full", "missing:CAM_BACK", "dropout:3") for m in ("iou", "miou")]
+        cells += [("dropout:5", "iou"), ("dropout:6", "iou")]
         for j, ltr, what, _ in JOBS:
             if j not in res:
                 if shipped:
                     lines.append(f"| {ltr} {what} | pending | | | | | | | |")
                 continue
-            s = _by(res[j])
-            cells = [(n, m) for n in ("full", "missing:CAM_BACK", "dropout:3") for m in ("iou", "miou")]
-            cells += [("dropout:5", "iou"), ("dropout:6", "iou")]
             lines.append(f"| {ltr} {with_skip(what, folder[j])} | "
-                         + " | ".join(_f(s.get(n, {}).get(m, NAN)) for n, m in cells) + " |")
-    a, b, c, g = (_by(res[j]) if j in res else None for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both"))
+                         + " | ".join(_f(by[j].get(n, {}).get(m, NAN)) for n, m in cells) + " |")
+    a, b, c, g = (by.get(j) for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both"))
     if a is not None and b is not None:
         lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c),
                   "", "Reported without an issue-23 target:", "", *reports(a, b, c, g)]
@@ -258,10 +258,9 @@ def main() -> None:
 def write_comparison(root: Path) -> Path:
     """``root/comparison.json``: per schedule folder ``warm<STEPS>`` and finished job, the row letter, job, variant,
     recipe, init (sha256), steps, precision of the training, MMR's strip skip, and every setting's IoU / mIoU."""
-    letters = {j: (ltr, what) for j, ltr, what, _ in JOBS}
     rows = []
     for sched in sorted(root.glob("warm*"), key=lambda d: int(d.name[4:]) if d.name[4:].isdigit() else 0):
-        for j, (ltr, what) in letters.items():
+        for j, ltr, what, _ in JOBS:
             for f in job_folders(sched, j):
                 res = json.loads((sched / f / "results.json").read_text())
                 rec_path = sched / f / "training.json"
