@@ -2,6 +2,10 @@
 
     .venv/bin/python scripts/ship_models.py runs/small-mmr_fmm:m2occ-small runs/small-baseline:surroundocc-small \
         --default m2occ-small --data data-cache/synth
+
+``--dest DIR`` stages them elsewhere first (default model/checkpoints/): the int8 graphs and the accuracy record
+are made beside a checkpoint under its shipped name (``m2occ export --int8``, ``m2occ accuracy``), so a new pair
+can be quantised and measured there, then copied in whole, while the shipped one keeps serving.
 """
 
 from __future__ import annotations
@@ -23,8 +27,10 @@ def main() -> None:
     ap.add_argument("runs", nargs="+", help="RUN_DIR:NAME")
     ap.add_argument("--default", required=True)
     ap.add_argument("--data", required=True, help="the dataset the runs were trained on (for the record)")
+    ap.add_argument("--dest", type=Path, default=DEST, help="where to write them (default model/checkpoints/)")
     args = ap.parse_args()
-    DEST.mkdir(parents=True, exist_ok=True)
+    dest: Path = args.dest
+    dest.mkdir(parents=True, exist_ok=True)
     data = Path(args.data)
     meta = {}
     for split in ("train", "val"):
@@ -36,7 +42,7 @@ def main() -> None:
         run, name = spec.split(":")
         src = Path(run) / "model.safetensors"
         loaded = checkpoint.load(src)  # verified
-        dst = DEST / f"{name}.safetensors"
+        dst = dest / f"{name}.safetensors"
         shutil.copyfile(src, dst)
         side = json.loads(checkpoint.sidecar_path(src).read_text())
         side["file"] = dst.name
@@ -52,7 +58,7 @@ def main() -> None:
             "wall_time_s": t.get("wall_time_s"), "hardware": t.get("hardware"),
         })
     manifest = {"default": args.default, "models": models}
-    (DEST / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+    (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
     print(json.dumps(manifest, indent=1))
 
 
