@@ -117,8 +117,9 @@ def mmr_gain(c: dict, g: dict) -> list[str]:
                 f"{n} {c[n]['iou'] - g[n]['iou']:+.2f} / {c[n]['miou'] - g[n]['miou']:+.2f}" for n in ks) + "."]
 
 
-def reports(a: dict, b: dict, c: dict | None, g: dict | None) -> list[str]:
-    out = mmr_gain(c, g) if c is not None and g is not None else []
+def reports(a: dict, b: dict) -> list[str]:
+    """What the comparison shows beside the targets: the paper's own comparison (B − A) and the no-camera prior."""
+    out = []
     out.append(f"* M²-Occ's gain over the plain baseline at k = 3 (B − A, the paper's comparison): "
                f"{b['dropout:3']['iou'] - a['dropout:3']['iou']:+.2f} IoU, "
                f"{b['dropout:3']['miou'] - a['dropout:3']['miou']:+.2f} mIoU.")
@@ -218,10 +219,11 @@ def main() -> None:
                          + " | ".join(_f(by[j].get(n, {}).get(m, NAN)) for n, m in cells) + " |")
     a, b, c, g = (by.get(j) for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both"))
     if a is not None and b is not None:
-        lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c),
-                  "", "Reported without an issue-23 target:", "", *reports(a, b, c, g)]
-    elif c is not None and g is not None:  # issue 32's long rows, before A and B are there
+        lines += ["", "## Targets (issue 23), from the numbers above", "", *targets(a, b, c)]
+    if c is not None and g is not None:
         lines += ["", "## MMR against masking alone (issue 32's targets), from the numbers above", "", *mmr_gain(c, g)]
+    if a is not None and b is not None:
+        lines += ["", "Reported without a target:", "", *reports(a, b)]
     if not shipped:  # another schedule's tables and targets, beside its rows
         lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables are in "
                   "`../README.md`."]

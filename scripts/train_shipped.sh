@@ -29,6 +29,13 @@
 # it); a job whose RUN has no state, or an older one, starts from its parked one (PARK=in only restores them), and
 # a finished job removes it. Snapshots stay behind: measure them first (scripts/mmr_regions.py --over-steps keeps
 # what it measured).
+# A finished job's weights live on the machine that trained it (a new one has only its results): WEIGHTS=1 trains
+# again every listed job whose RUN has no finished weights, from the same init on the same schedule, to ship them.
+# Training is deterministic for one CPU model, precision and thread count (a retrained B's first steps match its
+# losses.csv to the last digit), so the weights must come out with the sha256 its results.json records; the job
+# says so when they do, and stops with both sha256s when they do not (another CPU): then remove $OUTS/NAME and
+# rerun without WEIGHTS to evaluate the new weights afresh. (A's 2,400-step weights are kept in git instead, at
+# results/synth-small/warm2400/baseline/: model.safetensors + model.json, what ship_models.py reads as a RUN_DIR.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -50,6 +57,7 @@ PARK=${PARK:-}   # out | in (see the header)
 PARKED=$OUTS/parked
 MAX_MINUTES=${MAX_MINUTES:-0}
 KEEP_EVERY=${KEEP_EVERY:-0}   # > 0: RUN/snapshots/ every that many steps (scripts/mmr_regions.py --over-steps RUN)
+WEIGHTS=${WEIGHTS:-}   # 1: a finished job whose RUN has no weights trains again (see the header)
 THREADS=${THREADS:-2}
 DEVICE=${DEVICE:-cpu}
 INIT_SHA=df49418d03815314021d7ba9e57956e65b605907c86e15e1cebfd2862ae2e666
@@ -113,11 +121,27 @@ job() {  # NAME=VARIANT@RECIPE[+skip]: train, evaluate with the paper protocol, 
   local name=${1%%=*} spec=${1#*=} extra=()
   if [ "${spec%+skip}" != "$spec" ]; then spec=${spec%+skip}; extra=(--mmr-strip-skip); fi  # MMRConfig.strip_skip
   local variant=${spec%@*} recipe=${spec#*@} run=$RUNS/warm$STEPS-$name dest=$OUTS/$name
-  [ -f "$dest/results.json" ] && [ -f "$dest/training.json" ] && return 0
+  local again=
+  if [ -f "$dest/results.json" ] && [ -f "$dest/training.json" ]; then
+    { [ -n "$WEIGHTS" ] && ! finished "$run"; } || return 0
+    again=1  # evaluated already: only its weights are wanted
+  fi
   unpark "$name" "$run"
   finished "$run" || OMP_NUM_THREADS=$THREADS $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" \
     "${extra[@]}" --out "$run"
   finished "$run" || { echo "$name: stopped early; rerun to continue" >&2; return 0; }
+  if [ -n "$again" ]; then  # the same bytes as the weights its results were measured on, or stop
+    local want got
+    want=$(.venv/bin/python -c "import json,sys; print(json.load(open(sys.argv[1]))['sha256'])" "$dest/results.json")
+    got=$(sha256sum "$run/model.safetensors" | cut -d' ' -f1)
+    if [ "$got" != "$want" ]; then
+      echo "$name: the retrained weights (sha256 ${got:0:12}) are not the evaluated ones (${want:0:12}); remove $dest" \
+        "and rerun without WEIGHTS to evaluate them" >&2
+      exit 1
+    fi
+    echo "$name: weights reproduced ($run/model.safetensors, sha256 ${got:0:12}, the one $dest/results.json measured)"
+    return 0
+  fi
   local t0=$SECONDS
   OMP_NUM_THREADS=$THREADS $M2OCC eval --checkpoint "$run/model.safetensors" --data "$DATA" --protocol paper \
     --out "$dest" --no-progress --device "$DEVICE"

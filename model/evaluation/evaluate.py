@@ -267,11 +267,13 @@ def plot_missing(path: Path, all_results: list[dict]) -> None:
         axes[0].plot(ks, ious, marker="o", label=res["variant"])
         axes[1].plot(ks, mious, marker="o", label=res["variant"])
     for ax, name in zip(axes, ("IoU", "mIoU"), strict=True):
-        ax.set_xlabel("number of missing views k (the last point: no camera at all, the prior alone)")
+        ax.set_xlabel("number of missing views k")
         ax.set_ylabel(f"{name} (%)")
         ax.grid(alpha=0.3)
         ax.legend()
         ax.set_title(f"{name} vs missing views")
+    # once for both panels: one long label per panel overlaps its neighbour's
+    fig.supxlabel("the last point of a curve: no camera at all (what the learned prior alone predicts)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
