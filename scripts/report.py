@@ -119,14 +119,12 @@ def mmr_gain(c: dict, g: dict) -> list[str]:
 
 def reports(a: dict, b: dict) -> list[str]:
     """What the comparison shows beside the targets: the paper's own comparison (B − A) and the no-camera prior."""
-    out = []
-    out.append(f"* M²-Occ's gain over the plain baseline at k = 3 (B − A, the paper's comparison): "
-               f"{b['dropout:3']['iou'] - a['dropout:3']['iou']:+.2f} IoU, "
-               f"{b['dropout:3']['miou'] - a['dropout:3']['miou']:+.2f} mIoU.")
     share = a["dropout:6"]["iou"] / a["full"]["iou"]
-    out.append(f"* The no-camera prior's share of the full view (A): {a['dropout:6']['iou']:.2f} / {a['full']['iou']:.2f}"
-               f" = {100 * share:.0f} % (a property of the benchmark, not a target).")
-    return out
+    return [f"* M²-Occ's gain over the plain baseline at k = 3 (B − A, the paper's comparison): "
+            f"{b['dropout:3']['iou'] - a['dropout:3']['iou']:+.2f} IoU, "
+            f"{b['dropout:3']['miou'] - a['dropout:3']['miou']:+.2f} mIoU.",
+            f"* The no-camera prior's share of the full view (A): {a['dropout:6']['iou']:.2f} / {a['full']['iou']:.2f}"
+            f" = {100 * share:.0f} % (a property of the benchmark, not a target)."]
 
 
 def main() -> None:
