@@ -31,11 +31,11 @@
 # what it measured).
 # A finished job's weights live on the machine that trained it (a new one has only its results): WEIGHTS=1 trains
 # again every listed job whose RUN has no finished weights, from the same init on the same schedule, to ship them.
-# Training is deterministic for one CPU model, precision and thread count (a retrained B's first steps match its
-# losses.csv to the last digit), so the weights must come out with the sha256 its results.json records; the job
-# says so when they do, and stops with both sha256s when they do not (another CPU): then remove $OUTS/NAME and
-# rerun without WEIGHTS to evaluate the new weights afresh. (A's 2,400-step weights are kept in git instead, at
-# results/synth-small/warm2400/baseline/: model.safetensors + model.json, what ship_models.py reads as a RUN_DIR.)
+# Training repeats itself on one CPU model, precision and thread count (B retrained on warm2400: all 2,400 rows of
+# losses.csv equal to the last digit), yet the weights file need not be the same bytes (that B's sha256 differed),
+# so a job whose new weights are not the ones its results.json measured is evaluated afresh, its results replaced.
+# (A's and B's 2,400-step weights are kept in git, in results/synth-small/warm2400/{baseline,mmr_fmm-both-skip}/:
+# model.safetensors + model.json, what ship_models.py reads as a RUN_DIR.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -130,17 +130,15 @@ job() {  # NAME=VARIANT@RECIPE[+skip]: train, evaluate with the paper protocol, 
   finished "$run" || OMP_NUM_THREADS=$THREADS $M2OCC train "${COMMON[@]}" --variant "$variant" --recipe "$recipe" \
     "${extra[@]}" --out "$run"
   finished "$run" || { echo "$name: stopped early; rerun to continue" >&2; return 0; }
-  if [ -n "$again" ]; then  # the same bytes as the weights its results were measured on, or stop
+  if [ -n "$again" ]; then  # the weights its results were measured on, or measure these
     local want got
     want=$(.venv/bin/python -c "import json,sys; print(json.load(open(sys.argv[1]))['sha256'])" "$dest/results.json")
     got=$(sha256sum "$run/model.safetensors" | cut -d' ' -f1)
-    if [ "$got" != "$want" ]; then
-      echo "$name: the retrained weights (sha256 ${got:0:12}) are not the evaluated ones (${want:0:12}); remove $dest" \
-        "and rerun without WEIGHTS to evaluate them" >&2
-      exit 1
+    if [ "$got" = "$want" ]; then
+      echo "$name: weights reproduced ($run/model.safetensors, sha256 ${got:0:12}, the one $dest/results.json measured)"
+      return 0
     fi
-    echo "$name: weights reproduced ($run/model.safetensors, sha256 ${got:0:12}, the one $dest/results.json measured)"
-    return 0
+    echo "$name: the new weights (sha256 ${got:0:12}) are not the evaluated ones (${want:0:12}): evaluating them" >&2
   fi
   local t0=$SECONDS
   OMP_NUM_THREADS=$THREADS $M2OCC eval --checkpoint "$run/model.safetensors" --data "$DATA" --protocol paper \
