@@ -2,15 +2,17 @@
 schedule), the paper's Table I layout, the targets with their numbers, the plot, the CAM_BACK strip, the loss
 curves and the recipe comparison.
 
-    .venv/bin/python scripts/report.py [RESULTS_DIR] [DATA_DIR] [RUNS_DIR] [--steps 600]
-    # defaults: results/synth-small data-cache/synth2 runs
+    .venv/bin/python scripts/report.py [RESULTS_DIR] [DATA_DIR] [RUNS_DIR] [--steps 2400]
+    # defaults: results/synth-small data-cache/synth2 runs, the shipped pair's steps
 
 Reads RESULTS_DIR/warm<STEPS>/<job>/results.json (``scripts/train_shipped.sh``; jobs that have not finished are
-left out and said to be pending; a job's folder may be its strip-skip variant, ``<job>-skip``). For the schedule
-of the shipped pair (the steps in model/checkpoints/m2occ-small.json) it writes RESULTS_DIR/README.md, copies the
-pair's and the ablation variants' results to the stable paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/,
-RESULTS_DIR/ablation/<variant>/), and, with DATA_DIR and RUNS_DIR, draws the strip (val sample 0, CAM_BACK
-missing) and copies the loss curves; for any other schedule (issue 32's ``warm2400`` until it ships) it writes
+left out, a parked one listed with its step, and rows finished on another schedule named; a job's folder may be
+its strip-skip variant, ``<job>-skip``). For the schedule of the shipped pair (the steps in
+model/checkpoints/m2occ-small.json; ``warm2400`` since issue 32) it writes RESULTS_DIR/README.md, copies the pair's
+and the ablation variants' results to the stable paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/,
+RESULTS_DIR/ablation/<variant>/; a variant the shipped schedule has no row for is removed there, so no stable
+path mixes two schedules), and, with DATA_DIR and RUNS_DIR, draws the strip (val sample 0, CAM_BACK missing) and
+copies the loss curves; for any other schedule (``warm600``, issue 23's, shipped before) it writes
 RESULTS_DIR/warm<STEPS>/README.md with the same tables and touches nothing else.
 ``RESULTS_DIR/reading.md``, when present, is the hand-written reading of the numbers, appended verbatim.
 Also writes ``RESULTS_DIR/comparison.json`` (``write_comparison``): every finished row of every schedule
@@ -132,8 +134,10 @@ def main() -> None:
     ap.add_argument("root", nargs="?", default="results/synth-small")
     ap.add_argument("data", nargs="?", default="data-cache/synth2")
     ap.add_argument("runs", nargs="?", default="runs")
-    ap.add_argument("--steps", type=int, default=600)
+    ap.add_argument("--steps", type=int, default=None, help="the schedule (default: the shipped pair's)")
     args = ap.parse_args()
+    if args.steps is None:
+        args.steps = shipped_steps()
     root, data, runs = Path(args.root), Path(args.data), Path(args.runs)
     warm = root / f"warm{args.steps}"
     shipped = args.steps == shipped_steps()
@@ -148,13 +152,19 @@ def main() -> None:
     by = {j: _by(r) for j, r in res.items()}  # each row's settings by name
     out_dir = root if shipped else warm  # where this schedule's README and plot go
     for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11: the shipped schedule's rows
-        if j in res and variant is not None and shipped:
-            dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
-            for dest in dests:
-                dest.mkdir(parents=True, exist_ok=True)
-                for f in RESULT_FILES:
-                    if (warm / folder[j] / f).is_file():
-                        shutil.copyfile(warm / folder[j] / f, dest / f)
+        if variant is None or not shipped:
+            continue
+        dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
+        if j not in res:  # a variant the shipped schedule never ran: its old row would mix two schedules
+            if (root / "ablation" / variant).is_dir():
+                shutil.rmtree(root / "ablation" / variant)
+                print(f"removed {root / 'ablation' / variant}: no row on {warm.name}")
+            continue
+        for dest in dests:
+            dest.mkdir(parents=True, exist_ok=True)
+            for f in RESULT_FILES:
+                if (warm / folder[j] / f).is_file():
+                    shutil.copyfile(warm / folder[j] / f, dest / f)
     t = next(iter(rec.values()), {})
     init = (t.get("init") or {})
     lines = ["# Results on the synthetic benchmark v2 (`small` config, 2 CPU cores): the warm-started comparison", "",
@@ -163,7 +173,8 @@ def main() -> None:
              f"continues **{args.steps} steps on one schedule**: batch 2, AdamW lr {t.get('lr', 2e-4):g} with the "
              f"backbone ×{t.get('backbone_lr_mult', 0.1):g}, {t.get('warmup', 50)} warm-up steps, cosine to 0, "
              f"{t.get('amp', 'bf16')} autocast; the baseline continues too, on full views (row A), and is what every "
-             "other row is compared with. FMM prototypes start at zero (`warm600/fmm_init.md`). Protocol: `m2occ eval "
+             "other row is compared with. FMM prototypes start at zero "
+             f"(`{'' if shipped else '../'}warm600/fmm_init.md`). Protocol: `m2occ eval "
              "--protocol paper` (fp32 eager) on the same 200 val scenes for every model; `dropout:6` is no camera "
              "at all. Benchmark statistics: `stats_val.md`. How every number here was made: "
              "`scripts/train_shipped.sh`.", "",
@@ -178,13 +189,13 @@ def main() -> None:
         elif parked := job_folders(warm / "parked", j, "state.json"):
             step = json.loads((warm / "parked" / parked[0] / "state.json").read_text())["step"]
             lines.append(f"| {ltr} `{parked[0]}` | {with_skip(what, parked[0])} | in progress: {step} (parked) | | | | |")
-        elif shipped:
-            lines.append(f"| {ltr} `{j}` | {what} | pending | | | | |")
-    if not shipped:
-        lines += ["", "Rows not listed have not finished on this schedule (or not started)."]
-    # the tables' rows: the paper's three (A, B, C); on a schedule not shipped also G, issue 32's comparison (C − G)
-    shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both", *(() if shipped else ("baseline_rvm-both",)))
-             if j in res]
+    lines += ["", "Rows not listed have not finished on this schedule (or were not run on it)."]
+    elsewhere = [f"{LETTER[j]} ({', '.join(f'`{d.name}/`' for d in others)})" for j, *_ in JOBS if j not in folder
+                 and (others := [d for d in schedules(root) if d != warm and job_folders(d, j)])]
+    if elsewhere:
+        lines[-1] = lines[-1][:-1] + "; finished on another schedule: " + ", ".join(elsewhere) + "."
+    # the tables' rows: the paper's three (A, B, C) and G, issue 32's comparison (C − G)
+    shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both") if j in res]
     if shown:
         names = [s["name"] for s in res[shown[0]]["settings"]]
         lines += ["", "## IoU / mIoU per setting (Table I layout, transposed)", "",
@@ -203,15 +214,13 @@ def main() -> None:
             lines.append(f"| {LETTER[j]} | " + " | ".join(_f(per_class.get(c, NAN)) for c in CLASS_NAMES[1:]) + " |")
         plot_missing(out_dir / "iou_vs_missing.png", [res[j] for j, *_ in JOBS if j in res])
         lines += ["", "![IoU and mIoU against the number of missing views](iou_vs_missing.png)"]
-        lines += ["", "## Ablation and recipes (one schedule; pending rows run in a later session)", "",
+        lines += ["", "## Ablation and recipes (this schedule's rows)", "",
                   "| job | full IoU | full mIoU | CAM_BACK IoU | CAM_BACK mIoU | k=3 IoU | k=3 mIoU | k=5 IoU | k=6 IoU |",
                   "|---|---|---|---|---|---|---|---|---|"]
         cells = [(n, m) for n in ("full", "missing:CAM_BACK", "dropout:3") for m in ("iou", "miou")]
         cells += [("dropout:5", "iou"), ("dropout:6", "iou")]
         for j, ltr, what, _ in JOBS:
             if j not in res:
-                if shipped:
-                    lines.append(f"| {ltr} {what} | pending | | | | | | | |")
                 continue
             lines.append(f"| {ltr} {with_skip(what, folder[j])} | "
                          + " | ".join(_f(by[j].get(n, {}).get(m, NAN)) for n, m in cells) + " |")
@@ -223,8 +232,8 @@ def main() -> None:
     if a is not None and b is not None:
         lines += ["", "Reported without a target:", "", *reports(a, b)]
     if not shipped:  # another schedule's tables and targets, beside its rows
-        lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables are in "
-                  "`../README.md`."]
+        lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables, and the "
+                  "reading of every schedule's numbers (`reading.md`), are in `../README.md`."]
         (warm / "README.md").write_text("\n".join(lines) + "\n")
         print("\n".join(lines))
         write_comparison(root)
@@ -255,11 +264,16 @@ def main() -> None:
     write_comparison(root)
 
 
+def schedules(root: Path) -> list[Path]:
+    """The schedule folders ``root/warm<STEPS>``, shortest schedule first."""
+    return sorted((d for d in root.glob("warm*") if d.is_dir() and d.name[4:].isdigit()), key=lambda d: int(d.name[4:]))
+
+
 def write_comparison(root: Path) -> Path:
     """``root/comparison.json``: per schedule folder ``warm<STEPS>`` and finished job, the row letter, job, variant,
     recipe, init (sha256), steps, precision of the training, MMR's strip skip, and every setting's IoU / mIoU."""
     rows = []
-    for sched in sorted(root.glob("warm*"), key=lambda d: int(d.name[4:]) if d.name[4:].isdigit() else 0):
+    for sched in schedules(root):
         for j, ltr, what, _ in JOBS:
             for f in job_folders(sched, j):
                 res = json.loads((sched / f / "results.json").read_text())

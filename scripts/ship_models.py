@@ -22,6 +22,19 @@ REPO = Path(__file__).resolve().parents[1]
 DEST = REPO / "model" / "checkpoints"
 
 
+def _init(init: dict | None) -> dict | None:
+    """What a warm-started run began from: its steps count only the continuation, so the record names the
+    starting weights by sha256 and, where their sidecar is still at hand, their own steps (the path is the
+    training machine's and is not kept)."""
+    if not init:
+        return None
+    out = {"sha256": init["sha256"], "variant": init["variant"]}
+    side = checkpoint.sidecar_path(Path(init["path"]))
+    if side.is_file():
+        out["steps"] = json.loads(side.read_text()).get("training", {}).get("steps")
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="RUN_DIR:NAME")
@@ -56,6 +69,7 @@ def main() -> None:
             "steps": t.get("steps"), "batch_size": t.get("batch_size"), "lr": t.get("lr"),
             "backbone_lr_mult": t.get("backbone_lr_mult"), "rvm": t.get("rvm"),
             "wall_time_s": t.get("wall_time_s"), "hardware": t.get("hardware"),
+            "recipe": t.get("recipe"), "amp": t.get("amp"), "init": _init(t.get("init")),
         })
     manifest = {"default": args.default, "models": models}
     (dest / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")

@@ -34,8 +34,9 @@
 # Training repeats itself on one CPU model, precision and thread count (B retrained on warm2400: all 2,400 rows of
 # losses.csv equal to the last digit), yet the weights file need not be the same bytes (that B's sha256 differed),
 # so a job whose new weights are not the ones its results.json measured is evaluated afresh, its results replaced.
-# (A's and B's 2,400-step weights are kept in git, in results/synth-small/warm2400/{baseline,mmr_fmm-both-skip}/:
-# model.safetensors + model.json, what ship_models.py reads as a RUN_DIR.)
+# (A's and B's 2,400-step weights are shipped: model/checkpoints/surroundocc-small.* and m2occ-small.*, the bytes
+# warm2400's results measured. report.py's strip and loss curves want them as runs: RUNS/warm2400-baseline/ and
+# RUNS/warm2400-mmr_fmm-both-skip/ holding model.safetensors + model.json (the checkpoint and its sidecar, renamed).)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # SIGTERM / SIGINT to the process group (kill -TERM -- -PGID, Ctrl-C): the training in progress finishes its step,
@@ -152,6 +153,9 @@ json.dump(t, open(sys.argv[2], 'w'), indent=1)" "$run/model.json" "$dest/trainin
 
 for j in "${JOBS[@]}"; do job "$j"; done
 # Shipping is a step of its own (it replaces the default model the tests and the service load):
-#   .venv/bin/python scripts/ship_models.py runs/warm600-mmr_fmm-both:m2occ-small \
-#     runs/warm600-baseline:surroundocc-small --default m2occ-small --data data-cache/synth2
-#   .venv/bin/python scripts/report.py results/synth-small data-cache/synth2 runs
+#   .venv/bin/python scripts/ship_models.py runs/warm2400-mmr_fmm-both-skip:m2occ-small \
+#     runs/warm2400-baseline:surroundocc-small --default m2occ-small --data data-cache/synth2 --dest STAGE
+#   then in STAGE, per model: m2occ export --int8 --checkpoint STAGE/NAME.safetensors --calibration-data DATA and
+#   m2occ accuracy --checkpoint STAGE/NAME.safetensors --data DATA --scenes 50; copy STAGE/* into model/checkpoints/
+#   .venv/bin/python scripts/report.py results/synth-small data-cache/synth2 runs              # the shipped schedule
+#   .venv/bin/python scripts/report.py results/synth-small data-cache/synth2 runs --steps 600  # the one before

@@ -717,7 +717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="59" name="Constant_103393" type="Const" version="opset1">
+		<layer id="59" name="Constant_103395" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="534256" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -728,7 +728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Convert_103394" type="Convert" version="opset1">
+		<layer id="60" name="Convert_103396" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -747,7 +747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_103395" type="Const" version="opset1">
+		<layer id="61" name="Constant_103397" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="540400" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3642,7 +3642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="Constant_103397" type="Const" version="opset1">
+		<layer id="258" name="Constant_103399" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="580568" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -3651,7 +3651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Convert_103398" type="Convert" version="opset1">
+		<layer id="259" name="Convert_103400" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3666,7 +3666,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_103399" type="Const" version="opset1">
+		<layer id="260" name="Constant_103401" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="589784" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4016,7 +4016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="Constant_103401" type="Const" version="opset1">
+		<layer id="287" name="Constant_103403" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="592120" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4025,7 +4025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="288" name="Convert_103402" type="Convert" version="opset1">
+		<layer id="288" name="Convert_103404" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4040,7 +4040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="Constant_103403" type="Const" version="opset1">
+		<layer id="289" name="Constant_103405" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="610552" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4170,7 +4170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="299" name="Constant_103405" type="Const" version="opset1">
+		<layer id="299" name="Constant_103407" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="611324" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4179,7 +4179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="300" name="Convert_103406" type="Convert" version="opset1">
+		<layer id="300" name="Convert_103408" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4194,7 +4194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="301" name="Constant_103407" type="Const" version="opset1">
+		<layer id="301" name="Constant_103409" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="629756" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4498,7 +4498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_103409" type="Const" version="opset1">
+		<layer id="324" name="Constant_103411" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="630984" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -4510,7 +4510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="Convert_103410" type="Convert" version="opset1">
+		<layer id="325" name="Convert_103412" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4531,7 +4531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="Constant_103411" type="Const" version="opset1">
+		<layer id="326" name="Constant_103413" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="879816" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5125,7 +5125,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Constant_103413" type="Const" version="opset1">
+		<layer id="365" name="Constant_103415" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="881124" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -5137,7 +5137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Convert_103414" type="Convert" version="opset1">
+		<layer id="366" name="Convert_103416" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5158,7 +5158,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="367" name="Constant_103415" type="Const" version="opset1">
+		<layer id="367" name="Constant_103417" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1129956" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5914,7 +5914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="416" name="Constant_103417" type="Const" version="opset1">
+		<layer id="416" name="Constant_103419" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="1131492" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -5925,7 +5925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="417" name="Convert_103418" type="Convert" version="opset1">
+		<layer id="417" name="Convert_103420" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5944,7 +5944,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_103419" type="Const" version="opset1">
+		<layer id="418" name="Constant_103421" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="1137636" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6684,7 +6684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="472" name="Constant_103421" type="Const" version="opset1">
+		<layer id="472" name="Constant_103423" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 32" offset="1138540" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -6693,7 +6693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="473" name="Convert_103422" type="Convert" version="opset1">
+		<layer id="473" name="Convert_103424" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6708,7 +6708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="474" name="Constant_103423" type="Const" version="opset1">
+		<layer id="474" name="Constant_103425" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32" offset="1141612" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7389,7 +7389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="517" name="Constant_103425" type="Const" version="opset1">
+		<layer id="517" name="Constant_103427" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 16" offset="1141804" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -7398,7 +7398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Convert_103426" type="Convert" version="opset1">
+		<layer id="518" name="Convert_103428" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7413,7 +7413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Constant_103427" type="Const" version="opset1">
+		<layer id="519" name="Constant_103429" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16" offset="1143340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7964,7 +7964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="553" name="Constant_103429" type="Const" version="opset1">
+		<layer id="553" name="Constant_103431" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="1143412" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -7973,7 +7973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="554" name="Convert_103430" type="Convert" version="opset1">
+		<layer id="554" name="Convert_103432" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7988,7 +7988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="555" name="Constant_103431" type="Const" version="opset1">
+		<layer id="555" name="Constant_103433" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1152628" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8280,7 +8280,7 @@
 		<layer id="575" name="model.encoders.1.layers.1.ffn.2.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="96" offset="1153780" size="384" />
 			<output>
-				<port id="0" precision="FP32" names="model.encoders.1.layers.1.ffn.2.bias">
+				<port id="0" precision="FP32">
 					<dim>96</dim>
 				</port>
 			</output>
@@ -8338,7 +8338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_103433" type="Const" version="opset1">
+		<layer id="582" name="Constant_103435" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="1154940" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8347,7 +8347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="583" name="Convert_103434" type="Convert" version="opset1">
+		<layer id="583" name="Convert_103436" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8362,7 +8362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="Constant_103435" type="Const" version="opset1">
+		<layer id="584" name="Constant_103437" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="1173372" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8492,7 +8492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="594" name="Constant_103437" type="Const" version="opset1">
+		<layer id="594" name="Constant_103439" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="1174144" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8501,7 +8501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="595" name="Convert_103438" type="Convert" version="opset1">
+		<layer id="595" name="Convert_103440" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8516,7 +8516,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="596" name="Constant_103439" type="Const" version="opset1">
+		<layer id="596" name="Constant_103441" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1192576" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8820,7 +8820,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Constant_103441" type="Const" version="opset1">
+		<layer id="619" name="Constant_103443" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1193736" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -8832,7 +8832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Convert_103442" type="Convert" version="opset1">
+		<layer id="620" name="Convert_103444" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8853,7 +8853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="Constant_103443" type="Const" version="opset1">
+		<layer id="621" name="Constant_103445" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1442568" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9447,7 +9447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="660" name="Constant_103445" type="Const" version="opset1">
+		<layer id="660" name="Constant_103447" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1443724" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -9459,7 +9459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="661" name="Convert_103446" type="Convert" version="opset1">
+		<layer id="661" name="Convert_103448" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9480,7 +9480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="662" name="Constant_103447" type="Const" version="opset1">
+		<layer id="662" name="Constant_103449" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1692556" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10280,7 +10280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="715" name="Constant_103449" type="Const" version="opset1">
+		<layer id="715" name="Constant_103451" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96, 3, 3, 3" offset="1693760" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -10292,7 +10292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="716" name="Convert_103450" type="Convert" version="opset1">
+		<layer id="716" name="Convert_103452" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10313,7 +10313,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="717" name="Constant_103451" type="Const" version="opset1">
+		<layer id="717" name="Constant_103453" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1818176" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11262,7 +11262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="780" name="Constant_103453" type="Const" version="opset1">
+		<layer id="780" name="Constant_103455" type="Const" version="opset1">
 			<data element_type="i8" shape="17, 96" offset="1907044" size="1632" />
 			<output>
 				<port id="0" precision="I8">
@@ -11271,7 +11271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="781" name="Convert_103454" type="Convert" version="opset1">
+		<layer id="781" name="Convert_103456" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11286,7 +11286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="782" name="Constant_103455" type="Const" version="opset1">
+		<layer id="782" name="Constant_103457" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1908676" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12010,7 +12010,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Constant_103457" type="Const" version="opset1">
+		<layer id="830" name="Constant_103459" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="1909072" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -12022,7 +12022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Convert_103458" type="Convert" version="opset1">
+		<layer id="831" name="Convert_103460" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12043,7 +12043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="832" name="Constant_103459" type="Const" version="opset1">
+		<layer id="832" name="Constant_103461" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="1927504" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13260,7 +13260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="921" name="Constant_103461" type="Const" version="opset1">
+		<layer id="921" name="Constant_103463" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 64, 1, 1" offset="3978456" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -13271,7 +13271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="922" name="Convert_103462" type="Convert" version="opset1">
+		<layer id="922" name="Convert_103464" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13290,7 +13290,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="923" name="Constant_103463" type="Const" version="opset1">
+		<layer id="923" name="Constant_103465" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1" offset="3981528" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16110,7 +16110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1112" name="Constant_103465" type="Const" version="opset1">
+		<layer id="1112" name="Constant_103467" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48" offset="4151728" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -16119,7 +16119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1113" name="Convert_103466" type="Convert" version="opset1">
+		<layer id="1113" name="Convert_103468" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16134,7 +16134,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1114" name="Constant_103467" type="Const" version="opset1">
+		<layer id="1114" name="Constant_103469" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4154032" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16484,7 +16484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1141" name="Constant_103469" type="Const" version="opset1">
+		<layer id="1141" name="Constant_103471" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96" offset="4155216" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -16493,7 +16493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1142" name="Convert_103470" type="Convert" version="opset1">
+		<layer id="1142" name="Convert_103472" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16508,7 +16508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1143" name="Constant_103471" type="Const" version="opset1">
+		<layer id="1143" name="Constant_103473" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="4159824" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16638,7 +16638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1153" name="Constant_103473" type="Const" version="opset1">
+		<layer id="1153" name="Constant_103475" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48" offset="4160212" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -16647,7 +16647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1154" name="Convert_103474" type="Convert" version="opset1">
+		<layer id="1154" name="Convert_103476" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16662,7 +16662,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1155" name="Constant_103475" type="Const" version="opset1">
+		<layer id="1155" name="Constant_103477" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4164820" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16966,7 +16966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1178" name="Constant_103477" type="Const" version="opset1">
+		<layer id="1178" name="Constant_103479" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4165448" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -16978,7 +16978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1179" name="Convert_103478" type="Convert" version="opset1">
+		<layer id="1179" name="Convert_103480" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16999,7 +16999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1180" name="Constant_103479" type="Const" version="opset1">
+		<layer id="1180" name="Constant_103481" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4227656" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17593,7 +17593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1219" name="Constant_103481" type="Const" version="opset1">
+		<layer id="1219" name="Constant_103483" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4228236" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -17605,7 +17605,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1220" name="Convert_103482" type="Convert" version="opset1">
+		<layer id="1220" name="Convert_103484" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -17626,7 +17626,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1221" name="Constant_103483" type="Const" version="opset1">
+		<layer id="1221" name="Constant_103485" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4290444" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18986,7 +18986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1310" name="Constant_103485" type="Const" version="opset1">
+		<layer id="1310" name="Constant_103487" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4291076" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -18998,7 +18998,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1311" name="Convert_103486" type="Convert" version="opset1">
+		<layer id="1311" name="Convert_103488" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -19019,7 +19019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1312" name="Constant_103487" type="Const" version="opset1">
+		<layer id="1312" name="Constant_103489" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4353284" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -19968,7 +19968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1375" name="Constant_103489" type="Const" version="opset1">
+		<layer id="1375" name="Constant_103491" type="Const" version="opset1">
 			<data element_type="i8" shape="17, 48" offset="5037128" size="816" />
 			<output>
 				<port id="0" precision="I8">
@@ -19977,7 +19977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1376" name="Convert_103490" type="Convert" version="opset1">
+		<layer id="1376" name="Convert_103492" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -19992,7 +19992,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1377" name="Constant_103491" type="Const" version="opset1">
+		<layer id="1377" name="Constant_103493" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="5037944" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20744,7 +20744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1426" name="Constant_103493" type="Const" version="opset1">
+		<layer id="1426" name="Constant_103495" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="5038148" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -20756,7 +20756,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1427" name="Convert_103494" type="Convert" version="opset1">
+		<layer id="1427" name="Convert_103496" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -20777,7 +20777,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_103495" type="Const" version="opset1">
+		<layer id="1428" name="Constant_103497" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="5056580" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21371,7 +21371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1467" name="Constant_103497" type="Const" version="opset1">
+		<layer id="1467" name="Constant_103499" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 48, 3, 3, 3" offset="5057160" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -21383,7 +21383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1468" name="Convert_103498" type="Convert" version="opset1">
+		<layer id="1468" name="Convert_103500" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -21404,7 +21404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1469" name="Constant_103499" type="Const" version="opset1">
+		<layer id="1469" name="Constant_103501" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="5088264" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23940,7 +23940,7 @@
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<framework>
-			<m2occ.config value="{&quot;backbone_depth&quot;: 18, &quot;camera_names&quot;: [&quot;CAM_FRONT&quot;, &quot;CAM_FRONT_RIGHT&quot;, &quot;CAM_FRONT_LEFT&quot;, &quot;CAM_BACK&quot;, &quot;CAM_BACK_LEFT&quot;, &quot;CAM_BACK_RIGHT&quot;], &quot;encoder_layers&quot;: [1, 2], &quot;fmm&quot;: {&quot;ema_lambda&quot;: 0.1, &quot;num_prototypes&quot;: 3, &quot;temperature&quot;: 0.1}, &quot;fmm_at&quot;: &quot;encoder&quot;, &quot;fmm_mode&quot;: &quot;single&quot;, &quot;fpn_channels&quot;: 64, &quot;fpn_strides&quot;: [8, 16], &quot;image_height&quot;: 160, &quot;image_width&quot;: 288, &quot;mmr&quot;: {&quot;blocks&quot;: 3, &quot;dim&quot;: 96, &quot;heads&quot;: 4, &quot;layer_scale_init&quot;: 0.1, &quot;loss_weight&quot;: 1.0, &quot;mlp_ratio&quot;: 4.0, &quot;strip_skip&quot;: false}, &quot;name&quot;: &quot;small&quot;, &quot;num_heads&quot;: 4, &quot;num_points&quot;: [4, 4], &quot;out_dim&quot;: 24, &quot;pc_range&quot;: [-50.0, -50.0, -5.0, 50.0, 50.0, 3.0], &quot;use_fmm&quot;: true, &quot;use_mmr&quot;: true, &quot;volume_dims&quot;: [48, 96], &quot;volume_sizes&quot;: [[50, 50, 4], [25, 25, 2]]}" />
+			<m2occ.config value="{&quot;backbone_depth&quot;: 18, &quot;camera_names&quot;: [&quot;CAM_FRONT&quot;, &quot;CAM_FRONT_RIGHT&quot;, &quot;CAM_FRONT_LEFT&quot;, &quot;CAM_BACK&quot;, &quot;CAM_BACK_LEFT&quot;, &quot;CAM_BACK_RIGHT&quot;], &quot;encoder_layers&quot;: [1, 2], &quot;fmm&quot;: {&quot;ema_lambda&quot;: 0.1, &quot;num_prototypes&quot;: 3, &quot;temperature&quot;: 0.1}, &quot;fmm_at&quot;: &quot;encoder&quot;, &quot;fmm_mode&quot;: &quot;single&quot;, &quot;fpn_channels&quot;: 64, &quot;fpn_strides&quot;: [8, 16], &quot;image_height&quot;: 160, &quot;image_width&quot;: 288, &quot;mmr&quot;: {&quot;blocks&quot;: 3, &quot;dim&quot;: 96, &quot;heads&quot;: 4, &quot;layer_scale_init&quot;: 0.1, &quot;loss_weight&quot;: 1.0, &quot;mlp_ratio&quot;: 4.0, &quot;strip_skip&quot;: true}, &quot;name&quot;: &quot;small&quot;, &quot;num_heads&quot;: 4, &quot;num_points&quot;: [4, 4], &quot;out_dim&quot;: 24, &quot;pc_range&quot;: [-50.0, -50.0, -5.0, 50.0, 50.0, 3.0], &quot;use_fmm&quot;: true, &quot;use_mmr&quot;: true, &quot;volume_dims&quot;: [48, 96], &quot;volume_sizes&quot;: [[50, 50, 4], [25, 25, 2]]}" />
 			<m2occ.stage value="decoder" />
 		</framework>
 		<nncf>

@@ -717,7 +717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="59" name="Constant_101272" type="Const" version="opset1">
+		<layer id="59" name="Constant_101276" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="534256" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -728,7 +728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Convert_101273" type="Convert" version="opset1">
+		<layer id="60" name="Convert_101277" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -747,7 +747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_101274" type="Const" version="opset1">
+		<layer id="61" name="Constant_101278" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="540400" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3642,7 +3642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="Constant_101276" type="Const" version="opset1">
+		<layer id="258" name="Constant_101280" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="580568" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -3651,7 +3651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Convert_101277" type="Convert" version="opset1">
+		<layer id="259" name="Convert_101281" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3666,7 +3666,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_101278" type="Const" version="opset1">
+		<layer id="260" name="Constant_101282" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="589784" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3966,7 +3966,7 @@
 		<layer id="281" name="model.encoders.1.layers.0.ffn.0.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="192" offset="591344" size="768" />
 			<output>
-				<port id="0" precision="FP32" names="model.encoders.1.layers.0.ffn.0.bias">
+				<port id="0" precision="FP32">
 					<dim>192</dim>
 				</port>
 			</output>
@@ -4016,7 +4016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="Constant_101280" type="Const" version="opset1">
+		<layer id="287" name="Constant_101284" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="592120" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4025,7 +4025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="288" name="Convert_101281" type="Convert" version="opset1">
+		<layer id="288" name="Convert_101285" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4040,7 +4040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="Constant_101282" type="Const" version="opset1">
+		<layer id="289" name="Constant_101286" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="610552" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4170,7 +4170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="299" name="Constant_101284" type="Const" version="opset1">
+		<layer id="299" name="Constant_101288" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="611324" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4179,7 +4179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="300" name="Convert_101285" type="Convert" version="opset1">
+		<layer id="300" name="Convert_101289" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4194,7 +4194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="301" name="Constant_101286" type="Const" version="opset1">
+		<layer id="301" name="Constant_101290" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="629756" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4498,7 +4498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_101288" type="Const" version="opset1">
+		<layer id="324" name="Constant_101292" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="630984" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -4510,7 +4510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="Convert_101289" type="Convert" version="opset1">
+		<layer id="325" name="Convert_101293" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4531,7 +4531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="Constant_101290" type="Const" version="opset1">
+		<layer id="326" name="Constant_101294" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="879816" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5125,7 +5125,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Constant_101292" type="Const" version="opset1">
+		<layer id="365" name="Constant_101296" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="881124" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -5137,7 +5137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Convert_101293" type="Convert" version="opset1">
+		<layer id="366" name="Convert_101297" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5158,7 +5158,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="367" name="Constant_101294" type="Const" version="opset1">
+		<layer id="367" name="Constant_101298" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1129956" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5914,7 +5914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="416" name="Constant_101296" type="Const" version="opset1">
+		<layer id="416" name="Constant_101300" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="1131492" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -5925,7 +5925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="417" name="Convert_101297" type="Convert" version="opset1">
+		<layer id="417" name="Convert_101301" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5944,7 +5944,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_101298" type="Const" version="opset1">
+		<layer id="418" name="Constant_101302" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="1137636" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6684,7 +6684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="472" name="Constant_101300" type="Const" version="opset1">
+		<layer id="472" name="Constant_101304" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 32" offset="1138540" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -6693,7 +6693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="473" name="Convert_101301" type="Convert" version="opset1">
+		<layer id="473" name="Convert_101305" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6708,7 +6708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="474" name="Constant_101302" type="Const" version="opset1">
+		<layer id="474" name="Constant_101306" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32" offset="1141612" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7339,7 +7339,7 @@
 		<layer id="511" name="model.encoders.1.layers.1.attn.weights.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1141740" size="64" />
 			<output>
-				<port id="0" precision="FP32">
+				<port id="0" precision="FP32" names="model.encoders.1.layers.1.attn.weights.bias">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -7389,7 +7389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="517" name="Constant_101304" type="Const" version="opset1">
+		<layer id="517" name="Constant_101308" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 16" offset="1141804" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -7398,7 +7398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Convert_101305" type="Convert" version="opset1">
+		<layer id="518" name="Convert_101309" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7413,7 +7413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Constant_101306" type="Const" version="opset1">
+		<layer id="519" name="Constant_101310" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16" offset="1143340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7964,7 +7964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="553" name="Constant_101308" type="Const" version="opset1">
+		<layer id="553" name="Constant_101312" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="1143412" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -7973,7 +7973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="554" name="Convert_101309" type="Convert" version="opset1">
+		<layer id="554" name="Convert_101313" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7988,7 +7988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="555" name="Constant_101310" type="Const" version="opset1">
+		<layer id="555" name="Constant_101314" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1152628" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8280,7 +8280,7 @@
 		<layer id="575" name="model.encoders.1.layers.1.ffn.2.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="96" offset="1153780" size="384" />
 			<output>
-				<port id="0" precision="FP32" names="model.encoders.1.layers.1.ffn.2.bias">
+				<port id="0" precision="FP32">
 					<dim>96</dim>
 				</port>
 			</output>
@@ -8288,7 +8288,7 @@
 		<layer id="576" name="model.encoders.1.layers.1.ffn.0.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="192" offset="1154164" size="768" />
 			<output>
-				<port id="0" precision="FP32" names="model.encoders.1.layers.1.ffn.0.bias">
+				<port id="0" precision="FP32">
 					<dim>192</dim>
 				</port>
 			</output>
@@ -8338,7 +8338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_101312" type="Const" version="opset1">
+		<layer id="582" name="Constant_101316" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="1154940" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8347,7 +8347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="583" name="Convert_101313" type="Convert" version="opset1">
+		<layer id="583" name="Convert_101317" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8362,7 +8362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="Constant_101314" type="Const" version="opset1">
+		<layer id="584" name="Constant_101318" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="1173372" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8492,7 +8492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="594" name="Constant_101316" type="Const" version="opset1">
+		<layer id="594" name="Constant_101320" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="1174144" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8501,7 +8501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="595" name="Convert_101317" type="Convert" version="opset1">
+		<layer id="595" name="Convert_101321" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8516,7 +8516,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="596" name="Constant_101318" type="Const" version="opset1">
+		<layer id="596" name="Constant_101322" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1192576" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8820,7 +8820,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Constant_101320" type="Const" version="opset1">
+		<layer id="619" name="Constant_101324" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1193736" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -8832,7 +8832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Convert_101321" type="Convert" version="opset1">
+		<layer id="620" name="Convert_101325" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8853,7 +8853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="Constant_101322" type="Const" version="opset1">
+		<layer id="621" name="Constant_101326" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1442568" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9447,7 +9447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="660" name="Constant_101324" type="Const" version="opset1">
+		<layer id="660" name="Constant_101328" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1443724" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -9459,7 +9459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="661" name="Convert_101325" type="Convert" version="opset1">
+		<layer id="661" name="Convert_101329" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9480,7 +9480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="662" name="Constant_101326" type="Const" version="opset1">
+		<layer id="662" name="Constant_101330" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1692556" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10280,7 +10280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="715" name="Constant_101328" type="Const" version="opset1">
+		<layer id="715" name="Constant_101332" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96, 3, 3, 3" offset="1693760" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -10292,7 +10292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="716" name="Convert_101329" type="Convert" version="opset1">
+		<layer id="716" name="Convert_101333" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10313,7 +10313,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="717" name="Constant_101330" type="Const" version="opset1">
+		<layer id="717" name="Constant_101334" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1818176" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10907,7 +10907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="756" name="Constant_101332" type="Const" version="opset1">
+		<layer id="756" name="Constant_101336" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="1818756" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -10919,7 +10919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="757" name="Convert_101333" type="Convert" version="opset1">
+		<layer id="757" name="Convert_101337" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10940,7 +10940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Constant_101334" type="Const" version="opset1">
+		<layer id="758" name="Constant_101338" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="1837188" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12157,7 +12157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="847" name="Constant_101336" type="Const" version="opset1">
+		<layer id="847" name="Constant_101340" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 64, 1, 1" offset="3888140" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -12168,7 +12168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="848" name="Convert_101337" type="Convert" version="opset1">
+		<layer id="848" name="Convert_101341" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12187,7 +12187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="849" name="Constant_101338" type="Const" version="opset1">
+		<layer id="849" name="Constant_101342" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1" offset="3891212" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15007,7 +15007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1038" name="Constant_101340" type="Const" version="opset1">
+		<layer id="1038" name="Constant_101344" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48" offset="4061416" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -15016,7 +15016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1039" name="Convert_101341" type="Convert" version="opset1">
+		<layer id="1039" name="Convert_101345" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15031,7 +15031,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1040" name="Constant_101342" type="Const" version="opset1">
+		<layer id="1040" name="Constant_101346" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4063720" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15381,7 +15381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1067" name="Constant_101344" type="Const" version="opset1">
+		<layer id="1067" name="Constant_101348" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96" offset="4064904" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -15390,7 +15390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1068" name="Convert_101345" type="Convert" version="opset1">
+		<layer id="1068" name="Convert_101349" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15405,7 +15405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1069" name="Constant_101346" type="Const" version="opset1">
+		<layer id="1069" name="Constant_101350" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="4069512" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15535,7 +15535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Constant_101348" type="Const" version="opset1">
+		<layer id="1079" name="Constant_101352" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48" offset="4069900" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -15544,7 +15544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1080" name="Convert_101349" type="Convert" version="opset1">
+		<layer id="1080" name="Convert_101353" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15559,7 +15559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1081" name="Constant_101350" type="Const" version="opset1">
+		<layer id="1081" name="Constant_101354" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4074508" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -15863,7 +15863,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="Constant_101352" type="Const" version="opset1">
+		<layer id="1104" name="Constant_101356" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4075136" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -15875,7 +15875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Convert_101353" type="Convert" version="opset1">
+		<layer id="1105" name="Convert_101357" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15896,7 +15896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="Constant_101354" type="Const" version="opset1">
+		<layer id="1106" name="Constant_101358" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4137344" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16490,7 +16490,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1145" name="Constant_101356" type="Const" version="opset1">
+		<layer id="1145" name="Constant_101360" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4137924" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -16502,7 +16502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1146" name="Convert_101357" type="Convert" version="opset1">
+		<layer id="1146" name="Convert_101361" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16523,7 +16523,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1147" name="Constant_101358" type="Const" version="opset1">
+		<layer id="1147" name="Constant_101362" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4200132" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17351,7 +17351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1201" name="Constant_101360" type="Const" version="opset1">
+		<layer id="1201" name="Constant_101364" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4200760" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -17363,7 +17363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1202" name="Convert_101361" type="Convert" version="opset1">
+		<layer id="1202" name="Convert_101365" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -17384,7 +17384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1203" name="Constant_101362" type="Const" version="opset1">
+		<layer id="1203" name="Constant_101366" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4262968" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17978,7 +17978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_101364" type="Const" version="opset1">
+		<layer id="1242" name="Constant_101368" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="4263548" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -17990,7 +17990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1243" name="Convert_101365" type="Convert" version="opset1">
+		<layer id="1243" name="Convert_101369" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -18011,7 +18011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1244" name="Constant_101366" type="Const" version="opset1">
+		<layer id="1244" name="Constant_101370" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="4281980" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -18605,7 +18605,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1283" name="Constant_101368" type="Const" version="opset1">
+		<layer id="1283" name="Constant_101372" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 48, 3, 3, 3" offset="4282560" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -18617,7 +18617,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1284" name="Convert_101369" type="Convert" version="opset1">
+		<layer id="1284" name="Convert_101373" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -18638,7 +18638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1285" name="Constant_101370" type="Const" version="opset1">
+		<layer id="1285" name="Constant_101374" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="4313664" size="96" />
 			<output>
 				<port id="0" precision="FP32">

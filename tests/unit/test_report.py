@@ -15,9 +15,10 @@ def _report():
 
 
 def _row(folder: Path, variant: str, iou: float, steps: int, skip: bool) -> None:
-    """A finished row: full views at ``iou`` / ``iou / 2``, k missing views at ``iou - k`` / ``iou / (k + 1)``."""
+    """A finished row: full views at ``iou`` / ``iou / 2``, CAM_BACK missing at ``iou - 3`` / ``iou / 3``, k missing
+    views at ``iou - k`` / ``iou / (k + 1)``."""
     folder.mkdir(parents=True)
-    settings = [{"name": "full", "iou": iou, "miou": iou / 2}]
+    settings = [{"name": "full", "iou": iou, "miou": iou / 2}, {"name": "missing:CAM_BACK", "iou": iou - 3, "miou": iou / 3}]
     settings += [{"name": f"dropout:{k}", "iou": iou - k, "miou": iou / (k + 1)} for k in range(1, 7)]
     (folder / "results.json").write_text(json.dumps({"variant": variant, "settings": settings}))
     (folder / "training.json").write_text(json.dumps({"recipe": "both", "steps": steps, "amp": "bf16", "lr": 2e-4,
@@ -43,7 +44,7 @@ def test_a_schedule_other_than_the_shipped_ones_gets_its_own_readme_and_leaves_t
     _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.0, 2400, False)
     (tmp_path / "warm2400" / "parked" / "mmr-both-skip").mkdir(parents=True)  # train_shipped.sh PARK=out
     (tmp_path / "warm2400" / "parked" / "mmr-both-skip" / "state.json").write_text('{"step": 700}')
-    assert report.shipped_steps() != 2400
+    monkeypatch.setattr(report, "shipped_steps", lambda: 600)
     monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
                                      "--steps", "2400"])
     report.main()
@@ -59,6 +60,7 @@ def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_issue_32s_target
     report = _report()
     _row(tmp_path / "warm2400" / "mmr-both-skip", "mmr", 42.0, 2400, True)
     _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.5, 2400, False)
+    monkeypatch.setattr(report, "shipped_steps", lambda: 600)
     monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
                                      "--steps", "2400"])
     report.main()
@@ -69,3 +71,21 @@ def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_issue_32s_target
     assert "| C MMR only, recipe both, MMR strip skip | 42.00 | 21.00 |" in md
     assert (tmp_path / "warm2400" / "iou_vs_missing.png").is_file() and not (tmp_path / "iou_vs_missing.png").exists()
     assert "Targets (issue 23)" not in md  # no A and B on this schedule yet
+
+
+def test_the_shipped_schedule_writes_the_stable_paths_and_drops_variants_it_has_no_row_for(tmp_path, monkeypatch):
+    report = _report()
+    for job, variant, iou in (("baseline", "baseline", 40.0), ("mmr_fmm-both-skip", "mmr_fmm", 44.0)):
+        _row(tmp_path / "warm2400" / job, variant, iou, 2400, job.endswith("-skip"))
+    _row(tmp_path / "warm600" / "mmr_fmm_multi-both", "mmr_fmm_multi", 43.0, 600, False)
+    stale = tmp_path / "ablation" / "mmr_fmm_multi"  # the 600-step row, copied when 600 was shipped
+    stale.mkdir(parents=True)
+    (stale / "results.json").write_text("{}")
+    monkeypatch.setattr(report, "shipped_steps", lambda: 2400)
+    monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs")])
+    report.main()  # --steps defaults to the shipped pair's
+    md = (tmp_path / "README.md").read_text()
+    assert json.loads((tmp_path / "mmr_fmm" / "results.json").read_text())["settings"][0]["iou"] == 44.0
+    assert (tmp_path / "ablation" / "baseline" / "results.json").is_file() and not stale.exists()
+    assert "finished on another schedule: F (`warm600/`)." in md and "pending" not in md
+    assert "Targets (issue 23)" in md and not (tmp_path / "warm2400" / "README.md").exists()
