@@ -136,11 +136,12 @@ def main() -> None:
     ap.add_argument("runs", nargs="?", default="runs")
     ap.add_argument("--steps", type=int, default=None, help="the schedule (default: the shipped pair's)")
     args = ap.parse_args()
+    shipped_n = shipped_steps()
     if args.steps is None:
-        args.steps = shipped_steps()
+        args.steps = shipped_n
     root, data, runs = Path(args.root), Path(args.data), Path(args.runs)
     warm = root / f"warm{args.steps}"
-    shipped = args.steps == shipped_steps()
+    shipped = args.steps == shipped_n
     # each row from its folder: the job's own, else its strip-skip variant's (the first of job_folders)
     folder = {j: fs[0] for j, *_ in JOBS if (fs := job_folders(warm, j))}
     res = {j: json.loads((warm / f / "results.json").read_text()) for j, f in folder.items()}
@@ -156,9 +157,9 @@ def main() -> None:
             continue
         dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])
         if j not in res:  # a variant the shipped schedule never ran: its old row would mix two schedules
-            if (root / "ablation" / variant).is_dir():
-                shutil.rmtree(root / "ablation" / variant)
-                print(f"removed {root / 'ablation' / variant}: no row on {warm.name}")
+            for dest in (d for d in dests if d.is_dir()):
+                shutil.rmtree(dest)
+                print(f"removed {dest}: no row on {warm.name}")
             continue
         for dest in dests:
             dest.mkdir(parents=True, exist_ok=True)
@@ -189,11 +190,10 @@ def main() -> None:
         elif parked := job_folders(warm / "parked", j, "state.json"):
             step = json.loads((warm / "parked" / parked[0] / "state.json").read_text())["step"]
             lines.append(f"| {ltr} `{parked[0]}` | {with_skip(what, parked[0])} | in progress: {step} (parked) | | | | |")
-    lines += ["", "Rows not listed have not finished on this schedule (or were not run on it)."]
     elsewhere = [f"{LETTER[j]} ({', '.join(f'`{d.name}/`' for d in others)})" for j, *_ in JOBS if j not in folder
                  and (others := [d for d in schedules(root) if d != warm and job_folders(d, j)])]
-    if elsewhere:
-        lines[-1] = lines[-1][:-1] + "; finished on another schedule: " + ", ".join(elsewhere) + "."
+    lines += ["", "Rows not listed have not finished on this schedule (or were not run on it)"
+              + (f"; finished on another schedule: {', '.join(elsewhere)}." if elsewhere else ".")]
     # the tables' rows: the paper's three (A, B, C) and G, issue 32's comparison (C − G)
     shown = [j for j in ("baseline", "mmr_fmm-both", "mmr-both", "baseline_rvm-both") if j in res]
     if shown:
@@ -232,7 +232,7 @@ def main() -> None:
     if a is not None and b is not None:
         lines += ["", "Reported without a target:", "", *reports(a, b)]
     if not shipped:  # another schedule's tables and targets, beside its rows
-        lines += ["", f"The shipped pair is trained on another schedule ({shipped_steps()} steps): its tables, and the "
+        lines += ["", f"The shipped pair is trained on another schedule ({shipped_n} steps): its tables, and the "
                   "reading of every schedule's numbers (`reading.md`), are in `../README.md`."]
         (warm / "README.md").write_text("\n".join(lines) + "\n")
         print("\n".join(lines))
