@@ -1,4 +1,5 @@
-"""The model's subcommands of ``m2occ``: info, synth, train, eval, render, score, score-merge, export.
+"""The model's subcommands of ``m2occ``: info, synth, train, eval, render, score, score-merge, export, accuracy,
+convert.
 
 Each ``add_*`` function is an entry point of the ``m2occ.commands`` group (see ``m2occ.cli``): it adds
 one parser and its handler. Building a parser imports nothing heavy (choices come from
@@ -588,3 +589,53 @@ def add_score_merge(sub: Sub) -> None:
     p.add_argument("shard_dirs", nargs="*", help="other folders holding index files (default: --out)")
     p.set_defaults(func=_cmd_score_merge)
 
+
+
+# ---- convert ---------------------------------------------------------------------------------------
+def _cmd_convert(args: argparse.Namespace) -> int:
+    from model.errors import ConfigError
+    from model.inference.convert import convert_surroundocc
+    from model.network.config import ModelConfig, get_config, variant_config
+
+    if args.config in CONFIGS:
+        cfg = get_config(args.config)
+    else:
+        path = Path(args.config)
+        if not path.is_file():
+            raise ConfigError("--config", f"{args.config}: neither a config name {sorted(CONFIGS)} nor a JSON file")
+        try:
+            cfg = ModelConfig.from_dict(json.loads(path.read_text()))
+        except (json.JSONDecodeError, TypeError) as exc:
+            raise ConfigError("--config", f"{args.config}: not a config JSON ({exc})") from exc
+    meta = convert_surroundocc(args.checkpoint, args.out, variant_config(cfg, args.variant), args.variant)
+    keys = meta["keys"]
+    print(f"converted {args.checkpoint} (sha256 {meta['converted_from']['sha256'][:12]}): {len(keys['mapped'])} "
+          f"tensors mapped, {len(keys['dropped'])} dropped, {len(keys['new'])} new "
+          f"({', '.join(sorted({k.split('.')[0] for k in keys['new']})) or '-'})")
+    if meta["untrained"]:
+        print(f"untrained: {', '.join(meta['untrained'])} (served as SurroundOcc serves a missing view until "
+              f"m2occ train --init {args.out} trains it)")
+    print(f"wrote {args.out} and its sidecar {Path(args.out).with_suffix('.json')} (the key lists are there)")
+    return 0
+
+
+def add_convert(sub: Sub) -> None:
+    p = sub.add_parser(
+        "convert", help="convert SurroundOcc's published checkpoint (.pth) into this service's safetensors",
+        description="Read an mmcv checkpoint of SurroundOcc without running code from its pickle (a pickle that asks "
+        "for anything but tensors and plain values is refused), map every key onto the paper config's network "
+        "(SurroundOcc's ResNet-101-DCN, FPN, OccHead; model.inference.convert says how), and write NAME.safetensors "
+        "and its sidecar NAME.json: the source's sha256, the mapped and dropped keys (with the reason) and the new "
+        "ones (MMR starts fresh, FMM's prototypes at zero: the result is SurroundOcc at step 0). A key that does "
+        "not fit is refused by name and nothing is written. Serve it with m2occ serve --checkpoint NAME.safetensors; "
+        "fine-tune M²-Occ from it with m2occ train --config paper --init NAME.safetensors.",
+    )
+    p.add_argument("source_format", choices=["surroundocc"], help="what the checkpoint is (surroundocc)")
+    p.add_argument("checkpoint", help="SurroundOcc's .pth (the semantic one; its README links it)")
+    p.add_argument("--out", required=True, help="the .safetensors file to write (its sidecar .json beside it)")
+    p.add_argument("--config", default="paper",
+                   help="the network it is converted into: a config name or a config JSON file (default paper, "
+                   "SurroundOcc's published sizes)")
+    p.add_argument("--variant", default="mmr_fmm", choices=VARIANTS,
+                   help="mmr_fmm (default): the full M²-Occ, MMR and FMM new; baseline: SurroundOcc alone")
+    p.set_defaults(func=_cmd_convert)

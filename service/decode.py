@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import io
 import warnings
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
@@ -53,9 +54,13 @@ def dct_scale(native: tuple[int, int], target: tuple[int, int]) -> int:
     return 1
 
 
-def decode_image(data: bytes, field: str, max_pixels: int, size: tuple[int, int] | None = None,
-                 fast: bool = True) -> Decoded:
-    """JPEG/PNG bytes -> RGB image resized to ``size`` (w, h) (None = native size), or ``InputError`` naming ``field``.
+# The size an image is decoded to: fixed (w, h), a function of its native (w, h), or None (native).
+Size = tuple[int, int] | Callable[[int, int], tuple[int, int]] | None
+
+
+def decode_image(data: bytes, field: str, max_pixels: int, size: Size = None, fast: bool = True) -> Decoded:
+    """JPEG/PNG bytes -> RGB image resized to ``size`` (w, h) (None = native size; a function: of the native size),
+    or ``InputError`` naming ``field``.
 
     ``fast`` allows the DCT-scaled decode (JPEG only).
     """
@@ -73,6 +78,8 @@ def decode_image(data: bytes, field: str, max_pixels: int, size: tuple[int, int]
                 raise InputError(field, "image has 0 pixels")
             if w * h > max_pixels:
                 raise InputError(field, f"image of {w}x{h} pixels is over the limit of {max_pixels}")
+            if callable(size):  # the model's fit of this image's own size (ModelConfig.fit_size)
+                size = size(w, h)
             scale = dct_scale(native, size) if fast and size is not None and im.format == "JPEG" else 1
             try:
                 turbo = _turbo_decode(data, native, scale) if im.format == "JPEG" else None
@@ -113,7 +120,7 @@ def _turbo_decode(data: bytes, native: tuple[int, int], scale: int) -> np.ndarra
 
 
 def decode_all(pool: ThreadPoolExecutor, jobs: list[tuple[bytes, str]], max_pixels: int,
-               size: tuple[int, int] | None, fast: bool = True) -> list[Decoded]:
+               size: Size, fast: bool = True) -> list[Decoded]:
     """Decode ``jobs`` (data, field) in parallel on ``pool``; the first error (in camera order) is raised."""
     futures = [pool.submit(decode_image, data, field, max_pixels, size, fast) for data, field in jobs]
     return [f.result() for f in futures]

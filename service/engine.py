@@ -300,10 +300,9 @@ class Engine:
         t0 = time.perf_counter()
         req = parse()
         t1 = time.perf_counter()
-        h, w = self.predictor.cfg.image_size
         todo = [c for c in req.cameras if c.data is not None]
         decoded = decode_all(self.image_pool, [(c.data, f"{c.field}.image") for c in todo],
-                             self.settings.max_image_pixels, (w, h)) if todo else []
+                             self.settings.max_image_pixels, self.predictor.cfg.fit_size) if todo else []
         images = {id(c): d for c, d in zip(todo, decoded, strict=True)}
         cams = []
         for c in req.cameras:

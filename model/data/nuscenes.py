@@ -35,7 +35,7 @@ from PIL import Image
 from model.data.synth import check_version as check_synth_version
 from model.errors import DataError
 from model.network.config import IGNORE_LABEL, ModelConfig
-from model.network.rig import Rig
+from model.network.rig import Rig, input_lidar2img
 from model.network.voxels import downsample_labels
 
 SURROUNDOCC_GRID = (200, 200, 16)
@@ -213,13 +213,31 @@ def load_lidar_points(path: str | Path, dims: int = 5) -> np.ndarray:
 
 
 # ---- tensors for the network -----------------------------------------------------------------------
-def image_to_tensor(img: Image.Image, size: tuple[int, int]) -> torch.Tensor:
-    """PIL RGB image -> uint8 [3, H, W] resized to ``size`` (H, W)."""
+# The padding of an ``input_fit="pad"`` config: the ImageNet mean in uint8, so that it normalises to within 0.006 of
+# 0 (SurroundOcc pads with exactly 0 after its normalisation; a uint8 image cannot hold 123.675).
+PAD_PIXEL = (124, 116, 104)
+
+
+def image_to_tensor(img: Image.Image, size: tuple[int, int], canvas: tuple[int, int] | None = None) -> torch.Tensor:
+    """PIL RGB image -> uint8 [3, H, W] resized to ``size`` (H, W); with ``canvas`` (H, W), placed at the top left
+    of a canvas of that size filled with ``PAD_PIXEL``."""
     h, w = size
     if img.size != (w, h):
         img = img.resize((w, h), Image.BILINEAR)
     arr = np.asarray(img.convert("RGB"), dtype=np.uint8)
-    return torch.from_numpy(arr.copy()).permute(2, 0, 1)
+    t = torch.from_numpy(arr.copy()).permute(2, 0, 1)
+    if canvas is None or tuple(canvas) == (h, w):
+        return t
+    out = torch.tensor(PAD_PIXEL, dtype=torch.uint8).view(3, 1, 1).repeat(1, *canvas)
+    out[:, :h, :w] = t
+    return out
+
+
+def network_image(img: Image.Image, native: tuple[int, int], cfg: ModelConfig) -> torch.Tensor:
+    """uint8 [3, H, W] at the network input of ``cfg`` for an image whose calibration is for ``native`` (W, H):
+    resized to ``cfg.fit_size`` of it, padded to the input size where the config pads."""
+    w, h = cfg.fit_size(*native)
+    return image_to_tensor(img, (h, w), cfg.image_size)
 
 
 def normalize_images(images: torch.Tensor) -> torch.Tensor:
@@ -231,7 +249,7 @@ def normalize_images(images: torch.Tensor) -> torch.Tensor:
 
 def rig_lidar2img(rig: Rig, cfg: ModelConfig) -> torch.Tensor:
     """[N, 4, 4] for the rig's images resized to the network input, in ``cfg.camera_names`` order."""
-    return rig.subset(list(cfg.camera_names)).lidar2img(cfg.image_size)
+    return input_lidar2img(rig.subset(list(cfg.camera_names)), cfg)
 
 
 class OccupancyDataset(torch.utils.data.Dataset):
@@ -263,7 +281,7 @@ class OccupancyDataset(torch.utils.data.Dataset):
                 raise DataError(f"{info.token}.{cam}", "camera missing from the info file")
             try:
                 with Image.open(path) as im:
-                    imgs.append(image_to_tensor(im, self.cfg.image_size))
+                    imgs.append(network_image(im, (info.rig.camera(cam).width, info.rig.camera(cam).height), self.cfg))
             except (OSError, ValueError) as exc:
                 raise DataError(str(path), f"cannot read image ({exc})") from exc
         sample = {

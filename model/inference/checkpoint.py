@@ -136,6 +136,12 @@ def load(path: str | Path, expect_config: ModelConfig | None = None, device: str
             raise CheckpointError("checkpoint", f"{path}: tensor {k} has shape {tuple(v.shape)}, config wants "
                                   f"{tuple(own[k].shape)}")
     model.load_state_dict(state)
+    if "mmr" in meta.get("untrained", []) and model.mmr is not None:
+        # A converted SurroundOcc checkpoint (model.inference.convert): its MMR was never trained, so a missing
+        # view stays what SurroundOcc makes of it (zero features, seen by no voxel) until training fills it in.
+        model.mmr = None
+        log.warning("MMR is untrained in this checkpoint: missing views are not reconstructed",
+                    extra={"path": str(path)})
     model.to(device).eval()
     return LoadedCheckpoint(model, cfg, str(meta.get("variant", "")), actual, meta, path)
 

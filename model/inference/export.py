@@ -50,7 +50,7 @@ from model.inference.capabilities import openvino_core
 from model.inference.checkpoint import INT8_STAGES, int8_graphs
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ, neighbour_table
-from model.network.rig import Rig
+from model.network.rig import Rig, input_lidar2img
 
 __all__ = ["GRAPH_INPUTS", "GRAPH_OUTPUTS", "OPSET", "STAGES", "BackboneGraph", "DecoderGraph", "GraphModel",
            "OpenVINOStages", "TritonSpec", "export_onnx", "export_stages", "nominal_table", "run_stages", "stage_feeds",
@@ -85,7 +85,7 @@ class GraphModel(nn.Module):
 def rig_lidar2img(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
     """[N, 4, 4]: ``rig`` (default nuScenes) at the model's input size, in its camera order."""
     cfg = model.cfg
-    return (rig or Rig.nuscenes()).subset(list(cfg.camera_names)).lidar2img(cfg.image_size)
+    return input_lidar2img((rig or Rig.nuscenes()).subset(list(cfg.camera_names)), cfg)
 
 
 def nominal_table(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:

@@ -32,7 +32,7 @@ import torch
 from m2occ.vocab import MISSING, PRESENT, RECONSTRUCTED
 from PIL import Image
 
-from model.data.nuscenes import image_to_tensor
+from model.data.nuscenes import network_image
 from model.errors import CheckpointError, InputError
 from model.inference import checkpoint
 from model.inference.autoselect import Selection, make_runtime
@@ -41,7 +41,7 @@ from model.inference.runtime import Runtime
 from model.network.config import CLASS_NAMES, ModelConfig
 from model.network.m2occ import neighbour_table
 from model.network.mmr import evidence
-from model.network.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img
+from model.network.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img, input_lidar2img
 
 __all__ = ["RIG_PROFILES", "CameraInput", "CameraSet", "CheckpointError", "InputError", "Prediction", "Predictor",
            "ViewResult", "default_checkpoint", "verify_checkpoint", "view_results"]
@@ -239,11 +239,12 @@ class Predictor:
                 present = False
             mask.append(present)
             if present:
-                images.append(image_to_tensor(by_name[name][1].image, (h, w)))
+                cam = rig_cams[-1]
+                images.append(network_image(by_name[name][1].image, (cam.width, cam.height), cfg))
             else:
                 images.append(torch.zeros(3, h, w, dtype=torch.uint8))
         rig = Rig(rig_cams)
-        l2i = rig.lidar2img(cfg.image_size).unsqueeze(0)
+        l2i = input_lidar2img(rig, cfg).unsqueeze(0)
         return torch.stack(images).unsqueeze(0), l2i, torch.tensor([mask]), rig
 
     def predict(self, cams: CameraSet, return_confidence: bool = False) -> Prediction:

@@ -63,13 +63,21 @@ class FMMConfig:
 class ModelConfig:
     name: str
     camera_names: tuple[str, ...] = NUSCENES_CAMERAS
-    # Network input size (H, W); images of any size are resized to it and lidar2img is adjusted.
-    # Must be divisible by the coarsest stride: SurroundOcc pads nuScenes' 900 rows to 928; we resize
-    # to 928 instead (the calibration follows the resize, so the geometry stays exact).
+    # Network input size (H, W). Must be divisible by the coarsest stride. ``input_fit`` says how an image of
+    # another size gets there: "resize" stretches it to the input size (small, tiny: the calibration follows, so
+    # the geometry stays exact); "pad" scales it by one factor until it fits (nuScenes' 1600x900: factor 1) and
+    # pads the bottom and right, as SurroundOcc pads 900 rows to 928 (``fit_size``).
     image_height: int = 928
     image_width: int = 1600
+    input_fit: str = "resize"
     pc_range: tuple[float, float, float, float, float, float] = (-50.0, -50.0, -5.0, 50.0, 50.0, 3.0)
-    backbone_depth: int = 101  # torchvision ResNet depth: 18, 34, 50 or 101
+    backbone_depth: int = 101  # torchvision ResNet depth: 18, 34, 50 or 101 (caffe style: 50, 101 or 152)
+    # "torchvision": a torchvision ResNet with GroupNorm, from scratch (small, tiny; model.network.backbone).
+    # "surroundocc": SurroundOcc's caffe-style ResNet with DCNv2 in the ``dcn_stages`` and frozen BN, the FPN
+    # after it (paper; model.network.caffe_resnet), the network SurroundOcc's published weights load into.
+    backbone_style: str = "torchvision"
+    backbone_width: int = 64  # channels of the stem and of stage 1's bottleneck (caffe style; mmdet's base_channels)
+    dcn_stages: tuple[bool, ...] = (False, False, True, True)
     fpn_channels: int = 512
     fpn_strides: tuple[int, ...] = (8, 16, 32)
     volume_sizes: tuple[tuple[int, int, int], ...] = ((100, 100, 8), (50, 50, 4), (25, 25, 2))
@@ -80,6 +88,12 @@ class ModelConfig:
     # Channels of the last decoder conv block (the output grid); the finest volume's block has twice as
     # many. 32 as in SurroundOcc (its conv_output ends [..., 64, 64, 32]).
     out_dim: int = 32
+    # "m2occ": voxel queries + a learned position MLP, the camera features projected per level inside the
+    # attention, nothing for a voxel no camera sees (small, tiny). "surroundocc": SurroundOcc's lifting
+    # (volume embeddings alone as queries; a 1x1 conv + ReLU per level, camera and level embeddings added to the
+    # features; the attention's output projection after the camera mean, so an unseen voxel gets its bias), the
+    # one its weights compute (model.network.lifting).
+    lifting_style: str = "m2occ"
     use_mmr: bool = True
     use_fmm: bool = True
     fmm_mode: str = "single"  # "single" | "multi"
@@ -104,12 +118,27 @@ class ModelConfig:
             raise ConfigError("fmm_mode", f"must be 'single' or 'multi', got {self.fmm_mode!r}")
         if self.fmm_at not in ("encoder", "decoder"):
             raise ConfigError("fmm_at", f"must be 'encoder' or 'decoder', got {self.fmm_at!r}")
+        if self.backbone_style not in ("torchvision", "surroundocc"):
+            raise ConfigError("backbone_style", f"must be 'torchvision' or 'surroundocc', got {self.backbone_style!r}")
+        if self.lifting_style not in ("m2occ", "surroundocc"):
+            raise ConfigError("lifting_style", f"must be 'm2occ' or 'surroundocc', got {self.lifting_style!r}")
+        if self.input_fit not in ("resize", "pad"):
+            raise ConfigError("input_fit", f"must be 'resize' or 'pad', got {self.input_fit!r}")
         if len(self.camera_names) < 2:
             raise ConfigError("camera_names", "a rig needs at least 2 cameras")
 
     @property
     def image_size(self) -> tuple[int, int]:
         return (self.image_height, self.image_width)
+
+    def fit_size(self, width: int, height: int) -> tuple[int, int]:
+        """(W, H) an image of ``width`` x ``height`` is scaled to before it is placed at the top left of the network
+        input: the input size itself with "resize"; with "pad" the largest size of the image's aspect that fits
+        (the rest is padding; 1600x900 into 1600x928 stays 1600x900)."""
+        if self.input_fit == "resize":
+            return (self.image_width, self.image_height)
+        s = min(self.image_width / width, self.image_height / height)
+        return (min(self.image_width, round(width * s)), min(self.image_height, round(height * s)))
 
     @property
     def grid_size(self) -> tuple[int, int, int]:
@@ -156,8 +185,9 @@ class ModelConfig:
 
 
 def paper() -> ModelConfig:
-    """SurroundOcc + M²-Occ at the published size (1600x900 input, ResNet-101)."""
-    return ModelConfig(name="paper")
+    """SurroundOcc + M²-Occ at the published size: SurroundOcc's own network (caffe ResNet-101 with DCNv2 and
+    frozen BN, its lifting, 1600x900 padded to 1600x928), the one its published nuScenes weights load into."""
+    return ModelConfig(name="paper", backbone_style="surroundocc", lifting_style="surroundocc", input_fit="pad")
 
 
 def small() -> ModelConfig:

@@ -10,6 +10,14 @@ uses the first batch element's mask for the whole batch; we do not). Cameras fla
 
 To avoid attending with every query in every camera, the queries that hit a camera are gathered
 per (sample, camera) and padded to the longest list ("rebatching"), as BEVFormer does.
+
+Two styles (``ModelConfig.lifting_style``). "m2occ" (small, tiny): the queries are learned voxel embeddings plus a
+position MLP of the voxel centre, the attention projects the FPN features itself, and each camera's result is
+projected before the camera mean, so a voxel no camera sees gets no update. "surroundocc" (paper): SurroundOcc's
+lifting, the one its weights compute: the queries are the volume embeddings alone; each level's features pass a
+1x1 conv + ReLU (its ``transfer_conv``) and get a per-camera and a per-level embedding added before the attention's
+value projection; the output projection follows the camera mean, so a voxel no camera sees gets its bias, as
+SurroundOcc's does.
 """
 
 from __future__ import annotations
@@ -38,7 +46,7 @@ def project_points(
 
     points [Q, 3]; lidar2img [B, N, 4, 4]; image_size (H, W) of the network input.
     Returns normalised pixel coordinates ``uv`` [B, N, Q, 2] in [0, 1] (x then y) and ``hit``
-    [B, N, Q] bool (in front of the camera and inside the image).
+    [B, N, Q] bool (in front of the camera and strictly inside the image, SurroundOcc's test).
     """
     assert points.dim() == 2 and points.shape[1] == 3, f"points must be [Q,3], got {tuple(points.shape)}"
     assert lidar2img.dim() == 4 and lidar2img.shape[-2:] == (4, 4), "lidar2img must be [B,N,4,4]"
@@ -49,17 +57,20 @@ def project_points(
     front = depth > eps
     uv = cam[..., :2] / depth.clamp(min=eps).unsqueeze(-1)
     uv = uv / torch.tensor([w, h], dtype=uv.dtype, device=uv.device)
-    inside = (uv[..., 0] >= 0) & (uv[..., 0] <= 1) & (uv[..., 1] >= 0) & (uv[..., 1] <= 1)
+    inside = (uv[..., 0] > 0) & (uv[..., 0] < 1) & (uv[..., 1] > 0) & (uv[..., 1] < 1)
     return uv, front & inside
 
 
 class DeformableCameraAttention(nn.Module):
     """Multi-head deformable attention of voxel queries on one FPN level of every camera."""
 
-    def __init__(self, dim: int, value_dim: int, heads: int, points: int) -> None:
+    def __init__(self, dim: int, value_dim: int, heads: int, points: int, proj_after_mean: bool = False) -> None:
         super().__init__()
         assert dim % heads == 0, "dim must be divisible by heads"
         self.dim, self.heads, self.points = dim, heads, points
+        # SurroundOcc projects the camera mean (a voxel no camera sees gets the bias); we project each camera's
+        # result (such a voxel gets nothing). Equal wherever a camera sees the voxel.
+        self.proj_after_mean = proj_after_mean
         self.value_proj = nn.Conv2d(value_dim, dim, 1)
         self.offsets = nn.Linear(dim, heads * points * 2)
         self.weights = nn.Linear(dim, heads * points)
@@ -100,7 +111,8 @@ class DeformableCameraAttention(nn.Module):
         per_cam = hit.sum(-1)  # [B, N]
         max_len = int(per_cam.max()) if per_cam.numel() else 0
         if max_len == 0:
-            return out.view(b, q_len, d)
+            out = out.view(b, q_len, d)
+            return self.out_proj(out) if self.proj_after_mean else out
         # Rebatch: indices of the hit queries per (b, n), padded with 0 and masked.
         order = torch.argsort((~hit).to(torch.int8), dim=-1, stable=True)[..., :max_len]  # [B, N, L]
         valid = torch.arange(max_len, device=hit.device).view(1, 1, -1) < per_cam.unsqueeze(-1)
@@ -121,11 +133,11 @@ class DeformableCameraAttention(nn.Module):
         attn = attn.permute(0, 1, 3, 2, 4).reshape(b * n * self.heads, 1, max_len, self.points)
         agg = (sampled * attn).sum(-1)  # [B*N*H, D/H, L]
         agg = agg.view(b, n, self.heads, d // self.heads, max_len).permute(0, 1, 4, 2, 3).reshape(b, n, max_len, d)
-        agg = self.out_proj(agg) * valid.unsqueeze(-1)
+        agg = (agg if self.proj_after_mean else self.out_proj(agg)) * valid.unsqueeze(-1)
         slots_flat = (order + torch.arange(b, device=order.device).view(b, 1, 1) * q_len).reshape(-1)
         out.index_add_(0, slots_flat, agg.reshape(-1, d).to(out.dtype))  # autocast may give a lower precision
         out = out.view(b, q_len, d) / counts.clamp(min=1).unsqueeze(-1)
-        return out
+        return self.out_proj(out) if self.proj_after_mean else out
 
     def _by_slot(
         self, query: torch.Tensor, feats: torch.Tensor, uv: torch.Tensor, hit: torch.Tensor, slots: int
@@ -165,6 +177,8 @@ class DeformableCameraAttention(nn.Module):
         # sampled [B*H, D/H, Q, K*P]
         agg = (sampled * weight.reshape(b * heads, 1, q_len, k * points)).sum(-1)  # [B*H, D/H, Q]
         agg = agg.view(b, heads, d // heads, q_len).permute(0, 3, 1, 2).reshape(b, q_len, d)
+        if self.proj_after_mean:
+            return self.out_proj(agg)
         return self.out_proj(agg) * (counts.view(b, q_len, 1) > 0).to(agg.dtype)
 
 
@@ -193,10 +207,11 @@ class EncoderLayer(nn.Module):
     """Spatial cross-attention -> norm -> FFN -> norm -> 2 x 3D conv block, residual (SurroundOcc's OccLayer,
     which replaces BEVFormer's temporal self-attention by 3D convolutions)."""
 
-    def __init__(self, dim: int, value_dim: int, heads: int, points: int, size: tuple[int, int, int]) -> None:
+    def __init__(self, dim: int, value_dim: int, heads: int, points: int, size: tuple[int, int, int],
+                 proj_after_mean: bool = False) -> None:
         super().__init__()
         self.size = size
-        self.attn = DeformableCameraAttention(dim, value_dim, heads, points)
+        self.attn = DeformableCameraAttention(dim, value_dim, heads, points, proj_after_mean)
         self.norm1 = nn.LayerNorm(dim)
         self.ffn = nn.Sequential(nn.Linear(dim, 2 * dim), nn.ReLU(inplace=True), nn.Linear(2 * dim, dim))
         self.norm2 = nn.LayerNorm(dim)
@@ -215,7 +230,11 @@ class EncoderLayer(nn.Module):
 
 
 class VolumeEncoder(nn.Module):
-    """One volume level: learned voxel queries lifted from one FPN level of all usable cameras."""
+    """One volume level: learned voxel queries lifted from one FPN level of all usable cameras.
+
+    ``style`` "m2occ" or "surroundocc" (the module docstring); "surroundocc" needs ``num_cams`` for its camera
+    embeddings. The voxel order is ours in both (x-major, ``voxel_centers``): SurroundOcc's volume embeddings are
+    z-major, and ``model.inference.convert`` reorders them."""
 
     def __init__(
         self,
@@ -226,17 +245,45 @@ class VolumeEncoder(nn.Module):
         layers: int,
         heads: int,
         points: int,
+        style: str = "m2occ",
+        num_cams: int = 0,
     ) -> None:
         super().__init__()
         self.size = size
+        self.style = style
         q_len = size[0] * size[1] * size[2]
         self.register_buffer("centers", voxel_centers(pc_range, size), persistent=False)
         lo = torch.tensor(pc_range[:3], dtype=torch.float32)
         hi = torch.tensor(pc_range[3:], dtype=torch.float32)
         self.register_buffer("unit_centers", (self.centers - lo) / (hi - lo), persistent=False)
-        self.query = nn.Parameter(torch.randn(q_len, dim) * 0.02)
-        self.pos = nn.Sequential(nn.Linear(3, dim), nn.ReLU(inplace=True), nn.Linear(dim, dim))
-        self.layers = nn.ModuleList(EncoderLayer(dim, value_dim, heads, points, size) for _ in range(layers))
+        surroundocc = style == "surroundocc"
+        if surroundocc:
+            assert num_cams > 0, "the surroundocc lifting needs the number of cameras"
+            self.query = nn.Parameter(torch.randn(q_len, dim))  # nn.Embedding's initialisation, as SurroundOcc's
+            self.transfer = nn.Conv2d(value_dim, dim, 1)
+            self.cams_embeds = nn.Parameter(torch.randn(num_cams, dim))
+            self.level_embed = nn.Parameter(torch.randn(dim))
+            value_dim = dim
+        else:
+            self.query = nn.Parameter(torch.randn(q_len, dim) * 0.02)
+            self.pos = nn.Sequential(nn.Linear(3, dim), nn.ReLU(inplace=True), nn.Linear(dim, dim))
+        self.layers = nn.ModuleList(EncoderLayer(dim, value_dim, heads, points, size, surroundocc)
+                                    for _ in range(layers))
+
+    def queries(self) -> torch.Tensor:
+        """[Q, D] the voxel queries before the first layer."""
+        if self.style == "surroundocc":
+            return self.query
+        return self.query + self.pos(self.unit_centers)
+
+    def values(self, feats: torch.Tensor) -> torch.Tensor:
+        """feats [B, N, C, h, w] -> what the attention samples, [B, N, C', h, w] (C' = D with "surroundocc")."""
+        if self.style != "surroundocc":
+            return feats
+        b, n, c, h, w = feats.shape
+        assert n == self.cams_embeds.shape[0], f"{n} cameras, the camera embeddings have {self.cams_embeds.shape[0]}"
+        x = torch.relu(self.transfer(feats.flatten(0, 1))).view(b, n, -1, h, w)
+        return x + (self.cams_embeds.view(1, n, -1, 1, 1) + self.level_embed.view(1, 1, -1, 1, 1)).to(x.dtype)
 
     def forward(
         self,
@@ -252,7 +299,8 @@ class VolumeEncoder(nn.Module):
         b = feats.shape[0]
         uv, hit = project_points(self.centers, lidar2img, image_size)
         hit = hit & usable.unsqueeze(-1)
-        x = (self.query + self.pos(self.unit_centers)).unsqueeze(0).expand(b, -1, -1)
+        x = self.queries().unsqueeze(0).expand(b, -1, -1)
+        values = self.values(feats)
         for layer in self.layers:
-            x = layer(x, feats, uv, hit, slots)
+            x = layer(x, values, uv, hit, slots)
         return x.transpose(1, 2).reshape(b, -1, *self.size)

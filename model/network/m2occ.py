@@ -16,6 +16,7 @@ import torch
 from torch import nn
 
 from model.network.backbone import Backbone
+from model.network.caffe_resnet import CaffeBackbone
 from model.network.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
 from model.network.fmm import FeatureMemory
 from model.network.head import OccupancyHead
@@ -52,9 +53,10 @@ class M2Occ(nn.Module):
     def __init__(self, cfg: ModelConfig) -> None:
         super().__init__()
         self.cfg = cfg
-        self.backbone = Backbone(cfg)
+        self.backbone: nn.Module = CaffeBackbone(cfg) if cfg.backbone_style == "surroundocc" else Backbone(cfg)
         self.encoders = nn.ModuleList(
-            VolumeEncoder(cfg.pc_range, size, dim, cfg.fpn_channels, layers, cfg.num_heads, points)
+            VolumeEncoder(cfg.pc_range, size, dim, cfg.fpn_channels, layers, cfg.num_heads, points, cfg.lifting_style,
+                          len(cfg.camera_names))
             for size, dim, layers, points in zip(
                 cfg.volume_sizes, cfg.volume_dims, cfg.encoder_layers, cfg.num_points, strict=True
             )

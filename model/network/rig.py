@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from model.errors import CalibrationError
+from model.network.config import ModelConfig
 
 _ROTATION_TOL = 1e-3
 
@@ -263,18 +264,20 @@ class Rig:
 
     def lidar2img(
         self,
-        image_size: tuple[int, int] | None = None,
+        image_size: tuple[int, int] | list[tuple[int, int]] | None = None,
         crops: list[tuple[float, float, float, float]] | None = None,
     ) -> torch.Tensor:
         """[N, 4, 4] float32 lidar2img for images cropped then resized to ``image_size`` (H, W).
 
+        ``image_size`` is one size for every camera, or a list of one per camera (``input_lidar2img``).
         ``crops[i] = (left, top, right, bottom)`` in native pixels of camera i (default: whole image).
         The crop-and-resize is folded into the projection, so projected pixels land in the network input.
         """
         mats = []
         for i, cam in enumerate(self.cameras):
             left, top, right, bottom = crops[i] if crops is not None else (0.0, 0.0, cam.width, cam.height)
-            out_h, out_w = image_size if image_size is not None else (bottom - top, right - left)
+            size = image_size[i] if isinstance(image_size, list) else image_size
+            out_h, out_w = size if size is not None else (bottom - top, right - left)
             aff = np.eye(4)
             aff[0, 0] = out_w / (right - left)
             aff[1, 1] = out_h / (bottom - top)
@@ -282,3 +285,10 @@ class Rig:
             aff[1, 2] = -top * aff[1, 1]
             mats.append(aff @ cam.lidar2img())
         return torch.tensor(np.stack(mats), dtype=torch.float32)
+
+
+def input_lidar2img(rig: Rig, cfg: ModelConfig) -> torch.Tensor:
+    """[N, 4, 4] for the rig's images as the network input holds them: each scaled to ``cfg.fit_size`` of its own
+    size and placed at the top left (padding at the bottom and right moves no pixel)."""
+    sizes = [cfg.fit_size(c.width, c.height)[::-1] for c in rig.cameras]
+    return rig.lidar2img(sizes)

@@ -49,11 +49,11 @@ def test_paper_builds_and_runs_on_cpu():
     cfg = get_config("paper")
     model = M2Occ(cfg).eval()
     n_params = sum(p.numel() for p in model.parameters())
-    n_backbone = sum(p.numel() for p in model.backbone.stem.parameters()) + sum(
-        p.numel() for p in model.backbone.stages.parameters()
-    )
-    print(f"paper: {n_params / 1e6:.1f} M parameters, ResNet-101 trunk {n_backbone / 1e6:.1f} M")
-    assert 42e6 < n_backbone < 43e6  # torchvision ResNet-101 without the fc layer: 42.5 M
+    # SurroundOcc's ResNet-101-DCN as mmdet counts it (its frozen BN affine included, here buffers): 44.3 M
+    n_backbone = sum(v.numel() for k, v in model.backbone.resnet.state_dict().items()
+                     if not k.endswith(("running_mean", "running_var")))
+    print(f"paper: {n_params / 1e6:.1f} M parameters, ResNet-101-DCN trunk {n_backbone / 1e6:.1f} M")
+    assert 44.2e6 < n_backbone < 44.4e6
     images, l2i = _inputs(cfg)
     # one camera present: the ResNet-101 runs once (~15 s of the ~2 min six views cost on 2 cores), and MMR and
     # the decoder still run at the paper's full size

@@ -1,0 +1,221 @@
+"""``m2occ convert surroundocc``: SurroundOcc's published checkpoint (mmcv ``.pth``) -> our safetensors + sidecar.
+
+Loading is safe: a ``.pth`` is a pickle, and it is read with torch's restricted unpickler (``weights_only=True``),
+which builds tensors, containers and plain values and nothing else. A pickle that asks for any other global (a
+function to call, a class to build) is refused with one line naming it, before anything is written.
+
+The mapping is explicit, key for key (``target_for``): every source key is either mapped to one of our tensors
+(renamed, and reshaped or reordered where our layout differs, each case named below) or listed as dropped with its
+reason; every tensor of ours is either filled or listed as new (MMR starts fresh; FMM's prototypes are set to
+zero, so FMM is the identity and the converted M²-Occ *is* SurroundOcc at step 0). A source key we do not know, or
+a shape that does not fit, is refused naming the key. The sidecar records the source's file name and sha256, and
+the three key lists; it also marks MMR as untrained, so that serving the converted weights treats a missing view
+as SurroundOcc would (zero features, seen by no voxel) instead of running a reconstruction nobody trained
+(``model.inference.checkpoint.load``), until ``m2occ train --init`` trains it.
+
+Layout differences the mapping handles:
+* the volume embeddings: SurroundOcc orders a volume's voxels z-major (z, y, x), ours x-major (x, y, z);
+* the attention's value projection: a linear layer there, a 1x1 convolution here (same weights, [D, D, 1, 1]);
+* ``level_embeds`` [4, D]: SurroundOcc's transformer of each level reads only row 0 (one feature level each);
+* the decoder: ``deblocks.0-6`` and ``occ.0-3`` are our ``head`` convs / upsamplers / classifiers, coarse to fine.
+
+SurroundOcc's no-semantic (reconstruction-only) checkpoint has one output channel per head: it is refused by name.
+"""
+
+from __future__ import annotations
+
+import pickle
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from model.errors import CheckpointError
+from model.inference import checkpoint
+from model.network.config import ModelConfig
+from model.network.m2occ import M2Occ
+
+Transform = Callable[[torch.Tensor], torch.Tensor]
+
+# Source keys with no place in our network, and why.
+_DROPPED = (
+    (re.compile(r"\.num_batches_tracked$"), "BatchNorm's training counter; frozen BN updates no statistic"),
+    (re.compile(r"^pts_bbox_head\.transformer\.\d+\.reference_points\."),
+     "a BEVFormer leftover that SurroundOcc's forward never calls"),
+)
+
+
+@dataclass
+class Conversion:
+    """What a conversion did: our tensors by name, and the three key lists of the sidecar."""
+
+    state: dict[str, torch.Tensor]
+    mapped: list[list[str]] = field(default_factory=list)  # [source, target]
+    dropped: list[list[str]] = field(default_factory=list)  # [source, reason]
+    new: list[str] = field(default_factory=list)
+
+
+def load_pth(path: str | Path) -> dict[str, torch.Tensor]:
+    """The ``state_dict`` of an mmcv / torch checkpoint, unpickled without running code from it."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError("checkpoint", f"{path}: no such file")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True, mmap=False)
+    except pickle.UnpicklingError as exc:
+        raise CheckpointError("checkpoint", f"{path}: refused, not a plain tensor checkpoint: "
+                              f"{_unsafe_reason(str(exc))}") from None
+    except (RuntimeError, EOFError, OSError, ValueError) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise CheckpointError("checkpoint", f"{path}: not a torch checkpoint ({first})") from None
+    state = obj.get("state_dict", obj) if isinstance(obj, dict) else None
+    if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
+        raise CheckpointError("checkpoint", f"{path}: no state_dict of tensors in it")
+    return {str(k).removeprefix("module."): v for k, v in state.items()}
+
+
+def _unsafe_reason(message: str) -> str:
+    """The one line of torch's weights-only refusal that names what the pickle asked for."""
+    for line in message.splitlines():
+        if "Unsupported global" in line or "Unsupported operand" in line:
+            return line.strip().removeprefix("WeightsUnpickler error: ")
+    lines = [x.strip() for x in message.splitlines() if x.strip()]
+    return lines[-1] if lines else "the unpickler refused it"
+
+
+def _head_sequence(levels: int) -> tuple[list[str], list[str]]:
+    """SurroundOcc's ``deblocks`` and ``occ`` in order, as our ``head`` modules (model.network.head)."""
+    deblocks, occ = [], []
+    for i in range(levels - 1, -1, -1):
+        deblocks.append(f"head.convs.{i}")
+        occ.append(f"head.classifiers.{i}")
+        if i > 0:
+            deblocks.append(f"head.ups.{i - 1}")
+    return deblocks + ["head.final_up", "head.final_conv"], occ + ["head.final_classifier"]
+
+
+def target_for(key: str, cfg: ModelConfig) -> tuple[str, Transform | None] | str:
+    """Our tensor name (and a layout transform, or None) for a SurroundOcc key, or the reason it is dropped.
+
+    Raises ``CheckpointError`` for a key we do not know: converting around it would serve a network with a part
+    missing."""
+    for pattern, reason in _DROPPED:
+        if pattern.search(key):
+            return reason
+    if key.startswith("img_backbone."):
+        return "backbone.resnet." + key.removeprefix("img_backbone."), None
+    m = re.fullmatch(r"img_neck\.(lateral|fpn)_convs\.(\d+)\.conv\.(weight|bias)", key)
+    if m:
+        block = "inner_blocks" if m[1] == "lateral" else "layer_blocks"
+        return f"backbone.fpn.{block}.{m[2]}.0.{m[3]}", None
+    m = re.fullmatch(r"pts_bbox_head\.volume_embedding\.(\d+)\.weight", key)
+    if m and int(m[1]) < len(cfg.volume_sizes):
+        x, y, z = cfg.volume_sizes[int(m[1])]
+
+        def reorder(t: torch.Tensor, x: int = x, y: int = y, z: int = z) -> torch.Tensor:
+            if t.shape[0] != x * y * z:
+                return t  # the shape check names the key
+            return t.reshape(z, y, x, -1).permute(2, 1, 0, 3).reshape(x * y * z, -1)
+
+        return f"encoders.{m[1]}.query", reorder
+    m = re.fullmatch(r"pts_bbox_head\.transfer_conv\.(\d+)\.0\.(weight|bias)", key)
+    if m:
+        return f"encoders.{m[1]}.transfer.{m[2]}", None
+    m = re.fullmatch(r"pts_bbox_head\.transformer\.(\d+)\.(cams_embeds|level_embeds)", key)
+    if m:
+        if m[2] == "cams_embeds":
+            return f"encoders.{m[1]}.cams_embeds", None
+        return f"encoders.{m[1]}.level_embed", lambda t: t[0]
+    m = re.fullmatch(r"pts_bbox_head\.transformer\.(\d+)\.encoder\.layers\.(\d+)\.(.+)", key)
+    if m:
+        return _layer_target(key, f"encoders.{m[1]}.layers.{m[2]}.", m[3])
+    deblocks, occ = _head_sequence(len(cfg.volume_sizes))
+    m = re.fullmatch(r"pts_bbox_head\.deblocks\.(\d+)\.(\d+)\.(.+)", key)
+    if m and int(m[1]) < len(deblocks):
+        return f"{deblocks[int(m[1])]}.{m[2]}.{m[3]}", None
+    m = re.fullmatch(r"pts_bbox_head\.occ\.(\d+)\.weight", key)
+    if m and int(m[1]) < len(occ):
+        return f"{occ[int(m[1])]}.weight", None
+    raise CheckpointError("checkpoint", f"source key {key!r} is not part of SurroundOcc's published network")
+
+
+def _layer_target(key: str, ours: str, rest: str) -> tuple[str, Transform | None]:
+    """One ``OccLayer`` tensor (``rest`` after ``encoder.layers.J.``) -> our ``EncoderLayer`` tensor under ``ours``."""
+    simple = {
+        "attentions.0.deformable_attention.sampling_offsets.": "attn.offsets.",
+        "attentions.0.deformable_attention.attention_weights.": "attn.weights.",
+        "attentions.0.deformable_attention.value_proj.": "attn.value_proj.",
+        "attentions.0.output_proj.": "attn.out_proj.",
+        "norms.0.": "norm1.", "norms.1.": "norm2.",
+        "ffns.0.layers.0.0.": "ffn.0.", "ffns.0.layers.1.": "ffn.2.",
+    }
+    for theirs, mine in simple.items():
+        if rest.startswith(theirs):
+            leaf = rest.removeprefix(theirs)
+            if mine == "attn.value_proj." and leaf == "weight":  # a linear layer there, a 1x1 conv here
+                return ours + mine + leaf, lambda t: t[:, :, None, None] if t.dim() == 2 else t
+            return ours + mine + leaf, None
+    m = re.fullmatch(r"deblock\.(\d+)\.(\d+)\.(.+)", rest)
+    if m:
+        return f"{ours}conv.{m[1]}.{m[2]}.{m[3]}", None
+    raise CheckpointError("checkpoint", f"source key {key!r} is not part of SurroundOcc's published network")
+
+
+def check_semantic(source: dict[str, torch.Tensor]) -> None:
+    """Refuse SurroundOcc's no-semantic (reconstruction) checkpoint by name: its heads have one channel."""
+    head = source.get("pts_bbox_head.occ.0.weight")
+    if head is not None and head.shape[0] == 1:
+        raise CheckpointError("checkpoint", "this is SurroundOcc's no-semantic (reconstruction) checkpoint: its heads "
+                              "predict occupancy only (1 channel), not the 17 classes served here; convert the "
+                              "semantic one (surroundocc.pth)")
+
+
+def convert_state(source: dict[str, torch.Tensor], model: M2Occ) -> Conversion:
+    """Map ``source`` (SurroundOcc's keys) onto ``model``'s state dict; refuse unknown keys and wrong shapes."""
+    check_semantic(source)
+    target = model.state_dict()
+    out = Conversion(state={})
+    for key in sorted(source):
+        fate = target_for(key, model.cfg)
+        if isinstance(fate, str):
+            out.dropped.append([key, fate])
+            continue
+        name, transform = fate
+        if name not in target:
+            raise CheckpointError("checkpoint", f"source key {key!r} maps to {name!r}, which this config lacks")
+        if name in out.state:
+            raise CheckpointError("checkpoint", f"source key {key!r} maps to {name!r} a second time")
+        value = source[key].detach().to(torch.float32)
+        value = transform(value) if transform is not None else value
+        if tuple(value.shape) != tuple(target[name].shape):
+            raise CheckpointError("checkpoint", f"shape mismatch at source key {key!r}: {tuple(source[key].shape)} "
+                                  f"-> {name} needs {tuple(target[name].shape)} (another config?)")
+        out.state[name] = value.contiguous()
+        out.mapped.append([key, name])
+    for name, value in target.items():
+        if name not in out.state:
+            out.new.append(name)
+            out.state[name] = torch.zeros_like(value) if name.endswith(".prototypes") else value
+    return out
+
+
+def convert_surroundocc(src: str | Path, out: str | Path, cfg: ModelConfig, variant: str) -> dict[str, Any]:
+    """Convert, then write ``out`` (.safetensors) and its sidecar atomically; returns the sidecar. Every check runs
+    before anything is written."""
+    src, out = Path(src), Path(out)
+    if out.suffix != ".safetensors":
+        raise CheckpointError("--out", f"{out}: must end in .safetensors")
+    if out.exists() and out.is_dir():
+        raise CheckpointError("--out", f"{out}: is a folder")
+    source = load_pth(src)
+    model = M2Occ(cfg)
+    conv = convert_state(source, model)
+    model.load_state_dict(conv.state, strict=True)
+    untrained = ["mmr"] if any(n.startswith("mmr.") for n in conv.new) else []
+    extra = {"converted_from": {"format": "surroundocc", "file": src.name, "sha256": checkpoint.sha256_file(src)},
+             "keys": {"mapped": conv.mapped, "dropped": conv.dropped, "new": conv.new},
+             "untrained": untrained}
+    return checkpoint.save(model, out, variant, extra)

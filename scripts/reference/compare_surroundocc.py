@@ -1,0 +1,157 @@
+"""Compare our ``paper`` network with SurroundOcc's own code on the same random weights and the real samples.
+
+    .venv/bin/python scripts/reference/compare_surroundocc.py --seed 0
+
+1. SurroundOcc's side (``surroundocc_oracle.py``, in the reference environment of ``surroundocc_env.sh``): its
+   published config built by its own code, random weights seeded by ``--seed``, saved in its checkpoint format, run
+   in eval mode on both real nuScenes samples of ``../shared/data``; its four outputs and the decoded images saved.
+2. Ours (this venv): ``m2occ convert surroundocc`` of that checkpoint, loaded as the service loads it, run on the same
+   decoded pixels and calibration.
+3. For each sample and output level: max |ours - theirs|, that as a share of max |their logit| (target <= 1e-3), and
+   the argmax agreement over voxels (target >= 99.9 %). Exit 1 when a target is missed.
+
+``--fixture`` runs the same at the CI fixture's reduced size (a ResNet-50 of width 16, fewer layers, a 40x40x8 grid,
+the images scaled by 0.2) and writes it under ``tests/fixtures/surroundocc_small/`` (the weights in SurroundOcc's
+format, our config, the inputs and its outputs), plus the published config's key/shape manifest
+``tests/fixtures/surroundocc_manifest.json``: what ``tests/unit/test_surroundocc_convert.py`` checks without the
+reference environment.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from model.data.nuscenes import normalize_images  # noqa: E402
+from model.inference import checkpoint  # noqa: E402
+from model.inference.convert import convert_surroundocc  # noqa: E402
+from model.network.config import MMRConfig, ModelConfig, get_config  # noqa: E402
+
+SAMPLES = ("scene-0061_ca9a282c_mmdet3d-demo", "scene-0916_b5989651_mini-val")
+FIXTURE = ROOT / "tests" / "fixtures" / "surroundocc_small"
+MANIFEST = ROOT / "tests" / "fixtures" / "surroundocc_manifest.json"
+FIXTURE_SCALE = 0.2
+MAX_REL = 1e-3
+MIN_AGREEMENT = 0.999
+
+
+def fixture_config() -> ModelConfig:
+    """Our side of the oracle's reduced network (``surroundocc_oracle.model_config(reduced=True)``)."""
+    return ModelConfig(
+        name="surroundocc-fixture", backbone_style="surroundocc", lifting_style="surroundocc", input_fit="pad",
+        image_height=192, image_width=320, backbone_depth=50, backbone_width=16, fpn_channels=64,
+        volume_sizes=((20, 20, 4), (10, 10, 2), (5, 5, 1)), volume_dims=(32, 64, 128), encoder_layers=(1, 1, 1),
+        num_points=(2, 2, 4), num_heads=8, out_dim=16, mmr=MMRConfig(dim=32, blocks=1, heads=2, mlp_ratio=2.0))
+
+
+def network_inputs(inputs: dict[str, np.ndarray], image_size: tuple[int, int]) -> tuple[torch.Tensor, torch.Tensor]:
+    """The oracle's decoded BGR images [N, h, w, 3] -> our input [1, N, 3, H, W] (ImageNet-normalised RGB, padded
+    at the bottom/right with 0, as ``input_fit="pad"``), and lidar2img [1, N, 4, 4]."""
+    rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
+    x = normalize_images(rgb)
+    h, w = image_size
+    x = torch.nn.functional.pad(x, (0, w - x.shape[-1], 0, h - x.shape[-2]))
+    return x[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
+
+
+def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict) -> list[dict]:
+    """Per output level (coarse to fine): max |delta|, max |their logit|, their ratio, argmax agreement."""
+    images, l2i = network_inputs(inputs, cfg.image_size)
+    assert tuple(inputs["padded_shape"]) == cfg.image_size, (inputs["padded_shape"], cfg.image_size)
+    with torch.no_grad():
+        ours = model(images, l2i, torch.ones(1, len(cfg.camera_names), dtype=torch.bool))["aux_logits"]
+    rows = []
+    for i, o in enumerate(ours):
+        t = torch.from_numpy(theirs[f"level{i}"])
+        o = o[0]
+        assert o.shape == t.shape, f"level {i}: ours {tuple(o.shape)}, theirs {tuple(t.shape)}"
+        delta = float((o - t).abs().max())
+        peak = float(t.abs().max())
+        agree = float((o.argmax(0) == t.argmax(0)).float().mean())
+        rows.append({"level": i, "shape": list(t.shape), "max_abs_delta": delta, "max_abs_logit": peak,
+                     "rel": delta / peak, "argmax_agreement": agree})
+    return rows
+
+
+def run_oracle(args: argparse.Namespace, out: Path) -> None:
+    py = Path(args.env) / "bin" / "python"
+    if not py.is_file():
+        sys.exit(f"compare: no reference environment at {args.env}: run scripts/reference/surroundocc_env.sh first")
+    cmd = [str(py), str(ROOT / "scripts/reference/surroundocc_oracle.py"), "--reference", args.reference,
+           "--seed", str(args.seed), "--out", str(out), "--dcn", args.dcn,
+           "--samples", *[str(Path(args.data) / s) for s in SAMPLES]]
+    if args.fixture:
+        cmd += ["--reduced", "--scale", str(FIXTURE_SCALE), "--manifest", str(out / "manifest.json")]
+    print("compare: running SurroundOcc's code:", " ".join(cmd[1:3]), "...", flush=True)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    subprocess.run(cmd, check=True, env=env)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seed", type=int, default=0, help="seed of SurroundOcc's random weights (any)")
+    ap.add_argument("--fixture", action="store_true", help="the reduced network; write the CI fixture and manifest")
+    ap.add_argument("--data", default=str(ROOT.parent / "shared/data/nuscenes-sample"))
+    ap.add_argument("--reference", default=str(ROOT.parent / "shared/reference/surroundocc"))
+    ap.add_argument("--env", default=str(ROOT / ".venv-surroundocc"), help="the reference environment")
+    ap.add_argument("--dcn", choices=["mmcv", "torchvision"], default="mmcv",
+                    help="SurroundOcc's DCNv2: mmcv-full's compiled op (default) or the torchvision shim")
+    ap.add_argument("--oracle-out", default=None, help="reuse (or keep) the oracle's files in this folder")
+    ap.add_argument("--json", default=None, help="also write the table here")
+    args = ap.parse_args()
+    torch.set_num_threads(os.cpu_count() or 2)
+    work = Path(args.oracle_out) if args.oracle_out else Path(tempfile.mkdtemp(prefix="surroundocc-oracle-"))
+    if not (work / "surroundocc.pth").is_file():
+        run_oracle(args, work)
+    cfg = fixture_config() if args.fixture else get_config("paper")
+    t0 = time.perf_counter()
+    converted = work / "converted.safetensors"
+    meta = convert_surroundocc(work / "surroundocc.pth", converted, cfg, "mmr_fmm")
+    loaded = checkpoint.load(converted)
+    print(f"compare: converted ({len(meta['keys']['mapped'])} mapped, {len(meta['keys']['dropped'])} dropped, "
+          f"{len(meta['keys']['new'])} new) and loaded in {time.perf_counter() - t0:.1f} s", flush=True)
+    report, ok = [], True
+    for s in SAMPLES:
+        inputs = dict(np.load(work / f"inputs_{s}.npz"))
+        theirs = dict(np.load(work / f"outputs_{s}.npz"))
+        t0 = time.perf_counter()
+        rows = compare(loaded.model, cfg, inputs, theirs)
+        print(f"{s} (ours {time.perf_counter() - t0:.1f} s)")
+        for r in rows:
+            good = r["rel"] <= MAX_REL and r["argmax_agreement"] >= MIN_AGREEMENT
+            ok &= good
+            print(f"  level {r['level']} {str(tuple(r['shape'])):22s} max|d| {r['max_abs_delta']:.3e}  "
+                  f"max|logit| {r['max_abs_logit']:.3e}  ratio {r['rel']:.2e} (<= {MAX_REL:g})  "
+                  f"argmax {100 * r['argmax_agreement']:.3f} % (>= {100 * MIN_AGREEMENT:g})  {'ok' if good else 'MISS'}")
+        report.append({"sample": s, "levels": rows})
+    if args.json:
+        Path(args.json).write_text(json.dumps({"seed": args.seed, "fixture": args.fixture, "samples": report},
+                                              indent=1) + "\n")
+    if args.fixture and ok:
+        FIXTURE.mkdir(parents=True, exist_ok=True)
+        for name in ["surroundocc.pth"] + [f"{k}_{s}.npz" for s in SAMPLES for k in ("inputs", "outputs")]:
+            shutil.copyfile(work / name, FIXTURE / name)
+        (FIXTURE / "config.json").write_text(json.dumps(cfg.to_dict(), indent=1, sort_keys=True) + "\n")
+        shutil.copyfile(work / "manifest.json", MANIFEST)
+        size = sum(p.stat().st_size for p in FIXTURE.iterdir())
+        print(f"compare: fixture written to {FIXTURE.relative_to(ROOT)} ({size / 1e6:.1f} MB) and "
+              f"{MANIFEST.relative_to(ROOT)}")
+    print("compare: all levels within the targets" if ok else "compare: a target was missed")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
