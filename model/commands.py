@@ -138,7 +138,10 @@ def add_train(sub: Sub) -> None:
         "Under torchrun (torchrun --nproc-per-node K $(which m2occ) train ...) it is data-parallel: the global "
         "--batch-size is split across the K ranks, rank 0 writes.",
     )
-    p.add_argument("--config", default=default(d, "config"), choices=sorted(CONFIGS))
+    p.add_argument("--config", default=default(d, "config"),
+                   help=f"model config: {', '.join(sorted(CONFIGS))}, or a config .json file (default "
+                   f"{default(d, 'config')}); paper is SurroundOcc's network, which --init from a converted "
+                   "SurroundOcc checkpoint (m2occ convert surroundocc) starts from its published weights")
     p.add_argument("--variant", default=default(d, "variant"), choices=VARIANTS,
                    help="baseline = SurroundOcc on full views; baseline_rvm = same with random view masking; "
                    "mmr / mmr_fmm / mmr_fmm_multi = the paper's ablation rows (default mmr_fmm = M²-Occ)")
@@ -593,20 +596,10 @@ def add_score_merge(sub: Sub) -> None:
 
 # ---- convert ---------------------------------------------------------------------------------------
 def _cmd_convert(args: argparse.Namespace) -> int:
-    from model.errors import ConfigError
     from model.inference.convert import convert_surroundocc
-    from model.network.config import ModelConfig, get_config, variant_config
+    from model.network.config import get_config, variant_config
 
-    if args.config in CONFIGS:
-        cfg = get_config(args.config)
-    else:
-        path = Path(args.config)
-        if not path.is_file():
-            raise ConfigError("--config", f"{args.config}: neither a config name {sorted(CONFIGS)} nor a JSON file")
-        try:
-            cfg = ModelConfig.from_dict(json.loads(path.read_text()))
-        except (json.JSONDecodeError, TypeError) as exc:
-            raise ConfigError("--config", f"{args.config}: not a config JSON ({exc})") from exc
+    cfg = get_config(args.config)
     meta = convert_surroundocc(args.checkpoint, args.out, variant_config(cfg, args.variant), args.variant)
     keys = meta["keys"]
     print(f"converted {args.checkpoint} (sha256 {meta['converted_from']['sha256'][:12]}): {len(keys['mapped'])} "

@@ -48,6 +48,7 @@ from torch import nn
 from model.data.nuscenes import normalize_images
 from model.inference.capabilities import openvino_core
 from model.inference.checkpoint import INT8_STAGES, int8_graphs
+from model.network.caffe_resnet import ModulatedDeformConv
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ, neighbour_table
 from model.network.rig import Rig, input_lidar2img
@@ -57,6 +58,7 @@ __all__ = ["GRAPH_INPUTS", "GRAPH_OUTPUTS", "OPSET", "STAGES", "BackboneGraph", 
            "triton_config", "write_triton_repository"]
 
 OPSET = 17
+DEFORM_OPSET = 19
 GRAPH_INPUTS = ("images", "lidar2img", "view_mask", "mmr_table")
 GRAPH_OUTPUTS = ("labels", "confidence")
 STAGES = INT8_STAGES  # the staged graphs, in the order they run: "backbone", "decoder"
@@ -242,9 +244,27 @@ def export_stages(model: M2Occ, folder: Path, rig: Rig | None = None) -> dict[st
     return out
 
 
+def _deform_conv_symbolic(g: Any, x: Any, weight: Any, offset: Any, mask: Any, bias: Any, *args: Any) -> Any:
+    """``torchvision::deform_conv2d`` as ONNX's ``DeformConv`` (opset 19): the same offset layout ((dy, dx) per
+    kernel tap) and mask; checked equal to eager in ONNX Runtime and OpenVINO fp32."""
+    from torch.onnx.symbolic_helper import _get_const
+
+    sh, sw, ph, pw, dh, dw, groups, offset_groups = (_get_const(v, "i", "deform_conv2d") for v in args[:8])
+    return g.op("DeformConv", x, weight, offset, bias, mask, strides_i=[sh, sw], pads_i=[ph, pw, ph, pw],
+                dilations_i=[dh, dw], group_i=groups, offset_group_i=offset_groups)
+
+
+def _opset(module: nn.Module) -> int:
+    """``OPSET``, or 19 for a module with DCNv2 (the paper config's backbone): ONNX has ``DeformConv`` since 19."""
+    if any(isinstance(m, ModulatedDeformConv) for m in module.modules()):
+        torch.onnx.register_custom_op_symbolic("torchvision::deform_conv2d", _deform_conv_symbolic, DEFORM_OPSET)
+        return DEFORM_OPSET
+    return OPSET
+
+
 def _trace(module: nn.Module, args: tuple[torch.Tensor, ...], out: Path, inputs: list[str], outputs: list[str],
            dynamic: dict) -> None:
-    """torch.onnx.export of ``module`` at ``OPSET`` (the TorchScript exporter) into ``out``."""
+    """torch.onnx.export of ``module`` at ``OPSET`` (19 with DCNv2; the TorchScript exporter) into ``out``."""
     fastpath = torch.backends.mha.get_fastpath_enabled()
     torch.backends.mha.set_fastpath_enabled(False)  # its fused kernel has no ONNX form; the plain ops do
     try:
@@ -252,7 +272,7 @@ def _trace(module: nn.Module, args: tuple[torch.Tensor, ...], out: Path, inputs:
             # the tracer's notes on shape asserts and constant folding: the graph is checked instead
             warnings.simplefilter("ignore")
             torch.onnx.export(module, args, str(out), input_names=inputs, output_names=outputs,
-                              dynamic_axes=dynamic or None, opset_version=OPSET, dynamo=False, do_constant_folding=True)
+                              dynamic_axes=dynamic or None, opset_version=_opset(module), dynamo=False, do_constant_folding=True)
     finally:
         torch.backends.mha.set_fastpath_enabled(fastpath)
 

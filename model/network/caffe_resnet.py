@@ -160,6 +160,10 @@ class CaffeBackbone(nn.Module):
         shift = torch.tensor(IMAGENET_MEAN).flip(0) * 255.0 - torch.tensor(CAFFE_MEAN_BGR)
         self.register_buffer("to_caffe_scale", std.view(1, 3, 1, 1), persistent=False)
         self.register_buffer("to_caffe_shift", shift.view(1, 3, 1, 1), persistent=False)
+        # SurroundOcc's frozen_stages=1: the stem and the first stage are never trained
+        for module in (self.resnet.conv1, self.resnet.layer1):
+            for p in module.parameters():
+                p.requires_grad_(False)
 
     def forward(self, images: torch.Tensor) -> list[torch.Tensor]:
         assert images.dim() == 4 and images.shape[1] == 3, f"images must be [P,3,H,W], got {tuple(images.shape)}"
@@ -167,9 +171,3 @@ class CaffeBackbone(nn.Module):
         stages = self.resnet(x)
         feats = OrderedDict((str(i), stages[i]) for i in self.stage_ids)
         return list(self.fpn(feats).values())
-
-    def freeze_stem(self) -> None:
-        """SurroundOcc's ``frozen_stages=1``: the stem and the first stage are not trained."""
-        for module in (self.resnet.conv1, self.resnet.layer1):
-            for p in module.parameters():
-                p.requires_grad_(False)

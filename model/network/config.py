@@ -18,6 +18,7 @@ from __future__ import annotations
 import dataclasses
 import json
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from m2occ.vocab import CLASS_COLORS, CLASS_NAMES, NUSCENES_CAMERAS
@@ -234,10 +235,21 @@ CONFIGS = {"paper": paper, "small": small, "tiny": tiny}
 
 
 def get_config(name: str) -> ModelConfig:
-    """The named config ("paper", "small" or "tiny")."""
-    if name not in CONFIGS:
-        raise ConfigError("config", f"unknown config {name!r}; choose one of {sorted(CONFIGS)}")
-    return CONFIGS[name]()
+    """The named config ("paper", "small" or "tiny"), or the config of a JSON file (``ModelConfig.to_dict``'s form,
+    as a checkpoint's sidecar holds it under "config": another size of the same network, e.g. a test fixture's)."""
+    if name in CONFIGS:
+        return CONFIGS[name]()
+    path = Path(name)
+    if name.endswith(".json") and path.is_file():
+        try:
+            d = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise ConfigError("config", f"{name}: not a config JSON ({exc})") from exc
+        try:
+            return ModelConfig.from_dict(d.get("config", d) if isinstance(d, dict) else d)
+        except (TypeError, AttributeError) as exc:
+            raise ConfigError("config", f"{name}: not a config JSON ({exc})") from exc
+    raise ConfigError("config", f"unknown config {name!r}; choose one of {sorted(CONFIGS)} or a config .json file")
 
 
 def variant_config(cfg: ModelConfig, variant: str) -> ModelConfig:

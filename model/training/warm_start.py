@@ -96,6 +96,10 @@ def load_matching(model: M2Occ, path: str | Path) -> InitReport:
         state = load_file(str(path))
     except (SafetensorError, OSError) as exc:
         raise CheckpointError("--init", f"{path}: not a readable safetensors file ({exc})") from exc
+    # A converted checkpoint's untrained modules (model.inference.convert: MMR) hold placeholders, not weights:
+    # they start fresh here, and are reported as new.
+    for module in meta.get("untrained", []):
+        state = {k: v for k, v in state.items() if not k.startswith(module + ".")}
     own = model.state_dict()
     clash = [k for k in state if k in own and own[k].shape != state[k].shape]
     if clash:

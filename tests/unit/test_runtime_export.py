@@ -357,3 +357,36 @@ def test_cpu_model_names_family_and_model_of_the_first_processor():
     assert cpu_model(info) == "AMD EPYC (family 25 model 17)"
     assert cpu_model("model name\t: Neoverse\n") == "Neoverse"  # no family line (ARM): the name alone
     assert cpu_model("") != ""  # no cpuinfo: the platform's string
+
+
+def _surroundocc_tiny() -> M2Occ:
+    """tiny's sizes on the paper config's network: caffe ResNet-50 (width 8) with DCNv2 and frozen BN, SurroundOcc's
+    lifting, the input padded; the DCN offsets and BN statistics drawn at random so that the graphs carry them."""
+    cfg = get_config("tiny").replace(backbone_style="surroundocc", lifting_style="surroundocc", input_fit="pad",
+                                     backbone_depth=50, backbone_width=8)
+    torch.manual_seed(4)
+    model = M2Occ(variant_config(cfg, "mmr_fmm")).eval()
+    with torch.no_grad():
+        for name, t in model.state_dict().items():
+            if "conv_offset" in name:
+                t.normal_(0, 0.02 if name.endswith("weight") else 0.5)
+            elif name.endswith("running_var"):
+                t.uniform_(0.5, 1.5)
+            elif name.endswith("running_mean"):
+                t.normal_(0, 0.1)
+    return model
+
+
+@pytest.mark.parametrize("kind", ["openvino", "onnxruntime"])
+def test_the_paper_networks_dcn_exports_and_runs_as_eager_in_the_graph_runtimes(kind):
+    model = _surroundocc_tiny()
+    eager = make_runtime(model, runtime="eager", precision="fp32")[0]
+    rt = make_runtime(model, runtime=kind, precision="fp32", threads=2)[0]
+    images = _frame(model)
+    l2i = _tilted(model, -0.3, 0.4)
+    for missing in ([], [3], [0, 2, 4]):
+        a = eager.run(images, l2i, _mask(6, missing), True)
+        b = rt.run(images, l2i, _mask(6, missing), True)
+        assert float((a.labels == b.labels).float().mean()) >= 0.999
+        assert int((a.confidence.int() - b.confidence.int()).abs().max()) <= 1
+    assert rt.fallbacks == 0

@@ -1,0 +1,86 @@
+"""Benchmark: the ``paper`` config (SurroundOcc's network at 1600x900) served on this CPU.
+
+Starts a real ``m2occ serve --checkpoint C`` on 127.0.0.1 with its defaults (``--runtime auto``), times the start to
+``/readyz`` 200, then sends the real nuScenes frame (../shared/data, 1600x900) with k = 0, 1 and 3 views missing
+(CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT in that order) and reports the server's own inference time per k (after
+one untimed frame), the runtime it serves, and the server process's peak resident memory (VmHWM).
+
+``--checkpoint`` is a converted SurroundOcc checkpoint (``m2occ convert surroundocc surroundocc.pth --out C``). Without
+one, a paper-config checkpoint of random weights is written first, marked as a conversion marks it (MMR untrained):
+the latency of this network does not depend on its weights.
+
+    .venv/bin/python tests/bench/bench_paper.py [--checkpoint C] [--threads 2] [--repeat 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO))
+MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT")
+
+
+def random_paper_checkpoint(folder: Path) -> Path:
+    from model.inference import checkpoint
+    from model.network.config import get_config
+    from model.network.m2occ import M2Occ
+
+    path = folder / "paper-random.safetensors"
+    checkpoint.save(M2Occ(get_config("paper")).eval(), path, "mmr_fmm", {"untrained": ["mmr"]})
+    return path
+
+
+def peak_rss_mib(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--checkpoint", default=None)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeat", type=int, default=1, help="timed frames per k (default 1: a frame takes minutes)")
+    args = ap.parse_args()
+    import httpx
+    from m2occ_client import Client, request_from_folder
+
+    from model.inference.capabilities import cpu_model
+    from tests.bench.real_frame import SAMPLE
+    from tests.integration.server_helpers import Server
+
+    with tempfile.TemporaryDirectory() as tmp:
+        ckpt = Path(args.checkpoint) if args.checkpoint else random_paper_checkpoint(Path(tmp))
+        env = {"M2OCC_RUNTIME": "auto", "M2OCC_PRECISION": "auto", "M2OCC_CACHE_DIR": str(Path(tmp) / "cache")}
+        t = time.perf_counter()
+        with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
+            s.wait_ready(timeout=1800)
+            ready_s = time.perf_counter() - t
+            m = httpx.get(s.url + "/v1/model").json()
+            rows = []
+            with Client(s.url, timeout=1800) as c:
+                c.predict(request_from_folder(SAMPLE))  # untimed
+                for k in (0, 1, 3):
+                    ms = []
+                    for _ in range(args.repeat):
+                        res = c.predict(request_from_folder(SAMPLE, drop=list(MISSING[:k])))
+                        ms.append(res.timings["inference"])
+                    rows.append((k, sorted(ms)[len(ms) // 2]))
+                    print(f"  k={k}: {rows[-1][1] / 1e3:.1f} s", file=sys.stderr)
+            peak = peak_rss_mib(s.proc.pid)
+    print(f"\n{cpu_model()}, {args.threads} threads; paper config, serves {m['runtime']}/{m['precision']}; "
+          f"time to ready {ready_s:.1f} s; peak resident memory {peak / 1024:.2f} GiB\n")
+    print("| missing views k | server inference s | latency(k) / latency(0) |")
+    print("|---|---|---|")
+    for k, ms in rows:
+        print(f"| {k} | {ms / 1e3:.1f} | {ms / rows[0][1]:.2f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,224 @@
+"""SurroundOcc's checkpoints into ours (``m2occ convert surroundocc``), checked against SurroundOcc's own code.
+
+The fixture (``tests/fixtures/surroundocc_small/``) was written by ``scripts/reference/compare_surroundocc.py
+--fixture``: SurroundOcc's network at a reduced size built and run by SurroundOcc's code (its reference environment,
+not needed here), its weights in its checkpoint format, the real samples' decoded images and calibration, and its
+four outputs. The manifest (``tests/fixtures/surroundocc_manifest.json``) lists every key and shape of the published
+config as SurroundOcc's code builds it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from model.errors import CheckpointError, ConfigError
+from model.inference import checkpoint
+from model.inference.convert import convert_surroundocc, load_pth, target_for
+from model.network.config import ModelConfig, get_config
+from model.network.m2occ import M2Occ
+
+FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
+SMALL = FIXTURES / "surroundocc_small"
+MANIFEST = FIXTURES / "surroundocc_manifest.json"
+SAMPLES = ("scene-0061_ca9a282c_mmdet3d-demo", "scene-0916_b5989651_mini-val")
+MAX_REL, MIN_AGREEMENT = 1e-3, 0.999
+
+
+def _fixture_config() -> ModelConfig:
+    return get_config(str(SMALL / "config.json"))
+
+
+@pytest.fixture(scope="module")
+def converted(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("convert") / "converted.safetensors"
+    convert_surroundocc(SMALL / "surroundocc.pth", out, _fixture_config(), "mmr_fmm")
+    return out
+
+
+def _our_inputs(inputs: dict, cfg: ModelConfig) -> tuple[torch.Tensor, torch.Tensor]:
+    from model.data.nuscenes import normalize_images
+
+    rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
+    x = normalize_images(rgb)
+    h, w = cfg.image_size
+    x = torch.nn.functional.pad(x, (0, w - x.shape[-1], 0, h - x.shape[-2]))
+    return x[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
+
+
+def test_fixture_is_small() -> None:
+    assert sum(p.stat().st_size for p in SMALL.iterdir()) <= 20e6
+
+
+@pytest.mark.parametrize("sample", SAMPLES)
+def test_converted_fixture_equals_surroundocc_at_every_level(converted: Path, sample: str) -> None:
+    loaded = checkpoint.load(converted)
+    cfg = loaded.config
+    inputs = dict(np.load(SMALL / f"inputs_{sample}.npz"))
+    theirs = dict(np.load(SMALL / f"outputs_{sample}.npz"))
+    images, l2i = _our_inputs(inputs, cfg)
+    with torch.no_grad():
+        ours = loaded.model(images, l2i, torch.ones(1, 6, dtype=torch.bool))["aux_logits"]
+    assert len(ours) == len(theirs) == 4
+    for i, o in enumerate(ours):
+        t = torch.from_numpy(theirs[f"level{i}"])
+        assert o[0].shape == t.shape
+        rel = float((o[0] - t).abs().max()) / float(t.abs().max())
+        agree = float((o[0].argmax(0) == t.argmax(0)).float().mean())
+        assert rel <= MAX_REL, f"level {i}: max |delta| is {rel:.2e} of max |logit|"
+        assert agree >= MIN_AGREEMENT, f"level {i}: argmax agrees on {100 * agree:.3f} % of voxels"
+
+
+def test_sidecar_lists_every_key_and_the_source(converted: Path) -> None:
+    meta = json.loads(converted.with_suffix(".json").read_text())
+    source = load_pth(SMALL / "surroundocc.pth")
+    keys = meta["keys"]
+    assert {s for s, _ in keys["mapped"]} | {s for s, _ in keys["dropped"]} == set(source)
+    assert all(reason for _, reason in keys["dropped"])
+    own = M2Occ(_fixture_config()).state_dict()
+    assert {t for _, t in keys["mapped"]} | set(keys["new"]) == set(own)
+    # what is new is M²-Occ's own: MMR and FMM's prototypes (zero, so FMM starts as the identity)
+    assert {k.split(".")[0] for k in keys["new"]} == {"mmr", "fmm_volumes"}
+    assert meta["converted_from"]["sha256"] == checkpoint.sha256_file(SMALL / "surroundocc.pth")
+    assert meta["untrained"] == ["mmr"]
+    loaded = checkpoint.load(converted)
+    assert loaded.model.mmr is None  # served as SurroundOcc serves a missing view until MMR is trained
+    for name, value in loaded.model.state_dict().items():
+        if name.endswith(".prototypes"):
+            assert not value.any()
+
+
+def test_published_manifest_maps_key_for_key_and_shape_for_shape() -> None:
+    manifest = json.loads(MANIFEST.read_text())["keys"]
+    assert len(manifest) == 954
+    cfg = get_config("paper")
+    with torch.device("meta"):
+        own = M2Occ(cfg).state_dict()
+    filled: set[str] = set()
+    for key, shape in manifest.items():
+        fate = target_for(key, cfg)
+        if isinstance(fate, str):
+            continue
+        name, transform = fate
+        assert name in own, f"{key} -> {name}: no such tensor in the paper network"
+        value = torch.empty(shape, device="meta")
+        value = transform(value) if transform is not None else value
+        assert tuple(value.shape) == tuple(own[name].shape), f"{key}: {shape} -> {name} {tuple(own[name].shape)}"
+        filled.add(name)
+    new = {k.split(".")[0] for k in own if k not in filled}
+    assert new == {"mmr", "fmm_volumes"}, new
+
+
+class _Hostile:
+    def __init__(self, marker: Path) -> None:
+        self.marker = marker
+
+    def __reduce__(self) -> tuple:
+        return (os.system, (f"touch {self.marker}",))
+
+
+def test_hostile_pickle_is_refused_and_nothing_is_written(tmp_path: Path) -> None:
+    marker = tmp_path / "ran"
+    bad = tmp_path / "hostile.pth"
+    torch.save({"state_dict": {"img_backbone.conv1.weight": torch.zeros(1)}, "meta": _Hostile(marker)}, bad)
+    out = tmp_path / "out.safetensors"
+    with pytest.raises(CheckpointError) as err:
+        convert_surroundocc(bad, out, get_config("paper"), "mmr_fmm")
+    message = str(err.value)
+    assert "\n" not in message and "system" in message
+    assert not marker.exists() and not out.exists() and not out.with_suffix(".json").exists()
+    # a plain (non-torch) pickle asking for code: the same
+    raw = tmp_path / "raw.pth"
+    raw.write_bytes(pickle.dumps(_Hostile(marker)))
+    with pytest.raises(CheckpointError):
+        load_pth(raw)
+    assert not marker.exists()
+
+
+def test_shape_mismatch_names_the_key(tmp_path: Path) -> None:
+    other = _fixture_config().replace(fpn_channels=32)
+    out = tmp_path / "out.safetensors"
+    with pytest.raises(CheckpointError, match=r"shape mismatch at source key 'img_neck\."):
+        convert_surroundocc(SMALL / "surroundocc.pth", out, other, "mmr_fmm")
+    assert not out.exists()
+
+
+def test_no_semantic_checkpoint_is_refused_by_name(tmp_path: Path) -> None:
+    state = load_pth(SMALL / "surroundocc.pth")
+    state = {k: (v[:1] if k.startswith("pts_bbox_head.occ.") else v) for k, v in state.items()}
+    src = tmp_path / "surroundocc_nosemantic.pth"
+    torch.save({"state_dict": state}, src)
+    with pytest.raises(CheckpointError, match="no-semantic"):
+        convert_surroundocc(src, tmp_path / "out.safetensors", _fixture_config(), "mmr_fmm")
+
+
+def test_unknown_source_key_is_refused(tmp_path: Path) -> None:
+    state = load_pth(SMALL / "surroundocc.pth")
+    state["pts_bbox_head.extra_head.weight"] = torch.zeros(3)
+    src = tmp_path / "other.pth"
+    torch.save({"state_dict": state}, src)
+    with pytest.raises(CheckpointError, match="extra_head"):
+        convert_surroundocc(src, tmp_path / "out.safetensors", _fixture_config(), "mmr_fmm")
+
+
+def test_config_file_that_is_not_json_is_a_config_error(tmp_path: Path) -> None:
+    bad = tmp_path / "c.json"
+    bad.write_text("{")
+    with pytest.raises(ConfigError):
+        get_config(str(bad))
+
+
+def _real_sample_dataset(root: Path) -> Path:
+    """A SurroundOcc-layout dataset of the two real samples; labels are their LiDAR sweeps voxelised (ground
+    below -1.4 m driveable surface, the rest manmade): no nuScenes occupancy labels ship for these samples, and a
+    training step needs only labels of the right form."""
+    from tests.conftest import SAMPLE_0061, SAMPLE_0916
+
+    infos = []
+    for folder in (SAMPLE_0061, SAMPLE_0916):
+        if not folder.is_dir():
+            pytest.skip(f"the shared nuScenes sample is not at {folder}")
+        cal = json.loads((folder / "calibration.json").read_text())
+        cams = {}
+        for name, c in cal["cameras"].items():
+            s2l = np.linalg.inv(np.array(c["lidar2cam"]["matrix_4x4"]))
+            cams[name] = {"data_path": str(folder / c["file"]), "cam_intrinsic": np.array(c["intrinsic_3x3"]),
+                          "sensor2lidar_rotation": s2l[:3, :3], "sensor2lidar_translation": s2l[:3, 3],
+                          "width": c["width"], "height": c["height"]}
+        pts = np.fromfile(folder / cal["lidar"]["file"], dtype=np.float32).reshape(-1, 5)[:, :3]
+        idx = np.floor((pts - np.array([-50.0, -50.0, -5.0])) / 0.5).astype(np.int64)
+        keep = ((idx >= 0) & (idx < np.array([200, 200, 16]))).all(1)
+        idx = np.unique(idx[keep], axis=0)
+        label = np.where(idx[:, 2] * 0.5 - 5.0 < -1.4, 11, 15)
+        occ = root / f"{cal['sample_token']}.npy"
+        np.save(occ, np.concatenate([idx, label[:, None]], 1).astype(np.float32))
+        infos.append({"token": cal["sample_token"], "cams": cams, "occ_path": str(occ)})
+    with open(root / "infos_train.pkl", "wb") as f:
+        pickle.dump({"infos": infos, "metadata": {}}, f)
+    return root
+
+
+def test_fine_tuning_from_the_converted_weights_runs_a_step_on_real_samples(converted: Path, tmp_path: Path) -> None:
+    from model.jobs.options import TrainOptions
+    from model.training.train import train
+
+    data = _real_sample_dataset(tmp_path / "data")
+    out = tmp_path / "run"
+    opts = TrainOptions(config=str(SMALL / "config.json"), variant="mmr_fmm", data=str(data), out=str(out),
+                        steps=1, batch_size=1, warmup=0, recipe="both", init=str(converted), progress=False,
+                        device="cpu", seed=3)
+    train(opts)
+    rows = (out / "losses.csv").read_text().splitlines()
+    assert len(rows) == 2
+    loss = float(rows[1].split(",")[2])
+    assert np.isfinite(loss) and loss > 0
+    init = json.loads((out / "init.json").read_text())
+    assert {k.split(".")[0] for k in init["new"]} == {"mmr"}  # FMM's zero prototypes come with the conversion
+    assert not init["dropped"]
+    assert init["fmm_prototypes"] == "loaded"
