@@ -29,7 +29,7 @@ P="$ENV/bin/python"
 "$P" -m pip install -q --index-url https://download.pytorch.org/whl/cpu "torch==2.1.2" "torchvision==0.16.2" 2>/dev/null \
   || "$P" -m pip install -q "torch==2.1.2" "torchvision==0.16.2"
 "$P" -m pip install -q "numpy<2" "setuptools<70" wheel addict "yapf==0.40.1" "opencv-python-headless<4.9" \
-  pyyaml packaging termcolor "safetensors==0.4.5" "Pillow<11" "ninja" "matplotlib<3.9"
+  pyyaml packaging termcolor six "safetensors==0.4.5" "Pillow<11" "ninja" "matplotlib<3.9"
 if ! "$P" -c "import mmcv.ops; mmcv.ops.ModulatedDeformConv2dPack" 2>/dev/null; then
   echo "surroundocc_env: building mmcv-full 1.7.2 with its CPU ops (about 22 min on 2 cores)" >&2
   MMCV_WITH_OPS=1 FORCE_CUDA=0 MAX_JOBS=${MAX_JOBS:-2} "$P" -m pip install --no-build-isolation --no-cache-dir \

@@ -122,8 +122,8 @@ class Network(torch.nn.Module):
                     continue
                 if name.endswith("running_var") or float(t.float().mean()) == 1.0:
                     t.copy_(torch.rand(t.shape, generator=g) * 0.5 + 0.75)  # scales: positive, around 1
-                elif "conv_offset" in name:  # offsets of a fraction of a pixel, masks around sigmoid(0)
-                    t.copy_(torch.randn(t.shape, generator=g) * (0.3 if name.endswith("bias") else 0.01))
+                elif "conv_offset" in name:  # offsets of a few pixels, each tap its own and input-driven
+                    t.copy_(torch.randn(t.shape, generator=g) * (0.5 if name.endswith("bias") else 0.01))
                 else:
                     t.copy_(torch.randn(t.shape, generator=g) * 0.1)
 
@@ -158,7 +158,10 @@ def load_inputs(folder: Path, scale: float) -> tuple[np.ndarray, np.ndarray, np.
         x = mmcv.impad_to_multiple(x, 32, pad_val=0)
         norm.append(x.transpose(2, 0, 1))
         l2i.append(m)
-    return np.stack(raw), np.stack(norm).astype(np.float32), np.stack(l2i)
+    # C order, as its DefaultFormatBundle3D makes it (np.ascontiguousarray): mmcv's CPU DCNv2 reads its input, offset
+    # and mask tensors as NCHW memory whatever their strides, and a strided stack here would run the whole trunk
+    # channels-last (torch's convolutions keep an input's memory format), which that op then misreads
+    return np.stack(raw), np.ascontiguousarray(np.stack(norm), dtype=np.float32), np.stack(l2i)
 
 
 def main() -> int:
