@@ -121,8 +121,10 @@ def add_synth(sub: Sub) -> None:
 
 # ---- train -----------------------------------------------------------------------------------------
 def _cmd_train(args: argparse.Namespace) -> int:
+    from model.network.config import get_config
     from model.training.train import train
 
+    get_config(args.config)  # a config that is neither a name nor a config file is refused before anything runs
     _dataset(args.data, args.split)
     path = train(from_args(TrainOptions, args))
     print(f"checkpoint {path}")

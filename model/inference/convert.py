@@ -78,12 +78,13 @@ def load_pth(path: str | Path) -> dict[str, torch.Tensor]:
 
 
 def _unsafe_reason(message: str) -> str:
-    """The one line of torch's weights-only refusal that names what the pickle asked for."""
-    for line in message.splitlines():
-        if "Unsupported global" in line or "Unsupported operand" in line:
-            return line.strip().removeprefix("WeightsUnpickler error: ")
-    lines = [x.strip() for x in message.splitlines() if x.strip()]
-    return lines[-1] if lines else "the unpickler refused it"
+    """What the pickle asked for, from torch's weights-only refusal (whose advice to load it unrestricted we never
+    follow): the global it names, or its last line."""
+    m = re.search(r"GLOBAL ([\w.]+)", message)
+    if m:
+        return f"it asks for {m[1]} (code, not tensors)"
+    lines = [x.strip() for x in message.splitlines() if x.strip() and "weights_only" not in x]
+    return lines[-1] if lines else "the restricted unpickler refused it"
 
 
 def _head_sequence(levels: int) -> tuple[list[str], list[str]]:

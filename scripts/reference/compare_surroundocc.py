@@ -86,6 +86,28 @@ def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict
     return rows
 
 
+def cpu_name() -> str:
+    from model.inference.capabilities import cpu_model
+
+    return cpu_model()
+
+
+def markdown(report: list[dict], args: argparse.Namespace, cpu: str, day: str) -> str:
+    """The comparison as a Markdown table (what ``results/surroundocc/README.md`` holds)."""
+    size = "the CI fixture's reduced network" if args.fixture else "the published config (ResNet-101-DCN, 200x200x16)"
+    lines = [f"SurroundOcc's own code vs ours after `m2occ convert surroundocc`, {size}, random weights seeded {args.seed} "
+             f"(DCNv2 on its side: {args.dcn}), fp32, eval mode, both real nuScenes samples; {cpu}, {day}. Targets: "
+             f"max |d| <= {MAX_REL:g} x max |their logit|, argmax agreement >= {100 * MIN_AGREEMENT:g} %.", "",
+             "| sample | level | shape | max abs delta | max abs logit | ratio | argmax agreement |",
+             "|---|---|---|---|---|---|---|"]
+    for r in report:
+        for lv in r["levels"]:
+            lines.append(f"| {r['sample']} | {lv['level']} | {tuple(lv['shape'])} | {lv['max_abs_delta']:.2e} | "
+                         f"{lv['max_abs_logit']:.3f} | {lv['rel']:.1e} | {100 * lv['argmax_agreement']:.3f} % |")
+    cmd = "scripts/reference/compare_surroundocc.py --seed " + str(args.seed) + (" --fixture" if args.fixture else "")
+    return "\n".join(lines) + f"\n\nMade by `.venv/bin/python {cmd}`.\n"
+
+
 def run_oracle(args: argparse.Namespace, out: Path) -> None:
     py = Path(args.env) / "bin" / "python"
     if not py.is_file():
@@ -111,6 +133,7 @@ def main() -> int:
                     help="SurroundOcc's DCNv2: mmcv-full's compiled op (default) or the torchvision shim")
     ap.add_argument("--oracle-out", default=None, help="reuse (or keep) the oracle's files in this folder")
     ap.add_argument("--json", default=None, help="also write the table here")
+    ap.add_argument("--markdown", default=None, help="also write the table as Markdown here")
     args = ap.parse_args()
     torch.set_num_threads(os.cpu_count() or 2)
     work = Path(args.oracle_out) if args.oracle_out else Path(tempfile.mkdtemp(prefix="surroundocc-oracle-"))
@@ -140,6 +163,8 @@ def main() -> int:
     if args.json:
         Path(args.json).write_text(json.dumps({"seed": args.seed, "fixture": args.fixture, "samples": report},
                                               indent=1) + "\n")
+    if args.markdown:
+        Path(args.markdown).write_text(markdown(report, args, cpu_name(), time.strftime("%Y-%m-%d")))
     if args.fixture and ok:
         FIXTURE.mkdir(parents=True, exist_ok=True)
         for name in ["surroundocc.pth"] + [f"{k}_{s}.npz" for s in SAMPLES for k in ("inputs", "outputs")]:

@@ -12,8 +12,8 @@ import pytest
 from m2occ.cli import COMMANDS, build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
-EXPECTED = {"accuracy", "alert-rules", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render", "score",
-            "score-merge", "serve", "synth", "train"}
+EXPECTED = {"accuracy", "alert-rules", "convert", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render",
+            "score", "score-merge", "serve", "synth", "train"}
 
 
 def _run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
@@ -63,6 +63,10 @@ def test_predict_needs_no_torch():
      "m2occ eval: --checkpoint: /nonexistent.safetensors: no such file"),
     (["train", "--data", "/nonexistent", "--out", "/tmp/x"], {}, "m2occ train: --data: /nonexistent: no infos_train.pkl"),
     (["render", "--grid", "/nonexistent.npy"], {}, "m2occ render: --grid: /nonexistent.npy: no such file"),
+    (["convert", "surroundocc", "/nonexistent.pth", "--out", "/tmp/x.safetensors"], {},
+     "m2occ convert: checkpoint: /nonexistent.pth: no such file"),
+    (["convert", "surroundocc", "/nonexistent.pth", "--out", "/tmp/x.pt"], {}, "m2occ convert: --out: /tmp/x.pt: must end"),
+    (["train", "--config", "huge", "--data", ".", "--out", "/tmp/x"], {}, "m2occ train: config: unknown config 'huge'"),
     (["serve", "--no-zenoh"], {"OTEL_EXPORTER_OTLP_ENDPOINT": "http://127.0.0.1:9", "OTEL_EXPORTER_OTLP_PROTOCOL": "http/json"},
      "m2occ serve: OTEL_EXPORTER_OTLP_PROTOCOL: 'http/json' is not supported"),
     (["monitor", "--shard", "2/2"], {}, "m2occ monitor: --shard: '2/2': want i/n with 0 <= i < n <= --partitions (16)"),
@@ -95,7 +99,7 @@ def test_choices_come_from_the_code():
         return list(next(a for a in sub[cmd]._actions if a.dest == dest).choices)
 
     assert choices("train", "variant") == list(VARIANTS)
-    assert sorted(choices("train", "config")) == sorted(CONFIGS)
+    assert sorted(choices("info", "config")) == sorted(CONFIGS)  # train and convert also take a config .json
     assert choices("eval", "protocol") == list(PROTOCOLS)
     assert choices("predict", "encoding") == list(ENCODINGS)
 

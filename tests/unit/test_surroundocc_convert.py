@@ -180,6 +180,7 @@ def _real_sample_dataset(root: Path) -> Path:
     training step needs only labels of the right form."""
     from tests.conftest import SAMPLE_0061, SAMPLE_0916
 
+    root.mkdir(parents=True, exist_ok=True)
     infos = []
     for folder in (SAMPLE_0061, SAMPLE_0916):
         if not folder.is_dir():
