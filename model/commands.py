@@ -396,7 +396,7 @@ def add_score(sub: Sub) -> None:
                    help="where the model runs when scoring in process (auto: cuda when available)")
     _runtime_flags(p, default(d, "runtime"), default(d, "precision"))
     p.add_argument("--no-progress", dest="progress", action="store_false")
-    p.set_defaults(func=_cmd_score)
+    p.set_defaults(func=_cmd_score, exit_promptly=True)  # m2occ.cli.run: the process ends once written
 
 
 # ---- export ----------------------------------------------------------------------------------------

@@ -32,4 +32,4 @@ def add_serve(sub: argparse._SubParsersAction) -> None:
         "over its variable.",
     )
     add_serve_arguments(p)
-    p.set_defaults(func=_cmd_serve)
+    p.set_defaults(func=_cmd_serve, exit_promptly=True)  # m2occ.cli.run: the process ends once drained

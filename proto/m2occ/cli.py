@@ -12,13 +12,27 @@ Before any command runs, the environment is checked against every registered set
 
 Errors: a ``m2occ.errors.UsageError`` (the model's errors derive from it) or a settings validation
 error prints ``m2occ <command>: <field>: <message>`` on stderr and exits 2; never a traceback.
+
+Ending: the console script (``run``) ends the process as soon as a command that sets ``exit_promptly`` (serve,
+monitor, score) has returned, with ``os._exit`` after flushing the logs and stdio. Those commands hold native
+runtimes (OpenVINO compiled models and infer requests, ONNX Runtime sessions, the Zenoh session, torch's thread
+pools) whose teardown in the interpreter's final garbage collection took 13 s idle and up to 100 s on a busy
+machine after the server's ``stopped`` line (measured: the main thread in ``ov::InferRequest::~InferRequest``), so
+Kubernetes killed pods at their grace period with exit 137. By the time such a command returns it has drained its
+requests, flushed its events and closed its files: nothing is left for a finaliser to do but free memory the kernel
+frees anyway. Releasing the runtimes one by one in a known order was the other way; it still pays the OpenVINO
+plugin's teardown, and every runtime added later would have to join the list. ``main`` (what tests call in-process)
+only returns.
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
+import os
 import sys
 from importlib.metadata import EntryPoint, entry_points
+from typing import NoReturn
 
 from m2occ.errors import UsageError
 
@@ -65,19 +79,45 @@ def _command_of(argv: list[str], known: dict[str, EntryPoint]) -> str | None:
     return None
 
 
-def main(argv: list[str] | None = None) -> int:
+def _run(argv: list[str] | None) -> tuple[int, bool]:
+    """(exit status, whether the command asked to end the process at once) of one command line."""
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser(_command_of(argv, _commands()))
     args = parser.parse_args(argv)
+    prompt = bool(getattr(args, "exit_promptly", False))
     try:
         check_environment()
-        return int(args.func(args) or 0)
+        return int(args.func(args) or 0), prompt
     except UsageError as exc:
         print(f"m2occ {args.command}: {exc.field}: {exc.message}", file=sys.stderr)
-        return 2
+        return 2, prompt
     except KeyboardInterrupt:
-        return 130
+        return 130, prompt
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one command line and return its exit status (the process goes on: for callers in-process)."""
+    return _run(argv)[0]
+
+
+def run() -> NoReturn:
+    """The console script: run the command line, then end the process (at once after an ``exit_promptly`` command)."""
+    code, prompt = _run(None)
+    if prompt:
+        exit_now(code)
+    sys.exit(code)
+
+
+def exit_now(code: int) -> NoReturn:
+    """End the process with ``code`` once logs and stdio are flushed, without the interpreter's finalisation."""
+    logging.shutdown()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed or broken pipe: nothing more can be said on it
+            pass
+    os._exit(code)
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

@@ -63,6 +63,7 @@ def main() -> None:
             s.wait_ready(timeout=1800)
             ready_s = time.perf_counter() - t
             m = httpx.get(s.url + "/v1/model").json()
+            print(f"  ready in {ready_s:.1f} s, serving {m['runtime']}/{m['precision']}", file=sys.stderr)
             rows = []
             with Client(s.url, timeout=1800) as c:
                 c.predict(request_from_folder(SAMPLE))  # untimed
@@ -70,7 +71,7 @@ def main() -> None:
                     ms = []
                     for _ in range(args.repeat):
                         res = c.predict(request_from_folder(SAMPLE, drop=list(MISSING[:k])))
-                        ms.append(res.timings["inference"])
+                        ms.append(res.timing_ms["inference"])
                     rows.append((k, sorted(ms)[len(ms) // 2]))
                     print(f"  k={k}: {rows[-1][1] / 1e3:.1f} s", file=sys.stderr)
             peak = peak_rss_mib(s.proc.pid)

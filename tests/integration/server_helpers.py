@@ -51,8 +51,9 @@ def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
 
 class Server:
     def __init__(self, ckpt: Path | None, *args: str, env: dict | None = None, wait_ready: bool = True,
-                 zenoh: bool = False) -> None:
-        cmd = [sys.executable, "-m", "m2occ.cli", "serve", "--host", "127.0.0.1", "--http-port", "0",
+                 zenoh: bool = False, launcher: list[str] | None = None) -> None:
+        # launcher: how the root command is started (default the console script's own way, ``m2occ.cli.run``)
+        cmd = [*(launcher or [sys.executable, "-m", "m2occ.cli"]), "serve", "--host", "127.0.0.1", "--http-port", "0",
                "--grpc-port", "0", "--threads", "1", *([] if zenoh else ["--no-zenoh"]), *args]
         if ckpt is not None:
             cmd += ["--checkpoint", str(ckpt)]

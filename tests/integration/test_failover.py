@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import shutil
 import threading
+import time
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -128,10 +129,13 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
             load.wait("a back", 4)
 
             load.phase = "b rolling"
+            t_roll = time.perf_counter()
             assert b.terminate() == 0  # drained: its in-flight requests finished, then it exited cleanly
+            roll_exit = time.perf_counter() - t_roll
             b = start("b")
             instances.append(("b", b))
             lb.wait_state("m2occ-b", "UP")
+            roll_up = time.perf_counter() - t_roll
             load.phase = "both again"
             load.wait("both again", 10)
             load.stop.set()
@@ -159,7 +163,8 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
             table.append(f"{phase:<12} {t:<9} {len(rids):>9} {fails:>7}  {on_a} / {len(rids) - on_a}")
     with capsys.disabled():
         print("\nfailover behind deploy/haproxy/haproxy.cfg:\n" + "\n".join(table)
-              + f"\none client alone, 20 calls: served by a: REST {alone['rest']}, gRPC {alone['grpc']}")
+              + f"\none client alone, 20 calls: served by a: REST {alone['rest']}, gRPC {alone['grpc']}"
+              + f"\nrolling b: SIGTERM to exit {roll_exit:.1f} s, to UP behind the balancer again {roll_up:.1f} s")
 
     assert load.failed == [], load.failed[:5]
     sent = [r for _, _, r in load.answered]

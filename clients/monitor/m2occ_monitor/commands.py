@@ -75,7 +75,7 @@ def add_monitor(sub: Sub) -> None:
     p.add_argument("--ros2-diagnostics", action="store_true",
                    help="also publish one ROS 2 DiagnosticStatus per vehicle on /diagnostics (rmw_zenoh's format)")
     p.add_argument("--ros2-domain", type=int, default=None, help="ROS 2 domain id (default ROS_DOMAIN_ID, else 0)")
-    p.set_defaults(func=_cmd_monitor)
+    p.set_defaults(func=_cmd_monitor, exit_promptly=True)  # m2occ.cli.run: the process ends once closed
 
 
 def _cmd_fleet_sim(args: argparse.Namespace) -> int:
