@@ -9,7 +9,7 @@ one untimed frame), the runtime it serves, and the server process's peak residen
 one, a paper-config checkpoint of random weights is written first, marked as a conversion marks it (MMR untrained):
 the latency of this network does not depend on its weights.
 
-    .venv/bin/python tests/bench/bench_paper.py [--checkpoint C] [--threads 2] [--repeat 1]
+    .venv/bin/python tests/bench/bench_paper.py [--checkpoint C] [--threads 2] [--repeat 1] [--runtime openvino]
 """
 
 from __future__ import annotations
@@ -47,6 +47,9 @@ def main() -> None:
     ap.add_argument("--checkpoint", default=None)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeat", type=int, default=1, help="timed frames per k (default 1: a frame takes minutes)")
+    ap.add_argument("--runtime", default="auto", help="M2OCC_RUNTIME of the server (default auto; e.g. openvino: the "
+                    "staged graphs, DCN as ONNX DeformConv)")
+    ap.add_argument("--precision", default="auto")
     args = ap.parse_args()
     import httpx
     from m2occ_client import Client, request_from_folder
@@ -57,7 +60,8 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as tmp:
         ckpt = Path(args.checkpoint) if args.checkpoint else random_paper_checkpoint(Path(tmp))
-        env = {"M2OCC_RUNTIME": "auto", "M2OCC_PRECISION": "auto", "M2OCC_CACHE_DIR": str(Path(tmp) / "cache")}
+        env = {"M2OCC_RUNTIME": args.runtime, "M2OCC_PRECISION": args.precision,
+               "M2OCC_CACHE_DIR": str(Path(tmp) / "cache")}
         t = time.perf_counter()
         with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
             s.wait_ready(timeout=1800)

@@ -53,3 +53,15 @@ def test_in_process_main_returns_and_the_console_script_ends_with_the_commands_s
     out = subprocess.run([sys.executable, "-m", "m2occ.cli", "serve", "--no-zenoh", "--checkpoint",
                           str(tmp_path / "none.safetensors")], capture_output=True, text=True, timeout=120)
     assert out.returncode == 2 and ("refusing to start" in out.stderr or "no such file" in out.stderr), out.stderr
+
+
+def test_the_monitor_ends_with_exit_0_soon_after_sigterm(tmp_path):
+    from tests.integration.server_helpers import free_port, start_monitor
+
+    proc = start_monitor(free_port(), free_port(), tmp_path / "monitor.log")
+    try:
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(20) == 0, (tmp_path / "monitor.log").read_text()[-2000:]
+    finally:
+        if proc.poll() is None:
+            proc.kill()
