@@ -247,6 +247,15 @@ def normalize_images(images: torch.Tensor) -> torch.Tensor:
     return (images.float() / 255.0 - mean) / std
 
 
+def normalize_and_pad(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
+    """uint8 RGB [..., 3, h, w] -> normalised and padded at the bottom/right to ``size`` (H, W) with exactly 0, in
+    SurroundOcc's order (normalise, then pad); ``network_image`` pads uint8 with ``PAD_PIXEL`` instead."""
+    x = normalize_images(images)
+    h, w = size
+    assert x.shape[-2] <= h and x.shape[-1] <= w, f"images of {tuple(x.shape[-2:])} do not fit {size}"
+    return torch.nn.functional.pad(x, (0, w - x.shape[-1], 0, h - x.shape[-2]))
+
+
 def rig_lidar2img(rig: Rig, cfg: ModelConfig) -> torch.Tensor:
     """[N, 4, 4] for the rig's images resized to the network input, in ``cfg.camera_names`` order."""
     return input_lidar2img(rig.subset(list(cfg.camera_names)), cfg)

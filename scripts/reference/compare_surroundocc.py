@@ -35,7 +35,7 @@ import torch
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from model.data.nuscenes import normalize_images  # noqa: E402
+from model.data.nuscenes import normalize_and_pad  # noqa: E402
 from model.inference import checkpoint  # noqa: E402
 from model.inference.convert import convert_surroundocc  # noqa: E402
 from model.network.config import MMRConfig, ModelConfig, get_config  # noqa: E402
@@ -61,10 +61,7 @@ def network_inputs(inputs: dict[str, np.ndarray], image_size: tuple[int, int]) -
     """The oracle's decoded BGR images [N, h, w, 3] -> our input [1, N, 3, H, W] (ImageNet-normalised RGB, padded
     at the bottom/right with 0, as ``input_fit="pad"``), and lidar2img [1, N, 4, 4]."""
     rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
-    x = normalize_images(rgb)
-    h, w = image_size
-    x = torch.nn.functional.pad(x, (0, w - x.shape[-1], 0, h - x.shape[-2]))
-    return x[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
+    return normalize_and_pad(rgb, image_size)[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
 
 
 def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict) -> list[dict]:

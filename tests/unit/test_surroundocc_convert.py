@@ -43,13 +43,11 @@ def converted(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def _our_inputs(inputs: dict, cfg: ModelConfig) -> tuple[torch.Tensor, torch.Tensor]:
-    from model.data.nuscenes import normalize_images
+    """The fixture's decoded BGR images and calibration as our network's input (SurroundOcc's padding: 0)."""
+    from model.data.nuscenes import normalize_and_pad
 
     rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
-    x = normalize_images(rgb)
-    h, w = cfg.image_size
-    x = torch.nn.functional.pad(x, (0, w - x.shape[-1], 0, h - x.shape[-2]))
-    return x[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
+    return normalize_and_pad(rgb, cfg.image_size)[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
 
 
 def test_fixture_is_small() -> None:
