@@ -63,7 +63,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     tracing.instrument_app(app)
     grpc_server, health_servicer = create_grpc_server(engine, tracing.grpc_interceptors())
     await set_serving(health_servicer, False)
-    addr = f"{settings.host}:{settings.grpc_port}"
+    host = f"[{settings.host}]" if ":" in settings.host else settings.host  # an IPv6 address, as grpc writes it
+    addr = f"{host}:{settings.grpc_port}"
     if settings.tls_cert:
         import grpc
 
@@ -103,8 +104,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         raise RuntimeError("the HTTP server did not start")
     http_port = web.servers[0].sockets[0].getsockname()[1] if web.servers else settings.http_port
     # One line on stdout that scripts (and the tests) can wait for.
-    print(f"m2occ serve: http {'https' if settings.tls_cert else 'http'}://{settings.host}:{http_port} "
-          f"grpc {settings.host}:{grpc_port}", flush=True)
+    print(f"m2occ serve: http {'https' if settings.tls_cert else 'http'}://{host}:{http_port} "
+          f"grpc {host}:{grpc_port}", flush=True)
     log.info("listening", extra={"http_port": http_port, "grpc_port": grpc_port, "instance": engine.instance})
     if started is not None:
         started.set()

@@ -21,7 +21,7 @@ from model.inference import checkpoint
 from model.network.config import get_config
 from model.network.m2occ import M2Occ
 
-_LINE = re.compile(r"m2occ serve: http (https?)://127\.0\.0\.1:(\d+) grpc 127\.0\.0\.1:(\d+)")
+_LINE = re.compile(r"m2occ serve: http (https?)://(?:127\.0\.0\.1|\[::1\]):(\d+) grpc (?:127\.0\.0\.1|\[::1\]):(\d+)")
 
 
 def free_port() -> int:
@@ -51,9 +51,11 @@ def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
 
 class Server:
     def __init__(self, ckpt: Path | None, *args: str, env: dict | None = None, wait_ready: bool = True,
-                 zenoh: bool = False, launcher: list[str] | None = None) -> None:
-        # launcher: how the root command is started (default the console script's own way, ``m2occ.cli.run``)
-        cmd = [*(launcher or [sys.executable, "-m", "m2occ.cli"]), "serve", "--host", "127.0.0.1", "--http-port", "0",
+                 zenoh: bool = False, launcher: list[str] | None = None, host: str = "127.0.0.1") -> None:
+        # launcher: how the root command is started (default the console script's own way, ``m2occ.cli.run``);
+        # host: the loopback address it binds, 127.0.0.1 or ::1
+        self.host = f"[{host}]" if ":" in host else host
+        cmd = [*(launcher or [sys.executable, "-m", "m2occ.cli"]), "serve", "--host", host, "--http-port", "0",
                "--grpc-port", "0", "--threads", "1", *([] if zenoh else ["--no-zenoh"]), *args]
         if ckpt is not None:
             cmd += ["--checkpoint", str(ckpt)]
@@ -96,11 +98,11 @@ class Server:
 
     @property
     def url(self) -> str:
-        return f"{self.scheme}://127.0.0.1:{self.http_port}"
+        return f"{self.scheme}://{self.host}:{self.http_port}"
 
     @property
     def grpc_target(self) -> str:
-        return f"127.0.0.1:{self.grpc_port}"
+        return f"{self.host}:{self.grpc_port}"
 
     def wait_ready(self, timeout: float = 90, verify: bool | str = True) -> None:
         if isinstance(verify, str):

@@ -50,8 +50,18 @@ def test_one_grpc_client_spreads_its_calls_over_two_instances(two, form):
 def test_targets_are_checked():
     with pytest.raises(ValueError):
         Client(grpc="")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="nohostport"):
         Client(grpc=["127.0.0.1:1", "nohostport"])
+    # grpc-core's own target syntax passes through; what is not an address is named, never a raw socket error
+    with pytest.raises(ValueError, match="no-such-host.invalid"):
+        Client(grpc="no-such-host.invalid:1,127.0.0.1:2")
+    with pytest.raises(ValueError, match="ipv4:127.0.0.1:1,localhost:2"):
+        Client(grpc="ipv4:127.0.0.1:1,localhost:2")
+    with pytest.raises(ValueError, match="mixes IPv4 and IPv6"):
+        Client(grpc=["127.0.0.1:1", "[::1]:2"])
+    for target in ("unix:/tmp/m2occ.sock", "dns:///localhost:1", "ipv6:[::1]:1,[::1]:2"):
+        with Client(grpc=target) as c:
+            assert c.grpc_target == target
 
 
 def test_health_watch_streams_the_serving_status(two):
@@ -65,3 +75,32 @@ def test_health_watch_streams_the_serving_status(two):
                                                      timeout=10)
         assert next(iter(watch)).status == health_pb2.HealthCheckResponse.SERVING
         watch.cancel()
+
+
+def test_grpc_cores_own_address_list_is_taken_as_it_is(two):
+    if not SAMPLE_0061.is_dir():
+        pytest.skip("shared nuScenes sample missing")
+    a, b = two
+    req = request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-rr")
+    before = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
+    with Client(grpc=f"ipv4:{a.grpc_target},{b.grpc_target}") as c:
+        for _ in range(20):
+            c.predict(req)
+    served = [_grpc_predicts(a.url) - before[0], _grpc_predicts(b.url) - before[1]]
+    assert sum(served) == 20 and 0.4 <= served[0] / 20 <= 0.6, served
+
+
+def test_an_ipv6_loopback_pair_is_balanced_over(tiny_ckpt):
+    if not SAMPLE_0061.is_dir():
+        pytest.skip("shared nuScenes sample missing")
+    with ThreadPoolExecutor(2) as pool:
+        a, b = pool.map(lambda _: Server(tiny_ckpt, host="::1"), range(2))
+    with a, b:
+        req = request_from_folder(SAMPLE_0061, vehicle_id="veh-v6")
+        before = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
+        for target in ([a.grpc_target, b.grpc_target], f"ipv6:{a.grpc_target},{b.grpc_target}"):
+            with Client(grpc=target) as c:
+                for _ in range(10):
+                    c.predict(req)
+        served = [_grpc_predicts(a.url) - before[0], _grpc_predicts(b.url) - before[1]]
+        assert sum(served) == 20 and 0.4 <= served[0] / 20 <= 0.6, served

@@ -10,6 +10,7 @@ otherwise all return at the same moment (a herd that overflows the queue, then l
 
 from __future__ import annotations
 
+import ipaddress
 import json
 import random
 import socket
@@ -109,20 +110,77 @@ def grpc_channel_options(policy: RetryPolicy | None, balanced: bool = False) -> 
     return opts
 
 
+# Target schemes grpc-core resolves itself (its naming doc): passed through unchanged.
+GRPC_SCHEMES = ("ipv4:", "ipv6:", "dns:", "unix:", "unix-abstract:", "vsock:")
+
+
 def grpc_target(targets: str | Sequence[str]) -> tuple[str, bool]:
-    """(the channel's target, whether to balance) for ``targets``: one ``host:port``; several, as a list or
-    comma-separated (each host resolved to its IPv4 address: one ``ipv4:`` target, round robin over them); or a
-    name grpc-core resolves to several addresses (``dns:///m2occ-headless.ns.svc:50051``, a Kubernetes headless
-    Service: round robin over its pods)."""
+    """(the channel's target, whether to balance) for ``targets``.
+
+    * a target in grpc-core's own syntax (``ipv4:127.0.0.1:A,127.0.0.1:B``, ``ipv6:[::1]:A,[::1]:B``,
+      ``dns:///m2occ-headless.ns.svc:50051``, ``unix:/run/m2occ.sock``): passed through unchanged, balanced when it
+      can name several addresses (an address list, or a DNS name: a Kubernetes headless Service's pods);
+    * one ``host:port``: as it is (grpc-core resolves the name, to IPv4 and IPv6 alike);
+    * several, as a list or comma-separated ``host:port``: one ``ipv4:`` or ``ipv6:`` address list, round robin over
+      them. Literal addresses are kept; a name is resolved once, here (``dns:///name:port`` re-resolves). grpc-core's
+      address lists hold one family, so a list mixing IPv4 and IPv6 is refused.
+
+    A target that is none of these raises ``ValueError`` naming it (never a socket error)."""
+    if isinstance(targets, str) and targets.strip().startswith(GRPC_SCHEMES):
+        target = targets.strip()
+        scheme, _, rest = target.partition(":")
+        if scheme in ("ipv4", "ipv6"):
+            addrs = [a.strip() for a in rest.split(",")]
+            for a in addrs:
+                _literal(a, scheme, target)
+            return target, len(addrs) > 1
+        if not rest.strip("/"):
+            raise ValueError(f"grpc: {target!r} names no address")
+        return target, scheme == "dns"
     items = [t.strip() for t in (targets.split(",") if isinstance(targets, str) else targets) if t.strip()]
     if not items:
-        raise ValueError("grpc: give host:port, several of them, or dns:///name:port")
-    if len(items) == 1:
-        return items[0], items[0].startswith("dns:")
-    addrs = []
+        raise ValueError("grpc: give host:port, several of them, or a grpc-core target (ipv4:, ipv6:, dns:, unix:)")
     for t in items:
-        host, sep, port = t.rpartition(":")
-        if not sep or not port.isdigit():
-            raise ValueError(f"grpc: {t!r} is not host:port")
-        addrs.append(f"{socket.gethostbyname(host)}:{port}")
-    return "ipv4:" + ",".join(addrs), True
+        _host_port(t)
+    if len(items) == 1:
+        return items[0], False
+    resolved = [_address(t) for t in items]
+    families = {fam for fam, _ in resolved}
+    if len(families) > 1:
+        raise ValueError(f"grpc: {','.join(items)!r} mixes IPv4 and IPv6 addresses; grpc-core balances over one family")
+    return f"{families.pop()}:" + ",".join(a for _, a in resolved), True
+
+
+def _host_port(target: str) -> tuple[str, int]:
+    """(host, port) of ``host:port`` or ``[v6]:port``; ``ValueError`` naming ``target`` otherwise."""
+    host, sep, port = target.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise ValueError(f"grpc: {target!r} is not host:port")
+    if host.startswith("[") != host.endswith("]"):
+        raise ValueError(f"grpc: {target!r} is not host:port")
+    return host.strip("[]"), int(port)
+
+
+def _literal(address: str, scheme: str, target: str) -> None:
+    """Check one address of a grpc-core ``ipv4:`` / ``ipv6:`` list."""
+    try:
+        host, _ = _host_port(address)
+        ip = ipaddress.ip_address(host)
+    except ValueError:
+        raise ValueError(f"grpc: {target!r}: {address!r} is not an {scheme} address:port") from None
+    if ip.version != int(scheme[-1]):
+        raise ValueError(f"grpc: {target!r}: {address!r} is not an {scheme} address:port")
+
+
+def _address(target: str) -> tuple[str, str]:
+    """(scheme "ipv4" or "ipv6", the address as grpc-core's list writes it) of one ``host:port``."""
+    host, port = _host_port(target)
+    try:
+        ip = ipaddress.ip_address(host)
+    except ValueError:
+        try:
+            infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+        except (socket.gaierror, UnicodeError) as exc:
+            raise ValueError(f"grpc: {target!r}: cannot resolve {host!r} ({exc})") from None
+        ip = ipaddress.ip_address(infos[0][4][0].split("%")[0])
+    return (f"ipv{ip.version}", f"{ip}:{port}" if ip.version == 4 else f"[{ip}]:{port}")
