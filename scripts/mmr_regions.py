@@ -41,6 +41,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images  # noqa: E402
+from model.data.provenance import recorded_path  # noqa: E402
 from model.inference import checkpoint  # noqa: E402
 from model.network.m2occ import neighbour_table  # noqa: E402
 
@@ -119,7 +120,7 @@ def measure(ckpt: str, data: str, scenes: int) -> tuple[dict, dict]:
                 picture = (feats[-1][0, v].clone(), recons[-1][0].clone(), wl_c, wr_c)
     table_out = {cam: {k: float(np.nanmean(vals)) if not all(np.isnan(vals)) else None for k, vals in d.items()}
                  | {"strip_share": share[cam]} for cam, d in acc.items()}
-    return {"checkpoint": ckpt, "sha256": loaded.sha256, "variant": loaded.variant, "scenes": len(ds),
+    return {"checkpoint": recorded_path(ckpt), "sha256": loaded.sha256, "variant": loaded.variant, "scenes": len(ds),
             "levels": strides, "per_camera": table_out}, {"picture": picture}
 
 

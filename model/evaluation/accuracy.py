@@ -20,6 +20,7 @@ from tqdm import tqdm
 
 from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos
+from model.data.provenance import recorded_path
 from model.evaluation.evaluate import results_dict, sample_predictor, setting_mask, settings_for
 from model.inference import checkpoint
 from model.inference.autoselect import BOUND, within_bound
@@ -79,7 +80,7 @@ def measure(ckpt: str | Path, data: str | Path, scenes: int = 50, candidates: li
         if c.endswith("/int8") and int8_ir is not None:
             r["int8_sha256"] = int8_sha256(int8_ir)
     flags = cpu_flags()
-    return {"checkpoint": ckpt.name, "sha256": loaded.sha256, "data": str(data), "split": split,
+    return {"checkpoint": ckpt.name, "sha256": loaded.sha256, "data": recorded_path(data), "split": split,
             "scenes": len(ds), "protocol": "paper", "settings": len(settings), "bound": BOUND,
             "reference": "eager/fp32",
             "measured_on": {"cpu": cpu_model(), "flags": [f for f in FLAGS_OF_NOTE if f in flags],

@@ -34,6 +34,7 @@ from tqdm import tqdm
 
 from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from model.data.provenance import recorded_path
 from model.errors import ConfigError
 from model.inference import checkpoint
 from model.inference.autoselect import make_runtime
@@ -208,7 +209,8 @@ def results_dict(
             missing = []
         rows.append({"name": s.name, "missing": missing, "k": 1 if s.kind == "missing" else s.k, **r,
                      "counts": metrics[s.name].state()})
-    return {"checkpoint": ckpt, "data": data, "variant": variant, "sha256": sha, "config": cfg.name,
+    return {"checkpoint": recorded_path(ckpt), "data": recorded_path(data), "variant": variant, "sha256": sha,
+            "config": cfg.name,
             "grid": list(cfg.grid_size), "settings": rows}
 
 

@@ -45,6 +45,7 @@ from tqdm import tqdm
 
 from model.data.atomic import TMP_SUFFIX, atomic_write_json
 from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos
+from model.data.provenance import recorded_path
 from model.errors import ConfigError, DataError, M2OccError
 from model.evaluation.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
 from model.inference import checkpoint
@@ -319,8 +320,8 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
         bar.close()
         backend.close()
         atomic_write_json(index_path, {
-            "shard": shard, "shards": n_shards, "checkpoint": str(ck_path), "checkpoint_sha256": ck.sha256,
-            "variant": ck.variant, "config": cfg.name, "data": str(data), "split": opts.split,
+            "shard": shard, "shards": n_shards, "checkpoint": recorded_path(ck_path), "checkpoint_sha256": ck.sha256,
+            "variant": ck.variant, "config": cfg.name, "data": recorded_path(data), "split": opts.split,
             "settings": [s.__dict__ for s in settings], "n_samples": len(infos), "seed": opts.seed,
             "samples": dict(sorted(records.items(), key=lambda kv: kv[1]["index"])),
             "counts": {k: v.state() for k, v in counts.items()},

@@ -62,6 +62,7 @@ from tqdm import tqdm
 
 from model.data.atomic import atomic_write, atomic_write_json
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from model.data.provenance import recorded_path
 from model.errors import ConfigError
 from model.inference import checkpoint
 from model.inference.capabilities import cpu_model
@@ -479,7 +480,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
                 "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
                 "recipe": recipe, "warmup": opts.warmup, "init": init_record, "mmr_strip_skip": opts.mmr_strip_skip,
                 "compile": opts.compile,
-                "data": str(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
+                "data": recorded_path(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
                 "median_step_s": median_step_s(csv_path),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{cpu_model() if device.type == 'cpu' else torch.cuda.get_device_name(device)}, "

@@ -26,6 +26,7 @@ import torch
 from safetensors import SafetensorError
 from safetensors.torch import load_file
 
+from model.data.provenance import recorded_path
 from model.errors import CheckpointError, ConfigError
 from model.inference import checkpoint
 from model.network.m2occ import M2Occ
@@ -116,7 +117,7 @@ def load_matching(model: M2Occ, path: str | Path) -> InitReport:
     differ = [k for k in mine if k not in VARIANT_FIELDS and k in theirs and theirs[k] != mine[k]]
     has_fmm = model.fmm_volumes is not None or model.fmm is not None
     protos_loaded = has_fmm and any(k.endswith("prototypes") for k in loaded)
-    return InitReport(str(path), sha, str(meta.get("variant", "")), loaded,
+    return InitReport(recorded_path(path), sha, str(meta.get("variant", "")), loaded,
                       [k for k in own if k not in state], [k for k in state if k not in own], differ,
                       "loaded" if protos_loaded else ("zero" if has_fmm else ""))
 

@@ -6,6 +6,7 @@ import pytest
 import torch
 from m2occ.cli import main
 
+from model.data.provenance import recorded_path
 from model.errors import ConfigError
 from model.inference import checkpoint
 from model.network.config import get_config, variant_config
@@ -105,7 +106,9 @@ def test_train_init_records_what_it_loaded_and_a_config_clash_writes_nothing(tin
                  "--fmm-init-scenes", "2"]) == 0
     assert "init from" in capsys.readouterr().out
     rec = json.loads((run / "model.json").read_text())["training"]["init"]
-    assert rec["path"] == str(tiny_baseline) and rec["fmm_prototypes"] == "class-means (2 scenes)"
+    # named without the machine's folders (model.data.provenance), and by its checksum
+    assert rec["path"] == recorded_path(tiny_baseline) and rec["fmm_prototypes"] == "class-means (2 scenes)"
+    assert not rec["path"].startswith("/")
     assert "mmr" in rec["new_modules"] and rec["dropped"] == 0
     assert json.loads((run / "init.json").read_text())["loaded"]
     # resumed to 2 steps: the record still says where the run started from
