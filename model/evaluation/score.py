@@ -321,7 +321,8 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
         backend.close()
         atomic_write_json(index_path, {
             "shard": shard, "shards": n_shards, "checkpoint": recorded_path(ck_path), "checkpoint_sha256": ck.sha256,
-            "variant": ck.variant, "config": cfg.name, "data": recorded_path(data), "split": opts.split,
+            "variant": ck.variant, "config": cfg.name, "model_config": cfg.to_dict(), "data": recorded_path(data),
+            "split": opts.split,
             "settings": [s.__dict__ for s in settings], "n_samples": len(infos), "seed": opts.seed,
             "samples": dict(sorted(records.items(), key=lambda kv: kv[1]["index"])),
             "counts": {k: v.state() for k, v in counts.items()},
@@ -354,8 +355,13 @@ def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, 
         for s in settings:
             metrics[s.name].merge(OccupancyMetrics.from_state(d["counts"][s.name]))
         errors.update({t: r["error"] for t, r in d["samples"].items() if r["status"] == "error"})
-    ck = checkpoint.read_sidecar(first["checkpoint"]) if Path(first["checkpoint"]).is_file() else {}
-    cfg = ModelConfig.from_dict(ck["config"]) if ck else None
+    # the index carries the config (its checkpoint is named, not located: model.data.provenance); an index written
+    # before it did names a checkpoint file to read it from
+    if "model_config" in first:
+        cfg = ModelConfig.from_dict(first["model_config"])
+    else:
+        ck = checkpoint.read_sidecar(first["checkpoint"]) if Path(first["checkpoint"]).is_file() else {}
+        cfg = ModelConfig.from_dict(ck["config"]) if ck else None
     res = results_dict(first["checkpoint"], first["data"], first["variant"], first["checkpoint_sha256"], settings,
                        metrics, cfg) if cfg else None
     if res is None:
