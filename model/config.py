@@ -1,4 +1,4 @@
-"""DESIGN §11's stable path ``model.config`` (``get_config``, ``ModelConfig``, the classes and cameras).
+"""docs/design.md §11's stable path ``model.config`` (``get_config``, ``ModelConfig``, the classes and cameras).
 
 Nothing is defined here: the configs are the network's (``model.network.config``); this name stays because
 users and outside checks import it. Code inside ``model/`` imports the room's path.

@@ -1,4 +1,4 @@
-"""The service's door into ``model`` (DESIGN §2) and DESIGN §11's stable path ``model.predictor.Predictor``.
+"""The service's door into ``model`` (docs/design.md §2) and docs/design.md §11's stable path ``model.predictor.Predictor``.
 
 The implementation is ``model.inference.predictor``; this module names its public API, so that the service and
 users' code do not depend on how ``model/`` is laid out inside (the import contracts let ``service`` import

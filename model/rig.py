@@ -1,4 +1,4 @@
-"""DESIGN §11's stable path ``model.rig`` (``Rig``, ``Camera`` and the calibration checks).
+"""docs/design.md §11's stable path ``model.rig`` (``Rig``, ``Camera`` and the calibration checks).
 
 Nothing is defined here: the code is ``model.network.rig``; this name stays because users and outside checks
 import it. Code inside ``model/`` imports the room's path.

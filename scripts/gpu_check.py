@@ -10,7 +10,7 @@
    latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
    paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
    them one by one; we reconstruct all missing views in one batched pass).
-3. Runtimes (issue 17's table on CUDA): M²-Occ through ``model.inference.runtime`` — eager and compile (inductor on the
+3. Runtimes (the runtimes table, on CUDA): M²-Occ through ``model.inference.runtime`` — eager and compile (inductor on the
    static graph) in fp32 and bf16, eager in fp16 autocast, and TensorRT (torch-tensorrt on the static graph)
    when it is installed — at 0 and 3 missing views, latency and the ratio to fp32 eager, argmax agreement.
 Everything is written to ``--out`` (JSON) and printed as Markdown.

@@ -1,4 +1,4 @@
-"""MMR's reconstruction error split by region of the missing view (issue 32, point 1).
+"""MMR's reconstruction error split by region of the missing view.
 
 For each val scene and each camera v, v is masked, the backbone runs on every view (the true features of v are the
 target), and MMR reconstructs v from its neighbours' edge strips. Per FPN level, the squared error per feature
@@ -154,7 +154,7 @@ def over_steps(run: Path, data: str, scenes: int, out: Path) -> None:
 
     Rows already in OUT/over_steps.json for this run (by name) and scene count are kept and their steps not
     measured again unless a snapshot of that step is here with another file (its sha256 differs): a long run
-    spans machines, and a snapshot measured on one need not travel to the next (issue 32)."""
+    spans machines, and a snapshot measured on one need not travel to the next."""
     ckpts = sorted((run / "snapshots").glob("step-*.safetensors"))
     if (run / "model.safetensors").is_file():
         ckpts.append(run / "model.safetensors")

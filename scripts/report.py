@@ -9,7 +9,7 @@ Reads RESULTS_DIR/warm<STEPS>/<job>/results.json (``scripts/train_shipped.sh``; 
 left out, a parked one listed with its step, and rows finished on another schedule named; a job's folder may be
 its strip-skip variant, ``<job>-skip``). For the schedule of the shipped pair (the steps in
 model/checkpoints/m2occ-small.json; ``warm2400`` since issue 32) it writes RESULTS_DIR/README.md, copies the pair's
-and the ablation variants' results to the stable paths of DESIGN §11 (RESULTS_DIR/{baseline,mmr_fmm}/,
+and the ablation variants' results to the stable paths of docs/design.md §11 (RESULTS_DIR/{baseline,mmr_fmm}/,
 RESULTS_DIR/ablation/<variant>/; a variant the shipped schedule has no row for is removed there, so no stable
 path mixes two schedules), and, with DATA_DIR and RUNS_DIR, draws the strip (val sample 0, CAM_BACK missing) and
 copies the loss curves; for any other schedule (``warm600``, issue 23's, shipped before) it writes
@@ -152,7 +152,7 @@ def main() -> None:
             r["median_step_s"] = median_step_s(warm / folder[j] / "losses.csv")
     by = {j: _by(r) for j, r in res.items()}  # each row's settings by name
     out_dir = root if shipped else warm  # where this schedule's README and plot go
-    for j, _, _, variant in JOBS:  # the stable paths of DESIGN §11: the shipped schedule's rows
+    for j, _, _, variant in JOBS:  # the stable paths of docs/design.md §11: the shipped schedule's rows
         if variant is None or not shipped:
             continue
         dests = [root / "ablation" / variant] + ([root / variant] if variant in ("baseline", "mmr_fmm") else [])

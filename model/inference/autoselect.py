@@ -1,6 +1,6 @@
 """``--runtime auto`` / ``--precision auto``: serve the fastest runtime x precision that keeps the accuracy bound.
 
-The accuracy bound (DESIGN §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
+The accuracy bound (docs/design.md §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
 within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.evaluation.accuracy``) measures it per checkpoint
 and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
 ``choose``:
@@ -61,13 +61,14 @@ MIN_SCENES = 50  # a record measured on fewer val scenes does not qualify a cand
 # Rounds of auto's timing, and how much slower than the best a candidate may be and still be timed again. Two
 # rounds (the mean of two turns per frame) rank candidates that differ by more than a few per cent; closer ones
 # are near ties, where either choice serves as fast. A first start's time to ready is mostly these frames
-# (issue 34: ready <= 30 s in the container), so a candidate 25 % behind after a round is not timed again.
+# (the target: ready <= 30 s in the container, scripts/image_check.sh), so a candidate 25 % behind after a round
+# is not timed again.
 ROUNDS = 2
 OUT_OF_RACE = 1.25
 REFERENCE = ("eager", "fp32")
 # The traffic auto weighs its timings by: (missing views k, share of frames). A fleet's frames are mostly complete,
 # a single camera out is the common failure and several at once the rare one; the weights say so without
-# letting the full frame decide alone (where runtimes differ most at k >= 1, issue 31). Missing views per k:
+# letting the full frame decide alone (where runtimes differ most at k >= 1, results/runtimes/README.md). Missing views per k:
 # BENCH_MISSING's first k (CAM_BACK first, the view every benchmark of this project drops).
 TRAFFIC_MIX = ((0, 0.6), (1, 0.3), (3, 0.1))
 BENCH_MISSING = ("CAM_BACK", "CAM_FRONT_LEFT", "CAM_BACK_RIGHT")

@@ -6,7 +6,7 @@ Two kinds of graph, for two users:
   Protocol's tensors, one file that a client or Triton feeds what ``/v2/models/m2occ/infer`` takes (below).
 * **The staged graphs** (``export_stages``, the section "staged graphs" further down): what our own runtimes
   (``model.inference.runtime``) serve — the backbone over the present views only, MMR in torch for the missing
-  ones, the lifting and decoder on fixed shapes — so that a frame's cost follows the cameras it has (issue 31).
+  ones, the lifting and decoder on fixed shapes — so that a frame's cost follows the cameras it has (results/runtimes/README.md).
   The int8 graphs (``export_int8``) are of these stages.
 
 The whole graph's tensors:
@@ -155,8 +155,8 @@ def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: 
 # ---- the staged graphs: what our own runtimes serve (the cost follows the views present) --------------------
 #
 # ``forward_graph`` above runs the backbone on every camera slot and MMR on every view, so its cost does not fall
-# when cameras fail (issue 31: measured flat within noise at k = 0..5). Our runtimes serve two graphs instead, with
-# MMR between them in torch (``run_stages``):
+# when cameras fail (measured flat within noise at k = 0..5: results/runtimes/README.md). Our runtimes serve two
+# graphs instead, with MMR between them in torch (``run_stages``):
 #
 #   backbone  images UINT8 [V, 3, H, W] (the V present views; V dynamic)  ->  feat_0 .. feat_{L-1} FP32 [V, C, h, w]
 #   decoder   feat_0 .. feat_{L-1} FP32 [1, N, C, h, w] (zeros where unusable), lidar2img FP32 [1, N, 4, 4],

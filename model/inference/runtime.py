@@ -20,8 +20,8 @@ each on a warm-up frame and serves the fastest. Decisions a user should know:
 * bf16 is a candidate only where the hardware computes it (``bf16_native``): emulated bf16 is slower.
 * The graph runtimes serve the staged graphs (``model.inference.export``, "staged graphs"): the backbone over the
   present views only (its batch is the number of views), MMR in torch fp32 for the missing views only, and the
-  lifting + decoder on fixed shapes. So a frame with cameras missing costs less, as in eager (issue 31; the whole
-  graph ``m2occ export`` writes for Triton runs every camera slot and does not).
+  lifting + decoder on fixed shapes. So a frame with cameras missing costs less, as in eager
+  (results/runtimes/README.md; the whole graph ``m2occ export`` writes for Triton runs every camera slot and does not).
 * The graphs are built at start-up from the checkpoint (a few seconds) or taken from the cache of earlier starts
   (keyed by the weights and the code), so they always match the weights being served. The decoder's shapes are
   static: it samples a fixed number of cameras per voxel (``model.inference.export.graph_slots``, 2 on nuScenes).

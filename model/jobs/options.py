@@ -65,7 +65,7 @@ class TrainOptions:
     init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.training.warm_start)
     fmm_init: str = "zero"  # FMM prototypes the init lacks: FMM_INITS
     fmm_init_scenes: int = 8  # training scenes of the class-means pass
-    mmr_strip_skip: bool = False  # model.network.config.MMRConfig.strip_skip for a fresh MMR (issue 32)
+    mmr_strip_skip: bool = False  # model.network.config.MMRConfig.strip_skip for a fresh MMR (results/synth-small/README.md)
     keep_every: int = 0  # also keep the weights every N steps: OUT/snapshots/step-NNNNNN.safetensors (0 = never)
     compile: bool = False  # inductor on the backbone, lifting and head, the lifting on static slots (train.compile_parts)
 

@@ -8,7 +8,7 @@ MMR is read here alone.
 
 
 def __getattr__(name: str) -> object:
-    # DESIGN §11's stable name ``model.network.M2Occ``, resolved on first use so that importing a torch-free part
+    # docs/design.md §11's stable name ``model.network.M2Occ``, resolved on first use so that importing a torch-free part
     # (``model.network.config``, the command line's choices) does not load torch.
     if name == "M2Occ":
         from model.network.m2occ import M2Occ

@@ -45,8 +45,8 @@ class MMRConfig:
     loss_weight: float = 1.0
     # Beyond the paper: the coarse reconstruction adds the neighbours' strips themselves at the columns they
     # cover, so the decoder predicts a correction there (and the interior) instead of recreating the strips from
-    # its tokens. Measured (issue 32, scripts/mmr_regions.py): without it, 600 warm-started steps left MMR's
-    # output in the strips worse than a plain copy of them (0.44-0.96 vs 0.30-0.71 of the variance).
+    # its tokens. Measured (scripts/mmr_regions.py, results/synth-small/mmr_regions/): without it, 600 warm-started
+    # steps left MMR's output in the strips worse than a plain copy of them (0.44-0.96 vs 0.30-0.71 of the variance).
     # Off for checkpoints written before it existed.
     strip_skip: bool = False
 

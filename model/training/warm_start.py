@@ -1,7 +1,7 @@
 """Warm start (``m2occ train --init CHECKPOINT``): begin a training run from the weights of another run.
 
 The paper starts SurroundOcc and M²-Occ from pretrained weights; ours start every variant from one trained
-SurroundOcc baseline (DESIGN §4, docs/fidelity.md). ``load_matching`` copies every tensor of the init whose
+SurroundOcc baseline (docs/design.md §4, docs/fidelity.md). ``load_matching`` copies every tensor of the init whose
 name and shape the new model shares; the modules the init lacks (MMR, FMM when the init is a baseline) keep
 their fresh initialisation, and tensors of the init the new model has no place for are dropped (listed). A
 shared tensor whose shape differs means another config (``tiny`` into ``small``, other widths): that is a

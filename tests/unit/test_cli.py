@@ -114,7 +114,7 @@ def test_import_contracts_cover_every_model_module():
     assert {f"model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
 
 
-STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # DESIGN §11's names, re-exported from their rooms
+STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # docs/design.md §11's names, re-exported from their rooms
 
 
 def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_and_the_stable_paths():
