@@ -18,6 +18,7 @@ import logging
 import signal
 import ssl
 import sys
+from pathlib import Path
 
 import uvicorn
 from m2occ.ros2 import resolve_domain
@@ -68,8 +69,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     if settings.tls_cert:
         import grpc
 
-        ca = open(settings.tls_client_ca, "rb").read() if settings.tls_client_ca else None
-        creds = grpc.ssl_server_credentials([(open(settings.tls_key, "rb").read(), open(settings.tls_cert, "rb").read())],
+        ca = Path(settings.tls_client_ca).read_bytes() if settings.tls_client_ca else None
+        creds = grpc.ssl_server_credentials([(Path(settings.tls_key).read_bytes(), Path(settings.tls_cert).read_bytes())],
                                             root_certificates=ca, require_client_auth=ca is not None)
         grpc_port = grpc_server.add_secure_port(addr, creds)
     else:

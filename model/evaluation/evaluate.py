@@ -84,10 +84,6 @@ def setting_mask(setting: Setting, cameras: list[str], sample_index: int, seed: 
     return mask
 
 
-def missing_names(mask: torch.Tensor, cameras: list[str]) -> list[str]:
-    return [c for c, m in zip(cameras, mask.tolist(), strict=True) if not m]
-
-
 @torch.inference_mode()
 def predict_settings_full(
     model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
@@ -279,17 +275,3 @@ def plot_missing(path: Path, all_results: list[dict]) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
-
-
-def comparison_table(results: list[dict], settings: list[str]) -> str:
-    """Markdown: one row per variant, IoU / mIoU per named setting (the paper's Table II style)."""
-    head = "| variant | " + " | ".join(f"{s} IoU | {s} mIoU" for s in settings) + " |"
-    lines = [head, "|" + "---|" * (1 + 2 * len(settings))]
-    for res in results:
-        by = {r["name"]: r for r in res["settings"]}
-        cells = []
-        for s in settings:
-            r = by.get(s)
-            cells += [_fmt(r["iou"]) if r else "—", _fmt(r["miou"]) if r else "—"]
-        lines.append(f"| {res['variant']} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)

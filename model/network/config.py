@@ -192,7 +192,8 @@ def paper() -> ModelConfig:
 
 
 def small() -> ModelConfig:
-    """CPU-sized: trains on the synthetic benchmark in well under 40 min on 2 cores."""
+    """CPU-sized: the shipped schedule (1,200 steps from scratch, then 2,400 warm-started) trains on 2 cores
+    (the shipped m2occ-small's 2,400 steps took 77 min on a Zen 4: model/checkpoints/m2occ-small.json)."""
     return ModelConfig(
         name="small",
         image_height=160,

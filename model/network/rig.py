@@ -59,11 +59,6 @@ class Camera:
         fx, cx = self.intrinsics[0, 0], self.intrinsics[0, 2]
         return (math.degrees(math.atan2(-cx, fx)), math.degrees(math.atan2(self.width - cx, fx)))
 
-    @property
-    def hfov_deg(self) -> float:
-        left, right = self.edge_angles_deg()
-        return right - left
-
 
 def _check_matrix(value: object, shape: tuple[int, ...], field: str) -> np.ndarray:
     try:

@@ -176,7 +176,8 @@ def snapshot(model: M2Occ, out: Path, opts: TrainOptions, step: int) -> Path:
 def median_step_s(csv_path: Path) -> float | None:
     """The median time of one step, from losses.csv's cumulative ``seconds``: what a step costs, unlike the run's
     wall time, which also counts the time a paused (SIGSTOP) or throttled run sat idle. None under two rows."""
-    seconds = [float(r["seconds"]) for r in csv.DictReader(open(csv_path))]
+    with open(csv_path, newline="") as f:
+        seconds = [float(r["seconds"]) for r in csv.DictReader(f)]
     steps = [b - a for a, b in zip(seconds, seconds[1:], strict=False)]
     return round(float(np.median(steps)), 3) if steps else None
 
@@ -187,7 +188,8 @@ def plot_losses(csv_path: Path, png_path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = list(csv.DictReader(open(csv_path)))
+    with open(csv_path, newline="") as f:
+        rows = list(csv.DictReader(f))
     if not rows:
         return
     steps = [int(r["step"]) for r in rows]
@@ -411,7 +413,8 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
             with open(csv_path, "w", newline="") as f:
                 csv.writer(f).writerow(fields)
         else:  # drop rows past the resumed step (written after the last save)
-            rows = [r for r in csv.DictReader(open(csv_path)) if int(r["step"]) <= step]
+            with open(csv_path, newline="") as f:
+                rows = [r for r in csv.DictReader(f) if int(r["step"]) <= step]
             with open(csv_path, "w", newline="") as f:
                 w = csv.DictWriter(f, fieldnames=fields)
                 w.writeheader()
