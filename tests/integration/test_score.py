@@ -174,3 +174,21 @@ def test_outputs_verify(data, ckpt, tmp_path):
     assert read_verified(f, sha, "full") is not None
     f.write_text(f.read_text()[:-20])  # a truncated file does not verify
     assert read_verified(f, sha, "full") is None
+
+
+def test_the_console_command_ends_once_written_and_loses_nothing(data, ckpt, tmp_path):
+    """``m2occ score`` ends its process as soon as it has returned (m2occ.cli.run, os._exit): every output is there,
+    as the in-process run writes it."""
+    import subprocess
+    import sys
+
+    out, ref = tmp_path / "console", tmp_path / "inprocess"
+    common = ["--data", str(data), "--checkpoint", str(ckpt), "--drop", "CAM_BACK"]
+    proc = subprocess.run([sys.executable, "-m", "m2occ.cli", "score", "--no-progress", *common, "--out", str(out)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "wrote" in proc.stdout  # stdout flushed before the process ended
+    assert _run(*common, "--out", str(ref)) == 0
+    assert _grids(out) == _grids(ref) and _grids(out)
+    index = json.loads(next(out.glob("index-*-of-*.json")).read_text())
+    assert index["complete"]
