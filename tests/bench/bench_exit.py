@@ -24,8 +24,7 @@ sys.path.insert(0, str(REPO))
 SPIN = "import os; os.nice(10)\nwhile True: pass"
 # The two ways a process can end after its command returned: the console script's (m2occ.cli.run: os._exit once
 # flushed), and the interpreter's own finalisation (how every command ended before).
-ENDINGS = {"run": None,
-           "finalise": [sys.executable, "-c", "import sys; from m2occ.cli import main; sys.exit(main(sys.argv[1:]))"]}
+ENDINGS = ("run", "finalise")  # the values of --endings
 
 
 def one(ckpt: Path | None, runtime: str, threads: int, cache: str, ending: str) -> tuple[float, float, float, int]:
@@ -34,12 +33,13 @@ def one(ckpt: Path | None, runtime: str, threads: int, cache: str, ending: str) 
     from m2occ_client import Client, request_from_folder
 
     from tests.bench.real_frame import SAMPLE
-    from tests.integration.server_helpers import Server
+    from tests.integration.server_helpers import FINALISE_LAUNCHER, Server
 
     precision = "auto" if runtime == "auto" else "fp32"
     env = {"M2OCC_RUNTIME": runtime, "M2OCC_PRECISION": precision, "M2OCC_CACHE_DIR": cache}
     t = time.perf_counter()
-    with Server(ckpt, "--threads", str(threads), env=env, wait_ready=False, launcher=ENDINGS[ending]) as s:
+    with Server(ckpt, "--threads", str(threads), env=env, wait_ready=False,
+                launcher=FINALISE_LAUNCHER if ending == "finalise" else None) as s:
         s.wait_ready(timeout=600)
         ready = time.perf_counter() - t
         httpx.get(s.url + "/v1/model")
@@ -62,7 +62,7 @@ def main() -> None:
     ap.add_argument("--checkpoint", default=None)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--runtimes", default="eager,openvino,onnxruntime,auto")
-    ap.add_argument("--endings", default="run,finalise", help="run (os._exit once flushed, the console script's) "
+    ap.add_argument("--endings", default=",".join(ENDINGS), help="run (os._exit once flushed, the console script's) "
                     "and/or finalise (the interpreter's own end, as before)")
     args = ap.parse_args()
     from model.inference.capabilities import cpu_model

@@ -21,6 +21,8 @@ from model.inference import checkpoint
 from model.network.config import get_config
 from model.network.m2occ import M2Occ
 
+# The root command ended as every command ended before m2occ.cli.run: main() returns, the interpreter finalises.
+FINALISE_LAUNCHER = [sys.executable, "-c", "import sys; from m2occ.cli import main; sys.exit(main(sys.argv[1:]))"]
 _LINE = re.compile(r"m2occ serve: http (https?)://(?:127\.0\.0\.1|\[::1\]):(\d+) grpc (?:127\.0\.0\.1|\[::1\]):(\d+)")
 
 
@@ -52,8 +54,11 @@ def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
 class Server:
     def __init__(self, ckpt: Path | None, *args: str, env: dict | None = None, wait_ready: bool = True,
                  zenoh: bool = False, launcher: list[str] | None = None, host: str = "127.0.0.1") -> None:
-        # launcher: how the root command is started (default the console script's own way, ``m2occ.cli.run``);
-        # host: the loopback address it binds, 127.0.0.1 or ::1
+        # launcher: how the root command is started (default the console script's own way, ``m2occ.cli.run``; with
+        # M2OCC_TEST_ENDING=finalise, as every command ended before it: main() returned, then the interpreter's own
+        # finalisation, for measuring the difference, e.g. the failover test's roll); host: 127.0.0.1 or ::1
+        if launcher is None and os.environ.get("M2OCC_TEST_ENDING") == "finalise":
+            launcher = FINALISE_LAUNCHER
         self.host = f"[{host}]" if ":" in host else host
         cmd = [*(launcher or [sys.executable, "-m", "m2occ.cli"]), "serve", "--host", host, "--http-port", "0",
                "--grpc-port", "0", "--threads", "1", *([] if zenoh else ["--no-zenoh"]), *args]
