@@ -415,7 +415,8 @@ def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tup
 def _cmd_export(args: argparse.Namespace) -> int:
     from model.errors import ConfigError
     from model.inference import checkpoint
-    from model.inference.export import export_checked, graph_slots, triton_spec, write_triton_repository
+    from model.inference.export import export_checked, graph_slots
+    from model.inference.triton import triton_spec, write_triton_repository
 
     if args.max_batch < 1:
         raise ConfigError("--max-batch", "must be at least 1")
@@ -453,7 +454,7 @@ def _export_stages(args: argparse.Namespace, loaded) -> int:
     """``--stages``: the fp32 stage graphs the runtimes serve, where a start reads them before exporting its own."""
     from model.inference.autoselect import graphs_key
     from model.inference.checkpoint import graphs_dir
-    from model.inference.export import export_stages
+    from model.inference.stages import export_stages
 
     folder = (Path(args.out) if args.out else graphs_dir(loaded.path)) / graphs_key(loaded.sha256)
     paths = export_stages(loaded.model.eval(), folder)
@@ -466,7 +467,7 @@ def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
     from model.errors import ConfigError
     from model.inference.checkpoint import int8_path
-    from model.inference.export import export_int8
+    from model.inference.int8 import export_int8
 
     if not args.calibration_data:
         raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
@@ -482,7 +483,7 @@ def _export_int8(args: argparse.Namespace, loaded) -> int:
         res = export_int8(loaded.model.eval(), loaded.sha256, loaded.path.name, out, calib, check, args.max_delta,
                           details)
     except ConfigError as exc:  # the library's fields, as this command's flags
-        flag = {"out": "--out", "max_delta": "--max-delta"}.get(exc.field, exc.field)
+        flag = {"out": "--out", "max_delta": "--max-delta", "calibration": "--calibration-data"}.get(exc.field, exc.field)
         raise ConfigError(flag, exc.message) from exc
     staged_masks = sum(bool(m.any()) for m in check[1])  # a frame without a camera runs in eager, not these graphs
     print(f"check on {len(check[0])} scenes x {staged_masks} view masks: IoU {res['iou_int8']:.2f} vs fp32 "
@@ -502,12 +503,12 @@ def add_export(sub: Sub) -> None:
         "and confidence UINT8 [B,X,Y,Z], as the Open Inference Protocol metadata of m2occ serve. With --check-data "
         "the graph is compared with eager on those scenes (full view, CAM_BACK missing, 3 and all views missing) "
         "and nothing is written below --min-agreement. --triton-repo also writes DIR/m2occ/config.pbtxt + "
-        "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the two graphs the "
-        "service runs (the backbone over the present views, the lifting + decoder) with NNCF (post-training, "
-        "calibrated on --calibration-data scenes; convolutions and matmuls only, the classifiers kept fp32) into "
-        "OpenVINO IRs CHECKPOINT.int8.backbone.xml and CHECKPOINT.int8.decoder.xml, named by their record "
+        "1/model.onnx (ONNX Runtime backend, dynamic batching). --int8 instead quantises the stage graphs "
+        "the service runs (the backbone over the present views, MMR over the missing ones where the model has it, "
+        "the lifting + decoder) with NNCF (post-training, calibrated on --calibration-data scenes; convolutions and "
+        "matmuls only, the classifiers kept fp32) into OpenVINO IRs CHECKPOINT.int8.STAGE.xml, named by their record "
         "CHECKPOINT.int8.json beside the checkpoint where the openvino int8 runtime finds them, after checking IoU "
-        "and mIoU against fp32 eager (--max-delta). See model/inference/export.py.",
+        "and mIoU against fp32 eager (--max-delta). See model/inference/int8.py.",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--format", default="onnx", choices=["onnx"], help="graph format (onnx)")
@@ -523,9 +524,10 @@ def add_export(sub: Sub) -> None:
                    help="fraction of voxels that must equal eager's (default 0.999; not for --int8)")
     p.add_argument("--int8", action="store_true", help="write the int8 OpenVINO stage graphs (NNCF) instead of ONNX")
     p.add_argument("--stages", action="store_true",
-                   help="write the fp32 stage graphs the service runs (backbone over the present views, lifting + "
-                   "decoder) into CHECKPOINT.graphs/KEY/ beside the checkpoint (--out: another folder for KEY/), "
-                   "where a start reads them instead of exporting them: the container image does this at build time")
+                   help="write the fp32 stage graphs the service runs (backbone over the present views, MMR over the "
+                   "missing ones, lifting + decoder) into CHECKPOINT.graphs/KEY/ beside the checkpoint (--out: "
+                   "another folder for KEY/), where a start reads them instead of exporting them: the container "
+                   "image does this at build time")
     p.add_argument("--calibration-data", default=None, help="--int8: dataset folder of calibration scenes")
     p.add_argument("--calibration-split", default="train", help="--int8: its split (default train)")
     p.add_argument("--calibration-limit", type=int, default=8,

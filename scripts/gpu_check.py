@@ -143,7 +143,7 @@ def main() -> None:
                              "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
         del net
     report["inference"] = rows
-    # --quick (the smoke run in CI): k = 0 only and compile at fp32 only: inductor compiles the two stage graphs
+    # --quick (the smoke run in CI): k = 0 only and compile at fp32 only: inductor compiles the stage graphs
     # (the backbone with a dynamic number of views) once, which is the path under test; bf16 is the same code
     report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3),
                                        skip=(("compile", "bf16"),) if args.quick else ())

@@ -91,13 +91,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Constant_13671" type="Const" version="opset1">
+		<layer id="8" name="Constant_107873" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="9" name="Multiply_13674" type="Multiply" version="opset1">
+		<layer id="9" name="Multiply_107876" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -113,7 +113,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="10" name="Constant_13672" type="Const" version="opset1">
+		<layer id="10" name="Constant_107874" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -127,7 +127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="12" name="Multiply_13675" type="Multiply" version="opset1">
+		<layer id="12" name="Multiply_107877" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -201,13 +201,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="Constant_13680" type="Const" version="opset1">
+		<layer id="17" name="Constant_107882" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="18" name="Multiply_13683" type="Multiply" version="opset1">
+		<layer id="18" name="Multiply_107885" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -223,7 +223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="Constant_13681" type="Const" version="opset1">
+		<layer id="19" name="Constant_107883" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -237,7 +237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Multiply_13684" type="Multiply" version="opset1">
+		<layer id="21" name="Multiply_107886" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -322,7 +322,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="Constant_13693" type="Const" version="opset1">
+		<layer id="27" name="Constant_107895" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -466,7 +466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Constant_13812" type="Const" version="opset1">
+		<layer id="39" name="Constant_108014" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -474,7 +474,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="ShapeOf_13813" type="ShapeOf" version="opset3">
+		<layer id="40" name="ShapeOf_108015" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -487,7 +487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="41" name="Broadcast_13814" type="Broadcast" version="opset3">
+		<layer id="41" name="Broadcast_108016" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -559,7 +559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="Constant_13822" type="Const" version="opset1">
+		<layer id="47" name="Constant_108024" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -567,7 +567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_13823" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_108025" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -580,7 +580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="Broadcast_13824" type="Broadcast" version="opset3">
+		<layer id="49" name="Broadcast_108026" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -717,7 +717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="59" name="Constant_103395" type="Const" version="opset1">
+		<layer id="59" name="Constant_197597" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="534256" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -728,7 +728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Convert_103396" type="Convert" version="opset1">
+		<layer id="60" name="Convert_197598" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -747,7 +747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_103397" type="Const" version="opset1">
+		<layer id="61" name="Constant_197599" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="540400" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -816,7 +816,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_13837" type="Const" version="opset1">
+		<layer id="65" name="Constant_108039" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -824,7 +824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="ShapeOf_13843" type="ShapeOf" version="opset3">
+		<layer id="66" name="ShapeOf_108045" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -837,7 +837,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="ShapeOf_13835" type="ShapeOf" version="opset3">
+		<layer id="67" name="ShapeOf_108037" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -853,7 +853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="ShapeOf_13836" type="ShapeOf" version="opset3">
+		<layer id="68" name="ShapeOf_108038" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -866,7 +866,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Constant_13838" type="Const" version="opset1">
+		<layer id="69" name="Constant_108040" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -874,7 +874,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="Subtract_13839" type="Subtract" version="opset1">
+		<layer id="70" name="Subtract_108041" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -890,7 +890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="Broadcast_13840" type="Broadcast" version="opset3">
+		<layer id="71" name="Broadcast_108042" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -906,7 +906,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Concat_13844" type="Concat" version="opset1">
+		<layer id="72" name="Concat_108046" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -925,7 +925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Reshape_13845" type="Reshape" version="opset1">
+		<layer id="73" name="Reshape_108047" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1009,7 +1009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Constant_13853" type="Const" version="opset1">
+		<layer id="78" name="Constant_108055" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -1136,7 +1136,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="Constant_13863" type="Const" version="opset1">
+		<layer id="89" name="Constant_108065" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="541264" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -1199,13 +1199,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Constant_13871" type="Const" version="opset1">
+		<layer id="94" name="Constant_108073" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="95" name="Split_13872" type="Split" version="opset1">
+		<layer id="95" name="Split_108074" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -1222,7 +1222,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Constant_13870" type="Const" version="opset1">
+		<layer id="96" name="Constant_108072" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="541280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -1258,7 +1258,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Constant_13879" type="Const" version="opset1">
+		<layer id="98" name="Constant_108081" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="541288" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -1361,7 +1361,7 @@
 				<port id="0" precision="I64" names="/encoders.0/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="105" name="Constant_13632" type="Const" version="opset1">
+		<layer id="105" name="Constant_107834" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -1473,7 +1473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="Constant_13643" type="Const" version="opset1">
+		<layer id="114" name="Constant_107845" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="561372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -1485,7 +1485,7 @@
 				<port id="0" precision="FP32" names="/encoders.1/Constant_5_output_0" />
 			</output>
 		</layer>
-		<layer id="116" name="Maximum_13644" type="Maximum" version="opset1">
+		<layer id="116" name="Maximum_107846" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -1610,7 +1610,7 @@
 				<port id="0" precision="I64" names="/encoders.0/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="124" name="Constant_13651" type="Const" version="opset1">
+		<layer id="124" name="Constant_107853" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -1642,7 +1642,7 @@
 				<port id="0" precision="FP32" names="/encoders.1/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="127" name="/encoders.1/GreaterOrEqual" type="GreaterEqual" version="opset1">
+		<layer id="127" name="/encoders.1/Greater_1" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1653,7 +1653,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.1/GreaterOrEqual_output_0">
+				<port id="2" precision="BOOL" names="/encoders.1/Greater_1_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>1250</dim>
@@ -1666,7 +1666,7 @@
 				<port id="0" precision="FP32" names="/encoders.1/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="129" name="/encoders.1/LessOrEqual" type="LessEqual" version="opset1">
+		<layer id="129" name="/encoders.1/Less" type="Less" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1677,7 +1677,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.1/LessOrEqual_output_0">
+				<port id="2" precision="BOOL" names="/encoders.1/Less_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>1250</dim>
@@ -1712,7 +1712,7 @@
 				<port id="0" precision="I64" names="/encoders.0/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="132" name="Constant_13658" type="Const" version="opset1">
+		<layer id="132" name="Constant_107860" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -1744,7 +1744,7 @@
 				<port id="0" precision="FP32" names="/encoders.1/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="135" name="/encoders.1/GreaterOrEqual_1" type="GreaterEqual" version="opset1">
+		<layer id="135" name="/encoders.1/Greater_2" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1755,7 +1755,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.1/GreaterOrEqual_1_output_0">
+				<port id="2" precision="BOOL" names="/encoders.1/Greater_2_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>1250</dim>
@@ -1790,7 +1790,7 @@
 				<port id="0" precision="FP32" names="/encoders.1/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="138" name="/encoders.1/LessOrEqual_1" type="LessEqual" version="opset1">
+		<layer id="138" name="/encoders.1/Less_1" type="Less" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1801,7 +1801,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.1/LessOrEqual_1_output_0">
+				<port id="2" precision="BOOL" names="/encoders.1/Less_1_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>1250</dim>
@@ -1988,7 +1988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Constant_13711" type="Const" version="opset1">
+		<layer id="150" name="Constant_107913" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -2132,7 +2132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="Constant_13719" type="Const" version="opset1">
+		<layer id="160" name="Constant_107921" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -2456,7 +2456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Constant_13759" type="Const" version="opset1">
+		<layer id="181" name="Constant_107961" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -2598,7 +2598,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Constant_13781" type="Const" version="opset1">
+		<layer id="190" name="Constant_107983" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -2718,7 +2718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="Constant_13788" type="Const" version="opset1">
+		<layer id="200" name="Constant_107990" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -2867,7 +2867,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Constant_13799" type="Const" version="opset1">
+		<layer id="209" name="Constant_108001" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="574064" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -3105,7 +3105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Constant_13737" type="Const" version="opset1">
+		<layer id="223" name="Constant_107939" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="561372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -3145,7 +3145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="227" name="Maximum_13738" type="Maximum" version="opset1">
+		<layer id="227" name="Maximum_107940" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -3394,7 +3394,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="240" name="Constant_13806" type="Const" version="opset1">
+		<layer id="240" name="Constant_108008" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="580400" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -3539,7 +3539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Constant_13891" type="Const" version="opset1">
+		<layer id="249" name="Constant_108093" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="580504" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -3642,7 +3642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="Constant_103399" type="Const" version="opset1">
+		<layer id="258" name="Constant_197601" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="580568" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -3651,7 +3651,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Convert_103400" type="Convert" version="opset1">
+		<layer id="259" name="Convert_197602" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3666,7 +3666,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_103401" type="Const" version="opset1">
+		<layer id="260" name="Constant_197603" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="589784" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -3848,25 +3848,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="271" name="Constant_13910" type="Const" version="opset1">
+		<layer id="271" name="Constant_108112" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="272" name="Constant_13909" type="Const" version="opset1">
+		<layer id="272" name="Constant_108111" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="273" name="Constant_13908" type="Const" version="opset1">
+		<layer id="273" name="Constant_108110" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="274" name="Range_13911" type="Range" version="opset4">
+		<layer id="274" name="Range_108113" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -3879,7 +3879,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="MVN_13912" type="MVN" version="opset6">
+		<layer id="275" name="MVN_108114" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3907,7 +3907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Multiply_13920" type="Multiply" version="opset1">
+		<layer id="277" name="Multiply_108122" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4016,7 +4016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="Constant_103403" type="Const" version="opset1">
+		<layer id="287" name="Constant_197605" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="592120" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4025,7 +4025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="288" name="Convert_103404" type="Convert" version="opset1">
+		<layer id="288" name="Convert_197606" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4040,7 +4040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="Constant_103405" type="Const" version="opset1">
+		<layer id="289" name="Constant_197607" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="610552" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4170,7 +4170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="299" name="Constant_103407" type="Const" version="opset1">
+		<layer id="299" name="Constant_197609" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="611324" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -4179,7 +4179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="300" name="Convert_103408" type="Convert" version="opset1">
+		<layer id="300" name="Convert_197610" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4194,7 +4194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="301" name="Constant_103409" type="Const" version="opset1">
+		<layer id="301" name="Constant_197611" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="629756" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4285,25 +4285,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="306" name="Constant_13936" type="Const" version="opset1">
+		<layer id="306" name="Constant_108138" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="307" name="Constant_13935" type="Const" version="opset1">
+		<layer id="307" name="Constant_108137" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="308" name="Constant_13934" type="Const" version="opset1">
+		<layer id="308" name="Constant_108136" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="309" name="Range_13937" type="Range" version="opset4">
+		<layer id="309" name="Range_108139" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -4316,7 +4316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="MVN_13938" type="MVN" version="opset6">
+		<layer id="310" name="MVN_108140" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4344,7 +4344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="Multiply_13946" type="Multiply" version="opset1">
+		<layer id="312" name="Multiply_108148" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4392,7 +4392,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Constant_13948" type="Const" version="opset1">
+		<layer id="315" name="Constant_108150" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -4498,7 +4498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_103411" type="Const" version="opset1">
+		<layer id="324" name="Constant_197613" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="630984" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -4510,7 +4510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="Convert_103412" type="Convert" version="opset1">
+		<layer id="325" name="Convert_197614" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4531,7 +4531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="Constant_103413" type="Const" version="opset1">
+		<layer id="326" name="Constant_197615" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="879816" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -4629,7 +4629,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Constant_13959" type="Const" version="opset1">
+		<layer id="331" name="Constant_108161" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4637,7 +4637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="MVN_13960" type="MVN" version="opset6">
+		<layer id="332" name="MVN_108162" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4665,7 +4665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_13963" type="Const" version="opset1">
+		<layer id="334" name="Constant_108165" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4673,7 +4673,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="335" name="ShapeOf_13969" type="ShapeOf" version="opset3">
+		<layer id="335" name="ShapeOf_108171" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4686,7 +4686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="336" name="ShapeOf_13961" type="ShapeOf" version="opset3">
+		<layer id="336" name="ShapeOf_108163" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4701,7 +4701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="337" name="ShapeOf_13962" type="ShapeOf" version="opset3">
+		<layer id="337" name="ShapeOf_108164" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4714,7 +4714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="338" name="Constant_13964" type="Const" version="opset1">
+		<layer id="338" name="Constant_108166" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4722,7 +4722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="339" name="Subtract_13965" type="Subtract" version="opset1">
+		<layer id="339" name="Subtract_108167" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4738,7 +4738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="340" name="Broadcast_13966" type="Broadcast" version="opset3">
+		<layer id="340" name="Broadcast_108168" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4754,7 +4754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="341" name="Concat_13970" type="Concat" version="opset1">
+		<layer id="341" name="Concat_108172" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4773,7 +4773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="342" name="Reshape_13971" type="Reshape" version="opset1">
+		<layer id="342" name="Reshape_108173" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4791,7 +4791,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="343" name="Multiply_13972" type="Multiply" version="opset1">
+		<layer id="343" name="Multiply_108174" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4821,7 +4821,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="Constant_13973" type="Const" version="opset1">
+		<layer id="345" name="Constant_108175" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4829,7 +4829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_13979" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_108181" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4842,7 +4842,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="Constant_13974" type="Const" version="opset1">
+		<layer id="347" name="Constant_108176" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4850,7 +4850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Subtract_13975" type="Subtract" version="opset1">
+		<layer id="348" name="Subtract_108177" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4866,7 +4866,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Broadcast_13976" type="Broadcast" version="opset3">
+		<layer id="349" name="Broadcast_108178" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4882,7 +4882,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Concat_13980" type="Concat" version="opset1">
+		<layer id="350" name="Concat_108182" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4901,7 +4901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Reshape_13981" type="Reshape" version="opset1">
+		<layer id="351" name="Reshape_108183" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5125,7 +5125,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Constant_103415" type="Const" version="opset1">
+		<layer id="365" name="Constant_197617" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="881124" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -5137,7 +5137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Convert_103416" type="Convert" version="opset1">
+		<layer id="366" name="Convert_197618" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5158,7 +5158,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="367" name="Constant_103417" type="Const" version="opset1">
+		<layer id="367" name="Constant_197619" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1129956" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5256,7 +5256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="372" name="Constant_13997" type="Const" version="opset1">
+		<layer id="372" name="Constant_108199" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5264,7 +5264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="373" name="MVN_13998" type="MVN" version="opset6">
+		<layer id="373" name="MVN_108200" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5292,7 +5292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="375" name="Constant_14001" type="Const" version="opset1">
+		<layer id="375" name="Constant_108203" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5300,7 +5300,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="376" name="ShapeOf_14007" type="ShapeOf" version="opset3">
+		<layer id="376" name="ShapeOf_108209" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5313,7 +5313,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="ShapeOf_13999" type="ShapeOf" version="opset3">
+		<layer id="377" name="ShapeOf_108201" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5328,7 +5328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="378" name="ShapeOf_14000" type="ShapeOf" version="opset3">
+		<layer id="378" name="ShapeOf_108202" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5341,7 +5341,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="379" name="Constant_14002" type="Const" version="opset1">
+		<layer id="379" name="Constant_108204" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5349,7 +5349,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="380" name="Subtract_14003" type="Subtract" version="opset1">
+		<layer id="380" name="Subtract_108205" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5365,7 +5365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="381" name="Broadcast_14004" type="Broadcast" version="opset3">
+		<layer id="381" name="Broadcast_108206" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5381,7 +5381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="382" name="Concat_14008" type="Concat" version="opset1">
+		<layer id="382" name="Concat_108210" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5400,7 +5400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="383" name="Reshape_14009" type="Reshape" version="opset1">
+		<layer id="383" name="Reshape_108211" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5418,7 +5418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Multiply_14010" type="Multiply" version="opset1">
+		<layer id="384" name="Multiply_108212" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5448,7 +5448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Constant_14011" type="Const" version="opset1">
+		<layer id="386" name="Constant_108213" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="387" name="ShapeOf_14017" type="ShapeOf" version="opset3">
+		<layer id="387" name="ShapeOf_108219" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_14012" type="Const" version="opset1">
+		<layer id="388" name="Constant_108214" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="389" name="Subtract_14013" type="Subtract" version="opset1">
+		<layer id="389" name="Subtract_108215" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="390" name="Broadcast_14014" type="Broadcast" version="opset3">
+		<layer id="390" name="Broadcast_108216" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="391" name="Concat_14018" type="Concat" version="opset1">
+		<layer id="391" name="Concat_108220" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="392" name="Reshape_14019" type="Reshape" version="opset1">
+		<layer id="392" name="Reshape_108221" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5764,7 +5764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_14033" type="Const" version="opset1">
+		<layer id="405" name="Constant_108235" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5772,7 +5772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="406" name="ShapeOf_14034" type="ShapeOf" version="opset3">
+		<layer id="406" name="ShapeOf_108236" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5785,7 +5785,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Broadcast_14035" type="Broadcast" version="opset3">
+		<layer id="407" name="Broadcast_108237" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5879,7 +5879,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="413" name="Constant_14043" type="Const" version="opset1">
+		<layer id="413" name="Constant_108245" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -5914,7 +5914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="416" name="Constant_103419" type="Const" version="opset1">
+		<layer id="416" name="Constant_197621" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 64, 1, 1" offset="1131492" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -5925,7 +5925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="417" name="Convert_103420" type="Convert" version="opset1">
+		<layer id="417" name="Convert_197622" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5944,7 +5944,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_103421" type="Const" version="opset1">
+		<layer id="418" name="Constant_197623" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1" offset="1137636" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6013,7 +6013,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="422" name="Constant_14112" type="Const" version="opset1">
+		<layer id="422" name="Constant_108314" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6021,7 +6021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="423" name="ShapeOf_14118" type="ShapeOf" version="opset3">
+		<layer id="423" name="ShapeOf_108320" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6034,7 +6034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="424" name="ShapeOf_14110" type="ShapeOf" version="opset3">
+		<layer id="424" name="ShapeOf_108312" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6050,7 +6050,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="425" name="ShapeOf_14111" type="ShapeOf" version="opset3">
+		<layer id="425" name="ShapeOf_108313" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6063,7 +6063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="426" name="Constant_14113" type="Const" version="opset1">
+		<layer id="426" name="Constant_108315" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6071,7 +6071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="427" name="Subtract_14114" type="Subtract" version="opset1">
+		<layer id="427" name="Subtract_108316" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6087,7 +6087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="428" name="Broadcast_14115" type="Broadcast" version="opset3">
+		<layer id="428" name="Broadcast_108317" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6103,7 +6103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="429" name="Concat_14119" type="Concat" version="opset1">
+		<layer id="429" name="Concat_108321" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -6122,7 +6122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="430" name="Reshape_14120" type="Reshape" version="opset1">
+		<layer id="430" name="Reshape_108322" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -6206,7 +6206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="435" name="Constant_14126" type="Const" version="opset1">
+		<layer id="435" name="Constant_108328" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6333,7 +6333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="446" name="Constant_14136" type="Const" version="opset1">
+		<layer id="446" name="Constant_108338" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="541264" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -6396,13 +6396,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="451" name="Constant_14144" type="Const" version="opset1">
+		<layer id="451" name="Constant_108346" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="452" name="Split_14145" type="Split" version="opset1">
+		<layer id="452" name="Split_108347" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -6419,7 +6419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="453" name="Constant_14143" type="Const" version="opset1">
+		<layer id="453" name="Constant_108345" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="541280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6455,7 +6455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="455" name="Constant_14152" type="Const" version="opset1">
+		<layer id="455" name="Constant_108354" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="541288" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -6684,7 +6684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="472" name="Constant_103423" type="Const" version="opset1">
+		<layer id="472" name="Constant_197625" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 32" offset="1138540" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -6693,7 +6693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="473" name="Convert_103424" type="Convert" version="opset1">
+		<layer id="473" name="Convert_197626" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6708,7 +6708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="474" name="Constant_103425" type="Const" version="opset1">
+		<layer id="474" name="Constant_197627" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32" offset="1141612" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6873,7 +6873,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="483" name="Constant_14063" type="Const" version="opset1">
+		<layer id="483" name="Constant_108265" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -7097,7 +7097,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="497" name="Constant_14087" type="Const" version="opset1">
+		<layer id="497" name="Constant_108289" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -7246,7 +7246,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="506" name="Constant_14098" type="Const" version="opset1">
+		<layer id="506" name="Constant_108300" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="574064" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -7389,7 +7389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="517" name="Constant_103427" type="Const" version="opset1">
+		<layer id="517" name="Constant_197629" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 16" offset="1141804" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -7398,7 +7398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Convert_103428" type="Convert" version="opset1">
+		<layer id="518" name="Convert_197630" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7413,7 +7413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Constant_103429" type="Const" version="opset1">
+		<layer id="519" name="Constant_197631" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16" offset="1143340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7724,7 +7724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="536" name="Constant_14105" type="Const" version="opset1">
+		<layer id="536" name="Constant_108307" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="580400" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -7861,7 +7861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="544" name="Constant_14162" type="Const" version="opset1">
+		<layer id="544" name="Constant_108364" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="580504" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -7964,7 +7964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="553" name="Constant_103431" type="Const" version="opset1">
+		<layer id="553" name="Constant_197633" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96" offset="1143412" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -7973,7 +7973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="554" name="Convert_103432" type="Convert" version="opset1">
+		<layer id="554" name="Convert_197634" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7988,7 +7988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="555" name="Constant_103433" type="Const" version="opset1">
+		<layer id="555" name="Constant_197635" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1152628" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8170,25 +8170,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="566" name="Constant_14181" type="Const" version="opset1">
+		<layer id="566" name="Constant_108383" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="567" name="Constant_14180" type="Const" version="opset1">
+		<layer id="567" name="Constant_108382" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="568" name="Constant_14179" type="Const" version="opset1">
+		<layer id="568" name="Constant_108381" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="569" name="Range_14182" type="Range" version="opset4">
+		<layer id="569" name="Range_108384" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -8201,7 +8201,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="570" name="MVN_14183" type="MVN" version="opset6">
+		<layer id="570" name="MVN_108385" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8229,7 +8229,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="572" name="Multiply_14191" type="Multiply" version="opset1">
+		<layer id="572" name="Multiply_108393" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8338,7 +8338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_103435" type="Const" version="opset1">
+		<layer id="582" name="Constant_197637" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 192" offset="1154940" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8347,7 +8347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="583" name="Convert_103436" type="Convert" version="opset1">
+		<layer id="583" name="Convert_197638" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8362,7 +8362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="Constant_103437" type="Const" version="opset1">
+		<layer id="584" name="Constant_197639" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 192" offset="1173372" size="768" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8492,7 +8492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="594" name="Constant_103439" type="Const" version="opset1">
+		<layer id="594" name="Constant_197641" type="Const" version="opset1">
 			<data element_type="i8" shape="192, 96" offset="1174144" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -8501,7 +8501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="595" name="Convert_103440" type="Convert" version="opset1">
+		<layer id="595" name="Convert_197642" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8516,7 +8516,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="596" name="Constant_103441" type="Const" version="opset1">
+		<layer id="596" name="Constant_197643" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1192576" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8607,25 +8607,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="Constant_14207" type="Const" version="opset1">
+		<layer id="601" name="Constant_108409" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="602" name="Constant_14206" type="Const" version="opset1">
+		<layer id="602" name="Constant_108408" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="603" name="Constant_14205" type="Const" version="opset1">
+		<layer id="603" name="Constant_108407" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="604" name="Range_14208" type="Range" version="opset4">
+		<layer id="604" name="Range_108410" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -8638,7 +8638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="605" name="MVN_14209" type="MVN" version="opset6">
+		<layer id="605" name="MVN_108411" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8666,7 +8666,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="607" name="Multiply_14217" type="Multiply" version="opset1">
+		<layer id="607" name="Multiply_108419" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8714,7 +8714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="610" name="Constant_14219" type="Const" version="opset1">
+		<layer id="610" name="Constant_108421" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -8820,7 +8820,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Constant_103443" type="Const" version="opset1">
+		<layer id="619" name="Constant_197645" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1193736" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -8832,7 +8832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Convert_103444" type="Convert" version="opset1">
+		<layer id="620" name="Convert_197646" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8853,7 +8853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="621" name="Constant_103445" type="Const" version="opset1">
+		<layer id="621" name="Constant_197647" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1442568" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8951,7 +8951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="626" name="Constant_14230" type="Const" version="opset1">
+		<layer id="626" name="Constant_108432" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8959,7 +8959,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="627" name="MVN_14231" type="MVN" version="opset6">
+		<layer id="627" name="MVN_108433" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -8987,7 +8987,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="629" name="Constant_14234" type="Const" version="opset1">
+		<layer id="629" name="Constant_108436" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -8995,7 +8995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="630" name="ShapeOf_14240" type="ShapeOf" version="opset3">
+		<layer id="630" name="ShapeOf_108442" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9008,7 +9008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="631" name="ShapeOf_14232" type="ShapeOf" version="opset3">
+		<layer id="631" name="ShapeOf_108434" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9023,7 +9023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="632" name="ShapeOf_14233" type="ShapeOf" version="opset3">
+		<layer id="632" name="ShapeOf_108435" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -9036,7 +9036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="633" name="Constant_14235" type="Const" version="opset1">
+		<layer id="633" name="Constant_108437" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9044,7 +9044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="634" name="Subtract_14236" type="Subtract" version="opset1">
+		<layer id="634" name="Subtract_108438" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9060,7 +9060,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="635" name="Broadcast_14237" type="Broadcast" version="opset3">
+		<layer id="635" name="Broadcast_108439" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9076,7 +9076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="636" name="Concat_14241" type="Concat" version="opset1">
+		<layer id="636" name="Concat_108443" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -9095,7 +9095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="637" name="Reshape_14242" type="Reshape" version="opset1">
+		<layer id="637" name="Reshape_108444" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9113,7 +9113,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Multiply_14243" type="Multiply" version="opset1">
+		<layer id="638" name="Multiply_108445" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9143,7 +9143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="Constant_14244" type="Const" version="opset1">
+		<layer id="640" name="Constant_108446" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9151,7 +9151,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="641" name="ShapeOf_14250" type="ShapeOf" version="opset3">
+		<layer id="641" name="ShapeOf_108452" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9164,7 +9164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="642" name="Constant_14245" type="Const" version="opset1">
+		<layer id="642" name="Constant_108447" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9172,7 +9172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="643" name="Subtract_14246" type="Subtract" version="opset1">
+		<layer id="643" name="Subtract_108448" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9188,7 +9188,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="644" name="Broadcast_14247" type="Broadcast" version="opset3">
+		<layer id="644" name="Broadcast_108449" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9204,7 +9204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="645" name="Concat_14251" type="Concat" version="opset1">
+		<layer id="645" name="Concat_108453" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -9223,7 +9223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="646" name="Reshape_14252" type="Reshape" version="opset1">
+		<layer id="646" name="Reshape_108454" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9447,7 +9447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="660" name="Constant_103447" type="Const" version="opset1">
+		<layer id="660" name="Constant_197649" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 96, 3, 3, 3" offset="1443724" size="248832" />
 			<output>
 				<port id="0" precision="I8">
@@ -9459,7 +9459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="661" name="Convert_103448" type="Convert" version="opset1">
+		<layer id="661" name="Convert_197650" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9480,7 +9480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="662" name="Constant_103449" type="Const" version="opset1">
+		<layer id="662" name="Constant_197651" type="Const" version="opset1">
 			<data element_type="f32" shape="96, 1, 1, 1, 1" offset="1692556" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9578,7 +9578,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="Constant_14268" type="Const" version="opset1">
+		<layer id="667" name="Constant_108470" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9586,7 +9586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="MVN_14269" type="MVN" version="opset6">
+		<layer id="668" name="MVN_108471" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9614,7 +9614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="670" name="Constant_14272" type="Const" version="opset1">
+		<layer id="670" name="Constant_108474" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9622,7 +9622,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="671" name="ShapeOf_14278" type="ShapeOf" version="opset3">
+		<layer id="671" name="ShapeOf_108480" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9635,7 +9635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="672" name="ShapeOf_14270" type="ShapeOf" version="opset3">
+		<layer id="672" name="ShapeOf_108472" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9650,7 +9650,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="673" name="ShapeOf_14271" type="ShapeOf" version="opset3">
+		<layer id="673" name="ShapeOf_108473" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -9663,7 +9663,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="674" name="Constant_14273" type="Const" version="opset1">
+		<layer id="674" name="Constant_108475" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9671,7 +9671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="675" name="Subtract_14274" type="Subtract" version="opset1">
+		<layer id="675" name="Subtract_108476" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9687,7 +9687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="676" name="Broadcast_14275" type="Broadcast" version="opset3">
+		<layer id="676" name="Broadcast_108477" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9703,7 +9703,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="677" name="Concat_14279" type="Concat" version="opset1">
+		<layer id="677" name="Concat_108481" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -9722,7 +9722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="678" name="Reshape_14280" type="Reshape" version="opset1">
+		<layer id="678" name="Reshape_108482" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9740,7 +9740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Multiply_14281" type="Multiply" version="opset1">
+		<layer id="679" name="Multiply_108483" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9770,7 +9770,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Constant_14282" type="Const" version="opset1">
+		<layer id="681" name="Constant_108484" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9778,7 +9778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="682" name="ShapeOf_14288" type="ShapeOf" version="opset3">
+		<layer id="682" name="ShapeOf_108490" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -9791,7 +9791,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="683" name="Constant_14283" type="Const" version="opset1">
+		<layer id="683" name="Constant_108485" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -9799,7 +9799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="Subtract_14284" type="Subtract" version="opset1">
+		<layer id="684" name="Subtract_108486" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9815,7 +9815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="685" name="Broadcast_14285" type="Broadcast" version="opset3">
+		<layer id="685" name="Broadcast_108487" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -9831,7 +9831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="686" name="Concat_14289" type="Concat" version="opset1">
+		<layer id="686" name="Concat_108491" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -9850,7 +9850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="687" name="Reshape_14290" type="Reshape" version="opset1">
+		<layer id="687" name="Reshape_108492" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10086,7 +10086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="700" name="Constant_14304" type="Const" version="opset1">
+		<layer id="700" name="Constant_108506" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10094,7 +10094,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="701" name="ShapeOf_14305" type="ShapeOf" version="opset3">
+		<layer id="701" name="ShapeOf_108507" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -10107,7 +10107,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="702" name="Broadcast_14306" type="Broadcast" version="opset3">
+		<layer id="702" name="Broadcast_108508" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -10280,7 +10280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="715" name="Constant_103451" type="Const" version="opset1">
+		<layer id="715" name="Constant_197653" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96, 3, 3, 3" offset="1693760" size="124416" />
 			<output>
 				<port id="0" precision="I8">
@@ -10292,7 +10292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="716" name="Convert_103452" type="Convert" version="opset1">
+		<layer id="716" name="Convert_197654" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10313,7 +10313,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="717" name="Constant_103453" type="Const" version="opset1">
+		<layer id="717" name="Constant_197655" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1818176" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10411,7 +10411,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="Constant_14323" type="Const" version="opset1">
+		<layer id="722" name="Constant_108525" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10419,7 +10419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="MVN_14324" type="MVN" version="opset6">
+		<layer id="723" name="MVN_108526" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10447,7 +10447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="725" name="Constant_14327" type="Const" version="opset1">
+		<layer id="725" name="Constant_108529" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10455,7 +10455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="726" name="ShapeOf_14333" type="ShapeOf" version="opset3">
+		<layer id="726" name="ShapeOf_108535" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10468,7 +10468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="727" name="ShapeOf_14325" type="ShapeOf" version="opset3">
+		<layer id="727" name="ShapeOf_108527" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10483,7 +10483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="728" name="ShapeOf_14326" type="ShapeOf" version="opset3">
+		<layer id="728" name="ShapeOf_108528" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -10496,7 +10496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="729" name="Constant_14328" type="Const" version="opset1">
+		<layer id="729" name="Constant_108530" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10504,7 +10504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="730" name="Subtract_14329" type="Subtract" version="opset1">
+		<layer id="730" name="Subtract_108531" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -10520,7 +10520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="731" name="Broadcast_14330" type="Broadcast" version="opset3">
+		<layer id="731" name="Broadcast_108532" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -10536,7 +10536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="732" name="Concat_14334" type="Concat" version="opset1">
+		<layer id="732" name="Concat_108536" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -10555,7 +10555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="733" name="Reshape_14335" type="Reshape" version="opset1">
+		<layer id="733" name="Reshape_108537" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10573,7 +10573,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="734" name="Multiply_14336" type="Multiply" version="opset1">
+		<layer id="734" name="Multiply_108538" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10603,7 +10603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Constant_14337" type="Const" version="opset1">
+		<layer id="736" name="Constant_108539" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10611,7 +10611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="ShapeOf_14343" type="ShapeOf" version="opset3">
+		<layer id="737" name="ShapeOf_108545" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10624,7 +10624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="738" name="Constant_14338" type="Const" version="opset1">
+		<layer id="738" name="Constant_108540" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10632,7 +10632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="739" name="Subtract_14339" type="Subtract" version="opset1">
+		<layer id="739" name="Subtract_108541" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -10648,7 +10648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="740" name="Broadcast_14340" type="Broadcast" version="opset3">
+		<layer id="740" name="Broadcast_108542" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -10664,7 +10664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="741" name="Concat_14344" type="Concat" version="opset1">
+		<layer id="741" name="Concat_108546" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -10683,7 +10683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="742" name="Reshape_14345" type="Reshape" version="opset1">
+		<layer id="742" name="Reshape_108547" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -10931,7 +10931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="756" name="Constant_14466" type="Const" version="opset1">
+		<layer id="756" name="Constant_108668" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -10939,7 +10939,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="757" name="ShapeOf_14467" type="ShapeOf" version="opset3">
+		<layer id="757" name="ShapeOf_108669" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -10952,7 +10952,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Broadcast_14468" type="Broadcast" version="opset3">
+		<layer id="758" name="Broadcast_108670" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11046,7 +11046,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="764" name="Constant_14476" type="Const" version="opset1">
+		<layer id="764" name="Constant_108678" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -11262,7 +11262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="780" name="Constant_103455" type="Const" version="opset1">
+		<layer id="780" name="Constant_197657" type="Const" version="opset1">
 			<data element_type="i8" shape="17, 96" offset="1907044" size="1632" />
 			<output>
 				<port id="0" precision="I8">
@@ -11271,7 +11271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="781" name="Convert_103456" type="Convert" version="opset1">
+		<layer id="781" name="Convert_197658" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11286,7 +11286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="782" name="Constant_103457" type="Const" version="opset1">
+		<layer id="782" name="Constant_197659" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="1908676" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11335,7 +11335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="785" name="Constant_14489" type="Const" version="opset1">
+		<layer id="785" name="Constant_108691" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -11536,7 +11536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="798" name="Constant_14500" type="Const" version="opset1">
+		<layer id="798" name="Constant_108702" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11544,7 +11544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="MVN_14501" type="MVN" version="opset6">
+		<layer id="799" name="MVN_108703" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11572,7 +11572,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_14504" type="Const" version="opset1">
+		<layer id="801" name="Constant_108706" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11580,7 +11580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="802" name="ShapeOf_14510" type="ShapeOf" version="opset3">
+		<layer id="802" name="ShapeOf_108712" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11593,7 +11593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="803" name="ShapeOf_14502" type="ShapeOf" version="opset3">
+		<layer id="803" name="ShapeOf_108704" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11608,7 +11608,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="804" name="ShapeOf_14503" type="ShapeOf" version="opset3">
+		<layer id="804" name="ShapeOf_108705" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -11621,7 +11621,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="805" name="Constant_14505" type="Const" version="opset1">
+		<layer id="805" name="Constant_108707" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11629,7 +11629,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="806" name="Subtract_14506" type="Subtract" version="opset1">
+		<layer id="806" name="Subtract_108708" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11645,7 +11645,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="807" name="Broadcast_14507" type="Broadcast" version="opset3">
+		<layer id="807" name="Broadcast_108709" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11661,7 +11661,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="808" name="Concat_14511" type="Concat" version="opset1">
+		<layer id="808" name="Concat_108713" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -11680,7 +11680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="809" name="Reshape_14512" type="Reshape" version="opset1">
+		<layer id="809" name="Reshape_108714" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11698,7 +11698,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="810" name="Multiply_14513" type="Multiply" version="opset1">
+		<layer id="810" name="Multiply_108715" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11728,7 +11728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="812" name="Constant_14514" type="Const" version="opset1">
+		<layer id="812" name="Constant_108716" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11736,7 +11736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="813" name="ShapeOf_14520" type="ShapeOf" version="opset3">
+		<layer id="813" name="ShapeOf_108722" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -11749,7 +11749,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="814" name="Constant_14515" type="Const" version="opset1">
+		<layer id="814" name="Constant_108717" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -11757,7 +11757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="815" name="Subtract_14516" type="Subtract" version="opset1">
+		<layer id="815" name="Subtract_108718" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11773,7 +11773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="Broadcast_14517" type="Broadcast" version="opset3">
+		<layer id="816" name="Broadcast_108719" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -11789,7 +11789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="Concat_14521" type="Concat" version="opset1">
+		<layer id="817" name="Concat_108723" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -11808,7 +11808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="Reshape_14522" type="Reshape" version="opset1">
+		<layer id="818" name="Reshape_108724" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12010,7 +12010,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Constant_103459" type="Const" version="opset1">
+		<layer id="830" name="Constant_197661" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="1909072" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -12022,7 +12022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Convert_103460" type="Convert" version="opset1">
+		<layer id="831" name="Convert_197662" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12043,7 +12043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="832" name="Constant_103461" type="Const" version="opset1">
+		<layer id="832" name="Constant_197663" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="1927504" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12141,7 +12141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="837" name="Constant_14534" type="Const" version="opset1">
+		<layer id="837" name="Constant_108736" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -12149,7 +12149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="838" name="MVN_14535" type="MVN" version="opset6">
+		<layer id="838" name="MVN_108737" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12177,7 +12177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="840" name="Constant_14538" type="Const" version="opset1">
+		<layer id="840" name="Constant_108740" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -12185,7 +12185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="841" name="ShapeOf_14544" type="ShapeOf" version="opset3">
+		<layer id="841" name="ShapeOf_108746" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12198,7 +12198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="ShapeOf_14536" type="ShapeOf" version="opset3">
+		<layer id="842" name="ShapeOf_108738" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12213,7 +12213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="ShapeOf_14537" type="ShapeOf" version="opset3">
+		<layer id="843" name="ShapeOf_108739" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -12226,7 +12226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="Constant_14539" type="Const" version="opset1">
+		<layer id="844" name="Constant_108741" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -12234,7 +12234,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="845" name="Subtract_14540" type="Subtract" version="opset1">
+		<layer id="845" name="Subtract_108742" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -12250,7 +12250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="846" name="Broadcast_14541" type="Broadcast" version="opset3">
+		<layer id="846" name="Broadcast_108743" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -12266,7 +12266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="847" name="Concat_14545" type="Concat" version="opset1">
+		<layer id="847" name="Concat_108747" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -12285,7 +12285,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="848" name="Reshape_14546" type="Reshape" version="opset1">
+		<layer id="848" name="Reshape_108748" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12303,7 +12303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="849" name="Multiply_14547" type="Multiply" version="opset1">
+		<layer id="849" name="Multiply_108749" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12333,7 +12333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="851" name="Constant_14548" type="Const" version="opset1">
+		<layer id="851" name="Constant_108750" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -12341,7 +12341,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="852" name="ShapeOf_14554" type="ShapeOf" version="opset3">
+		<layer id="852" name="ShapeOf_108756" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12354,7 +12354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="853" name="Constant_14549" type="Const" version="opset1">
+		<layer id="853" name="Constant_108751" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -12362,7 +12362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="854" name="Subtract_14550" type="Subtract" version="opset1">
+		<layer id="854" name="Subtract_108752" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -12378,7 +12378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="855" name="Broadcast_14551" type="Broadcast" version="opset3">
+		<layer id="855" name="Broadcast_108753" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -12394,7 +12394,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="Concat_14555" type="Concat" version="opset1">
+		<layer id="856" name="Concat_108757" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -12413,7 +12413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Reshape_14556" type="Reshape" version="opset1">
+		<layer id="857" name="Reshape_108758" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12634,13 +12634,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="Constant_13256" type="Const" version="opset1">
+		<layer id="870" name="Constant_107458" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="871" name="Multiply_13259" type="Multiply" version="opset1">
+		<layer id="871" name="Multiply_107461" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12656,7 +12656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="872" name="Constant_13257" type="Const" version="opset1">
+		<layer id="872" name="Constant_107459" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12670,7 +12670,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="874" name="Multiply_13260" type="Multiply" version="opset1">
+		<layer id="874" name="Multiply_107462" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -12744,13 +12744,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_13265" type="Const" version="opset1">
+		<layer id="879" name="Constant_107467" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="880" name="Multiply_13268" type="Multiply" version="opset1">
+		<layer id="880" name="Multiply_107470" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -12766,7 +12766,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="881" name="Constant_13266" type="Const" version="opset1">
+		<layer id="881" name="Constant_107468" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12780,7 +12780,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="883" name="Multiply_13269" type="Multiply" version="opset1">
+		<layer id="883" name="Multiply_107471" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -12865,7 +12865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="889" name="Constant_13278" type="Const" version="opset1">
+		<layer id="889" name="Constant_107480" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13009,7 +13009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="901" name="Constant_13398" type="Const" version="opset1">
+		<layer id="901" name="Constant_107600" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -13017,7 +13017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="902" name="ShapeOf_13399" type="ShapeOf" version="opset3">
+		<layer id="902" name="ShapeOf_107601" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -13030,7 +13030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="903" name="Broadcast_13400" type="Broadcast" version="opset3">
+		<layer id="903" name="Broadcast_107602" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -13102,7 +13102,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="909" name="Constant_13408" type="Const" version="opset1">
+		<layer id="909" name="Constant_107610" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -13110,7 +13110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="910" name="ShapeOf_13409" type="ShapeOf" version="opset3">
+		<layer id="910" name="ShapeOf_107611" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -13123,7 +13123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="911" name="Broadcast_13410" type="Broadcast" version="opset3">
+		<layer id="911" name="Broadcast_107612" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -13260,7 +13260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="921" name="Constant_103463" type="Const" version="opset1">
+		<layer id="921" name="Constant_197665" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 64, 1, 1" offset="3978456" size="3072" />
 			<output>
 				<port id="0" precision="I8">
@@ -13271,7 +13271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="922" name="Convert_103464" type="Convert" version="opset1">
+		<layer id="922" name="Convert_197666" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13290,7 +13290,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="923" name="Constant_103465" type="Const" version="opset1">
+		<layer id="923" name="Constant_197667" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1" offset="3981528" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13359,7 +13359,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="927" name="Constant_13423" type="Const" version="opset1">
+		<layer id="927" name="Constant_107625" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -13367,7 +13367,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="928" name="ShapeOf_13429" type="ShapeOf" version="opset3">
+		<layer id="928" name="ShapeOf_107631" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13380,7 +13380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="929" name="ShapeOf_13421" type="ShapeOf" version="opset3">
+		<layer id="929" name="ShapeOf_107623" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13396,7 +13396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="930" name="ShapeOf_13422" type="ShapeOf" version="opset3">
+		<layer id="930" name="ShapeOf_107624" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -13409,7 +13409,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="931" name="Constant_13424" type="Const" version="opset1">
+		<layer id="931" name="Constant_107626" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -13417,7 +13417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="932" name="Subtract_13425" type="Subtract" version="opset1">
+		<layer id="932" name="Subtract_107627" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -13433,7 +13433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="933" name="Broadcast_13426" type="Broadcast" version="opset3">
+		<layer id="933" name="Broadcast_107628" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -13449,7 +13449,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="934" name="Concat_13430" type="Concat" version="opset1">
+		<layer id="934" name="Concat_107632" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -13468,7 +13468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="Reshape_13431" type="Reshape" version="opset1">
+		<layer id="935" name="Reshape_107633" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -13552,7 +13552,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="940" name="Constant_13438" type="Const" version="opset1">
+		<layer id="940" name="Constant_107640" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13679,7 +13679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="951" name="Constant_13448" type="Const" version="opset1">
+		<layer id="951" name="Constant_107650" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="541264" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13742,13 +13742,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="956" name="Constant_13456" type="Const" version="opset1">
+		<layer id="956" name="Constant_107658" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="957" name="Split_13457" type="Split" version="opset1">
+		<layer id="957" name="Split_107659" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13765,7 +13765,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="958" name="Constant_13455" type="Const" version="opset1">
+		<layer id="958" name="Constant_107657" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="541280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13801,7 +13801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="960" name="Constant_13464" type="Const" version="opset1">
+		<layer id="960" name="Constant_107666" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="541288" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -13898,7 +13898,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="966" name="Constant_13214" type="Const" version="opset1">
+		<layer id="966" name="Constant_107416" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -14010,7 +14010,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="Constant_13226" type="Const" version="opset1">
+		<layer id="975" name="Constant_107428" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="561372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -14022,7 +14022,7 @@
 				<port id="0" precision="FP32" names="/encoders.0/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="977" name="Maximum_13227" type="Maximum" version="opset1">
+		<layer id="977" name="Maximum_107429" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -14141,7 +14141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="984" name="Constant_13234" type="Const" version="opset1">
+		<layer id="984" name="Constant_107436" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -14173,7 +14173,7 @@
 				<port id="0" precision="FP32" names="/encoders.0/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="987" name="/encoders.0/GreaterOrEqual" type="GreaterEqual" version="opset1">
+		<layer id="987" name="/encoders.0/Greater_1" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14184,7 +14184,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.0/GreaterOrEqual_output_0">
+				<port id="2" precision="BOOL" names="/encoders.0/Greater_1_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>10000</dim>
@@ -14197,7 +14197,7 @@
 				<port id="0" precision="FP32" names="/encoders.0/Constant_12_output_0" />
 			</output>
 		</layer>
-		<layer id="989" name="/encoders.0/LessOrEqual" type="LessEqual" version="opset1">
+		<layer id="989" name="/encoders.0/Less" type="Less" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14208,7 +14208,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.0/LessOrEqual_output_0">
+				<port id="2" precision="BOOL" names="/encoders.0/Less_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>10000</dim>
@@ -14237,7 +14237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="991" name="Constant_13241" type="Const" version="opset1">
+		<layer id="991" name="Constant_107443" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533832" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -14269,7 +14269,7 @@
 				<port id="0" precision="FP32" names="/encoders.0/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="994" name="/encoders.0/GreaterOrEqual_1" type="GreaterEqual" version="opset1">
+		<layer id="994" name="/encoders.0/Greater_2" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14280,7 +14280,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.0/GreaterOrEqual_1_output_0">
+				<port id="2" precision="BOOL" names="/encoders.0/Greater_2_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>10000</dim>
@@ -14315,7 +14315,7 @@
 				<port id="0" precision="FP32" names="/encoders.0/Constant_14_output_0" />
 			</output>
 		</layer>
-		<layer id="997" name="/encoders.0/LessOrEqual_1" type="LessEqual" version="opset1">
+		<layer id="997" name="/encoders.0/Less_1" type="Less" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -14326,7 +14326,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/encoders.0/LessOrEqual_1_output_0">
+				<port id="2" precision="BOOL" names="/encoders.0/Less_1_output_0">
 					<dim>1</dim>
 					<dim>6</dim>
 					<dim>10000</dim>
@@ -14472,7 +14472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1006" name="Constant_13296" type="Const" version="opset1">
+		<layer id="1006" name="Constant_107498" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -14616,7 +14616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1016" name="Constant_13304" type="Const" version="opset1">
+		<layer id="1016" name="Constant_107506" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -14940,7 +14940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="Constant_13345" type="Const" version="opset1">
+		<layer id="1037" name="Constant_107547" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15082,7 +15082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_13367" type="Const" version="opset1">
+		<layer id="1046" name="Constant_107569" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="496152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15202,7 +15202,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="Constant_13374" type="Const" version="opset1">
+		<layer id="1056" name="Constant_107576" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="534240" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15351,7 +15351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1065" name="Constant_13385" type="Const" version="opset1">
+		<layer id="1065" name="Constant_107587" type="Const" version="opset1">
 			<data element_type="i64" shape="6" offset="574064" size="48" />
 			<output>
 				<port id="0" precision="I64">
@@ -15589,7 +15589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Constant_13323" type="Const" version="opset1">
+		<layer id="1079" name="Constant_107525" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="561372" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15621,7 +15621,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1082" name="Maximum_13324" type="Maximum" version="opset1">
+		<layer id="1082" name="Maximum_107526" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -15870,7 +15870,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1095" name="Constant_13392" type="Const" version="opset1">
+		<layer id="1095" name="Constant_107594" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="580400" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -16007,7 +16007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1103" name="Constant_13476" type="Const" version="opset1">
+		<layer id="1103" name="Constant_107678" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="580504" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -16110,7 +16110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1112" name="Constant_103467" type="Const" version="opset1">
+		<layer id="1112" name="Constant_197669" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48" offset="4151728" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -16119,7 +16119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1113" name="Convert_103468" type="Convert" version="opset1">
+		<layer id="1113" name="Convert_197670" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16134,7 +16134,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1114" name="Constant_103469" type="Const" version="opset1">
+		<layer id="1114" name="Constant_197671" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4154032" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16316,25 +16316,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1125" name="Constant_13495" type="Const" version="opset1">
+		<layer id="1125" name="Constant_107697" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1126" name="Constant_13494" type="Const" version="opset1">
+		<layer id="1126" name="Constant_107696" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1127" name="Constant_13493" type="Const" version="opset1">
+		<layer id="1127" name="Constant_107695" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1128" name="Range_13496" type="Range" version="opset4">
+		<layer id="1128" name="Range_107698" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -16347,7 +16347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1129" name="MVN_13497" type="MVN" version="opset6">
+		<layer id="1129" name="MVN_107699" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16375,7 +16375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1131" name="Multiply_13505" type="Multiply" version="opset1">
+		<layer id="1131" name="Multiply_107707" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16484,7 +16484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1141" name="Constant_103471" type="Const" version="opset1">
+		<layer id="1141" name="Constant_197673" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 96" offset="4155216" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -16493,7 +16493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1142" name="Convert_103472" type="Convert" version="opset1">
+		<layer id="1142" name="Convert_197674" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16508,7 +16508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1143" name="Constant_103473" type="Const" version="opset1">
+		<layer id="1143" name="Constant_197675" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 96" offset="4159824" size="384" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16638,7 +16638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1153" name="Constant_103475" type="Const" version="opset1">
+		<layer id="1153" name="Constant_197677" type="Const" version="opset1">
 			<data element_type="i8" shape="96, 48" offset="4160212" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -16647,7 +16647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1154" name="Convert_103476" type="Convert" version="opset1">
+		<layer id="1154" name="Convert_197678" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16662,7 +16662,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1155" name="Constant_103477" type="Const" version="opset1">
+		<layer id="1155" name="Constant_197679" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="4164820" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -16753,25 +16753,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1160" name="Constant_13521" type="Const" version="opset1">
+		<layer id="1160" name="Constant_107723" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533840" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1161" name="Constant_13520" type="Const" version="opset1">
+		<layer id="1161" name="Constant_107722" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533792" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1162" name="Constant_13519" type="Const" version="opset1">
+		<layer id="1162" name="Constant_107721" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1163" name="Range_13522" type="Range" version="opset4">
+		<layer id="1163" name="Range_107724" type="Range" version="opset4">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -16784,7 +16784,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1164" name="MVN_13523" type="MVN" version="opset6">
+		<layer id="1164" name="MVN_107725" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16812,7 +16812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1166" name="Multiply_13531" type="Multiply" version="opset1">
+		<layer id="1166" name="Multiply_107733" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -16860,7 +16860,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1169" name="Constant_13533" type="Const" version="opset1">
+		<layer id="1169" name="Constant_107735" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -16966,7 +16966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1178" name="Constant_103479" type="Const" version="opset1">
+		<layer id="1178" name="Constant_197681" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4165448" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -16978,7 +16978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1179" name="Convert_103480" type="Convert" version="opset1">
+		<layer id="1179" name="Convert_197682" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16999,7 +16999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1180" name="Constant_103481" type="Const" version="opset1">
+		<layer id="1180" name="Constant_197683" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4227656" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17097,7 +17097,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1185" name="Constant_13544" type="Const" version="opset1">
+		<layer id="1185" name="Constant_107746" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17105,7 +17105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1186" name="MVN_13545" type="MVN" version="opset6">
+		<layer id="1186" name="MVN_107747" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17133,7 +17133,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1188" name="Constant_13548" type="Const" version="opset1">
+		<layer id="1188" name="Constant_107750" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17141,7 +17141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1189" name="ShapeOf_13554" type="ShapeOf" version="opset3">
+		<layer id="1189" name="ShapeOf_107756" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17154,7 +17154,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1190" name="ShapeOf_13546" type="ShapeOf" version="opset3">
+		<layer id="1190" name="ShapeOf_107748" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17169,7 +17169,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1191" name="ShapeOf_13547" type="ShapeOf" version="opset3">
+		<layer id="1191" name="ShapeOf_107749" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -17182,7 +17182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1192" name="Constant_13549" type="Const" version="opset1">
+		<layer id="1192" name="Constant_107751" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17190,7 +17190,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1193" name="Subtract_13550" type="Subtract" version="opset1">
+		<layer id="1193" name="Subtract_107752" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17206,7 +17206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1194" name="Broadcast_13551" type="Broadcast" version="opset3">
+		<layer id="1194" name="Broadcast_107753" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17222,7 +17222,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1195" name="Concat_13555" type="Concat" version="opset1">
+		<layer id="1195" name="Concat_107757" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -17241,7 +17241,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1196" name="Reshape_13556" type="Reshape" version="opset1">
+		<layer id="1196" name="Reshape_107758" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17259,7 +17259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1197" name="Multiply_13557" type="Multiply" version="opset1">
+		<layer id="1197" name="Multiply_107759" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17289,7 +17289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1199" name="Constant_13558" type="Const" version="opset1">
+		<layer id="1199" name="Constant_107760" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17297,7 +17297,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1200" name="ShapeOf_13564" type="ShapeOf" version="opset3">
+		<layer id="1200" name="ShapeOf_107766" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17310,7 +17310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1201" name="Constant_13559" type="Const" version="opset1">
+		<layer id="1201" name="Constant_107761" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17318,7 +17318,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1202" name="Subtract_13560" type="Subtract" version="opset1">
+		<layer id="1202" name="Subtract_107762" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17334,7 +17334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1203" name="Broadcast_13561" type="Broadcast" version="opset3">
+		<layer id="1203" name="Broadcast_107763" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17350,7 +17350,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1204" name="Concat_13565" type="Concat" version="opset1">
+		<layer id="1204" name="Concat_107767" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -17369,7 +17369,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1205" name="Reshape_13566" type="Reshape" version="opset1">
+		<layer id="1205" name="Reshape_107768" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17593,7 +17593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1219" name="Constant_103483" type="Const" version="opset1">
+		<layer id="1219" name="Constant_197685" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4228236" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -17605,7 +17605,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1220" name="Convert_103484" type="Convert" version="opset1">
+		<layer id="1220" name="Convert_197686" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -17626,7 +17626,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1221" name="Constant_103485" type="Const" version="opset1">
+		<layer id="1221" name="Constant_197687" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4290444" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -17724,7 +17724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1226" name="Constant_13582" type="Const" version="opset1">
+		<layer id="1226" name="Constant_107784" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17732,7 +17732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1227" name="MVN_13583" type="MVN" version="opset6">
+		<layer id="1227" name="MVN_107785" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17760,7 +17760,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1229" name="Constant_13586" type="Const" version="opset1">
+		<layer id="1229" name="Constant_107788" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17768,7 +17768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1230" name="ShapeOf_13592" type="ShapeOf" version="opset3">
+		<layer id="1230" name="ShapeOf_107794" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17781,7 +17781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1231" name="ShapeOf_13584" type="ShapeOf" version="opset3">
+		<layer id="1231" name="ShapeOf_107786" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17796,7 +17796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1232" name="ShapeOf_13585" type="ShapeOf" version="opset3">
+		<layer id="1232" name="ShapeOf_107787" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -17809,7 +17809,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1233" name="Constant_13587" type="Const" version="opset1">
+		<layer id="1233" name="Constant_107789" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17817,7 +17817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1234" name="Subtract_13588" type="Subtract" version="opset1">
+		<layer id="1234" name="Subtract_107790" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17833,7 +17833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1235" name="Broadcast_13589" type="Broadcast" version="opset3">
+		<layer id="1235" name="Broadcast_107791" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17849,7 +17849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1236" name="Concat_13593" type="Concat" version="opset1">
+		<layer id="1236" name="Concat_107795" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -17868,7 +17868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1237" name="Reshape_13594" type="Reshape" version="opset1">
+		<layer id="1237" name="Reshape_107796" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17886,7 +17886,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1238" name="Multiply_13595" type="Multiply" version="opset1">
+		<layer id="1238" name="Multiply_107797" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17916,7 +17916,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1240" name="Constant_13596" type="Const" version="opset1">
+		<layer id="1240" name="Constant_107798" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17924,7 +17924,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1241" name="ShapeOf_13602" type="ShapeOf" version="opset3">
+		<layer id="1241" name="ShapeOf_107804" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -17937,7 +17937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_13597" type="Const" version="opset1">
+		<layer id="1242" name="Constant_107799" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -17945,7 +17945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1243" name="Subtract_13598" type="Subtract" version="opset1">
+		<layer id="1243" name="Subtract_107800" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17961,7 +17961,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1244" name="Broadcast_13599" type="Broadcast" version="opset3">
+		<layer id="1244" name="Broadcast_107801" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -17977,7 +17977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1245" name="Concat_13603" type="Concat" version="opset1">
+		<layer id="1245" name="Concat_107805" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -17996,7 +17996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1246" name="Reshape_13604" type="Reshape" version="opset1">
+		<layer id="1246" name="Reshape_107806" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18232,7 +18232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1259" name="Constant_13618" type="Const" version="opset1">
+		<layer id="1259" name="Constant_107820" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18240,7 +18240,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1260" name="ShapeOf_13619" type="ShapeOf" version="opset3">
+		<layer id="1260" name="ShapeOf_107821" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -18253,7 +18253,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1261" name="Broadcast_13620" type="Broadcast" version="opset3">
+		<layer id="1261" name="Broadcast_107822" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -18484,7 +18484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1277" name="Constant_14361" type="Const" version="opset1">
+		<layer id="1277" name="Constant_108563" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18492,7 +18492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1278" name="MVN_14362" type="MVN" version="opset6">
+		<layer id="1278" name="MVN_108564" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18520,7 +18520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1280" name="Constant_14365" type="Const" version="opset1">
+		<layer id="1280" name="Constant_108567" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18528,7 +18528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1281" name="ShapeOf_14371" type="ShapeOf" version="opset3">
+		<layer id="1281" name="ShapeOf_108573" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18541,7 +18541,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1282" name="ShapeOf_14363" type="ShapeOf" version="opset3">
+		<layer id="1282" name="ShapeOf_108565" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18556,7 +18556,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1283" name="ShapeOf_14364" type="ShapeOf" version="opset3">
+		<layer id="1283" name="ShapeOf_108566" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -18569,7 +18569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1284" name="Constant_14366" type="Const" version="opset1">
+		<layer id="1284" name="Constant_108568" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18577,7 +18577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1285" name="Subtract_14367" type="Subtract" version="opset1">
+		<layer id="1285" name="Subtract_108569" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -18593,7 +18593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1286" name="Broadcast_14368" type="Broadcast" version="opset3">
+		<layer id="1286" name="Broadcast_108570" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -18609,7 +18609,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1287" name="Concat_14372" type="Concat" version="opset1">
+		<layer id="1287" name="Concat_108574" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -18628,7 +18628,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1288" name="Reshape_14373" type="Reshape" version="opset1">
+		<layer id="1288" name="Reshape_108575" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18646,7 +18646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1289" name="Multiply_14374" type="Multiply" version="opset1">
+		<layer id="1289" name="Multiply_108576" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18676,7 +18676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1291" name="Constant_14375" type="Const" version="opset1">
+		<layer id="1291" name="Constant_108577" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18684,7 +18684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1292" name="ShapeOf_14381" type="ShapeOf" version="opset3">
+		<layer id="1292" name="ShapeOf_108583" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18697,7 +18697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1293" name="Constant_14376" type="Const" version="opset1">
+		<layer id="1293" name="Constant_108578" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -18705,7 +18705,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1294" name="Subtract_14377" type="Subtract" version="opset1">
+		<layer id="1294" name="Subtract_108579" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -18721,7 +18721,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1295" name="Broadcast_14378" type="Broadcast" version="opset3">
+		<layer id="1295" name="Broadcast_108580" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -18737,7 +18737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1296" name="Concat_14382" type="Concat" version="opset1">
+		<layer id="1296" name="Concat_108584" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -18756,7 +18756,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1297" name="Reshape_14383" type="Reshape" version="opset1">
+		<layer id="1297" name="Reshape_108585" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -18986,7 +18986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1310" name="Constant_103487" type="Const" version="opset1">
+		<layer id="1310" name="Constant_197689" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="4291076" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -18998,7 +18998,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1311" name="Convert_103488" type="Convert" version="opset1">
+		<layer id="1311" name="Convert_197690" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -19019,7 +19019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1312" name="Constant_103489" type="Const" version="opset1">
+		<layer id="1312" name="Constant_197691" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="4353284" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -19117,7 +19117,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1317" name="Constant_14398" type="Const" version="opset1">
+		<layer id="1317" name="Constant_108600" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19125,7 +19125,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1318" name="MVN_14399" type="MVN" version="opset6">
+		<layer id="1318" name="MVN_108601" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19153,7 +19153,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1320" name="Constant_14402" type="Const" version="opset1">
+		<layer id="1320" name="Constant_108604" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19161,7 +19161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1321" name="ShapeOf_14408" type="ShapeOf" version="opset3">
+		<layer id="1321" name="ShapeOf_108610" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19174,7 +19174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1322" name="ShapeOf_14400" type="ShapeOf" version="opset3">
+		<layer id="1322" name="ShapeOf_108602" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19189,7 +19189,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1323" name="ShapeOf_14401" type="ShapeOf" version="opset3">
+		<layer id="1323" name="ShapeOf_108603" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -19202,7 +19202,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1324" name="Constant_14403" type="Const" version="opset1">
+		<layer id="1324" name="Constant_108605" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19210,7 +19210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1325" name="Subtract_14404" type="Subtract" version="opset1">
+		<layer id="1325" name="Subtract_108606" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -19226,7 +19226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1326" name="Broadcast_14405" type="Broadcast" version="opset3">
+		<layer id="1326" name="Broadcast_108607" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -19242,7 +19242,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1327" name="Concat_14409" type="Concat" version="opset1">
+		<layer id="1327" name="Concat_108611" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -19261,7 +19261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1328" name="Reshape_14410" type="Reshape" version="opset1">
+		<layer id="1328" name="Reshape_108612" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19279,7 +19279,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1329" name="Multiply_14411" type="Multiply" version="opset1">
+		<layer id="1329" name="Multiply_108613" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19309,7 +19309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1331" name="Constant_14412" type="Const" version="opset1">
+		<layer id="1331" name="Constant_108614" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19317,7 +19317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1332" name="ShapeOf_14418" type="ShapeOf" version="opset3">
+		<layer id="1332" name="ShapeOf_108620" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19330,7 +19330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1333" name="Constant_14413" type="Const" version="opset1">
+		<layer id="1333" name="Constant_108615" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19338,7 +19338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1334" name="Subtract_14414" type="Subtract" version="opset1">
+		<layer id="1334" name="Subtract_108616" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -19354,7 +19354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Broadcast_14415" type="Broadcast" version="opset3">
+		<layer id="1335" name="Broadcast_108617" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -19370,7 +19370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1336" name="Concat_14419" type="Concat" version="opset1">
+		<layer id="1336" name="Concat_108621" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -19389,7 +19389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1337" name="Reshape_14420" type="Reshape" version="opset1">
+		<layer id="1337" name="Reshape_108622" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -19637,7 +19637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1351" name="Constant_14434" type="Const" version="opset1">
+		<layer id="1351" name="Constant_108636" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -19645,7 +19645,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1352" name="ShapeOf_14435" type="ShapeOf" version="opset3">
+		<layer id="1352" name="ShapeOf_108637" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -19658,7 +19658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1353" name="Broadcast_14436" type="Broadcast" version="opset3">
+		<layer id="1353" name="Broadcast_108638" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -19752,7 +19752,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1359" name="Constant_14444" type="Const" version="opset1">
+		<layer id="1359" name="Constant_108646" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -19968,7 +19968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1375" name="Constant_103491" type="Const" version="opset1">
+		<layer id="1375" name="Constant_197693" type="Const" version="opset1">
 			<data element_type="i8" shape="17, 48" offset="5037128" size="816" />
 			<output>
 				<port id="0" precision="I8">
@@ -19977,7 +19977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1376" name="Convert_103492" type="Convert" version="opset1">
+		<layer id="1376" name="Convert_197694" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -19992,7 +19992,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1377" name="Constant_103493" type="Const" version="opset1">
+		<layer id="1377" name="Constant_197695" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48" offset="5037944" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20041,7 +20041,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1380" name="Constant_14457" type="Const" version="opset1">
+		<layer id="1380" name="Constant_108659" type="Const" version="opset1">
 			<data element_type="i64" shape="3" offset="630912" size="24" />
 			<output>
 				<port id="0" precision="I64">
@@ -20270,7 +20270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1394" name="Constant_14570" type="Const" version="opset1">
+		<layer id="1394" name="Constant_108772" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20278,7 +20278,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1395" name="MVN_14571" type="MVN" version="opset6">
+		<layer id="1395" name="MVN_108773" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20306,7 +20306,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1397" name="Constant_14574" type="Const" version="opset1">
+		<layer id="1397" name="Constant_108776" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20314,7 +20314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1398" name="ShapeOf_14580" type="ShapeOf" version="opset3">
+		<layer id="1398" name="ShapeOf_108782" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20327,7 +20327,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1399" name="ShapeOf_14572" type="ShapeOf" version="opset3">
+		<layer id="1399" name="ShapeOf_108774" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20342,7 +20342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1400" name="ShapeOf_14573" type="ShapeOf" version="opset3">
+		<layer id="1400" name="ShapeOf_108775" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -20355,7 +20355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1401" name="Constant_14575" type="Const" version="opset1">
+		<layer id="1401" name="Constant_108777" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20363,7 +20363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1402" name="Subtract_14576" type="Subtract" version="opset1">
+		<layer id="1402" name="Subtract_108778" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -20379,7 +20379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1403" name="Broadcast_14577" type="Broadcast" version="opset3">
+		<layer id="1403" name="Broadcast_108779" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -20395,7 +20395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1404" name="Concat_14581" type="Concat" version="opset1">
+		<layer id="1404" name="Concat_108783" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -20414,7 +20414,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1405" name="Reshape_14582" type="Reshape" version="opset1">
+		<layer id="1405" name="Reshape_108784" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20432,7 +20432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1406" name="Multiply_14583" type="Multiply" version="opset1">
+		<layer id="1406" name="Multiply_108785" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20462,7 +20462,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1408" name="Constant_14584" type="Const" version="opset1">
+		<layer id="1408" name="Constant_108786" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20470,7 +20470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1409" name="ShapeOf_14590" type="ShapeOf" version="opset3">
+		<layer id="1409" name="ShapeOf_108792" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20483,7 +20483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1410" name="Constant_14585" type="Const" version="opset1">
+		<layer id="1410" name="Constant_108787" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20491,7 +20491,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1411" name="Subtract_14586" type="Subtract" version="opset1">
+		<layer id="1411" name="Subtract_108788" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -20507,7 +20507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1412" name="Broadcast_14587" type="Broadcast" version="opset3">
+		<layer id="1412" name="Broadcast_108789" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -20523,7 +20523,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1413" name="Concat_14591" type="Concat" version="opset1">
+		<layer id="1413" name="Concat_108793" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -20542,7 +20542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1414" name="Reshape_14592" type="Reshape" version="opset1">
+		<layer id="1414" name="Reshape_108794" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20744,7 +20744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1426" name="Constant_103495" type="Const" version="opset1">
+		<layer id="1426" name="Constant_197697" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 2, 2, 2" offset="5038148" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -20756,7 +20756,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1427" name="Convert_103496" type="Convert" version="opset1">
+		<layer id="1427" name="Convert_197698" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -20777,7 +20777,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_103497" type="Const" version="opset1">
+		<layer id="1428" name="Constant_197699" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 48, 1, 1, 1" offset="5056580" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -20875,7 +20875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1433" name="Constant_14605" type="Const" version="opset1">
+		<layer id="1433" name="Constant_108807" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20883,7 +20883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1434" name="MVN_14606" type="MVN" version="opset6">
+		<layer id="1434" name="MVN_108808" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20911,7 +20911,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1436" name="Constant_14609" type="Const" version="opset1">
+		<layer id="1436" name="Constant_108811" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20919,7 +20919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1437" name="ShapeOf_14615" type="ShapeOf" version="opset3">
+		<layer id="1437" name="ShapeOf_108817" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20932,7 +20932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1438" name="ShapeOf_14607" type="ShapeOf" version="opset3">
+		<layer id="1438" name="ShapeOf_108809" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -20947,7 +20947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1439" name="ShapeOf_14608" type="ShapeOf" version="opset3">
+		<layer id="1439" name="ShapeOf_108810" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -20960,7 +20960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1440" name="Constant_14610" type="Const" version="opset1">
+		<layer id="1440" name="Constant_108812" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -20968,7 +20968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1441" name="Subtract_14611" type="Subtract" version="opset1">
+		<layer id="1441" name="Subtract_108813" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -20984,7 +20984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1442" name="Broadcast_14612" type="Broadcast" version="opset3">
+		<layer id="1442" name="Broadcast_108814" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21000,7 +21000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1443" name="Concat_14616" type="Concat" version="opset1">
+		<layer id="1443" name="Concat_108818" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -21019,7 +21019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1444" name="Reshape_14617" type="Reshape" version="opset1">
+		<layer id="1444" name="Reshape_108819" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21037,7 +21037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1445" name="Multiply_14618" type="Multiply" version="opset1">
+		<layer id="1445" name="Multiply_108820" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21067,7 +21067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1447" name="Constant_14619" type="Const" version="opset1">
+		<layer id="1447" name="Constant_108821" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21075,7 +21075,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1448" name="ShapeOf_14625" type="ShapeOf" version="opset3">
+		<layer id="1448" name="ShapeOf_108827" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21088,7 +21088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1449" name="Constant_14620" type="Const" version="opset1">
+		<layer id="1449" name="Constant_108822" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21096,7 +21096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1450" name="Subtract_14621" type="Subtract" version="opset1">
+		<layer id="1450" name="Subtract_108823" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21112,7 +21112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1451" name="Broadcast_14622" type="Broadcast" version="opset3">
+		<layer id="1451" name="Broadcast_108824" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21128,7 +21128,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1452" name="Concat_14626" type="Concat" version="opset1">
+		<layer id="1452" name="Concat_108828" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -21147,7 +21147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1453" name="Reshape_14627" type="Reshape" version="opset1">
+		<layer id="1453" name="Reshape_108829" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21371,7 +21371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1467" name="Constant_103499" type="Const" version="opset1">
+		<layer id="1467" name="Constant_197701" type="Const" version="opset1">
 			<data element_type="i8" shape="24, 48, 3, 3, 3" offset="5057160" size="31104" />
 			<output>
 				<port id="0" precision="I8">
@@ -21383,7 +21383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1468" name="Convert_103500" type="Convert" version="opset1">
+		<layer id="1468" name="Convert_197702" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -21404,7 +21404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1469" name="Constant_103501" type="Const" version="opset1">
+		<layer id="1469" name="Constant_197703" type="Const" version="opset1">
 			<data element_type="f32" shape="24, 1, 1, 1, 1" offset="5088264" size="96" />
 			<output>
 				<port id="0" precision="FP32">
@@ -21502,7 +21502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1474" name="Constant_14643" type="Const" version="opset1">
+		<layer id="1474" name="Constant_108845" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21510,7 +21510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1475" name="MVN_14644" type="MVN" version="opset6">
+		<layer id="1475" name="MVN_108846" type="MVN" version="opset6">
 			<data eps="9.9999997473787516e-06" normalize_variance="true" eps_mode="INSIDE_SQRT" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21538,7 +21538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1477" name="Constant_14647" type="Const" version="opset1">
+		<layer id="1477" name="Constant_108849" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21546,7 +21546,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1478" name="ShapeOf_14653" type="ShapeOf" version="opset3">
+		<layer id="1478" name="ShapeOf_108855" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21559,7 +21559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1479" name="ShapeOf_14645" type="ShapeOf" version="opset3">
+		<layer id="1479" name="ShapeOf_108847" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21574,7 +21574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1480" name="ShapeOf_14646" type="ShapeOf" version="opset3">
+		<layer id="1480" name="ShapeOf_108848" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -21587,7 +21587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1481" name="Constant_14648" type="Const" version="opset1">
+		<layer id="1481" name="Constant_108850" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21595,7 +21595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1482" name="Subtract_14649" type="Subtract" version="opset1">
+		<layer id="1482" name="Subtract_108851" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21611,7 +21611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1483" name="Broadcast_14650" type="Broadcast" version="opset3">
+		<layer id="1483" name="Broadcast_108852" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21627,7 +21627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1484" name="Concat_14654" type="Concat" version="opset1">
+		<layer id="1484" name="Concat_108856" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -21646,7 +21646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1485" name="Reshape_14655" type="Reshape" version="opset1">
+		<layer id="1485" name="Reshape_108857" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21664,7 +21664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1486" name="Multiply_14656" type="Multiply" version="opset1">
+		<layer id="1486" name="Multiply_108858" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21694,7 +21694,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1488" name="Constant_14657" type="Const" version="opset1">
+		<layer id="1488" name="Constant_108859" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21702,7 +21702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1489" name="ShapeOf_14663" type="ShapeOf" version="opset3">
+		<layer id="1489" name="ShapeOf_108865" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -21715,7 +21715,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1490" name="Constant_14658" type="Const" version="opset1">
+		<layer id="1490" name="Constant_108860" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="534232" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -21723,7 +21723,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1491" name="Subtract_14659" type="Subtract" version="opset1">
+		<layer id="1491" name="Subtract_108861" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21739,7 +21739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1492" name="Broadcast_14660" type="Broadcast" version="opset3">
+		<layer id="1492" name="Broadcast_108862" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -21755,7 +21755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1493" name="Concat_14664" type="Concat" version="opset1">
+		<layer id="1493" name="Concat_108866" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -21774,7 +21774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1494" name="Reshape_14665" type="Reshape" version="opset1">
+		<layer id="1494" name="Reshape_108867" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22010,7 +22010,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1506" name="Constant_14678" type="Const" version="opset1">
+		<layer id="1506" name="Constant_108880" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -22105,13 +22105,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1512" name="Constant_14680" type="Const" version="opset1">
+		<layer id="1512" name="Constant_108882" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1513" name="TopK_14681" type="TopK" version="opset11">
+		<layer id="1513" name="TopK_108883" type="TopK" version="opset11">
 			<data axis="1" mode="max" sort="value" index_element_type="i64" stable="true" />
 			<input>
 				<port id="0" precision="FP32">
@@ -22140,7 +22140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1514" name="Constant_14682" type="Const" version="opset1">
+		<layer id="1514" name="Constant_108884" type="Const" version="opset1">
 			<data element_type="u64" shape="" offset="533824" size="8" />
 			<output>
 				<port id="0" precision="U64" />
@@ -23940,7 +23940,7 @@
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.0-23836-f36b4c17f38-releases/2026/5" />
 		<framework>
-			<m2occ.config value="{&quot;backbone_depth&quot;: 18, &quot;camera_names&quot;: [&quot;CAM_FRONT&quot;, &quot;CAM_FRONT_RIGHT&quot;, &quot;CAM_FRONT_LEFT&quot;, &quot;CAM_BACK&quot;, &quot;CAM_BACK_LEFT&quot;, &quot;CAM_BACK_RIGHT&quot;], &quot;encoder_layers&quot;: [1, 2], &quot;fmm&quot;: {&quot;ema_lambda&quot;: 0.1, &quot;num_prototypes&quot;: 3, &quot;temperature&quot;: 0.1}, &quot;fmm_at&quot;: &quot;encoder&quot;, &quot;fmm_mode&quot;: &quot;single&quot;, &quot;fpn_channels&quot;: 64, &quot;fpn_strides&quot;: [8, 16], &quot;image_height&quot;: 160, &quot;image_width&quot;: 288, &quot;mmr&quot;: {&quot;blocks&quot;: 3, &quot;dim&quot;: 96, &quot;heads&quot;: 4, &quot;layer_scale_init&quot;: 0.1, &quot;loss_weight&quot;: 1.0, &quot;mlp_ratio&quot;: 4.0, &quot;strip_skip&quot;: true}, &quot;name&quot;: &quot;small&quot;, &quot;num_heads&quot;: 4, &quot;num_points&quot;: [4, 4], &quot;out_dim&quot;: 24, &quot;pc_range&quot;: [-50.0, -50.0, -5.0, 50.0, 50.0, 3.0], &quot;use_fmm&quot;: true, &quot;use_mmr&quot;: true, &quot;volume_dims&quot;: [48, 96], &quot;volume_sizes&quot;: [[50, 50, 4], [25, 25, 2]]}" />
+			<m2occ.config value="{&quot;backbone_depth&quot;: 18, &quot;backbone_style&quot;: &quot;torchvision&quot;, &quot;backbone_width&quot;: 64, &quot;camera_names&quot;: [&quot;CAM_FRONT&quot;, &quot;CAM_FRONT_RIGHT&quot;, &quot;CAM_FRONT_LEFT&quot;, &quot;CAM_BACK&quot;, &quot;CAM_BACK_LEFT&quot;, &quot;CAM_BACK_RIGHT&quot;], &quot;dcn_stages&quot;: [false, false, true, true], &quot;encoder_layers&quot;: [1, 2], &quot;fmm&quot;: {&quot;ema_lambda&quot;: 0.1, &quot;num_prototypes&quot;: 3, &quot;temperature&quot;: 0.1}, &quot;fmm_at&quot;: &quot;encoder&quot;, &quot;fmm_mode&quot;: &quot;single&quot;, &quot;fpn_channels&quot;: 64, &quot;fpn_strides&quot;: [8, 16], &quot;image_height&quot;: 160, &quot;image_width&quot;: 288, &quot;input_fit&quot;: &quot;resize&quot;, &quot;lifting_style&quot;: &quot;m2occ&quot;, &quot;mmr&quot;: {&quot;blocks&quot;: 3, &quot;dim&quot;: 96, &quot;heads&quot;: 4, &quot;layer_scale_init&quot;: 0.1, &quot;loss_weight&quot;: 1.0, &quot;mlp_ratio&quot;: 4.0, &quot;strip_skip&quot;: true}, &quot;name&quot;: &quot;small&quot;, &quot;num_heads&quot;: 4, &quot;num_points&quot;: [4, 4], &quot;out_dim&quot;: 24, &quot;pc_range&quot;: [-50.0, -50.0, -5.0, 50.0, 50.0, 3.0], &quot;use_fmm&quot;: true, &quot;use_mmr&quot;: true, &quot;volume_dims&quot;: [48, 96], &quot;volume_sizes&quot;: [[50, 50, 4], [25, 25, 2]]}" />
 			<m2occ.stage value="decoder" />
 		</framework>
 		<nncf>
@@ -23950,7 +23950,7 @@
 				<fast_bias_correction value="True" />
 				<ignored_scope>
 					<names value="['/head/final_classifier/Conv', 'model.head.final_classifier.weight', '/head/classifiers.0/Conv', 'model.head.classifiers.0.weight', '/head/classifiers.1/Conv', 'model.head.classifiers.1.weight']" />
-					<types value="['Add', 'Broadcast', 'Concat', 'Constant', 'Convert', 'Divide', 'Einsum', 'Equal', 'Gather', 'GatherElements', 'Greater', 'GreaterEqual', 'GridSample', 'Less', 'LessEqual', 'LogicalAnd', 'MVN', 'Maximum', 'Minimum', 'Multiply', 'Pad', 'Parameter', 'Range', 'ReduceMax', 'ReduceSum', 'Relu', 'Reshape', 'Result', 'Round', 'Select', 'ShapeOf', 'Slice', 'Softmax', 'Split', 'Squeeze', 'Subtract', 'TopK', 'Transpose', 'Unsqueeze']" />
+					<types value="['Add', 'Broadcast', 'Concat', 'Constant', 'Convert', 'Divide', 'Einsum', 'Equal', 'Gather', 'GatherElements', 'Greater', 'GridSample', 'Less', 'LogicalAnd', 'MVN', 'Maximum', 'Minimum', 'Multiply', 'Pad', 'Parameter', 'Range', 'ReduceMax', 'ReduceSum', 'Relu', 'Reshape', 'Result', 'Round', 'Select', 'ShapeOf', 'Slice', 'Softmax', 'Split', 'Squeeze', 'Subtract', 'TopK', 'Transpose', 'Unsqueeze']" />
 				</ignored_scope>
 				<model_type value="None" />
 				<preset value="mixed" />

@@ -203,17 +203,16 @@ def cached_graphs(model: M2Occ, sha256: str, root: Path | None, prebuilt: Path |
     """The fp32 stage graphs of ``model`` ({stage: ONNX file}): from ``prebuilt`` (graphs exported ahead of time,
     ``checkpoint.graphs_dir``; read only) when it holds them for this key, else from the cache, exported into it on
     a miss (None without a cache and prebuilt graphs)."""
-    from model.inference.export import STAGES, export_stages
+    from model.inference.stages import export_stages, stages_of
 
     key = graphs_key(sha256)
     for folder in [f for f in (prebuilt, root and root / "graphs") if f is not None]:
-        paths = {s: folder / key / f"{s}.onnx" for s in STAGES}
+        paths = {s: folder / key / f"{s}.onnx" for s in stages_of(model)}
         if all(p.is_file() for p in paths.values()):
             return paths
     if root is None:
         return None
-    export_stages(model, root / "graphs" / key)
-    return {s: root / "graphs" / key / f"{s}.onnx" for s in STAGES}
+    return export_stages(model, root / "graphs" / key)
 
 
 def builder(model: M2Occ, device: str, threads: int, int8_ir: Path | None, sha256: str | None, root: Path | None,

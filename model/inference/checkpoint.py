@@ -153,13 +153,13 @@ def state_equal(a: M2Occ, b: M2Occ) -> bool:
 
 # ---- sidecar files beside a checkpoint: every format read and written here --------------------------------
 # NAME.json (the sidecar above), NAME.accuracy.json (model.evaluation.accuracy's record of each runtime x
-# precision against fp32 eager), NAME.int8.backbone.xml / NAME.int8.decoder.xml + .bin (the quantised OpenVINO
-# graphs of the two stages our runtimes serve, model.inference.export) and NAME.int8.json (their record: what they
+# precision against fp32 eager), NAME.int8.STAGE.xml + .bin (the quantised OpenVINO graphs of the stages
+# our runtimes serve, model.inference.stages) and NAME.int8.json (their record: what they
 # were quantised from, and how they were checked); NAME.graphs/ (the fp32 stage graphs exported ahead of time).
 # The int8 record is what names "the int8 graphs": ``int8_for`` returns its path, and the stage files are found
 # beside it (``int8_graphs``).
 
-INT8_STAGES = ("backbone", "decoder")  # model.inference.export.STAGES, in the order they run
+INT8_STAGES = ("backbone", "mmr", "decoder")  # model.inference.stages.STAGES, in the order they run
 
 
 def accuracy_path(ckpt: str | Path) -> Path:
@@ -209,17 +209,24 @@ def int8_path(ckpt: str | Path) -> Path:
     return p.with_name(p.stem + ".int8.json")
 
 
-def int8_graphs(record: str | Path) -> dict[str, Path]:
-    """{stage: IR .xml} of the int8 record ``NAME.int8.json``: ``NAME.int8.STAGE.xml`` (+ .bin) beside it."""
+def int8_graphs(record: str | Path, stages: tuple[str, ...] | None = None) -> dict[str, Path]:
+    """{stage: IR .xml} of the int8 record ``NAME.int8.json``: ``NAME.int8.STAGE.xml`` (+ .bin) beside it, for
+    ``stages`` (default: the stages the record names; a record that cannot be read names none)."""
     r = Path(record)
     assert r.name.endswith(".int8.json"), f"an int8 record is NAME.int8.json, got {r.name}"
+    if stages is None:
+        try:
+            stages = tuple(s for s in INT8_STAGES if s in json.loads(r.read_text()).get("graphs", {}))
+        except (OSError, json.JSONDecodeError, AttributeError):
+            stages = ()
     base = r.name[: -len(".json")]
-    return {stage: r.with_name(f"{base}.{stage}.xml") for stage in INT8_STAGES}
+    return {stage: r.with_name(f"{base}.{stage}.xml") for stage in stages}
 
 
-def int8_sha256(record: str | Path) -> str:
-    """sha256 over the int8 stage graphs' .xml and .bin (megabytes: read once per file version and process)."""
-    files = [p for xml in int8_graphs(record).values() for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
+def int8_sha256(record: str | Path, stages: tuple[str, ...] | None = None) -> str:
+    """sha256 over the int8 stage graphs' .xml and .bin (megabytes: read once per file version and process);
+    ``stages`` as in ``int8_graphs``."""
+    files = [p for xml in int8_graphs(record, stages).values() for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
     return _sha_of(tuple((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in files))
 
 
@@ -239,7 +246,8 @@ def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
     missing stage are never run: they would answer for another model.
     """
     record = int8_path(ckpt)
-    if not record.is_file() or not all(p.is_file() for p in int8_graphs(record).values()):
+    graphs = int8_graphs(record) if record.is_file() else {}
+    if not graphs or not all(p.is_file() for p in graphs.values()):
         return None
     try:
         meta = json.loads(record.read_text())
@@ -251,10 +259,11 @@ def int8_for(ckpt: str | Path, sha256: str) -> Path | None:
     return record
 
 
-def write_int8_record(record: Path, weights_sha256: str, checkpoint_name: str, details: dict[str, Any]) -> Path:
-    """Write the int8 record ``record`` (``NAME.int8.json``, what ``int8_for`` checks) for the stage graphs beside
-    it; ``details``: how they were made."""
-    side = {"weights_sha256": weights_sha256, "int8_sha256": int8_sha256(record), "checkpoint": checkpoint_name,
-            "graphs": {s: p.name for s, p in int8_graphs(record).items()}, **details}
+def write_int8_record(record: Path, weights_sha256: str, checkpoint_name: str, stages: tuple[str, ...],
+                      details: dict[str, Any]) -> Path:
+    """Write the int8 record ``record`` (``NAME.int8.json``, what ``int8_for`` checks) for the graphs of ``stages``
+    beside it; ``details``: how they were made."""
+    side = {"weights_sha256": weights_sha256, "int8_sha256": int8_sha256(record, stages), "checkpoint": checkpoint_name,
+            "graphs": {s: p.name for s, p in int8_graphs(record, stages).items()}, **details}
     atomic_write_json(Path(record), side, indent=1)
     return Path(record)

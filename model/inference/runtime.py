@@ -18,9 +18,9 @@ each on a warm-up frame and serves the fastest. Decisions a user should know:
 * compile is a candidate of ``auto`` only when named (``--runtime compile --precision auto``): inductor
   spends ~2 minutes on its first frame, which must not be on the default path.
 * bf16 is a candidate only where the hardware computes it (``bf16_native``): emulated bf16 is slower.
-* The graph runtimes serve the staged graphs (``model.inference.export``, "staged graphs"): the backbone over the
-  present views only (its batch is the number of views), MMR in torch fp32 for the missing views only, and the
-  lifting + decoder on fixed shapes. So a frame with cameras missing costs less, as in eager
+* The graph runtimes serve the staged graphs (``model.inference.stages``): the backbone over the present views
+  only, MMR over the missing views only (a graph of its own, in the runtime's precision), and the lifting +
+  decoder on fixed shapes. So a frame with cameras missing costs less, as in eager
   (results/runtimes/README.md; the whole graph ``m2occ export`` writes for Triton runs every camera slot and does not).
 * The graphs are built at start-up from the checkpoint (a few seconds) or taken from the cache of earlier starts
   (keyed by the weights and the code), so they always match the weights being served. The decoder's shapes are
@@ -43,16 +43,15 @@ import torch
 
 from model.data.nuscenes import normalize_images
 from model.inference.capabilities import check_runnable, resolve_runtime
-from model.inference.export import (
-    STAGES,
-    BackboneGraph,
-    DecoderGraph,
+from model.inference.export import graph_slots
+from model.inference.stages import (
     OpenVINOStages,
-    decoder_feed,
+    OrtStages,
+    Stages,
+    TorchStages,
     export_stages,
-    graph_slots,
-    level_names,
     run_stages,
+    stages_of,
 )
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ
@@ -119,12 +118,11 @@ def _views_cached(key: bytes, n: int, pc_range: tuple[float, ...], sizes: tuple[
 
 
 class GraphRuntime:
-    """The staged graphs (``model.inference.export.run_stages``: the backbone over the present views, MMR in torch
-    for the missing ones, the lifting and decoder on fixed shapes), the part every backend shares: a frame's cost
-    follows the cameras it has, and the answer is eager's for any rig (the neighbour table is the frame's own). A
-    frame that needs more camera slots than the decoder graph has, or has no camera at all, runs in ``fallback``
-    (eager fp32; counted in ``fallbacks``). A backend (``CompiledGraph``, ``OpenVINOGraph``, ``OrtGraph``)
-    supplies ``_backbone`` and ``_decoder`` (``run_stages``'s callables)."""
+    """The staged graphs (``model.inference.stages.run_stages``: the backbone over the present views, MMR over the
+    missing ones, the decoder on fixed shapes) in one backend's ``Stages``: a frame's cost follows the cameras it
+    has, and the answer is eager's for any rig (the neighbour table is the frame's own). A frame that needs more
+    camera slots than the decoder graph has, or has no camera at all, runs in ``fallback`` (eager; counted in
+    ``fallbacks``). The backends (``CompiledGraph``, ``OpenVINOGraph``, ``OrtGraph``) differ only in their stages."""
 
     name = ""
 
@@ -136,6 +134,7 @@ class GraphRuntime:
         self.fallback = fallback
         self.fallbacks = 0
         self.slots = graph_slots(model)
+        self.stages: Stages
 
     def _views(self, lidar2img: torch.Tensor) -> int:
         mats = lidar2img.detach().to("cpu", torch.float32).contiguous().numpy()
@@ -148,42 +147,20 @@ class GraphRuntime:
             self.fallbacks += 1
             return self.fallback.run(images, lidar2img, view_mask, confidence)
         labels, conf, rec = run_stages(self.model, images, lidar2img.to(torch.float32), view_mask.to(torch.bool),
-                                       self._backbone, self._decoder)
+                                       self.stages)
         return RunOutput(labels, conf if confidence else None, rec.tolist())
-
-    def _backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
-        """images uint8 [V, 3, H, W] -> per level [V, C, h, w] on the CPU."""
-        raise NotImplementedError
-
-    def _decoder(self, feats: list[torch.Tensor], lidar2img: torch.Tensor,
-                 usable: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """per level [1, N, C, h, w], lidar2img [1, N, 4, 4], usable [1, N] -> (labels, confidence) uint8 [X, Y, Z]."""
-        raise NotImplementedError
 
 
 class CompiledGraph(GraphRuntime):
     """The stage graphs in torch.compile (inductor; fp32 or bf16 autocast, any device; the backbone's number of
-    views is a dynamic dimension)."""
+    views and MMR's number of targets are dynamic dimensions)."""
 
     name = "compile"
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime) -> None:
         super().__init__(model, precision, fallback)
-        self._bb = torch.compile(BackboneGraph(model), dynamic=True)
-        self._dec = torch.compile(DecoderGraph(model, self.slots))
+        self.stages = TorchStages(model, self.device, precision, compile_graphs=True)
         log.info("compile graphs: %d camera slots per voxel (inductor compiles on the first frames)", self.slots)
-
-    def _backbone(self, images):
-        dev = self.device
-        with torch.inference_mode(), _autocast(dev, self.precision):
-            return [f.float().cpu() for f in self._bb(images.to(dev))]
-
-    def _decoder(self, feats, lidar2img, usable):
-        dev = self.device
-        with torch.inference_mode(), _autocast(dev, self.precision):
-            out = self._dec(*(f.to(dev) for f in feats), lidar2img.to(dev), usable.to(dev))
-        labels, conf = (t[0].cpu() for t in out)
-        return labels, conf
 
 
 class _ExportedGraph(GraphRuntime):
@@ -213,14 +190,8 @@ class OpenVINOGraph(_ExportedGraph):
                   "INFERENCE_PRECISION_HINT": OV_HINTS[precision]}
         if ov_cache is not None:
             config["CACHE_DIR"] = str(ov_cache)
-        self._stages = OpenVINOStages(model, self.graphs, config)
+        self.stages = OpenVINOStages(model, self.graphs, config)
         log.info("openvino %s graphs ready: %d camera slots per voxel", precision, self.slots)
-
-    def _backbone(self, images):
-        return self._stages.backbone(images)
-
-    def _decoder(self, feats, lidar2img, usable):
-        return self._stages.decoder(feats, lidar2img, usable)
 
 
 class OrtGraph(_ExportedGraph):
@@ -230,25 +201,9 @@ class OrtGraph(_ExportedGraph):
 
     def __init__(self, model: M2Occ, precision: str, threads: int, fallback: EagerRuntime,
                  graphs: dict[str, Path] | None = None) -> None:
-        import onnxruntime as ort
-
         super().__init__(model, precision, fallback, graphs)
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = threads
-        opts.inter_op_num_threads = 1
-        opts.log_severity_level = 3
-        self._levels = level_names(model)
-        self._ort = {s: ort.InferenceSession(str(self.graphs[s]), opts, providers=["CPUExecutionProvider"])
-                     for s in STAGES}
+        self.stages = OrtStages(model, self.graphs, threads)
         log.info("onnxruntime %s graphs ready: %d camera slots per voxel", precision, self.slots)
-
-    def _backbone(self, images):
-        return [torch.from_numpy(f) for f in self._ort["backbone"].run(self._levels, {"images": images.numpy()})]
-
-    def _decoder(self, feats, lidar2img, usable):
-        feed = decoder_feed(self._levels, feats, lidar2img, usable)
-        labels, conf = self._ort["decoder"].run(["labels", "confidence"], feed)
-        return torch.from_numpy(labels[0]), torch.from_numpy(conf[0])
 
 
 def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threads: int,
@@ -256,10 +211,12 @@ def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threa
                   ov_cache: Path | None = None) -> Runtime:
     """One named runtime x precision (neither "auto"), checked runnable here first (``check_runnable``).
 
-    ``graphs``: the exported fp32 stage graphs of ``model`` ({stage: ONNX file}, ``export.export_stages``) to use
+    ``graphs``: the exported fp32 stage graphs of ``model`` ({stage: ONNX file}, ``stages.export_stages``) to use
     instead of exporting them (OpenVINO fp32 / bf16, ONNX Runtime); int8 always runs the stage graphs of the int8
-    record ``int8_ir`` (``checkpoint.int8_graphs``).
+    record ``int8_ir`` (``checkpoint.int8_graphs``), which must hold every stage of the model (a record made before
+    MMR was a stage is refused: ``ConfigError`` on ``precision``, nothing half-int8 runs).
     """
+    from model.errors import ConfigError
     from model.inference.checkpoint import int8_graphs
 
     resolve_runtime(runtime, device)
@@ -274,4 +231,8 @@ def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threa
     if precision == "int8":
         assert int8_ir is not None  # check_runnable refused it otherwise
         graphs = int8_graphs(int8_ir)
+        lacking = [s for s in stages_of(model) if s not in graphs]
+        if lacking:
+            raise ConfigError("precision", f"the int8 record {int8_ir} has no graph for the stages {lacking}; make it "
+                              "again with: m2occ export --int8 --calibration-data DATA --checkpoint CHECKPOINT")
     return OpenVINOGraph(model, precision, threads, eager, graphs, ov_cache)

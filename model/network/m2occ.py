@@ -224,7 +224,7 @@ class M2Occ(nn.Module):
         """Lifting, FMM and the 3D decoder with shapes that do not depend on the data (``slots`` camera slots per
         voxel, as in ``forward_graph``): per level feats [B, N, C, h, w] (zeros where not ``usable``), lidar2img
         [B, N, 4, 4], usable [B, N] bool -> final logits [B, 17, X, Y, Z]. The decoder stage of the staged graphs
-        (``model.inference.export.DecoderGraph``)."""
+        (``model.inference.stages.DecoderGraph``)."""
         b, n = usable.shape
         for f, s in zip(feats, self.cfg.fpn_strides, strict=True):
             h, w = self.cfg.image_height // s, self.cfg.image_width // s

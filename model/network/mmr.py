@@ -220,6 +220,70 @@ class MaskedReconstruction(nn.Module):
         keep = present.view(b, n, 1, 1, 1)
         return [torch.where(keep, f, r.view_as(f).to(f.dtype)) for f, r in zip(feats, recons, strict=True)]
 
+    def reconstruct_views(
+        self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor, targets: torch.Tensor
+    ) -> list[torch.Tensor]:
+        """``forward`` for one frame with shapes a graph can hold: only the views ``targets`` are decoded.
+
+        feats per level [1, N, C, h_l, w_l] (zeros where missing); present [1, N] bool; table [N, 4] int64 (a
+        ``NeighbourTable`` as a tensor); targets [M] int64, M >= 1, the missing cameras. Returns the features per
+        level [1, N, C, h_l, w_l] with the targets' reconstructions in place of their zeros (``forward``'s first
+        output). Everything is a tensor op (the strip columns come from the table), so the MMR stage of the staged
+        graphs (``model.inference.stages.MMRGraph``) is this method: one decoder pass of batch M, M dynamic.
+        """
+        coarse = feats[-1]
+        b, n, c, h, w = coarse.shape
+        assert b == 1, f"reconstruct_views takes one frame, got a batch of {b}"
+        assert (h, w) == (self.h, self.w), f"coarse map must be {self.h}x{self.w}, got {h}x{w}"
+        assert table.shape == (n, 4), f"table must be [N,4], got {tuple(table.shape)}"
+        m = targets.shape[0]
+        rows = table.index_select(0, targets)  # [M, 4]
+        left_src, right_src, use_left, use_right = self._target_strips(coarse, present, rows, 1)
+        # in_proj is per token, so projecting the gathered strips equals gathering the projected map (``decode``)
+        x = torch.where(use_left.view(m, w, 1, 1), self.in_proj(left_src), self.mask_token.view(1, 1, 1, -1))
+        x = torch.where(use_right.view(m, w, 1, 1), self.in_proj(right_src), x)  # the right strip wins, as in ``decode``
+        skips = None
+        if self.strip_skip:  # ``strip_copy`` of the targets alone
+            skips = []
+            for f in feats:
+                ls, rs, ul, ur = self._target_strips(f, present, rows, f.shape[-1] // self.w)
+                strip = torch.where(ur.view(*ur.shape, 1, 1), rs, torch.where(ul.view(*ul.shape, 1, 1), ls, 0.0))
+                skips.append(strip.permute(0, 3, 2, 1))  # [M, w_l, h_l, C] -> [M, C, h_l, w_l]
+        recons = self._predict(x.permute(0, 2, 1, 3), skips)  # [M, h, w, D] -> per level [M, C, h_l, w_l]
+        # Each camera's row of the reconstructions by a one-hot [N, M] product: a scatter (index_copy) would be a
+        # graph's slowest op (OpenVINO runs ScatterElementsUpdate and its index broadcast as reference code).
+        onehot = (targets.view(1, m) == torch.arange(n, device=targets.device).view(n, 1)).to(coarse.dtype)  # [N, M]
+        is_target = onehot.sum(1).view(1, n, 1, 1, 1) > 0
+        out = []
+        for f, r in zip(feats, recons, strict=True):
+            by_camera = (onehot @ r.flatten(1).to(f.dtype)).view(1, n, *r.shape[1:])  # [1, N, C, h_l, w_l]
+            out.append(torch.where(is_target, by_camera, f))
+        return out
+
+    @staticmethod
+    def _target_strips(
+        f: torch.Tensor, present: torch.Tensor, rows: torch.Tensor, scale: int
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The neighbours' strips of the target views at one level, by plain index gathers (``reconstruct_views``).
+
+        f [1, N, C, h, w]; present [1, N] bool; rows [M, 4] the targets' (left, right, w_left, w_right), widths in
+        coarse columns, ``scale`` this level's columns per coarse column. Returns (left [M, w, h, C], right
+        [M, w, h, C], use_left [M, w], use_right [M, w]): every column of each target map as its left / right
+        neighbour's column there would fill it, and whether that column is a real strip of a present neighbour.
+        """
+        _, n, c, h, w = f.shape
+        m = rows.shape[0]
+        by_column = f[0].permute(0, 3, 2, 1).reshape(n * w, h, c)  # [N*w, h, C]: one row per (camera, column)
+        col = torch.arange(w, device=f.device).view(1, w)
+        left, right, wl, wr = (rows[:, i : i + 1] for i in range(4))  # each [M, 1]
+        wl, wr = wl * scale, wr * scale
+        # the left strip is the left neighbour's last wl columns, the right strip the right neighbour's first wr
+        left_src = by_column.index_select(0, (left * w + (col + w - wl).clamp(0, w - 1)).reshape(-1)).view(m, w, h, c)
+        right_src = by_column.index_select(0, (right * w + (col - (w - wr)).clamp(0, w - 1)).reshape(-1)).view(m, w, h, c)
+        use_left = (col < wl) & present[0].index_select(0, left.view(-1)).view(m, 1)
+        use_right = (col >= w - wr) & present[0].index_select(0, right.view(-1)).view(m, 1)
+        return left_src, right_src, use_left, use_right
+
     def forward(
         self, feats: list[torch.Tensor], present: torch.Tensor, tables: list[NeighbourTable]
     ) -> tuple[list[torch.Tensor], torch.Tensor, torch.Tensor, list[torch.Tensor]]:

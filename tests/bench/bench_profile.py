@@ -27,7 +27,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -92,59 +91,46 @@ def eager_profile(p, images, l2i, mask, repeats: int) -> tuple[float, dict[str, 
     return ms, per_part, ops
 
 
-def ov_profile(graphs: dict[str, Path], run_frame, threads: int, repeats: int,
-               ) -> tuple[float, dict[str, float], dict[str, float]]:
-    """(median ms of ``run_frame(requests)``, ms per part, ms per layer type:kernel) over the compiled ``graphs``."""
-    from model.inference.capabilities import openvino_core
-
-    core = openvino_core()
-    config = {"INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": "f32",
-              "PERF_COUNT": True}
-    compiled = {s: core.compile_model(str(g), "CPU", config) for s, g in graphs.items()}
-    requests = {s: (c, c.create_infer_request()) for s, c in compiled.items()}
-    ms = median_ms(lambda: run_frame(requests), repeats)
+def ov_profile(requests: dict, run_frame, repeats: int) -> tuple[float, dict[str, float], dict[str, float]]:
+    """(median ms of ``run_frame()``, ms per part, ms per layer type:kernel) from the per-layer counters of the
+    OpenVINO infer ``requests`` that the last frame ran (compiled with ``PERF_COUNT``)."""
+    ms = median_ms(run_frame, repeats)
+    run_frame()
     parts: dict[str, float] = collections.Counter()
     kinds: dict[str, float] = collections.Counter()
-    for _, req in requests.values():
-        for info in req.profiling_info:
+    for req in requests.values():
+        try:
+            infos = req.profiling_info
+        except RuntimeError:  # a request this frame never ran (another view count) has no counters
+            continue
+        for info in infos:
             t = info.real_time.total_seconds() * 1e3
             parts[part_of(info.node_name)] += t
             kinds[f"{info.node_type}:{info.exec_type}"] += t
     return ms, dict(parts), dict(kinds)
 
 
-def staged_runner(p, images, l2i, mask):
-    """``run_frame`` for the staged graphs (``model.inference.export.run_stages``)."""
-    from model.inference.export import decoder_feed, level_names, run_stages
-
-    names = level_names(p.model)
-
-    def run(requests) -> None:
-        (bb, bb_req), (dec, dec_req) = requests["backbone"], requests["decoder"]
-
-        def backbone(imgs):
-            res = bb_req.infer({"images": imgs.numpy()})
-            return [torch.from_numpy(np.array(res[o])) for o in bb.outputs]
-
-        def decoder(feats, l2i_, usable):
-            res = dec_req.infer(decoder_feed(names, feats, l2i_, usable))
-            return torch.from_numpy(np.array(res[dec.outputs[0]])[0]), None
-
-        run_stages(p.model, images, l2i, mask, backbone, decoder)
-
-    return run
+def ov_config(threads: int, precision_hint: str = "f32") -> dict:
+    return {"INFERENCE_NUM_THREADS": threads, "PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": precision_hint,
+            "PERF_COUNT": True}
 
 
-def whole_runner(p, images, l2i, mask):
-    """``run_frame`` for the whole graph (``M2Occ.forward_graph``, the frame's own ``mmr_table``)."""
+def staged_runner(p, images, l2i, mask, graphs: dict[str, Path], threads: int):
+    """(requests, ``run_frame``) for the staged graphs (``model.inference.stages.run_stages`` in OpenVINO)."""
+    from model.inference.stages import OpenVINOStages, run_stages
+
+    stages = OpenVINOStages(p.model, graphs, ov_config(threads))
+    return stages.requests(), lambda: run_stages(p.model, images, l2i, mask, stages)
+
+
+def whole_runner(p, images, l2i, mask, graphs: dict[str, Path], threads: int):
+    """(requests, ``run_frame``) for the whole graph (``M2Occ.forward_graph``, the frame's own ``mmr_table``)."""
+    from model.inference.capabilities import openvino_core
     from model.inference.export import whole_graph_feed
 
     feed = whole_graph_feed(p.model, images, l2i, mask)
-
-    def run(requests) -> None:
-        requests["whole"][1].infer(feed)
-
-    return run
+    req = openvino_core().compile_model(str(graphs["whole"]), "CPU", ov_config(threads)).create_infer_request()
+    return {"whole": req}, lambda: req.infer(feed)
 
 
 def table(title: str, rows: dict[str, float], top: int) -> list[str]:
@@ -165,7 +151,8 @@ def main() -> None:
 
     from model.inference.capabilities import cpu_model
     from model.inference.checkpoint import int8_for, int8_graphs
-    from model.inference.export import export_onnx, export_stages
+    from model.inference.export import export_onnx
+    from model.inference.stages import export_stages
 
     lines = [f"CPU {cpu_model()}, {args.threads} threads, shipped checkpoint, real nuScenes frame, "
              f"median of {args.repeats}; k = 3 misses {', '.join(BENCH_MISSING)}", ""]
@@ -185,7 +172,7 @@ def main() -> None:
             if int8 is not None:
                 runs.insert(1, ("OpenVINO int8, staged graphs", int8_graphs(int8), staged_runner))
             for title, graphs, runner in runs:
-                ms, parts, kinds = ov_profile(graphs, runner(p, images, l2i, mask), args.threads, args.repeats)
+                ms, parts, kinds = ov_profile(*runner(p, images, l2i, mask, graphs, args.threads), args.repeats)
                 lines += [f"**{title}: {ms:.0f} ms**", ""]
                 lines += table("part (per-layer counters)", parts, args.top) + [""]
                 lines += table("layer type : kernel", kinds, args.top) + [""]

@@ -47,7 +47,7 @@ def test_int8_export_refuses_past_its_bound_and_writes_beside_the_checkpoint(tin
     assert "check on 1 scenes x 3 view masks" in ok.stdout
     record = int8_path(ck)
     graphs = int8_graphs(record)
-    assert record.name == "tiny.int8.json" and sorted(graphs) == ["backbone", "decoder"]
+    assert record.name == "tiny.int8.json" and list(graphs) == ["backbone", "mmr", "decoder"]
     for xml in graphs.values():  # one IR per stage the runtimes serve, beside the record that names them
         assert xml.is_file() and xml.with_suffix(".bin").stat().st_size > 10_000
     sha = checkpoint.load(ck).sha256

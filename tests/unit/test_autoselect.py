@@ -17,6 +17,7 @@ from model.inference.autoselect import (
     weighted_ms,
     within_bound,
 )
+from model.inference.stages import stages_of
 from model.network.config import get_config, variant_config
 from model.network.m2occ import M2Occ
 
@@ -59,7 +60,8 @@ def test_auto_times_the_candidates_within_the_bound_serves_the_fastest_and_cache
         by_k = row["ms_by_missing"]
         assert list(by_k) == [str(k) for k, _ in TRAFFIC_MIX] and all(v > 0 for v in by_k.values())
         assert row["ms"] == pytest.approx(weighted_ms(list(by_k.values())), abs=0.2)
-    assert list((tmp_path / "auto").glob("*.json")) and len(list((tmp_path / "graphs").glob("*/*.onnx"))) == 2
+    graphs = sorted(p.stem for p in (tmp_path / "graphs").glob("*/*.onnx"))  # every stage, exported once
+    assert list((tmp_path / "auto").glob("*.json")) and graphs == sorted(stages_of(model))
     again, again_sel = choose(model, "cpu", "auto", "auto", 2, None, rec, tmp_path, SHA)
     assert again_sel.how == "cached" and (again.name, again.precision) == (rt.name, rt.precision)
     assert again_sel.table == sel.table
@@ -90,7 +92,7 @@ def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_pa
     assert main(["export", "--stages", "--checkpoint", str(ck)]) == 0  # beside the checkpoint, as the image does
     prebuilt = checkpoint.graphs_dir(ck)
     files = sorted(p.name for p in (prebuilt / graphs_key(sha)).iterdir())
-    assert files == ["backbone.onnx", "decoder.onnx"]
+    assert files == ["backbone.onnx", "decoder.onnx", "mmr.onnx"]
     (prebuilt / graphs_key(sha)).chmod(0o555)  # read-only, as in the image
     rec = _record(MIN_SCENES, {"openvino/fp32": 0.0})
     rt, _ = choose(model, "cpu", "openvino", "fp32", 2, None, rec, tmp_path / "cache", sha, prebuilt)

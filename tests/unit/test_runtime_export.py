@@ -22,23 +22,19 @@ from model.inference.capabilities import (
     resolve_runtime,
     runnable_here,
 )
-from model.inference.export import (
-    STAGES,
-    BackboneGraph,
-    DecoderGraph,
-    GraphModel,
-    OpenVINOStages,
-    export_onnx,
-    export_stages,
-    graph_slots,
-    level_names,
-    nominal_table,
-    run_stages,
-    triton_config,
-    triton_spec,
-    write_triton_repository,
-)
+from model.inference.export import GraphModel, export_onnx, graph_slots, nominal_table
 from model.inference.runtime import GraphRuntime
+from model.inference.stages import (
+    OpenVINOStages,
+    OrtStages,
+    TorchStages,
+    export_stages,
+    filled_names,
+    level_names,
+    run_stages,
+    stages_of,
+)
+from model.inference.triton import triton_config, triton_spec, write_triton_repository
 from model.network.config import get_config, variant_config
 from model.network.lifting import views_per_voxel
 from model.network.m2occ import M2Occ, neighbour_table
@@ -109,33 +105,60 @@ def test_the_graph_reads_the_table_it_is_given():
     assert not torch.allclose(a, b)
 
 
+class CountingStages(TorchStages):
+    """The torch stages, recording the batch each stage is called with."""
+
+    def __init__(self, model: M2Occ) -> None:
+        super().__init__(model, slots=4)  # 4 slots: enough for the tilted rig
+        self.calls: list[tuple[str, int]] = []
+
+    def backbone(self, images):
+        self.calls.append(("backbone", images.shape[0]))
+        return super().backbone(images)
+
+    def mmr(self, feats, present, table, targets):
+        self.calls.append(("mmr", targets.shape[0]))
+        return super().mmr(feats, present, table, targets)
+
+
 @pytest.mark.parametrize("variant", ["baseline", "mmr_fmm"])
-def test_the_staged_graphs_equal_eager_and_the_backbone_sees_only_the_present_views(variant):
+def test_the_staged_graphs_equal_eager_and_each_stage_sees_only_its_views(variant):
     model = _model(variant)
     images = _frame(model)
-    backbone, decoder = BackboneGraph(model), DecoderGraph(model, 4)  # 4 slots: enough for the tilted rig
+    stages = CountingStages(model)
     for l2i in (_tilted(model, 0.0, 0.0), _tilted(model, 0.9, -0.7)):
         for missing in MASKS[:-1]:  # a frame without any camera runs in eager (GraphRuntime)
             mask = _mask(6, missing)
-            seen: list[int] = []
-
-            def bb(imgs: torch.Tensor, seen: list[int] = seen) -> list[torch.Tensor]:
-                seen.append(imgs.shape[0])
-                with torch.inference_mode():
-                    return list(backbone(imgs))
-
-            def dec(feats, l2i_, usable):
-                with torch.inference_mode():
-                    labels, conf = decoder(*feats, l2i_, usable)
-                return labels[0], conf[0]
-
-            labels, _, rec = run_stages(model, images, l2i, mask, bb, dec)
+            stages.calls.clear()
+            labels, _, rec = run_stages(model, images, l2i, mask, stages)
             with torch.inference_mode():
                 ref = model(normalize_images(images), l2i, mask)
-            assert seen == [6 - len(missing)]  # the missing views' backbone is never run
+            # the missing views' backbone is never run; MMR runs on the missing views alone, and not at all when none is
+            want = [("backbone", 6 - len(missing))] + ([("mmr", len(missing))] if missing and model.mmr else [])
+            assert stages.calls == want
             assert rec.tolist() == ref["reconstructed"][0].tolist()
             agree = float((labels == ref["logits"][0].argmax(0)).float().mean())
             assert agree >= 0.999, (variant, missing, agree)
+
+
+def test_mmr_in_graph_form_reconstructs_exactly_what_mmr_does():
+    model = _model("mmr_fmm")
+    cfg = model.cfg
+    l2i = _tilted(model, 0.9, -0.7)
+    table = neighbour_table(l2i[0], cfg.image_size, cfg.fpn_strides[-1])
+    torch.manual_seed(1)
+    feats = [torch.randn(1, 6, cfg.fpn_channels, cfg.image_height // s, cfg.image_width // s) for s in cfg.fpn_strides]
+    for skip in (False, True):
+        model.mmr.strip_skip = skip
+        for missing in ([3], [1, 2], [0, 1, 2, 3, 4]):
+            present = _mask(6, missing)
+            masked = [f * present.view(1, 6, 1, 1, 1) for f in feats]
+            with torch.inference_mode():
+                want = model.mmr(masked, present, [table])[0]
+                got = model.mmr.reconstruct_views(masked, present, table.tensor(), torch.tensor(missing))
+            for g, w in zip(got, want, strict=True):
+                assert torch.allclose(g, w, atol=1e-5), (skip, missing)
+    model.mmr.strip_skip = False
 
 
 @pytest.fixture(scope="module")
@@ -144,14 +167,23 @@ def stages(tmp_path_factory) -> tuple[M2Occ, dict[str, Path]]:
     return model, export_stages(model, tmp_path_factory.mktemp("stages"))
 
 
-def test_the_exported_backbone_takes_any_number_of_views_and_the_decoder_fixed_shapes(stages):
+def test_a_model_without_mmr_has_no_mmr_stage(tmp_path):
+    model = _model("baseline")
+    assert stages_of(model) == ("backbone", "decoder")
+    assert sorted(export_stages(model, tmp_path)) == ["backbone", "decoder"]
+
+
+def test_the_exported_stages_take_any_number_of_views_and_the_decoder_fixed_shapes(stages):
     import onnxruntime as ort
 
     model, paths = stages
-    assert sorted(paths) == sorted(STAGES) and all(p.is_file() for p in paths.values())
+    assert list(paths) == ["backbone", "mmr", "decoder"] and all(p.is_file() for p in paths.values())
     bb = ort.InferenceSession(str(paths["backbone"]), providers=["CPUExecutionProvider"])
+    mmr = ort.InferenceSession(str(paths["mmr"]), providers=["CPUExecutionProvider"])
     dec = ort.InferenceSession(str(paths["decoder"]), providers=["CPUExecutionProvider"])
     assert [i.name for i in bb.get_inputs()] == ["images"] and [o.name for o in bb.get_outputs()] == level_names(model)
+    assert [i.name for i in mmr.get_inputs()] == [*level_names(model), "present", "table", "targets"]
+    assert [o.name for o in mmr.get_outputs()] == filled_names(model)
     assert [i.name for i in dec.get_inputs()] == [*level_names(model), "lidar2img", "usable"]
     assert all(isinstance(d, int) for i in dec.get_inputs() for d in i.shape)  # static: no symbolic dimension
     images = _frame(model)[0]
@@ -163,24 +195,32 @@ def test_the_exported_backbone_takes_any_number_of_views_and_the_decoder_fixed_s
             assert got.shape[0] == v and np.allclose(got, want[:v].numpy(), atol=1e-3)
 
 
-def test_openvino_runs_the_exported_stages_as_the_torch_stages(stages):
+@pytest.mark.parametrize("backend", ["openvino", "onnxruntime"])
+def test_the_exported_stages_run_as_the_torch_stages(stages, backend):
     model, paths = stages
-    ov = OpenVINOStages(model, paths, {"INFERENCE_PRECISION_HINT": "f32"})
+    graph = (OpenVINOStages(model, paths, {"INFERENCE_PRECISION_HINT": "f32"}) if backend == "openvino"
+             else OrtStages(model, paths, 1))
+    torch_stages = TorchStages(model)
     images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
-    decoder = DecoderGraph(model, graph_slots(model))
-
-    def dec(feats, l2i_, usable):
-        with torch.inference_mode():
-            labels, conf = decoder(*feats, l2i_, usable)
-        return labels[0], conf[0]
-
-    for missing in ([], [3], [0, 1, 2, 3, 4]):
+    for missing in ([], [3], [1, 2], [0, 1, 2, 3, 4]):
         mask = _mask(6, missing)
-        got, conf, rec = run_stages(model, images, l2i, mask, ov.backbone, ov.decoder)
-        want, want_conf, want_rec = run_stages(model, images, l2i, mask,
-                                               lambda x: list(BackboneGraph(model)(x)), dec)
+        table = neighbour_table(l2i[0], model.cfg.image_size, model.cfg.fpn_strides[-1]).tensor()
+        if missing:  # MMR's graph alone, at this number of targets
+            feats = [f * mask.view(1, 6, 1, 1, 1) for f in _example_feats(model)]
+            targets = torch.tensor(missing)
+            for g, w in zip(graph.mmr(feats, mask, table, targets), torch_stages.mmr(feats, mask, table, targets),
+                            strict=True):
+                assert g.shape == w.shape and torch.allclose(g, w, atol=1e-4), (backend, missing)
+        got, conf, rec = run_stages(model, images, l2i, mask, graph)
+        want, want_conf, want_rec = run_stages(model, images, l2i, mask, torch_stages)
         assert torch.equal(rec, want_rec) and float((got == want).float().mean()) >= 0.999
         assert int((conf.int() - want_conf.int()).abs().max()) <= 1
+
+
+def _example_feats(model: M2Occ) -> list[torch.Tensor]:
+    cfg = model.cfg
+    torch.manual_seed(2)
+    return [torch.randn(1, 6, cfg.fpn_channels, cfg.image_height // s, cfg.image_width // s) for s in cfg.fpn_strides]
 
 
 @pytest.fixture(scope="module")
@@ -390,3 +430,30 @@ def test_the_paper_networks_dcn_exports_and_runs_as_eager_in_the_graph_runtimes(
         assert float((a.labels == b.labels).float().mean()) >= 0.999
         assert int((a.confidence.int() - b.confidence.int()).abs().max()) <= 1
     assert rt.fallbacks == 0
+
+
+def test_an_int8_record_made_before_mmr_was_a_stage_is_refused_not_half_run(tmp_path):
+    from model.inference.checkpoint import int8_graphs, write_int8_record
+    from model.inference.runtime import build_runtime
+
+    model = _model("mmr_fmm")
+    record = tmp_path / "old.int8.json"
+    for stage in ("backbone", "decoder"):
+        for suffix in (".xml", ".bin"):
+            (tmp_path / f"old.int8.{stage}{suffix}").write_text("graph")
+    write_int8_record(record, "0" * 64, "old.safetensors", ("backbone", "decoder"), {})
+    assert list(int8_graphs(record)) == ["backbone", "decoder"]  # what the record names, not what exists beside it
+    with pytest.raises(ConfigError) as err:
+        build_runtime(model, "cpu", "openvino", "int8", 1, record)
+    assert err.value.field == "precision" and "['mmr']" in err.value.message
+
+
+def test_the_shipped_int8_records_name_every_stage_of_their_model():
+    from model.inference import checkpoint
+
+    for name in ("m2occ-small", "surroundocc-small"):
+        ck = REPO / "model" / "checkpoints" / f"{name}.safetensors"
+        loaded = checkpoint.load(ck)
+        record = checkpoint.int8_for(ck, loaded.sha256)
+        assert record is not None, name
+        assert tuple(checkpoint.int8_graphs(record)) == stages_of(loaded.model), name
