@@ -147,7 +147,8 @@ def sample_predictor(
                                                             sample["lidar2img"], masks)), "eager", "fp32"
     int8 = int8_ir if int8_ir is not None else int8_for(loaded.path, loaded.sha256)
     rt, _ = make_runtime(model, dev, runtime, precision, int8_ir=int8,
-                         accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256)
+                         accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
+                         wait_specialised=True)  # the graphs the service serves once it has specialised
     return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
             rt.name, rt.precision)
 

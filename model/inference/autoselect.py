@@ -311,7 +311,7 @@ def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
 def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str = "auto", precision: str = "auto",
                  threads: int | None = None, int8_ir: Path | None = None, accuracy: dict | None = None,
                  cache_dir: Path | None = None, sha256: str | None = None,
-                 prebuilt: Path | None = None) -> tuple[Runtime, Selection]:
+                 prebuilt: Path | None = None, wait_specialised: bool = False) -> tuple[Runtime, Selection]:
     """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``, and how it
     was chosen (a named pair: ``Selection(how="asked")``, nothing measured; its exported graphs and OpenVINO's
     compiled models come from the cache and ``prebuilt`` as auto's do).
@@ -320,7 +320,9 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
     ``int8_ir``: the checkpoint's int8 record, when it has one; ``sha256``: the weights' checksum, the key
     of the choice's cache (None: nothing cached); ``prebuilt``: the checkpoint's stage graphs exported ahead of
-    time (``checkpoint.graphs_dir``), read before the cache.
+    time (``checkpoint.graphs_dir``), read before the cache. The runtime returned specialises its graphs per view
+    count in the background (``OpenVINOGraph.specialise_in_background``); ``wait_specialised``: return only once it
+    has (what a measurement of the served graphs wants: ``m2occ accuracy``, the benchmarks).
     """
     device = str(device)
     resolve_runtime(runtime, device)
@@ -330,5 +332,12 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     if runtime != "auto" and precision != "auto":  # asked by name: nothing timed, but the graphs still cached
         check_runnable(runtime, precision, device, int8_ir)  # before anything is exported for it
         build = builder(model, device, threads, int8_ir, sha256, usable_cache(cache_dir, sha256), prebuilt)
-        return build(runtime, precision), Selection(runtime, precision, "asked", [], 0.0)
-    return choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256, prebuilt)
+        rt, sel = build(runtime, precision), Selection(runtime, precision, "asked", [], 0.0)
+    else:
+        rt, sel = choose(model, device, runtime, precision, threads, int8_ir, accuracy, cache_dir, sha256, prebuilt)
+    specialise = getattr(rt, "specialise_in_background", None)
+    if specialise is not None:  # the runtime that serves, never the candidates auto only timed
+        thread = specialise()
+        if wait_specialised:
+            thread.join()
+    return rt, sel

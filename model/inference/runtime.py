@@ -33,6 +33,8 @@ from __future__ import annotations
 
 import logging
 import tempfile
+import threading
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -192,6 +194,23 @@ class OpenVINOGraph(_ExportedGraph):
             config["CACHE_DIR"] = str(ov_cache)
         self.stages = OpenVINOStages(model, self.graphs, config)
         log.info("openvino %s graphs ready: %d camera slots per voxel", precision, self.slots)
+
+    def specialise_in_background(self) -> threading.Thread:
+        """``OpenVINOStages.specialise`` in a thread of its own (the dynamic graphs serve until each count's static
+        one is compiled); returns the thread. ``stages.specialised`` is set when it is done."""
+        def run() -> None:
+            t = time.perf_counter()
+            try:
+                self.stages.specialise()
+            except Exception:  # a failed compile leaves the dynamic graphs serving: slower, never wrong
+                log.exception("openvino: the static graphs per view count could not be compiled")
+                return
+            log.info("openvino %s: static graphs for every view count ready", self.precision,
+                     extra={"seconds": round(time.perf_counter() - t, 1)})
+
+        thread = threading.Thread(target=run, name="m2occ-openvino-specialise", daemon=True)
+        thread.start()
+        return thread
 
 
 class OrtGraph(_ExportedGraph):

@@ -18,8 +18,9 @@ Decisions a user should know:
 * MMR is a graph, not torch between two graphs: in torch it cost 5.8 ms of a 102 ms frame at one missing view on
   an AMD EPYC Zen 4 (OpenVINO int8), about what the backbone saves on the view it does not run, so one camera
   down was no faster than none (results/runtimes/README.md has the breakdown).
-* OpenVINO compiles the backbone once per view count (1..N, static shapes: 7 % faster than one dynamic batch on
-  that CPU, 0.2 s each to compile) and MMR once per missing-view count (1..N-1); the decoder is one static graph.
+* OpenVINO serves the backbone from one graph per view count (1..N) and MMR from one per missing-view count
+  (1..N-1), static shapes, 10-18 % faster than a dynamic batch there; they are compiled in the background once a
+  runtime is chosen, the dynamic graphs serving until then (``OpenVINOStages``). The decoder is one static graph.
 * The neighbour table depends on the calibration through geometry that is no graph op (ring order, edge angles,
   rounding: ``model.network.m2occ.neighbour_table``, cached per calibration); it is an input, so every rig gets
   eager's answer.
@@ -31,6 +32,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
@@ -306,36 +308,58 @@ class _Compiled:
 
 class OpenVINOStages:
     """The stage graphs compiled by OpenVINO (``graphs``: {stage: ONNX file or IR}, every stage of
-    ``stages_of(model)``), as ``Stages``. The backbone is compiled once per view count and MMR once per
-    missing-view count (static shapes), the decoder once. ``config``: the compile properties (threads, precision
-    hint, cache)."""
+    ``stages_of(model)``), as ``Stages``. ``config``: the compile properties (threads, precision hint, cache).
+
+    Compiled at once: the backbone and MMR with their dynamic batch, and the decoder (static). ``specialise`` then
+    compiles the backbone once per view count and MMR once per missing-view count, static shapes, which OpenVINO
+    runs 10-18 % faster than the dynamic batch (int8 backbone at 5 and 3 views on an AMD EPYC Zen 4,
+    results/runtimes/README.md); each count uses its static graph from the moment it is compiled. It is not done in
+    the constructor because it is 12 compiles instead of 3 (8.7 s instead of ~2 s for the int8 m2occ-small): the
+    runtime that is chosen specialises in the background (``GraphRuntime.specialise_in_background``), the
+    candidates ``auto`` only times never do."""
 
     def __init__(self, model: M2Occ, graphs: dict[str, Path], config: dict[str, Any]) -> None:
-        core = openvino_core()
-        n = len(model.cfg.camera_names)
+        self._core = openvino_core()
+        self._config = config
+        self._n = len(model.cfg.camera_names)
+        self._image = [3, *model.cfg.image_size]
         self._levels = level_names(model)
         missing = [s for s in stages_of(model) if s not in graphs]
         assert not missing, f"no graph for the stages {missing}"
+        self._graphs = {s: self._core.read_model(str(graphs[s])) for s in stages_of(model)}
+        self._backbone_any = self._compile("backbone")
+        self._mmr_any = self._compile("mmr") if "mmr" in self._graphs else None
+        self._decoder = self._compile("decoder")
+        self._backbone: dict[int, _Compiled] = {}  # view count -> its static graph, once compiled
+        self._mmr: dict[int, _Compiled] = {}  # missing-view count -> its static graph, once compiled
+        self.specialised = threading.Event()
 
-        def compiled(stage: str, shapes: dict[str, list[int]] | None = None) -> _Compiled:
-            graph = core.read_model(str(graphs[stage]))
-            if shapes:
-                graph.reshape(shapes)
-            c = core.compile_model(graph, "CPU", config)
-            return _Compiled(c, c.create_infer_request(), list(c.outputs))
+    def _compile(self, stage: str, shapes: dict[str, list[int]] | None = None) -> _Compiled:
+        graph = self._graphs[stage]
+        if shapes:
+            graph = graph.clone()
+            graph.reshape(shapes)
+        c = self._core.compile_model(graph, "CPU", self._config)
+        return _Compiled(c, c.create_infer_request(), list(c.outputs))
 
-        shape = (3, *model.cfg.image_size)
-        self._backbone = {v: compiled("backbone", {"images": [v, *shape]}) for v in range(1, n + 1)}
-        self._mmr = {}
-        if "mmr" in stages_of(model):
-            self._mmr = {m: compiled("mmr", {"targets": [m]}) for m in range(1, n)}
-        self._decoder = compiled("decoder")
+    def specialise(self) -> None:
+        """Compile the static graph of every view count (the full frame first) and missing-view count (one first),
+        each in use as soon as it is compiled; sets ``specialised`` when all are."""
+        for v in range(self._n, 0, -1):
+            self._backbone[v] = self._compile("backbone", {"images": [v, *self._image]})
+        if self._mmr_any is not None:
+            for m in range(1, self._n):
+                self._mmr[m] = self._compile("mmr", {"targets": [m]})
+        self.specialised.set()
 
     def requests(self) -> dict[str, Any]:
-        """Every compiled graph's infer request by name ("backbone/6", "mmr/1", "decoder"): where the per-layer
-        counters are read when compiled with ``PERF_COUNT`` (tests/bench/bench_profile.py)."""
-        return {**{f"backbone/{v}": c.request for v, c in self._backbone.items()},
-                **{f"mmr/{m}": c.request for m, c in self._mmr.items()}, "decoder": self._decoder.request}
+        """Every compiled graph's infer request by name ("backbone", "backbone/6", "mmr/1", "decoder"): where the
+        per-layer counters are read when compiled with ``PERF_COUNT`` (tests/bench/bench_profile.py)."""
+        out = {"backbone": self._backbone_any.request, "decoder": self._decoder.request}
+        if self._mmr_any is not None:
+            out["mmr"] = self._mmr_any.request
+        return {**out, **{f"backbone/{v}": c.request for v, c in self._backbone.items()},
+                **{f"mmr/{m}": c.request for m, c in self._mmr.items()}}
 
     @staticmethod
     def _run(c: _Compiled, feed: dict[str, np.ndarray]) -> list[np.ndarray]:
@@ -343,11 +367,13 @@ class OpenVINOStages:
         return [np.array(res[o]) for o in c.outputs]  # copied: the request reuses its buffers on the next call
 
     def backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
-        return [torch.from_numpy(f) for f in self._run(self._backbone[images.shape[0]], {"images": images.numpy()})]
+        c = self._backbone.get(images.shape[0], self._backbone_any)
+        return [torch.from_numpy(f) for f in self._run(c, {"images": images.numpy()})]
 
     def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
             targets: torch.Tensor) -> list[torch.Tensor]:
-        c = self._mmr[targets.shape[0]]
+        assert self._mmr_any is not None, "this model has no MMR stage"
+        c = self._mmr.get(targets.shape[0], self._mmr_any)
         return [torch.from_numpy(f) for f in self._run(c, mmr_feed(self._levels, feats, present, table, targets))]
 
     def decoder(self, feats: list[torch.Tensor], lidar2img: torch.Tensor,

@@ -53,5 +53,5 @@ def runtime_for(p: Predictor, runtime: str, precision: str, threads: int):
 
     rt, _ = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads,
                          int8_ir=int8_for(p.loaded.path, p.sha256), accuracy=load_accuracy(p.loaded.path, p.sha256),
-                         sha256=p.sha256)
+                         sha256=p.sha256, wait_specialised=True)
     return rt

@@ -103,12 +103,37 @@ def test_a_client_sending_one_frame_id_twice_makes_two_frames():
     assert st.snapshot()["vehicles"]["v"]["frames_total"] == 2
 
 
-def test_malformed_samples_are_counted_not_raised():
+def test_samples_of_the_wrong_shape_are_rejected_whole_and_change_nothing():
     st = FleetState()
-    st.on_batch({"frames": "nope"})
-    st.on_batch({"instance": "i", "boot": "b", "partition": 0, "seq": 0, "frames": [1, {"vehicle": "v",
-                                                                                        "missing": [["x"]]}]})
-    assert st.malformed == 2 and st.snapshot()["vehicles"]["v"]["frames_total"] == 1
+    good = {"instance": "i", "boot": "b", "partition": 0, "seq": 0, "frames": [{"vehicle": "v", "missing": []}]}
+    st.on_batch(good)
+    before = st.snapshot(now=1.0)
+    bad = [
+        "not a batch", {"frames": "nope"}, {**good, "frames": []},
+        {**good, "seq": -1}, {**good, "seq": "0"}, {**good, "seq": True}, {**good, "partition": 1.5},
+        {**good, "instance": 7}, {**good, "boot": None, "seq": 1},
+        {**good, "seq": 1, "frames": [1, {"vehicle": "v", "missing": []}]},  # one bad record: the whole batch
+        {**good, "seq": 1, "frames": [{"vehicle": "w", "missing": [["x"]]}]},
+        {**good, "seq": 1, "frames": [{"vehicle": 5, "missing": []}]},
+        {**good, "seq": 1, "frames": [{"vehicle": "w"}] * 5000},
+    ]
+    for b in bad:
+        st.on_batch(b)
+    after = st.snapshot(now=1.0)
+    assert st.rejected == len(bad)
+    assert after["vehicles"] == before["vehicles"] and after["delivery"]["lost"] == 0
+    assert "m2occ_monitor_rejected_total 13" in st.metrics_text(now=1.0)
+
+
+def test_made_up_vehicle_ids_cannot_grow_the_monitor_past_its_bound():
+    st = FleetState(max_vehicles=10)
+    for i in range(50):  # one publisher, a new vehicle id in every batch
+        st.on_batch({"instance": "i", "boot": "b", "partition": 0, "seq": i,
+                     "frames": [{"vehicle": f"fake-{i}", "missing": []}]})
+    assert len(st.vehicles) == 10 and st.rejected == 40
+    st.on_batch({"instance": "i", "boot": "b", "partition": 0, "seq": 50, "frames": [{"vehicle": "fake-3",
+                                                                                       "missing": []}]})
+    assert st.snapshot()["vehicles"]["fake-3"]["frames_total"] == 2  # the known ones are still counted
 
 
 def test_a_gap_that_stays_open_is_settled_as_lost_and_memory_stays_bounded():

@@ -195,11 +195,19 @@ def test_the_exported_stages_take_any_number_of_views_and_the_decoder_fixed_shap
             assert got.shape[0] == v and np.allclose(got, want[:v].numpy(), atol=1e-3)
 
 
-@pytest.mark.parametrize("backend", ["openvino", "onnxruntime"])
+@pytest.mark.parametrize("backend", ["openvino", "openvino-static", "onnxruntime"])
 def test_the_exported_stages_run_as_the_torch_stages(stages, backend):
+    """ONNX Runtime and OpenVINO with their dynamic graphs, and OpenVINO with a static graph per view count and
+    missing-view count (``specialise``)."""
     model, paths = stages
-    graph = (OpenVINOStages(model, paths, {"INFERENCE_PRECISION_HINT": "f32"}) if backend == "openvino"
-             else OrtStages(model, paths, 1))
+    if backend == "onnxruntime":
+        graph = OrtStages(model, paths, 1)
+    else:
+        graph = OpenVINOStages(model, paths, {"INFERENCE_PRECISION_HINT": "f32"})
+        if backend == "openvino-static":
+            graph.specialise()
+            assert graph.specialised.is_set()
+            assert {f"backbone/{v}" for v in range(1, 7)} | {f"mmr/{m}" for m in range(1, 6)} <= set(graph.requests())
     torch_stages = TorchStages(model)
     images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
     for missing in ([], [3], [1, 2], [0, 1, 2, 3, 4]):
@@ -457,3 +465,14 @@ def test_the_shipped_int8_records_name_every_stage_of_their_model():
         record = checkpoint.int8_for(ck, loaded.sha256)
         assert record is not None, name
         assert tuple(checkpoint.int8_graphs(record)) == stages_of(loaded.model), name
+
+
+def test_the_runtime_that_serves_specialises_its_graphs_in_the_background_and_answers_meanwhile():
+    model = _model("mmr_fmm")
+    rt, _ = make_runtime(model, "cpu", "openvino", "fp32", 1)
+    images, l2i = _frame(model), _tilted(model, 0.0, 0.0)
+    first = rt.run(images, l2i, _mask(6, [3]), False).labels  # dynamic or static graphs: either answers
+    assert rt.stages.specialised.wait(120), "the static graphs were never compiled"
+    again = rt.run(images, l2i, _mask(6, [3]), False).labels
+    assert float((first == again).float().mean()) >= 0.999
+    assert "backbone/5" in rt.stages.requests() and "mmr/1" in rt.stages.requests()
