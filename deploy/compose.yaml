@@ -1,10 +1,14 @@
 # Two service instances behind HAProxy + Zenoh router + fleet monitor + Prometheus, Alertmanager and Grafana on one host:  docker compose -f deploy/compose.yaml up
 services:
+  # Zenoh over mutual TLS with the fleet's access control (deploy/zenoh/router.json5). Make the lab's certificates
+  # first (README "Operating it"): python deploy/zenoh/make_certs.py deploy/zenoh/certs --router zenoh-router
+  #   --router localhost --instances m2occ-serve --monitors m2occ-monitor; then chown -R 10001 deploy/zenoh/certs
   zenoh-router:
     image: m2occ-serve:0.1.0
     entrypoint: ["python", "/etc/zenoh/router.py", "--config", "/etc/zenoh/router.json5"]
     volumes:
       - ./zenoh:/etc/zenoh:ro
+      - ./zenoh/certs:/etc/zenoh/tls:ro
     ports: ["7447:7447"]
   # Two instances behind HAProxy (deploy/haproxy/haproxy.cfg, the configuration tests/integration/test_failover.py
   # runs): clients use the balancer's ports, 8080 (REST) and 50051 (gRPC, balanced per call); the instances' own
@@ -12,15 +16,20 @@ services:
   m2occ-a: &m2occ
     image: m2occ-serve:0.1.0
     build: {context: .., dockerfile: deploy/Dockerfile}
-    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tcp/zenoh-router:7447", "--instance", "m2occ-a"]
+    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tls/zenoh-router:7447", "--instance", "m2occ-a"]
     expose: ["8080", "50051"]
     environment:
       M2OCC_QUEUE_SIZE: "4"
+      M2OCC_ZENOH_TLS_ROOT_CA: /zenoh-tls/ca.pem
+      M2OCC_ZENOH_TLS_CERT: /zenoh-tls/m2occ-serve.pem
+      M2OCC_ZENOH_TLS_KEY: /zenoh-tls/m2occ-serve-key.pem
+    volumes:
+      - ./zenoh/certs:/zenoh-tls:ro
     depends_on: [zenoh-router]
     stop_grace_period: 45s
   m2occ-b:
     <<: *m2occ
-    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tcp/zenoh-router:7447", "--instance", "m2occ-b"]
+    command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tls/zenoh-router:7447", "--instance", "m2occ-b"]
   balancer:
     image: haproxy:2.6
     volumes:
@@ -29,8 +38,14 @@ services:
     depends_on: [m2occ-a, m2occ-b]
   monitor:
     image: m2occ-serve:0.1.0
-    command: ["monitor", "--mode", "client", "--connect", "tcp/zenoh-router:7447", "--host", "0.0.0.0",
+    command: ["monitor", "--mode", "client", "--connect", "tls/zenoh-router:7447", "--host", "0.0.0.0",
               "--http-port", "8090", "--no-tui"]
+    environment:
+      M2OCC_ZENOH_TLS_ROOT_CA: /zenoh-tls/ca.pem
+      M2OCC_ZENOH_TLS_CERT: /zenoh-tls/m2occ-monitor.pem
+      M2OCC_ZENOH_TLS_KEY: /zenoh-tls/m2occ-monitor-key.pem
+    volumes:
+      - ./zenoh/certs:/zenoh-tls:ro
     ports: ["8090:8090"]
     depends_on: [zenoh-router]
   # Operating it (README "Operating it"): Prometheus scrapes the service and the monitor and evaluates the alert

@@ -78,10 +78,12 @@ from typing import Any
 from m2occ.keys import (
     PARTITIONS,
     TRACE_ID,
+    ZenohTLS,
     alive_key,
     frames_key,
     health_key,
     partition_of,
+    plain_endpoints,
     safe_chunk,
     views_key,
     zenoh_config,
@@ -114,6 +116,7 @@ class EventConfig:
     batch_s: float = 0.05  # a record waits at most this long for its batch
     max_batch: int = 64  # records per batch at most (a full batch leaves at once)
     heartbeat_s: float = 1.0
+    tls: ZenohTLS | None = None  # mutual TLS on tls/ endpoints (the fleet's router takes nothing else)
 
 
 def frame_record(reply: Reply) -> dict:
@@ -177,6 +180,11 @@ class EventPublisher:
     def start(self) -> None:
         if not self.cfg.enabled:
             return
+        cfg = self.cfg
+        plain = plain_endpoints([*cfg.connect, *cfg.listen]) if cfg.connect or cfg.listen else ["zenoh's default"]
+        if plain:  # a lab's choice, said where an operator looks: the fleet's router takes mutual TLS only
+            log.warning("zenoh: plain endpoints: the fleet's events go unencrypted and unauthenticated",
+                        extra={"endpoints": plain})
         self._thread = threading.Thread(target=self._run, name="m2occ-events", daemon=True)
         self._thread.start()
 
@@ -192,7 +200,7 @@ class EventPublisher:
         while not self._stop.is_set():
             try:
                 return zenoh.open(zenoh_config(cfg.mode, cfg.connect, cfg.listen, cfg.multicast_scouting,
-                                               timestamping=True))
+                                               timestamping=True, tls=cfg.tls))
             except Exception as exc:  # zenoh.ZError: no router yet; keep the service running and retry
                 log.warning("zenoh open failed; retrying", extra={"error": str(exc)})
                 self._drain_as_dropped()

@@ -21,6 +21,7 @@ import sys
 from pathlib import Path
 
 import uvicorn
+from m2occ.keys import ZenohTLS
 from m2occ.ros2 import resolve_domain
 
 from model.predictor import CheckpointError, verify_checkpoint
@@ -55,7 +56,9 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
                     listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
                     ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=resolve_domain(settings.ros2_domain),
-                    cache_samples=settings.events_cache, partitions=settings.events_partitions),
+                    cache_samples=settings.events_cache, partitions=settings.events_partitions,
+                    tls=ZenohTLS(settings.zenoh_tls_root_ca, settings.zenoh_tls_cert, settings.zenoh_tls_key)
+                    if settings.zenoh_tls_key else None),
         engine.metrics, engine.health, engine.tracer,
     )
     engine.on_reply.append(events.publish_reply)

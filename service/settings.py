@@ -10,6 +10,7 @@ line naming the variable or the flag (exit 2), and by the same check before any 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 from typing import Annotated, Literal, get_args, get_origin
 
 from pydantic import Field, field_validator
@@ -79,6 +80,11 @@ class Settings(BaseSettings):
     zenoh_connect: Endpoints = Field(default_factory=list, description="Zenoh endpoints to connect to")
     zenoh_listen: Endpoints = Field(default_factory=list, description="Zenoh endpoints to listen on")
     zenoh_prefix: str = Field("m2occ", min_length=1, description="Zenoh key prefix")
+    zenoh_tls_root_ca: str | None = Field(None, description="Zenoh mTLS: the fleet CA's certificate (PEM) the "
+                                                            "router's certificate must chain to")
+    zenoh_tls_cert: str | None = Field(None, description="Zenoh mTLS: this instance's certificate (PEM; its common "
+                                                         "name is its role in the router's access control)")
+    zenoh_tls_key: str | None = Field(None, description="Zenoh mTLS: the private key of zenoh_tls_cert (PEM)")
     instance: str = Field("", description="instance id in Zenoh keys (default host-pid)")
     events_cache: int = Field(256, ge=1, le=100_000,
                               description="batches of fleet frames kept per partition for monitors to recover after "
@@ -123,6 +129,21 @@ class Settings(BaseSettings):
             raise ValueError("tls_client_ca needs tls_cert and tls_key (client certificates are a TLS feature)")
         return v
 
+    @field_validator("zenoh_tls_key")
+    @classmethod
+    def _zenoh_tls_whole(cls, v: str | None, info) -> str | None:
+        given = [v, info.data.get("zenoh_tls_cert"), info.data.get("zenoh_tls_root_ca")]
+        if any(x is not None for x in given) and not all(x is not None for x in given):
+            raise ValueError("zenoh_tls_root_ca, zenoh_tls_cert and zenoh_tls_key go together (mutual TLS)")
+        secure = [e for e in [*info.data.get("zenoh_connect", []), *info.data.get("zenoh_listen", [])]
+                  if e.split("/", 1)[0] in ("tls", "quic")]
+        if secure and v is None:
+            raise ValueError(f"the Zenoh endpoints {secure} need zenoh_tls_root_ca, zenoh_tls_cert and zenoh_tls_key")
+        for name, path in zip(("zenoh_tls_key", "zenoh_tls_cert", "zenoh_tls_root_ca"), given, strict=True):
+            if path is not None and not Path(path).is_file():
+                raise ValueError(f"{name}: {path}: no such file")
+        return v
+
     @field_validator("log_level", mode="before")
     @classmethod
     def _lower(cls, v: object) -> object:
@@ -162,6 +183,9 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--zenoh-connect", "zenoh_connect", {"action": "append"}),
     ("--zenoh-listen", "zenoh_listen", {"action": "append"}),
     ("--zenoh-prefix", "zenoh_prefix", {}),
+    ("--zenoh-tls-root-ca", "zenoh_tls_root_ca", {}),
+    ("--zenoh-tls-cert", "zenoh_tls_cert", {}),
+    ("--zenoh-tls-key", "zenoh_tls_key", {}),
     ("--instance", "instance", {}),
     ("--events-cache", "events_cache", {"type": int}),
     ("--events-partitions", "events_partitions", {"type": int}),

@@ -61,8 +61,16 @@ spec:
           volumeMounts:
             - {name: tmp, mountPath: /tmp}  # multipart uploads over 1 MB spool to disk
             - {name: cache, mountPath: /cache}
+            - {name: zenoh-tls, mountPath: /zenoh-tls, readOnly: true}  # the m2occ-zenoh ConfigMap names these files
       volumes:
         - name: tmp
           emptyDir: {sizeLimit: 256Mi}
         - name: cache
           emptyDir: {sizeLimit: 512Mi}
+        - name: zenoh-tls
+          secret:
+            secretName: m2occ-zenoh-tls  # the instance role's certificate: its common name is m2occ-serve
+            items:
+              - {key: ca.pem, path: ca.pem}
+              - {key: m2occ-serve.pem, path: m2occ-serve.pem}
+              - {key: m2occ-serve-key.pem, path: m2occ-serve-key.pem}

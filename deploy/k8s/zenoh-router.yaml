@@ -21,7 +21,9 @@ spec:
               s = zenoh.open(zenoh.Config.from_file("/etc/zenoh/router.json5"))
               stop = threading.Event(); signal.signal(signal.SIGTERM, lambda *_: stop.set()); stop.wait(); s.close()
           ports: [{name: zenoh, containerPort: 7447}]
-          volumeMounts: [{name: config, mountPath: /etc/zenoh}]
+          volumeMounts:
+            - {name: config, mountPath: /etc/zenoh}
+            - {name: tls, mountPath: /etc/zenoh/tls, readOnly: true}  # router.json5 reads its certificates here
           resources:
             requests: {cpu: 100m, memory: 128Mi}
             limits: {cpu: "1", memory: 512Mi}
@@ -30,6 +32,13 @@ spec:
           configMap:
             name: m2occ-zenoh
             items: [{key: router.json5, path: router.json5}]
+        - name: tls
+          secret:
+            secretName: m2occ-zenoh-tls  # README "Operating it": made from deploy/zenoh/make_certs.py's files
+            items:
+              - {key: ca.pem, path: ca.pem}
+              - {key: router.pem, path: router.pem}
+              - {key: router-key.pem, path: router-key.pem}
 ---
 apiVersion: v1
 kind: Service

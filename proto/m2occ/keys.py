@@ -18,6 +18,7 @@ from __future__ import annotations
 import json
 import re
 import zlib
+from dataclasses import dataclass
 
 TRACE_ID = "trace_id"  # the fleet events' field naming the request's trace (W3C trace id, 32 lowercase hex)
 
@@ -71,10 +72,30 @@ def shard_partitions(shard: int, shards: int, partitions: int = PARTITIONS) -> l
 ANY = "*"  # one key chunk, any value: alive_key(prefix, ANY) is the pattern of every instance's token
 
 
+@dataclass(frozen=True)
+class ZenohTLS:
+    """One end's mTLS material for Zenoh links: the fleet's CA (the other end's certificate must chain to it) and
+    this end's certificate and private key (PEM files; the certificate's common name is its role's subject in
+    the router's access control, ``access_control``). Used for every ``tls/`` endpoint, connecting and listening."""
+
+    root_ca: str
+    cert: str
+    key: str
+
+
+SECURE_SCHEMES = ("tls", "quic")  # Zenoh link protocols that encrypt and authenticate (with ``ZenohTLS``)
+
+
+def plain_endpoints(endpoints: list[str]) -> list[str]:
+    """The endpoints among ``endpoints`` that carry the fleet's events in the clear (``tcp/``, ``udp/``, ...)."""
+    return [e for e in endpoints if e.split("/", 1)[0] not in SECURE_SCHEMES]
+
+
 def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bool = False,
-                 timestamping: bool = False):
+                 timestamping: bool = False, tls: ZenohTLS | None = None):
     """``timestamping``: stamp every sample published (the service's fleet events: a monitor tells a recovered
-    sample from a live one by its age)."""
+    sample from a live one by its age). ``tls``: mutual TLS on the ``tls/`` endpoints (the other end's certificate
+    checked against ``tls.root_ca``, this end's presented)."""
     import zenoh  # only the ends that talk Zenoh need it installed
 
     c = zenoh.Config()
@@ -89,4 +110,102 @@ def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bo
     if mode == "client":
         c.insert_json5("connect/timeout_ms", "-1")
         c.insert_json5("connect/exit_on_failure", "false")
+    if tls is not None:
+        c.insert_json5("transport/link/tls/root_ca_certificate", json.dumps(tls.root_ca))
+        for side in ("connect", "listen"):
+            c.insert_json5(f"transport/link/tls/{side}_certificate", json.dumps(tls.cert))
+            c.insert_json5(f"transport/link/tls/{side}_private_key", json.dumps(tls.key))
+        c.insert_json5("transport/link/tls/enable_mtls", "true")
     return c
+
+
+# ---- who may do what under the prefix: the roles the router's access control is written from -----------------
+#
+# Zenoh's access control (on the router, ``access_control`` in its config) sees each message as it enters the router
+# from a client (``ingress``) or leaves it for one (``egress``). A role is a set of allow rules over both flows; the
+# router's default is deny, so a message no role allows is dropped at the router. Subjects are certificate common
+# names (the clients' mTLS certificates), so a role follows whoever holds a certificate the fleet's CA issued for it.
+#
+#   instance  (m2occ serve)    sends: put (frame batches, views events, health), reply (its caches, health),
+#                              declare_queryable (its caches, health), liveliness_token (alive, its publishers')
+#                              receives: query and declare_subscriber on its own keys (a monitor asking, following)
+#   monitor   (m2occ monitor)  sends: declare_subscriber, query (history, recovery, health), liveliness
+#                              subscriber / query / token (its subscribers' detection)
+#                              receives: put, reply, liveliness_token, declare_queryable on the fleet's keys
+#
+# No role may subscribe to what an instance sends and also send it: an instance cannot read another's frames, a
+# monitor cannot forge a batch or a health sample, a certificate with no role reaches nothing under the prefix.
+# The ROS 2 diagnostics (``--ros2-diagnostics``: rmw_zenoh's keys ``<domain>/diagnostics/**`` and liveliness
+# ``@ros2_lv/<domain>/**``) follow the same split: both roles publish there (instances their own status, monitors the
+# fleet's), and ``ros2-reader`` certificates (ROS 2 tools on the router) may only read them.
+
+INSTANCE, MONITOR, ROS2_READER = "instance", "monitor", "ros2-reader"
+ROLES = (INSTANCE, MONITOR, ROS2_READER)
+ADVANCED = "@adv/**"  # zenoh-ext's advanced publishers and subscribers: caches, heartbeats, detection tokens
+ROS2_DATA = "*/diagnostics/**"  # rmw_zenoh's /diagnostics data keys, any domain (``m2occ.ros2.data_key``)
+ROS2_TOKENS = "@ros2_lv/*/**"  # rmw_zenoh's graph tokens, any domain (``m2occ.ros2`` liveliness keys)
+
+
+def fleet_key_exprs(prefix: str) -> dict[str, tuple[str, ...]]:
+    """Every key expression the fleet's traffic is on, by what it carries: ``published`` (what instances put and
+    answer for, with their advanced publishers' own keys), ``tokens`` (instances' liveliness)."""
+    streams = (frames_key(prefix, ANY, ANY), health_key(prefix, ANY))
+    published = (*streams, views_key(prefix, ANY), *(f"{k}/{ADVANCED}" for k in streams))
+    return {"published": published, "tokens": (alive_key(prefix, ANY),)}
+
+
+def role_rules(prefix: str) -> dict[str, list[dict]]:
+    """{role: its allow rules} in the router's ``access_control`` rule form (``id`` prefixed with the role)."""
+    keys = fleet_key_exprs(prefix)
+    fleet = [*keys["published"], *keys["tokens"]]
+    ros2 = [ROS2_DATA, ROS2_TOKENS]
+
+    def rule(role: str, name: str, flow: str, messages: list[str], key_exprs: list[str]) -> dict:
+        return {"id": f"{role}-{name}", "permission": "allow", "flows": [flow], "messages": messages,
+                "key_exprs": key_exprs}
+
+    return {
+        INSTANCE: [
+            rule(INSTANCE, "sends", "ingress", ["put", "reply", "declare_queryable", "liveliness_token"], fleet),
+            rule(INSTANCE, "is-asked", "egress", ["query", "declare_subscriber", "liveliness_token"],
+                 list(keys["published"])),
+            rule(INSTANCE, "ros2-sends", "ingress", ["put", "liveliness_token"], ros2),
+        ],
+        MONITOR: [
+            rule(MONITOR, "asks", "ingress", ["declare_subscriber", "query", "declare_liveliness_subscriber",
+                                              "liveliness_query", "liveliness_token"], fleet),
+            rule(MONITOR, "receives", "egress", ["put", "reply", "liveliness_token", "declare_queryable"], fleet),
+            rule(MONITOR, "ros2-sends", "ingress", ["put", "liveliness_token"], ros2),
+        ],
+        ROS2_READER: [
+            rule(ROS2_READER, "asks", "ingress", ["declare_subscriber", "declare_liveliness_subscriber",
+                                                  "liveliness_query"], ros2),
+            rule(ROS2_READER, "receives", "egress", ["put", "liveliness_token"], ros2),
+        ],
+    }
+
+
+def access_control(prefix: str, subjects: dict[str, list[str]]) -> dict:
+    """The router's ``access_control`` block: deny by default, each role's rules for the certificate common names
+    ``subjects[role]`` (a role without names is left out). ``UsageError`` on an unknown role or a bad name."""
+    from m2occ.errors import UsageError
+
+    unknown = sorted(set(subjects) - set(ROLES))
+    if unknown:
+        raise UsageError("role", f"unknown roles {unknown}; the roles are {list(ROLES)}")
+    taken: dict[str, str] = {}
+    for role, names in subjects.items():
+        for cn in names:
+            if not cn or cn != cn.strip() or any(c in cn for c in "\"\\\n"):
+                raise UsageError(f"--{role}s", f"{cn!r} is not a certificate common name")
+            if taken.setdefault(cn, role) != role:  # one certificate, two roles: both would apply
+                raise UsageError(f"--{role}s", f"{cn!r} is also given the role {taken[cn]}: one role per certificate")
+    rules = role_rules(prefix)
+    used = [r for r in ROLES if subjects.get(r)]
+    return {
+        "enabled": True,
+        "default_permission": "deny",
+        "rules": [r for role in used for r in rules[role]],
+        "subjects": [{"id": role, "cert_common_names": list(subjects[role])} for role in used],
+        "policies": [{"id": role, "rules": [r["id"] for r in rules[role]], "subjects": [role]} for role in used],
+    }

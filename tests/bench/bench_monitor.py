@@ -13,6 +13,12 @@ and what a ``/metrics`` scrape and a full snapshot cost at that fleet size.
     .venv/bin/python tests/bench/bench_monitor.py                      # the table of results/monitor/README.md
     .venv/bin/python tests/bench/bench_monitor.py --rows 10000x1 --shards 2 --seconds 20
     .venv/bin/python tests/bench/bench_monitor.py --json out.json
+    .venv/bin/python tests/bench/bench_monitor.py --rows 10000x2 --transport both   # TLS + ACL against plain tcp
+
+--transport: ``tls`` (default) runs the router with its shipped config (mutual TLS, the access control), the
+monitors and the publisher with their roles' certificates (made by deploy/zenoh/make_certs.py for the run);
+``plain`` the lab's plain tcp router without access control; ``both`` runs every row both ways, one after the
+other, and reports the TLS + ACL ingest rate as a share of plain's.
 """
 
 from __future__ import annotations
@@ -41,8 +47,13 @@ def publisher(args: argparse.Namespace) -> None:
     from service.events import EventConfig, EventPublisher
     from service.metrics import Metrics
 
-    pubs = [EventPublisher(EventConfig(mode="client", connect=[args.router], instance=f"svc-{i}"), Metrics(),
-                           lambda: {"level": "OK"}) for i in range(args.instances)]
+    tls = None
+    if args.certs:
+        from tests.integration.zenoh_fleet import INSTANCE_CN, FleetPKI
+
+        tls = FleetPKI(Path(args.certs), Path(args.certs)).tls(INSTANCE_CN)
+    pubs = [EventPublisher(EventConfig(mode="client", connect=[args.router], instance=f"svc-{i}", tls=tls),
+                           Metrics(), lambda: {"level": "OK"}) for i in range(args.instances)]
     for p in pubs:
         p.start()
     deadline = time.monotonic() + 30
@@ -103,26 +114,33 @@ def _rss_kib(pid: int) -> int:
     return 0
 
 
-def _start_monitor(router: str, shard: str) -> tuple[subprocess.Popen, str]:
+def _start_monitor(router: str, shard: str, pki) -> tuple[subprocess.Popen, str]:
+    from tests.integration.zenoh_fleet import MONITOR_CN
+
     port = free_port()
+    tls = pki.flags(MONITOR_CN) if pki is not None else []
     p = subprocess.Popen([str(REPO / ".venv" / "bin" / "m2occ"), "monitor", "--mode", "client", "--connect", router,
-                          "--no-tui", "--http-port", str(port), "--shard", shard], stdout=subprocess.PIPE, text=True)
+                          "--no-tui", "--http-port", str(port), "--shard", shard, *tls], stdout=subprocess.PIPE,
+                         text=True)
     assert "m2occ monitor" in p.stdout.readline()
     return p, f"http://127.0.0.1:{port}"
 
 
-def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: int) -> dict:
-    router_ep = f"tcp/127.0.0.1:{free_port()}"
-    router = subprocess.Popen([sys.executable, str(REPO / "deploy" / "zenoh" / "router.py"), "--listen", router_ep],
-                              stdout=subprocess.PIPE, text=True)
-    assert "up" in router.stdout.readline()
-    monitors = [_start_monitor(router_ep, f"{i}/{shards}") for i in range(shards)]
+def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: int, pki=None) -> dict:
+    """One row; ``pki`` (``tests.integration.zenoh_fleet.FleetPKI``): the shipped TLS + ACL router, else plain tcp."""
+    from tests.integration.zenoh_fleet import start_router
+
+    router_ep = f"{'tls' if pki is not None else 'tcp'}/127.0.0.1:{free_port()}"
+    router = start_router(router_ep, pki)
+    monitors = [_start_monitor(router_ep, f"{i}/{shards}", pki) for i in range(shards)]
     try:
         time.sleep(1.0)
         rss0 = [_rss_kib(m.pid) for m, _ in monitors]
+        certs = ["--certs", str(pki.fleet)] if pki is not None else []
         pub = subprocess.run([sys.executable, __file__, "--role", "publisher", "--router", router_ep,
                               "--vehicles", str(vehicles), "--rate", str(rate), "--seconds", str(seconds),
-                              "--instances", str(instances)], capture_output=True, text=True, timeout=seconds + 120)
+                              "--instances", str(instances), *certs], capture_output=True, text=True,
+                             timeout=seconds + 120)
         if pub.returncode != 0:
             raise RuntimeError(pub.stderr[-2000:])
         sent = json.loads(pub.stdout.strip().splitlines()[-1])
@@ -157,6 +175,7 @@ def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: 
                "metrics_ms": round(metrics_ms, 1), "metrics_kib": round(len(metrics) / 1024, 1),
                "snapshot_ms": round(snapshot_ms, 1)}
         row["complete"] = row["counted"] == row["published"] and row["publisher_dropped"] == 0
+        row["transport"] = "tls+acl" if pki is not None else "plain"
         return row
     finally:
         for m, _ in monitors:
@@ -178,6 +197,8 @@ def main() -> None:
     ap.add_argument("--rows", nargs="*", default=ROWS, help="VEHICLESxRATE rows")
     ap.add_argument("--shards", type=int, default=1)
     ap.add_argument("--json", help="also write the rows here")
+    ap.add_argument("--transport", default="tls", choices=["tls", "plain", "both"])
+    ap.add_argument("--certs", help=argparse.SUPPRESS)  # the publisher role: the fleet's certificate folder
     args = ap.parse_args()
     if args.role == "publisher":
         publisher(args)
@@ -186,19 +207,31 @@ def main() -> None:
                 if line.startswith("model name")), platform.processor())
     print(f"CPU: {cpu}, {os.cpu_count()} cores; {args.instances} instances, {args.shards} monitor shard(s), "
           f"{args.seconds:g} s per row")
-    print("| vehicles | Hz each | frames/s | published | counted | lost reported | backlog drops | complete | "
+    import tempfile
+
+    from tests.integration.zenoh_fleet import make_pki
+
+    tmp = tempfile.TemporaryDirectory(prefix="m2occ-bench-pki-")
+    pki = make_pki(Path(tmp.name)) if args.transport != "plain" else None
+    transports = {"tls": [pki], "plain": [None], "both": [pki, None]}[args.transport]
+    print("| transport | vehicles | Hz each | frames/s | published | counted | lost reported | backlog drops | complete | "
           "ingest frames/s | RSS KiB / vehicle | /metrics ms (KiB) | snapshot ms |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for spec in args.rows:
         v, r = spec.split("x")
-        row = run_row(int(v), float(r), args.seconds, args.shards, args.instances)
-        rows.append(row)
-        shards = "" if args.shards == 1 else f" ({' + '.join(map(str, row['per_shard']))})"
-        print(f"| {row['vehicles']} | {row['rate_hz']:g} | {row['frames_per_s']:g} | {row['published']} | "
-              f"{row['counted']}{shards} | {row['lost_reported']} | {row['backlog_dropped']} | "
-              f"{'yes' if row['complete'] else 'NO'} | {row['ingest_fps']:g} | {row['rss_kib_per_vehicle']} | "
-              f"{row['metrics_ms']} ({row['metrics_kib']}) | {row['snapshot_ms']} |", flush=True)
+        for t in transports:
+            row = run_row(int(v), float(r), args.seconds, args.shards, args.instances, t)
+            rows.append(row)
+            shards = "" if args.shards == 1 else f" ({' + '.join(map(str, row['per_shard']))})"
+            print(f"| {row['transport']} | {row['vehicles']} | {row['rate_hz']:g} | {row['frames_per_s']:g} | "
+                  f"{row['published']} | {row['counted']}{shards} | {row['lost_reported']} | {row['backlog_dropped']} | "
+                  f"{'yes' if row['complete'] else 'NO'} | {row['ingest_fps']:g} | {row['rss_kib_per_vehicle']} | "
+                  f"{row['metrics_ms']} ({row['metrics_kib']}) | {row['snapshot_ms']} |", flush=True)
+        if args.transport == "both":
+            tls_row, plain_row = rows[-2], rows[-1]
+            print(f"  {spec}: TLS + ACL ingest {tls_row['ingest_fps']:g} frames/s = "
+                  f"{100 * tls_row['ingest_fps'] / max(plain_row['ingest_fps'], 1):.0f} % of plain tcp's", flush=True)
     state = {f"{v}x{r:g}": state_kib_per_vehicle(v, r) for v, r in ((1000, 1.0), (1000, 12.0))}
     print("aggregate memory per vehicle (tracemalloc, windows full, 70 s simulated): "
           + ", ".join(f"{k} Hz: {x} KiB" for k, x in state.items()))

@@ -1,13 +1,11 @@
 """Fleet events that lose nothing: real ``m2occ serve``, real ``m2occ fleet-sim`` traffic, the real router process of
-deploy/zenoh/ (SIGKILLed and restarted), and monitors on real Zenoh sessions (client mode, loopback only)."""
+deploy/zenoh/ with its shipped config (mutual TLS, the access control; SIGKILLed and restarted), and monitors on real
+Zenoh sessions (client mode, their roles' certificates, loopback only)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import threading
 import time
-from pathlib import Path
 
 import pytest
 from m2occ_monitor.aggregate import FleetState, Thresholds
@@ -15,33 +13,31 @@ from m2occ_monitor.fleet_sim import simulate
 from m2occ_monitor.zenoh_io import ZenohFeed
 
 from tests.integration.server_helpers import Server, free_port, wait_for
+from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
 
 pytestmark = [pytest.mark.timeout(400), pytest.mark.slow]
-ROUTER = Path(__file__).resolve().parents[2] / "deploy" / "zenoh" / "router.py"
 
 
-def start_router(endpoint: str) -> subprocess.Popen:
-    p = subprocess.Popen([sys.executable, str(ROUTER), "--listen", endpoint], stdout=subprocess.PIPE, text=True)
-    assert "up" in p.stdout.readline()
-    return p
+@pytest.fixture(scope="module")
+def pki(tmp_path_factory):
+    return make_pki(tmp_path_factory.mktemp("zenoh-pki"))
 
 
-def kill(p: subprocess.Popen) -> None:
-    p.kill()  # SIGKILL: no goodbye to anyone
-    p.wait()
+def _ep() -> str:
+    return f"tls/127.0.0.1:{free_port()}"
 
 
 class Monitor:
     """A monitor's state and feed, opened in a thread (a client session may wait for its router)."""
 
-    def __init__(self, ep: str) -> None:
+    def __init__(self, ep: str, pki) -> None:
         self.state = FleetState(Thresholds(stale_s=5.0))
         self.feed: ZenohFeed | None = None
-        self._t = threading.Thread(target=self._open, args=(ep,), daemon=True)
+        self._t = threading.Thread(target=self._open, args=(ep, pki), daemon=True)
         self._t.start()
 
-    def _open(self, ep: str) -> None:
-        self.feed = ZenohFeed(self.state, mode="client", connect=[ep])
+    def _open(self, ep: str, pki) -> None:
+        self.feed = ZenohFeed(self.state, mode="client", connect=[ep], tls=pki.tls(MONITOR_CN))
 
     def counts(self) -> dict:
         snap = self.state.snapshot()
@@ -75,15 +71,15 @@ def _run_sim(target: dict, out: dict, **kw) -> threading.Thread:
     return t
 
 
-def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
+def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt, pki):
     """4 vehicles x 5 frames/s for 60 s; the router SIGKILLed at 20 s and restarted 15 s later; a second monitor
     started at 30 s (during the outage). Cache bound: 400 samples per vehicle and key >= the 300 frames a vehicle
     sends in the run, so the late monitor can be given everything."""
-    ep = f"tcp/127.0.0.1:{free_port()}"
-    router = start_router(ep)
+    ep = _ep()
+    router = start_router(ep, pki)
     s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-d",
-               "--events-cache", "400", "--queue-size", "16", zenoh=True)
-    early = Monitor(ep)
+               "--events-cache", "400", "--queue-size", "16", zenoh=True, env=pki.env(INSTANCE_CN))
+    early = Monitor(ep, pki)
     late = None
     try:
         wait_for(lambda: s.url and early.state.snapshot()["instances"].get("svc-d", {}).get("up"), 30)
@@ -96,9 +92,9 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt):
         wait_for(lambda: (v := early.state.snapshot()["vehicles"]) and all(x["level"] == "STALE" for x in v.values()),
                  14, step=0.2)
         wait_for(lambda: time.monotonic() - t0 >= 30, 30, step=0.2)
-        late = Monitor(ep)
+        late = Monitor(ep, pki)
         wait_for(lambda: time.monotonic() - t0 >= 35, 30, step=0.2)
-        router = start_router(ep)
+        router = start_router(ep, pki)
         sim.join(120)
         stats = out["stats"]
         # every frame answered. The rate reached depends on the machine (20 frames/s asked, 6.6-8 on a busy 2-core
@@ -144,15 +140,15 @@ def _settled(monitor: Monitor, timeout: float = 90) -> dict:
     return monitor.state.snapshot()
 
 
-def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly(tiny_ckpt):
+def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly(tiny_ckpt, pki):
     """A cache of 2 batches per partition and an 8 s router outage under load: most of the outage's frames are
     really gone. The monitor counts exactly those (published and never received: gaps in the service boot's own
     numbering, not frame ids), nothing twice, and the service's own count of what it pushed out agrees."""
-    ep = f"tcp/127.0.0.1:{free_port()}"
-    router = start_router(ep)
+    ep = _ep()
+    router = start_router(ep, pki)
     s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-c",
-               "--events-cache", "2", zenoh=True)
-    mon = Monitor(ep)
+               "--events-cache", "2", zenoh=True, env=pki.env(INSTANCE_CN))
+    mon = Monitor(ep, pki)
     try:
         wait_for(lambda: s.url and mon.state.snapshot()["instances"].get("svc-c", {}).get("up"), 30)
         out: dict = {}
@@ -162,7 +158,7 @@ def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly
         wait_for(lambda: all(x["level"] == "STALE" for x in mon.state.snapshot()["vehicles"].values()), 14, step=0.2)
         t_out = time.monotonic()
         wait_for(lambda: time.monotonic() - t_out >= 8, 20, step=0.2)
-        router = start_router(ep)
+        router = start_router(ep, pki)
         sim.join(120)
         stats = out["stats"]
         assert stats.errors == {} and stats.ok == stats.sent, stats.summary()
@@ -184,7 +180,7 @@ def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly
         kill(router)
 
 
-def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly():
+def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly(pki):
     """2,000 vehicles x 5 frames through 2 instances' events layer (round robin, as a balancer spreads a fleet),
     2 monitor shards behind the router: each vehicle is counted by exactly the shard of its partition, and the
     shards' counts add up to what was published, nothing lost."""
@@ -193,11 +189,13 @@ def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly():
     from service.events import EventConfig, EventPublisher
     from service.metrics import Metrics
 
-    ep = f"tcp/127.0.0.1:{free_port()}"
-    router = start_router(ep)
+    ep = _ep()
+    router = start_router(ep, pki)
     shards = [FleetState(), FleetState()]
-    feeds = [ZenohFeed(st, mode="client", connect=[ep], shard=(i, 2)) for i, st in enumerate(shards)]
-    pubs = [EventPublisher(EventConfig(mode="client", connect=[ep], instance=f"svc-{i}"), Metrics(),
+    feeds = [ZenohFeed(st, mode="client", connect=[ep], shard=(i, 2), tls=pki.tls(MONITOR_CN))
+             for i, st in enumerate(shards)]
+    pubs = [EventPublisher(EventConfig(mode="client", connect=[ep], instance=f"svc-{i}", tls=pki.tls(INSTANCE_CN)),
+                           Metrics(),
                            lambda: {"level": "OK"}) for i in range(2)]
     try:
         for p in pubs:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shlex
@@ -212,3 +213,60 @@ def test_prometheus_and_alertmanager_accept_the_compose_configs(tmp_path):
     am = subprocess.run(["amtool", "check-config", str(deploy / "alertmanager" / "alertmanager.yml")],
                         capture_output=True, text=True)
     assert am.returncode == 0, am.stdout + am.stderr
+
+
+def test_the_shipped_router_config_holds_what_zenoh_acl_writes_and_the_configmap_the_same_file():
+    from m2occ.cli import main as m2occ
+    from m2occ_monitor.zenoh_acl import recorded_command
+
+    router = REPO / "deploy" / "zenoh" / "router.json5"
+    text = router.read_text()
+    args = recorded_command(text)
+    assert args[:2] == ["--instances", "m2occ-serve"] and "--monitors" in args
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert m2occ(["zenoh-acl", *args]) == 0
+    assert out.getvalue() in text  # never edited by hand: the block is exactly what the command writes
+    import zenoh
+
+    conf = zenoh.Config.from_json5(text)
+    acl = json.loads(conf.get_json("access_control"))
+    assert acl["enabled"] is True and acl["default_permission"] == "deny"
+    assert json.loads(conf.get_json("transport/link/protocols")) == ["tls"]
+    assert json.loads(conf.get_json("transport/link/tls/enable_mtls")) is True
+    assert _all()["ConfigMap/m2occ-zenoh"]["data"]["router.json5"] == text
+
+
+def test_no_shipped_deployment_file_names_a_plain_zenoh_endpoint():
+    files = [*REPO.glob("deploy/**/*.yaml"), *REPO.glob("deploy/**/*.yml"), *REPO.glob("deploy/**/*.json5")]
+    assert len(files) > 5
+    for f in files:
+        plain = re.findall(r"\b(?:tcp|udp)/[\w.\-\[\]:]+", f.read_text())
+        assert not plain, f"{f.relative_to(REPO)} names plain Zenoh endpoints {plain}"
+    comp = yaml.safe_load((REPO / "deploy" / "compose.yaml").read_text())["services"]
+    for name in ("m2occ-a", "m2occ-b"):
+        env = comp[name]["environment"]
+        assert {"M2OCC_ZENOH_TLS_ROOT_CA", "M2OCC_ZENOH_TLS_CERT", "M2OCC_ZENOH_TLS_KEY"} <= set(env), name
+    cm = _all()["ConfigMap/m2occ-zenoh"]["data"]
+    assert cm["M2OCC_ZENOH_CONNECT"].startswith("tls/") and cm["M2OCC_ZENOH_TLS_CERT"].startswith("/zenoh-tls/")
+
+
+def test_zenoh_acl_refuses_what_would_make_a_wrong_block(tmp_path, capsys):
+    from m2occ.cli import main as m2occ
+
+    assert m2occ(["zenoh-acl"]) == 2  # no role at all
+    assert m2occ(["zenoh-acl", "--instances", "a", "--monitors", "a"]) == 2  # one certificate, two roles
+    assert "one role per certificate" in capsys.readouterr().err
+    cfg = tmp_path / "router.json5"
+    cfg.write_text("{ mode: \"router\" }\n")
+    assert m2occ(["zenoh-acl", "--instances", "a", "--write", str(cfg)]) == 2  # no marker lines: nothing written
+    assert cfg.read_text() == "{ mode: \"router\" }\n"
+    cfg.write_text("{\n  // m2occ zenoh-acl: begin\n  // m2occ zenoh-acl: end\n}\n")
+    assert m2occ(["zenoh-acl", "--instances", "a", "--monitors", "b", "--write", str(cfg)]) == 0
+    import zenoh
+
+    acl = json.loads(zenoh.Config.from_json5(cfg.read_text()).get_json("access_control"))
+    assert [s["cert_common_names"] for s in acl["subjects"]] == [["a"], ["b"]]

@@ -30,13 +30,18 @@ and numbers its frames 0, 1, 2, ... (``service.events``). From that numbering al
   later batch of the source arrives, so the two are reported side by side, never added;
 * **backlog_dropped**: samples this monitor could not take in (its bounded backlog was full); their frames
   show as lost too.
+* **rejected**: samples on a fleet key of the wrong shape (``batch_problem``: not a batch, wrong types, a frame
+  that is not a record), or whose new vehicle ids would take the monitor past ``max_vehicles``; they change
+  nothing else. A batch whose numbers were already seen (history and live, a replay) is not rejected but
+  ``duplicates``: recovery sends earlier numbers of a boot on purpose, and either way nothing is counted twice.
 A record without numbering (``on_frame`` without ``seq``) is always counted as new.
 
 Cost: each frame is O(1) (the window's per-camera counts and the rate window's bins are kept up to date as
 frames come and go); a snapshot or ``/metrics`` is one pass over the vehicles, never a rescan of their windows.
 Memory per vehicle (measured by ``tests/bench/bench_monitor.py``): the window's ``window`` small ints, per-camera
 counts, and at most ``rate_window_s`` one-second bins — ~10 KiB for a vehicle sending every second, bounded
-whatever its rate. Sources are bounded too (``max_sources``, the least recently heard from settled first).
+whatever its rate. Sources are bounded too (``max_sources``, the least recently heard from settled first), and so are the
+vehicles (``max_vehicles``): whoever publishes cannot grow the monitor without bound.
 """
 
 from __future__ import annotations
@@ -188,9 +193,43 @@ class _Instance:
     health: dict | None = None
 
 
+MAX_BATCH_FRAMES = 4096  # frames in one sample at most (the service sends <= 64)
+
+
+def _count_ok(v: object) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+
+def batch_problem(batch: object) -> str | None:
+    """What is wrong with a frame-stream sample, or None: a JSON object with ``frames`` a non-empty list (at most
+    ``MAX_BATCH_FRAMES``) of records, each with a string ``vehicle`` (1..128 characters) and ``missing`` a list of
+    camera names; numbered (``seq``) samples name their source (``instance``, ``boot`` strings, ``partition``) with
+    non-negative integers."""
+    if not isinstance(batch, dict):
+        return "not an object"
+    frames = batch.get("frames")
+    if not isinstance(frames, list) or not 0 < len(frames) <= MAX_BATCH_FRAMES:
+        return "frames is not a list of 1..4096 records"
+    seq = batch.get("seq")
+    if seq is not None:
+        if not _count_ok(seq) or not _count_ok(batch.get("partition")):
+            return "seq and partition must be non-negative integers"
+        if not all(isinstance(batch.get(k), str) and 0 < len(batch[k]) <= 128 for k in ("instance", "boot")):
+            return "instance and boot must be strings"
+    for rec in frames:
+        if not isinstance(rec, dict):
+            return "a frame is not an object"
+        vehicle, missing = rec.get("vehicle"), rec.get("missing", [])
+        if not isinstance(vehicle, str) or not 0 < len(vehicle) <= 128:
+            return "a frame's vehicle is not a string"
+        if not isinstance(missing, list) or len(missing) > 64 or not all(isinstance(c, str) for c in missing):
+            return "a frame's missing is not a list of camera names"
+    return None
+
+
 class FleetState:
     def __init__(self, thresholds: Thresholds | None = None, cameras: tuple[str, ...] = NUSCENES_CAMERAS,
-                 recent: int = 50, max_sources: int = 4096) -> None:
+                 recent: int = 50, max_sources: int = 4096, max_vehicles: int = 200_000) -> None:
         self.t = thresholds or Thresholds()
         self.vehicles: dict[str, _Vehicle] = {}
         self.camera_names: list[str] = []
@@ -208,8 +247,9 @@ class FleetState:
         self.zenoh_missed = 0
         self.backlog_dropped = 0
         self.untracked_cameras = 0
-        self.malformed = 0
+        self.rejected = 0
         self.max_sources = max_sources
+        self.max_vehicles = max_vehicles
         self.sources: OrderedDict[tuple[str, str, int], Seen] = OrderedDict()  # least recently heard first
         self.settled_lost: dict[str, int] = {}  # lost frames of sources no longer tracked, per instance
 
@@ -248,22 +288,25 @@ class FleetState:
     # -- inputs ---------------------------------------------------------------------------------------
     def on_batch(self, batch: dict, now: float | None = None, published: float | None = None) -> None:
         """One sample of the frame stream: ``{"instance", "boot", "partition", "seq", "frames": [...]}``;
-        ``published`` (epoch s) is when the service published it, if the sample says."""
+        ``published`` (epoch s) is when the service published it, if the sample says. A sample of the wrong shape
+        (``batch_problem``) is counted in ``rejected`` and changes nothing else."""
         now = time.time() if now is None else now
-        frames = batch.get("frames")
-        if not isinstance(frames, list):
-            with self.lock:
-                self.malformed += 1
+        if batch_problem(batch) is not None:
+            self.on_rejected()
             return
+        frames = batch["frames"]
         instance, boot, part, seq = batch.get("instance"), batch.get("boot"), batch.get("partition"), batch.get("seq")
-        numbered = isinstance(seq, int) and isinstance(part, int) and instance is not None and boot is not None
+        numbered = seq is not None
         late = published is not None and now - published > self.t.recovered_after_s
         with self.lock:
+            new_vehicles = {str(r["vehicle"]) for r in frames} - self.vehicles.keys()
+            if len(self.vehicles) + len(new_vehicles) > self.max_vehicles:  # a flood of made-up vehicle ids
+                self.rejected += 1
+                self.version += 1
+                return
             seen = self._source(str(instance), str(boot), part) if numbered else None
             for i, rec in enumerate(frames):
-                if not isinstance(rec, dict):
-                    self.malformed += 1
-                elif seen is not None and not seen.add(seq + i):
+                if seen is not None and not seen.add(seq + i):
                     self.duplicates += 1
                 else:
                     self._count(rec, now, late, instance)
@@ -306,10 +349,11 @@ class FleetState:
             self.zenoh_missed += count
             self.version += 1
 
-    def on_malformed(self) -> None:
-        """A sample that was not a JSON object."""
+    def on_rejected(self) -> None:
+        """A sample of the wrong shape (not a JSON object, not a batch, wrong types: ``batch_problem``)."""
         with self.lock:
-            self.malformed += 1
+            self.rejected += 1
+            self.version += 1
 
     def on_backlog_full(self) -> None:
         """The feed dropped a sample: its backlog was full."""
@@ -400,7 +444,7 @@ class FleetState:
             recent = [{"t": t, **rec, "instance": inst} for t, rec, inst in reversed(self.recent)]
             delivery = {"recovered": self.recovered, "lost": sum(lost.values()), "duplicates": self.duplicates,
                         "zenoh_missed": self.zenoh_missed, "backlog_dropped": self.backlog_dropped,
-                        "lost_by_source": lost}
+                        "rejected": self.rejected, "lost_by_source": lost}
             return {"time": now, "thresholds": self.t.__dict__, "vehicles": vehicles, "instances": instances,
                     "recent": recent, "delivery": delivery,
                     "summary": {"vehicles": len(views), "levels": levels, "shown": len(vehicles),
@@ -418,7 +462,7 @@ class FleetState:
                 missing += [f'm2occ_monitor_missing_total{{vehicle="{vid}",camera="{self.camera_names[b]}"}} '
                             f"{v.missing_total[b]}" for b in order if v.cams >> b & 1]
             counters = {"recovered": self.recovered, "duplicates": self.duplicates, "zenoh_missed": self.zenoh_missed,
-                        "backlog_dropped": self.backlog_dropped}
+                        "backlog_dropped": self.backlog_dropped, "rejected": self.rejected}
         lines = [
             "# HELP m2occ_monitor_frames_total Distinct frames received per vehicle",
             "# TYPE m2occ_monitor_frames_total counter", *frames,
@@ -432,7 +476,8 @@ class FleetState:
         for name, help_ in (("recovered", "Frames received late (cache history or gap recovery)"),
                             ("duplicates", "Frames received twice and counted once"),
                             ("zenoh_missed", "Samples Zenoh reported unrecoverable"),
-                            ("backlog_dropped", "Samples dropped because the monitor's backlog was full")):
+                            ("backlog_dropped", "Samples dropped because the monitor's backlog was full"),
+                            ("rejected", "Samples of the wrong shape on a fleet key, ignored")):
             lines += [f"# HELP m2occ_monitor_{name}_total {help_}", f"# TYPE m2occ_monitor_{name}_total counter",
                       f"m2occ_monitor_{name}_total {counters[name]}"]
         return "\n".join(lines) + "\n"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from pathlib import Path
 
 from m2occ.errors import UsageError
@@ -30,7 +31,31 @@ def _cmd_monitor(args: argparse.Namespace) -> int:
     return run(MonitorOptions(prefix=args.prefix, mode=args.mode, connect=args.connect, listen=args.listen,
                               host=args.host, http_port=args.http_port, tui=not args.no_tui, thresholds=th,
                               ros2_diagnostics=args.ros2_diagnostics, ros2_domain=domain, shard=shard,
-                              partitions=args.partitions, backlog=args.backlog))
+                              partitions=args.partitions, backlog=args.backlog, tls=_tls(args)))
+
+
+TLS_FLAGS = (("--zenoh-tls-root-ca", "zenoh_tls_root_ca", "the fleet CA's certificate (PEM) the router's must chain to"),
+             ("--zenoh-tls-cert", "zenoh_tls_cert", "this monitor's certificate (PEM; its common name is its role)"),
+             ("--zenoh-tls-key", "zenoh_tls_key", "the private key of --zenoh-tls-cert (PEM)"))
+
+
+def _tls(args: argparse.Namespace):
+    """The monitor's Zenoh mTLS material from the three flags (all or none; files that exist), or None."""
+    from m2occ.keys import ZenohTLS
+
+    given = {flag: getattr(args, name) for flag, name, _ in TLS_FLAGS}
+    if not any(given.values()):
+        secure = [e for e in [*args.connect, *args.listen] if e.split("/", 1)[0] in ("tls", "quic")]
+        if secure:
+            raise UsageError("--zenoh-tls-cert", f"the endpoints {secure} need --zenoh-tls-root-ca, --zenoh-tls-cert "
+                             "and --zenoh-tls-key (or M2OCC_ZENOH_TLS_ROOT_CA / _CERT / _KEY)")
+        return None
+    for flag, path in given.items():
+        if not path:
+            raise UsageError(flag, "the three --zenoh-tls-* go together (mutual TLS)")
+        if not Path(path).is_file():
+            raise UsageError(flag, f"{path}: no such file")
+    return ZenohTLS(*given.values())
 
 
 def _shard(text: str, partitions: int) -> tuple[int, int]:
@@ -75,6 +100,9 @@ def add_monitor(sub: Sub) -> None:
     p.add_argument("--ros2-diagnostics", action="store_true",
                    help="also publish one ROS 2 DiagnosticStatus per vehicle on /diagnostics (rmw_zenoh's format)")
     p.add_argument("--ros2-domain", type=int, default=None, help="ROS 2 domain id (default ROS_DOMAIN_ID, else 0)")
+    for flag, name, text in TLS_FLAGS:
+        env = f"M2OCC_{name.upper()}"
+        p.add_argument(flag, dest=name, default=os.environ.get(env) or None, help=f"Zenoh mTLS: {text} ({env})")
     p.set_defaults(func=_cmd_monitor, exit_promptly=True)  # m2occ.cli.run: the process ends once closed
 
 
@@ -147,3 +175,38 @@ def add_alert_rules(sub: Sub) -> None:
     for name, typ, value in setting_fields():
         p.add_argument(f"--{name.replace('_', '-')}", type=typ, default=value, help=f"default {value}")
     p.set_defaults(func=_cmd_alert_rules)
+
+
+def _cmd_zenoh_acl(args: argparse.Namespace) -> int:
+    from m2occ.keys import ROLES
+
+    from m2occ_monitor.zenoh_acl import render, write_into
+
+    subjects = {role: getattr(args, f"{role.replace('-', '_')}s") for role in ROLES}
+    if not any(subjects.values()):
+        raise UsageError("--instances", "give the certificate common names of at least one role")
+    block = render(args.prefix, subjects)
+    if args.write:
+        write_into(Path(args.write), block)
+        print(f"wrote the access control block of {args.write}")
+    else:
+        print(block, end="")
+    return 0
+
+
+def add_zenoh_acl(sub: Sub) -> None:
+    p = sub.add_parser(
+        "zenoh-acl", help="write the Zenoh router's access control from the fleet's roles (certificate names)",
+        description="Print the router config's access_control block for these certificate common names, or put it "
+        "into --write FILE between its '// m2occ zenoh-acl: begin' and 'end' lines. Deny by default; instances may "
+        "publish frames, views events and health, answer for their caches and declare their liveliness; monitors "
+        "may subscribe to those, query the caches and follow liveliness; ros2-readers may only read the ROS 2 "
+        "diagnostics. The roles are m2occ.keys.role_rules; the README's 'Operating it' explains them.",
+    )
+    p.add_argument("--instances", nargs="+", default=[], metavar="CN", help="common names of service instances")
+    p.add_argument("--monitors", nargs="+", default=[], metavar="CN", help="common names of fleet monitors")
+    p.add_argument("--ros2-readers", nargs="+", default=[], metavar="CN",
+                   help="common names of ROS 2 tools that read the diagnostics")
+    p.add_argument("--prefix", default="m2occ", help="key prefix (default m2occ)")
+    p.add_argument("--write", metavar="FILE", help="the router config to write the block into (default: print it)")
+    p.set_defaults(func=_cmd_zenoh_acl)

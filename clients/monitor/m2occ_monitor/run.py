@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import logging
 import signal
 import sys
 import threading
 from dataclasses import dataclass, field
 
-from m2occ.keys import PARTITIONS
+from m2occ.keys import PARTITIONS, ZenohTLS, plain_endpoints
 
 from m2occ_monitor.aggregate import FleetState, Thresholds
 from m2occ_monitor.web import make_server
 from m2occ_monitor.zenoh_io import ZenohFeed
+
+log = logging.getLogger("m2occ.monitor")
 
 
 @dataclass
@@ -29,12 +32,16 @@ class MonitorOptions:
     shard: tuple[int, int] = (0, 1)  # (i, n): this monitor follows partitions i, i+n, i+2n, ... of the fleet
     partitions: int = PARTITIONS  # the services' --events-partitions
     backlog: int = 100_000  # samples waiting to be aggregated, at most
+    tls: ZenohTLS | None = None  # mutual TLS on tls/ endpoints (the fleet's router takes nothing else)
 
 
 def run(opts: MonitorOptions) -> int:
     state = FleetState(opts.thresholds)
+    plain = plain_endpoints([*opts.connect, *opts.listen]) if opts.connect or opts.listen else ["zenoh's default"]
+    if plain:  # a lab's choice, said where an operator looks
+        log.warning("zenoh: plain endpoints %s: the fleet's events arrive unencrypted and unauthenticated", plain)
     feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
-                     partitions=opts.partitions, backlog=opts.backlog)
+                     partitions=opts.partitions, backlog=opts.backlog, tls=opts.tls)
     diagnostics = None
     if opts.ros2_diagnostics:
         from m2occ_monitor.ros2_diag import FleetDiagnostics

@@ -26,7 +26,16 @@ import time
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 
-from m2occ.keys import ANY, PARTITIONS, alive_key, frames_key, health_key, shard_partitions, zenoh_config
+from m2occ.keys import (
+    ANY,
+    PARTITIONS,
+    ZenohTLS,
+    alive_key,
+    frames_key,
+    health_key,
+    shard_partitions,
+    zenoh_config,
+)
 
 from m2occ_monitor.aggregate import FleetState
 
@@ -48,7 +57,7 @@ class ZenohFeed:
 
     def __init__(self, state: FleetState, prefix: str = "m2occ", mode: str = "peer", connect: list[str] | None = None,
                  listen: list[str] | None = None, shard: tuple[int, int] = (0, 1), partitions: int = PARTITIONS,
-                 backlog: int = 100_000) -> None:
+                 backlog: int = 100_000, tls: ZenohTLS | None = None) -> None:
         import zenoh
         import zenoh.ext as zx
 
@@ -65,7 +74,7 @@ class ZenohFeed:
         self._fetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="m2occ-monitor-past")
         self._worker = threading.Thread(target=self._drain, name="m2occ-monitor-ingest", daemon=True)
         self._worker.start()
-        self.session = zenoh.open(zenoh_config(mode, connect or [], listen or []))
+        self.session = zenoh.open(zenoh_config(mode, connect or [], listen or [], tls=tls))
         s = self.session
 
         def advanced(key: str, callback, count_misses: bool = True):
@@ -120,7 +129,7 @@ class ZenohFeed:
                 payload, published = self._backlog.popleft()
                 batch = _json(payload)
                 if batch is None:
-                    self.state.on_malformed()
+                    self.state.on_rejected()
                     continue
                 self.state.on_batch(batch, now=time.time(), published=published)
                 self._first_of_source(batch)

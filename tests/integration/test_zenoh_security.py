@@ -1,0 +1,223 @@
+"""Fleet events only from the fleet: the shipped router config (mutual TLS, access control by role) in a real router
+process, a real ``m2occ serve`` and a real monitor feed with their certificates, and clients that must get nothing:
+no certificate, another CA's, a certificate without a role, a monitor that tries to publish, an instance that tries
+to read. Certificates are made by deploy/zenoh/make_certs.py. Loopback only."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import zenoh
+from m2occ.keys import ZenohTLS, alive_key, frames_key, health_key, zenoh_config
+from m2occ_monitor.aggregate import FleetState, Thresholds
+from m2occ_monitor.fleet_sim import simulate
+from m2occ_monitor.zenoh_io import ZenohFeed
+
+from tests.integration.server_helpers import Server, free_port, wait_for
+from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
+
+pytestmark = pytest.mark.timeout(300)
+
+
+@pytest.fixture(scope="module")
+def pki(tmp_path_factory):
+    return make_pki(tmp_path_factory.mktemp("zenoh-pki"))
+
+
+class Fleet:
+    """The router, one service instance and one monitor feed, each with its role's certificate."""
+
+    def __init__(self, ckpt, pki) -> None:
+        self.pki = pki
+        self.ep = f"tls/127.0.0.1:{free_port()}"
+        self.router = start_router(self.ep, pki)
+        self.server = Server(ckpt, "--zenoh-mode", "client", "--zenoh-connect", self.ep, "--instance", "svc-tls",
+                             zenoh=True, env=pki.env(INSTANCE_CN))
+        self.state = FleetState(Thresholds(stale_s=30.0))
+        self.feed = ZenohFeed(self.state, mode="client", connect=[self.ep], tls=pki.tls(MONITOR_CN))
+        wait_for(lambda: self.state.snapshot()["instances"].get("svc-tls", {}).get("up"), 60)
+
+    def send(self, vehicles: int = 2, frames: int = 3) -> dict:
+        """Real requests through fleet-sim; {vehicle: frames answered}."""
+        stats = simulate({"url": self.server.url}, vehicles=vehicles, rate=10.0, duration=frames / 10.0)
+        assert stats.errors == {} and stats.ok == stats.sent and stats.ok > 0, stats.summary()
+        return {v: c["ok"] for v, c in stats.vehicles.items()}
+
+    def counts(self) -> dict:
+        return {vid: v["frames_total"] for vid, v in self.state.snapshot()["vehicles"].items()}
+
+    def wait_counted(self, sent: dict, before: dict | None = None, timeout: float = 60) -> dict:
+        """Wait until the monitor counts every frame of ``sent`` ({vehicle: frames}) on top of ``before`` (its
+        counts when they were sent); its counts."""
+        before = before or {}
+        try:
+            wait_for(lambda: all(self.counts().get(v) == before.get(v, 0) + n for v, n in sent.items()), timeout)
+        except AssertionError:
+            snap = self.state.snapshot()
+            raise AssertionError(f"sent {sent}, counted {self.counts()}, delivery {snap['delivery']}") from None
+        return self.counts()
+
+    def close(self) -> None:
+        self.feed.close()
+        self.server.kill()
+        kill(self.router)
+
+
+@pytest.fixture(scope="module")
+def fleet(tiny_ckpt, pki):
+    f = Fleet(tiny_ckpt, pki)
+    yield f
+    f.close()
+
+
+def _open(ep: str, tls: ZenohTLS | None, conf_edit=None):
+    """A client session of ``ep``, waited on until the router has it."""
+    conf = zenoh_config("client", [ep], [], tls=tls)
+    if conf_edit:
+        conf_edit(conf)
+    s = zenoh.open(conf)
+    wait_for(lambda: list(s.info.routers_zid()), 30)
+    return s
+
+
+def _refused(ep: str, conf) -> None:
+    conf.insert_json5("connect/timeout_ms", "3000")
+    conf.insert_json5("connect/exit_on_failure", "true")
+    with pytest.raises(zenoh.ZError):
+        zenoh.open(conf).close()
+
+
+def _settle(fleet: Fleet) -> dict:
+    """Send real frames after whatever the test did, and wait until the monitor counted them:
+    anything the router let through before them has reached the monitor by then (one link, one order)."""
+    before = fleet.counts()
+    return fleet.wait_counted(fleet.send(vehicles=1, frames=2), before)
+
+
+def test_an_instance_and_a_monitor_with_their_certificates_count_every_frame(fleet):
+    before = fleet.counts()
+    fleet.wait_counted(fleet.send(vehicles=3, frames=4), before)
+    delivery = fleet.state.snapshot()["delivery"]
+    assert delivery["lost"] == 0 and delivery["zenoh_missed"] == 0, delivery
+    assert "svc-tls" in fleet.state.snapshot()["instances"]  # its liveliness and health reached the monitor
+
+
+def test_a_client_without_a_certificate_or_from_another_ca_is_refused_at_the_link(fleet):
+    pki = fleet.pki
+    no_cert = zenoh_config("client", [fleet.ep], [])
+    no_cert.insert_json5("transport/link/tls/root_ca_certificate", json.dumps(str(pki.fleet / "ca.pem")))
+    _refused(fleet.ep, no_cert)
+    _refused(fleet.ep, zenoh_config("client", [fleet.ep], [], tls=pki.tls(MONITOR_CN, pki.other)))
+    plain = f"tcp/127.0.0.1:{fleet.ep.rsplit(':', 1)[1]}"  # the same port without TLS: no Zenoh session either
+    _refused(plain, zenoh_config("client", [plain], []))
+
+
+def test_a_certificate_without_a_role_reaches_nothing_under_the_prefix(fleet):
+    nobody = _open(fleet.ep, fleet.pki.tls("nobody"))
+    got: list = []
+    try:
+        # remote samples only: its own put below reaches its own subscriber inside the session, no router involved
+        sub = nobody.declare_subscriber(frames_key("m2occ", "*", "*"), got.append, allowed_origin=zenoh.Locality.REMOTE)
+        forged = {"instance": "svc-tls", "boot": "f0f0f0f0", "partition": 0, "partitions": 16, "seq": 0,
+                  "frames": [{"vehicle": "forged-1", "frame_id": "x", "timestamp_us": 0, "missing": ["CAM_BACK"]}]}
+        nobody.put(frames_key("m2occ", 0, "svc-tls"), json.dumps(forged))
+        nobody.put(health_key("m2occ", "svc-forged"), json.dumps({"level": "OK"}))
+        token = nobody.liveliness().declare_token(alive_key("m2occ", "svc-forged"))
+        counts = _settle(fleet)
+        assert "forged-1" not in counts  # the forged batch never reached the monitor
+        assert "svc-forged" not in fleet.state.snapshot()["instances"]  # nor its liveliness token, nor its health
+        assert got == []  # and its subscription received none of the real frames
+        token.undeclare()
+        sub.undeclare()
+    finally:
+        nobody.close()
+
+
+def test_a_monitor_cannot_publish_and_an_instance_cannot_read_the_fleet(fleet):
+    monitor = _open(fleet.ep, fleet.pki.tls(MONITOR_CN))
+    instance = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    read: list = []
+    try:
+        sub = instance.declare_subscriber(frames_key("m2occ", "*", "*"), read.append,
+                                          allowed_origin=zenoh.Locality.REMOTE)
+        forged = {"instance": "svc-tls", "boot": "e1e1e1e1", "partition": 1, "partitions": 16, "seq": 0,
+                  "frames": [{"vehicle": "forged-2", "frame_id": "y", "timestamp_us": 0, "missing": []}]}
+        monitor.put(frames_key("m2occ", 1, "svc-tls"), json.dumps(forged))
+        counts = _settle(fleet)
+        assert "forged-2" not in counts  # a monitor's put is dropped at the router
+        assert read == []  # an instance's certificate reads no other instance's frames
+        replies = list(instance.get(f"{frames_key('m2occ', '*', 'svc-tls')}/@adv/**", timeout=3.0))
+        assert [r for r in replies if r.ok is not None] == []  # nor its cache
+        sub.undeclare()
+    finally:
+        monitor.close()
+        instance.close()
+
+
+def test_the_service_refuses_half_its_zenoh_tls_settings_and_tls_endpoints_without_them(tiny_ckpt, pki, tmp_path):
+    from m2occ.cli import main
+
+    env = pki.env(INSTANCE_CN)
+    lone = {"M2OCC_ZENOH_TLS_CERT": env["M2OCC_ZENOH_TLS_CERT"]}
+    with pytest.MonkeyPatch.context() as mp:
+        for k, v in lone.items():
+            mp.setenv(k, v)
+        assert main(["serve", "--checkpoint", str(tiny_ckpt)]) == 2
+    assert main(["serve", "--checkpoint", str(tiny_ckpt), "--zenoh-connect", "tls/127.0.0.1:1"]) == 2
+    assert main(["monitor", "--connect", "tls/127.0.0.1:1", "--no-tui"]) == 2
+    assert main(["monitor", "--connect", "tls/127.0.0.1:1", "--no-tui", "--zenoh-tls-root-ca", str(tmp_path / "x"),
+                 "--zenoh-tls-cert", env["M2OCC_ZENOH_TLS_CERT"], "--zenoh-tls-key", env["M2OCC_ZENOH_TLS_KEY"]]) == 2
+
+
+def test_a_flood_from_one_publisher_cannot_grow_the_monitor_beyond_its_bounds(fleet):
+    """A source the access control lets through (an instance certificate) floods a frame key with made-up vehicles:
+    the monitor holds at most its backlog of samples and its bound of vehicles, and counts what it turned away."""
+    state = FleetState(Thresholds(), max_vehicles=100)
+    feed = ZenohFeed(state, mode="client", connect=[fleet.ep], tls=fleet.pki.tls(MONITOR_CN), backlog=50)
+    flooder = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        wait_for(lambda: "svc-tls" in state.snapshot()["instances"], 60)
+        pub = flooder.declare_publisher(frames_key("m2occ", 2, "svc-flood"))
+        peak = 0
+        for i in range(3000):
+            pub.put(json.dumps({"instance": "svc-flood", "boot": "00000001", "partition": 2, "partitions": 16,
+                                "seq": i, "frames": [{"vehicle": f"made-up-{i}", "missing": []}]}))
+            peak = max(peak, feed.backlog())
+        wait_for(lambda: state.snapshot()["delivery"]["rejected"] + state.snapshot()["delivery"]["backlog_dropped"]
+                 + len(state.vehicles) >= 3000, 60)
+        assert peak <= 50 and len(state.vehicles) <= 100
+        d = state.snapshot()["delivery"]
+        assert d["rejected"] + d["backlog_dropped"] >= 2900, d
+    finally:
+        flooder.close()
+        feed.close()
+
+
+def test_ros2_diagnostics_keys_follow_the_same_split(fleet):
+    """Instances publish ROS 2 diagnostics, ``ros2-reader`` certificates read them and nothing else, and neither a
+    reader nor a certificate without a role can publish there."""
+    from m2occ.ros2 import data_key
+
+    from tests.integration.zenoh_fleet import ROS2_READER_CN
+
+    instance = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    reader = _open(fleet.ep, fleet.pki.tls(ROS2_READER_CN))
+    nobody = _open(fleet.ep, fleet.pki.tls("nobody"))
+    got: dict[str, list] = {"reader": [], "nobody": []}
+    try:
+        subs = [s.declare_subscriber("*/diagnostics/**", got[n].append, allowed_origin=zenoh.Locality.REMOTE)
+                for n, s in (("reader", reader), ("nobody", nobody))]
+        key = data_key(0)
+        wait_for(lambda: (instance.put(key, b"from-instance"), bool(got["reader"]))[1], 30, step=0.2)
+        for s, payload in ((reader, b"from-reader"), (nobody, b"from-nobody")):
+            s.put(key, payload)
+        instance.put(key, b"last")  # after the forged ones on the same router: once it is here, they would be too
+        wait_for(lambda: any(x.payload.to_bytes() == b"last" for x in got["reader"]), 30)
+        assert {x.payload.to_bytes() for x in got["reader"]} == {b"from-instance", b"last"}
+        assert got["nobody"] == []
+        for sub in subs:
+            sub.undeclare()
+    finally:
+        for s in (instance, reader, nobody):
+            s.close()

@@ -1,0 +1,69 @@
+"""The fleet's Zenoh side as it is deployed, for tests: certificates made by deploy/zenoh/make_certs.py, the router
+process of deploy/zenoh/router.py with the shipped router.json5 (mutual TLS, the access control), client sessions
+of each role. Loopback only."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from m2occ.keys import ZenohTLS
+
+REPO = Path(__file__).resolve().parents[2]
+ROUTER = REPO / "deploy" / "zenoh" / "router.py"
+MAKE_CERTS = REPO / "deploy" / "zenoh" / "make_certs.py"
+# The common names the shipped router.json5's access control names (its "m2occ zenoh-acl" line)
+INSTANCE_CN, MONITOR_CN, ROS2_READER_CN = "m2occ-serve", "m2occ-monitor", "ros2-reader"
+
+
+@dataclass(frozen=True)
+class FleetPKI:
+    """A fleet CA's certificates (``fleet``) and a second CA's (``other``), both made by make_certs.py."""
+
+    fleet: Path
+    other: Path
+
+    def tls(self, cn: str, folder: Path | None = None) -> ZenohTLS:
+        """The mTLS material of the certificate ``cn`` (in ``folder``, default the fleet's), trusting the fleet CA."""
+        d = folder or self.fleet
+        return ZenohTLS(str(self.fleet / "ca.pem"), str(d / f"{cn}.pem"), str(d / f"{cn}-key.pem"))
+
+    def env(self, cn: str) -> dict[str, str]:
+        """The service's M2OCC_ZENOH_TLS_* variables for the certificate ``cn``."""
+        t = self.tls(cn)
+        return {"M2OCC_ZENOH_TLS_ROOT_CA": t.root_ca, "M2OCC_ZENOH_TLS_CERT": t.cert, "M2OCC_ZENOH_TLS_KEY": t.key}
+
+    def flags(self, cn: str) -> list[str]:
+        """The monitor's --zenoh-tls-* flags for the certificate ``cn``."""
+        t = self.tls(cn)
+        return ["--zenoh-tls-root-ca", t.root_ca, "--zenoh-tls-cert", t.cert, "--zenoh-tls-key", t.key]
+
+
+def make_pki(folder: Path, extra: tuple[str, ...] = ("nobody",)) -> FleetPKI:
+    """Run make_certs.py: the fleet CA with the router (127.0.0.1, localhost), one certificate per role and the
+    ``extra`` names (no role), and another CA with a monitor certificate of the same common name."""
+    def make(out: Path, *names: str) -> None:
+        subprocess.run([sys.executable, str(MAKE_CERTS), str(out), "--router", "127.0.0.1", "--router", "localhost",
+                        "--instances", INSTANCE_CN, "--monitors", *names], check=True, capture_output=True)
+
+    make(folder / "fleet", MONITOR_CN, ROS2_READER_CN, *extra)
+    make(folder / "other", MONITOR_CN)
+    return FleetPKI(folder / "fleet", folder / "other")
+
+
+def start_router(endpoint: str, pki: FleetPKI | None) -> subprocess.Popen:
+    """The router of the shipped config on ``endpoint`` (tls/ with ``pki``'s certificates; without: plain tcp, no
+    access control, router.py --insecure-plain)."""
+    extra = ["--certs", str(pki.fleet)] if pki is not None else ["--insecure-plain"]
+    p = subprocess.Popen([sys.executable, str(ROUTER), "--listen", endpoint, *extra], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    line = p.stdout.readline()
+    assert "up" in line, f"router did not start: {line!r} {p.stderr.read() if p.poll() is not None else ''}"
+    return p
+
+
+def kill(p: subprocess.Popen) -> None:
+    p.kill()  # SIGKILL: no goodbye to anyone
+    p.wait()
