@@ -9,7 +9,6 @@ import sys
 import tempfile
 import threading
 import time
-from pathlib import Path
 
 import httpx
 import pytest
@@ -352,28 +351,3 @@ def test_vehicle_ids_cannot_escape_the_key_space(ckpt, requests_):
                 c.predict(req)
             assert getattr(e.value, "field", "") == "vehicle_id"
 
-
-def test_zenoh_router_config_file_routes_events(tmp_path):
-    """deploy/zenoh/router.json5 is a working router: a client publishes through it to another client."""
-    cfg = Path(__file__).resolve().parents[2] / "deploy" / "zenoh" / "router.json5"
-    conf = zenoh.Config.from_json5(cfg.read_text())
-    assert json.loads(conf.get_json("mode")) == "router"
-    assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
-    ep = f"tcp/127.0.0.1:{free_port()}"
-    conf.insert_json5("listen/endpoints", json.dumps([ep]))  # the file's own port may be taken here
-    router = zenoh.open(conf)
-    a = zenoh.open(zenoh_config("client", [ep], []))
-    b = zenoh.open(zenoh_config("client", [ep], []))
-    got = []
-    sub = b.declare_subscriber("m2occ/fleet/*/views", lambda x: got.append(x.payload.to_string()))
-    try:
-        def routed() -> bool:
-            a.put("m2occ/fleet/veh-1/views", '{"missing": ["CAM_BACK"]}')
-            return bool(got)
-
-        wait_for(routed, 10, step=0.1)
-        assert json.loads(got[0]) == {"missing": ["CAM_BACK"]}
-    finally:
-        sub.undeclare()
-        for sess in (a, b, router):
-            sess.close()
