@@ -31,6 +31,7 @@ each on a warm-up frame and serves the fastest. Decisions a user should know:
 
 from __future__ import annotations
 
+import atexit
 import logging
 import tempfile
 import threading
@@ -197,11 +198,16 @@ class OpenVINOGraph(_ExportedGraph):
 
     def specialise_in_background(self) -> threading.Thread:
         """``OpenVINOStages.specialise`` in a thread of its own (the dynamic graphs serve until each count's static
-        one is compiled); returns the thread. ``stages.specialised`` is set when it is done."""
+        one is compiled); returns the thread. ``stages.specialised`` is set when it is done; at interpreter exit
+        it stops after the graph being compiled (``_stop_specialising``)."""
+        stop = threading.Event()
+
         def run() -> None:
             t = time.perf_counter()
             try:
-                self.stages.specialise()
+                self.stages.specialise(stop)
+                if stop.is_set():
+                    return
             except Exception:  # a failed compile leaves the dynamic graphs serving: slower, never wrong
                 log.exception("openvino: the static graphs per view count could not be compiled")
                 return
@@ -209,8 +215,23 @@ class OpenVINOGraph(_ExportedGraph):
                      extra={"seconds": round(time.perf_counter() - t, 1)})
 
         thread = threading.Thread(target=run, name="m2occ-openvino-specialise", daemon=True)
+        _SPECIALISING.append((thread, stop))
         thread.start()
         return thread
+
+
+_SPECIALISING: list[tuple[threading.Thread, threading.Event]] = []  # background compiles of this process
+
+
+@atexit.register
+def _stop_specialising() -> None:
+    """At interpreter exit, before its finalisation: stop every background compile after its current graph and wait
+    for it. A thread still inside OpenVINO's compiler when the interpreter tears down aborts the process
+    ("terminate called without an active exception"). The serving commands end with ``os._exit`` and skip this."""
+    for _, stop in _SPECIALISING:
+        stop.set()
+    for thread, _ in _SPECIALISING:
+        thread.join()
 
 
 class OrtGraph(_ExportedGraph):

@@ -342,14 +342,17 @@ class OpenVINOStages:
         c = self._core.compile_model(graph, "CPU", self._config)
         return _Compiled(c, c.create_infer_request(), list(c.outputs))
 
-    def specialise(self) -> None:
+    def specialise(self, stop: threading.Event | None = None) -> None:
         """Compile the static graph of every view count (the full frame first) and missing-view count (one first),
-        each in use as soon as it is compiled; sets ``specialised`` when all are."""
-        for v in range(self._n, 0, -1):
-            self._backbone[v] = self._compile("backbone", {"images": [v, *self._image]})
+        each in use as soon as it is compiled; sets ``specialised`` when all are. ``stop``: when set, return after
+        the graph being compiled (the dynamic graphs go on serving the counts left)."""
+        todo = [("backbone", v, {"images": [v, *self._image]}) for v in range(self._n, 0, -1)]
         if self._mmr_any is not None:
-            for m in range(1, self._n):
-                self._mmr[m] = self._compile("mmr", {"targets": [m]})
+            todo += [("mmr", m, {"targets": [m]}) for m in range(1, self._n)]
+        for stage, count, shapes in todo:
+            if stop is not None and stop.is_set():
+                return
+            (self._backbone if stage == "backbone" else self._mmr)[count] = self._compile(stage, shapes)
         self.specialised.set()
 
     def requests(self) -> dict[str, Any]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -476,3 +477,13 @@ def test_the_runtime_that_serves_specialises_its_graphs_in_the_background_and_an
     again = rt.run(images, l2i, _mask(6, [3]), False).labels
     assert float((first == again).float().mean()) >= 0.999
     assert "backbone/5" in rt.stages.requests() and "mmr/1" in rt.stages.requests()
+
+
+def test_a_process_that_exits_while_its_graphs_are_specialising_exits_cleanly():
+    """The interpreter's exit stops the background compile after its current graph and waits for it: a thread
+    still inside OpenVINO's compiler at finalisation would abort the process (exit -6)."""
+    code = ("from model.inference.autoselect import make_runtime; from model.network.config import get_config; "
+            "from model.network.m2occ import M2Occ; "
+            "make_runtime(M2Occ(get_config('tiny')).eval(), 'cpu', 'openvino', 'fp32', 1); print('built')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=REPO)
+    assert out.returncode == 0 and "built" in out.stdout, out.stderr[-2000:]
