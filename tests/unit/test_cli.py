@@ -13,7 +13,7 @@ from m2occ.cli import COMMANDS, build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
 EXPECTED = {"accuracy", "alert-rules", "convert", "eval", "export", "fleet-sim", "info", "monitor", "predict", "render",
-            "score", "score-merge", "serve", "synth", "train"}
+            "score", "score-merge", "serve", "synth", "train", "zenoh-acl"}
 
 
 def _run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
@@ -26,6 +26,7 @@ def test_every_part_registers_its_subcommands():
     assert names == EXPECTED
     owners = {ep.name: ep.value.split(".")[0] for ep in entry_points(group=COMMANDS)}
     assert owners["predict"] == "m2occ_client" and owners["monitor"] == owners["fleet-sim"] == "m2occ_monitor"
+    assert owners["zenoh-acl"] == "m2occ_monitor"
     assert owners["serve"] == "service" and owners["train"] == "model"
 
 
