@@ -151,12 +151,10 @@ def _cmd_alert_rules(args: argparse.Namespace) -> int:
             raise UsageError(f"--{name.replace('_', '-')}", "must be a share in (0, 1]")
     text = render(AlertSettings(**values))
     if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_name(out.name + ".tmp")
-        tmp.write_text(text)
-        tmp.replace(out)
-        print(f"wrote {out}")
+        from m2occ_monitor.files import atomic_write_text
+
+        atomic_write_text(Path(args.out), text)
+        print(f"wrote {args.out}")
     else:
         print(text, end="")
     return 0

@@ -9,13 +9,13 @@ wrote it, and a test checks that the shipped ``deploy/zenoh/router.json5`` holds
 from __future__ import annotations
 
 import json
-import os
 import shlex
-import tempfile
 from pathlib import Path
 
 from m2occ.errors import UsageError
 from m2occ.keys import ROLES, access_control
+
+from m2occ_monitor.files import atomic_write_text
 
 BEGIN = "// m2occ zenoh-acl: begin"
 END = "// m2occ zenoh-acl: end"
@@ -70,15 +70,4 @@ def write_into(path: Path, block: str) -> None:
         text = path.read_text()
     except OSError as exc:
         raise UsageError("--write", f"{path}: {exc.strerror or exc}") from exc
-    new = replace_block(text, block, str(path))
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(new)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, path.stat().st_mode & 0o777)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write_text(path, replace_block(text, block, str(path)))
