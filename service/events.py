@@ -181,7 +181,7 @@ class EventPublisher:
         if not self.cfg.enabled:
             return
         cfg = self.cfg
-        plain = plain_endpoints([*cfg.connect, *cfg.listen]) if cfg.connect or cfg.listen else ["zenoh's default"]
+        plain = plain_endpoints([*cfg.connect, *cfg.listen])
         if plain:  # a lab's choice, said where an operator looks: the fleet's router takes mutual TLS only
             log.warning("zenoh: plain endpoints: the fleet's events go unencrypted and unauthenticated",
                         extra={"endpoints": plain})

@@ -13,6 +13,7 @@ import argparse
 from pathlib import Path
 from typing import Annotated, Literal, get_args, get_origin
 
+from m2occ.keys import secure_endpoints
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
@@ -135,8 +136,7 @@ class Settings(BaseSettings):
         given = [v, info.data.get("zenoh_tls_cert"), info.data.get("zenoh_tls_root_ca")]
         if any(x is not None for x in given) and not all(x is not None for x in given):
             raise ValueError("zenoh_tls_root_ca, zenoh_tls_cert and zenoh_tls_key go together (mutual TLS)")
-        secure = [e for e in [*info.data.get("zenoh_connect", []), *info.data.get("zenoh_listen", [])]
-                  if e.split("/", 1)[0] in ("tls", "quic")]
+        secure = secure_endpoints([*info.data.get("zenoh_connect", []), *info.data.get("zenoh_listen", [])])
         if secure and v is None:
             raise ValueError(f"the Zenoh endpoints {secure} need zenoh_tls_root_ca, zenoh_tls_cert and zenoh_tls_key")
         for name, path in zip(("zenoh_tls_key", "zenoh_tls_cert", "zenoh_tls_root_ca"), given, strict=True):

@@ -19,7 +19,7 @@ import torch
 from model.inference.capabilities import openvino_core
 from model.inference.checkpoint import int8_graphs
 from model.inference.export import eager_and_graph
-from model.inference.stages import OpenVINOStages, export_stages, run_stages, stage_feeds, stages_of
+from model.inference.stages import OpenVINOStages, TorchStages, export_stages, run_stages, stage_feeds, stages_of
 from model.network.m2occ import M2Occ
 
 __all__ = ["INT8_KEEP_FP32", "INT8_TYPES", "calibration_feeds", "check_int8", "export_int8", "quantize_int8"]
@@ -29,12 +29,13 @@ def calibration_feeds(model: M2Occ, samples: list[dict], masks: list[torch.Tenso
     """{stage: its inputs (``stage_feeds``)} for every sample under every mask: what int8 calibration runs. A mask
     without any present view has no staged run (eager serves it) and is skipped."""
     feeds: dict[str, list[dict]] = {s: [] for s in stages_of(model)}
+    torch_stages = TorchStages(model)  # one for every frame (its decoder's camera slots are computed once)
     for sample in samples:
         images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
         for mask in masks:
             if not bool(mask.any()):
                 continue
-            for stage, feed in stage_feeds(model, images, l2i, mask.unsqueeze(0)).items():
+            for stage, feed in stage_feeds(model, images, l2i, mask.unsqueeze(0), torch_stages).items():
                 feeds[stage].append(feed)
     return feeds
 

@@ -162,7 +162,7 @@ class CompiledGraph(GraphRuntime):
 
     def __init__(self, model: M2Occ, precision: str, fallback: EagerRuntime) -> None:
         super().__init__(model, precision, fallback)
-        self.stages = TorchStages(model, self.device, precision, compile_graphs=True)
+        self.stages = TorchStages(model, self.device, precision, compile_graphs=True, slots=self.slots)
         log.info("compile graphs: %d camera slots per voxel (inductor compiles on the first frames)", self.slots)
 
 
@@ -211,11 +211,14 @@ class OpenVINOGraph(_ExportedGraph):
             except Exception:  # a failed compile leaves the dynamic graphs serving: slower, never wrong
                 log.exception("openvino: the static graphs per view count could not be compiled")
                 return
+            finally:  # done: nothing for the exit to wait on, and the runtime is not kept alive by the list
+                _SPECIALISING.remove(entry)
             log.info("openvino %s: static graphs for every view count ready", self.precision,
                      extra={"seconds": round(time.perf_counter() - t, 1)})
 
         thread = threading.Thread(target=run, name="m2occ-openvino-specialise", daemon=True)
-        _SPECIALISING.append((thread, stop))
+        entry = (thread, stop)
+        _SPECIALISING.append(entry)
         thread.start()
         return thread
 
@@ -228,9 +231,10 @@ def _stop_specialising() -> None:
     """At interpreter exit, before its finalisation: stop every background compile after its current graph and wait
     for it. A thread still inside OpenVINO's compiler when the interpreter tears down aborts the process
     ("terminate called without an active exception"). The serving commands end with ``os._exit`` and skip this."""
-    for _, stop in _SPECIALISING:
+    running = list(_SPECIALISING)  # each thread removes itself when it ends
+    for _, stop in running:
         stop.set()
-    for thread, _ in _SPECIALISING:
+    for thread, _ in running:
         thread.join()
 
 

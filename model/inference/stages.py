@@ -272,13 +272,14 @@ class TorchStages:
         return labels[0].cpu(), conf[0].cpu()
 
 
-def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor,
-                view_mask: torch.Tensor) -> dict[str, dict[str, np.ndarray]]:
-    """Each stage's inputs (numpy, by name) for one frame (shapes as in ``run_stages``), computed in eager fp32:
-    what int8 calibration runs. A stage the frame does not run (MMR on a full frame) has no entry."""
+def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
+                torch_stages: TorchStages | None = None) -> dict[str, dict[str, np.ndarray]]:
+    """Each stage's inputs (numpy, by name) for one frame (shapes as in ``run_stages``), computed in eager fp32 by
+    ``torch_stages`` (default: made here; a caller with many frames passes one): what int8 calibration runs. A stage
+    the frame does not run (MMR on a full frame) has no entry."""
     feeds: dict[str, dict[str, np.ndarray]] = {}
     names = level_names(model)
-    torch_stages = TorchStages(model)
+    torch_stages = torch_stages or TorchStages(model)
 
     class Recording:
         def backbone(self, imgs: torch.Tensor) -> list[torch.Tensor]:

@@ -86,9 +86,17 @@ class ZenohTLS:
 SECURE_SCHEMES = ("tls", "quic")  # Zenoh link protocols that encrypt and authenticate (with ``ZenohTLS``)
 
 
+def secure_endpoints(endpoints: list[str]) -> list[str]:
+    """The endpoints among ``endpoints`` that need ``ZenohTLS`` (``tls/``, ``quic/``)."""
+    return [e for e in endpoints if e.split("/", 1)[0] in SECURE_SCHEMES]
+
+
 def plain_endpoints(endpoints: list[str]) -> list[str]:
-    """The endpoints among ``endpoints`` that carry the fleet's events in the clear (``tcp/``, ``udp/``, ...)."""
-    return [e for e in endpoints if e.split("/", 1)[0] not in SECURE_SCHEMES]
+    """The endpoints among ``endpoints`` that carry the fleet's events in the clear (``tcp/``, ``udp/``, ...); no
+    endpoint at all is Zenoh's default listener, plain tcp too."""
+    if not endpoints:
+        return ["zenoh's default"]
+    return [e for e in endpoints if e not in secure_endpoints(endpoints)]
 
 
 def zenoh_config(mode: str, connect: list[str], listen: list[str], multicast: bool = False,

@@ -299,11 +299,12 @@ class FleetState:
         numbered = seq is not None
         late = published is not None and now - published > self.t.recovered_after_s
         with self.lock:
-            new_vehicles = {str(r["vehicle"]) for r in frames} - self.vehicles.keys()
-            if len(self.vehicles) + len(new_vehicles) > self.max_vehicles:  # a flood of made-up vehicle ids
-                self.rejected += 1
-                self.version += 1
-                return
+            if len(self.vehicles) + len(frames) > self.max_vehicles:  # near the bound: which ids would be new
+                new = {str(r["vehicle"]) for r in frames} - self.vehicles.keys()
+                if len(self.vehicles) + len(new) > self.max_vehicles:  # a flood of made-up vehicle ids
+                    self.rejected += 1
+                    self.version += 1
+                    return
             seen = self._source(str(instance), str(boot), part) if numbered else None
             for i, rec in enumerate(frames):
                 if seen is not None and not seen.add(seq + i):

@@ -41,11 +41,11 @@ TLS_FLAGS = (("--zenoh-tls-root-ca", "zenoh_tls_root_ca", "the fleet CA's certif
 
 def _tls(args: argparse.Namespace):
     """The monitor's Zenoh mTLS material from the three flags (all or none; files that exist), or None."""
-    from m2occ.keys import ZenohTLS
+    from m2occ.keys import ZenohTLS, secure_endpoints
 
     given = {flag: getattr(args, name) for flag, name, _ in TLS_FLAGS}
     if not any(given.values()):
-        secure = [e for e in [*args.connect, *args.listen] if e.split("/", 1)[0] in ("tls", "quic")]
+        secure = secure_endpoints([*args.connect, *args.listen])
         if secure:
             raise UsageError("--zenoh-tls-cert", f"the endpoints {secure} need --zenoh-tls-root-ca, --zenoh-tls-cert "
                              "and --zenoh-tls-key (or M2OCC_ZENOH_TLS_ROOT_CA / _CERT / _KEY)")

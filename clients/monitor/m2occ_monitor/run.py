@@ -37,7 +37,7 @@ class MonitorOptions:
 
 def run(opts: MonitorOptions) -> int:
     state = FleetState(opts.thresholds)
-    plain = plain_endpoints([*opts.connect, *opts.listen]) if opts.connect or opts.listen else ["zenoh's default"]
+    plain = plain_endpoints([*opts.connect, *opts.listen])
     if plain:  # a lab's choice, said where an operator looks
         log.warning("zenoh: plain endpoints %s: the fleet's events arrive unencrypted and unauthenticated", plain)
     feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
