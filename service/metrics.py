@@ -51,6 +51,14 @@ class Metrics:
             "Zenoh events certainly lost (queue full, no session, or pushed out of a cache while disconnected)",
             registry=r)
 
+        # the live Foxglove viewer (service.foxglove_live): frames per viewer sent or dropped (a full viewer
+        # queue drops its oldest), and the viewers connected
+        self.foxglove_frames = Counter("m2occ_foxglove_frames_total", "Frames for Foxglove viewers, per viewer",
+                                       ["outcome"], registry=r)
+        for outcome in ("sent", "dropped"):
+            self.foxglove_frames.labels(outcome)
+        self.foxglove_viewers = Gauge("m2occ_foxglove_viewers", "Foxglove viewers connected", registry=r)
+
     def bind_ready(self, ready: Callable[[], bool]) -> None:
         """``m2occ_ready`` reads ``ready()`` at every scrape."""
         self.ready.set_function(lambda: float(ready()))

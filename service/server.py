@@ -6,8 +6,8 @@ servers listen, answer liveness at once, and say not-ready (``/readyz`` 503, gRP
 NOT_SERVING) until the model is loaded and warmed up with one inference.
 
 SIGTERM / SIGINT: readiness drops, no new connections are accepted, in-flight requests finish
-(up to ``--drain-seconds``), the Zenoh session closes (its liveliness token with it), and the process
-exits 0.
+(up to ``--drain-seconds``), the Foxglove viewers are disconnected (``--foxglove``), the Zenoh session closes
+(its liveliness token with it), and the process exits 0.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ import sys
 from pathlib import Path
 
 import uvicorn
+from m2occ.errors import UsageError
 from m2occ.keys import ZenohTLS
 from m2occ.ros2 import resolve_domain
 
@@ -29,6 +30,7 @@ from service import logs
 from service.app import create_app
 from service.engine import Engine
 from service.events import EventConfig, EventPublisher
+from service.foxglove_live import LiveViewer
 from service.grpc_server import create_grpc_server, set_serving
 from service.http_protocol import bounded_http_protocol
 from service.settings import Settings
@@ -62,6 +64,11 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         engine.metrics, engine.health, engine.tracer,
     )
     engine.on_reply.append(events.publish_reply)
+    viewer = None
+    if settings.foxglove:  # bound before the model loads: an address in use stops the start-up at once
+        viewer = LiveViewer(settings.foxglove, engine.metrics, settings.foxglove_queue, f"m2occ-serve {engine.instance}")
+        await asyncio.to_thread(viewer.start)
+        engine.on_reply.append(viewer.offer)
     events.start()
     app = create_app(engine)
     tracing.instrument_app(app)
@@ -109,7 +116,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     http_port = web.servers[0].sockets[0].getsockname()[1] if web.servers else settings.http_port
     # One line on stdout that scripts (and the tests) can wait for.
     print(f"m2occ serve: http {'https' if settings.tls_cert else 'http'}://{host}:{http_port} "
-          f"grpc {host}:{grpc_port}", flush=True)
+          f"grpc {host}:{grpc_port}" + (f" foxglove ws://{viewer.host}:{viewer.port}" if viewer else ""), flush=True)
     log.info("listening", extra={"http_port": http_port, "grpc_port": grpc_port, "instance": engine.instance})
     if started is not None:
         started.set()
@@ -139,6 +146,8 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     flusher.cancel()
     engine.client_errors.flush()
     await asyncio.to_thread(engine.shutdown)
+    if viewer is not None:
+        await asyncio.to_thread(viewer.close)
     await asyncio.to_thread(events.close)
     await asyncio.to_thread(tracing.shutdown)  # after the events: their publish spans are flushed too
     log.info("stopped")
@@ -156,7 +165,7 @@ def main(settings: Settings) -> int:
     except CheckpointError as exc:
         print(f"m2occ serve: refusing to start: {exc.message}", file=sys.stderr)
         return 2
-    except TracingError as exc:
+    except (TracingError, UsageError) as exc:  # a bad --foxglove address among them
         print(f"m2occ serve: {exc}", file=sys.stderr)
         return 2
     return 0

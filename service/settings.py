@@ -100,6 +100,13 @@ class Settings(BaseSettings):
     ros2_domain: int | None = Field(None, ge=0, le=232,
                                     description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0; "
                                                 "a ROS_DOMAIN_ID that is not a number is refused, as by the monitor)")
+    foxglove: str = Field("", description="HOST:PORT: serve the frames this instance answers to Foxglove / Lichtblick "
+                                          "over the Foxglove WebSocket protocol (service.foxglove_live; off when "
+                                          "empty). It has no authentication: bind 127.0.0.1, or put the operator's "
+                                          "own access control in front")
+    foxglove_queue: int = Field(4, ge=1, le=1024, description="frames queued per Foxglove viewer; a viewer that "
+                                                              "falls further behind loses its oldest (counted in "
+                                                              "m2occ_foxglove_frames_total{outcome=\"dropped\"})")
     log_level: Literal["debug", "info", "warning", "error"] = Field("info", description="log level")
 
     @field_validator("zenoh_connect", "zenoh_listen", "allowed_clients", mode="before")
@@ -143,6 +150,15 @@ class Settings(BaseSettings):
             if path is not None and not Path(path).is_file():
                 raise ValueError(f"{name}: {path}: no such file")
         return v
+
+    @field_validator("foxglove")
+    @classmethod
+    def _host_port(cls, v: str) -> str:
+        if v:
+            host, sep, port = v.strip().rpartition(":")
+            if not sep or not host or not port.isdigit() or int(port) > 65535:
+                raise ValueError(f"expected HOST:PORT (e.g. 127.0.0.1:8765), got {v!r}")
+        return v.strip()
 
     @field_validator("log_level", mode="before")
     @classmethod
@@ -190,6 +206,8 @@ _FLAGS: list[tuple[str, str, dict]] = [
     ("--events-cache", "events_cache", {"type": int}),
     ("--events-partitions", "events_partitions", {"type": int}),
     ("--ros2-domain", "ros2_domain", {"type": int}),
+    ("--foxglove", "foxglove", {"metavar": "HOST:PORT"}),
+    ("--foxglove-queue", "foxglove_queue", {"type": int}),
     ("--log-level", "log_level", {}),
 ]
 

@@ -110,6 +110,9 @@ class Prediction:
     views: list[ViewResult]
     timings: dict[str, float] = field(default_factory=dict)
     confidence: np.ndarray | None = None  # uint8 [X, Y, Z], round(255 * max softmax)
+    # every rig camera's calibration as the network used it, in rig order: the request's, decomposed from its
+    # lidar2img, or the rig profile's (what a viewer of the frame draws its cameras with)
+    calibration: list[Camera] = field(default_factory=list)
 
     @property
     def missing(self) -> list[str]:
@@ -249,7 +252,7 @@ class Predictor:
 
     def predict(self, cams: CameraSet, return_confidence: bool = False) -> Prediction:
         t0 = time.perf_counter()
-        images, l2i, mask, _ = self.prepare(cams)
+        images, l2i, mask, rig = self.prepare(cams)
         t1 = time.perf_counter()
         out = self.runtime.run(images, l2i, mask, return_confidence)
         t2 = time.perf_counter()
@@ -258,4 +261,4 @@ class Predictor:
         views = view_results(self.cfg, mask[0].tolist(), out.reconstructed, l2i[0])
         t3 = time.perf_counter()
         timings = {"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "postprocess": (t3 - t2) * 1e3}
-        return Prediction(labels, views, timings, confidence)
+        return Prediction(labels, views, timings, confidence, rig.cameras)

@@ -85,6 +85,8 @@ class Server:
             m = _LINE.search(line)
             if m:
                 self.scheme, self.http_port, self.grpc_port = m.group(1), int(m.group(2)), int(m.group(3))
+                fox = re.search(r" foxglove ws://\S+:(\d+)", line)  # with --foxglove: the live viewer's port
+                self.foxglove_port = int(fox.group(1)) if fox else 0
                 break
         if not self.http_port:
             self.kill()

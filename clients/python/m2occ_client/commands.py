@@ -23,6 +23,10 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     from m2occ_client.request import make_request
     from m2occ_client.retry import RetryPolicy
 
+    if args.mcap:  # before the request: a bad path costs no inference and leaves no file
+        from m2occ_client.recording import check_mcap_target
+
+        check_mcap_target(args.mcap)
     drop = [c for c in args.drop.split(",") if c]
     meta = dict(vehicle_id=args.vehicle_id, encoding=args.encoding, return_confidence=args.confidence)
     if args.folder:
@@ -55,6 +59,10 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     if args.out:
         np.save(args.out, res.labels)
         print(f"wrote {args.out}")
+    if args.mcap:
+        from m2occ_client.recording import write_mcap
+
+        print(f"wrote {write_mcap(args.mcap, req, res)}")
     if args.render:
         from m2occ import render
 
@@ -68,7 +76,8 @@ def add_predict(sub: argparse._SubParsersAction) -> None:
         "predict", help="send one frame to a running service (REST or gRPC) and save the grid",
         description="Build a request from a nuScenes-layout sample folder (its calibration.json and images) or from "
         "image files with a rig profile, send it with the Python SDK (retrying an overloaded server with backoff), "
-        "print per-view status and timings, and optionally save the grid (.npy) and a picture (.png).",
+        "print per-view status and timings, and optionally save the grid (.npy), a picture (.png) and an MCAP "
+        "recording of the frame (--mcap).",
     )
     p.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL (default http://127.0.0.1:8080)")
     p.add_argument("--grpc", help="gRPC host:port instead of REST")
@@ -87,4 +96,7 @@ def add_predict(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--retries", type=int, default=4, help="retries of an overloaded/unavailable server (0 = none)")
     p.add_argument("--out", help="save the grid as .npy (uint8 [X, Y, Z])")
     p.add_argument("--render", help="save a BEV + 3D picture of the grid (.png)")
+    p.add_argument("--mcap", metavar="FILE", help="save the frame as an MCAP recording for Foxglove / Lichtblick: the "
+                   "images as sent, calibration, transforms, the grid as a VoxelGrid, the view statuses "
+                   "(m2occ.foxglove; open it with deploy/foxglove/layout.json)")
     p.set_defaults(func=_cmd_predict)
