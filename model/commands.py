@@ -357,6 +357,10 @@ def _cmd_score(args: argparse.Namespace) -> int:
     remote = remote_backend(args.server, args.grpc, args.token) if (args.server or args.grpc) else None
     path = score(from_args(ScoreOptions, args), remote)
     print(f"wrote {path}")
+    rec = json.loads(path.read_text()).get("recordings")
+    if rec:
+        print(f"recordings in {args.mcap}: {rec['written']} written, {rec['present']} already there, "
+              f"{len(rec['skipped'])} not written (a sample failed: see the index)")
     return 0
 
 
@@ -395,6 +399,10 @@ def add_score(sub: Sub) -> None:
     p.add_argument("--device", default=default(d, "device"), choices=DEVICES,
                    help="where the model runs when scoring in process (auto: cuda when available)")
     _runtime_flags(p, default(d, "runtime"), default(d, "precision"))
+    p.add_argument("--mcap", default=default(d, "mcap"), metavar="DIR",
+                   help="also write one MCAP recording per scene and setting, DIR/<setting>/<scene>.mcap, for Foxglove / "
+                   "Lichtblick (deploy/foxglove/layout.json): images, calibration, the grid, the ground truth, the "
+                   "view statuses, in time order; shards then score whole scenes (model.evaluation.recording)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_score, exit_promptly=True)  # m2occ.cli.run: the process ends once written
 

@@ -30,3 +30,9 @@ if [ ! -x .venv-oip/bin/python ]; then
 fi
 .venv-oip/bin/python -m pip install -q --upgrade pip
 .venv-oip/bin/python -m pip install -q "tritonclient[http,grpc]==2.73.0" "numpy==2.4.6"
+# Stock JavaScript readers of our Foxglove output (@mcap/core, @foxglove/ws-protocol's client), in their own folder:
+# the versions package.json pins, as a user's viewer would have them (tests/node; the tests skip without node).
+if command -v npm >/dev/null 2>&1 && [ ! -f tests/node/node_modules/.package-lock.json ]; then
+  (cd tests/node && npm ci --no-audit --no-fund --loglevel=error >/dev/null) \
+    || echo "setup: npm install in tests/node failed; the node checks will be skipped" >&2
+fi

@@ -51,6 +51,10 @@ class SampleInfo:
     image_paths: dict[str, Path]
     rig: Rig  # native image sizes, filled in lazily from the files when the info has none
     occ_path: Path | None
+    # the scene the sample belongs to and its time (microseconds), where the info file has them: recordings
+    # (m2occ score --mcap) are per scene in time order; a sample without a scene is a scene of its own
+    scene: str = ""
+    timestamp_us: int = 0
 
 
 def resolve_path(root: Path, raw: str, cam: str) -> Path:
@@ -120,7 +124,7 @@ def load_infos(info_path: str | Path, root: str | Path | None = None) -> list[Sa
                 paths[cam] = path
             occ = e.get("occ_path")
             out.append(SampleInfo(str(e.get("token", i)), paths, Rig.from_calibration(names, ks, ts, sizes),
-                                  resolve_occ(root, occ) if occ else None))
+                                  resolve_occ(root, occ) if occ else None, *_scene_time(e)))
     elif isinstance(data, dict) and "data_list" in data:
         for i, e in enumerate(data["data_list"]):
             names, ks, ts, sizes, paths = [], [], [], [], {}
@@ -135,10 +139,17 @@ def load_infos(info_path: str | Path, root: str | Path | None = None) -> list[Sa
                 paths[cam] = path
             occ = e.get("occ_path")
             out.append(SampleInfo(str(e.get("token", i)), paths, Rig.from_calibration(names, ks, ts, sizes),
-                                  resolve_occ(root, occ) if occ else None))
+                                  resolve_occ(root, occ) if occ else None, *_scene_time(e)))
     else:
         raise DataError(str(info_path), "neither a BEVFormer/SurroundOcc ('infos') nor an mmdet3d ('data_list') info file")
     return out
+
+
+def _scene_time(entry: dict) -> tuple[str, int]:
+    """(scene, timestamp in microseconds) of an info entry; mmdet3d v1.1 writes seconds, BEVFormer microseconds."""
+    scene = str(entry.get("scene_token") or entry.get("scene") or "")
+    t = entry.get("timestamp") or 0
+    return scene, int(round(t * 1e6)) if isinstance(t, float) and t < 1e11 else int(t)
 
 
 def resolve_occ(root: Path, raw: str) -> Path:
@@ -298,10 +309,18 @@ class OccupancyDataset(torch.utils.data.Dataset):
             "images": torch.stack(imgs),
             "lidar2img": rig_lidar2img(info.rig, self.cfg),
         }
-        if info.occ_path is not None:
-            dense = torch.from_numpy(load_surroundocc_labels(info.occ_path))
-            sample["labels"] = downsample_labels(dense.unsqueeze(0), self.factor)[0]
+        labels = self.labels(i)
+        if labels is not None:
+            sample["labels"] = labels
         return sample
+
+    def labels(self, i: int) -> torch.Tensor | None:
+        """Sample ``i``'s labels uint8 [X, Y, Z] at ``cfg.grid_size`` (255 = ignored), None where it has none."""
+        info = self.infos[i]
+        if info.occ_path is None:
+            return None
+        dense = torch.from_numpy(load_surroundocc_labels(info.occ_path))
+        return downsample_labels(dense.unsqueeze(0), self.factor)[0]
 
     def __getitem__(self, i: int) -> dict:
         if self.cache is not None:

@@ -256,10 +256,19 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     infos = load_infos(info_path, data)
     ds = OccupancyDataset(infos, cfg)
     out = Path(opts.out)
-    mine = [i for i in range(len(infos)) if i % n_shards == shard]
+    if opts.mcap:  # before any work: a bad folder is refused at once; shards then score whole scenes
+        from model.evaluation.recording import check_folder, scene_shards
+
+        check_folder(opts.mcap)
+        owner = scene_shards(infos, n_shards)
+    else:
+        owner = [i % n_shards for i in range(len(infos))]
+    mine = [i for i in range(len(infos)) if owner[i] == shard]
     backend = (_Remote(remote, cfg, opts.batch_size) if remote is not None
                else _InProcess(ck, opts.device, opts.runtime, opts.precision))
     records: dict[str, dict] = {}
+    recordings: dict | None = None
+    scoring_s = 0.0
     counts = {s.name: OccupancyMetrics() for s in settings}
     todo: list[int] = []
     pending: dict[int, list[Setting]] = {}
@@ -316,6 +325,10 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
             bar.update()
             elapsed = time.perf_counter() - t0
             bar.set_postfix(rate=f"{(len(records)) / max(elapsed, 1e-9):.2f}/s")
+        bar.close()
+        scoring_s = time.perf_counter() - t0
+        if opts.mcap:
+            recordings = _record(opts, ds, mine, settings, out, ck, ck_path)
     finally:
         bar.close()
         backend.close()
@@ -326,9 +339,26 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
             "settings": [s.__dict__ for s in settings], "n_samples": len(infos), "seed": opts.seed,
             "samples": dict(sorted(records.items(), key=lambda kv: kv[1]["index"])),
             "counts": {k: v.state() for k, v in counts.items()},
-            "complete": len(records) == len(mine),
+            "complete": len(records) == len(mine), "shard_by": "scene" if opts.mcap else "sample",
+            "scoring_seconds": round(scoring_s, 3), "recordings": recordings,
         })
     return index_path
+
+
+def _record(opts: ScoreOptions, ds: OccupancyDataset, mine: list[int], settings: list[Setting], out: Path,
+            ck: checkpoint.LoadedCheckpoint, ck_path: Path) -> dict:
+    """This shard's recordings (``model.evaluation.recording``), from the outputs it verified."""
+    from model.evaluation.recording import RecordingJob, scenes_of, write_recordings
+
+    mine_set = set(mine)
+    scenes = {s: idx for s, idx in scenes_of(ds.infos).items() if idx[0] in mine_set}
+    job = RecordingJob(Path(opts.mcap), out / "samples", ds, ck_path.stem, ck.sha256)
+
+    def read_output(i: int, setting: str) -> dict | None:
+        return read_verified(out / "samples" / _safe(setting) / f"{ds.infos[i].token}.json", ck.sha256, setting)
+
+    return write_recordings(job, scenes, [s.name for s in settings], {s.name: _safe(s.name) for s in settings},
+                            read_output, opts.progress)
 
 
 def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, list[str]]:
@@ -342,8 +372,8 @@ def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, 
     first = idx[0]
     n = first["shards"]
     for d, p in zip(idx, paths, strict=True):
-        for key in ("checkpoint_sha256", "shards", "settings", "data", "split", "seed"):
-            if d[key] != first[key]:
+        for key in ("checkpoint_sha256", "shards", "settings", "data", "split", "seed", "shard_by"):
+            if d.get(key, "sample") != first.get(key, "sample"):  # indexes from before shard_by split by sample
                 raise DataError(str(p), f"{key} differs from {paths[0].name}: not the same run")
     got = sorted(d["shard"] for d in idx)
     if got != list(range(n)):

@@ -86,3 +86,4 @@ class ScoreOptions:
     device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)
     runtime: str = "auto"  # in-process scoring: model.inference.runtime (RUNTIMES); auto measures (model.inference.autoselect)
     precision: str = "auto"  # in-process scoring: PRECISIONS
+    mcap: str = ""  # a folder: one MCAP recording per scene and setting (model.evaluation.recording); "" = none
