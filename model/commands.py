@@ -305,13 +305,48 @@ def _render_strip(args: argparse.Namespace) -> int:
     return 0
 
 
+def _render_mcap(args: argparse.Namespace) -> int:
+    """One frame of a recording as the project draws it: the cameras as recorded (missing ones greyed), the ground
+    truth where it has one, the prediction's BEV and 3D view."""
+    import io
+
+    import numpy as np
+    from m2occ import render
+    from m2occ.foxglove import recorded_frames
+    from PIL import Image
+
+    path = _existing_file(args.mcap, "--mcap")
+    try:
+        frames = recorded_frames(path)
+    except Exception as exc:  # the reader's errors are its own types: all mean "not a readable recording"
+        raise DataError("--mcap", f"{path}: not a readable MCAP recording ({exc})") from exc
+    if not 0 <= args.index < len(frames):
+        raise DataError("--index", f"the recording has {len(frames)} frames: give 0..{len(frames) - 1}")
+    f = frames[args.index]
+    images = {c: np.asarray(Image.open(io.BytesIO(b)).convert("RGB")) for c, b in f["images"].items()}
+    missing = {c for c, s in f["views"].items() if s != "present"}
+    grids = ([("ground truth", f["ground_truth"])] if f["ground_truth"] is not None else []) + [
+        ("prediction (" + (", ".join(f"{c} {f['views'][c]}" for c in sorted(missing)) or "all cameras") + ")",
+         f["labels"])]
+    img = render.strip(images, missing, grids)
+    view = render.perspective(f["labels"], size=(img.shape[0], int(img.shape[0] * 4 / 3)))
+    img = render.hstack([img, view])
+    img = np.concatenate([img, render.legend(img.shape[1])], 0)
+    out = args.out or str(path).rsplit(".", 1)[0] + ".png"
+    render.save_png(img, out)
+    print(f"wrote {out} (frame {args.index} of {len(frames)})")
+    return 0
+
+
 def _cmd_render(args: argparse.Namespace) -> int:
     from m2occ import render
 
     if args.strip:
         return _render_strip(args)
+    if args.mcap:
+        return _render_mcap(args)
     if not args.grid:
-        raise DataError("--grid", "give --grid FILE (or --strip with --data)")
+        raise DataError("--grid", "give --grid FILE, --mcap FILE, or --strip with --data")
     labels = _read_grid(args.grid)
     out = args.out or str(args.grid).rsplit(".", 1)[0] + ".png"
     if args.view == "bev":
@@ -333,13 +368,15 @@ def add_render(sub: Sub) -> None:
         "out), the ground truth and each checkpoint's prediction side by side.",
     )
     p.add_argument("--grid", help="grid file to draw")
+    p.add_argument("--mcap", help="draw frame --index of an MCAP recording (m2occ predict/score --mcap): its cameras, "
+                   "ground truth and grid, decoded by the stock mcap reader")
     p.add_argument("--view", choices=["bev", "3d", "both"], default="both")
     p.add_argument("--scale", type=int, default=3, help="BEV pixels per voxel")
     p.add_argument("--out", help="PNG path (default: next to the grid / strip.png)")
     p.add_argument("--strip", action="store_true", help="comparison strip of checkpoints on one dataset sample")
     p.add_argument("--data", help="dataset folder (for --strip)")
     p.add_argument("--split", default="val")
-    p.add_argument("--index", type=int, default=0, help="sample index (for --strip)")
+    p.add_argument("--index", type=int, default=0, help="sample index (for --strip), frame index (for --mcap)")
     p.add_argument("--missing", default="", help="cameras to drop, comma separated (for --strip)")
     p.add_argument("--checkpoints", nargs="*", default=[], help="checkpoints to compare (for --strip)")
     p.set_defaults(func=_cmd_render)

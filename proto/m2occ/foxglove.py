@@ -66,7 +66,7 @@ __all__ = [
     "FIXED_TOPICS", "GRID_TOPIC", "GROUND_TRUTH_TOPIC", "LABELS_TOPIC", "LIDAR_FRAME", "TF_TOPIC", "TMP_MARK",
     "VIEWS_TOPIC", "CameraFrame", "ChannelSpec", "DecodedMessage", "Message", "OccupancyFrame", "Recording",
     "calibration_topic", "camera_topics", "channel_specs", "check_target", "frame_messages", "grid_arrays",
-    "image_topic", "read_recording",
+    "image_topic", "read_recording", "recorded_frames",
 ]
 
 LIDAR_FRAME = "lidar"  # the grid's frame, as the wire's VoxelGrid.frame says
@@ -409,3 +409,21 @@ def grid_arrays(grid: object) -> dict[str, np.ndarray]:
     x, y, stride = grid.column_count, grid.row_count, grid.cell_stride
     cells = np.frombuffer(grid.data, dtype=np.uint8).reshape(-1, y, x, stride)  # [Z, Y, X, fields]
     return {f.name: np.ascontiguousarray(cells[..., f.offset].transpose(2, 1, 0)) for f in grid.fields}
+
+
+def recorded_frames(path: str | Path) -> list[dict]:
+    """A recording's frames in time order, each ``{"timestamp_ns", "labels", "ground_truth" (or None), "views"
+    (camera -> status), "images" (camera -> the bytes as sent)}``: what a picture of a recording draws from."""
+    frames: dict[int, dict] = {}
+    for m in read_recording(path):
+        f = frames.setdefault(m.log_time_ns, {"timestamp_ns": m.log_time_ns, "labels": None, "ground_truth": None,
+                                              "views": {}, "images": {}})
+        if m.topic == GRID_TOPIC:
+            f["labels"] = grid_arrays(m.message)["label"]
+        elif m.topic == GROUND_TRUTH_TOPIC:
+            f["ground_truth"] = grid_arrays(m.message)["label"]
+        elif m.topic == VIEWS_TOPIC:
+            f["views"] = {v["name"]: v["status"] for v in m.message["views"]}
+        elif m.schema_name == "foxglove.CompressedImage":
+            f["images"][m.message.frame_id] = bytes(m.message.data)
+    return [frames[t] for t in sorted(frames) if frames[t]["labels"] is not None]

@@ -89,7 +89,7 @@ def _caption(img: np.ndarray, text: str) -> np.ndarray:
     return np.asarray(out)
 
 
-def _hstack(imgs: list[np.ndarray], pad: int = 6) -> np.ndarray:
+def hstack(imgs: list[np.ndarray], pad: int = 6) -> np.ndarray:
     hmax = max(i.shape[0] for i in imgs)
     cols = []
     for i in imgs:
@@ -129,7 +129,7 @@ def strip(images: dict[str, np.ndarray], missing: set[str], grids: list[tuple[st
     for name, g in grids:
         scale = max(1, 240 // g.shape[1])
         panels.append(_caption(bev(g, scale), name))
-    return _hstack(panels)
+    return hstack(panels)
 
 
 def legend(width: int = 900) -> np.ndarray:
@@ -148,7 +148,7 @@ def legend(width: int = 900) -> np.ndarray:
 
 def overview(labels: np.ndarray) -> np.ndarray:
     """BEV and 3D view of one grid side by side (what ``m2occ render`` and ``m2occ predict --render`` draw)."""
-    return _hstack([bev(labels, max(1, 480 // labels.shape[1])), perspective(labels)])
+    return hstack([bev(labels, max(1, 480 // labels.shape[1])), perspective(labels)])
 
 
 def save_png(img: np.ndarray, path: str | Path) -> None:
