@@ -78,22 +78,30 @@ class RecordingJob:
     sha256: str
 
 
-def _frame(job: RecordingJob, i: int, output: dict) -> OccupancyFrame:
+def _sample(job: RecordingJob, i: int) -> tuple[dict[str, bytes], np.ndarray | None]:
+    """Sample ``i``'s image files' bytes by camera and its labels (None without): what every setting shares."""
+    info = job.dataset.infos[i]
+    images = {name: Path(info.image_paths[name]).read_bytes() for name in job.dataset.cfg.camera_names}
+    gt = job.dataset.labels(i)
+    return images, gt.numpy() if gt is not None else None
+
+
+def _frame(job: RecordingJob, i: int, output: dict, sample: tuple[dict[str, bytes], np.ndarray | None]
+           ) -> OccupancyFrame:
     info = job.dataset.infos[i]
     cfg = job.dataset.cfg
     g = output["grid"]
     labels = decode(base64.b64decode(g["data"]), g["shape"], g["encoding"])
     status = {v["name"]: v["status"] for v in output["views"]}
     missing = set(output["missing"])
+    images, gt = sample
     cams = []
     for name in cfg.camera_names:
         c = info.rig.camera(name)
-        image = None if name in missing else Path(info.image_paths[name]).read_bytes()
-        cams.append(CameraFrame(name, status[name], image, c.width, c.height, c.intrinsics, c.sensor2lidar))
-    gt = job.dataset.labels(i)
-    return OccupancyFrame(_time_us(info, i) * 1000, labels, cfg.pc_range, cfg.voxel_size, cams,
-                          ground_truth=gt.numpy() if gt is not None else None, frame_id=info.token,
-                          vehicle_id="score", model=job.model)
+        cams.append(CameraFrame(name, status[name], None if name in missing else images[name], c.width, c.height,
+                                c.intrinsics, c.sensor2lidar))
+    return OccupancyFrame(_time_us(info, i) * 1000, labels, cfg.pc_range, cfg.voxel_size, cams, ground_truth=gt,
+                          frame_id=info.token, vehicle_id="score", model=job.model)
 
 
 def write_recordings(job: RecordingJob, scenes: dict[str, list[int]], settings: list[str],
@@ -103,8 +111,11 @@ def write_recordings(job: RecordingJob, scenes: dict[str, list[int]], settings: 
     written / present / skipped (with why) and the seconds spent writing."""
     written, present, skipped = 0, 0, {}
     t0 = time.perf_counter()
-    todo = [(s, scene) for s in settings for scene in scenes]
-    for s, scene in tqdm(todo, desc="recordings", unit="file", disable=not progress):
+    todo = [(scene, s) for scene in scenes for s in settings]  # a scene's settings in a row share its samples
+    loaded: dict[int, tuple[dict[str, bytes], np.ndarray | None]] = {}
+    for scene, s in tqdm(todo, desc="recordings", unit="file", disable=not progress):
+        if any(i not in loaded for i in scenes[scene]):
+            loaded = {}
         folder = job.folder / outputs[s]
         target = folder / f"{_file_name(scene)}.mcap"
         for stale in folder.glob(f"{target.name}{TMP_MARK}*") if folder.is_dir() else []:
@@ -121,7 +132,9 @@ def write_recordings(job: RecordingJob, scenes: dict[str, list[int]], settings: 
         with Recording(target, FIELD, metadata={"scene": scene, "setting": s, "model": job.model,
                                                 "checkpoint_sha256": job.sha256}) as rec:
             for i, d in found:
-                rec.write(_frame(job, i, d))
+                if i not in loaded:
+                    loaded[i] = _sample(job, i)
+                rec.write(_frame(job, i, d, loaded[i]))
         written += 1
     return {"written": written, "present": present, "skipped": skipped,
             "seconds": round(time.perf_counter() - t0, 3)}

@@ -60,7 +60,7 @@ def viewer_that_never_reads(args: argparse.Namespace) -> None:
         codes: dict[str, list[int]] = {"off": [], "on": []}
         headers = {"content-type": "application/x-protobuf"}
         with httpx.Client(timeout=60) as http:
-            for name, s in (("off", off), ("on", on)):  # warm both
+            for s in (off, on):  # warm both
                 http.post(s.url + "/v1/occupancy", content=req, headers=headers)
             done = 0
             while done < args.requests:

@@ -50,12 +50,16 @@ def _metric(server: Server, name: str) -> float:
 def test_predict_mcap_holds_the_reply_and_the_requests_calibration(server, tmp_path):
     out, npy = tmp_path / "frame.mcap", tmp_path / "frame.npy"
     assert main(["predict", "--server", server.url, "--folder", str(SAMPLE), "--drop", "CAM_BACK", "--confidence",
-                 "--out", str(npy), "--mcap", str(out)]) == 0
+                 "--out", str(npy), "--mcap", str(out), "--mcap-color", "confidence"]) == 0
     msgs = list(read_recording(out))
     by = {m.topic: m.message for m in msgs}
     labels = np.load(npy)
     assert np.array_equal(grid_arrays(by[GRID_TOPIC])["label"], labels)
-    assert "confidence" in grid_arrays(by[GRID_TOPIC])
+    cells = grid_arrays(by[GRID_TOPIC])
+    occupied = cells["alpha"] > 0  # coloured by confidence: red (unsure) through yellow to green (certain)
+    c = cells["confidence"][occupied].astype(int)
+    assert occupied.any() and (cells["green"][occupied] == np.clip(2 * c, 0, 255)).all()
+    assert (cells["red"][occupied] == np.clip(510 - 2 * c, 0, 255)).all()
     views = {v["name"]: v["status"] for v in by[VIEWS_TOPIC]["views"]}
     assert views["CAM_BACK"] == "reconstructed" and sum(s == "present" for s in views.values()) == 5
     cal = json.loads((SAMPLE / "calibration.json").read_text())

@@ -190,3 +190,17 @@ def test_node_stock_reader_decodes_every_channel(recording):
     cam = f.cameras[1]
     assert np.allclose(first[calibration_topic(cam.name)]["K"], cam.intrinsics.reshape(-1))
     assert base64.b64decode(first[image_topic(cam.name)]["data"]) == cam.image
+
+
+@pytest.mark.parametrize("value, ok", [("127.0.0.1:8765", True), ("[::1]:0", True), ("", True), ("8765", False),
+                                       ("localhost:", False), ("127.0.0.1:99999", False)])
+def test_the_serve_flag_takes_host_port(value, ok):
+    from pydantic import ValidationError
+
+    from service.settings import Settings
+
+    if ok:
+        assert Settings(foxglove=value).foxglove == value
+    else:
+        with pytest.raises(ValidationError, match="HOST:PORT"):
+            Settings(foxglove=value)

@@ -28,7 +28,8 @@ def _cmd_predict(args: argparse.Namespace) -> int:
 
         check_mcap_target(args.mcap)
     drop = [c for c in args.drop.split(",") if c]
-    meta = dict(vehicle_id=args.vehicle_id, encoding=args.encoding, return_confidence=args.confidence)
+    confidence = args.confidence or args.mcap_color == "confidence"  # colouring by it needs it
+    meta = dict(vehicle_id=args.vehicle_id, encoding=args.encoding, return_confidence=confidence)
     if args.folder:
         if not Path(args.folder).is_dir():
             raise UsageError("--folder", f"{args.folder}: no such folder")
@@ -62,7 +63,7 @@ def _cmd_predict(args: argparse.Namespace) -> int:
     if args.mcap:
         from m2occ_client.recording import write_mcap
 
-        print(f"wrote {write_mcap(args.mcap, req, res)}")
+        print(f"wrote {write_mcap(args.mcap, req, res, args.mcap_color)}")
     if args.render:
         from m2occ import render
 
@@ -99,4 +100,7 @@ def add_predict(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--mcap", metavar="FILE", help="save the frame as an MCAP recording for Foxglove / Lichtblick: the "
                    "images as sent, calibration, transforms, the grid as a VoxelGrid, the view statuses "
                    "(m2occ.foxglove; open it with deploy/foxglove/layout.json)")
+    p.add_argument("--mcap-color", choices=["class", "confidence"], default="class",
+                   help="colour the recorded grid's voxels by class (default) or by confidence, red (unsure) to green "
+                   "(asks for --confidence)")
     p.set_defaults(func=_cmd_predict)

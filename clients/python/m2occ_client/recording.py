@@ -58,10 +58,10 @@ def frame_of(req: pb.PredictRequest, res: Result):
                           model=str(res.model.get("name", "")))
 
 
-def write_mcap(path: str | Path, req: pb.PredictRequest, res: Result) -> Path:
+def write_mcap(path: str | Path, req: pb.PredictRequest, res: Result, color_by: str = "class") -> Path:
     from m2occ.foxglove import Recording
 
     with Recording(path, FIELD, metadata={"model": str(res.model.get("name", "")),
                                           "sha256": str(res.model.get("sha256", ""))}) as rec:
-        rec.write(frame_of(req, res))
+        rec.write(frame_of(req, res), color_by)
     return rec.path
