@@ -22,8 +22,13 @@ FIELD = "--mcap"
 
 def check_mcap_target(path: str | Path) -> Path:
     """The recording's path, or a ``UsageError`` on --mcap naming why it cannot be written (before any request)."""
-    from m2occ.foxglove import check_target
+    try:
+        from m2occ.foxglove import check_target
+    except ImportError as exc:  # the SDK alone: the recording's libraries are an extra
+        from m2occ.errors import UsageError
 
+        raise UsageError(FIELD, f"recordings need the Foxglove libraries: pip install 'm2occ-client[foxglove]' "
+                                f"({exc.name} is missing)") from exc
     return check_target(path, FIELD)
 
 
