@@ -17,10 +17,9 @@ import json
 from pathlib import Path
 
 import torch
-from tqdm import tqdm
 
 from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-from model.evaluation.evaluate import Setting, predict_settings, setting_mask
+from model.evaluation.evaluate import Setting, masked_samples, predict_settings
 from model.inference import checkpoint
 from model.network.lifting import project_points, voxel_centers
 from model.network.metrics import OccupancyMetrics
@@ -39,14 +38,11 @@ def main() -> None:
     model = loaded.model.eval()
     data = Path(args.data)
     ds = OccupancyDataset(load_infos(data / "infos_val.pkl", data)[: args.scenes], cfg)
-    cams = list(cfg.camera_names)
-    k5, k6 = Setting("dropout:5", "dropout", k=5), Setting("dropout:6", "dropout", k=6)
+    k5, k6 = Setting.dropout(5), Setting.dropout(6)
     centers = voxel_centers(cfg.pc_range, cfg.grid_size)
     m = {(k, region): OccupancyMetrics() for k in (5, 6) for region in ("seen", "unseen", "all")}
     seen_share = []
-    for i in tqdm(range(len(ds)), desc="dropout floor", unit="scene"):
-        s = ds[i]
-        masks = [setting_mask(k5, cams, i), setting_mask(k6, cams, i)]
+    for _, s, masks in masked_samples(ds, [k5, k6], desc="dropout floor"):
         _, hit = project_points(centers, s["lidar2img"].unsqueeze(0), cfg.image_size)  # [1, N, V]
         seen = hit[0, masks[0]].any(0).view(cfg.grid_size)  # the one remaining camera's frustum
         seen_share.append(float(seen.float().mean()))

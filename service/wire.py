@@ -20,6 +20,7 @@ import uuid
 from typing import Any
 
 import numpy as np
+from m2occ.codec import grid_to_json
 from m2occ.keys import safe_chunk
 from m2occ.oip import grpc_predict_v2_pb2 as oip
 from m2occ.v1 import occupancy_pb2 as pb
@@ -146,9 +147,8 @@ def parse_proto(msg: pb.PredictRequest) -> ParsedRequest:
 
 def _grid_json(r: Reply, data: bytes) -> dict:
     m = r.model
-    return {"shape": m["grid_shape"], "dtype": "uint8", "order": "xyz", "encoding": r.request.encoding,
-            "data": base64.b64encode(data).decode(), "pc_range": m["pc_range"], "voxel_size": m["voxel_size"],
-            "frame": "lidar"}
+    return grid_to_json(data, m["grid_shape"], r.request.encoding, pc_range=m["pc_range"], voxel_size=m["voxel_size"],
+                        frame="lidar")
 
 
 def reply_json(r: Reply) -> dict:

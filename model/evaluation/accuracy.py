@@ -16,12 +16,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from tqdm import tqdm
-
 from model.data.atomic import atomic_write_text
 from model.data.nuscenes import OccupancyDataset, load_infos
 from model.data.provenance import recorded_path
-from model.evaluation.evaluate import results_dict, sample_predictor, setting_mask, settings_for
+from model.evaluation.evaluate import masked_samples, results_dict, sample_predictor, settings_for
 from model.inference import checkpoint
 from model.inference.autoselect import BOUND, within_bound
 from model.inference.capabilities import cpu_flags, cpu_model, runnable_here, versions
@@ -56,9 +54,7 @@ def measure(ckpt: str | Path, data: str | Path, scenes: int = 50, candidates: li
     metrics = {c: {s.name: OccupancyMetrics() for s in settings} for c in runs}
     equal = dict.fromkeys(runs, 0)
     total = 0
-    for i in tqdm(range(len(ds)), desc="accuracy", unit="scene", disable=not progress):
-        sample = ds[i]
-        masks = [setting_mask(s, cams, i) for s in settings]
+    for _, sample, masks in masked_samples(ds, settings, desc="accuracy", progress=progress):
         ref = None
         for c, predict in runs.items():
             preds = [labels for labels, _ in predict(sample, masks)]

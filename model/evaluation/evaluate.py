@@ -24,7 +24,7 @@ import csv
 import io
 import json
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -51,37 +51,81 @@ PAPER_ORDER = ("full", "missing", "dropout")
 
 @dataclass(frozen=True)
 class Setting:
+    """One evaluation setting; its name is what tables, plots and output folders show. The constructors below are
+    the one place a setting's name is written, ``from_dict`` the one place one is read back."""
+
     name: str
-    kind: str  # "full" | "missing" | "dropout" | "drop" (a fixed set of cameras, named "drop:A+B")
-    camera: str | None = None
-    k: int = 0
+    kind: str  # "full" | "missing" | "dropout" | "drop" (a fixed set of cameras, m2occ score --drop A,B)
+    camera: str | None = None  # "missing": the camera
+    k: int = 0  # "dropout": how many random views; "drop": how many cameras
+    cameras: tuple[str, ...] = ()  # "drop": the cameras missing in every sample
+
+    @staticmethod
+    def full() -> Setting:
+        return Setting("full", "full")
+
+    @staticmethod
+    def missing(camera: str) -> Setting:
+        return Setting(f"missing:{camera}", "missing", camera=camera)
+
+    @staticmethod
+    def dropout(k: int) -> Setting:
+        return Setting(f"dropout:{k}", "dropout", k=k)
+
+    @staticmethod
+    def drop(cameras: list[str] | tuple[str, ...]) -> Setting:
+        return Setting("drop:" + "+".join(cameras), "drop", k=len(cameras), cameras=tuple(cameras))
+
+    @staticmethod
+    def from_dict(d: dict) -> Setting:
+        """A setting as a shard's index stores it (its fields); an index written before ``cameras`` existed names
+        a drop's cameras in its name only."""
+        cameras = tuple(d.get("cameras") or (d["name"].split(":", 1)[1].split("+") if d["kind"] == "drop" else ()))
+        return Setting(d["name"], d["kind"], d.get("camera"), int(d.get("k", 0)), cameras)
+
+    @property
+    def named_missing(self) -> list[str]:
+        """The cameras the setting itself takes away ([] for full views and random dropout)."""
+        return [self.camera] if self.kind == "missing" else list(self.cameras)
 
 
 def settings_for(protocol: str, cameras: list[str]) -> list[Setting]:
     if protocol not in PROTOCOLS:
         raise ConfigError("protocol", f"unknown protocol {protocol!r}; choose one of {list(PROTOCOLS)}")
-    out = [Setting("full", "full")]
+    out = [Setting.full()]
     if protocol == "ablation":
         back = "CAM_BACK" if "CAM_BACK" in cameras else cameras[len(cameras) // 2]
-        return out + [Setting(f"missing:{back}", "missing", camera=back), Setting("dropout:3", "dropout", k=3),
-                      Setting(f"dropout:{len(cameras)}", "dropout", k=len(cameras))]
+        return out + [Setting.missing(back), Setting.dropout(3), Setting.dropout(len(cameras))]
     if protocol in ("paper", "single"):
-        out += [Setting(f"missing:{c}", "missing", camera=c) for c in cameras]
+        out += [Setting.missing(c) for c in cameras]
     if protocol in ("paper", "dropout"):
-        out += [Setting(f"dropout:{k}", "dropout", k=k) for k in range(1, min(5, len(cameras) - 1) + 1)]
-        out.append(Setting(f"dropout:{len(cameras)}", "dropout", k=len(cameras)))
+        out += [Setting.dropout(k) for k in range(1, min(5, len(cameras) - 1) + 1)]
+        out.append(Setting.dropout(len(cameras)))
     return out
 
 
 def setting_mask(setting: Setting, cameras: list[str], sample_index: int, seed: int = 0) -> torch.Tensor:
     """[N] bool, True = present, for one sample under one setting (deterministic)."""
     mask = torch.ones(len(cameras), dtype=torch.bool)
-    if setting.kind == "missing":
-        mask[cameras.index(setting.camera)] = False
+    if setting.kind in ("missing", "drop"):
+        for c in setting.named_missing:
+            mask[cameras.index(c)] = False
     elif setting.kind == "dropout":
         rng = np.random.default_rng([setting.k, sample_index, seed])
         mask[torch.from_numpy(rng.permutation(len(cameras))[: setting.k])] = False
     return mask
+
+
+def masked_samples(ds: OccupancyDataset, settings: list[Setting], seed: int = 0, desc: str = "eval",
+                   progress: bool = True) -> Iterator[tuple[int, dict, list[torch.Tensor]]]:
+    """The one evaluation loop (``m2occ eval``, ``m2occ accuracy``, the scripts): each sample ``i`` of ``ds`` (with
+    its labels: a sample without any is refused by name) and its view mask [N] under each setting."""
+    cams = list(ds.cfg.camera_names)
+    for i in tqdm(range(len(ds)), desc=desc, unit="sample", disable=not progress):
+        sample = ds[i]
+        if "labels" not in sample:
+            raise ConfigError("data", f"sample {sample['token']} has no occupancy labels to evaluate against")
+        yield i, sample, [setting_mask(s, cams, i, seed) for s in settings]
 
 
 @torch.inference_mode()
@@ -175,16 +219,10 @@ def evaluate(
     if limit:
         infos = infos[:limit]
     ds = OccupancyDataset(infos, cfg)
-    cams = list(cfg.camera_names)
-    settings = settings_for(protocol, cams)
+    settings = settings_for(protocol, list(cfg.camera_names))
     metrics = {s.name: OccupancyMetrics() for s in settings}
-    for i in tqdm(range(len(ds)), desc=f"eval {loaded.variant}", unit="sample", disable=not progress):
-        sample = ds[i]
-        if "labels" not in sample:
-            raise ConfigError("data", f"sample {sample['token']} has no occupancy labels to evaluate against")
-        masks = [setting_mask(s, cams, i, seed) for s in settings]
-        preds = predict(sample, masks)
-        for s, (p, _) in zip(settings, preds, strict=True):
+    for _, sample, masks in masked_samples(ds, settings, seed, f"eval {loaded.variant}", progress):
+        for s, (p, _) in zip(settings, predict(sample, masks), strict=True):
             metrics[s.name].update(p, sample["labels"])
     res = results_dict(str(ckpt_path), str(data), loaded.variant, loaded.sha256, settings, metrics, cfg)
     res["runtime"], res["precision"] = runtime_used, precision_used
@@ -198,13 +236,7 @@ def results_dict(
     rows = []
     for s in settings:
         r = metrics[s.name].compute()
-        if s.kind == "missing":
-            missing = [s.camera]
-        elif s.kind == "drop":  # a fixed camera set (m2occ score --drop A,B)
-            missing = s.name.split(":", 1)[1].split("+")
-        else:
-            missing = []
-        rows.append({"name": s.name, "missing": missing, "k": 1 if s.kind == "missing" else s.k, **r,
+        rows.append({"name": s.name, "missing": s.named_missing, "k": 1 if s.kind == "missing" else s.k, **r,
                      "counts": metrics[s.name].state()})
     return {"checkpoint": recorded_path(ckpt), "data": recorded_path(data), "variant": variant, "sha256": sha,
             "config": cfg.name,

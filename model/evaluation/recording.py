@@ -14,14 +14,13 @@ rerun scores that sample.
 
 from __future__ import annotations
 
-import base64
 import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from m2occ.codec import decode
+from m2occ.codec import grid_from_json
 from m2occ.foxglove import TMP_MARK, CameraFrame, OccupancyFrame, Recording
 from tqdm import tqdm
 
@@ -90,8 +89,7 @@ def _frame(job: RecordingJob, i: int, output: dict, sample: tuple[dict[str, byte
            ) -> OccupancyFrame:
     info = job.dataset.infos[i]
     cfg = job.dataset.cfg
-    g = output["grid"]
-    labels = decode(base64.b64decode(g["data"]), g["shape"], g["encoding"])
+    labels = grid_from_json(output["grid"])
     status = {v["name"]: v["status"] for v in output["views"]}
     missing = set(output["missing"])
     images, gt = sample

@@ -27,7 +27,6 @@ overload with backoff; a sample is recorded as failed only once its retries are 
 
 from __future__ import annotations
 
-import base64
 import hashlib
 import json
 import os
@@ -40,7 +39,7 @@ from typing import Protocol
 
 import numpy as np
 import torch
-from m2occ.codec import decode, encode
+from m2occ.codec import CodecError, encode, grid_from_json, grid_to_json
 from tqdm import tqdm
 
 from model.data.atomic import TMP_SUFFIX, atomic_write_json
@@ -80,21 +79,21 @@ def run_settings(opts: ScoreOptions, cameras: list[str]) -> list[Setting]:
         if c not in cameras:
             raise ConfigError("drop", f"unknown camera {c!r}; the model's rig is {cameras}")
     if not drop:
-        return [Setting("full", "full")]
+        return [Setting.full()]
     if len(drop) == 1:
-        return [Setting(f"missing:{drop[0]}", "missing", camera=drop[0])]
-    return [Setting("drop:" + "+".join(drop), "drop", k=len(drop))]  # fixed set, see mask_for
-
-
-def mask_for(setting: Setting, cameras: list[str], index: int, seed: int) -> torch.Tensor:
-    if setting.kind == "drop":
-        names = setting.name.split(":", 1)[1].split("+")
-        return torch.tensor([c not in names for c in cameras])
-    return setting_mask(setting, cameras, index, seed)
+        return [Setting.missing(drop[0])]
+    return [Setting.drop(drop)]
 
 
 def _safe(name: str) -> str:
     return name.replace(":", "_").replace("+", "-")
+
+
+def _grid(labels: np.ndarray) -> dict:
+    """A scored grid in the one JSON form of ``m2occ.codec`` (zstd), with its sha256 to verify it by."""
+    labels = np.ascontiguousarray(labels)
+    return grid_to_json(encode(labels, "zstd"), labels.shape, "zstd",
+                        sha256=hashlib.sha256(labels.tobytes()).hexdigest())
 
 
 def read_verified(path: Path, sha: str, setting: str) -> dict | None:
@@ -102,13 +101,13 @@ def read_verified(path: Path, sha: str, setting: str) -> dict | None:
     try:
         d = json.loads(path.read_text())
         g = d["grid"]
-        grid = decode(base64.b64decode(g["data"]), g["shape"], g["encoding"])
+        grid = grid_from_json(g)
         if hashlib.sha256(grid.tobytes()).hexdigest() != g["sha256"]:
             return None
         if d["checkpoint_sha256"] != sha or d["setting"] != setting:
             return None
         return d
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, CodecError):
         return None
 
 
@@ -300,7 +299,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
                 continue
             todo_settings = pending[i]
             try:
-                masks = [mask_for(s, cams, i, opts.seed) for s in todo_settings]
+                masks = [setting_mask(s, cams, i, opts.seed) for s in todo_settings]
                 preds = backend.predict(sample, infos[i], masks)
             except Exception as exc:  # one bad sample (or one failed request) must not stop the run
                 records[tok] = {"index": i, "status": "error", "error": f"{type(exc).__name__}: {exc}"}
@@ -317,9 +316,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
                     "token": tok, "index": i, "setting": s.name, "missing": [c for c, x in zip(cams, m.tolist(),
                                                                                                 strict=True) if not x],
                     "views": views, "checkpoint_sha256": ck.sha256, "counts": per,
-                    "grid": {"shape": list(labels.shape), "encoding": "zstd", "order": "xyz",
-                             "sha256": hashlib.sha256(np.ascontiguousarray(labels).tobytes()).hexdigest(),
-                             "data": base64.b64encode(encode(np.ascontiguousarray(labels), "zstd")).decode()},
+                    "grid": _grid(labels),
                 })
             records[tok] = {"index": i, "status": "ok"}
             bar.update()
@@ -378,7 +375,7 @@ def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, 
     got = sorted(d["shard"] for d in idx)
     if got != list(range(n)):
         raise DataError("out", f"shards present {got}, expected 0..{n - 1}")
-    settings = [Setting(**s) for s in first["settings"]]
+    settings = [Setting.from_dict(s) for s in first["settings"]]
     metrics = {s.name: OccupancyMetrics() for s in settings}
     errors = {}
     for d in idx:

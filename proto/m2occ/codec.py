@@ -11,9 +11,15 @@ A grid is uint8 [X, Y, Z] in C order ("xyz": x slowest). Encodings, all bit-exac
 
 Decoding checks sizes and indices, so a truncated or forged payload raises ``CodecError`` instead
 of returning a wrong grid.
+
+A grid in JSON has one form, written by ``grid_to_json`` and read by ``grid_from_json``: ``{"shape", "dtype":
+"uint8", "order": "xyz", "encoding", "data": base64 of the payload}`` plus what its writer adds (the service's
+reply its ``pc_range``, ``voxel_size`` and ``frame``; a scoring output the grid's ``sha256``).
 """
 
 from __future__ import annotations
+
+import base64
 
 import lz4.frame
 import numpy as np
@@ -113,3 +119,20 @@ def decode(data: bytes, shape: tuple[int, int, int] | list[int], encoding: str =
     if len(raw) != n:
         raise CodecError(f"payload decodes to {len(raw)} bytes, grid {shape} needs {n}")
     return np.frombuffer(raw, dtype=np.uint8).reshape(shape).copy()
+
+
+def grid_to_json(payload: bytes, shape: tuple[int, int, int] | list[int], encoding: str, **extra: object) -> dict:
+    """An encoded grid's JSON form (module docstring); ``extra`` fields follow the grid's own."""
+    _check_encoding(encoding)
+    return {"shape": [int(x) for x in shape], "dtype": "uint8", "order": "xyz", "encoding": encoding,
+            "data": base64.b64encode(payload).decode(), **extra}
+
+
+def grid_from_json(d: dict) -> np.ndarray:
+    """uint8 [X, Y, Z] from ``grid_to_json``'s form; ``CodecError`` for a malformed one."""
+    try:
+        payload = base64.b64decode(d["data"], validate=True)
+        shape, encoding = d["shape"], d["encoding"]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CodecError(f"not a grid in JSON ({exc})") from exc
+    return decode(payload, shape, encoding)

@@ -106,10 +106,10 @@ def test_eval_settings_are_deterministic_and_shared():
 
     s = settings_for("dropout", CAMS)
     assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)], "dropout:6"]
-    m1 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
-    m2 = setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 7)
+    m1 = setting_mask(Setting.dropout(3), CAMS, 7)
+    m2 = setting_mask(Setting.dropout(3), CAMS, 7)
     assert torch.equal(m1, m2) and int((~m1).sum()) == 3
-    assert not torch.equal(m1, setting_mask(Setting("dropout:3", "dropout", k=3), CAMS, 8))
+    assert not torch.equal(m1, setting_mask(Setting.dropout(3), CAMS, 8))
 
 
 def test_feature_reuse_equals_separate_runs():

@@ -27,7 +27,7 @@ from functools import lru_cache
 import grpc
 import httpx
 import numpy as np
-from m2occ.codec import decode
+from m2occ.codec import decode, grid_from_json
 from m2occ.v1 import occupancy_pb2 as pb
 from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 from m2occ.vocab import ENCODING_FROM_PB, STATUS_FROM_PB
@@ -60,16 +60,16 @@ class Result:
 
 
 def result_from_json(d: dict) -> Result:
-    import base64
-
     g = d["grid"]
-    data = base64.b64decode(g["data"])
-    labels = decode(data, g["shape"], g["encoding"])
-    conf = None
-    if d.get("confidence"):
-        conf = decode(base64.b64decode(d["confidence"]["data"]), d["confidence"]["shape"], d["confidence"]["encoding"])
+    labels = grid_from_json(g)
+    conf = grid_from_json(d["confidence"]) if d.get("confidence") else None
     return Result(labels, {v["name"]: v["status"] for v in d["views"]}, d["classes"], g["pc_range"], g["voxel_size"],
-                  d["model"], d["timing_ms"], d["request_id"], g["encoding"], len(data), conf, d)
+                  d["model"], d["timing_ms"], d["request_id"], g["encoding"], _b64_bytes(g["data"]), conf, d)
+
+
+def _b64_bytes(text: str) -> int:
+    """The decoded size of padded base64 (the payload's bytes, without decoding it twice)."""
+    return len(text) * 3 // 4 - text[-2:].count("=")
 
 
 def result_from_proto(r: pb.PredictResponse) -> Result:
