@@ -3,9 +3,10 @@
     python scripts/gpu_check.py --out gpu_check.json                 # on a CUDA machine (under 10 min on one H100)
     python scripts/gpu_check.py --config tiny --device cpu --quick   # a smoke run of the script itself
 
-1. Training: ``--train-steps`` AdamW steps of the full M²-Occ (MMR + FMM) with ``--amp`` autocast on random
-   images and labels at the paper's sizes (928x1600 input, 200x200x16 grid), batch 1, random view masking;
-   reports ms per step and peak memory.
+1. Training: ``--train-steps`` steps of the full M²-Occ (MMR + FMM), the step ``m2occ train`` runs
+   (``model.training.train.training_step``: its losses, clipping, optimiser and recipe at the trainer's defaults),
+   with ``--amp`` autocast on random images and labels at the paper's sizes (928x1600 input, 200x200x16 grid),
+   batch 1, random view masking; reports ms per step and peak memory.
 2. Inference (Table IV of the paper): baseline (SurroundOcc) vs M²-Occ for 0..5 missing views, median
    latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
    paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
@@ -51,7 +52,7 @@ def _reset_peak(device) -> None:
         torch.cuda.reset_peak_memory_stats(device)
 
 
-def main() -> None:
+def _args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--config", default="paper")
     ap.add_argument("--device", default="cuda")
@@ -64,61 +65,50 @@ def main() -> None:
     args = ap.parse_args()
     if args.quick:
         args.train_steps, args.repeats = 1, 2
+    return args
 
+
+def train_steps(args: argparse.Namespace, base_cfg, device, images, l2i, g) -> dict:
+    """``--train-steps`` steps of ``m2occ train``'s own step (``model.training.train.training_step``: its losses,
+    clipping, optimiser and masking recipe at the trainer's defaults) on the full M²-Occ, batch 1."""
     import torch
 
     from model.jobs.options import TrainOptions
-    from model.network.config import get_config, variant_config
-    from model.network.losses import occupancy_loss
+    from model.network.config import variant_config
     from model.network.m2occ import M2Occ
-    from model.network.rig import Rig
-    from model.training.train import parse_rvm, view_masks
+    from model.training.train import Stepper, parse_rvm, training_step, view_masks
 
-    if args.device == "cuda" and not torch.cuda.is_available():
-        sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
-    device = torch.device(args.device)
-    if device.type == "cuda":
-        torch.backends.cudnn.benchmark = True
-    dtype = torch.bfloat16 if args.amp == "bf16" else torch.float16
-    base_cfg = get_config(args.config)
-    h, w = base_cfg.image_size
-    n = len(base_cfg.camera_names)
-    l2i = Rig.nuscenes().lidar2img((h, w)).unsqueeze(0).to(device)
-    g = torch.Generator(device="cpu").manual_seed(0)
-    images = torch.randn(1, n, 3, h, w, generator=g).to(device)
-    report: dict = {"config": args.config, "input": [h, w], "grid": list(base_cfg.grid_size), "amp": args.amp,
-                    "device": torch.cuda.get_device_name(device) if device.type == "cuda" else platform.processor(),
-                    "torch": torch.__version__}
-
-    # 1. training steps with AMP
     cfg = variant_config(base_cfg, "mmr_fmm")
+    n = len(cfg.camera_names)
     torch.manual_seed(0)
     model = M2Occ(cfg).to(device).train()
-    opt = torch.optim.AdamW(model.parameters(), lr=2e-4, weight_decay=0.01)
-    scaler = torch.amp.GradScaler(device.type, enabled=args.amp == "fp16")
+    opts = TrainOptions(config=args.config, amp=args.amp, batch_size=1)
+    st = Stepper.for_model(model, opts, device)
     labels = torch.randint(0, 17, (1, *cfg.grid_size), generator=g).to(torch.uint8).to(device)
-    probs = parse_rvm(TrainOptions.rvm, n)  # the trainer's default Random View Masking
+    probs = parse_rvm(opts.rvm, n)  # the trainer's default Random View Masking
     _reset_peak(device)
     times = []
     for step in range(args.train_steps + 1):
         mask = view_masks(step, 1, n, probs, 0).to(device)
         _sync(device)
         t = time.perf_counter()
-        with torch.autocast(device_type=device.type, dtype=dtype):
-            outs = model(images, l2i, mask, labels=labels)
-        loss = occupancy_loss([o.float() for o in outs["aux_logits"]], labels)[0] + outs["mmr_loss"].float()
-        opt.zero_grad(set_to_none=True)
-        scaler.scale(loss).backward()
-        scaler.step(opt)
-        scaler.update()
+        loss, _, _ = training_step(st, images, l2i, labels, mask)
         _sync(device)
         if step:  # the first step pays for cuDNN's autotuning
             times.append(time.perf_counter() - t)
-    report["train"] = {"steps": args.train_steps, "ms_per_step": statistics.median(times) * 1e3,
-                       "peak_memory_mb": _peak_mb(device), "last_loss": float(loss)}
-    del model, opt, outs, loss
+    return {"steps": args.train_steps, "recipe": st.recipe, "ms_per_step": statistics.median(times) * 1e3,
+            "peak_memory_mb": _peak_mb(device), "last_loss": float(loss)}
 
-    # 2. inference latency and memory, baseline vs M²-Occ, 0..5 missing views (Table IV)
+
+def inference_rows(args: argparse.Namespace, base_cfg, device, images, l2i) -> list[dict]:
+    """Table IV: baseline vs M²-Occ latency and peak memory at 0..5 missing views, fp32 and the AMP dtype."""
+    import torch
+
+    from model.network.config import variant_config
+    from model.network.m2occ import M2Occ
+
+    dtype = torch.bfloat16 if args.amp == "bf16" else torch.float16
+    n = len(base_cfg.camera_names)
     rows = []
     for variant in ("baseline", "mmr_fmm"):
         torch.manual_seed(0)
@@ -142,20 +132,19 @@ def main() -> None:
                 rows.append({"model": "SurroundOcc" if variant == "baseline" else "M²-Occ", "precision": precision,
                              "missing": k, "latency_ms": statistics.median(ts) * 1e3, "peak_memory_mb": _peak_mb(device)})
         del net
-    report["inference"] = rows
-    # --quick (the smoke run in CI): k = 0 only and compile at fp32 only: inductor compiles the stage graphs
-    # (the backbone with a dynamic number of views) once, which is the path under test; bf16 is the same code
-    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3),
-                                       skip=(("compile", "bf16"),) if args.quick else ())
-    Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
+    return rows
 
-    print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {torch.__version__}\n")
+
+def print_report(report: dict, args: argparse.Namespace) -> None:
+    h, w = report["input"]
+    print(f"\n{report['device']}, config {args.config} ({h}x{w} input, grid {report['grid']}), torch {report['torch']}\n")
     tr = report["train"]
     mem = f"{tr['peak_memory_mb']:.0f} MB" if tr["peak_memory_mb"] is not None else "n/a"
-    print(f"training ({args.amp} autocast, batch 1): {tr['ms_per_step']:.0f} ms/step, peak {mem}\n")
+    print(f"training ({args.amp} autocast, batch 1, recipe {tr['recipe']}): {tr['ms_per_step']:.0f} ms/step, "
+          f"peak {mem}\n")
     print("| model | precision | missing views | latency ms | peak memory MB |")
     print("|---|---|---|---|---|")
-    for r in rows:
+    for r in report["inference"]:
         m = f"{r['peak_memory_mb']:.0f}" if r["peak_memory_mb"] is not None else "n/a"
         print(f"| {r['model']} | {r['precision']} | {r['missing']} | {r['latency_ms']:.1f} | {m} |")
     print("\n| runtime | precision | missing views | latency ms | vs fp32 eager | argmax agreement |")
@@ -167,6 +156,37 @@ def main() -> None:
             print(f"| {r['runtime']} | {r['precision']} | {r['missing']} | {r['latency_ms']:.1f} | "
                   f"{r['speedup']:.2f}x | {100 * r['agreement']:.2f} % |")
     print(f"\nwrote {args.out}")
+
+
+def main() -> None:
+    args = _args()
+    import torch
+
+    from model.network.config import get_config
+    from model.network.rig import Rig
+
+    if args.device == "cuda" and not torch.cuda.is_available():
+        sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
+    device = torch.device(args.device)
+    if device.type == "cuda":
+        torch.backends.cudnn.benchmark = True
+    base_cfg = get_config(args.config)
+    h, w = base_cfg.image_size
+    n = len(base_cfg.camera_names)
+    l2i = Rig.nuscenes().lidar2img((h, w)).unsqueeze(0).to(device)
+    g = torch.Generator(device="cpu").manual_seed(0)
+    images = torch.randn(1, n, 3, h, w, generator=g).to(device)
+    report: dict = {"config": args.config, "input": [h, w], "grid": list(base_cfg.grid_size), "amp": args.amp,
+                    "device": torch.cuda.get_device_name(device) if device.type == "cuda" else platform.processor(),
+                    "torch": torch.__version__}
+    report["train"] = train_steps(args, base_cfg, device, images, l2i, g)
+    report["inference"] = inference_rows(args, base_cfg, device, images, l2i)
+    # --quick (the smoke run in CI): k = 0 only and compile at fp32 only: inductor compiles the stage graphs
+    # (the backbone with a dynamic number of views) once, which is the path under test; bf16 is the same code
+    report["runtimes"] = runtime_table(base_cfg, device, images, l2i, args.repeats, (0,) if args.quick else (0, 3),
+                                       skip=(("compile", "bf16"),) if args.quick else ())
+    Path(args.out).write_text(json.dumps(report, indent=1) + "\n")
+    print_report(report, args)
 
 
 def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ...] = (0, 3),

@@ -53,6 +53,7 @@ import signal
 import threading
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -360,8 +361,70 @@ def train(opts: TrainOptions) -> Path:
         distributed.shutdown(ctx)
 
 
-def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int,
-           signalled: list[int]) -> Path:
+@dataclass
+class Stepper:
+    """What a training step needs besides its batch: built once per run (``m2occ train``), and by the GPU check and
+    the training benchmark, so that they measure the step that trains."""
+
+    net: torch.nn.Module  # the model, or its DistributedDataParallel wrapper
+    model: M2Occ
+    opt: torch.optim.Optimizer  # make_optimizer's
+    scaler: torch.amp.GradScaler  # enabled for fp16 only
+    recipe: str  # RECIPES
+    weights: torch.Tensor | None  # class weights of the occupancy loss (--class-weights)
+    clip: float  # gradient norm clip
+    amp: str  # AMP_MODES
+    device: torch.device
+
+    @staticmethod
+    def for_model(model: M2Occ, opts: TrainOptions, device: torch.device, recipe: str | None = None) -> Stepper:
+        """A one-process stepper of ``opts``' optimiser, clip and precision (the run builds its own: DDP, resume)."""
+        return Stepper(model, model, make_optimizer(model, opts), torch.amp.GradScaler(device.type, enabled=opts.amp == "fp16"),
+                       recipe or opts.recipe, None, opts.clip, opts.amp, device)
+
+
+def training_step(st: Stepper, images: torch.Tensor, lidar2img: torch.Tensor, labels: torch.Tensor,
+                  mask: torch.Tensor, slots: int = 0) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The one training step: forward under autocast, the SurroundOcc losses + the MMR loss, backward, clip, AdamW.
+
+    On the device: images normalised [B, N, 3, H, W], lidar2img [B, N, 4, 4], labels uint8 [B, X, Y, Z], mask [B, N]
+    bool (True = present); ``slots`` as ``M2Occ.forward``'s (--compile). Returns (loss, occupancy loss, MMR loss) of
+    the batch, before the update. The learning rate is the caller's (``lr_factor`` per step).
+    """
+    assert images.dim() == 5 and mask.shape == images.shape[:2], f"images {tuple(images.shape)} mask {tuple(mask.shape)}"
+    with _autocast(st.device, st.amp):
+        outs = st.net(images, lidar2img, mask, labels=labels, recipe=st.recipe, slots=slots)
+    occ = sample_losses(outs, labels, st.weights).mean()
+    mmr = outs["mmr_loss_per_sample"].float().mean() * st.model.cfg.mmr.loss_weight
+    loss = occ + mmr
+    st.opt.zero_grad(set_to_none=True)
+    st.scaler.scale(loss).backward()
+    st.scaler.unscale_(st.opt)
+    torch.nn.utils.clip_grad_norm_(st.model.parameters(), st.clip)
+    st.scaler.step(st.opt)
+    st.scaler.update()
+    return loss, occ, mmr
+
+
+@dataclass
+class _Run:
+    """A run as ``_start_run`` sets it up: the data, the model and optimiser (resumed or warm-started), where it is."""
+
+    cfg: ModelConfig
+    ds: OccupancyDataset
+    model: M2Occ
+    opt: torch.optim.AdamW
+    probs: np.ndarray | None  # the RVM distribution (None: full views only)
+    recipe: str
+    weights: torch.Tensor | None
+    step: int
+    elapsed: float
+    init_record: dict | None
+    out: Path
+    data: Path
+
+
+def _start_run(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int) -> _Run:
     cfg: ModelConfig = variant_config(get_config(opts.config), opts.variant)
     if opts.mmr_strip_skip:
         cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
@@ -396,6 +459,31 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         for k, v in st.items():
             if torch.is_tensor(v) and k != "step":
                 st[k] = v.to(device)
+    return _Run(cfg, ds, model, opt, probs, recipe, weights, step, elapsed, init_record, out, data)
+
+
+LOSS_FIELDS = ["step", "lr", "loss", "occ", "mmr", "seconds"]
+
+
+def _open_loss_log(csv_path: Path, step: int):
+    """OUT/losses.csv for appending (rank 0): new, or cut back to the resumed ``step`` (rows after the last save)."""
+    if step == 0 or not csv_path.is_file():
+        with open(csv_path, "w", newline="") as f:
+            csv.writer(f).writerow(LOSS_FIELDS)
+    else:
+        with open(csv_path, newline="") as f:
+            rows = [r for r in csv.DictReader(f) if int(r["step"]) <= step]
+        with open(csv_path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=LOSS_FIELDS)
+            w.writeheader()
+            w.writerows(rows)
+    return open(csv_path, "a", newline="")  # noqa: SIM115 - closed by _train when the run ends
+
+
+def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, workers: int,
+           signalled: list[int]) -> Path:
+    run = _start_run(opts, ctx, device, workers)
+    cfg, model, step = run.cfg, run.model, run.step
     if opts.compile:
         compile_parts(model)
     slots = 0  # --compile: the lifting's camera slots, the most any batch so far needs (never fewer: no recompile)
@@ -404,94 +492,78 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
         net = torch.nn.parallel.DistributedDataParallel(
             model, device_ids=[device] if device.type == "cuda" else None, broadcast_buffers=False,
             find_unused_parameters=cfg.use_mmr)  # MMR idles on a rank whose local batch masks no view
-    scaler = torch.amp.GradScaler(device.type, enabled=opts.amp == "fp16")
-    csv_path = out / "losses.csv"
-    fields = ["step", "lr", "loss", "occ", "mmr", "seconds"]
-    writer = log_f = None
-    if ctx.is_main:
-        if step == 0 or not csv_path.is_file():
-            with open(csv_path, "w", newline="") as f:
-                csv.writer(f).writerow(fields)
-        else:  # drop rows past the resumed step (written after the last save)
-            with open(csv_path, newline="") as f:
-                rows = [r for r in csv.DictReader(f) if int(r["step"]) <= step]
-            with open(csv_path, "w", newline="") as f:
-                w = csv.DictWriter(f, fieldnames=fields)
-                w.writeheader()
-                w.writerows(rows)
-        log_f = open(csv_path, "a", newline="")
-        writer = csv.writer(log_f)
+    st = Stepper(net, model, run.opt, torch.amp.GradScaler(device.type, enabled=opts.amp == "fp16"), run.recipe,
+                 run.weights, opts.clip, opts.amp, device)
+    csv_path = run.out / "losses.csv"
+    log_f = _open_loss_log(csv_path, step) if ctx.is_main else None
+    writer = csv.writer(log_f) if log_f is not None else None
     model.train()
-    n_cams = len(cfg.camera_names)
     bar = tqdm(total=opts.steps, initial=step, desc=f"train {opts.variant}", unit="step",
                disable=not (opts.progress and ctx.is_main))
-    t_start = time.perf_counter() - elapsed
+    t_start = time.perf_counter() - run.elapsed
     stopped_early = False
-    stream = batches(ds, range(step, opts.steps), opts, ctx, probs, n_cams, device, workers)
-    for item in stream:
-        over = bool(signalled) or (bool(opts.max_minutes) and (time.perf_counter() - t_start) > opts.max_minutes * 60)
-        if distributed.mean([float(over)], ctx, device)[0] > 0:  # every rank stops at the same step
-            stopped_early = True
-            if signalled and ctx.is_main:
-                print(f"{signal.Signals(signalled[0]).name}: stopping at step {step}, saving it; rerun to continue",
-                      flush=True)
-            break
-        images = normalize_images(item["images"].to(device, non_blocking=True))
-        l2i = item["lidar2img"].to(device, non_blocking=True)
-        labels = item["labels"].to(device, non_blocking=True)
-        mask = item["mask"].to(device)
-        f = lr_factor(step, opts.steps, opts.warmup)
-        for g in opt.param_groups:
-            g["lr"] = g["base_lr"] * f
-        if opts.compile:
-            # on the host copy: voxel_centers are built on the CPU, and a GPU run would sync here anyway
-            slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, item["lidar2img"], cfg.image_size))
-        with _autocast(device, opts.amp):
-            outs = net(images, l2i, mask, labels=labels, recipe=recipe, slots=slots)
-        occ = sample_losses(outs, labels, weights).mean()
-        mmr = outs["mmr_loss_per_sample"].float().mean() * cfg.mmr.loss_weight
-        loss = occ + mmr
-        opt.zero_grad(set_to_none=True)
-        scaler.scale(loss).backward()
-        scaler.unscale_(opt)
-        torch.nn.utils.clip_grad_norm_(model.parameters(), opts.clip)
-        scaler.step(opt)
-        scaler.update()
-        step += 1
-        lv, ov, mv = distributed.mean([loss.item(), occ.item(), mmr.item()], ctx, device)
-        if writer is not None:
-            writer.writerow([step, f"{opts.lr * f:.3e}", f"{lv:.5f}", f"{ov:.5f}", f"{mv:.5f}",
-                             f"{time.perf_counter() - t_start:.1f}"])
-            log_f.flush()
-        bar.update()
-        bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
-        if step % opts.save_every == 0 and step < opts.steps and ctx.is_main:
-            _save_state(out, model, opt, step, time.perf_counter() - t_start, opts.amp)
-        if opts.keep_every and step % opts.keep_every == 0 and ctx.is_main:
-            snapshot(model, out, opts, step)
-    bar.close()
-    wall = time.perf_counter() - t_start
-    path = out / "model.safetensors"
+    try:
+        for item in batches(run.ds, range(step, opts.steps), opts, ctx, run.probs, len(cfg.camera_names), device,
+                            workers):
+            over = bool(signalled) or (bool(opts.max_minutes) and time.perf_counter() - t_start > opts.max_minutes * 60)
+            if distributed.mean([float(over)], ctx, device)[0] > 0:  # every rank stops at the same step
+                stopped_early = True
+                if signalled and ctx.is_main:
+                    print(f"{signal.Signals(signalled[0]).name}: stopping at step {step}, saving it; rerun to continue",
+                          flush=True)
+                break
+            f = lr_factor(step, opts.steps, opts.warmup)
+            for g in run.opt.param_groups:
+                g["lr"] = g["base_lr"] * f
+            if opts.compile:
+                # on the host copy: voxel_centers are built on the CPU, and a GPU run would sync here anyway
+                slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, item["lidar2img"], cfg.image_size))
+            losses = training_step(st, normalize_images(item["images"].to(device, non_blocking=True)),
+                                   item["lidar2img"].to(device, non_blocking=True),
+                                   item["labels"].to(device, non_blocking=True), item["mask"].to(device), slots)
+            step += 1
+            lv, ov, mv = distributed.mean([x.item() for x in losses], ctx, device)
+            if writer is not None:
+                writer.writerow([step, f"{opts.lr * f:.3e}", f"{lv:.5f}", f"{ov:.5f}", f"{mv:.5f}",
+                                 f"{time.perf_counter() - t_start:.1f}"])
+                log_f.flush()
+            bar.update()
+            bar.set_postfix(loss=f"{lv:.3f}", mmr=f"{mv:.3f}")
+            if step % opts.save_every == 0 and step < opts.steps and ctx.is_main:
+                _save_state(run.out, model, run.opt, step, time.perf_counter() - t_start, opts.amp)
+            if opts.keep_every and step % opts.keep_every == 0 and ctx.is_main:
+                snapshot(model, run.out, opts, step)
+    finally:
+        bar.close()
+        if log_f is not None:
+            log_f.close()
+    return _finish(opts, run, ctx, device, workers, step, time.perf_counter() - t_start, stopped_early)
+
+
+def _finish(opts: TrainOptions, run: _Run, ctx: distributed.Context, device: torch.device, workers: int, step: int,
+            wall: float, stopped_early: bool) -> Path:
+    """Save the state and the weights with their training record (rank 0); every rank waits for it."""
+    path = run.out / "model.safetensors"
     if ctx.is_main:
-        log_f.close()
-        _save_state(out, model, opt, step, wall, opts.amp)
-        plot_losses(csv_path, out / "loss_curve.png")
+        csv_path = run.out / "losses.csv"
+        _save_state(run.out, run.model, run.opt, step, wall, opts.amp)
+        plot_losses(csv_path, run.out / "loss_curve.png")
         record = {
             "training": {
                 "config": opts.config, "variant": opts.variant, "steps": step, "target_steps": opts.steps,
                 "stopped_early": stopped_early, "batch_size": opts.batch_size, "lr": opts.lr,
-                "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if probs is not None else None,
-                "recipe": recipe, "warmup": opts.warmup, "init": init_record, "mmr_strip_skip": opts.mmr_strip_skip,
-                "compile": opts.compile,
-                "data": recorded_path(data), "data_size": len(ds), "seed": opts.seed, "wall_time_s": round(wall, 1),
-                "median_step_s": median_step_s(csv_path),
+                "backbone_lr_mult": opts.backbone_lr_mult, "rvm": opts.rvm if run.probs is not None else None,
+                "recipe": run.recipe, "warmup": opts.warmup, "init": run.init_record,
+                "mmr_strip_skip": opts.mmr_strip_skip, "compile": opts.compile,
+                "data": recorded_path(run.data), "data_size": len(run.ds), "seed": opts.seed,
+                "wall_time_s": round(wall, 1), "median_step_s": median_step_s(csv_path),
                 "world_size": ctx.world_size, "device": device.type, "amp": opts.amp, "workers": workers,
                 "hardware": f"{cpu_model() if device.type == 'cpu' else torch.cuda.get_device_name(device)}, "
                             f"{torch.get_num_threads()} torch threads"
                             f" x {ctx.world_size} process(es)",
             }
         }
-        model.eval()
-        checkpoint.save(model.cpu(), path, opts.variant, record)
+        run.model.eval()
+        checkpoint.save(run.model.cpu(), path, opts.variant, record)
     distributed.barrier(ctx)
     return path

@@ -102,17 +102,18 @@ def recipes(args: argparse.Namespace) -> None:
 
 
 def step_flops(data: Path) -> tuple[float, float]:
-    """(all, convolution) FLOPs of one shipped-recipe training step (forward + backward, batch 2, two views
-    masked; ``torch.utils.flop_counter``): the work a faster step must do in less time."""
+    """(all, convolution) FLOPs of one shipped-recipe training step (``training_step``: forward, backward and the
+    update, batch 2, two views masked; ``torch.utils.flop_counter``): the work a faster step must do in less time."""
     import dataclasses
 
     import torch
     from torch.utils.flop_counter import FlopCounterMode
 
     from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+    from model.jobs.options import TrainOptions
     from model.network.config import get_config, variant_config
     from model.network.m2occ import M2Occ
-    from model.training.train import sample_losses
+    from model.training.train import Stepper, training_step
 
     cfg = variant_config(get_config("small"), "mmr_fmm")
     cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
@@ -121,12 +122,12 @@ def step_flops(data: Path) -> tuple[float, float]:
     mask = torch.ones(2, 6, dtype=torch.bool)
     mask[0, 3] = mask[1, 1] = False
     model = M2Occ(cfg).train()
+    st = Stepper.for_model(model, TrainOptions(recipe="both"), torch.device("cpu"))
     labels = torch.stack([x["labels"] for x in s])
     counter = FlopCounterMode(display=False)
-    with counter:
-        outs = model(normalize_images(torch.stack([x["images"] for x in s])), torch.stack([x["lidar2img"] for x in s]),
-                     mask, labels=labels, recipe="both")
-        (sample_losses(outs, labels, None).mean() + outs["mmr_loss"]).backward()
+    with counter:  # m2occ train's own step (the optimiser's update is a rounding error of it)
+        training_step(st, normalize_images(torch.stack([x["images"] for x in s])),
+                      torch.stack([x["lidar2img"] for x in s]), labels, mask)
     conv = sum(v for k, v in counter.get_flop_counts()["Global"].items() if "conv" in str(k))
     return float(counter.get_total_flops()), float(conv)
 
