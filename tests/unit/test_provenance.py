@@ -24,12 +24,25 @@ def test_no_committed_file_under_model_results_or_deploy_names_a_machines_path()
             continue
         try:
             text = (REPO / name).read_text()
-        except (UnicodeDecodeError, FileNotFoundError):
-            continue  # weights, graphs, pictures
+        except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
+            continue  # weights, graphs, pictures; a link to a folder
         for i, line in enumerate(text.splitlines(), 1):
             if MACHINE_PATH.search(line):
                 offenders.append(f"{name}:{i}: {line.strip()[:120]}")
     assert not offenders, "\n".join(offenders[:10])
+
+
+def test_no_committed_result_or_weight_is_stored_twice():
+    """Each result and weight file once; a stable path that readers rely on is a link (git mode 120000), not a copy."""
+    listing = subprocess.run(["git", "ls-files", "-s", "model", "results", "deploy"], cwd=REPO, capture_output=True,
+                             text=True, check=True).stdout.splitlines()
+    by_blob: dict[str, list[str]] = {}
+    for line in listing:
+        mode, blob, _, name = line.split(maxsplit=3)
+        if mode != "120000" and (REPO / name).stat().st_size > 0 and not name.endswith("__init__.py"):
+            by_blob.setdefault(blob, []).append(name)
+    copies = [names for names in by_blob.values() if len(names) > 1]
+    assert not copies, copies[:5]
 
 
 def test_image_files_name_only_the_images_own_paths():

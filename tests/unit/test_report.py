@@ -2,6 +2,7 @@
 
 import importlib.util
 import json
+import os
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
@@ -56,7 +57,7 @@ def test_a_schedule_other_than_the_shipped_ones_gets_its_own_readme_and_leaves_t
     assert [r["job"] for r in json.loads((tmp_path / "comparison.json").read_text())["rows"]] == ["baseline_rvm-both"]
 
 
-def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_issue_32s_targets_in_its_own_folder(tmp_path, monkeypatch):
+def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_its_targets_in_its_own_folder(tmp_path, monkeypatch):
     report = _report()
     _row(tmp_path / "warm2400" / "mmr-both-skip", "mmr", 42.0, 2400, True)
     _row(tmp_path / "warm2400" / "baseline_rvm-both", "baseline_rvm", 41.5, 2400, False)
@@ -70,7 +71,7 @@ def test_a_schedule_with_c_and_g_only_reports_mmrs_gain_against_issue_32s_target
     assert "| setting | C IoU | C mIoU | G IoU | G mIoU |" in md and "| dropout:3 | 39.00 | 10.50 | 38.50 | 10.38 |" in md
     assert "| C MMR only, recipe both, MMR strip skip | 42.00 | 21.00 |" in md
     assert (tmp_path / "warm2400" / "iou_vs_missing.png").is_file() and not (tmp_path / "iou_vs_missing.png").exists()
-    assert "Targets (issue 23)" not in md  # no A and B on this schedule yet
+    assert "## Targets of the warm-started comparison" not in md  # no A and B on this schedule yet
 
 
 def test_the_shipped_schedule_writes_the_stable_paths_and_drops_variants_it_has_no_row_for(tmp_path, monkeypatch):
@@ -82,10 +83,28 @@ def test_the_shipped_schedule_writes_the_stable_paths_and_drops_variants_it_has_
     stale.mkdir(parents=True)
     (stale / "results.json").write_text("{}")
     monkeypatch.setattr(report, "shipped_steps", lambda: 2400)
-    monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs")])
+    readme = tmp_path / "PROJECT_README.md"
+    readme.write_text(f"intro\n{report.README_BEGIN}\nold table\n{report.README_END}\nafter\n")
+    monkeypatch.setattr("sys.argv", ["report.py", str(tmp_path), str(tmp_path / "data"), str(tmp_path / "runs"),
+                                     "--readme", str(readme)])
     report.main()  # --steps defaults to the shipped pair's
     md = (tmp_path / "README.md").read_text()
     assert json.loads((tmp_path / "mmr_fmm" / "results.json").read_text())["settings"][0]["iou"] == 44.0
     assert (tmp_path / "ablation" / "baseline" / "results.json").is_file() and not stale.exists()
+    # stored once: the stable paths are relative links to the rows' folders
+    assert os.readlink(tmp_path / "mmr_fmm") == "warm2400/mmr_fmm-both-skip"
+    assert os.readlink(tmp_path / "ablation" / "baseline") == "../warm2400/baseline"
+    text = readme.read_text()
+    assert text.startswith("intro\n") and text.endswith("after\n") and "old table" not in text
+    assert "| full | 40.00 | 20.00 | 44.00 | 22.00 |" in text
     assert "finished on another schedule: F (`warm600/`)." in md and "pending" not in md
-    assert "Targets (issue 23)" in md and not (tmp_path / "warm2400" / "README.md").exists()
+    assert "## Targets of the warm-started comparison" in md and not (tmp_path / "warm2400" / "README.md").exists()
+
+
+def test_the_readmes_results_table_is_the_one_report_writes_from_the_committed_rows():
+    report = _report()
+    warm = REPO / "results" / "synth-small" / f"warm{report.shipped_steps()}"
+    folder, res, _ = report.load_rows(warm)
+    table = report.readme_table(report._by(res["baseline"]), report._by(res["mmr_fmm-both"]))
+    text = (REPO / "README.md").read_text()
+    assert report.with_readme_table(text, table) == text, "README's results table differs: run scripts/report.py"
