@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The GPU check (issues 13, 17): the paper config's AMP training steps, its Table IV latency/memory, and the
+# The GPU check: the paper config's AMP training steps, its Table IV latency/memory, and the
 # runtime x precision table (eager/compile in fp32, bf16, fp16 autocast; TensorRT when torch-tensorrt installs),
 # as JSON and Markdown. Usage: bash scripts/gpu_check.sh [OUT_JSON]      (sized for under 10 minutes on one H100)
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Build deploy/Dockerfile with podman and check the image for real (issue 34). Not part of the test suite.
+# Build deploy/Dockerfile with podman and check the image for real (README, "Running several instances"). Not part of the test suite.
 #
 #   bash scripts/image_check.sh            # build (cached layers and pip downloads are reused) and check
 #   M2OCC_IMAGE_CLEAN=1 bash scripts/image_check.sh   # also remove the image at the end

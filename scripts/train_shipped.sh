@@ -2,7 +2,7 @@
 # How the shipped `small` checkpoints and everything under results/synth-small/ are made, on 2 CPU cores.
 # Usage: bash scripts/train_shipped.sh [DATA_DIR] [RUNS_DIR] [JOB ...]     (resumable: rerun it to continue)
 #
-# Warm start (issue 23): every job starts from one trained SurroundOcc baseline, INIT (the `surroundocc-small`
+# Warm start: every job starts from one trained SurroundOcc baseline, INIT (the `surroundocc-small`
 # shipped before this schedule: 1,200 steps on full views, sha256 df49418d...; taken from git history when
 # model/checkpoints/ holds another model by then), and continues STEPS steps on one schedule: batch 2, AdamW
 # lr 2e-4 with the backbone at x0.1 and weight decay 0.01 (the paper's optimiser for a pretrained trunk), 50
@@ -10,8 +10,8 @@
 # other is compared with. FMM prototypes start at zero (FMM = identity at step 0; measured against class
 # means in results/synth-small/README.md). bf16 autocast where the CPU has AMX or AVX512-BF16, fp32 elsewhere
 # (an AVX512 Xeon without BF16 emulates it, slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU.
-# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), with +skip for MMR's strip skip (issue 32:
-# MMRConfig.strip_skip, train --mmr-strip-skip), run in the priority order of issue 23:
+# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), with +skip for MMR's strip skip (
+# MMRConfig.strip_skip, train --mmr-strip-skip), run in their order of priority:
 #   A baseline · B mmr_fmm@both · C mmr@both · D mmr_fmm@split · E mmr_fmm@rvm · F mmr_fmm_multi@both ·
 #   G baseline_rvm@both
 # one after another, one process with 2 threads (so the first jobs finish first and are committed at once).
@@ -19,7 +19,7 @@
 # protocol on the 200 val scenes, fp32 eager), losses.csv and training.json (the run's record), so the
 # report needs no runs/ folder and a later session only trains what is missing. MAX_MINUTES > 0 stops each
 # run resumably after that many minutes of its own training time; KEEP_EVERY > 0 keeps the weights every that
-# many steps (RUN/snapshots/, what scripts/mmr_regions.py --over-steps reads). Issue 32's long rows, in bf16
+# many steps (RUN/snapshots/, what scripts/mmr_regions.py --over-steps reads). The long rows, in bf16
 # autocast on every CPU (one precision for every row; a run resumes only in the one it started in, and a CPU
 # without native bf16 emulates it, slowly):
 #   AMP=bf16 STEPS=2400 KEEP_EVERY=600 bash scripts/train_shipped.sh DATA RUNS baseline_rvm-both=baseline_rvm@both \
@@ -51,7 +51,7 @@ if [ $# -gt 0 ]; then JOBS=("$@"); else
         mmr_fmm-rvm=mmr_fmm@rvm mmr_fmm_multi-both=mmr_fmm_multi@both baseline_rvm-both=baseline_rvm@both)
 fi
 RESULTS=${RESULTS:-results/synth-small}
-STEPS=${STEPS:-600}   # fixed for every job once the first has started (issue 23, point 3)
+STEPS=${STEPS:-600}   # fixed for every job once the first has started (one schedule for every row of a table)
 OUTS=$RESULTS/warm$STEPS
 M2OCC=.venv/bin/m2occ
 PARK=${PARK:-}   # out | in (see the header)

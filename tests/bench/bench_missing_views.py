@@ -1,6 +1,6 @@
 """Benchmark: latency as cameras go missing (k = 0, 1, 3, 5), for every runtime x precision and for the variants.
 
-Default (issue 31): the shipped checkpoint on the real nuScenes frame (``real_frame``), every runtime x precision
+Default: the shipped checkpoint on the real nuScenes frame (``real_frame``), every runtime x precision
 this machine runs (``runnable_here``; compile with --compile) and ``auto/auto`` (what ``m2occ serve`` serves),
 each in a fresh process of its own (as the service runs one runtime; no other runtime's threads beside it), k
 interleaved in rounds inside it (median of --repeats after a warm-up). The missing views are the first k of

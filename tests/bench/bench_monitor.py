@@ -1,4 +1,4 @@
-"""Benchmark: how many fleet frames per second one `m2occ monitor` takes in with nothing lost (issue 29).
+"""Benchmark: how many fleet frames per second one `m2occ monitor` takes in with nothing lost.
 
 Processes, all on this machine (loopback only): the Zenoh router of deploy/zenoh/, one publisher process that
 drives INSTANCES service instances through the service's own events layer (``service.events.EventPublisher``,

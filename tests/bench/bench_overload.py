@@ -4,7 +4,7 @@ The same real frame (the nuScenes sample, CAM_BACK missing, ~1 MB of JSON) again
 127.0.0.1, queue 4). Each phase runs for ``--seconds``; reported per phase: goodput (200s per second), the
 ratio to the 1-client rate (replies that arrive after the phase's end are not counted: a client still retrying
 then is not steady state), the p50/p99 latency of the admitted (200) requests, refusals (429) and server
-errors (5xx; the goal is 0). Issue 10's goals: >= 80 % of the 1-client goodput with 16 clients ignoring
+errors (5xx; the goal is 0). The goals: >= 80 % of the 1-client goodput with 16 clients ignoring
 Retry-After, >= 95 % with clients honouring it (the SDK's default retry policy).
 
     .venv/bin/python tests/bench/bench_overload.py [--checkpoint C] [--seconds 30] [--clients 16] [--threads 2]

@@ -1,4 +1,4 @@
-"""Benchmark: where a frame's time goes, per part of the network, in eager torch and in OpenVINO (issue 31, point 1).
+"""Benchmark: where a frame's time goes, per part of the network, in eager torch and in OpenVINO.
 
 The shipped checkpoint on the real nuScenes frame, k = 0 and k = 3 missing views (CAM_FRONT_LEFT, CAM_BACK,
 CAM_BACK_RIGHT), 2 threads by default:

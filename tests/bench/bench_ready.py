@@ -4,7 +4,7 @@ Each row starts a real server on 127.0.0.1 (the shipped model unless --checkpoin
 start to ``/readyz`` answering 200, reads what it serves from ``/v1/model`` and stops it. Rows, in order:
 fp32 eager (``--runtime eager --precision fp32``); auto with an empty cache folder (cold: every candidate is
 built and timed, graphs exported); auto again with that folder (warm: the cached choice, the cached graph,
-OpenVINO's compiled-model cache). Target (issue 24): warm <= 10 s; cold is reported.
+OpenVINO's compiled-model cache). Target: warm <= 10 s; cold is reported.
 
     .venv/bin/python tests/bench/bench_ready.py [--checkpoint C] [--threads 2]
 """

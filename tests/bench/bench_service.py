@@ -5,7 +5,7 @@ Same input for all (the real nuScenes sample, six 1600x900 JPEGs with CAM_BACK m
 ratios. The server runs in a subprocess on 127.0.0.1 with the same torch thread count as the in-process
 run. Reported:
 * end-to-end latency per path, and the server's own stage times (parse, decode, preprocess, inference,
-  encode, from the replies' ``timing_ms``); the goal (issue 10): decode + preprocess <= 15 % of inference;
+  encode, from the replies' ``timing_ms``); the goal: decode + preprocess <= 15 % of inference;
 * decoding the frame: full decode + resize, one thread (what the server did before) vs DCT-scaled decode
   at the input size, one thread and in parallel (what it does now);
 * the grid encodings: bytes and encode/decode ms on the real prediction.

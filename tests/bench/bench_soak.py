@@ -1,4 +1,4 @@
-"""Benchmark: an hour of steady load on one real ``m2occ serve`` (issue 30's soak). Not run in CI.
+"""Benchmark: an hour of steady load on one real ``m2occ serve`` (the soak). Not run in CI.
 
 One instance (the shipped default model and runtime unless told otherwise) with events on: it publishes over
 Zenoh on a loopback endpoint to a real ``m2occ monitor``. CLIENTS SDK clients (half REST, half gRPC) each send
@@ -11,7 +11,7 @@ README.md (the table, the targets and whether each held, the CPU), soak.png (the
 The default load (0.4 requests/s) is about a quarter of what one 2-core instance serves (~0.65 s per
 inference on a Zen 1 EPYC): a soak measures what steady use leaks, not a queue that grows.
 
-Targets (issue 30): 0 errors; RSS growth after the first 5 minutes <= 5 %; fds and threads flat; p99 of the last
+Targets: 0 errors; RSS growth after the first 5 minutes <= 5 %; fds and threads flat; p99 of the last
 10 minutes <= 1.2x the first 10.
 
     .venv/bin/python tests/bench/bench_soak.py                       # 60 minutes, 4 clients at 0.1 req/s each
@@ -101,7 +101,7 @@ def _sample(proc: psutil.Process) -> dict:
 
 
 def _verdicts(rows: list[dict]) -> list[tuple[str, str, bool]]:
-    """(target, measured, held) for issue 30's soak targets."""
+    """(target, measured, held) for the soak's targets."""
     errors = sum(r["errors"] for r in rows)
     late = [r for r in rows if r["minute"] >= 5] or rows
     growth = (max(r["rss_mib"] for r in late) / late[0]["rss_mib"] - 1) * 100

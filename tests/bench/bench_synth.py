@@ -2,7 +2,7 @@
 
     .venv/bin/python tests/bench/bench_synth.py [--scenes 40] [--workers 2]
 
-Issue 9's goal: >= 2 scenes/s at 320x180 on 2 cores. Reports the wall-clock rate of ``m2occ synth`` (rendering,
+The goal: >= 2 scenes/s at 320x180 on 2 cores. Reports the wall-clock rate of ``m2occ synth`` (rendering,
 labels with the visibility mask, JPEG and label files, the stats report) and the time per stage of one scene.
 """
 

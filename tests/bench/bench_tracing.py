@@ -5,7 +5,7 @@ difference is the noise floor of this machine) and one exporting every span to a
 here (the collector's TraceService). Requests go one at a time, round-robin over the three (REST and gRPC,
 the real nuScenes frame with CAM_BACK missing), so drift hits each alike; every server's threads share CPU 0
 and this client runs on the others, so no server is favoured by where it was scheduled. Reported: median end-to-end
-latency per server and transport, and the ratios on / off-A and off-B / off-A. Targets (issue 25): off
+latency per server and transport, and the ratios on / off-A and off-B / off-A. Targets: off
 costs nothing measurable (the off path is one ``is None`` test per request), on adds <= 2 %.
 
     .venv/bin/python tests/bench/bench_tracing.py [--checkpoint C] [--rounds 40] [--threads 1]

@@ -1,7 +1,7 @@
 """Benchmark: training steps per second on this machine — per recipe, this code vs an earlier commit; and
 1 process vs torchrun 2 x 1 thread, in-loop vs workers.
 
-``--recipes`` (issue 23): the warm-started step of each recipe (baseline, mmr_fmm @ rvm / split / both), bf16
+``--recipes``: the warm-started step of each recipe (baseline, mmr_fmm @ rvm / split / both), bf16
 where the CPU computes it, fp32 elsewhere, batch 2, 2 threads, this working tree against ``--before`` (a
 commit, checked out in a temporary git worktree), runs interleaved (before, after, before, after) so that
 the machine's drift hits both; the step time is the median over the runs of each run's mean step after
@@ -9,7 +9,7 @@ the machine's drift hits both; the step time is the median over the runs of each
 
     .venv/bin/python tests/bench/bench_train.py --recipes [--before e1e4943] [--steps 12] [--rounds 2]
 
-``--compile`` (issue 32): the shipped recipe (``mmr_fmm @ both``, MMR strip skip, warm-started from the
+``--compile``: the shipped recipe (``mmr_fmm @ both``, MMR strip skip, warm-started from the
 shipped baseline), eager against ``m2occ train --compile`` (inductor on the backbone, lifting and head, the
 lifting on static camera slots), interleaved runs of this working tree; the step time after ``--skip`` (the
 compiled runs' first steps compile), the first step's time (compilation) and the loss of the last step of
@@ -173,8 +173,8 @@ def compiled(args: argparse.Namespace) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--recipes", action="store_true", help="per recipe, this code vs --before (issue 23)")
-    ap.add_argument("--compile", action="store_true", help="the shipped recipe, eager vs --compile (issue 32)")
+    ap.add_argument("--recipes", action="store_true", help="per recipe, this code vs --before")
+    ap.add_argument("--compile", action="store_true", help="the shipped recipe, eager vs --compile")
     ap.add_argument("--before", default="e1e4943", help="the commit to compare with (--recipes)")
     ap.add_argument("--rounds", type=int, default=2, help="interleaved runs per recipe and side (--recipes)")
     ap.add_argument("--config", default="small")

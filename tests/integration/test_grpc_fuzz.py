@@ -261,7 +261,7 @@ CASES = st.one_of(
     st.tuples(st.just(OIP + "ModelInfer"), mutated_infer()),
 )
 # CI runs the first 600 cases of the derandomized sequence (~2 minutes); M2OCC_FUZZ_CASES=2000 runs the full
-# count of issue 19 (~6 minutes on 2 cores).
+# count of the full fuzzing run (~6 minutes on 2 cores).
 N_CASES = int(os.environ.get("M2OCC_FUZZ_CASES", "600"))
 
 
