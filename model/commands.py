@@ -246,39 +246,13 @@ def add_eval(sub: Sub) -> None:
 
 
 # ---- render ----------------------------------------------------------------------------------------
-def _read_grid(path: str):
-    import numpy as np
-
-    from model.data.nuscenes import load_occ3d, load_surroundocc_labels
-
-    _existing_file(path, "--grid")
-    try:
-        if path.endswith(".npz"):
-            with np.load(path, allow_pickle=False) as z:
-                if "semantics" in z:
-                    return load_occ3d(path)[0]
-                if "occ" in z and "mask_camera" in z:
-                    return load_surroundocc_labels(path)
-                return z["labels"] if "labels" in z else z[list(z.keys())[0]]
-        arr = np.load(path, allow_pickle=False)
-    except (OSError, ValueError) as exc:
-        raise DataError("--grid", f"{path}: not a readable grid ({exc})") from exc
-    if arr.ndim == 2 and arr.shape[1] == 4:
-        return load_surroundocc_labels(path)
-    if arr.ndim != 3:
-        raise DataError("--grid", f"{path}: expected a dense [X, Y, Z] grid or (N, 4) points, got shape {arr.shape}")
-    return arr
-
-
 def _render_strip(args: argparse.Namespace) -> int:
     import numpy as np
-    import torch
     from m2occ import render
     from PIL import Image
 
-    from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-    from model.evaluation.evaluate import predict_settings
-    from model.inference import checkpoint
+    from model.data.nuscenes import load_infos
+    from model.evaluation.evaluate import strip_grids
 
     data = _dataset(args.data, args.split)
     infos = load_infos(data / f"infos_{args.split}.pkl", data)
@@ -287,16 +261,7 @@ def _render_strip(args: argparse.Namespace) -> int:
     info = infos[args.index]
     missing = set(args.missing.split(",")) if args.missing else set()
     images = {cam: np.asarray(Image.open(p).convert("RGB")) for cam, p in info.image_paths.items()}
-    grids = []
-    for ck in args.checkpoints:
-        loaded = checkpoint.load(_existing_file(ck, "--checkpoints"))
-        sample = OccupancyDataset([info], loaded.config)[0]
-        if not grids and "labels" in sample:
-            grids.append(("ground truth", sample["labels"].numpy()))
-        mask = torch.tensor([c not in missing for c in loaded.config.camera_names])
-        pred = predict_settings(loaded.model, normalize_images(sample["images"]), sample["lidar2img"], [mask])[0]
-        grids.append((f"{loaded.variant}" + (f" ({', '.join(sorted(missing))} missing)" if missing else ""),
-                      pred.numpy()))
+    grids = strip_grids(info, [_existing_file(ck, "--checkpoints") for ck in args.checkpoints], missing)
     img = render.strip(images, missing, grids)
     img = np.concatenate([img, render.legend(img.shape[1])], 0)
     out = args.out or "strip.png"
@@ -347,7 +312,9 @@ def _cmd_render(args: argparse.Namespace) -> int:
         return _render_mcap(args)
     if not args.grid:
         raise DataError("--grid", "give --grid FILE, --mcap FILE, or --strip with --data")
-    labels = _read_grid(args.grid)
+    from model.data.nuscenes import read_grid
+
+    labels = read_grid(_existing_file(args.grid, "--grid"), "--grid")
     out = args.out or str(args.grid).rsplit(".", 1)[0] + ".png"
     if args.view == "bev":
         img = render.bev(labels, args.scale)
@@ -447,14 +414,9 @@ def add_score(sub: Sub) -> None:
 # ---- export ----------------------------------------------------------------------------------------
 def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tuple[list[dict], list]:
     """``limit`` scenes of ``folder``'s ``split`` and the ablation protocol's view masks (export checks)."""
-    from model.data.nuscenes import OccupancyDataset, load_infos
-    from model.evaluation.evaluate import setting_mask, settings_for
+    from model.evaluation.evaluate import check_scenes
 
-    data = _dataset(folder, split, flag)
-    infos = load_infos(data / f"infos_{split}.pkl", data)[:limit]
-    ds = OccupancyDataset(infos, loaded.config)
-    cams = list(loaded.config.camera_names)
-    return [ds[i] for i in range(len(ds))], [setting_mask(s, cams, 0) for s in settings_for("ablation", cams)]
+    return check_scenes(loaded.config, _dataset(folder, split, flag), split, limit)
 
 
 def _cmd_export(args: argparse.Namespace) -> int:

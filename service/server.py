@@ -48,21 +48,46 @@ class _Uvicorn(uvicorn.Server):
         yield
 
 
+def _event_config(settings: Settings, instance: str) -> EventConfig:
+    return EventConfig(
+        enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect, listen=settings.zenoh_listen,
+        prefix=settings.zenoh_prefix, instance=instance, ros2_diagnostics=settings.ros2_diagnostics,
+        ros2_domain=resolve_domain(settings.ros2_domain), cache_samples=settings.events_cache,
+        partitions=settings.events_partitions,
+        tls=ZenohTLS(settings.zenoh_tls_root_ca, settings.zenoh_tls_cert, settings.zenoh_tls_key)
+        if settings.zenoh_tls_key else None)
+
+
+def _add_grpc_port(grpc_server, settings: Settings, addr: str) -> int:
+    """The gRPC listener on ``addr``: TLS (mutual with a client CA) where a certificate is set; returns its port."""
+    if not settings.tls_cert:
+        return grpc_server.add_insecure_port(addr)
+    import grpc
+
+    ca = Path(settings.tls_client_ca).read_bytes() if settings.tls_client_ca else None
+    creds = grpc.ssl_server_credentials([(Path(settings.tls_key).read_bytes(), Path(settings.tls_cert).read_bytes())],
+                                        root_certificates=ca, require_client_auth=ca is not None)
+    return grpc_server.add_secure_port(addr, creds)
+
+
+def _web_server(app, settings: Settings, engine: Engine) -> _Uvicorn:
+    """uvicorn for the REST app: TLS (and client certificates) where set, bounded header reads and connections."""
+    protocol = bounded_http_protocol(settings.http_header_timeout,
+                                     lambda phase: engine.metrics.http_timeouts.labels(phase).inc())
+    return _Uvicorn(uvicorn.Config(
+        app, host=settings.host, port=settings.http_port, log_config=None, access_log=False,
+        ssl_certfile=settings.tls_cert, ssl_keyfile=settings.tls_key, lifespan="off", ssl_ca_certs=settings.tls_client_ca,
+        ssl_cert_reqs=ssl.CERT_REQUIRED if settings.tls_client_ca else ssl.CERT_NONE, http=protocol,
+        limit_concurrency=settings.max_connections, timeout_graceful_shutdown=int(settings.drain_seconds) or None))
+
+
 async def serve(settings: Settings, started: asyncio.Event | None = None) -> None:
     settings = settings.model_copy(update={"checkpoint": str(verify_checkpoint(settings.checkpoint))})
     engine = Engine(settings)
     tracing = setup_tracing(engine.instance)  # off unless an OTEL_* endpoint is set
     engine.tracer = tracing.tracer
     engine.lower_io_priority()  # before the servers (and their threads) start
-    events = EventPublisher(
-        EventConfig(enabled=settings.zenoh, mode=settings.zenoh_mode, connect=settings.zenoh_connect,
-                    listen=settings.zenoh_listen, prefix=settings.zenoh_prefix, instance=engine.instance,
-                    ros2_diagnostics=settings.ros2_diagnostics, ros2_domain=resolve_domain(settings.ros2_domain),
-                    cache_samples=settings.events_cache, partitions=settings.events_partitions,
-                    tls=ZenohTLS(settings.zenoh_tls_root_ca, settings.zenoh_tls_cert, settings.zenoh_tls_key)
-                    if settings.zenoh_tls_key else None),
-        engine.metrics, engine.health, engine.tracer,
-    )
+    events = EventPublisher(_event_config(settings, engine.instance), engine.metrics, engine.health, engine.tracer)
     engine.on_reply.append(events.publish_reply)
     viewer = None
     if settings.foxglove:  # bound before the model loads: an address in use stops the start-up at once
@@ -75,26 +100,9 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
     grpc_server, health_servicer = create_grpc_server(engine, tracing.grpc_interceptors())
     await set_serving(health_servicer, False)
     host = f"[{settings.host}]" if ":" in settings.host else settings.host  # an IPv6 address, as grpc writes it
-    addr = f"{host}:{settings.grpc_port}"
-    if settings.tls_cert:
-        import grpc
-
-        ca = Path(settings.tls_client_ca).read_bytes() if settings.tls_client_ca else None
-        creds = grpc.ssl_server_credentials([(Path(settings.tls_key).read_bytes(), Path(settings.tls_cert).read_bytes())],
-                                            root_certificates=ca, require_client_auth=ca is not None)
-        grpc_port = grpc_server.add_secure_port(addr, creds)
-    else:
-        grpc_port = grpc_server.add_insecure_port(addr)
+    grpc_port = _add_grpc_port(grpc_server, settings, f"{host}:{settings.grpc_port}")
     await grpc_server.start()
-    protocol = bounded_http_protocol(settings.http_header_timeout,
-                                     lambda phase: engine.metrics.http_timeouts.labels(phase).inc())
-    config = uvicorn.Config(app, host=settings.host, port=settings.http_port, log_config=None, access_log=False,
-                            ssl_certfile=settings.tls_cert, ssl_keyfile=settings.tls_key, lifespan="off",
-                            ssl_ca_certs=settings.tls_client_ca,
-                            ssl_cert_reqs=ssl.CERT_REQUIRED if settings.tls_client_ca else ssl.CERT_NONE,
-                            http=protocol, limit_concurrency=settings.max_connections,
-                            timeout_graceful_shutdown=int(settings.drain_seconds) or None)
-    web = _Uvicorn(config)
+    web = _web_server(app, settings, engine)
     loop = asyncio.get_running_loop()
     stopping = asyncio.Event()
 

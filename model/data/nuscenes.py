@@ -199,6 +199,28 @@ def load_surroundocc_labels(path: str | Path, grid: tuple[int, int, int] = SURRO
     return dense
 
 
+def read_grid(path: str | Path, field: str = "grid") -> np.ndarray:
+    """uint8 [X, Y, Z] from any grid file: dense .npy, SurroundOcc (N, 4) points, .npz with 'labels', Occ3D's
+    'semantics' or a synthetic v2 label file; ``DataError`` on ``field`` for anything else."""
+    path = str(path)
+    try:
+        if path.endswith(".npz"):
+            with np.load(path, allow_pickle=False) as z:
+                if "semantics" in z:
+                    return load_occ3d(path)[0]
+                if "occ" in z and "mask_camera" in z:
+                    return load_surroundocc_labels(path)
+                return z["labels"] if "labels" in z else z[list(z.keys())[0]]
+        arr = np.load(path, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise DataError(field, f"{path}: not a readable grid ({exc})") from exc
+    if arr.ndim == 2 and arr.shape[1] == 4:
+        return load_surroundocc_labels(path)
+    if arr.ndim != 3:
+        raise DataError(field, f"{path}: expected a dense [X, Y, Z] grid or (N, 4) points, got shape {arr.shape}")
+    return arr
+
+
 def load_occ3d(path: str | Path) -> tuple[np.ndarray, tuple[float, ...]]:
     """Occ3D labels.npz -> (labels uint8 [200, 200, 16] in our classes with 255 = ignore, Occ3D's pc_range)."""
     path = Path(path)

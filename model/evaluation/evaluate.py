@@ -33,7 +33,7 @@ import torch
 from tqdm import tqdm
 
 from model.data.atomic import atomic_write_text
-from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
 from model.data.provenance import recorded_path
 from model.errors import ConfigError
 from model.inference import checkpoint
@@ -195,6 +195,29 @@ def sample_predictor(
                          wait_specialised=True)  # the graphs the service serves once it has specialised
     return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
             rt.name, rt.precision)
+
+
+def check_scenes(cfg: ModelConfig, data: Path, split: str, limit: int) -> tuple[list[dict], list[torch.Tensor]]:
+    """The first ``limit`` samples of ``data``'s ``split`` and the ablation protocol's view masks [N] (of sample 0):
+    what an exported or quantised graph is checked against eager on."""
+    ds = OccupancyDataset(load_infos(data / f"infos_{split}.pkl", data)[:limit], cfg)
+    cams = list(cfg.camera_names)
+    return [ds[i] for i in range(len(ds))], [setting_mask(s, cams, 0) for s in settings_for("ablation", cams)]
+
+
+def strip_grids(info: SampleInfo, checkpoints: list[Path], missing: set[str]) -> list[tuple[str, np.ndarray]]:
+    """(caption, labels [X, Y, Z]) for a comparison strip of one sample: its ground truth (where it has labels),
+    then each checkpoint's prediction (fp32 eager) with ``missing`` cameras taken away."""
+    grids = []
+    for ck in checkpoints:
+        loaded = checkpoint.load(ck)
+        sample = OccupancyDataset([info], loaded.config)[0]
+        if not grids and "labels" in sample:
+            grids.append(("ground truth", sample["labels"].numpy()))
+        mask = torch.tensor([c not in missing for c in loaded.config.camera_names])
+        pred = predict_settings(loaded.model, normalize_images(sample["images"]), sample["lidar2img"], [mask])[0]
+        grids.append((loaded.variant + (f" ({', '.join(sorted(missing))} missing)" if missing else ""), pred.numpy()))
+    return grids
 
 
 def evaluate(

@@ -238,6 +238,44 @@ def _samples(ds: OccupancyDataset, indices: list[int], workers: int) -> Iterator
             k += 1
 
 
+def _resume(out: Path, infos: list[SampleInfo], mine: list[int], settings: list[Setting], sha: str,
+            counts: dict[str, OccupancyMetrics]) -> tuple[dict[str, dict], dict[int, list[Setting]]]:
+    """What a rerun keeps, per sample and setting: an output that exists and verifies is kept and its counts are
+    read back into ``counts``. Returns (the records of the samples done, sample -> the settings it still needs)."""
+    records: dict[str, dict] = {}
+    pending: dict[int, list[Setting]] = {}
+    for i in mine:
+        tok = infos[i].token
+        left = []
+        for s in settings:
+            d = read_verified(out / "samples" / _safe(s.name) / f"{tok}.json", sha, s.name)
+            if d is None:
+                left.append(s)
+            elif d.get("counts"):
+                counts[s.name].merge(OccupancyMetrics.from_state(d["counts"]))
+        if left:
+            pending[i] = left
+        else:
+            records[tok] = {"index": i, "status": "ok", "resumed": True}
+    return records, pending
+
+
+def _write_output(out: Path, s: Setting, i: int, tok: str, cams: list[str], mask: torch.Tensor, labels: np.ndarray,
+                  views: list[dict], gt: torch.Tensor | None, sha: str, counts: dict[str, OccupancyMetrics]) -> None:
+    """One sample's output under one setting (atomic), its confusion counts added to ``counts`` where it has labels."""
+    per = None
+    if gt is not None:
+        met = OccupancyMetrics()
+        met.update(labels, gt)
+        counts[s.name].merge(met)
+        per = met.state()
+    atomic_write_json(out / "samples" / _safe(s.name) / f"{tok}.json", {
+        "token": tok, "index": i, "setting": s.name,
+        "missing": [c for c, x in zip(cams, mask.tolist(), strict=True) if not x],
+        "views": views, "checkpoint_sha256": sha, "counts": per, "grid": _grid(labels),
+    })
+
+
 def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     """Score one shard; returns the index path. With ``remote`` the frames go through a running service."""
     from model.inference.predictor import default_checkpoint
@@ -265,26 +303,11 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     mine = [i for i in range(len(infos)) if owner[i] == shard]
     backend = (_Remote(remote, cfg, opts.batch_size) if remote is not None
                else _InProcess(ck, opts.device, opts.runtime, opts.precision))
-    records: dict[str, dict] = {}
     recordings: dict | None = None
     scoring_s = 0.0
     counts = {s.name: OccupancyMetrics() for s in settings}
-    todo: list[int] = []
-    pending: dict[int, list[Setting]] = {}
-    for i in mine:  # resume, per setting: what exists and verifies is kept and its counts read back
-        tok = infos[i].token
-        left = []
-        for s in settings:
-            d = read_verified(out / "samples" / _safe(s.name) / f"{tok}.json", ck.sha256, s.name)
-            if d is None:
-                left.append(s)
-            elif d.get("counts"):
-                counts[s.name].merge(OccupancyMetrics.from_state(d["counts"]))
-        if left:
-            todo.append(i)
-            pending[i] = left
-        else:
-            records[tok] = {"index": i, "status": "ok", "resumed": True}
+    records, pending = _resume(out, infos, mine, settings, ck.sha256, counts)
+    todo = list(pending)
     index_path = out / f"index-{shard}-of-{n_shards}.json"
     _remove_stale_temps(out, settings, {infos[i].token for i in mine})
     t0 = time.perf_counter()
@@ -306,18 +329,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
                 bar.update()
                 continue
             for s, m, (labels, views) in zip(todo_settings, masks, preds, strict=True):
-                per = None
-                if "labels" in sample:
-                    met = OccupancyMetrics()
-                    met.update(labels, sample["labels"])
-                    counts[s.name].merge(met)
-                    per = met.state()
-                atomic_write_json(out / "samples" / _safe(s.name) / f"{tok}.json", {
-                    "token": tok, "index": i, "setting": s.name, "missing": [c for c, x in zip(cams, m.tolist(),
-                                                                                                strict=True) if not x],
-                    "views": views, "checkpoint_sha256": ck.sha256, "counts": per,
-                    "grid": _grid(labels),
-                })
+                _write_output(out, s, i, tok, cams, m, labels, views, sample.get("labels"), ck.sha256, counts)
             records[tok] = {"index": i, "status": "ok"}
             bar.update()
             elapsed = time.perf_counter() - t0
