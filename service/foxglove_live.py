@@ -124,7 +124,7 @@ class LiveViewer:
 
     async def _listen(self) -> Server:
         return await serve(self._handle, self.host, self.port, subprotocols=SUBPROTOCOLS, compression=None,
-                           max_size=1 << 20, ping_interval=20, ping_timeout=20)
+                           max_size=1 << 20, ping_interval=20, ping_timeout=20, close_timeout=1)
 
     def close(self) -> None:
         """Close every viewer's connection and the listener, stop the threads (bounded time)."""
@@ -136,6 +136,9 @@ class LiveViewer:
         self._stop_loop()
 
     async def _close_server(self) -> None:
+        # a viewer's socket is cut, not closed politely: a stalled one would hold the exit for the close handshake
+        for v in list(self._viewers):
+            v.ws.transport.abort()
         self._server.close()
         await asyncio.wait_for(self._server.wait_closed(), 3)
 

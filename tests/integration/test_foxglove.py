@@ -124,6 +124,9 @@ def test_a_viewer_that_never_reads_costs_its_frames_not_requests(server):
                 sent += 1
                 assert sent < 200, "no frame dropped for a viewer that never reads"
         assert server.proc.poll() is None
+        # and it does not hold the drain: SIGTERM with the stalled viewer still connected ends in exit 0 (this is the
+        # module's last test of the server)
+        assert server.terminate(timeout=30) == 0
 
 
 def test_a_foxglove_port_in_use_stops_the_start_with_its_flag(tiny_ckpt):
