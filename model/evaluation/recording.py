@@ -25,7 +25,7 @@ from m2occ.foxglove import TMP_MARK, CameraFrame, OccupancyFrame, Recording
 from tqdm import tqdm
 
 from model.data.nuscenes import OccupancyDataset, SampleInfo
-from model.errors import DataError
+from model.errors import DataError, M2OccError
 
 FIELD = "--mcap"
 SAMPLE_PERIOD_US = 500_000  # nuScenes' key frames are 2 Hz: a sample with no time is placed at index x 0.5 s
@@ -127,12 +127,16 @@ def write_recordings(job: RecordingJob, scenes: dict[str, list[int]], settings: 
             skipped[f"{outputs[s]}/{target.name}"] = f"{len(failed)} samples not scored: {failed[:3]}"
             continue
         folder.mkdir(parents=True, exist_ok=True)
-        with Recording(target, FIELD, metadata={"scene": scene, "setting": s, "model": job.model,
-                                                "checkpoint_sha256": job.sha256}) as rec:
-            for i, d in found:
-                if i not in loaded:
-                    loaded[i] = _sample(job, i)
-                rec.write(_frame(job, i, d, loaded[i]))
+        try:
+            with Recording(target, FIELD, metadata={"scene": scene, "setting": s, "model": job.model,
+                                                    "checkpoint_sha256": job.sha256}) as rec:
+                for i, d in found:
+                    if i not in loaded:
+                        loaded[i] = _sample(job, i)
+                    rec.write(_frame(job, i, d, loaded[i]))
+        except (OSError, M2OccError) as exc:  # an image or label file gone since scoring: this recording only
+            skipped[f"{outputs[s]}/{target.name}"] = f"{type(exc).__name__}: {exc}"
+            continue
         written += 1
     return {"written": written, "present": present, "skipped": skipped,
             "seconds": round(time.perf_counter() - t0, 3)}

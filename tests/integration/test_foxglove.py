@@ -190,3 +190,18 @@ def test_score_mcap_on_a_file_is_refused(scenes, tiny_ckpt, tmp_path, capsys):
     assert main(["score", "--no-progress", "--data", str(scenes), "--checkpoint", str(tiny_ckpt), "--out",
                  str(tmp_path / "out"), "--mcap", str(tmp_path / "afile")]) == 2
     assert "--mcap" in capsys.readouterr().err and not (tmp_path / "out").exists()
+
+
+def test_score_mcap_skips_a_scene_whose_files_went_away_and_says_why(scenes, tiny_ckpt, tmp_path):
+    data = tmp_path / "data"
+    shutil.copytree(scenes, data)
+    out, rec = tmp_path / "out", tmp_path / "rec"
+    common = ["score", "--no-progress", "--data", str(data), "--checkpoint", str(tiny_ckpt), "--out", str(out),
+              "--mcap", str(rec)]
+    assert main([*common, "--mcap", str(tmp_path / "first")]) == 0  # scored, recorded elsewhere
+    info = pickle.loads((data / "infos_val.pkl").read_bytes())["infos"]
+    (data / info[1]["occ_path"]).unlink()  # scene-b's labels gone after scoring
+    assert main(common) == 0
+    idx = json.loads((out / "index-0-of-1.json").read_text())
+    assert idx["recordings"]["written"] == 1 and list(idx["recordings"]["skipped"]) == ["full/scene-b.mcap"]
+    assert sorted(p.name for p in (rec / "full").iterdir()) == ["scene-a.mcap"]  # no partial file left
