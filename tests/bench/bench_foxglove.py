@@ -30,21 +30,12 @@ sys.path.insert(0, str(REPO))
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0916_b5989651_mini-val"
 
 
-def _counter(url: str, name: str) -> float:
-    import httpx
-
-    for line in httpx.get(url + "/metrics").text.splitlines():
-        if line.startswith(name + " "):
-            return float(line.split()[1])
-    return 0.0
-
-
 def viewer_that_never_reads(args: argparse.Namespace) -> None:
     import httpx
     from m2occ_client import request_from_folder
     from websockets.sync.client import connect
 
-    from tests.integration.server_helpers import Server
+    from tests.integration.server_helpers import Server, metric
 
     env = {"M2OCC_RUNTIME": args.runtime, "M2OCC_PRECISION": args.precision}
     common = ["--threads", str(args.threads)]
@@ -72,8 +63,8 @@ def viewer_that_never_reads(args: argparse.Namespace) -> None:
                         lat[name].append(time.perf_counter() - t)
                         codes[name].append(r.status_code)
                 done += n
-        sent = _counter(on.url, 'm2occ_foxglove_frames_total{outcome="sent"}')
-        dropped = _counter(on.url, 'm2occ_foxglove_frames_total{outcome="dropped"}')
+        sent = metric(on.url, 'm2occ_foxglove_frames_total{outcome="sent"}')
+        dropped = metric(on.url, 'm2occ_foxglove_frames_total{outcome="dropped"}')
         ws.close_socket() if hasattr(ws, "close_socket") else ws.socket.close()
     p50 = {k: statistics.median(v) * 1e3 for k, v in lat.items()}
     ok = {k: sum(c == 200 for c in v) for k, v in codes.items()}

@@ -43,6 +43,16 @@ def wait_for(cond, timeout: float, step: float = 0.05) -> float:
     raise AssertionError(f"condition not met within {timeout} s")
 
 
+def metric(url: str, series: str, default: float | None = None) -> float:
+    """One series of a server's ``/metrics`` (``name`` or ``name{labels}``, exactly as Prometheus' text writes it);
+    ``default`` where it is absent, and where no default is given its absence fails the test."""
+    for line in httpx.get(url + "/metrics", timeout=5).text.splitlines():
+        if line.startswith(series + " "):
+            return float(line.rsplit(" ", 1)[1])
+    assert default is not None, f"{series} not in {url}/metrics"
+    return default
+
+
 def make_checkpoint(folder: Path, config: str = "tiny", seed: int = 0) -> Path:
     path = folder / f"{config}-{seed}.safetensors"
     if not path.is_file():

@@ -12,7 +12,7 @@ from m2occ_monitor.aggregate import FleetState, Thresholds
 from m2occ_monitor.fleet_sim import simulate
 from m2occ_monitor.zenoh_io import ZenohFeed
 
-from tests.integration.server_helpers import Server, free_port, wait_for
+from tests.integration.server_helpers import Server, free_port, metric, wait_for
 from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
 
 pytestmark = [pytest.mark.timeout(400), pytest.mark.slow]
@@ -119,15 +119,6 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt, pki):
         kill(router)
 
 
-def _metric(url: str, name: str) -> float:
-    import httpx
-
-    for line in httpx.get(url + "/metrics").text.splitlines():
-        if line.startswith(name + " ") or line.startswith(name + "{"):
-            return float(line.split()[-1])
-    return 0.0
-
-
 def _settled(monitor: Monitor, timeout: float = 90) -> dict:
     """Wait until the monitor's frame count has not changed for 3 s (recovery done); its snapshot."""
     history: list[int] = []
@@ -166,11 +157,11 @@ def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly
         counted = sum(v["frames_total"] for v in snap["vehicles"].values())
         lost = snap["delivery"]["lost"]
         print(f"answered {stats.ok}, counted {counted}, lost {lost}, service dropped "
-              f"{_metric(s.url, 'm2occ_events_dropped_total')}")
+              f"{metric(s.url, 'm2occ_events_dropped_total', 0.0)}")
         assert lost >= 20, snap["delivery"]  # the outage's frames beyond the cache are gone ...
         assert counted + lost == stats.ok  # ... and exactly those are counted, each once
         assert snap["delivery"]["lost_by_source"] == {"svc-c": lost}
-        dropped = _metric(s.url, "m2occ_events_dropped_total")
+        dropped = metric(s.url, "m2occ_events_dropped_total", 0.0)
         # the service's own count is the outage as its link check saw it (every 0.5 s, so up to ~0.5 s of the
         # fleet's 10 frames/s early or late at either end); the monitor's is exact
         assert dropped > 0 and abs(dropped - lost) <= 10, (dropped, lost)

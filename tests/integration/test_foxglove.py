@@ -14,7 +14,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import httpx
 import numpy as np
 import pytest
 from m2occ.cli import main
@@ -23,7 +22,7 @@ from m2occ_client import Client, request_from_folder
 from websockets.sync.client import connect
 
 from model.data import synth
-from tests.integration.server_helpers import Server
+from tests.integration.server_helpers import Server, metric
 
 pytestmark = pytest.mark.timeout(300)
 ROOT = Path(__file__).resolve().parents[2]
@@ -38,13 +37,6 @@ def server(tiny_ckpt):
     with Server(tiny_ckpt, "--foxglove", "127.0.0.1:0", "--foxglove-queue", "2") as s:
         assert s.foxglove_port
         yield s
-
-
-def _metric(server: Server, name: str) -> float:
-    for line in httpx.get(server.url + "/metrics").text.splitlines():
-        if line.startswith(name + " "):
-            return float(line.split()[1])
-    raise AssertionError(f"{name} not in /metrics")
 
 
 def test_predict_mcap_holds_the_reply_and_the_requests_calibration(server, tmp_path):
@@ -74,13 +66,13 @@ def test_predict_mcap_holds_the_reply_and_the_requests_calibration(server, tmp_p
 
 
 def test_predict_refuses_an_unwritable_mcap_before_sending(server, tmp_path, capsys):
-    before = _metric(server, 'm2occ_requests_total{route="/v1/occupancy",status="200"}')
+    before = metric(server.url, 'm2occ_requests_total{route="/v1/occupancy",status="200"}')
     (tmp_path / "file").write_text("x")
     for bad, why in ((tmp_path / "file" / "x.mcap", "no folder"), (tmp_path, "is a folder")):
         assert main(["predict", "--server", server.url, "--folder", str(SAMPLE), "--mcap", str(bad)]) == 2
         assert why in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
-    assert _metric(server, 'm2occ_requests_total{route="/v1/occupancy",status="200"}') == before
+    assert metric(server.url, 'm2occ_requests_total{route="/v1/occupancy",status="200"}') == before
 
 
 @needs_node
@@ -114,12 +106,12 @@ def test_a_viewer_that_never_reads_costs_its_frames_not_requests(server):
         channels = json.loads(ws.recv())["channels"]
         ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": i, "channelId": c["id"]}
                                                                  for i, c in enumerate(channels)]}))
-        dropped0 = _metric(server, 'm2occ_foxglove_frames_total{outcome="dropped"}')
+        dropped0 = metric(server.url, 'm2occ_foxglove_frames_total{outcome="dropped"}')
         req = request_from_folder(SAMPLE)
         sent = 0
         with Client(url=server.url) as c:
             # frames of ~1 MB (six nuScenes JPEGs) fill the socket buffers, then the viewer's queue of 2
-            while _metric(server, 'm2occ_foxglove_frames_total{outcome="dropped"}') == dropped0:
+            while metric(server.url, 'm2occ_foxglove_frames_total{outcome="dropped"}') == dropped0:
                 assert c.predict(req).labels.size > 0
                 sent += 1
                 assert sent < 200, "no frame dropped for a viewer that never reads"

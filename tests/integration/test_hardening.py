@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import datetime
 import ipaddress
-import re
 import socket
 import ssl
 import time
@@ -17,7 +16,7 @@ import pytest
 from m2occ_client import Client
 from m2occ_client.errors import M2OccClientError
 
-from tests.integration.server_helpers import Server, wait_for
+from tests.integration.server_helpers import Server, metric, wait_for
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -43,11 +42,6 @@ def _closed_by_server(s: socket.socket) -> bool:
         return True
 
 
-def _metric(server: Server, name: str, labels: str) -> float:
-    m = re.search(re.escape(name + "{" + labels + "}") + r" ([0-9.e+]+)", httpx.get(server.url + "/metrics").text)
-    return float(m.group(1)) if m else 0.0
-
-
 def test_half_open_connections_are_closed_by_the_header_timeout(tiny_ckpt):
     n, timeout = 800, 2.0
     with Server(tiny_ckpt, "--http-header-timeout", str(timeout)) as s:
@@ -59,7 +53,7 @@ def test_half_open_connections_are_closed_by_the_header_timeout(tiny_ckpt):
         wait_for(lambda: all(_closed_by_server(x) for x in socks), timeout=timeout + 30)
         closed_after = time.monotonic() - opened
         assert closed_after >= timeout * 0.9  # not before the timeout (the sockets were opened within it)
-        assert _metric(s, "m2occ_http_read_timeouts_total", 'phase="headers"') >= n
+        assert metric(s.url, 'm2occ_http_read_timeouts_total{phase="headers"}', 0.0) >= n
         for x in socks:
             x.close()
         assert httpx.get(s.url + "/readyz").status_code == 200
@@ -72,7 +66,7 @@ def test_a_stalled_body_is_closed_with_408_and_a_slow_one_is_not(tiny_ckpt):
         stalled.settimeout(30)
         reply = stalled.recv(4096)
         assert reply.startswith(b"HTTP/1.1 408")
-        assert _metric(s, "m2occ_http_read_timeouts_total", 'phase="body"') == 1
+        assert metric(s.url, 'm2occ_http_read_timeouts_total{phase="body"}', 0.0) == 1
         # A request whose headers arrive byte by byte within the timeout is served.
         slow = _open(s.http_port, b"")
         for ch in b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n":

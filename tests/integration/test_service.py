@@ -26,7 +26,7 @@ from m2occ_client import Client, InvalidArgument, Overloaded, Unauthenticated
 from m2occ_client.request import to_json
 from PIL import Image
 
-from tests.integration.server_helpers import Server, free_port, make_checkpoint
+from tests.integration.server_helpers import Server, free_port, make_checkpoint, metric
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -442,13 +442,6 @@ def test_overload_gives_429_then_recovers(slow_server, sample_json, sample_req):
     assert post(slow_server, sample_json).status_code == 200  # recovered
 
 
-def _metric(server, name: str, labels: str = "") -> float:
-    for line in httpx.get(server.url + "/metrics", timeout=5).text.splitlines():
-        if line.startswith(name + ("{" + labels + "}" if labels else "")) and not line.startswith("#"):
-            return float(line.rsplit(" ", 1)[1])
-    return 0.0
-
-
 def test_a_full_queue_refuses_without_reading_the_body(slow_server, sample_json):
     """Admission on the headers: with the queue full, a ~1 MB request gets 429 and its body is never read.
 
@@ -458,20 +451,20 @@ def test_a_full_queue_refuses_without_reading_the_body(slow_server, sample_json)
     """
     body = json.dumps(sample_json).encode()
     assert len(body) > 900_000  # five JPEGs of the real sample, base64
-    route = 'route="/v1/occupancy"'
+    series = 'm2occ_request_body_bytes_total{route="/v1/occupancy"}'
     for _attempt in range(5):
-        base = _metric(slow_server, "m2occ_request_body_bytes_total", route)
+        base = metric(slow_server.url, series, 0.0)
         with concurrent.futures.ThreadPoolExecutor(2) as pool:
             futs = [pool.submit(post, slow_server, sample_json) for _ in range(2)]  # fill the queue of 2
             end = time.time() + 30
             while time.time() < end and not (
-                    _metric(slow_server, "m2occ_request_body_bytes_total", route) >= base + 1.8 * len(body)
+                    metric(slow_server.url, series, 0.0) >= base + 1.8 * len(body)
                     and httpx.get(slow_server.url + "/healthz", timeout=5).json()["queue_depth"] == 2):
                 pass
-            before = _metric(slow_server, "m2occ_request_body_bytes_total", route)  # both admitted bodies read
+            before = metric(slow_server.url, series, 0.0)  # both admitted bodies read
             r = httpx.post(slow_server.url + "/v1/occupancy", content=body, headers={"content-type": "application/json"},
                            timeout=60)
-            after = _metric(slow_server, "m2occ_request_body_bytes_total", route)
+            after = metric(slow_server.url, series, 0.0)
             done = [f.result() for f in futs]
         assert all(d.status_code == 200 for d in done)
         if r.status_code == 429:
