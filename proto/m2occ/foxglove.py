@@ -33,6 +33,7 @@ an error or a killed process leaves no file that looks complete (``TMP_MARK`` na
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 from collections.abc import Iterator, Sequence
@@ -157,7 +158,12 @@ def _proto_spec(topic: str, cls: type) -> ChannelSpec:
 
 
 def channel_specs(cameras: Sequence[str]) -> dict[str, ChannelSpec]:
-    """Every topic a frame of a rig with these cameras may have, by topic."""
+    """Every topic a frame of a rig with these cameras may have, by topic (built once per rig: do not change it)."""
+    return _channel_specs(tuple(cameras))
+
+
+@functools.cache
+def _channel_specs(cameras: tuple[str, ...]) -> dict[str, ChannelSpec]:
     specs = [_proto_spec(GRID_TOPIC, VoxelGrid), _proto_spec(GROUND_TRUTH_TOPIC, VoxelGrid),
              ChannelSpec(VIEWS_TOPIC, "m2occ.Views", "jsonschema", _VIEWS_SCHEMA, "json"),
              _proto_spec(LABELS_TOPIC, SceneUpdate), _proto_spec(TF_TOPIC, FrameTransforms)]
@@ -255,10 +261,9 @@ def _label(c: CameraFrame, stamp: Timestamp) -> SceneEntity:
     return SceneEntity(timestamp=stamp, frame_id=LIDAR_FRAME, id=c.name, texts=[text])
 
 
-def frame_messages(frame: OccupancyFrame, specs: dict[str, ChannelSpec] | None = None,
-                   color_by: str = "class") -> list[Message]:
-    """Every message of one frame, each on its topic's channel (``channel_specs`` of its cameras unless given)."""
-    specs = specs or channel_specs([c.name for c in frame.cameras])
+def frame_messages(frame: OccupancyFrame, color_by: str = "class") -> list[Message]:
+    """Every message of one frame, each on its topic's channel (``channel_specs`` of its cameras)."""
+    specs = channel_specs([c.name for c in frame.cameras])
     ts = frame.timestamp_ns
     stamp = _stamp(ts)
     out: list[Message] = []
