@@ -5,6 +5,7 @@
 #                scripts/image_check.sh makes one with debootstrap where no registry answers)
 #   TORCH_INDEX  where torch and torchvision come from (default: the CPU wheel index; PyPI's default index has the
 #                CUDA wheels, which also run on CPU and make the image ~4 GB larger)
+# The versions are requirements.lock's (pip constraints), as scripts/setup.sh installs them.
 # Multi-stage: wheels are built in the first stage; the runtime stage has only what the service needs
 # (no compilers, no tests), runs as a non-root user, and carries the shipped model inside the package.
 # Everything lives in a venv at /opt/venv: the same on both bases (Debian's own Python refuses system-wide pip).
@@ -18,16 +19,17 @@ FROM ${BASE} AS build
 RUN python3 -m venv /opt/venv
 ENV PATH=/opt/venv/bin:$PATH
 WORKDIR /src
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md LICENSE NOTICE ./
 COPY model ./model
 COPY service ./service
 COPY proto ./proto
+COPY common ./common
 COPY clients/python ./clients/python
 COPY clients/monitor ./clients/monitor
 RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
  && pip install --upgrade pip wheel \
- && pip wheel --wheel-dir /wheels --no-deps ./proto ./clients/python ./clients/monitor . \
+ && pip wheel --wheel-dir /wheels --no-deps ./proto ./common ./clients/python ./clients/monitor . \
  && ls /wheels/m2occ-0.1.0-*.whl
 
 FROM ${BASE} AS runtime
@@ -36,16 +38,18 @@ ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PATH=/opt/venv/bin:$PATH \
     M2OCC_HOST=0.0.0.0 M2OCC_HTTP_PORT=8080 M2OCC_GRPC_PORT=50051 \
     M2OCC_CACHE_DIR=/cache
 RUN python3 -m venv /opt/venv
-# torch first, from its own index: the wheels' other dependencies then come from the default index (PyPI).
+COPY requirements.lock /opt/requirements.lock
+# torch first, from its own index (the lock's versions): the wheels' other dependencies then come from the default
+# index (PyPI).
 RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
- && pip install --index-url "${TORCH_INDEX}" torch==2.15.0 torchvision==0.29.2
+ && pip install --index-url "${TORCH_INDEX}" -c /opt/requirements.lock torch torchvision
 COPY --from=build /wheels /wheels
 # The user exists before its cache folder: /cache is the one writable place the service needs (auto's measured
 # choice, exported graphs, OpenVINO's compiled models); mount a volume there to keep it across restarts.
 RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \
- && pip install /wheels/*.whl && rm -rf /wheels \
+ && pip install -c /opt/requirements.lock /wheels/*.whl && rm -rf /wheels \
  && useradd --create-home --uid 10001 m2occ \
  && mkdir -p /cache && chown 10001:10001 /cache \
  && m2occ --help > /dev/null

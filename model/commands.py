@@ -3,8 +3,8 @@ convert.
 
 Each ``add_*`` function is an entry point of the ``m2occ.commands`` group (see ``m2occ.cli``): it adds
 one parser and its handler. Building a parser imports nothing heavy (choices come from
-``model.network.config``, defaults from ``model.jobs.options``); the handler imports its implementation.
-Errors users can fix are ``model.errors`` types, which ``m2occ`` prints as one line (exit 2).
+``m2occ.model.network.config``, defaults from ``m2occ.model.jobs.options``); the handler imports its implementation.
+Errors users can fix are ``m2occ.model.errors`` types, which ``m2occ`` prints as one line (exit 2).
 """
 
 from __future__ import annotations
@@ -13,9 +13,19 @@ import argparse
 import json
 from pathlib import Path
 
-from model.errors import CheckpointError, DataError
-from model.jobs.options import AMP_MODES, DEVICES, FMM_INITS, PRECISIONS, RUNTIMES, ScoreOptions, TrainOptions, default, from_args
-from model.network.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
+from m2occ.model.errors import CheckpointError, DataError
+from m2occ.model.jobs.options import (
+    AMP_MODES,
+    DEVICES,
+    FMM_INITS,
+    PRECISIONS,
+    RUNTIMES,
+    ScoreOptions,
+    TrainOptions,
+    default,
+    from_args,
+)
+from m2occ.model.network.config import CONFIGS, PROTOCOLS, RECIPES, VARIANTS
 
 Sub = argparse._SubParsersAction
 
@@ -35,7 +45,7 @@ def _existing_file(path: str, flag: str) -> Path:
 
 def _checkpoint_or_default(path: str | None) -> Path:
     """``--checkpoint`` when given (it must exist), else the shipped default model."""
-    from model.inference.predictor import default_checkpoint
+    from m2occ.model.inference.predictor import default_checkpoint
 
     return _existing_file(path, "--checkpoint") if path else default_checkpoint()
 
@@ -57,8 +67,8 @@ def _runtime_flags(p: argparse.ArgumentParser, runtime: str = "eager", precision
 
 # ---- info ------------------------------------------------------------------------------------------
 def _cmd_info(args: argparse.Namespace) -> int:
-    from model.network.config import get_config, variant_config
-    from model.network.m2occ import M2Occ
+    from m2occ.model.network.config import get_config, variant_config
+    from m2occ.model.network.m2occ import M2Occ
 
     cfg = variant_config(get_config(args.config), args.variant)
     model = M2Occ(cfg)
@@ -81,7 +91,7 @@ def add_info(sub: Sub) -> None:
 
 # ---- synth -----------------------------------------------------------------------------------------
 def _cmd_synth(args: argparse.Namespace) -> int:
-    from model.data.synth import generate, stats_markdown, write_stats
+    from m2occ.model.data.synth import generate, stats_markdown, write_stats
 
     if args.stats:
         print(stats_markdown(write_stats(args.stats, args.split)), end="")
@@ -121,8 +131,8 @@ def add_synth(sub: Sub) -> None:
 
 # ---- train -----------------------------------------------------------------------------------------
 def _cmd_train(args: argparse.Namespace) -> int:
-    from model.network.config import get_config
-    from model.training.train import train
+    from m2occ.model.network.config import get_config
+    from m2occ.model.training.train import train
 
     get_config(args.config)  # a config that is neither a name nor a config file is refused before anything runs
     _dataset(args.data, args.split)
@@ -203,7 +213,7 @@ def add_train(sub: Sub) -> None:
 
 # ---- eval ------------------------------------------------------------------------------------------
 def _cmd_eval(args: argparse.Namespace) -> int:
-    from model.evaluation.evaluate import evaluate, write_reports
+    from m2occ.model.evaluation.evaluate import evaluate, write_reports
 
     _existing_file(args.checkpoint, "--checkpoint")
     _dataset(args.data, args.split)
@@ -248,11 +258,11 @@ def add_eval(sub: Sub) -> None:
 # ---- render ----------------------------------------------------------------------------------------
 def _render_strip(args: argparse.Namespace) -> int:
     import numpy as np
-    from m2occ import render
     from PIL import Image
 
-    from model.data.nuscenes import load_infos
-    from model.evaluation.evaluate import strip_grids
+    from m2occ.model.data.nuscenes import load_infos
+    from m2occ.model.evaluation.evaluate import strip_grids
+    from m2occ.viz import render
 
     data = _dataset(args.data, args.split)
     infos = load_infos(data / f"infos_{args.split}.pkl", data)
@@ -276,9 +286,10 @@ def _render_mcap(args: argparse.Namespace) -> int:
     import io
 
     import numpy as np
-    from m2occ import render
-    from m2occ.foxglove import recorded_frames
     from PIL import Image
+
+    from m2occ.viz import render
+    from m2occ.viz.foxglove import recorded_frames
 
     path = _existing_file(args.mcap, "--mcap")
     try:
@@ -304,7 +315,7 @@ def _render_mcap(args: argparse.Namespace) -> int:
 
 
 def _cmd_render(args: argparse.Namespace) -> int:
-    from m2occ import render
+    from m2occ.viz import render
 
     if args.strip:
         return _render_strip(args)
@@ -312,7 +323,7 @@ def _cmd_render(args: argparse.Namespace) -> int:
         return _render_mcap(args)
     if not args.grid:
         raise DataError("--grid", "give --grid FILE, --mcap FILE, or --strip with --data")
-    from model.data.nuscenes import read_grid
+    from m2occ.model.data.nuscenes import read_grid
 
     labels = read_grid(_existing_file(args.grid, "--grid"), "--grid")
     out = args.out or str(args.grid).rsplit(".", 1)[0] + ".png"
@@ -351,7 +362,7 @@ def add_render(sub: Sub) -> None:
 
 # ---- score -----------------------------------------------------------------------------------------
 def _cmd_score(args: argparse.Namespace) -> int:
-    from model.evaluation.score import remote_backend, score
+    from m2occ.model.evaluation.score import remote_backend, score
 
     _dataset(args.data, args.split)
     if args.checkpoint:
@@ -369,7 +380,7 @@ def _cmd_score(args: argparse.Namespace) -> int:
 
 
 def _cmd_score_merge(args: argparse.Namespace) -> int:
-    from model.evaluation.score import merge
+    from m2occ.model.evaluation.score import merge
 
     res, written = merge(args.out, args.shard_dirs or None)
     _print_settings(res)
@@ -414,16 +425,16 @@ def add_score(sub: Sub) -> None:
 # ---- export ----------------------------------------------------------------------------------------
 def _check_scenes(loaded, folder: str, split: str, limit: int, flag: str) -> tuple[list[dict], list]:
     """``limit`` scenes of ``folder``'s ``split`` and the ablation protocol's view masks (export checks)."""
-    from model.evaluation.evaluate import check_scenes
+    from m2occ.model.evaluation.evaluate import check_scenes
 
     return check_scenes(loaded.config, _dataset(folder, split, flag), split, limit)
 
 
 def _cmd_export(args: argparse.Namespace) -> int:
-    from model.errors import ConfigError
-    from model.inference import checkpoint
-    from model.inference.export import export_checked, graph_slots
-    from model.inference.triton import triton_spec, write_triton_repository
+    from m2occ.model.errors import ConfigError
+    from m2occ.model.inference import checkpoint
+    from m2occ.model.inference.export import export_checked, graph_slots
+    from m2occ.model.inference.triton import triton_spec, write_triton_repository
 
     if args.max_batch < 1:
         raise ConfigError("--max-batch", "must be at least 1")
@@ -459,22 +470,22 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 def _export_stages(args: argparse.Namespace, loaded) -> int:
     """``--stages``: the fp32 stage graphs the runtimes serve, where a start reads them before exporting its own."""
-    from model.inference.autoselect import graphs_key
-    from model.inference.checkpoint import graphs_dir
-    from model.inference.stages import export_stages
+    from m2occ.model.inference.autoselect import graphs_key
+    from m2occ.model.inference.checkpoint import graphs_dir
+    from m2occ.model.inference.stages import export_stages
 
     folder = (Path(args.out) if args.out else graphs_dir(loaded.path)) / graphs_key(loaded.sha256)
     paths = export_stages(loaded.model.eval(), folder)
     print(f"wrote {', '.join(str(p) for p in paths.values())} (read at start-up before the cache: "
-          "model.inference.autoselect.cached_graphs)")
+          "m2occ.model.inference.autoselect.cached_graphs)")
     return 0
 
 
 def _export_int8(args: argparse.Namespace, loaded) -> int:
     """``--int8``: NNCF post-training quantisation, checked against fp32 eager before anything is written."""
-    from model.errors import ConfigError
-    from model.inference.checkpoint import int8_path
-    from model.inference.int8 import export_int8
+    from m2occ.model.errors import ConfigError
+    from m2occ.model.inference.checkpoint import int8_path
+    from m2occ.model.inference.int8 import export_int8
 
     if not args.calibration_data:
         raise ConfigError("--calibration-data", "--int8 needs a dataset folder of scenes to calibrate on")
@@ -547,11 +558,11 @@ def add_export(sub: Sub) -> None:
 
 # ---- accuracy --------------------------------------------------------------------------------------
 def _cmd_accuracy(args: argparse.Namespace) -> int:
-    from model.errors import ConfigError
-    from model.evaluation.accuracy import markdown, measure, write_report
-    from model.inference.autoselect import MIN_SCENES
-    from model.inference.checkpoint import store_accuracy
-    from model.inference.names import RUNTIME_PRECISIONS
+    from m2occ.model.errors import ConfigError
+    from m2occ.model.evaluation.accuracy import markdown, measure, write_report
+    from m2occ.model.inference.autoselect import MIN_SCENES
+    from m2occ.model.inference.checkpoint import store_accuracy
+    from m2occ.model.inference.names import RUNTIME_PRECISIONS
 
     ck_path = _checkpoint_or_default(args.checkpoint)
     _dataset(args.data, args.split)
@@ -607,8 +618,8 @@ def add_score_merge(sub: Sub) -> None:
 
 # ---- convert ---------------------------------------------------------------------------------------
 def _cmd_convert(args: argparse.Namespace) -> int:
-    from model.inference.convert import convert_surroundocc
-    from model.network.config import get_config, variant_config
+    from m2occ.model.inference.convert import convert_surroundocc
+    from m2occ.model.network.config import get_config, variant_config
 
     cfg = get_config(args.config)
     meta = convert_surroundocc(args.checkpoint, args.out, variant_config(cfg, args.variant), args.variant)

@@ -6,7 +6,7 @@ parsing messages.
 
 from __future__ import annotations
 
-from m2occ.errors import UsageError
+from m2occ.proto.errors import UsageError
 
 
 class M2OccError(UsageError):

@@ -1,9 +1,9 @@
-"""docs/design.md §11's stable path ``model.metrics`` (``OccupancyMetrics``, SurroundOcc's IoU and mIoU).
+"""docs/design.md §11's stable path ``m2occ.model.metrics`` (``OccupancyMetrics``, SurroundOcc's IoU and mIoU).
 
-Nothing is defined here: the code is ``model.network.metrics``; this name stays because users and outside
+Nothing is defined here: the code is ``m2occ.model.network.metrics``; this name stays because users and outside
 checks import it. Code inside ``model/`` imports the room's path.
 """
 
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.network.metrics import OccupancyMetrics
 
 __all__ = ["OccupancyMetrics"]

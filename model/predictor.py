@@ -1,11 +1,12 @@
-"""The service's door into ``model`` (docs/design.md §2) and docs/design.md §11's stable path ``model.predictor.Predictor``.
+"""The service's door into ``m2occ.model`` (docs/architecture.md), the stable path
+``m2occ.model.predictor.Predictor``.
 
-The implementation is ``model.inference.predictor``; this module names its public API, so that the service and
-users' code do not depend on how ``model/`` is laid out inside (the import contracts let ``service`` import
-this module and ``model.errors`` only).
+The implementation is ``m2occ.model.inference.predictor``; this module names its public API, so that the service and
+users' code do not depend on how ``model/`` is laid out inside (the import contracts let ``m2occ.service`` import
+this module and ``m2occ.model.errors`` only).
 """
 
-from model.inference.predictor import (
+from m2occ.model.inference.predictor import (
     RIG_PROFILES,
     CameraInput,
     CameraSet,

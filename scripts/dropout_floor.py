@@ -18,11 +18,11 @@ from pathlib import Path
 
 import torch
 
-from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-from model.evaluation.evaluate import Setting, masked_samples, predict_settings
-from model.inference import checkpoint
-from model.network.lifting import project_points, voxel_centers
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from m2occ.model.evaluation.evaluate import Setting, masked_samples, predict_settings
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.lifting import project_points, voxel_centers
+from m2occ.model.network.metrics import OccupancyMetrics
 
 
 def main() -> None:

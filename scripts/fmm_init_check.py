@@ -1,7 +1,7 @@
 """How should the FMM prototypes of a warm-started M²-Occ start: at zero, or at the class means? Measured.
 
 Loads the init (a trained baseline) into an ``mmr_fmm`` model twice: prototypes at zero (FMM is the
-identity) and at the full-view class means of ``--fit`` training scenes (``model.training.warm_start.fmm_class_means``).
+identity) and at the full-view class means of ``--fit`` training scenes (``m2occ.model.training.warm_start.fmm_class_means``).
 Reports, for each, the SurroundOcc loss and IoU / mIoU (full view, eval mode) on ``--scenes`` val scenes,
 i.e. where each start puts the run at step 0:
 
@@ -17,13 +17,13 @@ from pathlib import Path
 
 import torch
 
-from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-from model.inference import checkpoint
-from model.network.config import get_config, variant_config
-from model.network.losses import occupancy_loss
-from model.network.m2occ import M2Occ
-from model.network.metrics import OccupancyMetrics
-from model.training.warm_start import fmm_class_means, load_matching
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.losses import occupancy_loss
+from m2occ.model.network.m2occ import M2Occ
+from m2occ.model.network.metrics import OccupancyMetrics
+from m2occ.model.training.warm_start import fmm_class_means, load_matching
 
 
 def _batch(sample: dict) -> dict[str, torch.Tensor]:

@@ -4,14 +4,14 @@
     python scripts/gpu_check.py --config tiny --device cpu --quick   # a smoke run of the script itself
 
 1. Training: ``--train-steps`` steps of the full M²-Occ (MMR + FMM), the step ``m2occ train`` runs
-   (``model.training.train.training_step``: its losses, clipping, optimiser and recipe at the trainer's defaults),
+   (``m2occ.model.training.train.training_step``: its losses, clipping, optimiser and recipe at the trainer's defaults),
    with ``--amp`` autocast on random images and labels at the paper's sizes (928x1600 input, 200x200x16 grid),
    batch 1, random view masking; reports ms per step and peak memory.
 2. Inference (Table IV of the paper): baseline (SurroundOcc) vs M²-Occ for 0..5 missing views, median
    latency over ``--repeats`` runs after warm-up, and peak memory, in fp32 and with the AMP dtype. The
    paper reports 0.50 s for the baseline and 0.77 s -> 1.25 s for 1 -> 5 missing views (it reconstructs
    them one by one; we reconstruct all missing views in one batched pass).
-3. Runtimes (the runtimes table, on CUDA): M²-Occ through ``model.inference.runtime`` — eager and compile (inductor on the
+3. Runtimes (the runtimes table, on CUDA): M²-Occ through ``m2occ.model.inference.runtime`` — eager and compile (inductor on the
    static graph) in fp32 and bf16, eager in fp16 autocast, and TensorRT (torch-tensorrt on the static graph)
    when it is installed — at 0 and 3 missing views, latency and the ratio to fp32 eager, argmax agreement.
 Everything is written to ``--out`` (JSON) and printed as Markdown.
@@ -69,14 +69,14 @@ def _args() -> argparse.Namespace:
 
 
 def train_steps(args: argparse.Namespace, base_cfg, device, images, l2i, g) -> dict:
-    """``--train-steps`` steps of ``m2occ train``'s own step (``model.training.train.training_step``: its losses,
+    """``--train-steps`` steps of ``m2occ train``'s own step (``m2occ.model.training.train.training_step``: its losses,
     clipping, optimiser and masking recipe at the trainer's defaults) on the full M²-Occ, batch 1."""
     import torch
 
-    from model.jobs.options import TrainOptions
-    from model.network.config import variant_config
-    from model.network.m2occ import M2Occ
-    from model.training.train import Stepper, parse_rvm, training_step, view_masks
+    from m2occ.model.jobs.options import TrainOptions
+    from m2occ.model.network.config import variant_config
+    from m2occ.model.network.m2occ import M2Occ
+    from m2occ.model.training.train import Stepper, parse_rvm, training_step, view_masks
 
     cfg = variant_config(base_cfg, "mmr_fmm")
     n = len(cfg.camera_names)
@@ -104,8 +104,8 @@ def inference_rows(args: argparse.Namespace, base_cfg, device, images, l2i) -> l
     """Table IV: baseline vs M²-Occ latency and peak memory at 0..5 missing views, fp32 and the AMP dtype."""
     import torch
 
-    from model.network.config import variant_config
-    from model.network.m2occ import M2Occ
+    from m2occ.model.network.config import variant_config
+    from m2occ.model.network.m2occ import M2Occ
 
     dtype = torch.bfloat16 if args.amp == "bf16" else torch.float16
     n = len(base_cfg.camera_names)
@@ -162,8 +162,8 @@ def main() -> None:
     args = _args()
     import torch
 
-    from model.network.config import get_config
-    from model.network.rig import Rig
+    from m2occ.model.network.config import get_config
+    from m2occ.model.network.rig import Rig
 
     if args.device == "cuda" and not torch.cuda.is_available():
         sys.exit("gpu_check: no CUDA device here (run it on a GPU machine, or --device cpu --config tiny --quick)")
@@ -195,11 +195,11 @@ def runtime_table(cfg, device, images, l2i, repeats: int, missing: tuple[int, ..
     each number of missing views in ``missing``; ratios to fp32 eager."""
     import torch
 
-    from model.data.nuscenes import normalize_images
-    from model.inference.autoselect import make_runtime
-    from model.inference.export import GraphModel, graph_slots, nominal_table
-    from model.network.config import variant_config
-    from model.network.m2occ import M2Occ
+    from m2occ.model.data.nuscenes import normalize_images
+    from m2occ.model.inference.autoselect import make_runtime
+    from m2occ.model.inference.export import GraphModel, graph_slots, nominal_table
+    from m2occ.model.network.config import variant_config
+    from m2occ.model.network.m2occ import M2Occ
 
     torch.manual_seed(0)
     net = M2Occ(variant_config(cfg, "mmr_fmm")).to(device).eval()

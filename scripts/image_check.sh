@@ -122,7 +122,7 @@ UID_IN=$("${PODMAN[@]}" exec "$SERVE" id -u)
   && fail "the first start exported its stage graphs again (the image's prebuilt ones were not used)"
 "$PY" - "$HP" "$SAMPLE" <<'EOF' || fail "predict"
 import sys
-from m2occ_client import Client, request_from_folder
+from m2occ.client import Client, request_from_folder
 with Client(url=f"http://127.0.0.1:{sys.argv[1]}") as c:
     res = c.predict(request_from_folder(sys.argv[2], drop=["CAM_BACK"], vehicle_id="veh-image"))
 assert res.views["CAM_BACK"] == "reconstructed", res.views

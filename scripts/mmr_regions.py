@@ -2,11 +2,11 @@
 
 For each val scene and each camera v, v is masked, the backbone runs on every view (the true features of v are the
 target), and MMR reconstructs v from its neighbours' edge strips. Per FPN level, the squared error per feature
-column is normalised by the variance of v's true features (as ``model.network.mmr.mmr_loss``: 1.0 = no better than
+column is normalised by the variance of v's true features (as ``m2occ.model.network.mmr.mmr_loss``: 1.0 = no better than
 the view's mean feature) and averaged over three regions of v's map:
 
 * ``left`` / ``right``: the columns the left / right neighbour also sees (the strips MMR is given, their widths
-  from the calibration: ``model.network.rig.Rig.overlap_columns``, scaled to the level);
+  from the calibration: ``m2occ.model.network.rig.Rig.overlap_columns``, scaled to the level);
 * ``interior``: the columns no other camera sees.
 
 Beside MMR's error, ``copy``: the error of using the neighbour's strip itself as the reconstruction of those columns
@@ -40,10 +40,10 @@ import torch
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images  # noqa: E402
-from model.data.provenance import recorded_path  # noqa: E402
-from model.inference import checkpoint  # noqa: E402
-from model.network.m2occ import neighbour_table  # noqa: E402
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images  # noqa: E402
+from m2occ.model.data.provenance import recorded_path  # noqa: E402
+from m2occ.model.inference import checkpoint  # noqa: E402
+from m2occ.model.network.m2occ import neighbour_table  # noqa: E402
 
 REGIONS = ("left", "interior", "right")
 

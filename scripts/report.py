@@ -34,9 +34,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from model.evaluation.evaluate import plot_missing  # noqa: E402
-from model.network.config import CLASS_NAMES  # noqa: E402
-from model.training.train import median_step_s  # noqa: E402
+from m2occ.model.evaluation.evaluate import plot_missing  # noqa: E402
+from m2occ.model.network.config import CLASS_NAMES  # noqa: E402
+from m2occ.model.training.train import median_step_s  # noqa: E402
 
 # (job, letter, what it is, the ablation variant it stands for), in the order the rows were trained
 JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),

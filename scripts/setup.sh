@@ -21,8 +21,11 @@ if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip
-# The wire-format package and the client SDK are distributions of their own (the SDK never pulls torch).
-.venv/bin/python -m pip install -q -e ./proto -e ./clients/python -e ./clients/monitor -e ".[test]"
+# The project's five distributions, all under the one import root m2occ (docs/architecture.md): the wire contract,
+# the torch-free shared parts, the SDK and the monitor (neither pulls torch), and the model + service. The exact
+# versions come from requirements.lock (pip constraints), so a fresh set-up installs what CI tested.
+.venv/bin/python -m pip install -q -c requirements.lock \
+  -e ./proto -e ./common -e ./clients/python -e ./clients/monitor -e ".[test]"
 # A stock Triton client for the Open Inference Protocol tests, in its own environment: tritonclient pins a
 # protobuf older than ours, as a user's client would run beside (not inside) the service.
 if [ ! -x .venv-oip/bin/python ]; then

@@ -16,7 +16,7 @@ import pickle
 import shutil
 from pathlib import Path
 
-from model.inference import checkpoint
+from m2occ.model.inference import checkpoint
 
 REPO = Path(__file__).resolve().parents[1]
 DEST = REPO / "model" / "checkpoints"

@@ -13,7 +13,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/ruff check model service clients tests proto scripts deploy
+.venv/bin/ruff check model service clients tests proto common scripts deploy
+# The lock pins every dependency within the ranges the pyproject.toml files state.
+.venv/bin/python scripts/check_lock.py
 # The layer contracts of docs/architecture.md (what may import what), from pyproject.toml [tool.importlinter].
 .venv/bin/lint-imports
 

@@ -14,8 +14,8 @@ import re
 
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from service.engine import Engine
-from service.errors import rest_error_response
+from m2occ.service.engine import Engine
+from m2occ.service.errors import rest_error_response
 
 ADMITTED_PATHS = re.compile(r"^(/v1/occupancy|/v2/models/[^/]+(/versions/[^/]+)?/infer)$")
 

@@ -1,14 +1,14 @@
 """The REST front end (FastAPI): routers per area on one engine; cross-cutting concerns written once.
 
-Routers (``service.routers``): ``occupancy`` (``POST /v1/occupancy``, ``GET /v1/model``), ``probes``
+Routers (``m2occ.service.routers``): ``occupancy`` (``POST /v1/occupancy``, ``GET /v1/model``), ``probes``
 (``/healthz``, ``/readyz``, ``/metrics``), ``oip`` (the Open Inference Protocol v2 under ``/v2``).
 Once for every route:
 * ``ObserveMiddleware`` — request id (``X-Request-Id``, echoed or generated), metrics
   (``Metrics.observe``) and, for inference routes, the engine's health counters;
-* ``AdmissionMiddleware`` (``service.admission``) — 413 / 429 / 503 on the headers, before any body;
-* the token (``service.auth.require_token``) as a router dependency;
+* ``AdmissionMiddleware`` (``m2occ.service.admission``) — 413 / 429 / 503 on the headers, before any body;
+* the token (``m2occ.service.auth.require_token``) as a router dependency;
 * error mapping: the exception handlers below turn every error into the body its area specifies
-  (``service.errors.rest_error_response``): ours under /v1 and the probes, OIP's ``{"error"}`` under
+  (``m2occ.service.errors.rest_error_response``): ours under /v1 and the probes, OIP's ``{"error"}`` under
   /v2; 405s carry ``Allow``; an unexpected error is a logged 500 with a JSON body, never a bare page.
 The OpenAPI document (``/openapi.json``, ``/docs``) is completed with the schemas the hand-written
 request bodies refer to, so every ``$ref`` resolves.
@@ -23,19 +23,19 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.utils import get_openapi
 from fastapi.responses import JSONResponse, Response
-from m2occ.codec import CodecError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from model.errors import InputError, M2OccError
-from service import SERVER_VERSION
-from service.admission import ADMITTED_PATHS, AdmissionMiddleware
-from service.auth import ClientAllowList
-from service.engine import Engine
-from service.errors import ServiceError, rest_error_response
-from service.routers import occupancy, oip, probes
-from service.schemas import FRAME_NOTE
-from service.wire import new_request_id
+from m2occ.model.errors import InputError, M2OccError
+from m2occ.proto.codec import CodecError
+from m2occ.service import SERVER_VERSION
+from m2occ.service.admission import ADMITTED_PATHS, AdmissionMiddleware
+from m2occ.service.auth import ClientAllowList
+from m2occ.service.engine import Engine
+from m2occ.service.errors import ServiceError, rest_error_response
+from m2occ.service.routers import occupancy, oip, probes
+from m2occ.service.schemas import FRAME_NOTE
+from m2occ.service.wire import new_request_id
 
 log = logging.getLogger("m2occ.service")
 

@@ -8,7 +8,7 @@ With ``tls_client_ca`` the TLS handshake itself refuses a client without a certi
 (or with an expired one); the certificate's identity (CN, else the first DNS/URI SAN) names the client
 in the logs. ``allowed_clients`` then limits which identities may call anything at all: others get
 403 / PERMISSION_DENIED (``Forbidden``). REST: ``ClientAllowList`` (an ASGI middleware reading the
-identity ``service.http_protocol`` put in the scope); gRPC: ``AuthInterceptor`` (from the call's auth
+identity ``m2occ.service.http_protocol`` put in the scope); gRPC: ``AuthInterceptor`` (from the call's auth
 context).
 """
 
@@ -20,8 +20,8 @@ import grpc
 from fastapi import Request
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from service.errors import Forbidden, Unauthorized, rest_error_response
-from service.grpc_plumbing import behaviour, raising_handler, rebuild
+from m2occ.service.errors import Forbidden, Unauthorized, rest_error_response
+from m2occ.service.grpc_plumbing import behaviour, raising_handler, rebuild
 
 # gRPC methods that need the token (the others: health, reflection, OIP live/ready/metadata, stay open).
 PROTECTED_GRPC = frozenset({

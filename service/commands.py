@@ -4,21 +4,21 @@ from __future__ import annotations
 
 import argparse
 
-from m2occ.settings_errors import usage_error
-
-from service.settings import Settings, add_serve_arguments, given_flags, settings_from_args
+from m2occ.cli import usage_error
+from m2occ.service.settings import Settings, add_serve_arguments, given_flags, settings_from_args
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
-    from m2occ.ros2 import resolve_domain
     from pydantic import ValidationError
+
+    from m2occ.fleet.ros2 import resolve_domain
 
     try:
         settings = settings_from_args(args)
     except ValidationError as exc:
         raise usage_error(exc, Settings, given_flags(args)) from None
     settings = settings.model_copy(update={"ros2_domain": resolve_domain(settings.ros2_domain)})
-    from service.server import main
+    from m2occ.service.server import main
 
     return main(settings)
 

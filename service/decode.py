@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from PIL import Image
 
-from model.errors import InputError
+from m2occ.model.errors import InputError
 
 try:
     import simplejpeg

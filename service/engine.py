@@ -9,9 +9,9 @@ every transport also shares is written here once: the access line of an answered
 error-report policy (``report``).
 
 Pipeline of an admitted request (nothing runs on the asyncio loop that serves REST, gRPC and health):
-1. *prepare*, on the prep pool: parse the body (JSON / protobuf / multipart / OIP tensors, ``service.wire``),
-   then decode the frame's images in parallel at the model's input size (``service.decode``);
-2. *infer*, on the single inference thread: the model (``model.predictor``), then the grid encoding.
+1. *prepare*, on the prep pool: parse the body (JSON / protobuf / multipart / OIP tensors, ``m2occ.service.wire``),
+   then decode the frame's images in parallel at the model's input size (``m2occ.service.decode``);
+2. *infer*, on the single inference thread: the model (``m2occ.model.predictor``), then the grid encoding.
 So decoding request B overlaps the inference of request A. A deadline that passes while a request
 waits or runs gives ``DeadlineExceeded``; a request whose deadline passed before its inference
 started is never run.
@@ -32,15 +32,15 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
-from m2occ.codec import encode
-from m2occ.keys import as_chunk
-from m2occ.vocab import PRESENT, RECONSTRUCTED
 from PIL import Image
 
-from model.errors import M2OccError
-from model.predictor import CameraInput, CameraSet, Predictor
-from service.decode import decode_all
-from service.errors import (
+from m2occ.model.errors import M2OccError
+from m2occ.model.predictor import CameraInput, CameraSet, Predictor
+from m2occ.proto.codec import encode
+from m2occ.proto.keys import as_chunk
+from m2occ.proto.vocab import PRESENT, RECONSTRUCTED
+from m2occ.service.decode import decode_all
+from m2occ.service.errors import (
     Classified,
     DeadlineExceeded,
     NotReady,
@@ -49,11 +49,11 @@ from service.errors import (
     ServiceError,
     classify,
 )
-from service.logs import ClientErrorLog
-from service.messages import ParsedRequest, Reply
-from service.metrics import Metrics
-from service.settings import Settings
-from service.tracing import write_request_spans
+from m2occ.service.logs import ClientErrorLog
+from m2occ.service.messages import ParsedRequest, Reply
+from m2occ.service.metrics import Metrics
+from m2occ.service.settings import Settings
+from m2occ.service.tracing import write_request_spans
 
 log = logging.getLogger("m2occ.service")
 
@@ -97,7 +97,7 @@ class Engine:
         self.errors = 0
         self.latencies: deque[float] = deque(maxlen=2048)
         self._job_seconds = 1.0  # running mean of one inference, for Retry-After
-        # the instance id is a Zenoh key chunk (m2occ.keys' rule)
+        # the instance id is a Zenoh key chunk (m2occ.proto.keys' rule)
         self.instance = as_chunk(settings.instance or f"{socket.gethostname()}-{os.getpid()}")
         # Called in the inference thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []

@@ -1,9 +1,9 @@
 """Service errors and their one mapping to HTTP status codes and gRPC status codes.
 
-Every error a request can cause ends here: typed model errors (``model.errors``), codec errors and
+Every error a request can cause ends here: typed model errors (``m2occ.model.errors``), codec errors and
 the service's own (overload, deadline, auth, size, content type, readiness, not found). ``classify``
-gives (HTTP status, gRPC code, field, message); the REST exception handlers (``service.app``) and the
-gRPC error interceptor (``service.grpc_server``) both call it, so the two never disagree. Bodies:
+gives (HTTP status, gRPC code, field, message); the REST exception handlers (``m2occ.service.app``) and the
+gRPC error interceptor (``m2occ.service.grpc_server``) both call it, so the two never disagree. Bodies:
 ``error_body`` for /v1 (``{"error": {"code", "field", "message"}, "request_id"}``) and ``oip_error_body``
 for /v2 (``{"error": "<message>"}``, as the Open Inference Protocol specifies).
 """
@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import grpc
-from m2occ.codec import CodecError
 
-from model.errors import CalibrationError, CheckpointError, DataError, InputError, M2OccError
+from m2occ.model.errors import CalibrationError, CheckpointError, DataError, InputError, M2OccError
+from m2occ.proto.codec import CodecError
 
 
 class ServiceError(Exception):

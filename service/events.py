@@ -8,7 +8,7 @@ Key expressions, under the prefix (default ``m2occ``):
   demand by a queryable on that key.
 * ``<prefix>/fleet/frames/<partition>/<instance>``   the frame stream fleet monitors count: one record per
   request (vehicle, frame_id, timestamp_us, missing; with missing views also reconstructed, level, request_id;
-  ``trace_id`` when traced), batched per partition of the vehicle ids (``m2occ.keys.partition_of``, default
+  ``trace_id`` when traced), batched per partition of the vehicle ids (``m2occ.proto.keys.partition_of``, default
   16 partitions) every ``batch_s`` (50 ms) or ``max_batch`` (64) records, whichever comes first. A batch is
   ``{"instance", "boot", "partition", "partitions", "seq", "frames": [...]}``: ``boot`` is random per process
   start and ``seq`` the number, in this boot and partition, of the batch's first frame (the frames are
@@ -17,7 +17,7 @@ Key expressions, under the prefix (default ``m2occ``):
 * ``<prefix>/fleet/<vehicle>/views``   one event per request with missing views (the batch record plus
   ``instance``), a plain put for whoever watches one vehicle. Monitors do not need it (the stream has it), and
   a put nobody subscribes to is not sent (Zenoh's write-side filtering). A full request publishes none.
-With tracing on (``service.tracing``) each request's record carries ``trace_id`` (``m2occ.keys.TRACE_ID``),
+With tracing on (``m2occ.service.tracing``) each request's record carries ``trace_id`` (``m2occ.proto.keys.TRACE_ID``),
 so a monitor can link a dropout to the request's trace; the put of its batch is an ``event publish`` span of it.
 
 All payloads are JSON with the Zenoh encoding ``application/json``. Requests never wait for Zenoh:
@@ -54,7 +54,7 @@ request cannot publish outside its key space. ``close`` flushes the pending batc
 closes the session within a bounded time.
 
 ROS 2 (``ros2_diagnostics``, off by default): on the same session, a ``diagnostic_msgs/msg/DiagnosticArray``
-on ``/diagnostics`` every second, exactly as rmw_zenoh writes it (``m2occ.ros2``), with one status per
+on ``/diagnostics`` every second, exactly as rmw_zenoh writes it (``m2occ.fleet.ros2``), with one status per
 instance: name ``m2occ/<instance>``, hardware_id the instance, the health level, and values model, sha256,
 requests, errors, queue depth, p50/p99 latency and the missing views per camera in the last minute. A node
 ``m2occ_<instance>`` and its publisher appear in the ROS 2 graph (liveliness tokens) while the server runs.
@@ -75,23 +75,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from m2occ.keys import (
-    PARTITIONS,
-    TRACE_ID,
-    ZenohTLS,
-    alive_key,
-    frames_key,
-    health_key,
-    partition_of,
-    plain_endpoints,
-    safe_chunk,
-    views_key,
-    zenoh_config,
-)
-
-from service.messages import Reply
-from service.metrics import Metrics
-from service.tracing import publish_span
+from m2occ.fleet.zenoh import ZenohTLS, plain_endpoints, zenoh_config
+from m2occ.proto.keys import PARTITIONS, TRACE_ID, alive_key, frames_key, health_key, partition_of, safe_chunk, views_key
+from m2occ.service.messages import Reply
+from m2occ.service.metrics import Metrics
+from m2occ.service.tracing import publish_span
 
 log = logging.getLogger("m2occ.events")
 
@@ -228,8 +216,8 @@ class EventPublisher:
         return counts
 
     def ros2_status(self):
-        """This instance's DiagnosticStatus (``m2occ.ros2.Status``) from its health."""
-        from m2occ.ros2 import Status
+        """This instance's DiagnosticStatus (``m2occ.fleet.ros2.Status``) from its health."""
+        from m2occ.fleet.ros2 import Status
 
         h = self.health()
         values = {"model": h.get("model", ""), "sha256": h.get("sha256", ""), "requests": h.get("requests", 0),
@@ -265,7 +253,7 @@ class EventPublisher:
         health_pub = self._advanced(session, hkey, 1)  # a late monitor gets the last health at once
         diag = None
         if cfg.ros2_diagnostics:
-            from m2occ.ros2 import DiagnosticsPublisher
+            from m2occ.fleet.ros2 import DiagnosticsPublisher
 
             diag = DiagnosticsPublisher(session, f"m2occ_{cfg.instance}", cfg.ros2_domain)
         next_diag = 0.0

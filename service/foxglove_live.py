@@ -1,7 +1,7 @@
 """The live viewer of ``m2occ serve --foxglove HOST:PORT``: the frames this instance answers, served to Foxglove
 and Lichtblick over the Foxglove WebSocket protocol.
 
-What a viewer gets is what ``m2occ predict --mcap`` records (``m2occ.foxglove.frame_messages``): the request's
+What a viewer gets is what ``m2occ predict --mcap`` records (``m2occ.viz.foxglove.frame_messages``): the request's
 images and calibration, the grid, the view statuses and labels, on the same topics, so
 ``deploy/foxglove/layout.json`` shows a live instance as it shows a recording.
 
@@ -42,14 +42,14 @@ import threading
 import time
 from dataclasses import dataclass, field
 
-from m2occ.errors import UsageError
-from m2occ.foxglove import CameraFrame, ChannelSpec, Message, OccupancyFrame, channel_specs, frame_messages
-from m2occ.vocab import NUSCENES_CAMERAS
 from websockets.asyncio.server import Server, ServerConnection, serve
 from websockets.exceptions import ConnectionClosed
 
-from service.messages import Reply
-from service.metrics import Metrics
+from m2occ.proto.errors import UsageError
+from m2occ.proto.vocab import NUSCENES_CAMERAS
+from m2occ.service.messages import Reply
+from m2occ.service.metrics import Metrics
+from m2occ.viz.foxglove import CameraFrame, ChannelSpec, Message, OccupancyFrame, channel_specs, frame_messages
 
 log = logging.getLogger("m2occ.service")
 
@@ -59,7 +59,7 @@ _DATA_OP = 1  # ws-protocol's binary messageData opcode
 
 
 def frame_of(reply: Reply) -> OccupancyFrame:
-    """A reply with its request's images as an ``m2occ.foxglove`` frame (calibration: what the network used)."""
+    """A reply with its request's images as an ``m2occ.viz.foxglove`` frame (calibration: what the network used)."""
     pred, req = reply.prediction, reply.request
     sent = {c.name: c.data for c in req.cameras if c.data is not None}
     calibration = {c.name: c for c in pred.calibration}

@@ -1,8 +1,8 @@
 """gRPC handler plumbing shared by the interceptors: rebuilding a method handler around new behaviour,
 refusing a call without reading its message, and deserializing so that bad bytes are a client error.
 
-A leaf module (it imports nothing of the service but its errors), so ``service.auth`` and
-``service.grpc_server`` both use it without importing each other.
+A leaf module (it imports nothing of the service but its errors), so ``m2occ.service.auth`` and
+``m2occ.service.grpc_server`` both use it without importing each other.
 
 Why deserializing needs care: grpc.aio runs a handler's ``request_deserializer`` itself, and when it
 raises (protobuf's ``DecodeError`` on bytes that are not the message) the call ends with ``UNKNOWN``
@@ -20,7 +20,7 @@ from typing import Any
 
 import grpc
 
-from service.errors import BadRequest
+from m2occ.service.errors import BadRequest
 
 
 @dataclass(frozen=True)

@@ -2,12 +2,12 @@
 ``grpc.health.v1`` and server reflection, on the same engine and error mapping as REST.
 
 Cross-cutting concerns are interceptors, each written once (outermost first):
-* ``ErrorsInterceptor`` — maps any exception of our services' handlers through ``service.errors.classify``
+* ``ErrorsInterceptor`` — maps any exception of our services' handlers through ``m2occ.service.errors.classify``
   to a gRPC status (details ``"<field>: <message>"``; trailing metadata ``m2occ-field``, ``x-request-id``,
   and on RESOURCE_EXHAUSTED ``retry-after`` (s) and ``grpc-retry-pushback-ms``, which grpc-core's
   retry policy honours); records the request's metrics (``Metrics.observe``) and, for inference calls,
   the engine's health counters;
-* ``AuthInterceptor`` (``service.auth``) — the bearer token;
+* ``AuthInterceptor`` (``m2occ.service.auth``) — the bearer token;
 * ``AdmissionInterceptor`` — for Predict and ModelInfer, refuses at once (RESOURCE_EXHAUSTED, or
   UNAVAILABLE while not ready) with a handler that does not even deserialize the request, when the
   engine has no room; otherwise the ticket is taken as the call starts and released when it ends.
@@ -26,16 +26,16 @@ import time
 import grpc
 from grpc_health.v1 import health, health_pb2, health_pb2_grpc
 from grpc_reflection.v1alpha import reflection
-from m2occ.oip import grpc_predict_v2_pb2 as oip
-from m2occ.oip import grpc_predict_v2_pb2_grpc as oip_grpc
-from m2occ.v1 import occupancy_pb2 as pb
-from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
 
-from service import SERVER_NAME, SERVER_VERSION, wire
-from service.auth import AuthInterceptor, grpc_client_identity
-from service.engine import Engine, Ticket
-from service.errors import NotFound, NotReady, classify, retry_after_s
-from service.grpc_plumbing import (
+from m2occ.proto.oip import grpc_predict_v2_pb2 as oip
+from m2occ.proto.oip import grpc_predict_v2_pb2_grpc as oip_grpc
+from m2occ.proto.v1 import occupancy_pb2 as pb
+from m2occ.proto.v1 import occupancy_pb2_grpc as pb_grpc
+from m2occ.service import SERVER_NAME, SERVER_VERSION, wire
+from m2occ.service.auth import AuthInterceptor, grpc_client_identity
+from m2occ.service.engine import Engine, Ticket
+from m2occ.service.errors import NotFound, NotReady, classify, retry_after_s
+from m2occ.service.grpc_plumbing import (
     Undecodable,
     behaviour,
     decoded,
@@ -282,8 +282,8 @@ class InferenceServicer(oip_grpc.GRPCInferenceServiceServicer):
 
 
 def grpc_options(st) -> list[tuple[str, int]]:
-    """Channel arguments of the server (``st``: ``service.settings.Settings``): message size limits, and the
-    bounds on connections that the HTTP side has in ``service.http_protocol`` (a connection must finish its
+    """Channel arguments of the server (``st``: ``m2occ.service.settings.Settings``): message size limits, and the
+    bounds on connections that the HTTP side has in ``m2occ.service.http_protocol`` (a connection must finish its
     handshake within the header timeout; idle connections close; old ones are asked to reconnect, with the
     drain time as grace; keepalive pings find dead peers). 0 in a setting means "never", as grpc-core has it
     (INT_MAX)."""
@@ -304,7 +304,7 @@ def grpc_options(st) -> list[tuple[str, int]]:
 
 
 def create_grpc_server(engine: Engine, outer: list | None = None) -> tuple[grpc.aio.Server, health.aio.HealthServicer]:
-    """The gRPC server; ``outer``: interceptors to run before ours (the tracing one, ``service.tracing``)."""
+    """The gRPC server; ``outer``: interceptors to run before ours (the tracing one, ``m2occ.service.tracing``)."""
     st = engine.settings
     server = grpc.aio.server(
         interceptors=[*(outer or []), ErrorsInterceptor(engine), AuthInterceptor(st.auth_token, st.allowed_clients),

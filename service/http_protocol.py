@@ -13,7 +13,7 @@ the client likes. This protocol adds, per connection:
 The cap on open connections is uvicorn's own ``limit_concurrency`` (503 beyond it; ``--max-connections``).
 It also takes the client's identity from its TLS certificate (mTLS, ``--tls-client-ca``): the subject's
 common name, else its first DNS or URI subject-alternative name, into ``scope["state"]["client"]`` for
-the allow-list (``service.auth``) and the log lines.
+the allow-list (``m2occ.service.auth``) and the log lines.
 """
 
 from __future__ import annotations

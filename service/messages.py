@@ -1,7 +1,7 @@
 """The wire-independent request and reply every transport parses into and answers from.
 
-``service.wire`` turns JSON, multipart, protobuf and OIP tensors into a ``ParsedRequest`` and a ``Reply`` back
-into each; ``service.engine`` runs one; ``service.events`` publishes what a ``Reply`` says.
+``m2occ.service.wire`` turns JSON, multipart, protobuf and OIP tensors into a ``ParsedRequest`` and a ``Reply`` back
+into each; ``m2occ.service.engine`` runs one; ``m2occ.service.events`` publishes what a ``Reply`` says.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from model.predictor import Prediction
+from m2occ.model.predictor import Prediction
 
 
 @dataclass

@@ -1,7 +1,7 @@
 """Prometheus metrics of one service instance (its own registry, so several servers can share a process).
 
-``observe`` is the one place a finished request is counted, for REST (``service.app``'s middleware)
-and gRPC (``service.grpc_server``'s interceptor) alike: route (``/v1/occupancy``, ``grpc:Predict``),
+``observe`` is the one place a finished request is counted, for REST (``m2occ.service.app``'s middleware)
+and gRPC (``m2occ.service.grpc_server``'s interceptor) alike: route (``/v1/occupancy``, ``grpc:Predict``),
 status (HTTP code or gRPC status name) and latency.
 """
 

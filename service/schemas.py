@@ -10,7 +10,7 @@ JSON body (``POST /v1/occupancy``)::
 
 A camera with no image, or a rig camera not listed, is missing. multipart/form-data: a JSON part
 named ``request`` (same fields, images omitted) plus one file part per camera, named by the camera.
-``application/x-protobuf``: ``m2occ.v1.PredictRequest``. Parsing lives in ``service.wire``.
+``application/x-protobuf``: ``m2occ.v1.PredictRequest``. Parsing lives in ``m2occ.service.wire``.
 
 The reply's grid is in the LiDAR frame of the request's calibration (nuScenes: x right, y forward,
 z up), C order x, y, z. These models also feed the OpenAPI document, so every ``$ref`` it holds is
@@ -21,8 +21,9 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from m2occ.vocab import DEFAULT_ENCODING, ENCODINGS, VIEW_STATUSES
 from pydantic import BaseModel, ConfigDict, Field
+
+from m2occ.proto.vocab import DEFAULT_ENCODING, ENCODINGS, VIEW_STATUSES
 
 FRAME_NOTE = (
     "The grid is in the LiDAR frame of the request's calibration (for nuScenes: x right, y forward, z up; "

@@ -21,21 +21,21 @@ import sys
 from pathlib import Path
 
 import uvicorn
-from m2occ.errors import UsageError
-from m2occ.keys import ZenohTLS
-from m2occ.ros2 import resolve_domain
 
-from model.predictor import CheckpointError, verify_checkpoint
-from service import logs
-from service.app import create_app
-from service.engine import Engine
-from service.events import EventConfig, EventPublisher
-from service.foxglove_live import LiveViewer
-from service.grpc_server import create_grpc_server, set_serving
-from service.http_protocol import bounded_http_protocol
-from service.settings import Settings
-from service.tracing import TracingError
-from service.tracing import setup as setup_tracing
+from m2occ.fleet.ros2 import resolve_domain
+from m2occ.fleet.zenoh import ZenohTLS
+from m2occ.model.predictor import CheckpointError, verify_checkpoint
+from m2occ.proto.errors import UsageError
+from m2occ.service import logs
+from m2occ.service.app import create_app
+from m2occ.service.engine import Engine
+from m2occ.service.events import EventConfig, EventPublisher
+from m2occ.service.foxglove_live import LiveViewer
+from m2occ.service.grpc_server import create_grpc_server, set_serving
+from m2occ.service.http_protocol import bounded_http_protocol
+from m2occ.service.settings import Settings
+from m2occ.service.tracing import TracingError
+from m2occ.service.tracing import setup as setup_tracing
 
 log = logging.getLogger("m2occ.service")
 

@@ -13,9 +13,10 @@ import argparse
 from pathlib import Path
 from typing import Annotated, Literal, get_args, get_origin
 
-from m2occ.keys import secure_endpoints
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+from m2occ.fleet.zenoh import secure_endpoints
 
 Port = Annotated[int, Field(ge=0, le=65535)]
 Endpoints = Annotated[list[str], NoDecode]

@@ -33,7 +33,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from m2occ.vocab import PRESENT
+from m2occ.proto.vocab import PRESENT
 
 log = logging.getLogger("m2occ.service")
 
@@ -99,7 +99,7 @@ def setup(instance: str, env: Mapping[str, str] = os.environ) -> Tracing:
     from opentelemetry.sdk.trace import TracerProvider
     from opentelemetry.sdk.trace.export import BatchSpanProcessor
 
-    from service import SERVER_VERSION
+    from m2occ.service import SERVER_VERSION
 
     # Our defaults, then what the operator set (OTEL_RESOURCE_ATTRIBUTES, OTEL_SERVICE_NAME) over them: merge's
     # argument wins, and Resource.create would otherwise let our defaults override the operator's.

@@ -8,7 +8,7 @@ Requests (all end in ``raw_camera``, the one camera builder, which validates ids
 Replies: ``reply_json``, ``reply_proto``, ``reply_oip_rest``, ``reply_oip_grpc``.
 
 Parsing only validates and copies bytes; images are decoded later, in parallel, by the engine
-(``service.decode``). Parsing runs in the engine's prep pool, never on the event loop.
+(``m2occ.service.decode``). Parsing runs in the engine's prep pool, never on the event loop.
 """
 
 from __future__ import annotations
@@ -20,18 +20,18 @@ import uuid
 from typing import Any
 
 import numpy as np
-from m2occ.codec import grid_to_json
-from m2occ.keys import safe_chunk
-from m2occ.oip import grpc_predict_v2_pb2 as oip
-from m2occ.v1 import occupancy_pb2 as pb
-from m2occ.vocab import DEFAULT_ENCODING, ENCODING_FROM_PB, ENCODING_TO_PB, OIP_MODEL, STATUS_TO_PB
 from pydantic import ValidationError
 
-from model.errors import InputError
-from service.engine import Engine
-from service.errors import BadRequest, NotFound
-from service.messages import OipOutputs, ParsedRequest, RawCamera, Reply
-from service.schemas import OIPInferRequest, PredictRequestJSON
+from m2occ.model.errors import InputError
+from m2occ.proto.codec import grid_to_json
+from m2occ.proto.keys import safe_chunk
+from m2occ.proto.oip import grpc_predict_v2_pb2 as oip
+from m2occ.proto.v1 import occupancy_pb2 as pb
+from m2occ.proto.vocab import DEFAULT_ENCODING, ENCODING_FROM_PB, ENCODING_TO_PB, OIP_MODEL, STATUS_TO_PB
+from m2occ.service.engine import Engine
+from m2occ.service.errors import BadRequest, NotFound
+from m2occ.service.messages import OipOutputs, ParsedRequest, RawCamera, Reply
+from m2occ.service.schemas import OIPInferRequest, PredictRequestJSON
 
 PROTOBUF = "application/x-protobuf"
 

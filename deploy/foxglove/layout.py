@@ -5,7 +5,7 @@ differs from what this script makes (a test runs it). The layout is the classic 
 ``layout``), which Foxglove imports and Lichtblick opens as it is: the six camera images on top (each with its
 calibration), below them the 3D panel (the predicted grid in the class colours, the cameras' frustums and status
 labels, a metre grid; the ground truth is a topic to switch on) and the view statuses as raw messages. Every topic
-comes from ``m2occ.foxglove``, so the layout names what the recordings and the live viewer hold.
+comes from ``m2occ.viz.foxglove``, so the layout names what the recordings and the live viewer hold.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import json
 import sys
 from pathlib import Path
 
-from m2occ.foxglove import (
+from m2occ.viz.foxglove import (
     GRID_TOPIC,
     GROUND_TRUTH_TOPIC,
     LABELS_TOPIC,

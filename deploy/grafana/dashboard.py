@@ -21,7 +21,8 @@ from pathlib import Path
 
 from grafanalib._gen import DashboardEncoder
 from grafanalib.core import Dashboard, GridPos, RowPanel, Stat, Table, Target, Template, Templating, TimeSeries
-from m2occ_monitor.alerts import INFERENCE_ROUTES, AlertSettings
+
+from m2occ.monitor.alerts import INFERENCE_ROUTES, AlertSettings
 
 OUT = Path(__file__).resolve().parent / "dashboards" / "m2occ.json"
 DATASOURCE = {"type": "prometheus", "uid": "${datasource}"}

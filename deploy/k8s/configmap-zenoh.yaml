@@ -46,7 +46,7 @@ data:
           },
         },
       },
-      // Who may do what under the fleet's prefix, by certificate common name (m2occ.keys: the roles).
+      // Who may do what under the fleet's prefix, by certificate common name (m2occ.proto.keys: the roles).
       // m2occ zenoh-acl: begin (written by: m2occ zenoh-acl --instances m2occ-serve --monitors m2occ-monitor --ros2-readers ros2-reader; edit the roles there, not here)
       access_control: {
         "enabled": true,

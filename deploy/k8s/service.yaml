@@ -10,7 +10,7 @@ spec:
     - {name: grpc, port: 50051, targetPort: grpc, appProtocol: grpc}
 ---
 # Headless: the DNS name resolves to every ready pod, so a gRPC client balances per call itself
-# (m2occ_client: Client(grpc="dns:///m2occ-grpc.<namespace>.svc.cluster.local:50051"), grpc-core's round_robin with
+# (m2occ.client: Client(grpc="dns:///m2occ-grpc.<namespace>.svc.cluster.local:50051"), grpc-core's round_robin with
 # health checks). Through the Service above, one long-lived HTTP/2 connection stays on the pod it first reached.
 apiVersion: v1
 kind: Service

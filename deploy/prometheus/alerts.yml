@@ -1,4 +1,4 @@
-# Prometheus alert rules of M²-Occ Serve, written by `m2occ alert-rules` (m2occ_monitor.alerts);
+# Prometheus alert rules of M²-Occ Serve, written by `m2occ alert-rules` (m2occ.monitor.alerts);
 # regenerate with other thresholds instead of editing. Tests: deploy/prometheus/alerts_test.yml.
 groups:
 - name: m2occ-fleet

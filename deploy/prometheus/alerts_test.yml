@@ -1,5 +1,5 @@
 # `promtool test rules deploy/prometheus/alerts_test.yml` (tests/unit/test_alert_rules.py runs it in CI):
-# every rule of alerts.yml on both sides of its threshold, at the defaults of m2occ_monitor.alerts.AlertSettings.
+# every rule of alerts.yml on both sides of its threshold, at the defaults of m2occ.monitor.alerts.AlertSettings.
 rule_files:
   - alerts.yml
 evaluation_interval: 1m

@@ -32,11 +32,11 @@ import numpy as np
 import torch
 from PIL import Image
 
-from model.data.synth import check_version as check_synth_version
-from model.errors import DataError
-from model.network.config import IGNORE_LABEL, ModelConfig
-from model.network.rig import Rig, input_lidar2img
-from model.network.voxels import downsample_labels
+from m2occ.model.data.synth import check_version as check_synth_version
+from m2occ.model.errors import DataError
+from m2occ.model.network.config import IGNORE_LABEL, ModelConfig
+from m2occ.model.network.rig import Rig, input_lidar2img
+from m2occ.model.network.voxels import downsample_labels
 
 SURROUNDOCC_GRID = (200, 200, 16)
 SURROUNDOCC_RANGE = (-50.0, -50.0, -5.0, 50.0, 50.0, 3.0)

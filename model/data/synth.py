@@ -1,10 +1,10 @@
 """The synthetic benchmark ("synth", format v2): writes procedural scenes as a SurroundOcc-layout dataset.
 
-Scenes come from ``model.data.synth_scene`` (layouts, ground, objects), images and labels from
-``model.data.synth_render`` (ray casting; surface labels with a camera visibility mask). This module
+Scenes come from ``m2occ.model.data.synth_scene`` (layouts, ground, objects), images and labels from
+``m2occ.model.data.synth_render`` (ray casting; surface labels with a camera visibility mask). This module
 puts them on disk, records the format version and reports statistics.
 
-Output layout (``model.data.nuscenes`` reads it like real data):
+Output layout (``m2occ.model.data.nuscenes`` reads it like real data):
 ``DIR/samples/<CAM>/<token>.jpg``; ``DIR/occ/<token>.npz`` with ``occ`` ((N, 4) int16 x, y, z,
 label of the occupied voxels: SurroundOcc's label-file layout) and ``mask_camera`` (the observed
 voxels, ``np.packbits`` of the C-order 200x200x16 grid: Occ3D's camera mask); ``DIR/infos_<split>.pkl``
@@ -31,12 +31,12 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from model.data.atomic import atomic_write
-from model.data.synth_render import camera_rays, label_grid, render, scaled_intrinsics
-from model.data.synth_scene import GRID, OBJECT_CLASSES, PC_RANGE, VOXEL, Scene, make_scene
-from model.errors import DataError
-from model.network.config import CLASS_NAMES
-from model.network.rig import Camera, Rig
+from m2occ.model.data.atomic import atomic_write
+from m2occ.model.data.synth_render import camera_rays, label_grid, render, scaled_intrinsics
+from m2occ.model.data.synth_scene import GRID, OBJECT_CLASSES, PC_RANGE, VOXEL, Scene, make_scene
+from m2occ.model.errors import DataError
+from m2occ.model.network.config import CLASS_NAMES
+from m2occ.model.network.rig import Camera, Rig
 
 __all__ = ["GRID", "PC_RANGE", "SYNTH_VERSION", "VOXEL", "generate", "make_scene", "render", "sample_seed",
            "scene_labels", "scene_rig", "token_for", "write_stats"]

@@ -26,8 +26,8 @@ import math
 
 import numpy as np
 
-from model.data.synth_scene import GRID, PC_RANGE, RAISED, VOXEL, Prim, Scene
-from model.network.rig import Rig
+from m2occ.model.data.synth_scene import GRID, PC_RANGE, RAISED, VOXEL, Prim, Scene
+from m2occ.model.network.rig import Rig
 
 SUN = np.array([0.35, 0.25, 0.9]) / np.linalg.norm([0.35, 0.25, 0.9])
 FREE_STEP = 0.25  # m between free-space samples along a ray (half a voxel)

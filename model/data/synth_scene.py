@@ -15,7 +15,7 @@ The ground is not one flat layer: per scene the road surface sits at a random he
 up to 6 % in a random direction (in the LiDAR frame, so the ego's own pitch/roll is included) and
 gentle hills (two waves of 40-120 m, up to +-1.2 m, zero under the ego); sidewalks and grass verges
 rise above it by a per-scene kerb height; grassy mounds and embankments stand on open land. The rig's pitch/roll jitter
-is applied to the calibration by ``model.data.synth`` (the cameras, not the ground, move).
+is applied to the calibration by ``m2occ.model.data.synth`` (the cameras, not the ground, move).
 
 Objects are boxes and ellipsoids with colours drawn from overlapping palettes (a red thing may be a
 car, a bus, a building or a barrier), so a class is not decidable from colour alone.
@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from model.network.config import CLASS_NAMES
+from m2occ.model.network.config import CLASS_NAMES
 
 C = {name: i for i, name in enumerate(CLASS_NAMES)}
 GROUND_Z = -1.84  # nominal LiDAR height above the road in nuScenes

@@ -1,11 +1,11 @@
 """``m2occ accuracy``: the accuracy of every runtime x precision against fp32 eager, stored beside the checkpoint.
 
-For every val scene and every setting of the paper protocol (``model.evaluation.evaluate``) fp32 eager and each
+For every val scene and every setting of the paper protocol (``m2occ.model.evaluation.evaluate``) fp32 eager and each
 candidate predict the same frame; per candidate the record holds IoU and mIoU per setting, their largest
 absolute difference from fp32 eager over the settings, and the argmax agreement over all voxels (reported,
 not bounded: on voxels whose 17 logits are near ties a reduced precision flips many argmaxes at no cost to
-the metrics). The bound ``model.inference.autoselect`` applies: |dIoU| and |dmIoU| <= 0.2 in every setting, on
->= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``model.inference.checkpoint.accuracy_path``); measuring
+the metrics). The bound ``m2occ.model.inference.autoselect`` applies: |dIoU| and |dmIoU| <= 0.2 in every setting, on
+>= 50 scenes. The record is ``CHECKPOINT.accuracy.json`` (``m2occ.model.inference.checkpoint.accuracy_path``); measuring
 again with other candidates adds their rows to a record of the same weights and scenes. A Markdown table
 of it can be written too (``--report``).
 
@@ -16,15 +16,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from model.data.atomic import atomic_write_text
-from model.data.nuscenes import OccupancyDataset, load_infos
-from model.data.provenance import recorded_path
-from model.evaluation.evaluate import masked_samples, results_dict, sample_predictor, settings_for
-from model.inference import checkpoint
-from model.inference.autoselect import BOUND, within_bound
-from model.inference.capabilities import cpu_flags, cpu_model, runnable_here, versions
-from model.inference.checkpoint import int8_for, int8_sha256
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.data.atomic import atomic_write_text
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.evaluation.evaluate import masked_samples, results_dict, sample_predictor, settings_for
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.autoselect import BOUND, within_bound
+from m2occ.model.inference.capabilities import cpu_flags, cpu_model, runnable_here, versions
+from m2occ.model.inference.checkpoint import int8_for, int8_sha256
+from m2occ.model.network.metrics import OccupancyMetrics
 
 FLAGS_OF_NOTE = ("avx2", "avx512f", "avx512_bf16", "avx512_vnni", "avx_vnni", "amx_bf16", "amx_int8")
 

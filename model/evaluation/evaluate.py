@@ -32,19 +32,19 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from model.data.atomic import atomic_write_text
-from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
-from model.data.provenance import recorded_path
-from model.errors import ConfigError
-from model.inference import checkpoint
-from model.inference.autoselect import make_runtime
-from model.inference.capabilities import resolve_precision
-from model.inference.checkpoint import int8_for, load_accuracy
-from model.inference.runtime import Runtime
-from model.jobs import distributed
-from model.network.config import CLASS_NAMES, PROTOCOLS, ModelConfig
-from model.network.m2occ import M2Occ
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.data.atomic import atomic_write_text
+from m2occ.model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.errors import ConfigError
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.autoselect import make_runtime
+from m2occ.model.inference.capabilities import resolve_precision
+from m2occ.model.inference.checkpoint import int8_for, load_accuracy
+from m2occ.model.inference.runtime import Runtime
+from m2occ.model.jobs import distributed
+from m2occ.model.network.config import CLASS_NAMES, PROTOCOLS, ModelConfig
+from m2occ.model.network.m2occ import M2Occ
+from m2occ.model.network.metrics import OccupancyMetrics
 
 PAPER_ORDER = ("full", "missing", "dropout")
 
@@ -158,7 +158,7 @@ def predict_settings(
 def predict_settings_runtime(
     rt: Runtime, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
 ) -> list[tuple[torch.Tensor, torch.Tensor]]:
-    """``predict_settings_full`` through a ``model.inference.runtime`` runtime (each mask a whole forward pass).
+    """``predict_settings_full`` through a ``m2occ.model.inference.runtime`` runtime (each mask a whole forward pass).
 
     images uint8 [N, 3, H, W]; lidar2img [N, 4, 4]; masks [N] bool each.
     """
@@ -178,8 +178,8 @@ def sample_predictor(
 ) -> tuple[SamplePredict, str, str]:
     """((sample, masks) -> (labels [X, Y, Z] uint8, reconstructed [N] bool) per mask, runtime, precision).
 
-    ``device`` as ``model.jobs.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
-    (``predict_settings_full``); any other runtime or precision runs each mask through ``model.inference.runtime``
+    ``device`` as ``m2occ.model.jobs.distributed.DEVICES``. fp32 eager shares one backbone pass across a sample's masks
+    (``predict_settings_full``); any other runtime or precision runs each mask through ``m2occ.model.inference.runtime``
     (what the service would serve; "auto" measures as ``m2occ serve`` does, within the checkpoint's accuracy
     record). ``int8_ir``: the quantised graph (default: the one beside the checkpoint, if any).
     """
@@ -232,8 +232,8 @@ def evaluate(
     runtime: str = "eager",
     precision: str = "fp32",
 ) -> dict:
-    """Run the protocol on ``device`` (``model.jobs.distributed.DEVICES``) in ``runtime`` at ``precision``
-    (``model.inference.runtime``); returns the results dict of docs/design.md §11 (with the runtime and precision)."""
+    """Run the protocol on ``device`` (``m2occ.model.jobs.distributed.DEVICES``) in ``runtime`` at ``precision``
+    (``m2occ.model.inference.runtime``); returns the results dict of docs/design.md §11 (with the runtime and precision)."""
     loaded = checkpoint.load(ckpt_path)
     cfg = loaded.config
     predict, runtime_used, precision_used = sample_predictor(loaded, device, runtime, precision)

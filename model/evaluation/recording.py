@@ -1,12 +1,12 @@
 """``m2occ score --mcap DIR``: one MCAP recording per scene and setting, ``DIR/<setting>/<scene>.mcap``.
 
-A recording is written from a shard's verified outputs once the shard has scored (``m2occ.foxglove``'s frames,
+A recording is written from a shard's verified outputs once the shard has scored (``m2occ.viz.foxglove``'s frames,
 in the scene's time order): each sample's images as they are on disk (the present ones; a dropped camera has no
 image), the rig's calibration, the scored grid and view statuses from the sample's output, and the ground truth
 where the dataset has labels. With ``--mcap`` a shard scores whole scenes (scene ``j`` of the info file, in order
 of first appearance, belongs to shard ``j % n``), so one pod writes each recording.
 
-Whole files only (``m2occ.foxglove.Recording``): a recording appears under its name complete or not at all. A
+Whole files only (``m2occ.viz.foxglove.Recording``): a recording appears under its name complete or not at all. A
 rerun writes the recordings that are missing (a killed run leaves ``*.partial-<pid>`` files, deleted then); one
 whose scene has a sample that failed is not written, and the shard's index says so (``recordings``) until a
 rerun scores that sample.
@@ -20,12 +20,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from m2occ.codec import grid_from_json
-from m2occ.foxglove import TMP_MARK, CameraFrame, OccupancyFrame, Recording
 from tqdm import tqdm
 
-from model.data.nuscenes import OccupancyDataset, SampleInfo
-from model.errors import DataError, M2OccError
+from m2occ.model.data.nuscenes import OccupancyDataset, SampleInfo
+from m2occ.model.errors import DataError, M2OccError
+from m2occ.proto.codec import grid_from_json
+from m2occ.viz.foxglove import TMP_MARK, CameraFrame, OccupancyFrame, Recording
 
 FIELD = "--mcap"
 SAMPLE_PERIOD_US = 500_000  # nuScenes' key frames are 2 Hz: a sample with no time is placed at index x 0.5 s

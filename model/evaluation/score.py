@@ -1,7 +1,7 @@
 """Batch scoring of recorded datasets, sharded and resumable: ``m2occ score`` and ``m2occ score-merge``.
 
 A run scores every sample of a dataset (SurroundOcc/nuScenes layout or the synthetic benchmark)
-under a list of settings (``--drop CAM,...`` = one setting; or a protocol of ``model.evaluation.evaluate``, whose
+under a list of settings (``--drop CAM,...`` = one setting; or a protocol of ``m2occ.model.evaluation.evaluate``, whose
 masks it reproduces exactly, so the merged numbers equal ``m2occ eval``'s). Sample ``i`` belongs to
 shard ``i % n``; ``--shard i/n`` defaults to Kubernetes' ``JOB_COMPLETION_INDEX`` and
 ``M2OCC_SHARDS`` (set it to the Job's completions), so an Indexed Job needs no per-pod arguments.
@@ -39,18 +39,18 @@ from typing import Protocol
 
 import numpy as np
 import torch
-from m2occ.codec import CodecError, encode, grid_from_json, grid_to_json
 from tqdm import tqdm
 
-from model.data.atomic import TMP_SUFFIX, atomic_write_json
-from model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos
-from model.data.provenance import recorded_path
-from model.errors import ConfigError, DataError, M2OccError
-from model.evaluation.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
-from model.inference import checkpoint
-from model.jobs.options import ScoreOptions
-from model.network.config import ModelConfig
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.data.atomic import TMP_SUFFIX, atomic_write_json
+from m2occ.model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.errors import ConfigError, DataError, M2OccError
+from m2occ.model.evaluation.evaluate import Setting, results_dict, sample_predictor, setting_mask, settings_for, write_reports
+from m2occ.model.inference import checkpoint
+from m2occ.model.jobs.options import ScoreOptions
+from m2occ.model.network.config import ModelConfig
+from m2occ.model.network.metrics import OccupancyMetrics
+from m2occ.proto.codec import CodecError, encode, grid_from_json, grid_to_json
 
 
 def parse_shard(spec: str) -> tuple[int, int]:
@@ -90,7 +90,7 @@ def _safe(name: str) -> str:
 
 
 def _grid(labels: np.ndarray) -> dict:
-    """A scored grid in the one JSON form of ``m2occ.codec`` (zstd), with its sha256 to verify it by."""
+    """A scored grid in the one JSON form of ``m2occ.proto.codec`` (zstd), with its sha256 to verify it by."""
     labels = np.ascontiguousarray(labels)
     return grid_to_json(encode(labels, "zstd"), labels.shape, "zstd",
                         sha256=hashlib.sha256(labels.tobytes()).hexdigest())
@@ -117,7 +117,7 @@ class _InProcess:
         self.cfg = ckpt.config
 
     def predict(self, sample: dict, info: SampleInfo, masks: list[torch.Tensor]) -> list[tuple[np.ndarray, list]]:
-        from model.inference.predictor import view_results
+        from m2occ.model.inference.predictor import view_results
 
         preds = self._predict(sample, masks)
         out = []
@@ -150,7 +150,7 @@ class Frame:
 
 
 class RemoteBackend(Protocol):
-    """What scoring through a running service needs; the SDK's ``m2occ_client.scoring.RemoteScorer`` is one.
+    """What scoring through a running service needs; the SDK's ``m2occ.client.scoring.RemoteScorer`` is one.
 
     ``predict(frame)`` returns the labels uint8 [X, Y, Z] and the views as ``[{"name", "status"}]``; it
     retries overload itself and raises only once its retries are spent (the sample is then an error).
@@ -278,7 +278,7 @@ def _write_output(out: Path, s: Setting, i: int, tok: str, cams: list[str], mask
 
 def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     """Score one shard; returns the index path. With ``remote`` the frames go through a running service."""
-    from model.inference.predictor import default_checkpoint
+    from m2occ.model.inference.predictor import default_checkpoint
 
     shard, n_shards = parse_shard(opts.shard)
     ck_path = Path(opts.checkpoint) if opts.checkpoint else default_checkpoint()
@@ -294,7 +294,7 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
     ds = OccupancyDataset(infos, cfg)
     out = Path(opts.out)
     if opts.mcap:  # before any work: a bad folder is refused at once; shards then score whole scenes
-        from model.evaluation.recording import check_folder, scene_shards
+        from m2occ.model.evaluation.recording import check_folder, scene_shards
 
         check_folder(opts.mcap)
         owner = scene_shards(infos, n_shards)
@@ -356,8 +356,8 @@ def score(opts: ScoreOptions, remote: RemoteBackend | None = None) -> Path:
 
 def _record(opts: ScoreOptions, ds: OccupancyDataset, mine: list[int], settings: list[Setting], out: Path,
             ck: checkpoint.LoadedCheckpoint, ck_path: Path) -> dict:
-    """This shard's recordings (``model.evaluation.recording``), from the outputs it verified."""
-    from model.evaluation.recording import RecordingJob, scenes_of, write_recordings
+    """This shard's recordings (``m2occ.model.evaluation.recording``), from the outputs it verified."""
+    from m2occ.model.evaluation.recording import RecordingJob, scenes_of, write_recordings
 
     mine_set = set(mine)
     scenes = {s: idx for s, idx in scenes_of(ds.infos).items() if idx[0] in mine_set}

@@ -1,11 +1,11 @@
 """``--runtime auto`` / ``--precision auto``: serve the fastest runtime x precision that keeps the accuracy bound.
 
 The accuracy bound (docs/design.md §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
-within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``model.evaluation.accuracy``) measures it per checkpoint
+within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``m2occ.model.evaluation.accuracy``) measures it per checkpoint
 and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
 ``choose``:
 
-1. lists the combinations this machine can run (``model.inference.capabilities.runnable_here``: bf16 only where it is
+1. lists the combinations this machine can run (``m2occ.model.inference.capabilities.runnable_here``: bf16 only where it is
    native, int8 only with the checkpoint's quantised graph, compile only when named) that the request allows
    (``auto`` or the named one) and whose stored accuracy is within the bound; fp32 eager, the reference, is
    always one;
@@ -41,8 +41,8 @@ from pathlib import Path
 
 import torch
 
-from model.inference import checkpoint
-from model.inference.capabilities import (
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.capabilities import (
     check_runnable,
     cpu_flags,
     cpu_model,
@@ -51,8 +51,8 @@ from model.inference.capabilities import (
     runnable_here,
     versions,
 )
-from model.inference.runtime import Runtime, build_runtime
-from model.network.m2occ import M2Occ
+from m2occ.model.inference.runtime import Runtime, build_runtime
+from m2occ.model.network.m2occ import M2Occ
 
 log = logging.getLogger("m2occ.runtime")
 
@@ -104,7 +104,7 @@ def warmup_frames(model: M2Occ) -> list[tuple[torch.Tensor, torch.Tensor, torch.
     """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N]) per k of ``TRAFFIC_MIX``, in its
     order: the first k of ``BENCH_MISSING`` missing (cameras the rig lacks replaced by its middle ones), nuScenes
     calibration, fixed pseudo-random pixels."""
-    from model.inference.export import rig_lidar2img
+    from m2occ.model.inference.export import rig_lidar2img
 
     cfg = model.cfg
     n = len(cfg.camera_names)
@@ -200,10 +200,10 @@ def usable_cache(cache_dir: Path | None, sha256: str | None) -> Path | None:
 
 
 def cached_graphs(model: M2Occ, sha256: str, root: Path | None, prebuilt: Path | None = None) -> dict[str, Path] | None:
-    """The fp32 stage graphs of ``model`` ({stage: ONNX file}): from ``prebuilt`` (graphs exported ahead of time,
+    """The fp32 stage graphs of ``m2occ.model`` ({stage: ONNX file}): from ``prebuilt`` (graphs exported ahead of time,
     ``checkpoint.graphs_dir``; read only) when it holds them for this key, else from the cache, exported into it on
     a miss (None without a cache and prebuilt graphs)."""
-    from model.inference.stages import export_stages, stages_of
+    from m2occ.model.inference.stages import export_stages, stages_of
 
     key = graphs_key(sha256)
     for folder in [f for f in (prebuilt, root and root / "graphs") if f is not None]:
@@ -301,7 +301,7 @@ def _read_cached(root: Path | None, key: str) -> dict | None:
 def _write_cached(root: Path | None, key: str, sel: Selection) -> None:
     if root is None:
         return
-    from model.data.atomic import atomic_write_json
+    from m2occ.model.data.atomic import atomic_write_json
 
     (root / "auto").mkdir(parents=True, exist_ok=True)
     atomic_write_json(root / "auto" / f"{key}.json", {"choice": [sel.runtime, sel.precision], "table": sel.table,
@@ -312,12 +312,12 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
                  threads: int | None = None, int8_ir: Path | None = None, accuracy: dict | None = None,
                  cache_dir: Path | None = None, sha256: str | None = None,
                  prebuilt: Path | None = None, wait_specialised: bool = False) -> tuple[Runtime, Selection]:
-    """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``model``, and how it
+    """The runtime ``runtime`` (``RUNTIMES``) at ``precision`` (``PRECISIONS``) for an eval-mode ``m2occ.model``, and how it
     was chosen (a named pair: ``Selection(how="asked")``, nothing measured; its exported graphs and OpenVINO's
     compiled models come from the cache and ``prebuilt`` as auto's do).
 
     With "auto" in either, the fastest measured of the candidates within the accuracy record ``accuracy``
-    (``model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
+    (``m2occ.model.inference.autoselect.choose``; without a record only fp32 eager qualifies, the reference).
     ``int8_ir``: the checkpoint's int8 record, when it has one; ``sha256``: the weights' checksum, the key
     of the choice's cache (None: nothing cached); ``prebuilt``: the checkpoint's stage graphs exported ahead of
     time (``checkpoint.graphs_dir``), read before the cache. The runtime returned specialises its graphs per view

@@ -1,8 +1,8 @@
 """What this machine can run: CPU probes, installed runtimes, the process's one OpenVINO Core, library versions.
 
-The bottom of ``model.inference`` (beside ``checkpoint`` and above ``names`` only): the backends
-(``model.inference.runtime``), the choice among them (``model.inference.autoselect``) and the accuracy
-measurement (``model.evaluation.accuracy``) all ask here, and nothing here imports them.
+The bottom of ``m2occ.model.inference`` (beside ``checkpoint`` and above ``names`` only): the backends
+(``m2occ.model.inference.runtime``), the choice among them (``m2occ.model.inference.autoselect``) and the accuracy
+measurement (``m2occ.model.evaluation.accuracy``) all ask here, and nothing here imports them.
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from model.errors import ConfigError
-from model.inference.names import PRECISIONS, RUNTIME_PRECISIONS, RUNTIMES
+from m2occ.model.errors import ConfigError
+from m2occ.model.inference.names import PRECISIONS, RUNTIME_PRECISIONS, RUNTIMES
 
 _core: Any = None
 _core_lock = threading.Lock()

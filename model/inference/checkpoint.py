@@ -26,10 +26,10 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
-from model.data.atomic import atomic_write, atomic_write_json
-from model.errors import CheckpointError, ConfigError
-from model.network.config import CLASS_NAMES, ModelConfig
-from model.network.m2occ import M2Occ
+from m2occ.model.data.atomic import atomic_write, atomic_write_json
+from m2occ.model.errors import CheckpointError, ConfigError
+from m2occ.model.network.config import CLASS_NAMES, ModelConfig
+from m2occ.model.network.m2occ import M2Occ
 
 log = logging.getLogger("m2occ.checkpoint")
 
@@ -198,7 +198,7 @@ def store_accuracy(ckpt: str | Path, record: dict) -> Path:
 def graphs_dir(ckpt: str | Path) -> Path:
     """Where the checkpoint's fp32 stage graphs exported ahead of time live (``m2occ export --stages``, e.g. at image
     build time): ``NAME.graphs/`` beside it, one subfolder per (weights, code) key
-    (``model.inference.autoselect.graphs_key``). Only read at start-up, so it may be read-only."""
+    (``m2occ.model.inference.autoselect.graphs_key``). Only read at start-up, so it may be read-only."""
     p = Path(ckpt)
     return p.with_name(p.stem + ".graphs")
 

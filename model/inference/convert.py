@@ -11,7 +11,7 @@ zero, so FMM is the identity and the converted M²-Occ *is* SurroundOcc at step 
 a shape that does not fit, is refused naming the key. The sidecar records the source's file name and sha256, and
 the three key lists; it also marks MMR as untrained, so that serving the converted weights treats a missing view
 as SurroundOcc would (zero features, seen by no voxel) instead of running a reconstruction nobody trained
-(``model.inference.checkpoint.load``), until ``m2occ train --init`` trains it.
+(``m2occ.model.inference.checkpoint.load``), until ``m2occ train --init`` trains it.
 
 Layout differences the mapping handles:
 * the volume embeddings: SurroundOcc orders a volume's voxels z-major (z, y, x), ours x-major (x, y, z);
@@ -33,10 +33,10 @@ from typing import Any
 
 import torch
 
-from model.errors import CheckpointError
-from model.inference import checkpoint
-from model.network.config import ModelConfig
-from model.network.m2occ import M2Occ
+from m2occ.model.errors import CheckpointError
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import ModelConfig
+from m2occ.model.network.m2occ import M2Occ
 
 Transform = Callable[[torch.Tensor], torch.Tensor]
 
@@ -175,7 +175,7 @@ def check_semantic(source: dict[str, torch.Tensor]) -> None:
 
 
 def convert_state(source: dict[str, torch.Tensor], model: M2Occ) -> Conversion:
-    """Map ``source`` (SurroundOcc's keys) onto ``model``'s state dict; refuse unknown keys and wrong shapes."""
+    """Map ``source`` (SurroundOcc's keys) onto ``m2occ.model``'s state dict; refuse unknown keys and wrong shapes."""
     check_semantic(source)
     target = model.state_dict()
     out = Conversion(state={})

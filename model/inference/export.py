@@ -3,8 +3,8 @@
 ``export_onnx`` / ``export_checked`` (``m2occ export``) write ``M2Occ.forward_graph`` behind the Open Inference
 Protocol's tensors, one file that a client or Triton feeds what ``/v2/models/m2occ/infer`` takes (below), checked
 against eager before it is written (``check_against_eager``). ``trace_onnx`` is the one ONNX exporter call every
-graph of this project goes through (the staged graphs our runtimes serve, ``model.inference.stages``, too); the
-Triton repository is ``model.inference.triton``, the int8 graphs ``model.inference.int8``.
+graph of this project goes through (the staged graphs our runtimes serve, ``m2occ.model.inference.stages``, too); the
+Triton repository is ``m2occ.model.inference.triton``, the int8 graphs ``m2occ.model.inference.int8``.
 
 The whole graph's tensors:
 
@@ -19,7 +19,7 @@ Decisions a user should know:
 * Shapes are the config's, static except the batch. Missing views are handled inside the graph (no
   data-dependent shapes: ``forward_graph`` documents what that costs; the staged graphs do not pay it: their
   cost follows the views present).
-* ``mmr_table`` (MMR's neighbour ring and strip widths, ``model.network.m2occ.neighbour_table``) depends on the
+* ``mmr_table`` (MMR's neighbour ring and strip widths, ``m2occ.model.network.m2occ.neighbour_table``) depends on the
   calibration through geometry that is no graph op (ring order, edge angles, rounding). It is an ONNX
   initializer that is also a graph input: a runtime that does not feed it (Triton, which sees only the three
   OIP inputs) gets the table of the rig the export was made for (nuScenes, the shipped default, in the
@@ -41,11 +41,11 @@ import numpy as np
 import torch
 from torch import nn
 
-from model.data.nuscenes import normalize_images
-from model.network.caffe_resnet import ModulatedDeformConv
-from model.network.lifting import views_per_voxel
-from model.network.m2occ import M2Occ, neighbour_table
-from model.network.rig import Rig, input_lidar2img
+from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.network.caffe_resnet import ModulatedDeformConv
+from m2occ.model.network.lifting import views_per_voxel
+from m2occ.model.network.m2occ import M2Occ, neighbour_table
+from m2occ.model.network.rig import Rig, input_lidar2img
 
 __all__ = ["GRAPH_INPUTS", "GRAPH_OUTPUTS", "OPSET", "GraphModel", "agreement", "check_against_eager",
            "eager_and_graph", "export_checked", "export_onnx", "graph_slots", "nominal_table", "rig_lidar2img",
@@ -64,7 +64,7 @@ class GraphModel(nn.Module):
         super().__init__()
         self.model = model
         self.slots = slots
-        # Eval as a whole: the exporter restores the wrapper's mode afterwards, recursively, onto ``model``.
+        # Eval as a whole: the exporter restores the wrapper's mode afterwards, recursively, onto ``m2occ.model``.
         self.eval()
 
     def forward(
@@ -107,11 +107,11 @@ def example_inputs(model: M2Occ, batch: int = 1) -> tuple[torch.Tensor, ...]:
 
 
 def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: bool = True) -> Path:
-    """Write the ONNX graph of ``model`` to ``out`` (atomically); returns ``out``.
+    """Write the ONNX graph of ``m2occ.model`` to ``out`` (atomically); returns ``out``.
 
     The batch dimension is dynamic (named ``batch``). ``table_default``: ``mmr_table`` becomes an initializer
     holding ``nominal_table(model, rig)`` that a runtime may override (what Triton gets); without it the
-    input is required (``model.inference.runtime``: OpenVINO folds an initializer-backed input into a constant). Without
+    input is required (``m2occ.model.inference.runtime``: OpenVINO folds an initializer-backed input into a constant). Without
     MMR the input does not exist.
     """
     import onnx
@@ -186,7 +186,7 @@ def agreement(a: np.ndarray, b: np.ndarray) -> float:
 
 def check_against_eager(model: M2Occ, onnx_path: Path, samples: list[dict], masks: list[torch.Tensor],
                         threads: int = 0) -> float:
-    """Argmax agreement of the whole ONNX graph (ONNX Runtime, each frame's own ``mmr_table``) with eager ``model``.
+    """Argmax agreement of the whole ONNX graph (ONNX Runtime, each frame's own ``mmr_table``) with eager ``m2occ.model``.
 
     samples: ``OccupancyDataset`` items (images uint8 [N, 3, H, W], lidar2img [N, 4, 4]); masks: [N] bool,
     each run on every sample. Returns the fraction of equal voxels over all of them.
@@ -234,10 +234,10 @@ def whole_graph_feed(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor
 
 def export_checked(model: M2Occ, out: Path, check: tuple[list[dict], list[torch.Tensor]] | None = None,
                    min_agreement: float = 0.999) -> float | None:
-    """Export ``model`` to the ONNX file ``out``, compared first with eager on ``check`` (samples, view masks) when
+    """Export ``m2occ.model`` to the ONNX file ``out``, compared first with eager on ``check`` (samples, view masks) when
     given: below ``min_agreement`` of voxels equal, nothing is written (``ConfigError`` on ``min_agreement``).
     The file lands whole or not at all (staged beside it, then moved). Returns the agreement (None unchecked)."""
-    from model.errors import ConfigError
+    from m2occ.model.errors import ConfigError
 
     with tempfile.TemporaryDirectory(dir=out.parent if out.parent.exists() else None) as tmp:
         staged = export_onnx(model, Path(tmp) / out.name)

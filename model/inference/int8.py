@@ -1,8 +1,8 @@
 """int8 graphs of a checkpoint: NNCF post-training quantisation of every stage graph our runtimes serve
-(``model.inference.stages``), checked against fp32 eager before anything is written (``m2occ export --int8``).
+(``m2occ.model.inference.stages``), checked against fp32 eager before anything is written (``m2occ export --int8``).
 
 The graphs land beside the checkpoint as ``NAME.int8.STAGE.xml`` + .bin with their record ``NAME.int8.json``
-(``model.inference.checkpoint``: what they were quantised from, their sha256, how they were checked), so that a
+(``m2occ.model.inference.checkpoint``: what they were quantised from, their sha256, how they were checked), so that a
 runtime never runs int8 graphs of other weights.
 """
 
@@ -16,11 +16,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from model.inference.capabilities import openvino_core
-from model.inference.checkpoint import int8_graphs
-from model.inference.export import eager_and_graph
-from model.inference.stages import OpenVINOStages, TorchStages, export_stages, run_stages, stage_feeds, stages_of
-from model.network.m2occ import M2Occ
+from m2occ.model.inference.capabilities import openvino_core
+from m2occ.model.inference.checkpoint import int8_graphs
+from m2occ.model.inference.export import eager_and_graph
+from m2occ.model.inference.stages import OpenVINOStages, TorchStages, export_stages, run_stages, stage_feeds, stages_of
+from m2occ.model.network.m2occ import M2Occ
 
 __all__ = ["INT8_KEEP_FP32", "INT8_TYPES", "calibration_feeds", "check_int8", "export_int8", "quantize_int8"]
 
@@ -86,7 +86,7 @@ def check_int8(model: M2Occ, graphs: dict[str, Path], samples: list[dict], masks
     ``masks``: IoU / mIoU of each over all of them, their differences and the argmax agreement (``{"iou", "miou",
     "iou_int8", "miou_int8", "diou", "dmiou", "agreement"}``). ``samples`` need labels (``OccupancyDataset`` items);
     a mask without a present view is skipped (eager serves it)."""
-    from model.network.metrics import OccupancyMetrics
+    from m2occ.model.network.metrics import OccupancyMetrics
 
     config: dict[str, Any] = {"INFERENCE_PRECISION_HINT": "f32", "PERFORMANCE_HINT": "LATENCY"}
     if threads:
@@ -111,13 +111,13 @@ def check_int8(model: M2Occ, graphs: dict[str, Path], samples: list[dict], masks
 def export_int8(model: M2Occ, weights_sha256: str, checkpoint_name: str, out: Path,
                 calibration: tuple[list[dict], list[torch.Tensor]], check: tuple[list[dict], list[torch.Tensor]],
                 max_delta: float, details: dict[str, Any] | None = None) -> dict[str, float]:
-    """Quantise ``model``'s stage graphs to int8 (NNCF, ``quantize_int8``, each on its own inputs over the
+    """Quantise ``m2occ.model``'s stage graphs to int8 (NNCF, ``quantize_int8``, each on its own inputs over the
     ``calibration`` samples x view masks), check them together against fp32 eager on ``check`` (``check_int8``), and
     only within ``max_delta`` (|dIoU|, |dmIoU|) write them beside ``out`` (the record ``NAME.int8.json``; the graphs
     ``NAME.int8.STAGE.xml`` + .bin, ``checkpoint.int8_graphs``) and then the record (``checkpoint.write_int8_record``,
     with ``details``). Nothing is written otherwise (``ConfigError`` on ``max_delta``). Returns the check's numbers."""
-    from model.errors import ConfigError
-    from model.inference import checkpoint
+    from m2occ.model.errors import ConfigError
+    from m2occ.model.inference import checkpoint
 
     if not out.name.endswith(".int8.json"):
         raise ConfigError("out", f"{out}: the int8 graphs are named by their record, NAME.int8.json")

@@ -1,6 +1,6 @@
 """The names of the inference runtimes and precisions, free of torch imports (the command line's choices).
 
-``model.inference.runtime`` builds them; ``model.jobs.options`` and ``m2occ ... --help`` offer them without
+``m2occ.model.inference.runtime`` builds them; ``m2occ.model.jobs.options`` and ``m2occ ... --help`` offer them without
 importing torch.
 """
 

@@ -1,6 +1,6 @@
 """Inference on one frame: a ``CameraSet`` (any subset of the rig, with calibration) -> a ``Prediction``.
 
-The service reaches it through ``model.predictor``, which names its public API: loading (``Predictor.load``),
+The service reaches it through ``m2occ.model.predictor``, which names its public API: loading (``Predictor.load``),
 the start-up check of a checkpoint (``verify_checkpoint``, ``default_checkpoint``) and the errors. Decisions a
 caller should know:
 
@@ -14,7 +14,7 @@ caller should know:
   never what a caller wants and usually means a client bug.
 * The grid is in the LiDAR frame of the calibration (nuScenes: x right, y forward, z up; CAM_FRONT
   looks along +y), ``cfg.grid_size`` voxels over ``cfg.pc_range``, C order x, y, z.
-* The forward pass runs in a ``model.inference.runtime`` runtime (``runtime``, ``precision``: eager, compile, an
+* The forward pass runs in a ``m2occ.model.inference.runtime`` runtime (``runtime``, ``precision``: eager, compile, an
   exported graph in OpenVINO or ONNX Runtime; fp32 or bf16); every one gives eager's answer within the
   bound of results/runtimes/. ``info()`` says which one serves.
 """
@@ -29,19 +29,19 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from m2occ.vocab import MISSING, PRESENT, RECONSTRUCTED
 from PIL import Image
 
-from model.data.nuscenes import network_image
-from model.errors import CheckpointError, InputError
-from model.inference import checkpoint
-from model.inference.autoselect import Selection, make_runtime
-from model.inference.checkpoint import int8_for, load_accuracy
-from model.inference.runtime import Runtime
-from model.network.config import CLASS_NAMES, ModelConfig
-from model.network.m2occ import neighbour_table
-from model.network.mmr import evidence
-from model.network.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img, input_lidar2img
+from m2occ.model.data.nuscenes import network_image
+from m2occ.model.errors import CheckpointError, InputError
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.autoselect import Selection, make_runtime
+from m2occ.model.inference.checkpoint import int8_for, load_accuracy
+from m2occ.model.inference.runtime import Runtime
+from m2occ.model.network.config import CLASS_NAMES, ModelConfig
+from m2occ.model.network.m2occ import neighbour_table
+from m2occ.model.network.mmr import evidence
+from m2occ.model.network.rig import Camera, Rig, check_intrinsics, check_pose, decompose_lidar2img, input_lidar2img
+from m2occ.proto.vocab import MISSING, PRESENT, RECONSTRUCTED
 
 __all__ = ["RIG_PROFILES", "CameraInput", "CameraSet", "CheckpointError", "InputError", "Prediction", "Predictor",
            "ViewResult", "default_checkpoint", "verify_checkpoint", "view_results"]
@@ -71,7 +71,7 @@ class CameraSet:
 @dataclass
 class ViewResult:
     name: str
-    status: str  # m2occ.vocab.VIEW_STATUSES: "present" | "missing" | "reconstructed"
+    status: str  # m2occ.proto.vocab.VIEW_STATUSES: "present" | "missing" | "reconstructed"
     left_evidence: bool = False
     right_evidence: bool = False
 
@@ -163,8 +163,8 @@ class Predictor:
     def load(path: str | Path | None = None, device: str = "cpu", runtime: str = "eager", precision: str = "fp32",
              threads: int | None = None, cache_dir: str | Path | None = None) -> Predictor:
         """Verified load of ``path`` (None = the shipped default model) into ``runtime`` at ``precision``
-        (``model.inference.names.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
-        checkpoint's accuracy record, ``model.inference.autoselect``). The library's default is the reference, fp32 eager;
+        (``m2occ.model.inference.names.RUNTIMES`` / ``PRECISIONS``; "auto" measures what is fastest here within the
+        checkpoint's accuracy record, ``m2occ.model.inference.autoselect``). The library's default is the reference, fp32 eager;
         ``m2occ serve`` and ``m2occ score`` default to auto. ``cache_dir``: auto's cache (default
         ``M2OCC_CACHE_DIR``, else the user's cache folder)."""
         loaded = checkpoint.load(path if path is not None else default_checkpoint(), device=device)
@@ -181,7 +181,8 @@ class Predictor:
         }
 
     def choice(self) -> dict:
-        """How the runtime was chosen: what was asked, and for ``auto`` how and the timings (``model.inference.autoselect``)."""
+        """How the runtime was chosen: what was asked, and for ``auto`` how and the timings
+        (``m2occ.model.inference.autoselect``)."""
         sel = self.selection
         if sel.how == "asked":
             return {"asked": self.asked, "how": "asked"}

@@ -12,19 +12,19 @@ which OpenVINO would emulate) or int8 (the checkpoint's quantised stage graphs, 
 graphs it names, written by ``m2occ export --int8``; their unquantised layers run fp32); ONNX Runtime runs fp32. Every OpenVINO
 model is compiled with an explicit precision hint: without one OpenVINO runs bf16 on an AMX CPU.
 
-``auto`` (runtime, precision or both) measures (``model.inference.autoselect``): of the combinations this machine
+``auto`` (runtime, precision or both) measures (``m2occ.model.inference.autoselect``): of the combinations this machine
 can run whose accuracy stored beside the checkpoint (``m2occ accuracy``) is within the bound, it times
 each on a warm-up frame and serves the fastest. Decisions a user should know:
 * compile is a candidate of ``auto`` only when named (``--runtime compile --precision auto``): inductor
   spends ~2 minutes on its first frame, which must not be on the default path.
 * bf16 is a candidate only where the hardware computes it (``bf16_native``): emulated bf16 is slower.
-* The graph runtimes serve the staged graphs (``model.inference.stages``): the backbone over the present views
+* The graph runtimes serve the staged graphs (``m2occ.model.inference.stages``): the backbone over the present views
   only, MMR over the missing views only (a graph of its own, in the runtime's precision), and the lifting +
   decoder on fixed shapes. So a frame with cameras missing costs less, as in eager
   (results/runtimes/README.md; the whole graph ``m2occ export`` writes for Triton runs every camera slot and does not).
 * The graphs are built at start-up from the checkpoint (a few seconds) or taken from the cache of earlier starts
   (keyed by the weights and the code), so they always match the weights being served. The decoder's shapes are
-  static: it samples a fixed number of cameras per voxel (``model.inference.export.graph_slots``, 2 on nuScenes).
+  static: it samples a fixed number of cameras per voxel (``m2occ.model.inference.export.graph_slots``, 2 on nuScenes).
   A frame whose calibration lets a voxel be seen by more cameras than that, or that has no camera at all, runs in
   eager instead (same answer, slower; counted in ``fallbacks``) — never a wrong answer.
 """
@@ -44,10 +44,10 @@ from typing import Protocol
 import numpy as np
 import torch
 
-from model.data.nuscenes import normalize_images
-from model.inference.capabilities import check_runnable, resolve_runtime
-from model.inference.export import graph_slots
-from model.inference.stages import (
+from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.inference.capabilities import check_runnable, resolve_runtime
+from m2occ.model.inference.export import graph_slots
+from m2occ.model.inference.stages import (
     OpenVINOStages,
     OrtStages,
     Stages,
@@ -56,8 +56,8 @@ from model.inference.stages import (
     run_stages,
     stages_of,
 )
-from model.network.lifting import views_per_voxel
-from model.network.m2occ import M2Occ
+from m2occ.model.network.lifting import views_per_voxel
+from m2occ.model.network.m2occ import M2Occ
 
 __all__ = ["CompiledGraph", "EagerRuntime", "GraphRuntime", "OpenVINOGraph", "OrtGraph", "RunOutput", "Runtime",
            "build_runtime"]
@@ -121,7 +121,7 @@ def _views_cached(key: bytes, n: int, pc_range: tuple[float, ...], sizes: tuple[
 
 
 class GraphRuntime:
-    """The staged graphs (``model.inference.stages.run_stages``: the backbone over the present views, MMR over the
+    """The staged graphs (``m2occ.model.inference.stages.run_stages``: the backbone over the present views, MMR over the
     missing ones, the decoder on fixed shapes) in one backend's ``Stages``: a frame's cost follows the cameras it
     has, and the answer is eager's for any rig (the neighbour table is the frame's own). A frame that needs more
     camera slots than the decoder graph has, or has no camera at all, runs in ``fallback`` (eager; counted in
@@ -255,13 +255,13 @@ def build_runtime(model: M2Occ, device: str, runtime: str, precision: str, threa
                   ov_cache: Path | None = None) -> Runtime:
     """One named runtime x precision (neither "auto"), checked runnable here first (``check_runnable``).
 
-    ``graphs``: the exported fp32 stage graphs of ``model`` ({stage: ONNX file}, ``stages.export_stages``) to use
+    ``graphs``: the exported fp32 stage graphs of ``m2occ.model`` ({stage: ONNX file}, ``stages.export_stages``) to use
     instead of exporting them (OpenVINO fp32 / bf16, ONNX Runtime); int8 always runs the stage graphs of the int8
     record ``int8_ir`` (``checkpoint.int8_graphs``), which must hold every stage of the model (a record made before
     MMR was a stage is refused: ``ConfigError`` on ``precision``, nothing half-int8 runs).
     """
-    from model.errors import ConfigError
-    from model.inference.checkpoint import int8_graphs
+    from m2occ.model.errors import ConfigError
+    from m2occ.model.inference.checkpoint import int8_graphs
 
     resolve_runtime(runtime, device)
     check_runnable(runtime, precision, device, int8_ir)

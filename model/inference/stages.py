@@ -1,7 +1,7 @@
 """The staged graphs our own runtimes serve: a frame's cost follows the cameras it has.
 
-The whole graph (``model.inference.export``, what Triton serves) runs the backbone on every camera slot and MMR
-on every view, so its cost does not fall when cameras fail. Our runtimes (``model.inference.runtime``) run three
+The whole graph (``m2occ.model.inference.export``, what Triton serves) runs the backbone on every camera slot and MMR
+on every view, so its cost does not fall when cameras fail. Our runtimes (``m2occ.model.inference.runtime``) run three
 stages instead, each a graph of its own (``export_stages``), one after the other (``run_stages``):
 
     backbone  images UINT8 [V, 3, H, W] (the V present views)     ->  feat_0 .. feat_{L-1} FP32 [V, C, h, w]
@@ -22,7 +22,7 @@ Decisions a user should know:
   (1..N-1), static shapes, 10-18 % faster than a dynamic batch there; they are compiled in the background once a
   runtime is chosen, the dynamic graphs serving until then (``OpenVINOStages``). The decoder is one static graph.
 * The neighbour table depends on the calibration through geometry that is no graph op (ring order, edge angles,
-  rounding: ``model.network.m2occ.neighbour_table``, cached per calibration); it is an input, so every rig gets
+  rounding: ``m2occ.model.network.m2occ.neighbour_table``, cached per calibration); it is an input, so every rig gets
   eager's answer.
 * The decoder samples a fixed number of cameras per voxel (``export.graph_slots``); the runtime sends a frame
   that needs more, or has no camera at all, to eager instead (``GraphRuntime``).
@@ -41,12 +41,12 @@ import numpy as np
 import torch
 from torch import nn
 
-from model.data.nuscenes import normalize_images
-from model.inference.capabilities import openvino_core
-from model.inference.checkpoint import INT8_STAGES
-from model.inference.export import GRAPH_OUTPUTS, graph_slots, rig_lidar2img, trace_onnx
-from model.network.m2occ import M2Occ, neighbour_table
-from model.network.rig import Rig
+from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.inference.capabilities import openvino_core
+from m2occ.model.inference.checkpoint import INT8_STAGES
+from m2occ.model.inference.export import GRAPH_OUTPUTS, graph_slots, rig_lidar2img, trace_onnx
+from m2occ.model.network.m2occ import M2Occ, neighbour_table
+from m2occ.model.network.rig import Rig
 
 __all__ = ["STAGES", "BackboneGraph", "DecoderGraph", "MMRGraph", "OpenVINOStages", "OrtStages", "Stages",
            "TorchStages", "decoder_feed", "export_stages", "level_names", "mmr_feed", "run_stages", "stage_feeds",
@@ -56,7 +56,7 @@ STAGES = INT8_STAGES  # every stage, in the order they run: "backbone", "mmr", "
 
 
 def stages_of(model: M2Occ) -> tuple[str, ...]:
-    """The stages ``model`` has: all of ``STAGES``, or without "mmr" when it has no MMR."""
+    """The stages ``m2occ.model`` has: all of ``STAGES``, or without "mmr" when it has no MMR."""
     return tuple(s for s in STAGES if s != "mmr" or model.mmr is not None)
 
 

@@ -1,5 +1,5 @@
 """The Triton model repository of a checkpoint's whole graph (``m2occ export --triton``): its ``config.pbtxt``
-(the Open Inference Protocol's tensors and the dynamic batcher) and the ONNX file (``model.inference.export``)."""
+(the Open Inference Protocol's tensors and the dynamic batcher) and the ONNX file (``m2occ.model.inference.export``)."""
 
 from __future__ import annotations
 
@@ -8,15 +8,15 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from model.inference.export import GRAPH_OUTPUTS
-from model.network.m2occ import M2Occ
+from m2occ.model.inference.export import GRAPH_OUTPUTS
+from m2occ.model.network.m2occ import M2Occ
 
 __all__ = ["TritonSpec", "triton_config", "triton_spec", "write_triton_repository"]
 
 
 @dataclass(frozen=True)
 class TritonSpec:
-    """What the Triton repository's config says: the OIP tensors of ``model`` and the batcher."""
+    """What the Triton repository's config says: the OIP tensors of ``m2occ.model`` and the batcher."""
 
     name: str
     max_batch_size: int

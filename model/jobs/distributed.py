@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import torch
 
-from model.errors import ConfigError
-from model.jobs.options import DEVICES
+from m2occ.model.errors import ConfigError
+from m2occ.model.jobs.options import DEVICES
 
 
 @dataclass(frozen=True)

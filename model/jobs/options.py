@@ -10,7 +10,7 @@ import argparse
 from dataclasses import MISSING, dataclass, fields
 from typing import Any, TypeVar
 
-from model.inference.names import PRECISIONS, RUNTIMES
+from m2occ.model.inference.names import PRECISIONS, RUNTIMES
 
 __all__ = ["AMP_MODES", "DEVICES", "FMM_INITS", "PRECISIONS", "RUNTIMES", "ScoreOptions", "TrainOptions", "default",
            "from_args"]

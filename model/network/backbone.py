@@ -20,8 +20,8 @@ from torch import nn
 from torchvision import models
 from torchvision.ops import FeaturePyramidNetwork
 
-from model.errors import ConfigError
-from model.network.config import ModelConfig
+from m2occ.model.errors import ConfigError
+from m2occ.model.network.config import ModelConfig
 
 _RESNETS = {
     18: (models.resnet18, [64, 128, 256, 512]),

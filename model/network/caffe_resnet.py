@@ -1,7 +1,7 @@
 """SurroundOcc's image encoder: a caffe-style ResNet with DCNv2 in stages 3-4 and frozen BN, then an FPN.
 
 This is the ``backbone_style = "surroundocc"`` encoder (the ``paper`` config), built so that SurroundOcc's
-published weights load into it tensor for tensor (``model.inference.convert``):
+published weights load into it tensor for tensor (``m2occ.model.inference.convert``):
 
 * **caffe style**: in every bottleneck the stride sits on the first 1x1 convolution, not on the 3x3 (the
   torchvision / "pytorch" style). The stem is a 7x7/2 convolution, a BN, ReLU and a 3x3/2 max-pool.
@@ -12,7 +12,7 @@ published weights load into it tensor for tensor (``model.inference.convert``):
   whose offset layout ((dy, dx) per kernel tap, row-major taps) is the one mmcv's kernels read.
 * **frozen BN** as a fixed per-channel affine (``FrozenBatchNorm``): the four BN tensors are buffers, never
   trained and never updated, so no batch statistic couples views or samples, in training as in inference.
-* the **input**: the network's one input contract is ImageNet-normalised RGB (``model.data.nuscenes.
+* the **input**: the network's one input contract is ImageNet-normalised RGB (``m2occ.model.data.nuscenes.
   normalize_images``); SurroundOcc's weights expect caffe's BGR pixels minus its mean, with std 1. The first
   step turns one into the other exactly (an affine map per channel and a channel flip). The two means are the
   same numbers in reverse order, so a padded pixel (0 after normalisation) stays exactly 0 on SurroundOcc's side.
@@ -32,8 +32,8 @@ import torch
 from torch import nn
 from torchvision.ops import FeaturePyramidNetwork, deform_conv2d
 
-from model.errors import ConfigError
-from model.network.config import ModelConfig
+from m2occ.model.errors import ConfigError
+from m2occ.model.network.config import ModelConfig
 
 # Bottleneck blocks per stage, as mmdet's ResNet builds them.
 STAGE_BLOCKS = {50: (3, 4, 6, 3), 101: (3, 4, 23, 3), 152: (3, 8, 36, 3)}

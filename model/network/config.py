@@ -21,9 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from m2occ.vocab import CLASS_COLORS, CLASS_NAMES, NUSCENES_CAMERAS
-
-from model.errors import ConfigError
+from m2occ.model.errors import ConfigError
+from m2occ.proto.vocab import CLASS_COLORS, CLASS_NAMES, NUSCENES_CAMERAS
 
 __all__ = ["CLASS_COLORS", "CLASS_NAMES", "CONFIGS", "IGNORE_LABEL", "NUM_CLASSES", "NUSCENES_CAMERAS", "PROTOCOLS",
            "RECIPES", "VARIANTS",

@@ -12,7 +12,7 @@ Single-prototype memories start at zero (so FMM starts as the identity); multi-p
 at small random values so that the cosine assignment can tell the sub-prototypes apart.
 
 Where the memories sit (``ModelConfig.fmm_at``: one per encoder volume before the decoder, as the authors
-wire it) is ``model.network.m2occ``'s business; what differs from the paper and the authors' code, point by point
+wire it) is ``m2occ.model.network.m2occ``'s business; what differs from the paper and the authors' code, point by point
 (gate, placement, voxel order, update): docs/fidelity.md.
 """
 
@@ -22,7 +22,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from model.network.config import IGNORE_LABEL
+from m2occ.model.network.config import IGNORE_LABEL
 
 
 class FeatureMemory(nn.Module):

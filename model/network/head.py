@@ -21,8 +21,8 @@ from collections.abc import Callable
 import torch
 from torch import nn
 
-from model.network.config import NUM_CLASSES
-from model.network.lifting import conv_block, group_norm
+from m2occ.model.network.config import NUM_CLASSES
+from m2occ.model.network.lifting import conv_block, group_norm
 
 
 def _up(cin: int, cout: int) -> nn.Sequential:

@@ -234,7 +234,7 @@ class VolumeEncoder(nn.Module):
 
     ``style`` "m2occ" or "surroundocc" (the module docstring); "surroundocc" needs ``num_cams`` for its camera
     embeddings. The voxel order is ours in both (x-major, ``voxel_centers``): SurroundOcc's volume embeddings are
-    z-major, and ``model.inference.convert`` reorders them."""
+    z-major, and ``m2occ.model.inference.convert`` reorders them."""
 
     def __init__(
         self,

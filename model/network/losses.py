@@ -2,7 +2,7 @@
 
 Output weights follow SurroundOcc: 0.125 / 0.25 / 0.5 / 1.0 from coarse to fine (generally
 0.5^(n-1-i)); each output is supervised by the ground truth downsampled to its scale
-(``model.network.voxels.downsample_labels``). The CE is unweighted, as in SurroundOcc's official head
+(``m2occ.model.network.voxels.downsample_labels``). The CE is unweighted, as in SurroundOcc's official head
 (``nn.CrossEntropyLoss(ignore_index=255)``); optional 1/log(frequency) class weights exist for
 experiments (``m2occ train --class-weights``).
 """
@@ -12,8 +12,8 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
-from model.network.config import IGNORE_LABEL
-from model.network.voxels import downsample_labels
+from m2occ.model.network.config import IGNORE_LABEL
+from m2occ.model.network.voxels import downsample_labels
 
 _EPS = 1e-6
 

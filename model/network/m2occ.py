@@ -4,7 +4,7 @@ With ``use_mmr = use_fmm = False`` this is the SurroundOcc baseline: missing vie
 seen by any voxel. Every row of the paper's ablation table is this class with other flags.
 
 The neighbour ring and overlap widths MMR needs are derived per sample from ``lidar2img`` (via
-``model.network.rig``), so the same weights serve any rig the calibration describes.
+``m2occ.model.network.rig``), so the same weights serve any rig the calibration describes.
 """
 
 from __future__ import annotations
@@ -15,15 +15,15 @@ import numpy as np
 import torch
 from torch import nn
 
-from model.network.backbone import Backbone
-from model.network.caffe_resnet import CaffeBackbone
-from model.network.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
-from model.network.fmm import FeatureMemory
-from model.network.head import OccupancyHead
-from model.network.lifting import VolumeEncoder
-from model.network.mmr import MaskedReconstruction, NeighbourTable, mmr_loss
-from model.network.rig import Rig
-from model.network.voxels import downsample_labels
+from m2occ.model.network.backbone import Backbone
+from m2occ.model.network.caffe_resnet import CaffeBackbone
+from m2occ.model.network.config import IGNORE_LABEL, NUM_CLASSES, RECIPES, ModelConfig
+from m2occ.model.network.fmm import FeatureMemory
+from m2occ.model.network.head import OccupancyHead
+from m2occ.model.network.lifting import VolumeEncoder
+from m2occ.model.network.mmr import MaskedReconstruction, NeighbourTable, mmr_loss
+from m2occ.model.network.rig import Rig
+from m2occ.model.network.voxels import downsample_labels
 
 
 @lru_cache(maxsize=256)
@@ -138,8 +138,8 @@ class M2Occ(nn.Module):
         own pixels only (per-image norms), so the masked copy's present views are exactly what a
         backbone over the present views alone gives: nothing of a masked view leaks into it.
         ``slots`` > 0: the lifting with shapes that do not depend on the data (``decode_graph``; no voxel may be
-        seen by more cameras than that, ``model.network.lifting.views_per_voxel``), equal up to float rounding;
-        what a compiled training step runs (``model.training.train``, ``--compile``). 0: rebatching.
+        seen by more cameras than that, ``m2occ.model.network.lifting.views_per_voxel``), equal up to float rounding;
+        what a compiled training step runs (``m2occ.model.training.train``, ``--compile``). 0: rebatching.
         Returns ``logits`` [B, 17, X, Y, Z] (final), ``aux_logits`` (all outputs coarse to fine),
         ``supervised`` (the output lists the occupancy loss is averaged over: one per decoded copy, the
         masked copy first; ``aux_logits`` is the first), ``reconstructed`` [B, N] bool, ``usable`` [B, N] bool (present or
@@ -195,11 +195,11 @@ class M2Occ(nn.Module):
     def forward_graph(
         self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, table: torch.Tensor, slots: int
     ) -> torch.Tensor:
-        """Inference with shapes that do not depend on the data: what ``model.inference.export`` turns into a graph.
+        """Inference with shapes that do not depend on the data: what ``m2occ.model.inference.export`` turns into a graph.
 
         images [B, N, 3, H, W] normalised; lidar2img [B, N, 4, 4]; view_mask [B, N] bool; table [N, 4] int64
         (``NeighbourTable.tensor()`` of the calibration, shared by the batch); ``slots``: the most cameras that
-        see one voxel (``model.network.lifting.views_per_voxel`` of the calibration must not exceed it) -> final logits
+        see one voxel (``m2occ.model.network.lifting.views_per_voxel`` of the calibration must not exceed it) -> final logits
         [B, 17, X, Y, Z].
         Equal to ``forward``'s ``logits`` up to float rounding, at a cost: the backbone runs on every view (a
         missing view's features are zeroed afterwards, and depend on its own pixels only, so nothing of it
@@ -224,7 +224,7 @@ class M2Occ(nn.Module):
         """Lifting, FMM and the 3D decoder with shapes that do not depend on the data (``slots`` camera slots per
         voxel, as in ``forward_graph``): per level feats [B, N, C, h, w] (zeros where not ``usable``), lidar2img
         [B, N, 4, 4], usable [B, N] bool -> final logits [B, 17, X, Y, Z]. The decoder stage of the staged graphs
-        (``model.inference.stages.DecoderGraph``)."""
+        (``m2occ.model.inference.stages.DecoderGraph``)."""
         b, n = usable.shape
         for f, s in zip(feats, self.cfg.fpn_strides, strict=True):
             h, w = self.cfg.image_height // s, self.cfg.image_width // s

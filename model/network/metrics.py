@@ -16,7 +16,7 @@ import math
 import numpy as np
 import torch
 
-from model.network.config import CLASS_NAMES, IGNORE_LABEL, NUM_CLASSES
+from m2occ.model.network.config import CLASS_NAMES, IGNORE_LABEL, NUM_CLASSES
 
 
 class OccupancyMetrics:

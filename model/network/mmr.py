@@ -3,7 +3,7 @@
 For a missing view v, a W-wide token map is built at the coarsest FPN level: the right-edge strip of
 v's left neighbour (w_left columns) on the left, the left-edge strip of its right neighbour
 (w_right columns) on the right, learnable mask tokens in between. Strip widths are the physical
-overlaps derived from calibration (``model.network.rig``). A neighbour that is itself missing contributes
+overlaps derived from calibration (``m2occ.model.network.rig``). A neighbour that is itself missing contributes
 mask tokens instead of a strip. A learnable positional embedding is added and a transformer decoder
 (pre-norm blocks, residual with layer scale) predicts the whole map.
 
@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
-from model.network.config import ModelConfig
+from m2occ.model.network.config import ModelConfig
 
 
 @dataclass(frozen=True)
@@ -186,14 +186,14 @@ class MaskedReconstruction(nn.Module):
     def reconstruct_all(
         self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor
     ) -> list[torch.Tensor]:
-        """``forward`` with shapes that do not depend on the data, for exported graphs (``model.inference.export``).
+        """``forward`` with shapes that do not depend on the data, for exported graphs (``m2occ.model.inference.export``).
 
         feats per level [B, N, C, h_l, w_l] (zeros where missing); present [B, N] bool; table [N, 4] int64
         (left, right, w_left, w_right per camera: a ``NeighbourTable`` as a tensor, shared by the batch).
         Every view is reconstructed, one decoder pass over B*N maps, and the missing ones replace their zeros;
         a present view's reconstruction is discarded, so the result equals ``forward``'s (which decodes the
         missing views only). The strip columns are computed from the table in the graph, so one exported graph
-        serves every calibration: the table is an input (``model.inference.export``).
+        serves every calibration: the table is an input (``m2occ.model.inference.export``).
         """
         coarse = feats[-1]
         b, n, c, h, w = coarse.shape
@@ -229,7 +229,7 @@ class MaskedReconstruction(nn.Module):
         ``NeighbourTable`` as a tensor); targets [M] int64, M >= 1, the missing cameras. Returns the features per
         level [1, N, C, h_l, w_l] with the targets' reconstructions in place of their zeros (``forward``'s first
         output). Everything is a tensor op (the strip columns come from the table), so the MMR stage of the staged
-        graphs (``model.inference.stages.MMRGraph``) is this method: one decoder pass of batch M, M dynamic.
+        graphs (``m2occ.model.inference.stages.MMRGraph``) is this method: one decoder pass of batch M, M dynamic.
         """
         coarse = feats[-1]
         b, n, c, h, w = coarse.shape

@@ -23,8 +23,8 @@ from importlib import resources
 import numpy as np
 import torch
 
-from model.errors import CalibrationError
-from model.network.config import ModelConfig
+from m2occ.model.errors import CalibrationError
+from m2occ.model.network.config import ModelConfig
 
 _ROTATION_TOL = 1e-3
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import torch
 
-from model.network.config import IGNORE_LABEL, NUM_CLASSES
+from m2occ.model.network.config import IGNORE_LABEL, NUM_CLASSES
 
 
 def downsample_labels(labels: torch.Tensor, factor: int | tuple[int, int, int]) -> torch.Tensor:

@@ -3,7 +3,7 @@
 AdamW (lr 2e-4, backbone x0.1, weight decay 0.01), linear warm-up then cosine decay, gradient
 clipping at 35, the SurroundOcc losses on every output plus the MMR loss, and Random View Masking
 (RVM): each sample drops k views, k drawn from a configurable distribution that includes k = 0.
-``--recipe`` says what the occupancy head trains on (``model.network.config.RECIPES``, ``M2Occ.forward``):
+``--recipe`` says what the occupancy head trains on (``m2occ.model.network.config.RECIPES``, ``M2Occ.forward``):
 ``rvm`` the masked (+ reconstructed) views; ``split`` the full views, the masks feeding only MMR and its
 loss (the authors' recipe, with ``--rvm 1:1`` their one view per sample); ``both`` the full views and the
 masked copy, their occupancy losses averaged, one backbone pass shared (the results README compares them).
@@ -19,7 +19,7 @@ resumed run draws what the uninterrupted one would have. Losses go to ``OUT/loss
 ``OUT/loss_curve.png``; the final weights to ``OUT/model.safetensors`` (+ sidecar JSON with the training
 record).
 
-Data-parallel (``torchrun --nproc-per-node K $(which m2occ) train ...``, see ``model.jobs.distributed``): the
+Data-parallel (``torchrun --nproc-per-node K $(which m2occ) train ...``, see ``m2occ.model.jobs.distributed``): the
 model is wrapped in DistributedDataParallel; the global ``--batch-size`` is split across ranks, rank r
 taking positions [r*B/K, (r+1)*B/K) of each step's global batch, so every world size (and a resume at
 another world size) sees the same global batches and masks. Decisions that make K processes train the
@@ -28,7 +28,7 @@ one-process model:
 * the losses are means over *samples* (each sample's SurroundOcc loss and MMR loss, then the batch
   mean), so a batch split across ranks gives the same loss and, with DDP's gradient averaging, the same
   gradient;
-* FMM's EMA update reduces the per-class feature sums over all ranks (``model.network.fmm``), so the prototypes
+* FMM's EMA update reduces the per-class feature sums over all ranks (``m2occ.model.network.fmm``), so the prototypes
   stay identical and equal to one process's; DDP does not broadcast buffers;
 * rank 0 alone writes checkpoints, losses.csv and plots; logged values are averaged over ranks; the
   ``--max-minutes`` stop is shared: once any rank is past it, every rank stops at the same step.
@@ -61,19 +61,19 @@ import torch
 from safetensors.torch import load_file, save_file
 from tqdm import tqdm
 
-from model.data.atomic import atomic_write, atomic_write_json
-from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-from model.data.provenance import recorded_path
-from model.errors import ConfigError
-from model.inference import checkpoint
-from model.inference.capabilities import cpu_model
-from model.jobs import distributed
-from model.jobs.options import AMP_MODES, FMM_INITS, TrainOptions
-from model.network.config import NUM_CLASSES, RECIPES, ModelConfig, get_config, variant_config
-from model.network.lifting import views_per_voxel
-from model.network.losses import class_weights_from_counts, occupancy_loss
-from model.network.m2occ import M2Occ
-from model.training.warm_start import InitReport, fmm_class_means, load_matching
+from m2occ.model.data.atomic import atomic_write, atomic_write_json
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.errors import ConfigError
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.capabilities import cpu_model
+from m2occ.model.jobs import distributed
+from m2occ.model.jobs.options import AMP_MODES, FMM_INITS, TrainOptions
+from m2occ.model.network.config import NUM_CLASSES, RECIPES, ModelConfig, get_config, variant_config
+from m2occ.model.network.lifting import views_per_voxel
+from m2occ.model.network.losses import class_weights_from_counts, occupancy_loss
+from m2occ.model.network.m2occ import M2Occ
+from m2occ.model.training.warm_start import InitReport, fmm_class_means, load_matching
 
 
 def parse_rvm(spec: str, n_cams: int) -> np.ndarray:

@@ -26,10 +26,10 @@ import torch
 from safetensors import SafetensorError
 from safetensors.torch import load_file
 
-from model.data.provenance import recorded_path
-from model.errors import CheckpointError, ConfigError
-from model.inference import checkpoint
-from model.network.m2occ import M2Occ
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.errors import CheckpointError, ConfigError
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.m2occ import M2Occ
 
 # Config fields that tell variants apart: an init may differ in these (a baseline into M²-Occ) and
 # nothing else is reported about them.
@@ -83,10 +83,10 @@ def modules(names: list[str]) -> list[str]:
 
 
 def load_matching(model: M2Occ, path: str | Path) -> InitReport:
-    """Copy into ``model`` every tensor of checkpoint ``path`` with the same name and shape; report the rest.
+    """Copy into ``m2occ.model`` every tensor of checkpoint ``path`` with the same name and shape; report the rest.
 
     The checkpoint is verified (sha256 against its sidecar) first. Raises ``ConfigError`` (field ``--init``)
-    when a tensor both share has another shape, or when they share no tensor at all; ``model`` is untouched then.
+    when a tensor both share has another shape, or when they share no tensor at all; ``m2occ.model`` is untouched then.
     """
     path = Path(path)
     try:

@@ -35,10 +35,10 @@ import torch
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from model.data.nuscenes import normalize_and_pad  # noqa: E402
-from model.inference import checkpoint  # noqa: E402
-from model.inference.convert import convert_surroundocc  # noqa: E402
-from model.network.config import MMRConfig, ModelConfig, get_config  # noqa: E402
+from m2occ.model.data.nuscenes import normalize_and_pad  # noqa: E402
+from m2occ.model.inference import checkpoint  # noqa: E402
+from m2occ.model.inference.convert import convert_surroundocc  # noqa: E402
+from m2occ.model.network.config import MMRConfig, ModelConfig, get_config  # noqa: E402
 
 SAMPLES = ("scene-0061_ca9a282c_mmdet3d-demo", "scene-0916_b5989651_mini-val")
 FIXTURE = ROOT / "tests" / "fixtures" / "surroundocc_small"
@@ -84,7 +84,7 @@ def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict
 
 
 def cpu_name() -> str:
-    from model.inference.capabilities import cpu_model
+    from m2occ.model.inference.capabilities import cpu_model
 
     return cpu_model()
 

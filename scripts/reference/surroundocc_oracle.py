@@ -69,7 +69,7 @@ def dcn_shim() -> str:
 
 
 def model_config(root: Path, reduced: bool):
-    """The published config's ``model`` dict, or the CI fixture's reduced version of it."""
+    """The published config's ``m2occ.model`` dict, or the CI fixture's reduced version of it."""
     from mmcv import Config
 
     cfg = Config.fromfile(str(root / "projects/configs/surroundocc/surroundocc.py"))

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from fastapi import Request
 
-from service.engine import Engine, Ticket
-from service.errors import BadRequest, PayloadTooLarge
-from service.schemas import ErrorJSON, OIPError
+from m2occ.service.engine import Engine, Ticket
+from m2occ.service.errors import BadRequest, PayloadTooLarge
+from m2occ.service.schemas import ErrorJSON, OIPError
 
 
 def engine_of(request: Request) -> Engine:

@@ -1,7 +1,7 @@
 """``POST /v1/occupancy`` and ``GET /v1/model``: our REST API (JSON, multipart/form-data or protobuf).
 
-Admission (413 / 429 / 503) happened in ``service.admission`` before this handler runs; the token is
-checked by the router's dependency; errors become responses in ``service.app``'s exception handlers.
+Admission (413 / 429 / 503) happened in ``m2occ.service.admission`` before this handler runs; the token is
+checked by the router's dependency; errors become responses in ``m2occ.service.app``'s exception handlers.
 The body is parsed in the engine's prep pool, not here on the event loop.
 """
 
@@ -15,11 +15,11 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import JSONResponse, Response
 from starlette.datastructures import UploadFile
 
-from service import wire
-from service.auth import require_token
-from service.errors import BadRequest, UnsupportedMediaType
-from service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
-from service.schemas import FRAME_NOTE, ModelInfoJSON, PredictRequestJSON, PredictResponseJSON
+from m2occ.service import wire
+from m2occ.service.auth import require_token
+from m2occ.service.errors import BadRequest, UnsupportedMediaType
+from m2occ.service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
+from m2occ.service.schemas import FRAME_NOTE, ModelInfoJSON, PredictRequestJSON, PredictResponseJSON
 
 log = logging.getLogger("m2occ.service")
 router = APIRouter(dependencies=[Depends(require_token)], tags=["occupancy"])

@@ -15,10 +15,10 @@ from __future__ import annotations
 from fastapi import APIRouter, Depends, Path, Request
 from fastapi.responses import JSONResponse, Response
 
-from service import SERVER_NAME, SERVER_VERSION, wire
-from service.auth import require_token
-from service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
-from service.schemas import OIPInferRequest, OIPInferResponse, OIPLive, OIPModelMetadata, OIPReady, OIPServerMetadata
+from m2occ.service import SERVER_NAME, SERVER_VERSION, wire
+from m2occ.service.auth import require_token
+from m2occ.service.routers.common import deadline_s, engine_of, error_responses, read_body, ticket_of
+from m2occ.service.schemas import OIPInferRequest, OIPInferResponse, OIPLive, OIPModelMetadata, OIPReady, OIPServerMetadata
 
 router = APIRouter(tags=["open inference protocol v2"])
 ModelName = Path(description="the model's name: this server serves 'm2occ'", examples=["m2occ"])

@@ -5,8 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter, Request
 from fastapi.responses import JSONResponse, Response
 
-from service.routers.common import engine_of
-from service.schemas import HealthJSON
+from m2occ.service.routers.common import engine_of
+from m2occ.service.schemas import HealthJSON
 
 router = APIRouter(tags=["probes"])
 PROMETHEUS = "text/plain; version=0.0.4; charset=utf-8"

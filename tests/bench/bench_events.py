@@ -6,7 +6,7 @@
    The request path itself only enqueues (``EventPublisher.publish_reply``); its cost is reported too.
 2. Memory: a fresh process fills the caches of VEHICLES advanced publishers (two keys each, CACHE samples each)
    and reports its resident memory growth per cached sample: the primitive the service's partition caches are
-   made of (``service.events`` bounds them by partitions x cache x batch). What a fleet costs the monitor, and
+   made of (``m2occ.service.events`` bounds them by partitions x cache x batch). What a fleet costs the monitor, and
    why the service no longer keeps a publisher per vehicle: ``tests/bench/bench_monitor.py``.
 
     .venv/bin/python tests/bench/bench_events.py [--events 3000] [--vehicles 1024] [--cache 256]
@@ -30,7 +30,7 @@ VIEWS = {**FRAME, "reconstructed": ["CAM_BACK"], "level": "WARN", "request_id": 
 
 FILL = r"""
 import json, sys, zenoh, zenoh.ext as zx
-from m2occ.keys import zenoh_config
+from m2occ.fleet.zenoh import zenoh_config
 vehicles, cache, frame, views = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4]
 s = zenoh.open(zenoh_config("peer", [], [], timestamping=True))
 def rss():
@@ -68,8 +68,8 @@ def main() -> None:
 
     import zenoh
     import zenoh.ext as zx
-    from m2occ.keys import zenoh_config
 
+    from m2occ.fleet.zenoh import zenoh_config
     from tests.integration.server_helpers import free_port
 
     ep = f"tcp/127.0.0.1:{free_port()}"
@@ -92,8 +92,8 @@ def main() -> None:
         times["advanced"].append(_rate(adv, payloads, args.events))
     best = {k: min(v) for k, v in times.items()}
 
-    from service.events import EventConfig, EventPublisher
-    from service.metrics import Metrics
+    from m2occ.service.events import EventConfig, EventPublisher
+    from m2occ.service.metrics import Metrics
 
     class _Reply:  # the shape publish_reply reads
         class request:  # noqa: N801

@@ -30,8 +30,8 @@ ENDINGS = ("run", "finalise")  # the values of --endings
 def one(ckpt: Path | None, runtime: str, threads: int, cache: str, ending: str) -> tuple[float, float, float, int]:
     """(start to ready s, SIGTERM to stopped line s, stopped line to exit s, exit status)."""
     import httpx
-    from m2occ_client import Client, request_from_folder
 
+    from m2occ.client import Client, request_from_folder
     from tests.bench.real_frame import SAMPLE
     from tests.integration.server_helpers import FINALISE_LAUNCHER, Server
 
@@ -65,7 +65,7 @@ def main() -> None:
     ap.add_argument("--endings", default=",".join(ENDINGS), help="run (os._exit once flushed, the console script's) "
                     "and/or finalise (the interpreter's own end, as before)")
     args = ap.parse_args()
-    from model.inference.capabilities import cpu_model
+    from m2occ.model.inference.capabilities import cpu_model
 
     ckpt = Path(args.checkpoint) if args.checkpoint else None
     rows = []

@@ -32,9 +32,9 @@ SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0916_b5989
 
 def viewer_that_never_reads(args: argparse.Namespace) -> None:
     import httpx
-    from m2occ_client import request_from_folder
     from websockets.sync.client import connect
 
+    from m2occ.client import request_from_folder
     from tests.integration.server_helpers import Server, metric
 
     env = {"M2OCC_RUNTIME": args.runtime, "M2OCC_PRECISION": args.precision}

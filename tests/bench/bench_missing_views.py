@@ -30,9 +30,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 CHILD = r"""
 import json, resource, sys, time, torch
-from model.network.config import get_config, variant_config
-from model.network.m2occ import M2Occ
-from model.network.rig import Rig
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.m2occ import M2Occ
+from m2occ.model.network.rig import Rig
 cfg_name, variant, device = sys.argv[1], sys.argv[2], sys.argv[6]
 k, repeats, threads = int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 torch.set_num_threads(threads)
@@ -113,9 +113,9 @@ class PreviousStages:
     OpenVINO backbone as one graph with a dynamic batch, MMR in torch fp32 between the graphs, the same decoder."""
 
     def __init__(self, rt, threads: int) -> None:
-        from model.inference.capabilities import openvino_core
-        from model.inference.runtime import OV_HINTS
-        from model.inference.stages import TorchStages
+        from m2occ.model.inference.capabilities import openvino_core
+        from m2occ.model.inference.runtime import OV_HINTS
+        from m2occ.model.inference.stages import TorchStages
 
         self.current = rt.stages
         self._torch = TorchStages(rt.model)
@@ -216,9 +216,9 @@ class StageClock:
 
 def runtime_rows(repeats: int, threads: int, compile_too: bool) -> list[dict]:
     """One row per runtime x precision runnable here (+ auto/auto), each measured in its own process."""
-    from model.inference.capabilities import runnable_here
-    from model.inference.checkpoint import int8_for, verify
-    from model.predictor import default_checkpoint
+    from m2occ.model.inference.capabilities import runnable_here
+    from m2occ.model.inference.checkpoint import int8_for, verify
+    from m2occ.model.predictor import default_checkpoint
 
     ck = default_checkpoint()
     here = [(r, p) for r, p in runnable_here("cpu", int8_for(ck, verify(ck)[1])) if compile_too or r != "compile"]
@@ -235,7 +235,7 @@ def runtime_rows(repeats: int, threads: int, compile_too: bool) -> list[dict]:
 
 
 def print_runtime_table(rows: list[dict], threads: int, repeats: int) -> None:
-    from model.inference.capabilities import cpu_model
+    from m2occ.model.inference.capabilities import cpu_model
 
     eager = next(r for r in rows if r["asked"] == "eager/fp32")["ms"]
     ks = list(eager)

@@ -1,7 +1,7 @@
 """Benchmark: how many fleet frames per second one `m2occ monitor` takes in with nothing lost.
 
 Processes, all on this machine (loopback only): the Zenoh router of deploy/zenoh/, one publisher process that
-drives INSTANCES service instances through the service's own events layer (``service.events.EventPublisher``,
+drives INSTANCES service instances through the service's own events layer (``m2occ.service.events.EventPublisher``,
 each with its own Zenoh session, as separate ``m2occ serve`` processes would publish: 2 cores cannot run the
 inferences themselves), and the monitor(s) as real ``m2occ monitor`` processes in client mode. VEHICLES vehicles
 each send RATE frames/s for SECONDS s; every frame goes to the next instance in turn (a round-robin balancer:
@@ -44,8 +44,8 @@ ROWS = ["100x20", "1000x2", "1000x10", "10000x1", "5000x3", "10000x2"]
 
 def publisher(args: argparse.Namespace) -> None:
     """The publisher process: INSTANCES EventPublishers fed round-robin at the fleet's rate; prints a JSON line."""
-    from service.events import EventConfig, EventPublisher
-    from service.metrics import Metrics
+    from m2occ.service.events import EventConfig, EventPublisher
+    from m2occ.service.metrics import Metrics
 
     tls = None
     if args.certs:
@@ -91,7 +91,7 @@ def state_kib_per_vehicle(vehicles: int, rate: float, seconds: float = 70.0) -> 
     ``vehicles`` vehicles at ``rate`` frames/s for ``seconds`` of simulated time, every 7th frame missing CAM_BACK."""
     import tracemalloc
 
-    from m2occ_monitor.aggregate import FleetState
+    from m2occ.monitor.aggregate import FleetState
 
     tracemalloc.start()
     base = tracemalloc.get_traced_memory()[0]

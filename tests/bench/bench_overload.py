@@ -39,7 +39,8 @@ def _proc_cpu_s(pid: int) -> float:
 
 def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, server_pid: int | None = None) -> dict:
     import httpx
-    from m2occ_client import Client, request_from_folder
+
+    from m2occ.client import Client, request_from_folder
 
     stop = time.monotonic() + seconds
     lock = threading.Lock()
@@ -77,7 +78,7 @@ def phase(url: str, body: bytes, clients: int, seconds: float, honour: bool, ser
             drive(post)
 
     def polite() -> None:  # the SDK, retrying with backoff and honouring Retry-After; a give-up is "other"
-        from m2occ_client import M2OccClientError, RetryPolicy
+        from m2occ.client import M2OccClientError, RetryPolicy
 
         with Client(url, timeout=120, retry=RetryPolicy(attempts=50, initial_backoff_s=0.1, max_backoff_s=2.0)) as c:
             def predict() -> int:
@@ -124,9 +125,9 @@ def refusal_cost(body: bytes, n: int = 2000) -> tuple[float, float]:
     import asyncio
     import json as _json
 
-    from service.app import create_app
-    from service.engine import Engine
-    from service.settings import Settings
+    from m2occ.service.app import create_app
+    from m2occ.service.engine import Engine
+    from m2occ.service.settings import Settings
 
     engine = Engine(Settings(queue_size=1))
     engine.ready = True
@@ -180,10 +181,9 @@ def main() -> None:
                     help="the server's --event-loop (default: its own default)")
     args = ap.parse_args()
 
-    from m2occ_client import request_from_folder
-    from m2occ_client.request import to_json
-
-    from model.predictor import default_checkpoint
+    from m2occ.client import request_from_folder
+    from m2occ.client.request import to_json
+    from m2occ.model.predictor import default_checkpoint
     from tests.integration.server_helpers import Server
 
     ckpt = Path(args.checkpoint) if args.checkpoint else default_checkpoint()

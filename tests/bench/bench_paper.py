@@ -26,9 +26,9 @@ MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT")
 
 
 def random_paper_checkpoint(folder: Path) -> Path:
-    from model.inference import checkpoint
-    from model.network.config import get_config
-    from model.network.m2occ import M2Occ
+    from m2occ.model.inference import checkpoint
+    from m2occ.model.network.config import get_config
+    from m2occ.model.network.m2occ import M2Occ
 
     path = folder / "paper-random.safetensors"
     checkpoint.save(M2Occ(get_config("paper")).eval(), path, "mmr_fmm", {"untrained": ["mmr"]})
@@ -52,9 +52,9 @@ def main() -> None:
     ap.add_argument("--precision", default="auto")
     args = ap.parse_args()
     import httpx
-    from m2occ_client import Client, request_from_folder
 
-    from model.inference.capabilities import cpu_model
+    from m2occ.client import Client, request_from_folder
+    from m2occ.model.inference.capabilities import cpu_model
     from tests.bench.real_frame import SAMPLE
     from tests.integration.server_helpers import Server
 

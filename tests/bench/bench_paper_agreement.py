@@ -25,10 +25,10 @@ def main() -> None:
     args = ap.parse_args()
     import torch
 
-    from model.inference import checkpoint
-    from model.inference.autoselect import make_runtime
-    from model.inference.capabilities import cpu_model
-    from model.predictor import Predictor
+    from m2occ.model.inference import checkpoint
+    from m2occ.model.inference.autoselect import make_runtime
+    from m2occ.model.inference.capabilities import cpu_model
+    from m2occ.model.predictor import Predictor
     from tests.bench.real_frame import real_camera_set
 
     torch.set_num_threads(args.threads)

@@ -58,7 +58,7 @@ def median_ms(fn, repeats: int) -> float:
 
 def eager_profile(p, images, l2i, mask, repeats: int) -> tuple[float, dict[str, float], list[tuple[str, float]]]:
     """(median ms, ms per part of the last run, torch.profiler's top operators by self CPU ms per frame)."""
-    from model.data.nuscenes import normalize_images
+    from m2occ.model.data.nuscenes import normalize_images
 
     model = p.model
     spent: dict[str, float] = collections.defaultdict(float)
@@ -116,8 +116,8 @@ def ov_config(threads: int, precision_hint: str = "f32") -> dict:
 
 
 def staged_runner(p, images, l2i, mask, graphs: dict[str, Path], threads: int):
-    """(requests, ``run_frame``) for the staged graphs (``model.inference.stages.run_stages`` in OpenVINO)."""
-    from model.inference.stages import OpenVINOStages, run_stages
+    """(requests, ``run_frame``) for the staged graphs (``m2occ.model.inference.stages.run_stages`` in OpenVINO)."""
+    from m2occ.model.inference.stages import OpenVINOStages, run_stages
 
     stages = OpenVINOStages(p.model, graphs, ov_config(threads))
     return stages.requests(), lambda: run_stages(p.model, images, l2i, mask, stages)
@@ -125,8 +125,8 @@ def staged_runner(p, images, l2i, mask, graphs: dict[str, Path], threads: int):
 
 def whole_runner(p, images, l2i, mask, graphs: dict[str, Path], threads: int):
     """(requests, ``run_frame``) for the whole graph (``M2Occ.forward_graph``, the frame's own ``mmr_table``)."""
-    from model.inference.capabilities import openvino_core
-    from model.inference.export import whole_graph_feed
+    from m2occ.model.inference.capabilities import openvino_core
+    from m2occ.model.inference.export import whole_graph_feed
 
     feed = whole_graph_feed(p.model, images, l2i, mask)
     req = openvino_core().compile_model(str(graphs["whole"]), "CPU", ov_config(threads)).create_infer_request()
@@ -149,10 +149,10 @@ def main() -> None:
     ap.add_argument("--out", default=None, help="also write the Markdown here")
     args = ap.parse_args()
 
-    from model.inference.capabilities import cpu_model
-    from model.inference.checkpoint import int8_for, int8_graphs
-    from model.inference.export import export_onnx
-    from model.inference.stages import export_stages
+    from m2occ.model.inference.capabilities import cpu_model
+    from m2occ.model.inference.checkpoint import int8_for, int8_graphs
+    from m2occ.model.inference.export import export_onnx
+    from m2occ.model.inference.stages import export_stages
 
     lines = [f"CPU {cpu_model()}, {args.threads} threads, shipped checkpoint, real nuScenes frame, "
              f"median of {args.repeats}; k = 3 misses {', '.join(BENCH_MISSING)}", ""]

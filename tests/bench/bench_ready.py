@@ -28,7 +28,7 @@ def main() -> None:
     args = ap.parse_args()
     import httpx
 
-    from model.inference.capabilities import cpu_model
+    from m2occ.model.inference.capabilities import cpu_model
     from tests.integration.server_helpers import Server
 
     ckpt = Path(args.checkpoint) if args.checkpoint else None

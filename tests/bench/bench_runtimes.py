@@ -1,4 +1,4 @@
-"""Benchmark: every runtime x precision of ``model.inference.runtime``, k = 0 and 3 missing views, on a real frame.
+"""Benchmark: every runtime x precision of ``m2occ.model.inference.runtime``, k = 0 and 3 missing views, on a real frame.
 
 Latency: every runtime of a k is built in one process and timed in interleaved rounds (median of
 --repeats after a warm-up), so the drift of a shared machine hits all alike; ratios are to fp32 eager of
@@ -88,10 +88,10 @@ def main() -> None:
     args = ap.parse_args()
     import tempfile
 
-    from model.inference import checkpoint
-    from model.inference.capabilities import cpu_model, runnable_here
-    from model.inference.checkpoint import int8_for
-    from model.predictor import default_checkpoint
+    from m2occ.model.inference import checkpoint
+    from m2occ.model.inference.capabilities import cpu_model, runnable_here
+    from m2occ.model.inference.checkpoint import int8_for
+    from m2occ.model.predictor import default_checkpoint
 
     ck = args.checkpoint or default_checkpoint()
     here = runnable_here("cpu", int8_for(ck, checkpoint.verify(ck)[1]))

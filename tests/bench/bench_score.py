@@ -31,8 +31,8 @@ def main() -> None:
 
     import torch
 
-    from model.evaluation.score import ScoreOptions, score
-    from model.predictor import default_checkpoint
+    from m2occ.model.evaluation.score import ScoreOptions, score
+    from m2occ.model.predictor import default_checkpoint
     from tests.integration.server_helpers import Server
 
     torch.set_num_threads(args.threads)

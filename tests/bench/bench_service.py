@@ -39,7 +39,8 @@ def main() -> None:
     ap.add_argument("--checkpoint", default=None)
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--runtime", default="eager", help="model.inference.runtime for the server and in-process (default eager)")
+    ap.add_argument("--runtime", default="eager", help="m2occ.model.inference.runtime for the server and in-process "
+                    "(default eager)")
     ap.add_argument("--precision", default="fp32",
                     help="and its precision (default fp32; --runtime auto --precision auto is the service's default)")
     args = ap.parse_args()
@@ -48,12 +49,12 @@ def main() -> None:
 
     import numpy as np
     import torch
-    from m2occ.codec import ENCODINGS, decode, encode
-    from m2occ_client import Client, request_from_folder
     from PIL import Image
 
-    from model.predictor import CameraInput, CameraSet, Predictor, default_checkpoint
-    from service.decode import decode_all, decode_image
+    from m2occ.client import Client, request_from_folder
+    from m2occ.model.predictor import CameraInput, CameraSet, Predictor, default_checkpoint
+    from m2occ.proto.codec import ENCODINGS, decode, encode
+    from m2occ.service.decode import decode_all, decode_image
     from tests.integration.server_helpers import Server
 
     torch.set_num_threads(args.threads)

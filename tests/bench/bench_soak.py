@@ -36,9 +36,8 @@ import psutil
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO))
 
-from m2occ.v1 import occupancy_pb2 as pb  # noqa: E402
-from m2occ_client import Client, request_from_folder  # noqa: E402
-
+from m2occ.client import Client, request_from_folder  # noqa: E402
+from m2occ.proto.v1 import occupancy_pb2 as pb  # noqa: E402
 from tests.integration.server_helpers import Server, free_port, start_monitor, stop_processes  # noqa: E402
 
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"

@@ -24,9 +24,9 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
 
-    from model.data import synth
-    from model.data.synth_render import camera_rays, label_grid, render
-    from model.network.rig import Rig
+    from m2occ.model.data import synth
+    from m2occ.model.data.synth_render import camera_rays, label_grid, render
+    from m2occ.model.network.rig import Rig
 
     with tempfile.TemporaryDirectory() as tmp:
         t = time.perf_counter()

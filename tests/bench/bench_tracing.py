@@ -34,9 +34,8 @@ def main() -> None:
 
     import time
 
-    from m2occ_client import Client, request_from_folder
-
-    from model.predictor import default_checkpoint
+    from m2occ.client import Client, request_from_folder
+    from m2occ.model.predictor import default_checkpoint
     from tests.integration.server_helpers import Server, start_otlp_receiver, wait_for
 
     ckpt = Path(args.checkpoint) if args.checkpoint else default_checkpoint()
@@ -85,7 +84,7 @@ def main() -> None:
 
 
 def span_cost_us(n: int = 2000) -> float:
-    """Microseconds per ``service.tracing.write_request_spans`` call (what a traced request adds besides the
+    """Microseconds per ``m2occ.service.tracing.write_request_spans`` call (what a traced request adds besides the
     instrumentation's server span), with a real SDK provider batching to an exporter that drops."""
     import time
     from types import SimpleNamespace
@@ -94,7 +93,7 @@ def span_cost_us(n: int = 2000) -> float:
     from opentelemetry.sdk.trace import TracerProvider
     from opentelemetry.sdk.trace.export import BatchSpanProcessor, SpanExporter, SpanExportResult
 
-    from service.tracing import write_request_spans
+    from m2occ.service.tracing import write_request_spans
 
     class Drop(SpanExporter):
         def export(self, spans):

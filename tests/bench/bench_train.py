@@ -67,8 +67,8 @@ def recipes(args: argparse.Namespace) -> None:
     """Per recipe: this working tree vs ``args.before`` (module docstring)."""
     import statistics
 
-    from model.data import synth
-    from model.inference.capabilities import bf16_native, cpu_model
+    from m2occ.model.data import synth
+    from m2occ.model.inference.capabilities import bf16_native, cpu_model
 
     tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-recipes-"))
     synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
@@ -109,11 +109,11 @@ def step_flops(data: Path) -> tuple[float, float]:
     import torch
     from torch.utils.flop_counter import FlopCounterMode
 
-    from model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
-    from model.jobs.options import TrainOptions
-    from model.network.config import get_config, variant_config
-    from model.network.m2occ import M2Occ
-    from model.training.train import Stepper, training_step
+    from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+    from m2occ.model.jobs.options import TrainOptions
+    from m2occ.model.network.config import get_config, variant_config
+    from m2occ.model.network.m2occ import M2Occ
+    from m2occ.model.training.train import Stepper, training_step
 
     cfg = variant_config(get_config("small"), "mmr_fmm")
     cfg = dataclasses.replace(cfg, mmr=dataclasses.replace(cfg.mmr, strip_skip=True))
@@ -136,8 +136,8 @@ def compiled(args: argparse.Namespace) -> None:
     """The shipped recipe, eager vs ``--compile``, this working tree (module docstring)."""
     import statistics
 
-    from model.data import synth
-    from model.inference.capabilities import bf16_native, cpu_model
+    from m2occ.model.data import synth
+    from m2occ.model.inference.capabilities import bf16_native, cpu_model
 
     tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-compile-"))
     synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)
@@ -191,7 +191,7 @@ def main() -> None:
         compiled(args)
         return
 
-    from model.data import synth
+    from m2occ.model.data import synth
 
     tmp = Path(tempfile.mkdtemp(prefix="m2occ-bench-train-"))
     synth.generate(tmp / "data", args.scenes, "train", workers=2, progress=False)

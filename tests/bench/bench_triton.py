@@ -120,8 +120,8 @@ def main() -> None:
     args = ap.parse_args()
     import numpy as np
 
-    from model.inference.export import export_onnx
-    from model.predictor import Predictor
+    from m2occ.model.inference.export import export_onnx
+    from m2occ.model.predictor import Predictor
     from tests.bench.real_frame import real_frame
     from tests.integration.server_helpers import Server, free_port
 

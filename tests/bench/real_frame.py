@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from m2occ_client import request_from_folder
 from PIL import Image
 
-from model.predictor import CameraInput, CameraSet, Predictor
+from m2occ.client import request_from_folder
+from m2occ.model.predictor import CameraInput, CameraSet, Predictor
 
 REPO = Path(__file__).resolve().parents[2]
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
@@ -46,10 +46,11 @@ def bench_inputs(checkpoint: str, k: int, threads: int) -> tuple[Predictor, torc
 
 
 def runtime_for(p: Predictor, runtime: str, precision: str, threads: int):
-    """``model.inference.autoselect.make_runtime`` for the predictor's checkpoint as the service builds it (its int8 graph and
+    """``m2occ.model.inference.autoselect.make_runtime`` for the predictor's checkpoint as the service builds it (its int8
+    graph and
     accuracy record beside it; "auto" measures and may use the choice cached by an earlier start)."""
-    from model.inference.autoselect import make_runtime
-    from model.inference.checkpoint import int8_for, load_accuracy
+    from m2occ.model.inference.autoselect import make_runtime
+    from m2occ.model.inference.checkpoint import int8_for, load_accuracy
 
     rt, _ = make_runtime(p.model, runtime=runtime, precision=precision, threads=threads,
                          int8_ir=int8_for(p.loaded.path, p.sha256), accuracy=load_accuracy(p.loaded.path, p.sha256),

@@ -34,8 +34,7 @@ def small_ckpt(ckpt_dir: Path) -> Path:
 @pytest.fixture(scope="module")
 def sample_req():
     """The real nuScenes sample as a request with CAM_BACK missing (vehicle veh-1, frame f-1)."""
-    from m2occ_client import request_from_folder
-
+    from m2occ.client import request_from_folder
     from tests.conftest import SAMPLE_0061
 
     if not SAMPLE_0061.is_dir():
@@ -48,7 +47,8 @@ def zenoh_peer() -> Iterator[Callable[[int | None], tuple[object, int]]]:
     """``zenoh_peer(port=None) -> (session, port)``: a peer session connecting to tcp/127.0.0.1:port
     (a fresh free port when None; start the server listening there), closed after the test."""
     import zenoh
-    from m2occ.keys import zenoh_config
+
+    from m2occ.fleet.zenoh import zenoh_config
 
     sessions = []
 

@@ -17,9 +17,9 @@ import httpx
 import torch
 from opentelemetry.proto.collector.trace.v1 import trace_service_pb2, trace_service_pb2_grpc
 
-from model.inference import checkpoint
-from model.network.config import get_config
-from model.network.m2occ import M2Occ
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import get_config
+from m2occ.model.network.m2occ import M2Occ
 
 # The root command ended as every command ended before m2occ.cli.run: main() returns, the interpreter finalises.
 FINALISE_LAUNCHER = [sys.executable, "-c", "import sys; from m2occ.cli import main; sys.exit(main(sys.argv[1:]))"]

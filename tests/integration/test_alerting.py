@@ -1,6 +1,6 @@
 """Alerting end to end with the ecosystem's real servers, all on 127.0.0.1: a real Prometheus (Debian's
 ``prometheus``) scrapes a real ``m2occ serve`` and a real ``m2occ monitor``, evaluates our rules
-(``m2occ_monitor.alerts``, short windows) and sends to a real Alertmanager (``prometheus-alertmanager``),
+(``m2occ.monitor.alerts``, short windows) and sends to a real Alertmanager (``prometheus-alertmanager``),
 which routes to a webhook this test runs. ``m2occ fleet-sim`` drives two vehicles; one loses CAM_BACK for a
 while. Exactly that alert must fire, for that vehicle and camera, and resolve after the camera returns."""
 
@@ -15,8 +15,8 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 import httpx
 import pytest
 import yaml
-from m2occ_monitor.alerts import AlertSettings, render
 
+from m2occ.monitor.alerts import AlertSettings, render
 from tests.integration.server_helpers import (
     Server,
     free_port,

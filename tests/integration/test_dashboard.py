@@ -12,9 +12,9 @@ from pathlib import Path
 import httpx
 import pytest
 import yaml
-from m2occ_client import Client, request_from_folder
 from prometheus_client.parser import text_string_to_metric_families
 
+from m2occ.client import Client, request_from_folder
 from tests.conftest import REPO, SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, start_monitor, stop_processes, wait_for
 

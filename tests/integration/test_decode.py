@@ -8,12 +8,12 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-from m2occ_client import request_from_folder
 from PIL import Image
 
-from model.errors import InputError
-from model.predictor import CameraInput, CameraSet, Predictor
-from service.decode import dct_scale, decode_all, decode_image
+from m2occ.client import request_from_folder
+from m2occ.model.errors import InputError
+from m2occ.model.predictor import CameraInput, CameraSet, Predictor
+from m2occ.service.decode import dct_scale, decode_all, decode_image
 from tests.conftest import SAMPLE_0061
 
 
@@ -68,7 +68,7 @@ def test_the_grid_from_draft_decoded_images_matches_the_full_decode(sample):
 
 
 def test_libjpeg_turbo_decode_equals_pillows_draft_and_still_refuses_corrupt_jpegs(sample, monkeypatch):
-    import service.decode as decode
+    import m2occ.service.decode as decode
 
     if decode.simplejpeg is None:
         pytest.skip("simplejpeg not installed")

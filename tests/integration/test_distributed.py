@@ -20,12 +20,12 @@ import numpy as np
 import pytest
 import torch
 
-from model.data import synth
-from model.data.nuscenes import OccupancyDataset, load_infos
-from model.inference import checkpoint
-from model.jobs.distributed import Context
-from model.network.config import get_config
-from model.training.train import StepBatches, parse_rvm
+from m2occ.model.data import synth
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos
+from m2occ.model.inference import checkpoint
+from m2occ.model.jobs.distributed import Context
+from m2occ.model.network.config import get_config
+from m2occ.model.training.train import StepBatches, parse_rvm
 
 pytestmark = pytest.mark.timeout(900)
 LR = 5e-4

@@ -13,12 +13,13 @@ import time
 import httpx
 import pytest
 import zenoh
-from m2occ.keys import TRACE_ID, frames_key, partition_of, zenoh_config
-from m2occ_client import Client, request_from_folder
-from m2occ_monitor.aggregate import FleetState, Thresholds
-from m2occ_monitor.web import make_server
-from m2occ_monitor.zenoh_io import ZenohFeed
 
+from m2occ.client import Client, request_from_folder
+from m2occ.fleet.zenoh import zenoh_config
+from m2occ.monitor.aggregate import FleetState, Thresholds
+from m2occ.monitor.web import make_server
+from m2occ.monitor.zenoh_io import ZenohFeed
+from m2occ.proto.keys import TRACE_ID, frames_key, partition_of
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, wait_for
 
@@ -316,8 +317,8 @@ def test_web_page_in_headless_chromium_shows_cam_back_missing(ckpt, requests_, t
 
 
 def test_fleet_sim_drives_the_whole_loop(ckpt):
-    from m2occ_client.request import make_request
-    from m2occ_monitor.fleet_sim import simulate, synthetic_cameras
+    from m2occ.client.request import make_request
+    from m2occ.monitor.fleet_sim import simulate, synthetic_cameras
 
     port = free_port()
     with Server(ckpt, "--zenoh-listen", f"tcp/127.0.0.1:{port}", "--instance", "svc-sim",

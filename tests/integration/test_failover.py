@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 
 import httpx
 import pytest
-from m2occ.v1 import occupancy_pb2 as pb
-from m2occ_client import Client, request_from_folder
 
+from m2occ.client import Client, request_from_folder
+from m2occ.proto.v1 import occupancy_pb2 as pb
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Balancer, Server, free_port, wait_for
 

@@ -8,10 +8,10 @@ import threading
 import time
 
 import pytest
-from m2occ_monitor.aggregate import FleetState, Thresholds
-from m2occ_monitor.fleet_sim import simulate
-from m2occ_monitor.zenoh_io import ZenohFeed
 
+from m2occ.monitor.aggregate import FleetState, Thresholds
+from m2occ.monitor.fleet_sim import simulate
+from m2occ.monitor.zenoh_io import ZenohFeed
 from tests.integration.server_helpers import Server, free_port, metric, wait_for
 from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
 
@@ -175,10 +175,9 @@ def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly(pki):
     """2,000 vehicles x 5 frames through 2 instances' events layer (round robin, as a balancer spreads a fleet),
     2 monitor shards behind the router: each vehicle is counted by exactly the shard of its partition, and the
     shards' counts add up to what was published, nothing lost."""
-    from m2occ.keys import partition_of, shard_partitions
-
-    from service.events import EventConfig, EventPublisher
-    from service.metrics import Metrics
+    from m2occ.proto.keys import partition_of, shard_partitions
+    from m2occ.service.events import EventConfig, EventPublisher
+    from m2occ.service.metrics import Metrics
 
     ep = _ep()
     router = start_router(ep, pki)

@@ -16,12 +16,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from m2occ.cli import main
-from m2occ.foxglove import GRID_TOPIC, GROUND_TRUTH_TOPIC, VIEWS_TOPIC, calibration_topic, grid_arrays, read_recording
-from m2occ_client import Client, request_from_folder
 from websockets.sync.client import connect
 
-from model.data import synth
+from m2occ.cli import main
+from m2occ.client import Client, request_from_folder
+from m2occ.model.data import synth
+from m2occ.viz.foxglove import GRID_TOPIC, GROUND_TRUTH_TOPIC, VIEWS_TOPIC, calibration_topic, grid_arrays, read_recording
 from tests.integration.server_helpers import Server, metric
 
 pytestmark = pytest.mark.timeout(300)

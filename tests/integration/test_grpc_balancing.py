@@ -7,8 +7,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import httpx
 import pytest
-from m2occ_client import Client, request_from_folder
 
+from m2occ.client import Client, request_from_folder
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server
 

@@ -27,12 +27,12 @@ import pytest
 from google.protobuf.descriptor import FieldDescriptor as F
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from m2occ.oip import grpc_predict_v2_pb2 as oip
-from m2occ.v1 import occupancy_pb2 as pb
 from PIL import Image
 
-from model.network.config import get_config
-from model.network.rig import Rig
+from m2occ.model.network.config import get_config
+from m2occ.model.network.rig import Rig
+from m2occ.proto.oip import grpc_predict_v2_pb2 as oip
+from m2occ.proto.v1 import occupancy_pb2 as pb
 from tests.integration.server_helpers import Server
 
 pytestmark = [pytest.mark.timeout(600), pytest.mark.slow]

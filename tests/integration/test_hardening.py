@@ -13,9 +13,9 @@ from pathlib import Path
 import grpc
 import httpx
 import pytest
-from m2occ_client import Client
-from m2occ_client.errors import M2OccClientError
 
+from m2occ.client import Client
+from m2occ.client.errors import M2OccClientError
 from tests.integration.server_helpers import Server, metric, wait_for
 
 pytestmark = pytest.mark.timeout(300)

@@ -12,12 +12,12 @@ import sys
 
 import pytest
 import torch
-from m2occ.cli import main
 
-from model.inference import checkpoint
-from model.inference.checkpoint import accuracy_path, int8_for, int8_graphs, int8_path, load_accuracy
-from model.network.config import get_config, variant_config
-from model.network.m2occ import M2Occ
+from m2occ.cli import main
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.checkpoint import accuracy_path, int8_for, int8_graphs, int8_path, load_accuracy
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.m2occ import M2Occ
 
 
 @pytest.fixture(scope="module")

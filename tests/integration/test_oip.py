@@ -15,13 +15,13 @@ import httpx
 import numpy as np
 import pytest
 import zenoh
-from m2occ.keys import zenoh_config
-from m2occ_client import Client, camera, request_from_folder
-from m2occ_client.request import make_request
 from PIL import Image
 
-from model.network.config import get_config
-from model.network.rig import Rig
+from m2occ.client import Client, camera, request_from_folder
+from m2occ.client.request import make_request
+from m2occ.fleet.zenoh import zenoh_config
+from m2occ.model.network.config import get_config
+from m2occ.model.network.rig import Rig
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, wait_for
 

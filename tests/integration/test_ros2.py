@@ -11,9 +11,9 @@ from __future__ import annotations
 import time
 
 import pytest
-from m2occ import ros2
-from m2occ_client import Client, request_from_folder
 
+from m2occ.client import Client, request_from_folder
+from m2occ.fleet import ros2
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, wait_for
 
@@ -100,9 +100,10 @@ def test_domain_and_off_by_default(tiny_ckpt, zenoh_peer):
 
 def test_the_monitor_shows_a_vehicle_losing_cam_back_as_warn_then_error(zenoh_peer):
     import zenoh
-    from m2occ.keys import zenoh_config
-    from m2occ_monitor.aggregate import FleetState, Thresholds
-    from m2occ_monitor.ros2_diag import FleetDiagnostics
+
+    from m2occ.fleet.zenoh import zenoh_config
+    from m2occ.monitor.aggregate import FleetState, Thresholds
+    from m2occ.monitor.ros2_diag import FleetDiagnostics
 
     port = free_port()
     listener = zenoh.open(zenoh_config("peer", [], [f"tcp/127.0.0.1:{port}"]))  # the monitor's session

@@ -12,11 +12,11 @@ import time
 from pathlib import Path
 
 import pytest
-from m2occ.cli import main
 
-from model.data import synth
-from model.evaluation.evaluate import evaluate, settings_for
-from model.network.config import get_config
+from m2occ.cli import main
+from m2occ.model.data import synth
+from m2occ.model.evaluation.evaluate import evaluate, settings_for
+from m2occ.model.network.config import get_config
 from tests.integration.server_helpers import Server
 
 pytestmark = pytest.mark.timeout(600)
@@ -68,15 +68,15 @@ def test_two_shards_merge_to_the_unsharded_run_and_to_eval(data, ckpt, tmp_path)
 def test_merge_refuses_missing_shards(data, ckpt, tmp_path):
     out = tmp_path / "partial"
     assert _run("--data", str(data), "--checkpoint", str(ckpt), "--out", str(out), "--shard", "0/3") == 0
-    from model.errors import DataError
-    from model.evaluation.score import merge
+    from m2occ.model.errors import DataError
+    from m2occ.model.evaluation.score import merge
 
     with pytest.raises(DataError, match="shards present"):
         merge(out)
 
 
 def test_shard_defaults_from_kubernetes_env(monkeypatch):
-    from model.evaluation.score import parse_shard
+    from m2occ.model.evaluation.score import parse_shard
 
     monkeypatch.setenv("JOB_COMPLETION_INDEX", "2")
     monkeypatch.setenv("M2OCC_SHARDS", "5")
@@ -165,7 +165,7 @@ def test_bad_dataset_path_is_a_clear_error(ckpt, tmp_path, capsys):
 
 
 def test_outputs_verify(data, ckpt, tmp_path):
-    from model.evaluation.score import read_verified
+    from m2occ.model.evaluation.score import read_verified
 
     out = tmp_path / "v"
     assert _run("--data", str(data), "--checkpoint", str(ckpt), "--out", str(out)) == 0

@@ -20,12 +20,12 @@ import httpx
 import numpy as np
 import pytest
 from grpc_health.v1 import health_pb2, health_pb2_grpc
-from m2occ.v1 import occupancy_pb2 as pb
-from m2occ.v1 import occupancy_pb2_grpc as pb_grpc
-from m2occ_client import Client, InvalidArgument, Overloaded, Unauthenticated
-from m2occ_client.request import to_json
 from PIL import Image
 
+from m2occ.client import Client, InvalidArgument, Overloaded, Unauthenticated
+from m2occ.client.request import to_json
+from m2occ.proto.v1 import occupancy_pb2 as pb
+from m2occ.proto.v1 import occupancy_pb2_grpc as pb_grpc
 from tests.integration.server_helpers import Server, free_port, make_checkpoint, metric
 
 pytestmark = pytest.mark.timeout(300)
@@ -136,7 +136,7 @@ def test_an_exported_graph_runtime_serves_eagers_grid_and_says_so(server, tiny_c
 def test_the_default_runtime_is_measured_within_the_accuracy_record_and_the_choice_cached(tmp_path, sample_req):
     import shutil
 
-    from model.inference.checkpoint import accuracy_path
+    from m2occ.model.inference.checkpoint import accuracy_path
 
     ck = make_checkpoint(tmp_path, "tiny", seed=3)
     sha = json.loads(ck.with_suffix(".json").read_text())["sha256"]
@@ -478,7 +478,7 @@ def test_a_full_queue_refuses_without_reading_the_body(slow_server, sample_json)
 
 
 def test_sdk_retries_an_overloaded_server_until_it_succeeds(slow_server, sample_req):
-    from m2occ_client import RetryPolicy
+    from m2occ.client import RetryPolicy
 
     policy = RetryPolicy(attempts=10, initial_backoff_s=0.05, max_backoff_s=0.5)
     for kw in ({"url": slow_server.url}, {"grpc": slow_server.grpc_target}):
@@ -492,7 +492,7 @@ def test_sdk_honours_retry_after_and_bounds_its_attempts():
     import threading
     from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
-    from m2occ_client import RetryPolicy
+    from m2occ.client import RetryPolicy
 
     calls: list[float] = []
 
@@ -671,7 +671,7 @@ def test_tls_on_rest_and_grpc(tiny_ckpt, sample_req, tmp_path):
 def test_async_client_rest_and_grpc(server, sample_req):
     import asyncio
 
-    from m2occ_client import AsyncClient
+    from m2occ.client import AsyncClient
 
     async def go():
         async with AsyncClient(server.url) as a, AsyncClient(grpc=server.grpc_target) as b:

@@ -19,7 +19,7 @@ from tests.integration.server_helpers import Server, wait_for
 
 @pytest.fixture(scope="module")
 def sample_json(sample_req):
-    from m2occ_client.request import to_json
+    from m2occ.client.request import to_json
 
     return to_json(sample_req)
 

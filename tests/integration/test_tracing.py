@@ -7,15 +7,16 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import m2occ_monitor
 import pytest
 import zenoh
-from m2occ.keys import TRACE_ID, zenoh_config
-from m2occ_client import Client, request_from_folder
-from m2occ_monitor.aggregate import FleetState, Thresholds
 from opentelemetry import trace
 from opentelemetry.trace import NonRecordingSpan, SpanContext, TraceFlags
 
+import m2occ.monitor
+from m2occ.client import Client, request_from_folder
+from m2occ.fleet.zenoh import zenoh_config
+from m2occ.monitor.aggregate import FleetState, Thresholds
+from m2occ.proto.keys import TRACE_ID
 from tests.conftest import SAMPLE_0061
 from tests.integration.server_helpers import Server, free_port, otlp_value, start_otlp_receiver, wait_for
 
@@ -120,7 +121,7 @@ def test_the_monitor_lists_a_dropout_with_its_trace():
     state.on_batch({"instance": "svc-tr", "boot": "b", "partition": 0, "seq": 0, "frames": [event]}, now=1.0)
     recent = state.snapshot()["recent"][0]
     assert recent[TRACE_ID] == "ab" * 16 and recent["request_id"] == "r1"
-    page = (Path(m2occ_monitor.__file__).parent / "index.html").read_text()
+    page = (Path(m2occ.monitor.__file__).parent / "index.html").read_text()
     assert "e.trace_id" in page  # the page's recent-events table shows it
 
 

@@ -10,11 +10,11 @@ from pathlib import Path
 
 import pytest
 import torch
-from m2occ.cli import main
 
-from model.inference import checkpoint
-from model.network.config import CLASS_NAMES
-from model.network.m2occ import M2Occ
+from m2occ.cli import main
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import CLASS_NAMES
+from m2occ.model.network.m2occ import M2Occ
 
 CAMS = ["CAM_FRONT", "CAM_FRONT_RIGHT", "CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_LEFT", "CAM_BACK_RIGHT"]
 
@@ -102,7 +102,7 @@ def test_train_resume_checkpoint_eval_render(dataset, tmp_path):
 
 
 def test_eval_settings_are_deterministic_and_shared():
-    from model.evaluation.evaluate import Setting, setting_mask, settings_for
+    from m2occ.model.evaluation.evaluate import Setting, setting_mask, settings_for
 
     s = settings_for("dropout", CAMS)
     assert [x.name for x in s] == ["full", *[f"dropout:{k}" for k in range(1, 6)], "dropout:6"]
@@ -113,10 +113,10 @@ def test_eval_settings_are_deterministic_and_shared():
 
 
 def test_feature_reuse_equals_separate_runs():
-    from model.evaluation.evaluate import predict_settings
-    from model.network.config import get_config
-    from model.network.m2occ import M2Occ
-    from model.network.rig import Rig
+    from m2occ.model.evaluation.evaluate import predict_settings
+    from m2occ.model.network.config import get_config
+    from m2occ.model.network.m2occ import M2Occ
+    from m2occ.model.network.rig import Rig
 
     cfg = get_config("tiny")
     model = M2Occ(cfg).eval()

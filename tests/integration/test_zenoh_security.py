@@ -9,11 +9,12 @@ import json
 
 import pytest
 import zenoh
-from m2occ.keys import ZenohTLS, alive_key, frames_key, health_key, zenoh_config
-from m2occ_monitor.aggregate import FleetState, Thresholds
-from m2occ_monitor.fleet_sim import simulate
-from m2occ_monitor.zenoh_io import ZenohFeed
 
+from m2occ.fleet.zenoh import ZenohTLS, zenoh_config
+from m2occ.monitor.aggregate import FleetState, Thresholds
+from m2occ.monitor.fleet_sim import simulate
+from m2occ.monitor.zenoh_io import ZenohFeed
+from m2occ.proto.keys import alive_key, frames_key, health_key
 from tests.integration.server_helpers import Server, free_port, wait_for
 from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
 
@@ -197,8 +198,7 @@ def test_a_flood_from_one_publisher_cannot_grow_the_monitor_beyond_its_bounds(fl
 def test_ros2_diagnostics_keys_follow_the_same_split(fleet):
     """Instances publish ROS 2 diagnostics, ``ros2-reader`` certificates read them and nothing else, and neither a
     reader nor a certificate without a role can publish there."""
-    from m2occ.ros2 import data_key
-
+    from m2occ.fleet.ros2 import data_key
     from tests.integration.zenoh_fleet import ROS2_READER_CN
 
     instance = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))

@@ -9,7 +9,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from m2occ.keys import ZenohTLS
+from m2occ.fleet.zenoh import ZenohTLS
 
 REPO = Path(__file__).resolve().parents[2]
 ROUTER = REPO / "deploy" / "zenoh" / "router.py"

@@ -1,4 +1,4 @@
-"""The Prometheus alert rules (m2occ_monitor.alerts): the shipped file is the defaults' rendering, and
+"""The Prometheus alert rules (m2occ.monitor.alerts): the shipped file is the defaults' rendering, and
 ``promtool test rules`` (Prometheus' own rule tester) passes with cases on both sides of every threshold."""
 
 from __future__ import annotations
@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 import yaml
-from m2occ_monitor.alerts import AlertSettings, render, rule_groups
+
+from m2occ.monitor.alerts import AlertSettings, render, rule_groups
 
 RULES = Path(__file__).resolve().parents[2] / "deploy" / "prometheus"
 

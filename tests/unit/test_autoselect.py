@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 import torch
 
-from model.inference import autoselect
-from model.inference.autoselect import (
+from m2occ.model.inference import autoselect
+from m2occ.model.inference.autoselect import (
     MIN_SCENES,
     OUT_OF_RACE,
     TRAFFIC_MIX,
@@ -17,9 +17,9 @@ from model.inference.autoselect import (
     weighted_ms,
     within_bound,
 )
-from model.inference.stages import stages_of
-from model.network.config import get_config, variant_config
-from model.network.m2occ import M2Occ
+from m2occ.model.inference.stages import stages_of
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.m2occ import M2Occ
 
 SHA = "0" * 64
 
@@ -81,9 +81,8 @@ def test_the_warmup_frames_miss_the_views_of_the_traffic_mix_and_its_weights_ave
 
 def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_path):
     from m2occ.cli import main
-
-    from model.inference import checkpoint
-    from model.inference.autoselect import graphs_key
+    from m2occ.model.inference import checkpoint
+    from m2occ.model.inference.autoselect import graphs_key
 
     model = _model()
     ck = tmp_path / "tiny.safetensors"

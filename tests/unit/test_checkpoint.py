@@ -3,10 +3,10 @@ import json
 import pytest
 import torch
 
-from model.errors import CheckpointError
-from model.inference import checkpoint
-from model.network.config import get_config, variant_config
-from model.network.m2occ import M2Occ
+from m2occ.model.errors import CheckpointError
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.m2occ import M2Occ
 
 
 def test_roundtrip_keeps_weights_and_prototypes(tmp_path):

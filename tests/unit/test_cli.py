@@ -9,6 +9,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 import pytest
+
 from m2occ.cli import COMMANDS, build_parser, main
 
 REPO = Path(__file__).resolve().parents[2]
@@ -25,8 +26,8 @@ def test_every_part_registers_its_subcommands():
     names = {ep.name for ep in entry_points(group=COMMANDS)}
     assert names == EXPECTED
     owners = {ep.name: ep.value.split(".")[0] for ep in entry_points(group=COMMANDS)}
-    assert owners["predict"] == "m2occ_client" and owners["monitor"] == owners["fleet-sim"] == "m2occ_monitor"
-    assert owners["zenoh-acl"] == "m2occ_monitor"
+    assert owners["predict"] == "m2occ.client" and owners["monitor"] == owners["fleet-sim"] == "m2occ.monitor"
+    assert owners["zenoh-acl"] == "m2occ.monitor"
     assert owners["serve"] == "service" and owners["train"] == "model"
 
 
@@ -89,9 +90,8 @@ def test_info_prints_parameter_count(capsys):
 
 
 def test_choices_come_from_the_code():
-    from m2occ.codec import ENCODINGS
-
-    from model.network.config import CONFIGS, PROTOCOLS, VARIANTS
+    from m2occ.model.network.config import CONFIGS, PROTOCOLS, VARIANTS
+    from m2occ.proto.codec import ENCODINGS
 
     parser = build_parser()
     sub = next(a for a in parser._actions if a.dest == "command").choices
@@ -108,11 +108,11 @@ def test_choices_come_from_the_code():
 def test_import_contracts_cover_every_model_module():
     """service/ may import model.predictor, model.config and model.errors only: every other module and room is listed."""
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
-    contract = next(c for c in cfg if c["source_modules"] == ["service"])
+    contract = next(c for c in cfg if c["source_modules"] == ["m2occ.service"])
     mods = {p.stem for p in (REPO / "model").glob("*.py")} | {p.name for p in (REPO / "model").iterdir() if p.is_dir()
                                                                 and (p / "__init__.py").is_file()}
     allowed = {"__init__", "predictor", "config", "errors"}
-    assert {f"model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
+    assert {f"m2occ.model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
 
 
 STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # docs/design.md §11's names, re-exported from their rooms
@@ -120,7 +120,7 @@ STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # docs/design.md §11'
 
 def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_and_the_stable_paths():
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
-    layers = next(c for c in cfg if c["type"] == "layers" and c["containers"] == ["model"])["layers"]
+    layers = next(c for c in cfg if c["type"] == "layers" and c["containers"] == ["m2occ.model"])["layers"]
     named = {name.strip() for layer in layers for name in layer.split("|")}
     model = REPO / "model"
     rooms = {p.name for p in model.iterdir() if (p / "__init__.py").is_file()}
@@ -133,17 +133,17 @@ def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_a
 
 
 def test_the_stable_paths_of_design_name_the_rooms_objects():
-    import model.network.m2occ
-    import model.network.rig
-    from model.config import get_config
-    from model.metrics import OccupancyMetrics
-    from model.network import M2Occ
-    from model.network.metrics import OccupancyMetrics as RoomMetrics
-    from model.predictor import Predictor
-    from model.rig import Rig
+    import m2occ.model.network.m2occ
+    import m2occ.model.network.rig
+    from m2occ.model.config import get_config
+    from m2occ.model.metrics import OccupancyMetrics
+    from m2occ.model.network import M2Occ
+    from m2occ.model.network.metrics import OccupancyMetrics as RoomMetrics
+    from m2occ.model.predictor import Predictor
+    from m2occ.model.rig import Rig
 
-    assert M2Occ is model.network.m2occ.M2Occ and Rig is model.network.rig.Rig and OccupancyMetrics is RoomMetrics
-    assert Predictor.__module__ == "model.inference.predictor" and get_config("tiny").grid_size == (40, 40, 4)
+    assert M2Occ is m2occ.model.network.m2occ.M2Occ and Rig is m2occ.model.network.rig.Rig and OccupancyMetrics is RoomMetrics
+    assert Predictor.__module__ == "m2occ.model.inference.predictor" and get_config("tiny").grid_size == (40, 40, 4)
 
 
 @pytest.mark.parametrize("command", [["serve", "--no-zenoh"], ["monitor", "--no-tui", "--http-port", "0"]])

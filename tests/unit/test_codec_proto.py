@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from m2occ.codec import ENCODINGS, CodecError, decode, encode
 
-from model.data import synth
-from model.network.rig import Rig
+from m2occ.model.data import synth
+from m2occ.model.network.rig import Rig
+from m2occ.proto.codec import ENCODINGS, CodecError, decode, encode
 
 REPO = Path(__file__).resolve().parents[2]
 

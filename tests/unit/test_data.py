@@ -4,15 +4,15 @@ import numpy as np
 import pytest
 import torch
 
-from model.data.nuscenes import (
+from m2occ.model.data.nuscenes import (
     OccupancyDataset,
     load_infos,
     load_lidar_points,
     load_occ3d,
     load_surroundocc_labels,
 )
-from model.errors import DataError
-from model.network.config import get_config
+from m2occ.model.errors import DataError
+from m2occ.model.network.config import get_config
 from tests.conftest import SAMPLE_0916, SHARED_DATA
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import kubernetes_validate
 import pytest
 import yaml
+
 from m2occ.cli import build_parser
 
 REPO = Path(__file__).resolve().parents[2]
@@ -59,15 +60,15 @@ def test_score_job_matches_m2occ_score():
 
 
 def test_deployment_probes_ports_and_drain():
-    from service.app import create_app
-    from service.engine import Engine
-    from service.settings import Settings
+    from m2occ.service.app import create_app
+    from m2occ.service.engine import Engine
+    from m2occ.service.settings import Settings
 
     dep = _all()["Deployment/m2occ"]
     c = _container(dep)
     args = build_parser().parse_args(c["args"])
     assert args.command == "serve"
-    from service.settings import settings_from_args
+    from m2occ.service.settings import settings_from_args
 
     settings = settings_from_args(args)
     routes = set(create_app(Engine(Settings())).openapi()["paths"])
@@ -156,7 +157,7 @@ def test_training_job_is_torchrun_over_an_indexed_job():
 
 
 def test_compose_runs_prometheus_alertmanager_and_grafana_on_the_shipped_files(tmp_path):
-    from m2occ_monitor.alerts import AlertSettings
+    from m2occ.monitor.alerts import AlertSettings
 
     deploy = REPO / "deploy"
     services = yaml.safe_load((deploy / "compose.yaml").read_text())["services"]
@@ -217,7 +218,7 @@ def test_prometheus_and_alertmanager_accept_the_compose_configs(tmp_path):
 
 def test_the_shipped_router_config_holds_what_zenoh_acl_writes_and_the_configmap_the_same_file():
     from m2occ.cli import main as m2occ
-    from m2occ_monitor.zenoh_acl import recorded_command
+    from m2occ.monitor.zenoh_acl import recorded_command
 
     router = REPO / "deploy" / "zenoh" / "router.json5"
     text = router.read_text()

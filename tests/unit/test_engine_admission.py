@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from service.engine import Engine
-from service.errors import NotReady
-from service.settings import Settings
+from m2occ.service.engine import Engine
+from m2occ.service.errors import NotReady
+from m2occ.service.settings import Settings
 
 
 @pytest.fixture()

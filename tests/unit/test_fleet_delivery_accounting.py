@@ -6,8 +6,9 @@ from __future__ import annotations
 import uuid
 
 import pytest
-from m2occ.keys import partition_of, shard_partitions
-from m2occ_monitor.aggregate import FleetState, Seen, Thresholds
+
+from m2occ.monitor.aggregate import FleetState, Seen, Thresholds
+from m2occ.proto.keys import partition_of, shard_partitions
 
 
 def _batch(seq: int, frame_ids: list[str], boot: str = "b1", instance: str = "svc-a", partition: int = 3,

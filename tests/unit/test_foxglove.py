@@ -1,4 +1,4 @@
-"""``m2occ.foxglove``: a frame's messages read back by the stock readers (Python ``mcap``, node ``@mcap/core``) equal
+"""``m2occ.viz.foxglove``: a frame's messages read back by the stock readers (Python ``mcap``, node ``@mcap/core``) equal
 what went in; recordings are whole files only; the layout names only topics a recording holds."""
 
 from __future__ import annotations
@@ -12,8 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from m2occ.errors import UsageError
-from m2occ.foxglove import (
+
+from m2occ.model.network.rig import Rig
+from m2occ.proto.errors import UsageError
+from m2occ.proto.vocab import CLASS_COLORS, NUSCENES_CAMERAS
+from m2occ.viz.foxglove import (
     GRID_TOPIC,
     GROUND_TRUTH_TOPIC,
     TF_TOPIC,
@@ -28,9 +31,6 @@ from m2occ.foxglove import (
     image_topic,
     read_recording,
 )
-from m2occ.vocab import CLASS_COLORS, NUSCENES_CAMERAS
-
-from model.network.rig import Rig
 
 ROOT = Path(__file__).resolve().parents[2]
 NODE = ROOT / "tests" / "node"
@@ -197,7 +197,7 @@ def test_node_stock_reader_decodes_every_channel(recording):
 def test_the_serve_flag_takes_host_port(value, ok):
     from pydantic import ValidationError
 
-    from service.settings import Settings
+    from m2occ.service.settings import Settings
 
     if ok:
         assert Settings(foxglove=value).foxglove == value

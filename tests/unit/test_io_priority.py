@@ -8,8 +8,8 @@ import threading
 
 import pytest
 
-from service.engine import Engine
-from service.settings import Settings
+from m2occ.service.engine import Engine
+from m2occ.service.settings import Settings
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="per-thread niceness is a Linux feature")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import logging
 
-from service.logs import ClientErrorLog
+from m2occ.service.logs import ClientErrorLog
 
 
 class _Clock:

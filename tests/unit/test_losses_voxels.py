@@ -1,13 +1,13 @@
 import torch
 
-from model.network.losses import (
+from m2occ.model.network.losses import (
     class_weights_from_counts,
     geo_scal_loss,
     occupancy_loss,
     output_weights,
     sem_scal_loss,
 )
-from model.network.voxels import downsample_labels
+from m2occ.model.network.voxels import downsample_labels
 
 
 def test_output_weights_match_surroundocc():

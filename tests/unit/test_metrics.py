@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from model.network.metrics import OccupancyMetrics
+from m2occ.model.network.metrics import OccupancyMetrics
 
 
 def test_hand_computed_grid_with_ignored_voxels():

@@ -3,12 +3,12 @@ import copy
 import pytest
 import torch
 
-from model.network.config import NUM_CLASSES, VARIANTS, ModelConfig, get_config, variant_config
-from model.network.fmm import FeatureMemory
-from model.network.losses import occupancy_loss
-from model.network.m2occ import M2Occ, neighbour_table
-from model.network.mmr import mmr_loss
-from model.network.rig import Rig
+from m2occ.model.network.config import NUM_CLASSES, VARIANTS, ModelConfig, get_config, variant_config
+from m2occ.model.network.fmm import FeatureMemory
+from m2occ.model.network.losses import occupancy_loss
+from m2occ.model.network.m2occ import M2Occ, neighbour_table
+from m2occ.model.network.mmr import mmr_loss
+from m2occ.model.network.rig import Rig
 
 
 def _inputs(cfg, b=1, seed=0):
@@ -400,7 +400,7 @@ def test_mmr_strip_skip_adds_the_neighbours_strips_and_both_paths_agree():
 def test_training_on_static_slots_gives_the_rebatched_losses_gradients_and_prototypes(recipe):
     """``slots`` (what ``m2occ train --compile`` runs) is the same training step as rebatching, up to rounding:
     the outputs, the MMR loss, every parameter's gradient and FMM's updated prototypes."""
-    from model.network.lifting import views_per_voxel
+    from m2occ.model.network.lifting import views_per_voxel
 
     cfg, model, images, l2i, mask, labels = _training_case("mmr_fmm", 6)
     slots = views_per_voxel(cfg.pc_range, cfg.volume_sizes, l2i, cfg.image_size)

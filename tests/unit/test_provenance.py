@@ -7,7 +7,7 @@ import re
 import subprocess
 from pathlib import Path
 
-from model.data.provenance import REPO, recorded_path
+from m2occ.model.data.provenance import REPO, recorded_path
 
 # An absolute path into somebody's machine: a home folder, root's, a work tree, a temporary folder.
 MACHINE_PATH = re.compile(r"(^|[^A-Za-z0-9_.~])/(root|home/[A-Za-z0-9_.-]+|work|tmp|Users|mnt|srv)/[A-Za-z0-9_.-]")

@@ -5,7 +5,8 @@ from __future__ import annotations
 import random
 
 import pytest
-from m2occ_client import RetryPolicy
+
+from m2occ.client import RetryPolicy
 
 
 def test_waits_are_jittered_under_the_cap_and_grow_with_the_retry_number() -> None:
@@ -32,8 +33,8 @@ def test_a_policy_needs_at_least_one_attempt_and_ordered_backoffs() -> None:
 
 
 def test_a_balancers_502_is_retried_and_its_504_is_not() -> None:
-    from m2occ_client.errors import DeadlineExceeded, Unavailable, from_http
-    from m2occ_client.retry import RETRYABLE
+    from m2occ.client.errors import DeadlineExceeded, Unavailable, from_http
+    from m2occ.client.retry import RETRYABLE
 
     lost = from_http(502, None, {})  # HAProxy: the instance died or closed before it answered
     assert isinstance(lost, Unavailable) and isinstance(lost, RETRYABLE)
@@ -42,7 +43,7 @@ def test_a_balancers_502_is_retried_and_its_504_is_not() -> None:
 
 
 def test_the_requests_own_id_is_sent_as_x_request_id() -> None:
-    from m2occ_client import Client
+    from m2occ.client import Client
 
     with Client(url="http://127.0.0.1:9") as c:
         assert c._headers("frame-7")["x-request-id"] == "frame-7" and "x-request-id" not in c._headers()

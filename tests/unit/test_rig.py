@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from model.errors import CalibrationError
-from model.network.rig import Rig, decompose_lidar2img
+from m2occ.model.errors import CalibrationError
+from m2occ.model.network.rig import Rig, decompose_lidar2img
 
 
 def _ring_rig(yaws_deg: list[float], fx: float = 500.0, width: int = 1000, height: int = 600) -> Rig:

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import torch
 
-from model.data.nuscenes import normalize_images
-from model.data.synth import scene_rig
-from model.errors import ConfigError
-from model.inference.autoselect import make_runtime
-from model.inference.capabilities import (
+from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.data.synth import scene_rig
+from m2occ.model.errors import ConfigError
+from m2occ.model.inference.autoselect import make_runtime
+from m2occ.model.inference.capabilities import (
     cpu_model,
     openvino_bf16_native,
     openvino_core,
@@ -23,9 +23,9 @@ from model.inference.capabilities import (
     resolve_runtime,
     runnable_here,
 )
-from model.inference.export import GraphModel, export_onnx, graph_slots, nominal_table
-from model.inference.runtime import GraphRuntime
-from model.inference.stages import (
+from m2occ.model.inference.export import GraphModel, export_onnx, graph_slots, nominal_table
+from m2occ.model.inference.runtime import GraphRuntime
+from m2occ.model.inference.stages import (
     OpenVINOStages,
     OrtStages,
     TorchStages,
@@ -35,11 +35,11 @@ from model.inference.stages import (
     run_stages,
     stages_of,
 )
-from model.inference.triton import triton_config, triton_spec, write_triton_repository
-from model.network.config import get_config, variant_config
-from model.network.lifting import views_per_voxel
-from model.network.m2occ import M2Occ, neighbour_table
-from model.network.rig import Rig
+from m2occ.model.inference.triton import triton_config, triton_spec, write_triton_repository
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.lifting import views_per_voxel
+from m2occ.model.network.m2occ import M2Occ, neighbour_table
+from m2occ.model.network.rig import Rig
 
 REPO = Path(__file__).resolve().parents[2]
 MASKS = ([], [0], [3], [1, 2, 4], [0, 1, 2, 3, 4], [0, 1, 2, 3, 4, 5])
@@ -283,7 +283,7 @@ def test_the_exported_batch_dimension_is_dynamic(exported):
 
 
 def test_the_triton_repository_is_a_valid_model_config_with_our_oip_tensors(exported, tmp_path):
-    from service.wire import oip_inputs, oip_outputs
+    from m2occ.service.wire import oip_inputs, oip_outputs
 
     model, with_default, _ = exported
     spec = triton_spec(model, max_batch_size=4)
@@ -442,8 +442,8 @@ def test_the_paper_networks_dcn_exports_and_runs_as_eager_in_the_graph_runtimes(
 
 
 def test_an_int8_record_made_before_mmr_was_a_stage_is_refused_not_half_run(tmp_path):
-    from model.inference.checkpoint import int8_graphs, write_int8_record
-    from model.inference.runtime import build_runtime
+    from m2occ.model.inference.checkpoint import int8_graphs, write_int8_record
+    from m2occ.model.inference.runtime import build_runtime
 
     model = _model("mmr_fmm")
     record = tmp_path / "old.int8.json"
@@ -458,7 +458,7 @@ def test_an_int8_record_made_before_mmr_was_a_stage_is_refused_not_half_run(tmp_
 
 
 def test_the_shipped_int8_records_name_every_stage_of_their_model():
-    from model.inference import checkpoint
+    from m2occ.model.inference import checkpoint
 
     for name in ("m2occ-small", "surroundocc-small"):
         ck = REPO / "model" / "checkpoints" / f"{name}.safetensors"

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from model.inference import checkpoint
-from model.predictor import Predictor, default_checkpoint
+from m2occ.model.inference import checkpoint
+from m2occ.model.predictor import Predictor, default_checkpoint
 
 MANIFEST = Path(str(resources.files("model").joinpath("checkpoints/manifest.json")))
 
@@ -42,10 +42,10 @@ def test_default_predictor_on_the_real_sample(nuscenes_sample):
     import io
 
     import numpy as np
-    from m2occ_client import request_from_folder
     from PIL import Image
 
-    from model.predictor import CameraInput, CameraSet
+    from m2occ.client import request_from_folder
+    from m2occ.model.predictor import CameraInput, CameraSet
 
     assert default_checkpoint().name.startswith("m2occ-small")
     p = Predictor.load()

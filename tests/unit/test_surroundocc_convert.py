@@ -18,11 +18,11 @@ import numpy as np
 import pytest
 import torch
 
-from model.errors import CheckpointError, ConfigError
-from model.inference import checkpoint
-from model.inference.convert import convert_surroundocc, load_pth, target_for
-from model.network.config import ModelConfig, get_config
-from model.network.m2occ import M2Occ
+from m2occ.model.errors import CheckpointError, ConfigError
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.convert import convert_surroundocc, load_pth, target_for
+from m2occ.model.network.config import ModelConfig, get_config
+from m2occ.model.network.m2occ import M2Occ
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
 SMALL = FIXTURES / "surroundocc_small"
@@ -44,7 +44,7 @@ def converted(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def _our_inputs(inputs: dict, cfg: ModelConfig) -> tuple[torch.Tensor, torch.Tensor]:
     """The fixture's decoded BGR images and calibration as our network's input (SurroundOcc's padding: 0)."""
-    from model.data.nuscenes import normalize_and_pad
+    from m2occ.model.data.nuscenes import normalize_and_pad
 
     rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
     return normalize_and_pad(rgb, cfg.image_size)[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
@@ -204,8 +204,8 @@ def _real_sample_dataset(root: Path) -> Path:
 
 
 def test_fine_tuning_from_the_converted_weights_runs_a_step_on_real_samples(converted: Path, tmp_path: Path) -> None:
-    from model.jobs.options import TrainOptions
-    from model.training.train import train
+    from m2occ.model.jobs.options import TrainOptions
+    from m2occ.model.training.train import train
 
     data = _real_sample_dataset(tmp_path / "data")
     out = tmp_path / "run"

@@ -6,13 +6,13 @@ import pickle
 import numpy as np
 import pytest
 
-from model.data import synth
-from model.data.nuscenes import OccupancyDataset, load_infos, load_surroundocc_labels
-from model.data.synth_render import camera_rays, label_grid, render
-from model.data.synth_scene import GROUND_Z, LAYOUTS, PC_RANGE, VOXEL, C, Road, _box
-from model.errors import DataError
-from model.network.config import get_config
-from model.network.rig import Rig
+from m2occ.model.data import synth
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, load_surroundocc_labels
+from m2occ.model.data.synth_render import camera_rays, label_grid, render
+from m2occ.model.data.synth_scene import GROUND_Z, LAYOUTS, PC_RANGE, VOXEL, C, Road, _box
+from m2occ.model.errors import DataError
+from m2occ.model.network.config import get_config
+from m2occ.model.network.rig import Rig
 
 RIG = Rig.nuscenes()
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from service.tracing import TracingError, enabled_by_env, setup
+from m2occ.service.tracing import TracingError, enabled_by_env, setup
 
 
 @pytest.mark.parametrize(("env", "on"), [
@@ -29,15 +29,16 @@ def test_the_sdk_sends_the_callers_span_and_nothing_without_one_or_without_opent
     import subprocess
     import sys
 
-    from m2occ_client.client import trace_context
     from opentelemetry import trace
     from opentelemetry.trace import NonRecordingSpan, SpanContext, TraceFlags
+
+    from m2occ.client.client import trace_context
 
     assert trace_context() == {}  # no active span: nothing to join
     ctx = SpanContext(trace_id=0xABC, span_id=0xDEF, is_remote=False, trace_flags=TraceFlags(TraceFlags.SAMPLED))
     with trace.use_span(NonRecordingSpan(ctx)):
         assert trace_context()["traceparent"] == f"00-{0xABC:032x}-{0xDEF:016x}-01"
-    code = ("import sys; sys.modules['opentelemetry'] = None; from m2occ_client.client import trace_context; "
+    code = ("import sys; sys.modules['opentelemetry'] = None; from m2occ.client.client import trace_context; "
             "assert trace_context() == {}")
     subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
 

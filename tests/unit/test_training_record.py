@@ -1,6 +1,6 @@
 """The training record's step time (model.training.train.median_step_s): what a step costs, pauses left out."""
 
-from model.training.train import median_step_s
+from m2occ.model.training.train import median_step_s
 
 
 def _csv(path, seconds):

@@ -4,15 +4,15 @@ import json
 
 import pytest
 import torch
-from m2occ.cli import main
 
-from model.data.provenance import recorded_path
-from model.errors import ConfigError
-from model.inference import checkpoint
-from model.network.config import get_config, variant_config
-from model.network.m2occ import M2Occ
-from model.network.rig import Rig
-from model.training.warm_start import fmm_class_means, load_matching, modules
+from m2occ.cli import main
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.errors import ConfigError
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.config import get_config, variant_config
+from m2occ.model.network.m2occ import M2Occ
+from m2occ.model.network.rig import Rig
+from m2occ.model.training.warm_start import fmm_class_means, load_matching, modules
 
 
 def _model(config: str, variant: str, seed: int) -> M2Occ:

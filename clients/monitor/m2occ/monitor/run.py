@@ -1,0 +1,75 @@
+"""``m2occ monitor``: Zenoh feed + web page + (optionally) the live terminal table, until Ctrl-C / SIGTERM."""
+
+from __future__ import annotations
+
+import logging
+import signal
+import sys
+import threading
+from dataclasses import dataclass, field
+
+from m2occ.fleet.zenoh import ZenohTLS, plain_endpoints
+from m2occ.monitor.aggregate import FleetState, Thresholds
+from m2occ.monitor.web import make_server
+from m2occ.monitor.zenoh_io import ZenohFeed
+from m2occ.proto.keys import PARTITIONS
+
+log = logging.getLogger("m2occ.monitor")
+
+
+@dataclass
+class MonitorOptions:
+    prefix: str = "m2occ"
+    mode: str = "peer"
+    connect: list[str] = field(default_factory=list)
+    listen: list[str] = field(default_factory=list)
+    host: str = "127.0.0.1"
+    http_port: int = 8090
+    tui: bool = True
+    thresholds: Thresholds = field(default_factory=Thresholds)
+    ros2_diagnostics: bool = False
+    ros2_domain: int = 0
+    shard: tuple[int, int] = (0, 1)  # (i, n): this monitor follows partitions i, i+n, i+2n, ... of the fleet
+    partitions: int = PARTITIONS  # the services' --events-partitions
+    backlog: int = 100_000  # samples waiting to be aggregated, at most
+    tls: ZenohTLS | None = None  # mutual TLS on tls/ endpoints (the fleet's router takes nothing else)
+
+
+def run(opts: MonitorOptions) -> int:
+    state = FleetState(opts.thresholds)
+    plain = plain_endpoints([*opts.connect, *opts.listen])
+    if plain:  # a lab's choice, said where an operator looks
+        log.warning("zenoh: plain endpoints %s: the fleet's events arrive unencrypted and unauthenticated", plain)
+    feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
+                     partitions=opts.partitions, backlog=opts.backlog, tls=opts.tls)
+    diagnostics = None
+    if opts.ros2_diagnostics:
+        from m2occ.monitor.ros2_diag import FleetDiagnostics
+
+        diagnostics = FleetDiagnostics(feed.session, state, opts.ros2_domain)
+    server = make_server(state, opts.host, opts.http_port)
+    port = server.server_address[1]
+    web = threading.Thread(target=server.serve_forever, daemon=True)
+    web.start()
+    part = "" if opts.shard[1] == 1 else f" (shard {opts.shard[0]}/{opts.shard[1]} of {opts.partitions} partitions)"
+    print(f"m2occ monitor: http://{opts.host}:{port}/{part}", flush=True)
+    stop = threading.Event()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
+    try:
+        if opts.tui and sys.stdout.isatty():
+            from rich.live import Live
+
+            from m2occ.monitor.tui import fleet_table
+
+            with Live(fleet_table(state), refresh_per_second=2) as live:
+                while not stop.wait(0.5):
+                    live.update(fleet_table(state))
+        else:
+            stop.wait()
+    finally:
+        server.shutdown()
+        if diagnostics is not None:
+            diagnostics.close()
+        feed.close()
+    return 0
