@@ -31,19 +31,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
 import torch
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from m2occ.model.data.provenance import recorded_path
+from m2occ.model.inference import checkpoint
+from m2occ.model.network.m2occ import neighbour_table
 
-from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images  # noqa: E402
-from m2occ.model.data.provenance import recorded_path  # noqa: E402
-from m2occ.model.inference import checkpoint  # noqa: E402
-from m2occ.model.network.m2occ import neighbour_table  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 REGIONS = ("left", "interior", "right")
 

@@ -31,12 +31,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
+from m2occ.model.evaluation.evaluate import plot_missing
+from m2occ.model.network.config import CLASS_NAMES
+from m2occ.model.training.train import median_step_s
 
-from m2occ.model.evaluation.evaluate import plot_missing  # noqa: E402
-from m2occ.model.network.config import CLASS_NAMES  # noqa: E402
-from m2occ.model.training.train import median_step_s  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 # (job, letter, what it is, the ablation variant it stands for), in the order the rows were trained
 JOBS = [("baseline", "A", "baseline, continued on full views", "baseline"),

@@ -32,13 +32,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from m2occ.model.data.nuscenes import normalize_and_pad
+from m2occ.model.inference import checkpoint
+from m2occ.model.inference.convert import convert_surroundocc
+from m2occ.model.network.config import MMRConfig, ModelConfig, get_config
 
-from m2occ.model.data.nuscenes import normalize_and_pad  # noqa: E402
-from m2occ.model.inference import checkpoint  # noqa: E402
-from m2occ.model.inference.convert import convert_surroundocc  # noqa: E402
-from m2occ.model.network.config import MMRConfig, ModelConfig, get_config  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 
 SAMPLES = ("scene-0061_ca9a282c_mmdet3d-demo", "scene-0916_b5989651_mini-val")
 FIXTURE = ROOT / "tests" / "fixtures" / "surroundocc_small"

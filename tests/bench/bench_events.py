@@ -9,7 +9,7 @@
    made of (``m2occ.service.events`` bounds them by partitions x cache x batch). What a fleet costs the monitor, and
    why the service no longer keeps a publisher per vehicle: ``tests/bench/bench_monitor.py``.
 
-    .venv/bin/python tests/bench/bench_events.py [--events 3000] [--vehicles 1024] [--cache 256]
+    .venv/bin/python -m tests.bench.bench_events [--events 3000] [--vehicles 1024] [--cache 256]
 """
 
 from __future__ import annotations
@@ -22,7 +22,6 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 FRAME = {"vehicle": "veh-0001", "frame_id": "veh-0001-123456", "timestamp_us": 1765780000000000,
          "missing": ["CAM_BACK"], "instance": "m2occ-7d9f8c-abcde", "boot": "1a2b3c4d", "seq": 123456}

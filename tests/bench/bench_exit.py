@@ -6,7 +6,7 @@ start to ``/readyz`` 200, serves the real nuScenes frame once, sends SIGTERM and
 beside it (niced 10, as a compiler or an ``m2occ eval`` on the node would be). Targets: SIGTERM to exit <= 1 s after
 the drain idle, <= 3 s busy, exit 0 (before the process ended itself: 13 s idle, 65-102 s busy, on a Zen 3).
 
-    .venv/bin/python tests/bench/bench_exit.py [--checkpoint C] [--threads 2] [--runtimes eager,openvino,auto]
+    .venv/bin/python -m tests.bench.bench_exit [--checkpoint C] [--threads 2] [--runtimes eager,openvino,auto]
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 SPIN = "import os; os.nice(10)\nwhile True: pass"
 # The two ways a process can end after its command returned: the console script's (m2occ.cli.run: os._exit once
 # flushed), and the interpreter's own finalisation (how every command ended before).

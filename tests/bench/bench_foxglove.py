@@ -10,7 +10,7 @@
    a dataset (4 settings each: 50 scenes = 200 frames): the recordings' write time as a share of the scoring time,
    both from the shard's index (``scoring_seconds``, ``recordings.seconds``), and the bytes written per frame.
 
-    .venv/bin/python tests/bench/bench_foxglove.py [--requests 100] [--data data-cache/synth2] [--runtime openvino
+    .venv/bin/python -m tests.bench.bench_foxglove [--requests 100] [--data data-cache/synth2] [--runtime openvino
         --precision int8]
 """
 
@@ -19,13 +19,11 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0916_b5989651_mini-val"
 

@@ -13,8 +13,8 @@ Reported, never asserted; the CPU is printed.
 (variant, k) in a fresh subprocess so that peak RSS is its own; missing views the first k cameras of a fixed
 random permutation (seed 0).
 
-    .venv/bin/python tests/bench/bench_missing_views.py [--repeats 7] [--threads 2] [--json F] [--compile]
-    .venv/bin/python tests/bench/bench_missing_views.py --variants --config small [--repeats 5]
+    .venv/bin/python -m tests.bench.bench_missing_views [--repeats 7] [--threads 2] [--json F] [--compile]
+    .venv/bin/python -m tests.bench.bench_missing_views --variants --config small [--repeats 5]
 """
 
 from __future__ import annotations

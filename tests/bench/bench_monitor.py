@@ -10,10 +10,10 @@ their counts stop changing. Reported per row: frames published, counted (summed 
 monitors count it, backlog drops, the rate the monitors kept up with, the monitor's resident memory per vehicle,
 and what a ``/metrics`` scrape and a full snapshot cost at that fleet size.
 
-    .venv/bin/python tests/bench/bench_monitor.py                      # the table of results/monitor/README.md
-    .venv/bin/python tests/bench/bench_monitor.py --rows 10000x1 --shards 2 --seconds 20
-    .venv/bin/python tests/bench/bench_monitor.py --json out.json
-    .venv/bin/python tests/bench/bench_monitor.py --rows 10000x2 --transport both   # TLS + ACL against plain tcp
+    .venv/bin/python -m tests.bench.bench_monitor                      # the table of results/monitor/README.md
+    .venv/bin/python -m tests.bench.bench_monitor --rows 10000x1 --shards 2 --seconds 20
+    .venv/bin/python -m tests.bench.bench_monitor --json out.json
+    .venv/bin/python -m tests.bench.bench_monitor --rows 10000x2 --transport both   # TLS + ACL against plain tcp
 
 --transport: ``tls`` (default) runs the router with its shipped config (mutual TLS, the access control), the
 monitors and the publisher with their roles' certificates (made by deploy/zenoh/make_certs.py for the run);
@@ -34,10 +34,9 @@ from pathlib import Path
 
 import httpx
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
+from tests.integration.server_helpers import free_port
 
-from tests.integration.server_helpers import free_port  # noqa: E402
+REPO = Path(__file__).resolve().parents[2]
 
 ROWS = ["100x20", "1000x2", "1000x10", "10000x1", "5000x3", "10000x2"]
 

@@ -7,7 +7,7 @@ then is not steady state), the p50/p99 latency of the admitted (200) requests, r
 errors (5xx; the goal is 0). The goals: >= 80 % of the 1-client goodput with 16 clients ignoring
 Retry-After, >= 95 % with clients honouring it (the SDK's default retry policy).
 
-    .venv/bin/python tests/bench/bench_overload.py [--checkpoint C] [--seconds 30] [--clients 16] [--threads 2]
+    .venv/bin/python -m tests.bench.bench_overload [--checkpoint C] [--seconds 30] [--clients 16] [--threads 2]
                                                    [--io-nice N] [--event-loop L]
 
 The clients run in this process (threads; the HTTP work releases the GIL), so on a 2-core machine they
@@ -19,13 +19,11 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 import threading
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 
 

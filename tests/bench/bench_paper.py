@@ -9,7 +9,7 @@ one untimed frame), the runtime it serves, and the server process's peak residen
 one, a paper-config checkpoint of random weights is written first, marked as a conversion marks it (MMR untrained):
 the latency of this network does not depend on its weights.
 
-    .venv/bin/python tests/bench/bench_paper.py [--checkpoint C] [--threads 2] [--repeat 1] [--runtime openvino]
+    .venv/bin/python -m tests.bench.bench_paper [--checkpoint C] [--threads 2] [--repeat 1] [--runtime openvino]
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT")
 
 

@@ -4,18 +4,16 @@ Prints, for k = 0 and 1 (CAM_BACK missing): the argmax agreement over the 200x20
 difference (uint8), each runtime's time and the graph runtime's fallbacks to eager. ``CHECKPOINT``: a converted
 SurroundOcc checkpoint (``m2occ convert surroundocc``); its weights do not change what is compared.
 
-    .venv/bin/python tests/bench/bench_paper_agreement.py CHECKPOINT [--threads 2]
+    .venv/bin/python -m tests.bench.bench_paper_agreement CHECKPOINT [--threads 2]
 """
 
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 
 def main() -> None:

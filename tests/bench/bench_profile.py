@@ -14,7 +14,7 @@ CAM_BACK_RIGHT), 2 threads by default:
 Each (runtime, k) is the median of --repeats after two warm-ups; the counters are of the last run. Reported, not
 asserted. The CPU is printed: per-layer kernels differ by CPU (brgconv_avx2 / avx512 / amx).
 
-    .venv/bin/python tests/bench/bench_profile.py [--repeats 5] [--threads 2] [--top 8] [--out results/runtimes/profile.md]
+    .venv/bin/python -m tests.bench.bench_profile [--repeats 5] [--threads 2] [--top 8] [--out results/runtimes/profile.md]
 """
 
 from __future__ import annotations
@@ -29,8 +29,7 @@ from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from real_frame import BENCH_MISSING, bench_inputs  # noqa: E402
+from tests.bench.real_frame import BENCH_MISSING, bench_inputs
 
 PARTS = ("backbone", "mmr", "encoders", "head", "fmm_volumes", "fmm")
 

@@ -6,7 +6,7 @@ fp32 eager (``--runtime eager --precision fp32``); auto with an empty cache fold
 built and timed, graphs exported); auto again with that folder (warm: the cached choice, the cached graph,
 OpenVINO's compiled-model cache). Target: warm <= 10 s; cold is reported.
 
-    .venv/bin/python tests/bench/bench_ready.py [--checkpoint C] [--threads 2]
+    .venv/bin/python -m tests.bench.bench_ready [--checkpoint C] [--threads 2]
 """
 
 from __future__ import annotations
@@ -18,7 +18,6 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 
 def main() -> None:

@@ -7,7 +7,7 @@ each row once more in a fresh subprocess, so that its memory is its own. The fra
 is the first nuScenes sample of ../shared/data (its six JPEGs and calibration); the k = 3 missing views
 are CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT. Also reports each row's argmax agreement with fp32 eager.
 
-    .venv/bin/python tests/bench/bench_runtimes.py [--checkpoint C] [--threads 2] [--repeats 7] [--json F]
+    .venv/bin/python -m tests.bench.bench_runtimes [--checkpoint C] [--threads 2] [--repeats 7] [--json F]
 """
 
 from __future__ import annotations

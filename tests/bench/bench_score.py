@@ -3,20 +3,18 @@
 Same dataset, same checkpoint (default: the shipped model), same setting (CAM_BACK missing), one run;
 the server is a subprocess on 127.0.0.1 with the same torch thread count.
 
-    .venv/bin/python tests/bench/bench_score.py --data data-cache/synth [--n 30] [--threads 2]
+    .venv/bin/python -m tests.bench.bench_score --data data-cache/synth [--n 30] [--threads 2]
 """
 
 from __future__ import annotations
 
 import argparse
 import shutil
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 
 def main() -> None:

@@ -10,7 +10,7 @@ run. Reported:
   at the input size, one thread and in parallel (what it does now);
 * the grid encodings: bytes and encode/decode ms on the real prediction.
 
-    .venv/bin/python tests/bench/bench_service.py [--checkpoint C] [--rounds 15] [--threads 2] [--runtime R] [--precision P]
+    .venv/bin/python -m tests.bench.bench_service [--checkpoint C] [--rounds 15] [--threads 2] [--runtime R] [--precision P]
 
 ``--runtime`` (model.inference.runtime; default eager) is used by the server and the in-process path alike.
 """
@@ -20,12 +20,10 @@ from __future__ import annotations
 import argparse
 import io
 import statistics
-import sys
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 

@@ -14,8 +14,8 @@ inference on a Zen 1 EPYC): a soak measures what steady use leaks, not a queue t
 Targets: 0 errors; RSS growth after the first 5 minutes <= 5 %; fds and threads flat; p99 of the last
 10 minutes <= 1.2x the first 10.
 
-    .venv/bin/python tests/bench/bench_soak.py                       # 60 minutes, 4 clients at 0.1 req/s each
-    .venv/bin/python tests/bench/bench_soak.py --minutes 3 --out /tmp/soak
+    .venv/bin/python -m tests.bench.bench_soak                       # 60 minutes, 4 clients at 0.1 req/s each
+    .venv/bin/python -m tests.bench.bench_soak --minutes 3 --out /tmp/soak
 """
 
 from __future__ import annotations
@@ -24,7 +24,6 @@ import argparse
 import json
 import platform
 import statistics
-import sys
 import tempfile
 import threading
 import time
@@ -33,12 +32,11 @@ from pathlib import Path
 
 import psutil
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
+from m2occ.client import Client, request_from_folder
+from m2occ.proto.v1 import occupancy_pb2 as pb
+from tests.integration.server_helpers import Server, free_port, start_monitor, stop_processes
 
-from m2occ.client import Client, request_from_folder  # noqa: E402
-from m2occ.proto.v1 import occupancy_pb2 as pb  # noqa: E402
-from tests.integration.server_helpers import Server, free_port, start_monitor, stop_processes  # noqa: E402
+REPO = Path(__file__).resolve().parents[2]
 
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 DROPS = ([], ["CAM_BACK"], ["CAM_BACK", "CAM_FRONT_LEFT", "CAM_BACK_RIGHT"])
@@ -224,7 +222,7 @@ def main() -> None:
              f"cameras (the real nuScenes sample); events on (Zenoh to a real `m2occ monitor`). Server exit code on "
              f"SIGTERM at the end: {rc}.",
              "",
-             "    .venv/bin/python tests/bench/bench_soak.py --minutes " + str(args.minutes),
+             "    .venv/bin/python -m tests.bench.bench_soak --minutes " + str(args.minutes),
              "",
              "| target | measured | held |", "|---|---|---|",
              *[f"| {t} | {m} | {'yes' if h else '**no**'} |" for t, m, h in verdicts],

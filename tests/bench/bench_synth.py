@@ -1,6 +1,6 @@
 """Benchmark: synthetic benchmark v2 generation speed (scenes per second at 320x180 on this machine's cores).
 
-    .venv/bin/python tests/bench/bench_synth.py [--scenes 40] [--workers 2]
+    .venv/bin/python -m tests.bench.bench_synth [--scenes 40] [--workers 2]
 
 The goal: >= 2 scenes/s at 320x180 on 2 cores. Reports the wall-clock rate of ``m2occ synth`` (rendering,
 labels with the visibility mask, JPEG and label files, the stats report) and the time per stage of one scene.
@@ -9,13 +9,11 @@ labels with the visibility mask, JPEG and label files, the stats report) and the
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 
 def main() -> None:

@@ -8,7 +8,7 @@ and this client runs on the others, so no server is favoured by where it was sch
 latency per server and transport, and the ratios on / off-A and off-B / off-A. Targets: off
 costs nothing measurable (the off path is one ``is None`` test per request), on adds <= 2 %.
 
-    .venv/bin/python tests/bench/bench_tracing.py [--checkpoint C] [--rounds 40] [--threads 1]
+    .venv/bin/python -m tests.bench.bench_tracing [--checkpoint C] [--rounds 40] [--threads 1]
 """
 
 from __future__ import annotations
@@ -16,11 +16,9 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
-import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 SAMPLE = REPO.parent / "shared" / "data" / "nuscenes-sample" / "scene-0061_ca9a282c_mmdet3d-demo"
 

@@ -7,7 +7,7 @@ commit, checked out in a temporary git worktree), runs interleaved (before, afte
 the machine's drift hits both; the step time is the median over the runs of each run's mean step after
 ``--skip``. Ratios before/after are reported, never asserted.
 
-    .venv/bin/python tests/bench/bench_train.py --recipes [--before e1e4943] [--steps 12] [--rounds 2]
+    .venv/bin/python -m tests.bench.bench_train --recipes [--before e1e4943] [--steps 12] [--rounds 2]
 
 ``--compile``: the shipped recipe (``mmr_fmm @ both``, MMR strip skip, warm-started from the
 shipped baseline), eager against ``m2occ train --compile`` (inductor on the backbone, lifting and head, the
@@ -16,7 +16,7 @@ compiled runs' first steps compile), the first step's time (compilation) and the
 each (the same training up to float rounding). Both in the precision ``train_shipped.sh`` picks on this CPU
 (bf16 autocast with AVX512-BF16 / AMX, fp32 elsewhere); where that is bf16, an fp32 eager row as well.
 
-    .venv/bin/python tests/bench/bench_train.py --compile [--steps 14] [--rounds 2]
+    .venv/bin/python -m tests.bench.bench_train --compile [--steps 14] [--rounds 2]
 
 One synthetic dataset, one config (default ``small``), the same global batch (2) and schedule for every
 row; each row trains ``--steps`` steps from scratch and its rate is taken from losses.csv, leaving out the
@@ -25,7 +25,7 @@ first ``--skip`` steps (start-up, first decode of the images). Rows:
 * 1 process, DataLoader with ``--workers`` workers (decoding every step, in the workers);
 * torchrun, 2 processes x 1 thread each, in-loop loading (the global batch split 1 + 1).
 
-    .venv/bin/python tests/bench/bench_train.py [--config small] [--steps 20] [--scenes 24]
+    .venv/bin/python -m tests.bench.bench_train [--config small] [--steps 20] [--scenes 24]
 """
 
 from __future__ import annotations
@@ -39,7 +39,6 @@ import tempfile
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 
 def _rate(out: Path, skip: int) -> float:

@@ -10,7 +10,7 @@ lidar2img, CAM_BACK missing): 1-client latency (median of --requests) and goodpu
 Reported, never asserted. Needs scripts/setup_triton.sh (.venv-triton, made with /usr/bin/python3.11:
 PyTriton's Python-backend stub links Debian's libpython3.11) and .venv-oip (scripts/setup.sh).
 
-    .venv/bin/python tests/bench/bench_triton.py [--seconds 20] [--threads 2]
+    .venv/bin/python -m tests.bench.bench_triton [--seconds 20] [--threads 2]
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO))
 
 TRITON_SERVER = r"""
 import sys, numpy as np, onnxruntime as ort

@@ -25,10 +25,10 @@ def _run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
 def test_every_part_registers_its_subcommands():
     names = {ep.name for ep in entry_points(group=COMMANDS)}
     assert names == EXPECTED
-    owners = {ep.name: ep.value.split(".")[0] for ep in entry_points(group=COMMANDS)}
+    owners = {ep.name: ".".join(ep.value.split(":")[0].split(".")[:2]) for ep in entry_points(group=COMMANDS)}
     assert owners["predict"] == "m2occ.client" and owners["monitor"] == owners["fleet-sim"] == "m2occ.monitor"
     assert owners["zenoh-acl"] == "m2occ.monitor"
-    assert owners["serve"] == "service" and owners["train"] == "model"
+    assert owners["serve"] == "m2occ.service" and owners["train"] == "m2occ.model"
 
 
 def test_top_level_help_lists_subcommands():
@@ -108,7 +108,7 @@ def test_choices_come_from_the_code():
 def test_import_contracts_cover_every_model_module():
     """service/ may import model.predictor, model.config and model.errors only: every other module and room is listed."""
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
-    contract = next(c for c in cfg if c["source_modules"] == ["m2occ.service"])
+    contract = next(c for c in cfg if c.get("source_modules") == ["m2occ.service"])
     mods = {p.stem for p in (REPO / "model").glob("*.py")} | {p.name for p in (REPO / "model").iterdir() if p.is_dir()
                                                                 and (p / "__init__.py").is_file()}
     allowed = {"__init__", "predictor", "config", "errors"}
@@ -120,7 +120,7 @@ STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # docs/design.md §11'
 
 def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_and_the_stable_paths():
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
-    layers = next(c for c in cfg if c["type"] == "layers" and c["containers"] == ["m2occ.model"])["layers"]
+    layers = next(c for c in cfg if c["type"] == "layers" and c.get("containers") == ["m2occ.model"])["layers"]
     named = {name.strip() for layer in layers for name in layer.split("|")}
     model = REPO / "model"
     rooms = {p.name for p in model.iterdir() if (p / "__init__.py").is_file()}

@@ -64,7 +64,7 @@ def test_unknown_encoding_and_bad_shapes():
         decode(b"", (0, 1, 1), "raw")
 
 
-@pytest.mark.parametrize("proto", ["m2occ/v1/occupancy.proto", "m2occ/oip/grpc_predict_v2.proto"])
+@pytest.mark.parametrize("proto", ["m2occ/proto/v1/occupancy.proto", "m2occ/proto/oip/grpc_predict_v2.proto"])
 def test_generated_proto_code_is_fresh(tmp_path, proto):
     """The committed *_pb2*.py equal what proto/generate.sh makes from the .proto files."""
     src = REPO / "proto"

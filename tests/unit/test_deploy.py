@@ -123,7 +123,8 @@ def test_the_wheel_the_image_installs_carries_the_shipped_model(tmp_path):
     shipped = subprocess.run(["git", "ls-files", "model/checkpoints", "model/rigs"], cwd=REPO, capture_output=True,
                              text=True).stdout.split()
     assert shipped and "model/checkpoints/manifest.json" in shipped
-    missing = [f for f in shipped if f not in names]
+    assert {n.split('/')[0] for n in names if '.dist-info/' not in n} == {'m2occ'}  # one import root
+    missing = [f for f in shipped if f"m2occ/{f}" not in names]  # model/ is installed as m2occ.model
     assert not missing, f"not in the wheel (pyproject [tool.setuptools.package-data]): {missing}"
 
 
