@@ -59,7 +59,8 @@ def _dataset(path: str, split: str, flag: str = "--data") -> Path:
 
 def _runtime_flags(p: argparse.ArgumentParser, runtime: str = "eager", precision: str = "fp32") -> None:
     p.add_argument("--runtime", default=runtime, choices=RUNTIMES,
-                   help="where the forward pass runs (model.inference.runtime): eager; compile = inductor on the static graph; "
+                   help="where the forward pass runs (m2occ.model.inference.runtime): eager; compile = inductor on the static "
+                   "graph; "
                    f"openvino / onnxruntime = the exported ONNX graph; auto = the fastest here (default {runtime})")
     p.add_argument("--precision", default=precision, choices=PRECISIONS,
                    help=f"fp32 or bf16 (autocast); auto = bf16 where the hardware computes it (default {precision})")
@@ -417,7 +418,7 @@ def add_score(sub: Sub) -> None:
     p.add_argument("--mcap", default=default(d, "mcap"), metavar="DIR",
                    help="also write one MCAP recording per scene and setting, DIR/<setting>/<scene>.mcap, for Foxglove / "
                    "Lichtblick (deploy/foxglove/layout.json): images, calibration, the grid, the ground truth, the "
-                   "view statuses, in time order; shards then score whole scenes (model.evaluation.recording)")
+                   "view statuses, in time order; shards then score whole scenes (m2occ.model.evaluation.recording)")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     p.set_defaults(func=_cmd_score, exit_promptly=True)  # m2occ.cli.run: the process ends once written
 
@@ -590,7 +591,7 @@ def add_accuracy(sub: Sub) -> None:
         description="The paper protocol (13 settings) on the first --scenes val scenes, fp32 eager and each candidate "
         "on the same frames: IoU and mIoU per setting, the largest |dIoU| and |dmIoU| against fp32 eager, and the "
         "argmax agreement. Written to CHECKPOINT.accuracy.json (rows of an earlier record of the same weights and "
-        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (model.inference.autoselect).",
+        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (m2occ.model.inference.autoselect).",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
     p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
@@ -639,7 +640,7 @@ def add_convert(sub: Sub) -> None:
         "convert", help="convert SurroundOcc's published checkpoint (.pth) into this service's safetensors",
         description="Read an mmcv checkpoint of SurroundOcc without running code from its pickle (a pickle that asks "
         "for anything but tensors and plain values is refused), map every key onto the paper config's network "
-        "(SurroundOcc's ResNet-101-DCN, FPN, OccHead; model.inference.convert says how), and write NAME.safetensors "
+        "(SurroundOcc's ResNet-101-DCN, FPN, OccHead; m2occ.model.inference.convert says how), and write NAME.safetensors "
         "and its sidecar NAME.json: the source's sha256, the mapped and dropped keys (with the reason) and the new "
         "ones (MMR starts fresh, FMM's prototypes at zero: the result is SurroundOcc at step 0). A key that does "
         "not fit is refused by name and nothing is written. Serve it with m2occ serve --checkpoint NAME.safetensors; "

@@ -1,4 +1,5 @@
-"""docs/design.md §11's stable path ``m2occ.model.config`` (``get_config``, ``ModelConfig``, the classes and cameras).
+"""docs/architecture.md ("Stable Python and CLI surface")'s stable path ``m2occ.model.config`` (``get_config``,
+``ModelConfig``, the classes and cameras).
 
 Nothing is defined here: the configs are the network's (``m2occ.model.network.config``); this name stays because
 users and outside checks import it. Code inside ``model/`` imports the room's path.

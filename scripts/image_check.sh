@@ -117,7 +117,7 @@ UID_IN=$("${PODMAN[@]}" exec "$SERVE" id -u)
 [ "$UID_IN" = 10001 ] || fail "runs as uid $UID_IN, not 10001"
 "${PODMAN[@]}" exec "$SERVE" sh -c 'touch /opt/venv/x 2>/dev/null' && fail "the root file system is writable"
 "${PODMAN[@]}" exec "$SERVE" sh -c 'ls /cache | grep -q .' || fail "nothing was cached in /cache"
-# the stage graphs exported at build time were read, not exported again (model.inference.autoselect.cached_graphs)
+# the stage graphs exported at build time were read, not exported again (m2occ.model.inference.autoselect.cached_graphs)
 "${PODMAN[@]}" exec "$SERVE" sh -c 'ls /cache/graphs/*/*.onnx 2>/dev/null | grep -q .' \
   && fail "the first start exported its stage graphs again (the image's prebuilt ones were not used)"
 "$PY" - "$HP" "$SAMPLE" <<'EOF' || fail "predict"

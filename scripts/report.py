@@ -8,7 +8,7 @@ Reads RESULTS_DIR/warm<STEPS>/<job>/results.json (``scripts/train_shipped.sh``; 
 left out, a parked one listed with its step, and rows finished on another schedule named; a job's folder may be
 its strip-skip variant, ``<job>-skip``). Every result is stored once, in its row's folder. For the schedule of the
 shipped pair (the steps in model/checkpoints/m2occ-small.json: ``warm2400``) it writes RESULTS_DIR/README.md,
-points the stable paths of docs/design.md §11 (RESULTS_DIR/{baseline,mmr_fmm}/, RESULTS_DIR/ablation/<variant>/)
+points the stable paths of docs/architecture.md (RESULTS_DIR/{baseline,mmr_fmm}/, RESULTS_DIR/ablation/<variant>/)
 at the pair's and the ablation variants' row folders (relative links, never copies; a variant the shipped schedule
 has no row for has none, so no stable path mixes two schedules), rewrites the project README's results table
 between its markers (``README_BEGIN`` / ``README_END``; a test checks it is what this script writes), and, with
@@ -160,7 +160,8 @@ def with_readme_table(text: str, table: list[str]) -> str:
 
 
 def link_stable_paths(root: Path, warm: Path, folder: dict[str, str]) -> None:
-    """The stable paths of docs/design.md §11 (``root/{baseline,mmr_fmm}``, ``root/ablation/<variant>``) as links
+    """The stable paths of docs/architecture.md's stable surface (``root/{baseline,mmr_fmm}``, ``root/ablation/<variant>``)
+    as links
     to the shipped schedule's rows, never copies; a variant the schedule has no row for loses its link (no stable
     path mixes two schedules)."""
     for j, _, _, variant in JOBS:

@@ -10,7 +10,7 @@
 # other is compared with. FMM prototypes start at zero (FMM = identity at step 0; measured against class
 # means in results/synth-small/README.md). bf16 autocast where the CPU has AMX or AVX512-BF16, fp32 elsewhere
 # (an AVX512 Xeon without BF16 emulates it, slower); AMP=bf16|off overrides, DEVICE=cuda trains on a GPU.
-# A job is NAME=VARIANT@RECIPE (model.network.config.VARIANTS, RECIPES), with +skip for MMR's strip skip (
+# A job is NAME=VARIANT@RECIPE (m2occ.model.network.config.VARIANTS, RECIPES), with +skip for MMR's strip skip (
 # MMRConfig.strip_skip, train --mmr-strip-skip), run in their order of priority:
 #   A baseline · B mmr_fmm@both · C mmr@both · D mmr_fmm@split · E mmr_fmm@rvm · F mmr_fmm_multi@both ·
 #   G baseline_rvm@both

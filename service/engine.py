@@ -101,7 +101,7 @@ class Engine:
         self.instance = as_chunk(settings.instance or f"{socket.gethostname()}-{os.getpid()}")
         # Called in the inference thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []
-        self.tracer: Any = None  # an OpenTelemetry tracer when tracing is on (service.tracing); None = off
+        self.tracer: Any = None  # an OpenTelemetry tracer when tracing is on (m2occ.service.tracing); None = off
 
     # -- lifecycle ----------------------------------------------------------------------------------
     def load(self) -> None:

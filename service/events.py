@@ -27,7 +27,8 @@ session (retrying while no router answers), batches and publishes.
 **Why per-instance partition publishers** (measured by ``tests/bench/bench_monitor.py``,
 ``results/monitor/README.md``): a stateless instance behind a balancer sees every vehicle, and one zenoh-ext
 advanced publisher per vehicle (what this module did before) makes the monitor follow thousands of them,
-which it cannot (docs/design.md §8: 1,900 samples/s, 18 % delivered, from 2,000 advanced publishers); their caches
+which it cannot (docs/architecture.md ("Events over Zenoh"): 1,900 samples/s, 18 % delivered, from 2,000 advanced
+publishers); their caches
 churned once a fleet outgrew ``max_vehicles``. Now an instance holds at most ``partitions`` advanced
 publishers whatever the fleet's size, a monitor follows ``partitions x instances`` of them, batching divides
 the samples by the records a batch holds, and the partition in the key is what monitor shards split the fleet

@@ -51,7 +51,7 @@ class Metrics:
             "Zenoh events certainly lost (queue full, no session, or pushed out of a cache while disconnected)",
             registry=r)
 
-        # the live Foxglove viewer (service.foxglove_live): frames per viewer sent or dropped (a full viewer
+        # the live Foxglove viewer (m2occ.service.foxglove_live): frames per viewer sent or dropped (a full viewer
         # queue drops its oldest), and the viewers connected
         self.foxglove_frames = Counter("m2occ_foxglove_frames_total", "Frames for Foxglove viewers, per viewer",
                                        ["outcome"], registry=r)

@@ -31,10 +31,10 @@ class Settings(BaseSettings):
     checkpoint: str | None = Field(None, description="model .safetensors with its .json sidecar (default: the shipped model)")
     device: str = Field("cpu", description="torch device")
     runtime: Literal["auto", "eager", "compile", "openvino", "onnxruntime"] = Field(
-        "auto", description="where the forward pass runs (model.inference.runtime): eager torch; compile = inductor on the "
+        "auto", description="where the forward pass runs (m2occ.model.inference.runtime): eager torch; compile = inductor on the "
                             "static graph (~2 min to compile at start); openvino / onnxruntime = the exported ONNX "
                             "graph; auto = the fastest measured at start-up among those within the model's "
-                            "accuracy record (model.inference.autoselect; the choice is cached)")
+                            "accuracy record (m2occ.model.inference.autoselect; the choice is cached)")
     precision: Literal["auto", "fp32", "bf16", "int8"] = Field(
         "auto", description="inference precision: fp32; bf16 (autocast on eager/compile, OpenVINO's precision hint; "
                             "native bf16 only for OpenVINO); int8 (OpenVINO, the checkpoint's quantised graph); "
@@ -92,7 +92,7 @@ class Settings(BaseSettings):
                               description="batches of fleet frames kept per partition for monitors to recover after "
                                           "an outage or fetch when they start (Zenoh advanced publishers; memory "
                                           "bound: partitions x this many x 64 records x ~250 bytes, ~65 MiB at 256 "
-                                          "under full load; service.events)")
+                                          "under full load; m2occ.service.events)")
     events_partitions: int = Field(16, ge=1, le=1024,
                                    description="partitions of the vehicle ids in the fleet frame stream "
                                                "(m2occ/fleet/frames/<partition>/<instance>): what monitor shards "
@@ -102,7 +102,7 @@ class Settings(BaseSettings):
                                     description="ROS 2 domain id of the diagnostics (default ROS_DOMAIN_ID, else 0; "
                                                 "a ROS_DOMAIN_ID that is not a number is refused, as by the monitor)")
     foxglove: str = Field("", description="HOST:PORT: serve the frames this instance answers to Foxglove / Lichtblick "
-                                          "over the Foxglove WebSocket protocol (service.foxglove_live; off when "
+                                          "over the Foxglove WebSocket protocol (m2occ.service.foxglove_live; off when "
                                           "empty). It has no authentication: bind 127.0.0.1, or put the operator's "
                                           "own access control in front")
     foxglove_queue: int = Field(4, ge=1, le=1024, description="frames queued per Foxglove viewer; a viewer that "

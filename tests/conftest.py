@@ -3,12 +3,30 @@
 from __future__ import annotations
 
 import gc
+import importlib.abc
+import sys
 from pathlib import Path
 
 import pytest
 import torch
 
 REPO = Path(__file__).resolve().parents[1]
+
+
+class _FoldersAreNotPackages(importlib.abc.MetaPathFinder):
+    """pytest puts the repository root on the path (for ``tests.*``), where the folders model/ and service/ would
+    import as top-level packages of their own. Installed, they are ``m2occ.model`` and ``m2occ.service``; code
+    that named the folders would pass here and fail for a user, so they cannot be imported in the tests."""
+
+    FOLDERS = ("model", "service", "proto", "common", "clients")
+
+    def find_spec(self, name, path=None, target=None):
+        if name in self.FOLDERS:
+            raise ModuleNotFoundError(f"{name!r} is a folder of the repository, not a package: import m2occ.*")
+        return None
+
+
+sys.meta_path.insert(0, _FoldersAreNotPackages())
 SHARED_DATA = REPO.parent / "shared" / "data" / "nuscenes-sample"
 SAMPLE_0061 = SHARED_DATA / "scene-0061_ca9a282c_mmdet3d-demo"
 SAMPLE_0916 = SHARED_DATA / "scene-0916_b5989651_mini-val"

@@ -8,7 +8,8 @@ service refuses such a frame; this is an evaluation setting only). Protocols: ``
 ``single`` (full + each camera), ``dropout`` (full + k = 1..5 + N), ``paper`` (all of them),
 ``ablation`` (full, missing:CAM_BACK, dropout:3 and dropout:N: the settings of the ablation table).
 
-``m2occ eval --checkpoint C --data D --protocol P --out DIR`` writes DIR/results.json (docs/design.md §11),
+``m2occ eval --checkpoint C --data D --protocol P --out DIR`` writes DIR/results.json (docs/architecture.md,
+"Stable Python and CLI surface"),
 DIR/results.md (the paper's Table I layout: IoU, mIoU and the 16 per-class IoUs per setting),
 DIR/results.csv and DIR/iou_vs_missing.png (IoU and mIoU against the number of missing views, one
 line per variant, for this run and any ``--compare`` result folders).
@@ -233,7 +234,8 @@ def evaluate(
     precision: str = "fp32",
 ) -> dict:
     """Run the protocol on ``device`` (``m2occ.model.jobs.distributed.DEVICES``) in ``runtime`` at ``precision``
-    (``m2occ.model.inference.runtime``); returns the results dict of docs/design.md §11 (with the runtime and precision)."""
+    (``m2occ.model.inference.runtime``); returns the results dict of docs/architecture.md, "Stable Python and CLI
+    surface" (with the runtime and precision)."""
     loaded = checkpoint.load(ckpt_path)
     cfg = loaded.config
     predict, runtime_used, precision_used = sample_predictor(loaded, device, runtime, precision)

@@ -394,7 +394,7 @@ def merge(out: str | Path, dirs: list[str | Path] | None = None) -> tuple[dict, 
         for s in settings:
             metrics[s.name].merge(OccupancyMetrics.from_state(d["counts"][s.name]))
         errors.update({t: r["error"] for t, r in d["samples"].items() if r["status"] == "error"})
-    # the index carries the config (its checkpoint is named, not located: model.data.provenance); an index written
+    # the index carries the config (its checkpoint is named, not located: m2occ.model.data.provenance); an index written
     # before it did names a checkpoint file to read it from
     if "model_config" in first:
         cfg = ModelConfig.from_dict(first["model_config"])

@@ -1,6 +1,7 @@
 """``--runtime auto`` / ``--precision auto``: serve the fastest runtime x precision that keeps the accuracy bound.
 
-The accuracy bound (docs/design.md §4): on the paper protocol over >= 50 val scenes of the benchmark, IoU and mIoU
+The accuracy bound (docs/architecture.md ("The model")): on the paper protocol over >= 50 val scenes of the benchmark, IoU
+and mIoU
 within 0.2 of fp32 eager in every setting. ``m2occ accuracy`` (``m2occ.model.evaluation.accuracy``) measures it per checkpoint
 and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_accuracy``). At start-up
 ``choose``:

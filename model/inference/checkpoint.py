@@ -137,7 +137,7 @@ def load(path: str | Path, expect_config: ModelConfig | None = None, device: str
                                   f"{tuple(own[k].shape)}")
     model.load_state_dict(state)
     if "mmr" in meta.get("untrained", []) and model.mmr is not None:
-        # A converted SurroundOcc checkpoint (model.inference.convert): its MMR was never trained, so a missing
+        # A converted SurroundOcc checkpoint (m2occ.model.inference.convert): its MMR was never trained, so a missing
         # view stays what SurroundOcc makes of it (zero features, seen by no voxel) until training fills it in.
         model.mmr = None
         log.warning("MMR is untrained in this checkpoint: missing views are not reconstructed",
@@ -152,14 +152,14 @@ def state_equal(a: M2Occ, b: M2Occ) -> bool:
 
 
 # ---- sidecar files beside a checkpoint: every format read and written here --------------------------------
-# NAME.json (the sidecar above), NAME.accuracy.json (model.evaluation.accuracy's record of each runtime x
+# NAME.json (the sidecar above), NAME.accuracy.json (m2occ.model.evaluation.accuracy's record of each runtime x
 # precision against fp32 eager), NAME.int8.STAGE.xml + .bin (the quantised OpenVINO graphs of the stages
-# our runtimes serve, model.inference.stages) and NAME.int8.json (their record: what they
+# our runtimes serve, m2occ.model.inference.stages) and NAME.int8.json (their record: what they
 # were quantised from, and how they were checked); NAME.graphs/ (the fp32 stage graphs exported ahead of time).
 # The int8 record is what names "the int8 graphs": ``int8_for`` returns its path, and the stage files are found
 # beside it (``int8_graphs``).
 
-INT8_STAGES = ("backbone", "mmr", "decoder")  # model.inference.stages.STAGES, in the order they run
+INT8_STAGES = ("backbone", "mmr", "decoder")  # m2occ.model.inference.stages.STAGES, in the order they run
 
 
 def accuracy_path(ckpt: str | Path) -> Path:

@@ -88,7 +88,7 @@ def _unsafe_reason(message: str) -> str:
 
 
 def _head_sequence(levels: int) -> tuple[list[str], list[str]]:
-    """SurroundOcc's ``deblocks`` and ``occ`` in order, as our ``head`` modules (model.network.head)."""
+    """SurroundOcc's ``deblocks`` and ``occ`` in order, as our ``head`` modules (m2occ.model.network.head)."""
     deblocks, occ = [], []
     for i in range(levels - 1, -1, -1):
         deblocks.append(f"head.convs.{i}")

@@ -4,8 +4,8 @@
 importing torch.
 """
 
-RUNTIMES = ("auto", "eager", "compile", "openvino", "onnxruntime")  # auto: measured (model.inference.autoselect)
-PRECISIONS = ("auto", "fp32", "bf16", "int8")  # auto: the fastest within the accuracy bound (model.inference.autoselect)
+RUNTIMES = ("auto", "eager", "compile", "openvino", "onnxruntime")  # auto: measured (m2occ.model.inference.autoselect)
+PRECISIONS = ("auto", "fp32", "bf16", "int8")  # auto: the fastest within the accuracy bound (m2occ.model.inference.autoselect)
 # What each runtime computes in (PRECISIONS without "auto").
 RUNTIME_PRECISIONS: dict[str, tuple[str, ...]] = {
     "eager": ("fp32", "bf16"), "compile": ("fp32", "bf16"), "openvino": ("fp32", "bf16", "int8"),

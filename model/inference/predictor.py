@@ -125,7 +125,7 @@ class Prediction:
 
 def default_checkpoint() -> Path:
     """The shipped default model's weights file, from model/checkpoints/manifest.json."""
-    manifest = resources.files("model").joinpath("checkpoints/manifest.json")
+    manifest = resources.files("m2occ.model").joinpath("checkpoints/manifest.json")
     if not manifest.is_file():
         raise CheckpointError("checkpoint", f"{manifest}: no shipped model manifest")
     data = json.loads(manifest.read_text())

@@ -18,7 +18,7 @@ __all__ = ["AMP_MODES", "DEVICES", "FMM_INITS", "PRECISIONS", "RUNTIMES", "Score
 T = TypeVar("T")
 DEVICES = ("auto", "cpu", "cuda")  # where a model runs; auto: cuda when available
 AMP_MODES = ("off", "bf16", "fp16")  # training precision (autocast; fp16 adds a gradient scaler)
-FMM_INITS = ("zero", "class-means")  # warm start: how FMM prototypes the init lacks start (model.training.warm_start)
+FMM_INITS = ("zero", "class-means")  # warm start: how FMM prototypes the init lacks start (m2occ.model.training.warm_start)
 
 
 def from_args(cls: type[T], args: argparse.Namespace) -> T:
@@ -52,7 +52,7 @@ class TrainOptions:
     warmup: int = 50
     clip: float = 35.0
     rvm: str = "0:0.2,1:0.35,2:0.2,3:0.1,4:0.1,5:0.05"
-    recipe: str = "rvm"  # rvm | split | both (model.network.config.RECIPES): what the occupancy head trains on
+    recipe: str = "rvm"  # rvm | split | both (m2occ.model.network.config.RECIPES): what the occupancy head trains on
     seed: int = 0
     save_every: int = 100
     threads: int = 0
@@ -62,10 +62,11 @@ class TrainOptions:
     device: str = "auto"  # cpu | cuda | auto (cuda when available)
     amp: str = "off"  # bf16 | fp16 | off
     workers: int = -1  # DataLoader workers; -1 = auto (4 on CUDA, 0 = in-loop loading on CPU)
-    init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (model.training.warm_start)
+    init: str = ""  # warm start: a checkpoint whose matching tensors the run starts from (m2occ.model.training.warm_start)
     fmm_init: str = "zero"  # FMM prototypes the init lacks: FMM_INITS
     fmm_init_scenes: int = 8  # training scenes of the class-means pass
-    mmr_strip_skip: bool = False  # model.network.config.MMRConfig.strip_skip for a fresh MMR (results/synth-small/README.md)
+    # m2occ.model.network.config.MMRConfig.strip_skip for a fresh MMR (results/synth-small/README.md)
+    mmr_strip_skip: bool = False
     keep_every: int = 0  # also keep the weights every N steps: OUT/snapshots/step-NNNNNN.safetensors (0 = never)
     compile: bool = False  # inductor on the backbone, lifting and head, the lifting on static slots (train.compile_parts)
 
@@ -84,6 +85,7 @@ class ScoreOptions:
     seed: int = 0
     progress: bool = True
     device: str = "auto"  # in-process scoring: cpu | cuda | auto (cuda when available)
-    runtime: str = "auto"  # in-process scoring: model.inference.runtime (RUNTIMES); auto measures (model.inference.autoselect)
+    # in-process scoring: m2occ.model.inference.runtime (RUNTIMES); auto measures (m2occ.model.inference.autoselect)
+    runtime: str = "auto"
     precision: str = "auto"  # in-process scoring: PRECISIONS
-    mcap: str = ""  # a folder: one MCAP recording per scene and setting (model.evaluation.recording); "" = none
+    mcap: str = ""  # a folder: one MCAP recording per scene and setting (m2occ.model.evaluation.recording); "" = none

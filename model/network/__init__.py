@@ -8,7 +8,8 @@ MMR is read here alone.
 
 
 def __getattr__(name: str) -> object:
-    # docs/design.md §11's stable name ``m2occ.model.network.M2Occ``, resolved on first use so that importing a torch-free part
+    # docs/architecture.md ("Stable Python and CLI surface")'s stable name ``m2occ.model.network.M2Occ``, resolved on first
+    # use so that importing a torch-free part
     # (``m2occ.model.network.config``, the command line's choices) does not load torch.
     if name == "M2Occ":
         from m2occ.model.network.m2occ import M2Occ

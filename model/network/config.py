@@ -72,9 +72,9 @@ class ModelConfig:
     input_fit: str = "resize"
     pc_range: tuple[float, float, float, float, float, float] = (-50.0, -50.0, -5.0, 50.0, 50.0, 3.0)
     backbone_depth: int = 101  # torchvision ResNet depth: 18, 34, 50 or 101 (caffe style: 50, 101 or 152)
-    # "torchvision": a torchvision ResNet with GroupNorm, from scratch (small, tiny; model.network.backbone).
+    # "torchvision": a torchvision ResNet with GroupNorm, from scratch (small, tiny; m2occ.model.network.backbone).
     # "surroundocc": SurroundOcc's caffe-style ResNet with DCNv2 in the ``dcn_stages`` and frozen BN, the FPN
-    # after it (paper; model.network.caffe_resnet), the network SurroundOcc's published weights load into.
+    # after it (paper; m2occ.model.network.caffe_resnet), the network SurroundOcc's published weights load into.
     backbone_style: str = "torchvision"
     backbone_width: int = 64  # channels of the stem and of stage 1's bottleneck (caffe style; mmdet's base_channels)
     dcn_stages: tuple[bool, ...] = (False, False, True, True)
@@ -92,7 +92,7 @@ class ModelConfig:
     # attention, nothing for a voxel no camera sees (small, tiny). "surroundocc": SurroundOcc's lifting
     # (volume embeddings alone as queries; a 1x1 conv + ReLU per level, camera and level embeddings added to the
     # features; the attention's output projection after the camera mean, so an unseen voxel gets its bias), the
-    # one its weights compute (model.network.lifting).
+    # one its weights compute (m2occ.model.network.lifting).
     lifting_style: str = "m2occ"
     use_mmr: bool = True
     use_fmm: bool = True
@@ -271,8 +271,8 @@ def variant_config(cfg: ModelConfig, variant: str) -> ModelConfig:
 
 
 VARIANTS = ("baseline", "baseline_rvm", "mmr", "mmr_fmm", "mmr_fmm_multi")
-# Training recipes (what the occupancy head trains on, model.network.m2occ.M2Occ.forward): "rvm" the randomly
+# Training recipes (what the occupancy head trains on, m2occ.model.network.m2occ.M2Occ.forward): "rvm" the randomly
 # masked views, "split" the full views with masking for the MMR loss only (the authors'), "both" each.
 RECIPES = ("rvm", "split", "both")
-# Evaluation protocols of model.evaluation.evaluate (here, with the other names the command line offers as choices).
+# Evaluation protocols of m2occ.model.evaluation.evaluate (here, with the other names the command line offers as choices).
 PROTOCOLS = ("paper", "single", "dropout", "full", "ablation")

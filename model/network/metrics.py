@@ -1,4 +1,4 @@
-"""Occupancy metrics exactly as SurroundOcc computes them (docs/design.md §5).
+"""Occupancy metrics exactly as SurroundOcc computes them (docs/architecture.md ("Evaluation protocol")).
 
 Over all voxels whose ground truth is not 255: geometry IoU = |gt!=0 & pred!=0| / |gt!=0 | pred!=0|;
 per class k in 1..16: IoU_k = TP_k / (GT_k + PRED_k - TP_k) with counts summed over the whole dataset

@@ -181,7 +181,7 @@ class Rig:
     @staticmethod
     def nuscenes() -> Rig:
         """The real nuScenes rig (scene-0061 calibration, 1600x900 images), in nuScenes camera order."""
-        text = resources.files("model").joinpath("rigs/nuscenes.json").read_text()
+        text = resources.files("m2occ.model").joinpath("rigs/nuscenes.json").read_text()
         data = json.loads(text)["cameras"]
         return Rig.from_calibration(
             [c["name"] for c in data],

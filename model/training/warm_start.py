@@ -1,7 +1,8 @@
 """Warm start (``m2occ train --init CHECKPOINT``): begin a training run from the weights of another run.
 
 The paper starts SurroundOcc and M²-Occ from pretrained weights; ours start every variant from one trained
-SurroundOcc baseline (docs/design.md §4, docs/fidelity.md). ``load_matching`` copies every tensor of the init whose
+SurroundOcc baseline (docs/architecture.md ("The model"), docs/fidelity.md). ``load_matching`` copies every tensor of the
+init whose
 name and shape the new model shares; the modules the init lacks (MMR, FMM when the init is a baseline) keep
 their fresh initialisation, and tensors of the init the new model has no place for are dropped (listed). A
 shared tensor whose shape differs means another config (``tiny`` into ``small``, other widths): that is a
@@ -97,7 +98,7 @@ def load_matching(model: M2Occ, path: str | Path) -> InitReport:
         state = load_file(str(path))
     except (SafetensorError, OSError) as exc:
         raise CheckpointError("--init", f"{path}: not a readable safetensors file ({exc})") from exc
-    # A converted checkpoint's untrained modules (model.inference.convert: MMR) hold placeholders, not weights:
+    # A converted checkpoint's untrained modules (m2occ.model.inference.convert: MMR) hold placeholders, not weights:
     # they start fresh here, and are reported as new.
     for module in meta.get("untrained", []):
         state = {k: v for k, v in state.items() if not k.startswith(module + ".")}

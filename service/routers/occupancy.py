@@ -48,7 +48,7 @@ PREDICT_RESPONSES: dict[int | str, Any] = {
                                             "description": "m2occ.v1.PredictResponse"}}}},
     **error_responses(400, 401, 413, 415, 422, 429, 503, 504),
 }
-# Schemas the hand-written request body refers to (added to the document's components by service.app).
+# Schemas the hand-written request body refers to (added to the document's components by m2occ.service.app).
 EXTRA_SCHEMAS = (PredictRequestJSON,)
 
 

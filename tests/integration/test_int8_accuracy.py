@@ -98,7 +98,7 @@ def test_accuracy_record_holds_each_candidate_and_the_int8_graph_it_measured(tin
     refused = m2occ("accuracy", "--checkpoint", str(ck), "--data", str(data), "--candidates", "onnxruntime/int8")
     assert refused.returncode == 2 and "--candidates" in refused.stderr
     # 2 scenes are fewer than auto accepts: it serves the reference, and says how it decided; int8 asked, int8 runs
-    code = ("import json, sys; from model.predictor import Predictor; "
+    code = ("import json, sys; from m2occ.model.predictor import Predictor; "
             "p = Predictor.load(sys.argv[1], runtime='auto', precision='auto', threads=2); "
             "q = Predictor.load(sys.argv[1], runtime='openvino', precision='int8', threads=2); "
             "print(json.dumps([p.info()['runtime'], p.info()['precision'], p.info()['runtime_choice'], "

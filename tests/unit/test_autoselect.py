@@ -1,4 +1,4 @@
-"""``auto`` chooses by measurement within the accuracy record (model.inference.autoselect), and caches its choice."""
+"""``auto`` chooses by measurement within the accuracy record (m2occ.model.inference.autoselect), and caches its choice."""
 
 from __future__ import annotations
 

@@ -106,7 +106,7 @@ def test_choices_come_from_the_code():
 
 
 def test_import_contracts_cover_every_model_module():
-    """service/ may import model.predictor, model.config and model.errors only: every other module and room is listed."""
+    """service/ may import m2occ.model.predictor, .config and .errors only: every other module and room is listed."""
     cfg = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"]
     contract = next(c for c in cfg if c.get("source_modules") == ["m2occ.service"])
     mods = {p.stem for p in (REPO / "model").glob("*.py")} | {p.name for p in (REPO / "model").iterdir() if p.is_dir()
@@ -115,7 +115,7 @@ def test_import_contracts_cover_every_model_module():
     assert {f"m2occ.model.{m}" for m in mods - allowed} == set(contract["forbidden_modules"])
 
 
-STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # docs/design.md §11's names, re-exported from their rooms
+STABLE_PATHS = {"predictor", "config", "rig", "metrics"}  # the stable surface of docs/architecture.md, re-exported
 
 
 def test_every_room_of_model_is_a_layer_and_its_top_holds_only_errors_commands_and_the_stable_paths():

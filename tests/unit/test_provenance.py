@@ -1,4 +1,4 @@
-"""Records name their inputs without a machine's paths (model.data.provenance): what ships, and what is written."""
+"""Records name their inputs without a machine's paths (m2occ.model.data.provenance): what ships, and what is written."""
 
 from __future__ import annotations
 

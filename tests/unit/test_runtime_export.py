@@ -356,7 +356,7 @@ def test_every_openvino_graph_is_compiled_by_the_processs_one_core(monkeypatch):
 
 def test_runtime_and_precision_choices():
     assert resolve_runtime("eager", "cpu") == "eager"
-    assert resolve_runtime("auto", "cpu") == "auto"  # make_runtime measures (model.inference.autoselect)
+    assert resolve_runtime("auto", "cpu") == "auto"  # make_runtime measures (m2occ.model.inference.autoselect)
     with pytest.raises(ConfigError) as err:
         resolve_runtime("tensorrt", "cpu")
     assert err.value.field == "runtime"
@@ -482,8 +482,8 @@ def test_the_runtime_that_serves_specialises_its_graphs_in_the_background_and_an
 def test_a_process_that_exits_while_its_graphs_are_specialising_exits_cleanly():
     """The interpreter's exit stops the background compile after its current graph and waits for it: a thread
     still inside OpenVINO's compiler at finalisation would abort the process (exit -6)."""
-    code = ("from model.inference.autoselect import make_runtime; from model.network.config import get_config; "
-            "from model.network.m2occ import M2Occ; "
+    code = ("from m2occ.model.inference.autoselect import make_runtime; from m2occ.model.network.config import get_config; "
+            "from m2occ.model.network.m2occ import M2Occ; "
             "make_runtime(M2Occ(get_config('tiny')).eval(), 'cpu', 'openvino', 'fp32', 1); print('built')")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=REPO)
     assert out.returncode == 0 and "built" in out.stdout, out.stderr[-2000:]

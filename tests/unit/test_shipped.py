@@ -11,7 +11,7 @@ import pytest
 from m2occ.model.inference import checkpoint
 from m2occ.model.predictor import Predictor, default_checkpoint
 
-MANIFEST = Path(str(resources.files("model").joinpath("checkpoints/manifest.json")))
+MANIFEST = Path(str(resources.files("m2occ.model").joinpath("checkpoints/manifest.json")))
 
 
 def _entries() -> list[dict]:

@@ -1,4 +1,4 @@
-"""When the service traces: the standard OTEL_* variables decide (service.tracing)."""
+"""When the service traces: the standard OTEL_* variables decide (m2occ.service.tracing)."""
 
 import pytest
 

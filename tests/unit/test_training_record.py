@@ -1,4 +1,4 @@
-"""The training record's step time (model.training.train.median_step_s): what a step costs, pauses left out."""
+"""The training record's step time (m2occ.model.training.train.median_step_s): what a step costs, pauses left out."""
 
 from m2occ.model.training.train import median_step_s
 

@@ -1,4 +1,4 @@
-"""Warm start (model.training.warm_start, ``m2occ train --init``): what loads, what is new, what is refused."""
+"""Warm start (m2occ.model.training.warm_start, ``m2occ train --init``): what loads, what is new, what is refused."""
 
 import json
 
@@ -106,7 +106,7 @@ def test_train_init_records_what_it_loaded_and_a_config_clash_writes_nothing(tin
                  "--fmm-init-scenes", "2"]) == 0
     assert "init from" in capsys.readouterr().out
     rec = json.loads((run / "model.json").read_text())["training"]["init"]
-    # named without the machine's folders (model.data.provenance), and by its checksum
+    # named without the machine's folders (m2occ.model.data.provenance), and by its checksum
     assert rec["path"] == recorded_path(tiny_baseline) and rec["fmm_prototypes"] == "class-means (2 scenes)"
     assert not rec["path"].startswith("/")
     assert "mmr" in rec["new_modules"] and rec["dropped"] == 0

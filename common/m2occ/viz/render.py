@@ -1,4 +1,5 @@
-"""Pictures of occupancy grids in the paper's class colours (docs/design.md §12): BEV, 3D view, comparison strip.
+"""Pictures of occupancy grids in the paper's class colours (docs/architecture.md ("Class colours")): BEV, 3D view,
+comparison strip.
 
 numpy + Pillow only, so the SDK (``m2occ predict --render``) draws them as ``m2occ render`` does.
 

@@ -37,7 +37,7 @@ CLASS_NAMES: tuple[str, ...] = (
     "traffic_cone", "trailer", "truck", "driveable_surface", "other_flat", "sidewalk", "terrain", "manmade",
     "vegetation",
 )
-# The paper's figure colours (docs/design.md §12); index = label, "empty" is never drawn.
+# The paper's figure colours (docs/architecture.md ("Class colours")); index = label, "empty" is never drawn.
 CLASS_COLORS: tuple[tuple[int, int, int], ...] = (
     (0, 0, 0), (255, 120, 50), (255, 192, 203), (255, 255, 0), (0, 150, 245), (0, 255, 255), (200, 180, 0),
     (255, 0, 0), (255, 240, 150), (135, 60, 0), (160, 32, 240), (255, 0, 255), (139, 137, 137), (75, 0, 75),
