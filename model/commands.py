@@ -394,7 +394,7 @@ def add_score(sub: Sub) -> None:
     p = sub.add_parser(
         "score", help="batch-score a dataset, sharded and resumable (Kubernetes Indexed Job friendly)",
         description="Score every sample of a dataset under --drop or a --protocol, in-process or against a running "
-        "service (--server URL / --grpc HOST:PORT, through the SDK, retrying overload with backoff). --shard i/n "
+        "service (--server URL / --grpc TARGET, through the SDK, retrying overload with backoff). --shard i/n "
         "defaults to JOB_COMPLETION_INDEX / M2OCC_SHARDS. Outputs (per sample: the encoded grid and view statuses; "
         "per shard: an index with confusion counts) are written atomically; a rerun skips what exists and "
         "verifies. Merge the shards with m2occ score-merge.",
@@ -407,7 +407,8 @@ def add_score(sub: Sub) -> None:
     p.add_argument("--protocol", default="", choices=["", *PROTOCOLS], help="instead of --drop: the settings of m2occ eval")
     p.add_argument("--shard", default="", help="i/n (default: $JOB_COMPLETION_INDEX/$M2OCC_SHARDS, else 0/1)")
     p.add_argument("--server", default=None, help="score through a running service's REST API")
-    p.add_argument("--grpc", default=None, help="score through a running service's gRPC API")
+    p.add_argument("--grpc", default=None, help="score through a running service's gRPC API: host:port, several "
+                   "comma-separated, or a grpc-core target (dns:///name:port, ipv4:a:port,b:port)")
     p.add_argument("--token", default=None, help="bearer token for --server/--grpc")
     p.add_argument("--batch-size", type=int, default=default(d, "batch_size"), help="requests in flight with --server/--grpc")
     p.add_argument("--workers", type=int, default=default(d, "workers"), help="sample-loading threads")

@@ -7,6 +7,7 @@ import json
 import os
 from pathlib import Path
 
+from m2occ.client.retry import GRPC_HELP
 from m2occ.proto.errors import UsageError
 
 Sub = argparse._SubParsersAction
@@ -131,7 +132,7 @@ def add_fleet_sim(sub: Sub) -> None:
         "camera, mode: dark|flicker, start_s, end_s, p}.",
     )
     p.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL")
-    p.add_argument("--grpc", help="gRPC host:port instead of REST")
+    p.add_argument("--grpc", help=GRPC_HELP)
     p.add_argument("--vehicles", type=int, default=4)
     p.add_argument("--rate", type=float, default=1.0, help="frames per second per vehicle")
     p.add_argument("--duration", type=float, default=30.0, help="seconds")

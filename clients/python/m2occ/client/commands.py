@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from m2occ.client.retry import GRPC_HELP
 from m2occ.proto.codec import ENCODINGS
 from m2occ.proto.errors import UsageError
 from m2occ.proto.vocab import DEFAULT_ENCODING
@@ -81,7 +82,7 @@ def add_predict(sub: argparse._SubParsersAction) -> None:
         "recording of the frame (--mcap).",
     )
     p.add_argument("--server", default="http://127.0.0.1:8080", help="REST base URL (default http://127.0.0.1:8080)")
-    p.add_argument("--grpc", help="gRPC host:port instead of REST")
+    p.add_argument("--grpc", help=GRPC_HELP)
     p.add_argument("--folder", help="sample folder with calibration.json (or samples/<CAM>/ images)")
     p.add_argument("--image", action="append", help="CAM=PATH, repeatable (calibrated by --rig)")
     p.add_argument("--rig", default="nuscenes", help="rig profile for --image (default nuscenes)")

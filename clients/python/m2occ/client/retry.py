@@ -112,6 +112,10 @@ def grpc_channel_options(policy: RetryPolicy | None, balanced: bool = False) -> 
 
 # Target schemes grpc-core resolves itself (its naming doc): passed through unchanged.
 GRPC_SCHEMES = ("ipv4:", "ipv6:", "dns:", "unix:", "unix-abstract:", "vsock:")
+# what every --grpc flag takes (m2occ predict, fleet-sim): the forms grpc_target accepts
+GRPC_HELP = ("gRPC instead of REST: host:port; several, comma-separated (each call balanced over them); or a grpc-core "
+             "target: dns:///name:port (re-resolved, e.g. a Kubernetes headless Service), ipv4:a:port,b:port, "
+             "ipv6:[a]:port, unix:PATH")
 
 
 def grpc_target(targets: str | Sequence[str]) -> tuple[str, bool]:
@@ -125,7 +129,14 @@ def grpc_target(targets: str | Sequence[str]) -> tuple[str, bool]:
       them. Literal addresses are kept; a name is resolved once, here (``dns:///name:port`` re-resolves). grpc-core's
       address lists hold one family, so a list mixing IPv4 and IPv6 is refused.
 
+    * a list of grpc-core targets (``["dns:///a:50051", "ipv4:10.0.0.6:50051"]``): their addresses as one list, as
+      above (each ``dns:`` name resolved once, here; a ``unix:`` target cannot join a list).
+
     A target that is none of these raises ``ValueError`` naming it (never a socket error)."""
+    if not isinstance(targets, str):
+        targets = [t for item in targets for t in _addresses_of(item)] if len(targets) > 1 else list(targets)
+        if len(targets) == 1:
+            targets = targets[0]
     if isinstance(targets, str) and targets.strip().startswith(GRPC_SCHEMES):
         target = targets.strip()
         scheme, _, rest = target.partition(":")
@@ -149,6 +160,26 @@ def grpc_target(targets: str | Sequence[str]) -> tuple[str, bool]:
     if len(families) > 1:
         raise ValueError(f"grpc: {','.join(items)!r} mixes IPv4 and IPv6 addresses; grpc-core balances over one family")
     return f"{families.pop()}:" + ",".join(a for _, a in resolved), True
+
+
+def _addresses_of(item: str) -> list[str]:
+    """The ``host:port`` entries one member of a list of targets stands for: itself, an ``ipv4:``/``ipv6:`` list's
+    addresses, or a ``dns:`` target's name (``dns:host:port``, ``dns:///host:port``, ``dns://authority/host:port``)."""
+    item = item.strip()
+    if not item.startswith(GRPC_SCHEMES):
+        return [item]
+    scheme, _, rest = item.partition(":")
+    if scheme in ("ipv4", "ipv6"):
+        addrs = [a.strip() for a in rest.split(",")]
+        for a in addrs:
+            _literal(a, scheme, item)
+        return addrs
+    if scheme == "dns":
+        name = rest.split("/", 3)[-1] if rest.startswith("//") else rest
+        if not name:
+            raise ValueError(f"grpc: {item!r} names no address")
+        return [name]
+    raise ValueError(f"grpc: {item!r}: a {scheme}: target cannot be balanced with others; give it alone")
 
 
 def _host_port(target: str) -> tuple[str, int]:
