@@ -171,9 +171,18 @@ def test_kill_and_roll_behind_the_shipped_balancer(tiny_ckpt, tmp_path, capsys):
     assert all(answers[r] >= 1 for r in sent)  # every answer the clients got came from an instance's access line
     # at most one repeat per client: a request the killed instance ran to its access line but never sent back
     assert sum(n - 1 for n in answers.values() if n > 1) <= len(clients), [r for r, n in answers.items() if n > 1]
-    assert all(8 <= alone[t] <= 12 for t in TRANSPORTS), alone  # 40-60 % of one client's calls on each
-    for t in TRANSPORTS:  # balanced per call while both are up (gRPC: over each client's one connection)
-        rids = [r for p, tt, r in load.answered if tt == t and p in ("both", "both again")]
-        share = sum(1 for r in rids if served_by.get(r) == "a") / len(rids)
-        assert 0.4 <= share <= 0.6, (t, share, len(rids))
+    # Balanced per call, checked exactly rather than by a share (a share of a few dozen calls crosses any bound now
+    # and then: it follows how fast each instance happens to run). The shipped balancer is leastconn: a request goes
+    # to the UP server with the fewest requests in flight, ties to the one that has waited longest (HAProxy
+    # requeues a server behind the others of its count when its request ends). So one client calling back to back
+    # alternates a, b, a, b over its one connection: exactly 10 of 20 on each (per connection would give 20 / 0).
+    assert alone == {t: 10 for t in TRANSPORTS}, alone
+    # With several clients, a server is picked twice in a row only while the other is busy with a request of its
+    # own, so in a phase of >= 10 calls a transport (seconds of tiny-model requests of ~0.1 s) both serve. How
+    # many each serves depends on their speed, which is printed above, not asserted.
+    for t in TRANSPORTS:
+        for phase in ("both", "both again"):
+            rids = [r for p, tt, r in load.answered if tt == t and p == phase]
+            on = Counter(served_by.get(r) for r in rids)
+            assert len(rids) >= 10 and on["a"] >= 1 and on["b"] >= 1, (t, phase, on)
     assert all(load.count("a killed", t) >= 4 for t in TRANSPORTS)  # B alone carried the load

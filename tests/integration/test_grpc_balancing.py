@@ -37,14 +37,22 @@ def test_one_grpc_client_spreads_its_calls_over_two_instances(two, form):
         pytest.skip("shared nuScenes sample missing")
     a, b = two
     req = request_from_folder(SAMPLE_0061, drop=["CAM_BACK"], vehicle_id="veh-rr")
-    before = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
     targets = [a.grpc_target, b.grpc_target]
     with Client(grpc=targets if form == "list" else ",".join(targets)) as c:
+        # round_robin picks among the subchannels that are READY: until both have connected, the first calls may all
+        # go to one, so the count starts once each instance has answered one
+        start = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
+        for _ in range(100):
+            c.predict(req)
+            if _grpc_predicts(a.url) > start[0] and _grpc_predicts(b.url) > start[1]:
+                break
+        before = [_grpc_predicts(a.url), _grpc_predicts(b.url)]
         for _ in range(20):
             assert c.predict(req).views["CAM_BACK"] == "reconstructed"
     served = [_grpc_predicts(a.url) - before[0], _grpc_predicts(b.url) - before[1]]
-    assert sum(served) == 20
-    assert 0.4 <= served[0] / 20 <= 0.6, served  # per call, not per connection (pick_first would give 20 / 0)
+    # over two READY subchannels round_robin takes them in turn, one pick per call: exactly half each (pick_first,
+    # per connection, would give 20 / 0); no bound that chance could cross
+    assert served == [10, 10], served
 
 
 def test_targets_are_checked():
@@ -62,6 +70,15 @@ def test_targets_are_checked():
     for target in ("unix:/tmp/m2occ.sock", "dns:///localhost:1", "ipv6:[::1]:1,[::1]:2"):
         with Client(grpc=target) as c:
             assert c.grpc_target == target
+    # a list of grpc-core targets: their addresses as one balanced list (each dns: name resolved once)
+    with Client(grpc=["dns:///127.0.0.1:1", "dns://8.8.8.8/127.0.0.1:2", "ipv4:127.0.0.1:3,127.0.0.1:4"]) as c:
+        assert c.grpc_target == "ipv4:127.0.0.1:1,127.0.0.1:2,127.0.0.1:3,127.0.0.1:4"
+    with Client(grpc=["dns:///127.0.0.1:1"]) as c:  # one alone passes through, re-resolved by grpc-core
+        assert c.grpc_target == "dns:///127.0.0.1:1"
+    with pytest.raises(ValueError, match="unix:/tmp/m2occ.sock"):
+        Client(grpc=["unix:/tmp/m2occ.sock", "127.0.0.1:1"])
+    with pytest.raises(ValueError, match="no-such-host.invalid"):
+        Client(grpc=["dns:///no-such-host.invalid:1", "127.0.0.1:2"])
 
 
 def test_health_watch_streams_the_serving_status(two):
