@@ -1,6 +1,6 @@
 """The SDK's subcommand of ``m2occ``: ``predict`` (entry point of the ``m2occ.commands`` group).
 
-Needs only this package and m2occ-proto: ``pip install m2occ-client`` gives a working
+Needs only this package, m2occ-proto and m2occ-common: ``pip install m2occ-client`` gives a working
 ``m2occ predict`` without torch or the server.
 """
 
