@@ -17,6 +17,7 @@ from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from m2occ.fleet.zenoh import secure_endpoints
+from m2occ.proto.keys import MAX_PARTITIONS, PARTITIONS
 
 Port = Annotated[int, Field(ge=0, le=65535)]
 Endpoints = Annotated[list[str], NoDecode]
@@ -93,7 +94,7 @@ class Settings(BaseSettings):
                                           "an outage or fetch when they start (Zenoh advanced publishers; memory "
                                           "bound: partitions x this many x 64 records x ~250 bytes, ~65 MiB at 256 "
                                           "under full load; m2occ.service.events)")
-    events_partitions: int = Field(16, ge=1, le=1024,
+    events_partitions: int = Field(PARTITIONS, ge=1, le=MAX_PARTITIONS,
                                    description="partitions of the vehicle ids in the fleet frame stream "
                                                "(m2occ/fleet/frames/<partition>/<instance>): what monitor shards "
                                                "split the fleet by; every monitor's --partitions must be the same")

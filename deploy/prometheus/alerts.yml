@@ -27,6 +27,22 @@ groups:
     annotations:
       summary: 'Fleet events of {{ $labels.source }}: {{ $value }} frames lost'
       description: 'Frames that service instance {{ $labels.source }} published (its own numbering: boot and sequence) never reached the fleet monitors within 10m: more than the Zenoh caches hold was missed (a long router outage, a monitor whose backlog overflowed), so the dropout picture of its vehicles is incomplete. Summed over the monitor shards.'
+  - alert: M2OccMonitorNotReady
+    expr: m2occ_monitor_ready == 0
+    for: 1m
+    labels:
+      severity: page
+    annotations:
+      summary: Fleet monitor {{ $labels.instance }} is not ready
+      description: 'The fleet monitor {{ $labels.instance }} has not been ready for 1m: its ingest is not running, so it counts nothing and its vehicles'' dropout goes unseen; see its log and /readyz.'
+  - alert: M2OccMonitorIngestRestarted
+    expr: increase(m2occ_monitor_ingest_restarts_total[10m]) > 0
+    for: 0m
+    labels:
+      severity: ticket
+    annotations:
+      summary: 'Fleet monitor {{ $labels.instance }}: ingest restarted {{ $value }} times'
+      description: 'The ingest worker of fleet monitor {{ $labels.instance }} died and was started again within 10m: samples in flight then were not counted; its log has the traceback.'
 - name: m2occ-service
   rules:
   - alert: M2OccServiceDown

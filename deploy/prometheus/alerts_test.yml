@@ -249,3 +249,39 @@ tests:
       - eval_time: 35m
         alertname: M2OccEventsDropped
         exp_alerts: []
+
+  # --- M2OccMonitorNotReady: a monitor not ready for 1m ------------------------------------------------------
+  - interval: 1m
+    input_series:
+      - series: 'm2occ_monitor_ready{job="m2occ-monitor",instance="mon:8090"}'
+        values: '1x3 0x10'
+      - series: 'm2occ_monitor_ready{job="m2occ-monitor",instance="mon2:8090"}'
+        values: '1x13'
+    alert_rule_test:
+      - eval_time: 3m              # ready
+        alertname: M2OccMonitorNotReady
+        exp_alerts: []
+      - eval_time: 6m
+        alertname: M2OccMonitorNotReady
+        exp_alerts:
+          - exp_labels: {severity: page, instance: "mon:8090", job: m2occ-monitor}
+            exp_annotations:
+              summary: 'Fleet monitor mon:8090 is not ready'
+              description: 'The fleet monitor mon:8090 has not been ready for 1m: its ingest is not running, so it counts nothing and its vehicles'' dropout goes unseen; see its log and /readyz.'
+
+  # --- M2OccMonitorIngestRestarted: any restart of the ingest within 10m ---------------------------------------
+  - interval: 1m
+    input_series:
+      - series: 'm2occ_monitor_ingest_restarts_total{job="m2occ-monitor",instance="mon:8090"}'
+        values: '0x10 1x30'
+    alert_rule_test:
+      - eval_time: 9m
+        alertname: M2OccMonitorIngestRestarted
+        exp_alerts: []
+      - eval_time: 12m
+        alertname: M2OccMonitorIngestRestarted
+        exp_alerts:
+          - exp_labels: {severity: ticket, instance: "mon:8090", job: m2occ-monitor}
+            exp_annotations:
+              summary: 'Fleet monitor mon:8090: ingest restarted 1 times'
+              description: 'The ingest worker of fleet monitor mon:8090 died and was started again within 10m: samples in flight then were not counted; its log has the traceback.'

@@ -9,6 +9,7 @@ import json
 
 import pytest
 import zenoh
+from prometheus_client.parser import text_string_to_metric_families
 
 from m2occ.fleet.zenoh import ZenohTLS, zenoh_config
 from m2occ.monitor.aggregate import FleetState, Thresholds
@@ -179,7 +180,8 @@ def test_a_flood_from_one_publisher_cannot_grow_the_monitor_beyond_its_bounds(fl
     flooder = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
         wait_for(lambda: "svc-tls" in state.snapshot()["instances"], 60)
-        pub = flooder.declare_publisher(frames_key("m2occ", 2, "svc-flood"))
+        # BLOCK: every sample reaches the monitor (Zenoh's default drops under congestion, uncounted by anyone)
+        pub = flooder.declare_publisher(frames_key("m2occ", 2, "svc-flood"), congestion_control=zenoh.CongestionControl.BLOCK)
         peak = 0
         for i in range(3000):
             pub.put(json.dumps({"instance": "svc-flood", "boot": "00000001", "partition": 2, "partitions": 16,
@@ -221,3 +223,67 @@ def test_ros2_diagnostics_keys_follow_the_same_split(fleet):
     finally:
         for s in (instance, reader, nobody):
             s.close()
+
+
+def test_hostile_samples_from_an_instance_certificate_are_rejected_and_counting_goes_on(fleet):
+    """The corpus of hostile samples, put through the real router by a certificate the access control lets
+    publish: each is rejected with a reason, nothing else changes, and the legitimate instance is still counted."""
+    from tests.monitor_corpus import HOSTILE
+
+    before = _settle(fleet)
+    rejected = fleet.state.snapshot()["delivery"]["rejected"]
+    hostile = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        pub = hostile.declare_publisher(frames_key("m2occ", 0, "svc-a"))
+        for payload in HOSTILE.values():
+            pub.put(payload)
+        wait_for(lambda: fleet.state.snapshot()["delivery"]["rejected"] >= rejected + len(HOSTILE), 60)
+    finally:
+        hostile.close()
+    snap = fleet.state.snapshot()
+    assert snap["delivery"]["rejected"] == rejected + len(HOSTILE)
+    assert {v: n for v, n in fleet.counts().items()} == before  # not one frame counted from them
+    assert fleet.feed.restarts == 0 and fleet.feed.problem() is None
+    after = _settle(fleet)  # and the instance's real frames are counted as before
+    assert sum(after.values()) > sum(before.values())
+    assert any(f.name == "m2occ_monitor_rejections" for f in text_string_to_metric_families(fleet.state.metrics_text()))
+
+
+def test_a_batch_on_another_instances_key_is_rejected(fleet):
+    """A certificate that may publish puts a batch naming one instance on another's key: rejected (``key``)."""
+    before = _settle(fleet)
+    key_rejections = fleet.state.rejections["key"]
+    forger = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        forger.put(frames_key("m2occ", 0, "svc-tls"), json.dumps(
+            {"instance": "svc-other", "boot": "00000001", "partition": 0, "partitions": 16, "seq": 0,
+             "frames": [{"vehicle": "veh-forged", "missing": ["CAM_FRONT"]}]}))
+        wait_for(lambda: fleet.state.rejections["key"] > key_rejections, 30)
+    finally:
+        forger.close()
+    assert "veh-forged" not in fleet.counts() and _settle(fleet).keys() >= before.keys()
+
+
+def test_an_ingest_worker_that_dies_is_started_again_and_counted(fleet):
+    """Whatever kills the ingest worker outside any one sample's checks (here a SystemExit in its pass), it is
+    started again, counted in ``restarts`` and ``m2occ_monitor_ingest_restarts_total``, and counting goes on."""
+    feed = fleet.feed
+    original = feed._ingest
+
+    def dies_once(*args):
+        feed._ingest = original
+        raise SystemExit("the ingest died")
+
+    restarts = feed.restarts
+    feed._ingest = dies_once
+    poker = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        poker.put(frames_key("m2occ", 0, "svc-poke"), b"x")
+        wait_for(lambda: feed.restarts == restarts + 1, 30)
+    finally:
+        feed._ingest = original
+        poker.close()
+    families = {f.name: f for f in text_string_to_metric_families(fleet.state.metrics_text(feed.metrics()))}
+    assert families["m2occ_monitor_ingest_restarts"].samples[0].value == restarts + 1
+    assert families["m2occ_monitor_ready"].samples[0].value == 1 and feed.problem() is None
+    _settle(fleet)  # counting goes on

@@ -40,7 +40,7 @@ def test_promtool_passes_the_rule_tests():
     out = subprocess.run(["promtool", "test", "rules", "alerts_test.yml"], cwd=RULES, capture_output=True, text=True)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
     check = subprocess.run(["promtool", "check", "rules", "alerts.yml"], cwd=RULES, capture_output=True, text=True)
-    assert check.returncode == 0 and "9 rules found" in check.stdout, check.stdout
+    assert check.returncode == 0 and "11 rules found" in check.stdout, check.stdout
 
 
 def test_the_command_renders_other_thresholds_and_refuses_a_bad_share(tmp_path):

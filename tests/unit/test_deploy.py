@@ -211,7 +211,7 @@ def test_prometheus_and_alertmanager_accept_the_compose_configs(tmp_path):
     (tmp_path / "prometheus.yml").write_text(prom.replace("/etc/prometheus/alerts.yml",
                                                           str(deploy / "prometheus" / "alerts.yml")))
     out = subprocess.run(["promtool", "check", "config", str(tmp_path / "prometheus.yml")], capture_output=True, text=True)
-    assert out.returncode == 0 and "9 rules found" in out.stdout, out.stdout + out.stderr
+    assert out.returncode == 0 and "11 rules found" in out.stdout, out.stdout + out.stderr
     am = subprocess.run(["amtool", "check-config", str(deploy / "alertmanager" / "alertmanager.yml")],
                         capture_output=True, text=True)
     assert am.returncode == 0, am.stdout + am.stderr

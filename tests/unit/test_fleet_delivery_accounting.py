@@ -37,7 +37,7 @@ def test_nothing_lost_reads_zero_whatever_the_frame_ids(style):
     snap = st.snapshot()
     assert snap["vehicles"]["veh-1"]["frames_total"] == 20
     assert snap["delivery"]["lost"] == 0 and snap["delivery"]["duplicates"] == 0
-    assert 'm2occ_monitor_frames_lost{source="svc-a"} 0' in st.metrics_text()
+    assert 'm2occ_monitor_frames_lost{source="svc-a"} 0.0' in st.metrics_text()
 
 
 @pytest.mark.parametrize("style", ["timestamp", "hex", "uuid", "repeated"])
@@ -49,7 +49,7 @@ def test_dropped_batches_are_counted_exactly_whatever_the_frame_ids(style):
     snap = st.snapshot()
     assert snap["vehicles"]["veh-1"]["frames_total"] == 20
     assert snap["delivery"]["lost"] == 10 and snap["delivery"]["lost_by_source"] == {"svc-a": 10}
-    assert 'm2occ_monitor_frames_lost{source="svc-a"} 10' in st.metrics_text()
+    assert 'm2occ_monitor_frames_lost{source="svc-a"} 10.0' in st.metrics_text()
     st.on_batch(_batch(10, ids[10:15]))  # one gap recovered later: no longer lost
     assert st.snapshot()["delivery"]["lost"] == 5
 
@@ -123,7 +123,7 @@ def test_samples_of_the_wrong_shape_are_rejected_whole_and_change_nothing():
     after = st.snapshot(now=1.0)
     assert st.rejected == len(bad)
     assert after["vehicles"] == before["vehicles"] and after["delivery"]["lost"] == 0
-    assert "m2occ_monitor_rejected_total 13" in st.metrics_text(now=1.0)
+    assert "m2occ_monitor_rejected_total 13.0" in st.metrics_text()
 
 
 def test_made_up_vehicle_ids_cannot_grow_the_monitor_past_its_bound():

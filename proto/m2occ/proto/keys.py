@@ -52,6 +52,7 @@ def frames_key(prefix: str, partition: int | str, instance: str) -> str:
 
 
 PARTITIONS = 16  # the default number of partitions of the fleet's frame stream (service and monitor must agree)
+MAX_PARTITIONS = 1024  # the most a service may publish (--events-partitions) and a monitor accepts
 
 
 def partition_of(vehicle: str, partitions: int = PARTITIONS) -> int:

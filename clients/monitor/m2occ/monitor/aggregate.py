@@ -30,10 +30,14 @@ and numbers its frames 0, 1, 2, ... (``m2occ.service.events``). From that number
   later batch of the source arrives, so the two are reported side by side, never added;
 * **backlog_dropped**: samples this monitor could not take in (its bounded backlog was full); their frames
   show as lost too.
-* **rejected**: samples on a fleet key of the wrong shape (``batch_problem``: not a batch, wrong types, a frame
-  that is not a record), or whose new vehicle ids would take the monitor past ``max_vehicles``; they change
-  nothing else. A batch whose numbers were already seen (history and live, a replay) is not rejected but
-  ``duplicates``: recovery sends earlier numbers of a boot on purpose, and either way nothing is counted twice.
+* **rejected**: samples that fail a check of ``m2occ.monitor.samples`` (size, nesting depth, JSON, types, ranges,
+  names, unknown fields dropped), a batch on the key of another instance or partition than its own (``key``), one
+  that jumps its source's numbering by more than ``MAX_SEQ_JUMP`` (``jump``), or whose new vehicle ids would take
+  the monitor past ``max_vehicles`` (``vehicles``); counted per reason (``rejections``), they change nothing else.
+* **numbers going backwards**: a number below the first one received of its source is that source's past
+  (history and gap recovery deliver earlier numbers on purpose): counted once as a frame if new, a duplicate
+  otherwise, and never a loss: losses are counted only between the first number received and the highest, so no
+  sample can make the monitor count frames that were never sent.
 A record without numbering (``on_frame`` without ``seq``) is always counted as new.
 
 Cost: each frame is O(1) (the window's per-camera counts and the rate window's bins are kept up to date as
@@ -52,6 +56,8 @@ from collections import OrderedDict, deque
 from dataclasses import dataclass
 from functools import lru_cache
 
+from m2occ.monitor import samples
+from m2occ.monitor.samples import Rejection
 from m2occ.proto.vocab import LEVELS, NUSCENES_CAMERAS
 
 __all__ = ["LEVELS", "NUSCENES_CAMERAS", "FleetState", "Seen", "Thresholds"]
@@ -73,16 +79,20 @@ class Seen:
     """The distinct integers seen of a sequence that mostly arrives in order, in bounded memory: the span
     ``[lo, top]`` settled, plus the numbers seen above it. ``add`` says whether ``n`` is new.
 
-    A gap that stays open (a frame really lost) would keep every later number in ``above``; once more than
-    ``max_pending`` wait there, the oldest gap is settled as lost (``skipped``) and the span moves past it,
-    so a number of that gap arriving later still is taken for a duplicate."""
+    ``lo`` is the first number received. Numbers below it (the source's past, from history or recovery) are kept
+    apart in ``below`` (at most ``max_pending``; beyond, they are taken for duplicates) and never make a gap: what
+    was before the first number received is not known to be lost. A gap that stays open above (a frame really
+    lost) would keep every later number in ``above``; once more than ``max_pending`` wait there, the oldest gap is
+    settled as lost (``skipped``) and the span moves past it, so a number of that gap arriving later still is
+    taken for a duplicate."""
 
-    __slots__ = ("above", "hi", "lo", "max_pending", "skipped", "top")
+    __slots__ = ("above", "below", "hi", "lo", "max_pending", "skipped", "top")
 
     def __init__(self, max_pending: int = 4096) -> None:
         self.lo: int | None = None
         self.top = -1  # every number in [lo, top] has been seen, but the ``skipped`` ones
         self.above: set[int] = set()
+        self.below: set[int] = set()
         self.hi = -1
         self.skipped = 0
         self.max_pending = max_pending
@@ -94,13 +104,14 @@ class Seen:
         if self.lo is None:
             self.lo, self.top, self.hi = n, n, n
             return True
-        if n < self.lo:  # earlier than anything seen (history arriving after live samples)
-            self.above.update(range(self.lo, self.top + 1))
-            self.lo, self.top = n, n
-        elif n <= self.top or n in self.above:
+        if n < self.lo:  # the source's past (history arriving after live samples): new once, never a gap
+            if n in self.below or len(self.below) >= self.max_pending:
+                return False
+            self.below.add(n)
+            return True
+        if n <= self.top or n in self.above:
             return False
-        else:
-            self.above.add(n)
+        self.above.add(n)
         self._advance()
         while len(self.above) > self.max_pending:  # settle the oldest gap as lost
             nxt = min(self.above)
@@ -118,12 +129,14 @@ class Seen:
 
     @property
     def count(self) -> int:
-        return 0 if self.lo is None else self.top - self.lo + 1 - self.skipped + len(self.above)
+        if self.lo is None:
+            return 0
+        return self.top - self.lo + 1 - self.skipped + len(self.above) + len(self.below)
 
     @property
     def missing(self) -> int:
-        """Numbers between the lowest and the highest seen that have not been seen."""
-        return 0 if self.lo is None else self.hi - self.lo + 1 - self.count
+        """Numbers between the first received and the highest seen that have not been seen."""
+        return 0 if self.lo is None else self.hi - self.lo + 1 - (self.count - len(self.below))
 
 
 @lru_cache(maxsize=4096)
@@ -193,40 +206,6 @@ class _Instance:
     health: dict | None = None
 
 
-MAX_BATCH_FRAMES = 4096  # frames in one sample at most (the service sends <= 64)
-
-
-def _count_ok(v: object) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool) and v >= 0
-
-
-def batch_problem(batch: object) -> str | None:
-    """What is wrong with a frame-stream sample, or None: a JSON object with ``frames`` a non-empty list (at most
-    ``MAX_BATCH_FRAMES``) of records, each with a string ``vehicle`` (1..128 characters) and ``missing`` a list of
-    camera names; numbered (``seq``) samples name their source (``instance``, ``boot`` strings, ``partition``) with
-    non-negative integers."""
-    if not isinstance(batch, dict):
-        return "not an object"
-    frames = batch.get("frames")
-    if not isinstance(frames, list) or not 0 < len(frames) <= MAX_BATCH_FRAMES:
-        return "frames is not a list of 1..4096 records"
-    seq = batch.get("seq")
-    if seq is not None:
-        if not _count_ok(seq) or not _count_ok(batch.get("partition")):
-            return "seq and partition must be non-negative integers"
-        if not all(isinstance(batch.get(k), str) and 0 < len(batch[k]) <= 128 for k in ("instance", "boot")):
-            return "instance and boot must be strings"
-    for rec in frames:
-        if not isinstance(rec, dict):
-            return "a frame is not an object"
-        vehicle, missing = rec.get("vehicle"), rec.get("missing", [])
-        if not isinstance(vehicle, str) or not 0 < len(vehicle) <= 128:
-            return "a frame's vehicle is not a string"
-        if not isinstance(missing, list) or len(missing) > 64 or not all(isinstance(c, str) for c in missing):
-            return "a frame's missing is not a list of camera names"
-    return None
-
-
 class FleetState:
     def __init__(self, thresholds: Thresholds | None = None, cameras: tuple[str, ...] = NUSCENES_CAMERAS,
                  recent: int = 50, max_sources: int = 4096, max_vehicles: int = 200_000) -> None:
@@ -248,6 +227,7 @@ class FleetState:
         self.backlog_dropped = 0
         self.untracked_cameras = 0
         self.rejected = 0
+        self.rejections: dict[str, int] = dict.fromkeys(samples.REASONS, 0)  # rejected, by reason
         self.max_sources = max_sources
         self.max_vehicles = max_vehicles
         self.sources: OrderedDict[tuple[str, str, int], Seen] = OrderedDict()  # least recently heard first
@@ -263,20 +243,16 @@ class FleetState:
                 v.grow(len(self.camera_names))
         return bit
 
-    def _mask(self, missing: object) -> int:
-        """The camera mask of a record's ``missing`` list (call with the lock held)."""
+    def _mask(self, missing: list[str]) -> int:
+        """The camera mask of a checked record's ``missing`` list of names (call with the lock held)."""
         if not missing:
             return 0
-        key = tuple(missing) if isinstance(missing, list) else (missing,)
-        try:
-            mask = self._masks.get(key)
-        except TypeError:  # a malformed record (a list of lists, ...): its names as text
-            key = tuple(str(c) for c in key)
-            mask = self._masks.get(key)
+        key = tuple(missing)
+        mask = self._masks.get(key)
         if mask is None:
             mask = 0
             for c in key:
-                bit = self._bit(str(c))
+                bit = self._bit(c)
                 if bit is None:
                     self.untracked_cameras += 1
                 else:
@@ -286,32 +262,51 @@ class FleetState:
         return mask
 
     # -- inputs ---------------------------------------------------------------------------------------
-    def on_batch(self, batch: dict, now: float | None = None, published: float | None = None) -> None:
+    def on_batch(self, batch: object, now: float | None = None, published: float | None = None,
+                 key: tuple[int, str] | None = None) -> Rejection | None:
         """One sample of the frame stream: ``{"instance", "boot", "partition", "seq", "frames": [...]}``;
-        ``published`` (epoch s) is when the service published it, if the sample says. A sample of the wrong shape
-        (``batch_problem``) is counted in ``rejected`` and changes nothing else."""
+        ``published`` (epoch s) is when the service published it, if the sample says; ``key`` the (partition,
+        instance) of the key it came on, which must be the batch's own. A sample that fails a check is counted in
+        ``rejected`` (and ``rejections`` by reason), changes nothing else, and is returned."""
         now = time.time() if now is None else now
-        if batch_problem(batch) is not None:
-            self.on_rejected()
-            return
-        frames = batch["frames"]
-        instance, boot, part, seq = batch.get("instance"), batch.get("boot"), batch.get("partition"), batch.get("seq")
-        numbered = seq is not None
+        checked = samples.batch(batch) if isinstance(batch, dict) else Rejection("type", "not an object")
+        if not isinstance(checked, Rejection) and key is not None and (
+                (checked.get("partition"), checked.get("instance")) != key):
+            checked = Rejection("key", f"a batch of {checked.get('instance')!r} partition {checked.get('partition')!r} "
+                                f"on the key of {key[1]!r} partition {key[0]}")
+        if isinstance(checked, Rejection):
+            self.on_rejected(checked.reason)
+            return checked
+        frames = checked["frames"]
+        instance, seq = checked.get("instance"), checked.get("seq")
         late = published is not None and now - published > self.t.recovered_after_s
         with self.lock:
-            if len(self.vehicles) + len(frames) > self.max_vehicles:  # near the bound: which ids would be new
-                new = {str(r["vehicle"]) for r in frames} - self.vehicles.keys()
-                if len(self.vehicles) + len(new) > self.max_vehicles:  # a flood of made-up vehicle ids
-                    self.rejected += 1
-                    self.version += 1
-                    return
-            seen = self._source(str(instance), str(boot), part) if numbered else None
+            problem = self._bound_problem(checked)
+            if problem is not None:
+                self._reject(problem.reason)
+                return problem
+            seen = self._source(instance, checked["boot"], checked["partition"]) if seq is not None else None
             for i, rec in enumerate(frames):
                 if seen is not None and not seen.add(seq + i):
                     self.duplicates += 1
                 else:
                     self._count(rec, now, late, instance)
             self.version += 1
+        return None
+
+    def _bound_problem(self, checked: dict) -> Rejection | None:
+        """A checked batch the monitor still refuses (call with the lock held): one that jumps its source's
+        numbering by more than ``MAX_SEQ_JUMP``, or whose new vehicles would pass ``max_vehicles``."""
+        seq, frames = checked.get("seq"), checked["frames"]
+        if seq is not None:
+            seen = self.sources.get((checked["instance"], checked["boot"], checked["partition"]))
+            if seen is not None and seen.hi >= 0 and seq - seen.hi > samples.MAX_SEQ_JUMP:
+                return Rejection("jump", f"seq {seq} after {seen.hi}: more than {samples.MAX_SEQ_JUMP} ahead")
+        if len(self.vehicles) + len(frames) > self.max_vehicles:  # near the bound: which ids would be new
+            new = {r["vehicle"] for r in frames} - self.vehicles.keys()
+            if len(self.vehicles) + len(new) > self.max_vehicles:  # a flood of made-up vehicle ids
+                return Rejection("vehicles", f"{len(new)} new vehicles past the bound of {self.max_vehicles}")
+        return None
 
     def on_frame(self, event: dict, now: float | None = None, published: float | None = None) -> None:
         """One frame record; numbered (deduplicated, gaps counted) when it names ``instance``, ``boot``, ``seq``
@@ -320,7 +315,7 @@ class FleetState:
                        "partition": event.get("partition", 0), "seq": event.get("seq"), "frames": [event]},
                       now, published)
 
-    def _source(self, instance: str, boot: str, partition: int) -> Seen:
+    def _source(self, instance: str, boot: str, partition: int) -> Seen:  # call with the lock held
         key = (instance, boot, partition)
         seen = self.sources.get(key)
         if seen is None:
@@ -333,7 +328,7 @@ class FleetState:
         return seen
 
     def _count(self, rec: dict, now: float, late: bool, instance: object) -> None:
-        vid = str(rec.get("vehicle", "unknown"))
+        vid = rec["vehicle"]
         mask = self._mask(rec.get("missing"))
         v = self.vehicles.get(vid)
         if v is None:
@@ -350,11 +345,15 @@ class FleetState:
             self.zenoh_missed += count
             self.version += 1
 
-    def on_rejected(self) -> None:
-        """A sample of the wrong shape (not a JSON object, not a batch, wrong types: ``batch_problem``)."""
+    def on_rejected(self, reason: str = "type") -> None:
+        """A sample that failed a check (``m2occ.monitor.samples``), for ``reason`` (one of ``samples.REASONS``)."""
         with self.lock:
-            self.rejected += 1
-            self.version += 1
+            self._reject(reason)
+
+    def _reject(self, reason: str) -> None:
+        self.rejected += 1
+        self.rejections[reason] = self.rejections.get(reason, 0) + 1
+        self.version += 1
 
     def on_backlog_full(self) -> None:
         """The feed dropped a sample: its backlog was full."""
@@ -445,43 +444,61 @@ class FleetState:
             recent = [{"t": t, **rec, "instance": inst} for t, rec, inst in reversed(self.recent)]
             delivery = {"recovered": self.recovered, "lost": sum(lost.values()), "duplicates": self.duplicates,
                         "zenoh_missed": self.zenoh_missed, "backlog_dropped": self.backlog_dropped,
-                        "rejected": self.rejected, "lost_by_source": lost}
+                        "rejected": self.rejected, "rejected_by_reason": dict(self.rejections),
+                        "lost_by_source": lost}
             return {"time": now, "thresholds": self.t.__dict__, "vehicles": vehicles, "instances": instances,
                     "recent": recent, "delivery": delivery,
                     "summary": {"vehicles": len(views), "levels": levels, "shown": len(vehicles),
                                 "frames": sum(v.total for v in self.vehicles.values())}}
 
-    def metrics_text(self, now: float | None = None) -> str:
-        """The aggregate in the Prometheus text format (the monitor's ``/metrics``), one pass over the vehicles."""
-        now = time.time() if now is None else now
+    def metrics(self) -> list:
+        """The aggregate as Prometheus metric families (prometheus_client's, which escape every label value), one
+        pass over the vehicles: what the monitor's ``/metrics`` serves (``metrics_text``)."""
+        from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
+
         lost = self.lost_by_source()
+        frames = CounterMetricFamily("m2occ_monitor_frames", "Distinct frames received per vehicle", labels=["vehicle"])
+        missing = CounterMetricFamily("m2occ_monitor_missing", "Frames with the camera missing, per vehicle",
+                                      labels=["vehicle", "camera"])
+        lost_f = GaugeMetricFamily("m2occ_monitor_frames_lost", "Frames known to exist (their publisher's numbering) "
+                                   "and never received, per publishing service instance", labels=["source"])
+        for s, n in sorted(lost.items()):
+            lost_f.add_metric([s], n)
+        by_reason = CounterMetricFamily("m2occ_monitor_rejections", "Samples rejected, by the check they failed",
+                                        labels=["reason"])
         with self.lock:
             order = self._camera_order()
-            frames, missing = [], []
             for vid, v in sorted(self.vehicles.items()):
-                frames.append(f'm2occ_monitor_frames_total{{vehicle="{vid}"}} {v.total}')
-                missing += [f'm2occ_monitor_missing_total{{vehicle="{vid}",camera="{self.camera_names[b]}"}} '
-                            f"{v.missing_total[b]}" for b in order if v.cams >> b & 1]
+                frames.add_metric([vid], v.total)
+                for b in order:
+                    if v.cams >> b & 1:
+                        missing.add_metric([vid, self.camera_names[b]], v.missing_total[b])
+            for reason, n in sorted(self.rejections.items()):
+                by_reason.add_metric([reason], n)
             counters = {"recovered": self.recovered, "duplicates": self.duplicates, "zenoh_missed": self.zenoh_missed,
                         "backlog_dropped": self.backlog_dropped, "rejected": self.rejected}
-        lines = [
-            "# HELP m2occ_monitor_frames_total Distinct frames received per vehicle",
-            "# TYPE m2occ_monitor_frames_total counter", *frames,
-            "# HELP m2occ_monitor_frames_lost Frames known to exist (their publisher's numbering) and never received, "
-            "per publishing service instance",
-            "# TYPE m2occ_monitor_frames_lost gauge",
-            *(f'm2occ_monitor_frames_lost{{source="{s}"}} {n}' for s, n in sorted(lost.items())),
-            "# HELP m2occ_monitor_missing_total Frames with the camera missing, per vehicle",
-            "# TYPE m2occ_monitor_missing_total counter", *missing,
-        ]
+        families = [frames, lost_f, missing, by_reason]
         for name, help_ in (("recovered", "Frames received late (cache history or gap recovery)"),
                             ("duplicates", "Frames received twice and counted once"),
                             ("zenoh_missed", "Samples Zenoh reported unrecoverable"),
                             ("backlog_dropped", "Samples dropped because the monitor's backlog was full"),
-                            ("rejected", "Samples of the wrong shape on a fleet key, ignored")):
-            lines += [f"# HELP m2occ_monitor_{name}_total {help_}", f"# TYPE m2occ_monitor_{name}_total counter",
-                      f"m2occ_monitor_{name}_total {counters[name]}"]
-        return "\n".join(lines) + "\n"
+                            ("rejected", "Samples on a fleet key that failed a check, ignored")):
+            families.append(CounterMetricFamily(f"m2occ_monitor_{name}", help_, value=counters[name]))
+        return families
+
+    def metrics_text(self, extra: list | None = None) -> str:
+        """The Prometheus text exposition of ``metrics()`` (and ``extra`` families), written by prometheus_client."""
+        from prometheus_client import CollectorRegistry, generate_latest
+
+        families = [*self.metrics(), *(extra or [])]
+
+        class _Collector:
+            def collect(self):
+                return families
+
+        registry = CollectorRegistry(auto_describe=False)
+        registry.register(_Collector())
+        return generate_latest(registry).decode()
 
 
 def _camera_order(c: str) -> tuple:

@@ -87,6 +87,16 @@ def rule_groups(s: AlertSettings = AlertSettings()) -> dict[str, Any]:
                f"sequence) never reached the fleet monitors within {s.lost_window}: more than the Zenoh caches hold "
                "was missed (a long router outage, a monitor whose backlog overflowed), so the dropout picture of "
                "its vehicles is incomplete. Summed over the monitor shards."),
+        _alert("M2OccMonitorNotReady", "m2occ_monitor_ready == 0", s.down_for, "page",
+               "Fleet monitor {{ $labels.instance }} is not ready",
+               f"The fleet monitor {{{{ $labels.instance }}}} has not been ready for {s.down_for}: its ingest is not "
+               "running, so it counts nothing and its vehicles' dropout goes unseen; see its log and /readyz."),
+        _alert("M2OccMonitorIngestRestarted",
+               f"increase(m2occ_monitor_ingest_restarts_total[{s.dropped_window}]) > 0",
+               "0m", "ticket",
+               "Fleet monitor {{ $labels.instance }}: ingest restarted {{ $value }} times",
+               f"The ingest worker of fleet monitor {{{{ $labels.instance }}}} died and was started again within "
+               f"{s.dropped_window}: samples in flight then were not counted; its log has the traceback."),
     ]
     errors = (f'sum by (instance) (rate(m2occ_requests_total{{{svc},status=~"{SERVER_ERRORS}",status!="503"}}'
               f"[{s.error_window}]))")

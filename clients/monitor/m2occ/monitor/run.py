@@ -47,7 +47,7 @@ def run(opts: MonitorOptions) -> int:
         from m2occ.monitor.ros2_diag import FleetDiagnostics
 
         diagnostics = FleetDiagnostics(feed.session, state, opts.ros2_domain)
-    server = make_server(state, opts.host, opts.http_port)
+    server = make_server(state, opts.host, opts.http_port, problem=feed.problem, extra_metrics=feed.metrics)
     port = server.server_address[1]
     web = threading.Thread(target=server.serve_forever, daemon=True)
     web.start()

@@ -1,6 +1,7 @@
 """The monitor's HTTP side (stdlib only): ``/`` the page (no CDN, works offline), ``/api/fleet`` the aggregate
 as JSON (``?limit=N``: the N worst vehicles only), ``/metrics`` the same in the Prometheus text format (frames and
-missing cameras per vehicle, lost frames per publishing instance, recovered, duplicates), ``/events`` server-sent
+missing cameras per vehicle, lost frames per publishing instance, recovered, duplicates, rejections by reason;
+written by prometheus_client), ``/readyz`` 200 or 503 with the reason (``ready``), ``/events`` server-sent
 events pushing the aggregate whenever it changes (at most every 0.25 s, at least every 2 s), with the
 ``PAGE_VEHICLES`` worst vehicles and the count of every level: a page cannot show a fleet of thousands, and the
 stream must not cost the monitor a full snapshot four times a second. The page passes its own query string to
@@ -11,6 +12,7 @@ from __future__ import annotations
 import json
 import threading
 import time
+from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 from urllib.parse import parse_qs, urlparse
@@ -28,7 +30,11 @@ def _limit(query: dict, default: int | None) -> int | None:
         return default
 
 
-def make_server(state: FleetState, host: str = "127.0.0.1", port: int = 8090) -> ThreadingHTTPServer:
+def make_server(state: FleetState, host: str = "127.0.0.1", port: int = 8090,
+                problem: Callable[[], str | None] = lambda: None,
+                extra_metrics: Callable[[], list] = lambda: []) -> ThreadingHTTPServer:
+    """``problem``: why the monitor is not ready (None: ready), for ``/readyz``; ``extra_metrics``: metric
+    families of the feed (its ingest restarts) served with the aggregate's."""
     stop = threading.Event()
 
     class Handler(BaseHTTPRequestHandler):
@@ -51,7 +57,12 @@ def make_server(state: FleetState, host: str = "127.0.0.1", port: int = 8090) ->
             elif path == "/api/fleet":
                 self._send(200, "application/json", json.dumps(state.snapshot(limit=_limit(query, None))).encode())
             elif path == "/metrics":
-                self._send(200, "text/plain; version=0.0.4; charset=utf-8", state.metrics_text().encode())
+                self._send(200, "text/plain; version=0.0.4; charset=utf-8",
+                           state.metrics_text(extra_metrics()).encode())
+            elif path == "/readyz":
+                why = problem()
+                self._send(503 if why else 200, "application/json",
+                           json.dumps({"ready": why is None, "problem": why}).encode())
             elif path == "/events":
                 # ?max_s=N ends the stream after N s (with a long retry): for headless browsers that wait for
                 # the network to go idle, and for proxies that dislike endless responses.

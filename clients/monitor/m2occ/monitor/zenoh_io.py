@@ -12,14 +12,18 @@ router split a fleet between them, each vehicle counted by exactly one (its part
 Prometheus adds their ``/metrics`` up. Every shard still follows every instance's health and liveliness.
 
 **Ingest off the callback.** Zenoh calls the callback on its own threads; the callback only appends the raw
-payload to a bounded backlog (``backlog`` samples; a full backlog drops the sample and counts it,
+payload and its key to a bounded backlog (``backlog`` samples; a full backlog drops the sample and counts it,
 ``FleetState.on_backlog_full``, and its frames show as lost), and one worker thread parses and aggregates,
 so a slow moment of the aggregate (a snapshot of thousands of vehicles) never stalls Zenoh's threads.
+
+**Nothing a sample holds stops the ingest.** Every sample is checked (``m2occ.monitor.samples``); whatever fails,
+however it fails, is a rejection counted with its reason, and the first of each reason is logged. Should the
+worker die anyway, it is started again and counted (``restarts``, ``m2occ_monitor_ingest_restarts_total``), and
+the monitor reports not ready until it runs (``problem``).
 """
 
 from __future__ import annotations
 
-import json
 import logging
 import threading
 import time
@@ -27,20 +31,14 @@ from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 
 from m2occ.fleet.zenoh import ZenohTLS, zenoh_config
+from m2occ.monitor import samples
 from m2occ.monitor.aggregate import FleetState
+from m2occ.monitor.samples import Rejection
 from m2occ.proto.keys import ANY, PARTITIONS, alive_key, frames_key, health_key, shard_partitions
 
 log = logging.getLogger("m2occ.monitor")
 
 PAST_QUERY_TIMEOUT_S = 30.0
-
-
-def _json(payload: bytes) -> dict | None:
-    try:
-        d = json.loads(payload)
-        return d if isinstance(d, dict) else None
-    except (ValueError, UnicodeDecodeError):
-        return None
 
 
 class ZenohFeed:
@@ -57,14 +55,15 @@ class ZenohFeed:
         self.partitions = partitions
         shard_parts = shard_partitions(shard[0], shard[1], partitions)  # checks the shard before anything opens
         self.max_backlog = backlog
-        self._backlog: deque[tuple[bytes, float | None]] = deque()
+        self._backlog: deque[tuple[str, bytes, float | None]] = deque()  # (key, payload, published)
+        self.restarts = 0  # ingest workers started again after one died
+        self._logged: set[str] = set()  # rejection reasons already logged
         self._wake = threading.Event()
         self._closed = threading.Event()
         self._fetched: set[tuple[str, str, int]] = set()  # sources whose cached past this feed has asked for
         self._warned_partitions = False
         self._fetcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="m2occ-monitor-past")
-        self._worker = threading.Thread(target=self._drain, name="m2occ-monitor-ingest", daemon=True)
-        self._worker.start()
+        self._worker = self._start_worker()
         self.session = zenoh.open(zenoh_config(mode, connect or [], listen or [], tls=tls))
         s = self.session
 
@@ -93,13 +92,20 @@ class ZenohFeed:
             self.state.on_backlog_full()
             return
         ts = sample.timestamp
-        self._backlog.append((sample.payload.to_bytes(), ts.get_time().timestamp() if ts is not None else None))
+        self._backlog.append((str(sample.key_expr), sample.payload.to_bytes(),
+                              ts.get_time().timestamp() if ts is not None else None))
         self._wake.set()
 
     def _on_health(self, sample) -> None:
-        d = _json(sample.payload.to_bytes())
-        if d is not None:
-            self.state.on_health(self._instance_of(str(sample.key_expr)), d)
+        try:
+            d = samples.parse(sample.payload.to_bytes())
+            checked = d if isinstance(d, Rejection) else samples.health(d)
+        except Exception as exc:  # never out of Zenoh's callback
+            checked = Rejection("error", f"{type(exc).__name__} checking a health sample")
+        if isinstance(checked, Rejection):
+            self._rejected(str(sample.key_expr), checked)
+        else:
+            self.state.on_health(self._instance_of(str(sample.key_expr)), checked)
 
     def _on_alive(self, sample) -> None:
         import zenoh
@@ -112,18 +118,76 @@ class ZenohFeed:
         return parts[-2] if len(parts) >= 2 else key
 
     # -- the worker: parse and aggregate -----------------------------------------------------------------
+    def _start_worker(self) -> threading.Thread:
+        worker = threading.Thread(target=self._supervise, name="m2occ-monitor-ingest", daemon=True)
+        worker.start()
+        return worker
+
+    def _supervise(self) -> None:
+        """Run the ingest until close; a worker that dies (an error outside any one sample's checks) is started
+        again, counted and logged."""
+        while not self._closed.is_set():
+            try:
+                self._drain()
+            except BaseException:  # noqa: BLE001 - the ingest must go on whatever one pass raised
+                self.restarts += 1
+                log.exception("monitor ingest failed; started again (restart %d)", self.restarts)
+                time.sleep(0.1)
+
     def _drain(self) -> None:
         while not self._closed.is_set():
             self._wake.wait(0.2)
             self._wake.clear()
             while self._backlog:
-                payload, published = self._backlog.popleft()
-                batch = _json(payload)
-                if batch is None:
-                    self.state.on_rejected()
-                    continue
-                self.state.on_batch(batch, now=time.time(), published=published)
-                self._first_of_source(batch)
+                key, payload, published = self._backlog.popleft()
+                try:
+                    self._ingest(key, payload, published)
+                except Exception as exc:  # a check that raised instead of saying why: the sample's fault
+                    self._rejected(key, Rejection("error", f"{type(exc).__name__} while checking"))
+
+    def _ingest(self, key: str, payload: bytes, published: float | None) -> None:
+        batch = samples.parse(payload)
+        if isinstance(batch, Rejection):
+            self._rejected(key, batch)
+            return
+        problem = self.state.on_batch(batch, now=time.time(), published=published, key=self._source_of(key))
+        if problem is not None:
+            self._log_rejection(key, problem)
+            return
+        self._first_of_source(batch)
+
+    def _source_of(self, key: str) -> tuple[int, str] | None:
+        """(partition, instance) of a frame-stream key ``<prefix>/fleet/frames/<p>/<instance>`` (None: a reply of
+        another key, the history of ``<key>/@adv/...``: its own source fields are checked)."""
+        parts = key[len(self.prefix) + 1:].split("/") if key.startswith(self.prefix + "/") else []
+        if len(parts) >= 4 and parts[:2] == ["fleet", "frames"] and parts[2].isdigit():
+            return int(parts[2]), parts[3]
+        return None
+
+    def _rejected(self, key: str, rejection: Rejection) -> None:
+        self.state.on_rejected(rejection.reason)
+        self._log_rejection(key, rejection)
+
+    def _log_rejection(self, key: str, rejection: Rejection) -> None:
+        if rejection.reason not in self._logged:  # the first of each reason; the counts say the rest
+            self._logged.add(rejection.reason)
+            log.warning("rejected a sample on %s (%s: %s); further %s rejections are only counted",
+                        key[:200], rejection.reason, rejection.detail, rejection.reason)
+
+    def metrics(self) -> list:
+        """The feed's own metric families: ingest restarts, and whether it is ready."""
+        from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
+
+        return [CounterMetricFamily("m2occ_monitor_ingest_restarts", "Ingest workers started again after one died",
+                                    value=self.restarts),
+                GaugeMetricFamily("m2occ_monitor_ready", "1 when the monitor is ready (its ingest running)",
+                                  value=0 if self.problem() else 1)]
+
+    def problem(self) -> str | None:
+        """Why the feed is not ready, or None: its ingest worker not running."""
+        if not self._worker.is_alive() and not self._closed.is_set():
+            return "the ingest worker is not running"
+        return None
 
     def _first_of_source(self, batch: dict) -> None:
         """On a source's first batch: check its partition count, and fetch its cached past (``_fetch_past``)."""
