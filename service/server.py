@@ -18,6 +18,7 @@ import logging
 import signal
 import ssl
 import sys
+import threading
 from pathlib import Path
 
 import uvicorn
@@ -58,6 +59,25 @@ def _event_config(settings: Settings, instance: str) -> EventConfig:
         if settings.zenoh_tls_key else None)
 
 
+def _probe_zenoh_links(settings: Settings) -> None:
+    """Say at error level, in the background, why a ``tls/`` endpoint's link cannot open (Zenoh itself only times
+    out): the endpoint, this instance's certificate subject, the reason (``m2occ.fleet.tls_check.probe``)."""
+    if not (settings.zenoh and settings.zenoh_tls_key):
+        return
+    from m2occ.fleet.tls_check import probe, subject
+
+    tls = ZenohTLS(settings.zenoh_tls_root_ca, settings.zenoh_tls_cert, settings.zenoh_tls_key)
+
+    def run() -> None:
+        for ep in settings.zenoh_connect:
+            reason = probe(ep, tls)
+            if reason is not None:
+                log.error(f"zenoh: cannot open the link to {ep} as {subject(tls.cert)}: {reason}",
+                          extra={"endpoint": ep, "subject": subject(tls.cert), "reason": reason})
+
+    threading.Thread(target=run, name="m2occ-zenoh-probe", daemon=True).start()
+
+
 def _add_grpc_port(grpc_server, settings: Settings, addr: str) -> int:
     """The gRPC listener on ``addr``: TLS (mutual with a client CA) where a certificate is set; returns its port."""
     if not settings.tls_cert:
@@ -95,6 +115,7 @@ async def serve(settings: Settings, started: asyncio.Event | None = None) -> Non
         await asyncio.to_thread(viewer.start)
         engine.on_reply.append(viewer.offer)
     events.start()
+    _probe_zenoh_links(settings)
     app = create_app(engine)
     tracing.instrument_app(app)
     grpc_server, health_servicer = create_grpc_server(engine, tracing.grpc_interceptors())

@@ -1,7 +1,8 @@
 """Make a lab fleet's Zenoh certificates: one CA, the router's server certificate, one client certificate per name.
 
     .venv/bin/python deploy/zenoh/make_certs.py OUT --router zenoh-router --router 127.0.0.1 \\
-        --instances m2occ-serve --monitors m2occ-monitor [--ros2-readers ros2-tools] [--days 365]
+        --instances m2occ-serve --monitors m2occ-monitor [--ros2-readers ros2-tools] [--no-role guest] \\
+        [--ca-name "fleet-eu CA"] [--days 365]
 
 Writes OUT/ca.pem (+ ca-key.pem: keep it off the fleet), OUT/router.pem + router-key.pem (server and client
 authentication, valid for every --router name or IP address), and OUT/<name>.pem + <name>-key.pem per client name:
@@ -116,27 +117,33 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--router", action="append", default=[], help="the router's DNS name or IP address (repeat)")
     for role in ("instances", "monitors", "ros2-readers"):
         ap.add_argument(f"--{role}", nargs="+", default=[], metavar="CN", help=f"common names of the {role}")
+    ap.add_argument("--no-role", nargs="+", default=[], metavar="CN",
+                    help="common names of certificates the fleet's CA issues without a role (left out of the hint)")
+    ap.add_argument("--ca-name", default="m2occ fleet CA",
+                    help="the CA's common name (default 'm2occ fleet CA'); give each fleet's CA its own, so that a "
+                    "certificate of another fleet is told apart by name in every error")
     ap.add_argument("--days", type=int, default=365, help="validity (default 365)")
     ap.add_argument("--force", action="store_true", help="replace existing files")
     args = ap.parse_args(argv)
-    names = [*args.instances, *args.monitors, *args.ros2_readers]
+    names = [*args.instances, *args.monitors, *args.ros2_readers, *args.no_role]
     bad = [n for n in names if not n or "/" in n or n.startswith(".") or n in ("ca", "router")]
     if bad or len(set(names)) != len(names):
-        print(f"make_certs: --instances/--monitors/--ros2-readers: names must be unique file stems, got {names}",
-              file=sys.stderr)
+        print(f"make_certs: --instances/--monitors/--ros2-readers/--no-role: names must be unique file stems, got "
+              f"{names}", file=sys.stderr)
         return 2
     if not args.router:
         print("make_certs: --router: give the router's DNS name or IP address", file=sys.stderr)
         return 2
     try:
-        written = make_fleet(args.out, args.router, names, args.days, args.force)
+        written = make_fleet(args.out, args.router, names, args.days, args.force, args.ca_name)
     except FileExistsError as exc:
         print(f"make_certs: {exc}", file=sys.stderr)
         return 2
     print("\n".join(f"wrote {p}" for p in written.values()))
     flags = " ".join(f"--{r} {' '.join(getattr(args, r.replace('-', '_')))}"
                      for r in ("instances", "monitors", "ros2-readers") if getattr(args, r.replace("-", "_")))
-    print(f"next: m2occ zenoh-acl {flags} --write deploy/zenoh/router.json5")
+    if flags:  # only the roles asked for: a --no-role certificate gets none
+        print(f"next: m2occ zenoh-acl {flags} --write deploy/zenoh/router.json5")
     return 0
 
 

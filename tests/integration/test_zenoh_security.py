@@ -6,7 +6,12 @@ to read. Certificates are made by deploy/zenoh/make_certs.py. Loopback only."""
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
+import time
 
+import httpx
 import pytest
 import zenoh
 from prometheus_client.parser import text_string_to_metric_families
@@ -16,8 +21,8 @@ from m2occ.monitor.aggregate import FleetState, Thresholds
 from m2occ.monitor.fleet_sim import simulate
 from m2occ.monitor.zenoh_io import ZenohFeed
 from m2occ.proto.keys import alive_key, frames_key, health_key
-from tests.integration.server_helpers import Server, free_port, wait_for
-from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, kill, make_pki, start_router
+from tests.integration.server_helpers import Server, free_port, http_ok, start_process, stop_processes, wait_for
+from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, expired, kill, make_pki, start_router
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -287,3 +292,70 @@ def test_an_ingest_worker_that_dies_is_started_again_and_counted(fleet):
     assert families["m2occ_monitor_ingest_restarts"].samples[0].value == restarts + 1
     assert families["m2occ_monitor_ready"].samples[0].value == 1 and feed.problem() is None
     _settle(fleet)  # counting goes on
+
+
+def _tls_flags(t: ZenohTLS) -> list[str]:
+    return ["--zenoh-tls-root-ca", t.root_ca, "--zenoh-tls-cert", t.cert, "--zenoh-tls-key", t.key]
+
+
+def _tls_env(t: ZenohTLS) -> dict[str, str]:
+    return {"M2OCC_ZENOH_TLS_ROOT_CA": t.root_ca, "M2OCC_ZENOH_TLS_CERT": t.cert, "M2OCC_ZENOH_TLS_KEY": t.key}
+
+
+def _other_ca(pki) -> ZenohTLS:
+    """A complete set of another fleet's files: its CA, and a certificate it issued with the monitor's name."""
+    o = pki.other
+    return ZenohTLS(str(o / "ca.pem"), str(o / f"{MONITOR_CN}.pem"), str(o / f"{MONITOR_CN}-key.pem"))
+
+
+@pytest.mark.parametrize("command", ["monitor", "serve"])
+def test_an_expired_certificate_is_one_line_naming_it_and_exit_2(fleet, tmp_path, tiny_ckpt, command):
+    tls = expired(fleet.pki, f"{command}-expired", tmp_path)
+    args = (["monitor", "--no-tui", "--http-port", "0", "--mode", "client", "--connect", fleet.ep, *_tls_flags(tls)]
+            if command == "monitor" else ["serve", "--checkpoint", str(tiny_ckpt), "--zenoh-mode", "client",
+                                          "--zenoh-connect", fleet.ep])
+    out = subprocess.run([sys.executable, "-m", "m2occ.cli", *args], capture_output=True, text=True, timeout=10,
+                         env={**os.environ, **(_tls_env(tls) if command == "serve" else {})})
+    lines = out.stderr.strip().splitlines()
+    assert out.returncode == 2 and len(lines) == 1 and "expired" in lines[0] and tls.cert in lines[0], out.stderr
+    # the positive control: the same command line with a valid certificate of the same CA gets past the check
+    good = fleet.pki.tls(MONITOR_CN if command == "monitor" else INSTANCE_CN)
+    from m2occ.fleet.tls_check import file_problem
+
+    assert file_problem(good) is None
+
+
+def test_a_monitor_with_another_cas_certificate_opens_its_port_and_says_why_it_is_not_ready(fleet, tmp_path):
+    log_path = tmp_path / "monitor.log"
+    port = free_port()
+    proc = start_process([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--http-port", str(port),
+                          "--mode", "client", "--connect", fleet.ep, *_tls_flags(_other_ca(fleet.pki))], log_path)
+    try:
+        t0 = time.monotonic()
+        wait_for(lambda: "cannot open the link" in log_path.read_text(), 10)
+        ready = httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2)
+        assert time.monotonic() - t0 < 10
+        assert ready.status_code == 503 and "wrong CA" in ready.json()["problem"], ready.text
+        line = next(x for x in log_path.read_text().splitlines() if "cannot open the link" in x)
+        assert fleet.ep in line and "CN=m2occ-monitor" in line and "wrong CA" in line, line
+    finally:
+        stop_processes(proc)
+    # the positive control: the fleet's own monitor certificate is ready behind the same router
+    port = free_port()
+    proc = start_process([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--http-port", str(port),
+                          "--mode", "client", "--connect", fleet.ep, *_tls_flags(fleet.pki.tls(MONITOR_CN))],
+                         tmp_path / "good.log")
+    try:
+        wait_for(lambda: http_ok(f"http://127.0.0.1:{port}/readyz"), 30)
+    finally:
+        stop_processes(proc)
+    assert "cannot open the link" not in (tmp_path / "good.log").read_text()
+
+
+def test_a_service_with_another_cas_certificate_logs_why_its_events_cannot_go(fleet, tiny_ckpt):
+    other = _other_ca(fleet.pki)
+    with Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", fleet.ep, zenoh=True, wait_ready=False,
+                env=_tls_env(other)) as s:
+        wait_for(lambda: any("cannot open the link" in x for x in s.stderr_lines), 10)
+        line = next(x for x in s.stderr_lines if "cannot open the link" in x)
+        assert fleet.ep in line and "CN=m2occ-monitor" in line and "wrong CA" in line, line

@@ -44,13 +44,31 @@ class FleetPKI:
 def make_pki(folder: Path, extra: tuple[str, ...] = ("nobody",)) -> FleetPKI:
     """Run make_certs.py: the fleet CA with the router (127.0.0.1, localhost), one certificate per role and the
     ``extra`` names (no role), and another CA with a monitor certificate of the same common name."""
-    def make(out: Path, *names: str) -> None:
+    def make(out: Path, ca_name: str, *names: str, no_role: tuple[str, ...] = ()) -> None:
         subprocess.run([sys.executable, str(MAKE_CERTS), str(out), "--router", "127.0.0.1", "--router", "localhost",
-                        "--instances", INSTANCE_CN, "--monitors", *names], check=True, capture_output=True)
+                        "--ca-name", ca_name, "--instances", INSTANCE_CN, "--monitors", *names,
+                        *(["--no-role", *no_role] if no_role else [])], check=True, capture_output=True)
 
-    make(folder / "fleet", MONITOR_CN, ROS2_READER_CN, *extra)
-    make(folder / "other", MONITOR_CN)
+    make(folder / "fleet", "m2occ fleet CA", MONITOR_CN, ROS2_READER_CN, no_role=extra)
+    make(folder / "other", "m2occ other fleet CA", MONITOR_CN)
     return FleetPKI(folder / "fleet", folder / "other")
+
+
+def expired(pki: FleetPKI, cn: str, out: Path) -> ZenohTLS:
+    """A certificate ``cn`` from the fleet's CA that expired yesterday (make_certs.py's own ``make_leaf``)."""
+    import importlib.util
+
+    from cryptography import x509
+    from cryptography.hazmat.primitives import serialization
+
+    spec = importlib.util.spec_from_file_location("make_certs", MAKE_CERTS)
+    make_certs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_certs)
+    ca = (x509.load_pem_x509_certificate((pki.fleet / "ca.pem").read_bytes()),
+          serialization.load_pem_private_key((pki.fleet / "ca-key.pem").read_bytes(), None))
+    out.mkdir(parents=True, exist_ok=True)
+    make_certs._write(out, cn, *make_certs.make_leaf(ca, cn, days=1, valid_from_days=-2), True)
+    return ZenohTLS(str(pki.fleet / "ca.pem"), str(out / f"{cn}.pem"), str(out / f"{cn}-key.pem"))
 
 
 def start_router(endpoint: str, pki: FleetPKI | None) -> subprocess.Popen:

@@ -56,7 +56,13 @@ def _tls(args: argparse.Namespace):
             raise UsageError(flag, "the three --zenoh-tls-* go together (mutual TLS)")
         if not Path(path).is_file():
             raise UsageError(flag, f"{path}: no such file")
-    return ZenohTLS(*given.values())
+    from m2occ.fleet.tls_check import file_problem
+
+    tls = ZenohTLS(*given.values())
+    problem = file_problem(tls)  # expired, another CA's, not the certificate's key: said now, not as Zenoh's timeout
+    if problem is not None:
+        raise UsageError("--zenoh-tls-cert", problem)
+    return tls
 
 
 def _shard(text: str, partitions: int) -> tuple[int, int]:

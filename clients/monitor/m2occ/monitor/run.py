@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from m2occ.fleet.zenoh import ZenohTLS, plain_endpoints
 from m2occ.monitor.aggregate import FleetState, Thresholds
 from m2occ.monitor.web import make_server
-from m2occ.monitor.zenoh_io import ZenohFeed
+from m2occ.monitor.zenoh_io import LinkStatus, ZenohFeed
 from m2occ.proto.keys import PARTITIONS
 
 log = logging.getLogger("m2occ.monitor")
@@ -40,17 +40,27 @@ def run(opts: MonitorOptions) -> int:
     plain = plain_endpoints([*opts.connect, *opts.listen])
     if plain:  # a lab's choice, said where an operator looks
         log.warning("zenoh: plain endpoints %s: the fleet's events arrive unencrypted and unauthenticated", plain)
+    # The HTTP port opens first: opening the Zenoh session can wait for a router for as long as it takes, and
+    # meanwhile /readyz says why (the TLS probe's reason), instead of the monitor sitting silent.
+    link = LinkStatus()
+    if opts.tls is not None:
+        threading.Thread(target=link.probe, args=(opts.connect, opts.tls), name="m2occ-zenoh-probe",
+                         daemon=True).start()
+    feeds: list[ZenohFeed] = []
+    server = make_server(state, opts.host, opts.http_port, problem=lambda: feeds[0].problem(link) if feeds else
+                         f"zenoh: opening the session ({link.problem or 'connecting'})",
+                         extra_metrics=lambda: feeds[0].metrics(link) if feeds else [])
+    port = server.server_address[1]
+    web = threading.Thread(target=server.serve_forever, daemon=True)
+    web.start()
     feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
                      partitions=opts.partitions, backlog=opts.backlog, tls=opts.tls)
+    feeds.append(feed)
     diagnostics = None
     if opts.ros2_diagnostics:
         from m2occ.monitor.ros2_diag import FleetDiagnostics
 
         diagnostics = FleetDiagnostics(feed.session, state, opts.ros2_domain)
-    server = make_server(state, opts.host, opts.http_port, problem=feed.problem, extra_metrics=feed.metrics)
-    port = server.server_address[1]
-    web = threading.Thread(target=server.serve_forever, daemon=True)
-    web.start()
     part = "" if opts.shard[1] == 1 else f" (shard {opts.shard[0]}/{opts.shard[1]} of {opts.partitions} partitions)"
     print(f"m2occ monitor: http://{opts.host}:{port}/{part}", flush=True)
     stop = threading.Event()

@@ -7,9 +7,10 @@ rejection. What passes is rebuilt from the known fields only, so an unknown fiel
 
 The bounds are the sender's (``m2occ.service.events``): names in the key-chunk alphabet the service enforces on
 vehicle ids and instances (``m2occ.proto.keys.safe_chunk``: letters, digits, ``_ - .``, 1-128 characters), camera
-names in the same alphabet (1-64), ``boot`` too (the service's is 8 hex digits; 1-32), ``seq`` non-negative below 2^53, ``timestamp_us`` (the
-client's) any 64-bit integer, a client's ``frame_id`` cut to 256 characters, ``partition`` below ``partitions``
-(at most ``MAX_PARTITIONS``), at most ``MAX_BATCH_FRAMES`` records a batch and ``MAX_SAMPLE_BYTES`` a sample.
+names in the same alphabet (1-64), ``boot`` too (the service's is 8 hex digits; 1-32), ``seq`` non-negative below
+2^53, ``timestamp_us`` (the client's) any 64-bit integer, a client's ``frame_id`` cut to 256 characters,
+``partition`` below ``partitions`` (at most ``MAX_PARTITIONS``), at most ``MAX_BATCH_FRAMES`` records a batch and
+``MAX_SAMPLE_BYTES`` a sample.
 """
 
 from __future__ import annotations

@@ -41,6 +41,24 @@ log = logging.getLogger("m2occ.monitor")
 PAST_QUERY_TIMEOUT_S = 30.0
 
 
+class LinkStatus:
+    """Why the router's mutual-TLS link cannot open, while it cannot (``probe``), for ``/readyz`` and the log."""
+
+    def __init__(self) -> None:
+        self.problem: str | None = None
+
+    def probe(self, endpoints: list[str], tls: ZenohTLS) -> None:
+        """Say at error level why a ``tls/`` endpoint's link cannot open (``m2occ.fleet.tls_check``): Zenoh itself
+        only retries, reporting a refused handshake as a timeout."""
+        from m2occ.fleet.tls_check import probe, subject
+
+        for ep in endpoints:
+            reason = probe(ep, tls)
+            if reason is not None:
+                self.problem = f"{ep}: {reason}"
+                log.error("zenoh: cannot open the link to %s as %s: %s", ep, subject(tls.cert), reason)
+
+
 class ZenohFeed:
     """Opens a session and keeps ``state`` up to date until ``close``."""
 
@@ -76,6 +94,7 @@ class ZenohFeed:
             return sub
 
         self._listeners: list = []
+        self.mode = mode
         frame_keys = [frames_key(prefix, ANY, ANY)] if shard[1] == 1 else [frames_key(prefix, p, ANY)
                                                                             for p in shard_parts]
         self._subs = [
@@ -174,55 +193,23 @@ class ZenohFeed:
             log.warning("rejected a sample on %s (%s: %s); further %s rejections are only counted",
                         key[:200], rejection.reason, rejection.detail, rejection.reason)
 
-    def metrics(self) -> list:
+    def metrics(self, link: LinkStatus | None = None) -> list:
         """The feed's own metric families: ingest restarts, and whether it is ready."""
         from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 
         return [CounterMetricFamily("m2occ_monitor_ingest_restarts", "Ingest workers started again after one died",
                                     value=self.restarts),
                 GaugeMetricFamily("m2occ_monitor_ready", "1 when the monitor is ready (its ingest running)",
-                                  value=0 if self.problem() else 1)]
+                                  value=0 if self.problem(link) else 1)]
 
-    def problem(self) -> str | None:
-        """Why the feed is not ready, or None: its ingest worker not running."""
+    def problem(self, link: LinkStatus | None = None) -> str | None:
+        """Why the feed is not ready, or None: its ingest worker not running, or (in client mode) no router connected,
+        with the reason ``link`` found."""
         if not self._worker.is_alive() and not self._closed.is_set():
             return "the ingest worker is not running"
+        if self.mode == "client" and not self._closed.is_set() and not list(self.session.info.routers_zid()):
+            return f"zenoh: no router connected ({(link and link.problem) or 'connecting'})"
         return None
-
-    def _first_of_source(self, batch: dict) -> None:
-        """On a source's first batch: check its partition count, and fetch its cached past (``_fetch_past``)."""
-        inst, boot, part = batch.get("instance"), batch.get("boot"), batch.get("partition")
-        if not isinstance(inst, str) or not isinstance(part, int):
-            return
-        source = (inst, str(boot), part)
-        if source in self._fetched:
-            return
-        self._fetched.add(source)
-        if batch.get("partitions") != self.partitions and not self._warned_partitions:
-            self._warned_partitions = True
-            log.error("instance %s publishes %s partitions, this monitor expects %s: shards do not split the fleet "
-                      "as configured (set the monitors' --partitions to the services' --events-partitions)",
-                      inst, batch.get("partitions"), self.partitions)
-        self._fetcher.submit(self._fetch_past, frames_key(self.prefix, part, inst))
-
-    def _fetch_past(self, key: str) -> None:
-        """Ask the publisher of ``key`` for everything its cache holds.
-
-        The advanced subscriber's own history query can lose this race: when a publisher's live sample reaches
-        it before the publisher's liveliness token (a monitor that starts during a router outage, then both
-        arrive at once), zenoh-ext delivers the live sample and then drops every older one its history query
-        returns. So the first batch of each source triggers this query of the same cache (its queryable,
-        ``<key>/@adv/**``); what was already delivered is a duplicate and counted once (``FleetState``)."""
-        import zenoh
-
-        try:
-            replies = self.session.get(f"{key}/@adv/**", consolidation=zenoh.ConsolidationMode.NONE,
-                                       accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=PAST_QUERY_TIMEOUT_S)
-            for reply in replies:
-                if reply.ok is not None:
-                    self._on_frames(reply.ok)
-        except Exception:  # a closed session at shutdown: nothing more to fetch
-            return
 
     def backlog(self) -> int:
         """Samples waiting for the worker."""
