@@ -2,7 +2,7 @@
 services:
   # Zenoh over mutual TLS with the fleet's access control (deploy/zenoh/router.json5). Make the lab's certificates
   # first (README "Operating it"): python deploy/zenoh/make_certs.py deploy/zenoh/certs --router zenoh-router
-  #   --router localhost --instances m2occ-serve --monitors m2occ-monitor; then chown -R 10001 deploy/zenoh/certs
+  #   --router localhost --instances m2occ-a m2occ-b --monitors m2occ-monitor; then chown -R 10001 deploy/zenoh/certs
   zenoh-router:
     image: m2occ-serve:0.1.0
     entrypoint: ["python", "/etc/zenoh/router.py", "--config", "/etc/zenoh/router.json5"]
@@ -12,7 +12,8 @@ services:
     ports: ["7447:7447"]
   # Two instances behind HAProxy (deploy/haproxy/haproxy.cfg, the configuration tests/integration/test_failover.py
   # runs): clients use the balancer's ports, 8080 (REST) and 50051 (gRPC, balanced per call); the instances' own
-  # ports stay inside the compose network. More replicas: copy m2occ-b and add its server lines to haproxy.cfg.
+  # ports stay inside the compose network. More replicas: copy m2occ-b (with a certificate of its own, named in
+  # the router's --instances) and add its server lines to haproxy.cfg.
   m2occ-a: &m2occ
     image: m2occ-serve:0.1.0
     build: {context: .., dockerfile: deploy/Dockerfile}
@@ -21,8 +22,8 @@ services:
     environment:
       M2OCC_QUEUE_SIZE: "4"
       M2OCC_ZENOH_TLS_ROOT_CA: /zenoh-tls/ca.pem
-      M2OCC_ZENOH_TLS_CERT: /zenoh-tls/m2occ-serve.pem
-      M2OCC_ZENOH_TLS_KEY: /zenoh-tls/m2occ-serve-key.pem
+      M2OCC_ZENOH_TLS_CERT: /zenoh-tls/m2occ-a.pem
+      M2OCC_ZENOH_TLS_KEY: /zenoh-tls/m2occ-a-key.pem
     volumes:
       - ./zenoh/certs:/zenoh-tls:ro
     depends_on: [zenoh-router]
@@ -30,6 +31,11 @@ services:
   m2occ-b:
     <<: *m2occ
     command: ["serve", "--zenoh-mode", "client", "--zenoh-connect", "tls/zenoh-router:7447", "--instance", "m2occ-b"]
+    environment:  # its own certificate: the router lets each speak only as itself (deploy/zenoh/router.json5)
+      M2OCC_QUEUE_SIZE: "4"
+      M2OCC_ZENOH_TLS_ROOT_CA: /zenoh-tls/ca.pem
+      M2OCC_ZENOH_TLS_CERT: /zenoh-tls/m2occ-b.pem
+      M2OCC_ZENOH_TLS_KEY: /zenoh-tls/m2occ-b-key.pem
   balancer:
     image: haproxy:2.6
     volumes:

@@ -76,6 +76,16 @@ class Ticket:
             self.release()
 
 
+def _certificate_name(settings: Settings) -> str:
+    """With Zenoh mTLS, the instance id defaults to the certificate's common name: the router's access control
+    lets a certificate speak only as the instance it names (``m2occ zenoh-acl``)."""
+    if not (settings.zenoh and settings.zenoh_tls_cert):
+        return ""
+    from m2occ.fleet.tls_check import common_name
+
+    return common_name(settings.zenoh_tls_cert)
+
+
 class Engine:
     def __init__(self, settings: Settings, metrics: Metrics | None = None) -> None:
         self.settings = settings
@@ -98,7 +108,7 @@ class Engine:
         self.latencies: deque[float] = deque(maxlen=2048)
         self._job_seconds = 1.0  # running mean of one inference, for Retry-After
         # the instance id is a Zenoh key chunk (m2occ.proto.keys' rule)
-        self.instance = as_chunk(settings.instance or f"{socket.gethostname()}-{os.getpid()}")
+        self.instance = as_chunk(settings.instance or _certificate_name(settings) or f"{socket.gethostname()}-{os.getpid()}")
         # Called in the inference thread after each successful reply; must not block (events.py enqueues).
         self.on_reply: list[Callable[[Reply], None]] = []
         self.tracer: Any = None  # an OpenTelemetry tracer when tracing is on (m2occ.service.tracing); None = off

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import json
 
-GOOD = {"instance": "svc-a", "boot": "0a1b2c3d", "partition": 0, "partitions": 16, "seq": 0,
+GOOD = {"instance": "m2occ-serve-a", "boot": "0a1b2c3d", "partition": 0, "partitions": 16, "seq": 0,
         "frames": [{"vehicle": "veh-legit-1", "frame_id": "f-0", "timestamp_us": 1, "missing": ["CAM_FRONT"]}]}
 
 

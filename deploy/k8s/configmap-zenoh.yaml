@@ -46,28 +46,38 @@ data:
           },
         },
       },
-      // Who may do what under the fleet's prefix, by certificate common name (m2occ.proto.keys: the roles).
-      // m2occ zenoh-acl: begin (written by: m2occ zenoh-acl --instances m2occ-serve --monitors m2occ-monitor --ros2-readers ros2-reader; edit the roles there, not here)
+      // Who may do what under the fleet's prefix, by certificate common name (m2occ.monitor.zenoh_acl: the roles).
+      // m2occ zenoh-acl: begin (written by: m2occ zenoh-acl --instances m2occ-a m2occ-b 'm2occ-serve:m2occ-serve-$*' --monitors m2occ-monitor --ros2-readers ros2-reader; edit the roles there, not here)
       access_control: {
         "enabled": true,
         "default_permission": "deny",
         "rules": [
-          {"id": "instance-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "reply", "declare_queryable", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**", "m2occ/svc/*/alive"]},
-          {"id": "instance-is-asked", "permission": "allow", "flows": ["egress"], "messages": ["query", "declare_subscriber", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**"]},
-          {"id": "instance-ros2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
-          {"id": "monitor-asks", "permission": "allow", "flows": ["ingress"], "messages": ["declare_subscriber", "query", "declare_liveliness_subscriber", "liveliness_query", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**", "m2occ/svc/*/alive"]},
+          {"id": "instance-0-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "reply", "declare_queryable", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/m2occ-a", "m2occ/svc/m2occ-a/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/m2occ-a/@adv/**", "m2occ/svc/m2occ-a/health/@adv/**", "m2occ/svc/m2occ-a/alive"]},
+          {"id": "instance-0-is-asked", "permission": "allow", "flows": ["egress"], "messages": ["query", "declare_subscriber", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**"]},
+          {"id": "instance-0-ros2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
+          {"id": "instance-1-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "reply", "declare_queryable", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/m2occ-b", "m2occ/svc/m2occ-b/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/m2occ-b/@adv/**", "m2occ/svc/m2occ-b/health/@adv/**", "m2occ/svc/m2occ-b/alive"]},
+          {"id": "instance-1-is-asked", "permission": "allow", "flows": ["egress"], "messages": ["query", "declare_subscriber", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**"]},
+          {"id": "instance-1-ros2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
+          {"id": "instance-2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "reply", "declare_queryable", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/m2occ-serve-$*", "m2occ/svc/m2occ-serve-$*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/m2occ-serve-$*/@adv/**", "m2occ/svc/m2occ-serve-$*/health/@adv/**", "m2occ/svc/m2occ-serve-$*/alive"]},
+          {"id": "instance-2-is-asked", "permission": "allow", "flows": ["egress"], "messages": ["query", "declare_subscriber", "liveliness_token"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**"]},
+          {"id": "instance-2-ros2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
+          {"id": "monitor-asks", "permission": "allow", "flows": ["ingress"], "messages": ["declare_subscriber", "query", "declare_liveliness_subscriber", "liveliness_query"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**", "m2occ/svc/*/alive"]},
           {"id": "monitor-receives", "permission": "allow", "flows": ["egress"], "messages": ["put", "reply", "liveliness_token", "declare_queryable"], "key_exprs": ["m2occ/fleet/frames/*/*", "m2occ/svc/*/health", "m2occ/fleet/*/views", "m2occ/fleet/frames/*/*/@adv/**", "m2occ/svc/*/health/@adv/**", "m2occ/svc/*/alive"]},
           {"id": "monitor-ros2-sends", "permission": "allow", "flows": ["ingress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
           {"id": "ros2-reader-asks", "permission": "allow", "flows": ["ingress"], "messages": ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
           {"id": "ros2-reader-receives", "permission": "allow", "flows": ["egress"], "messages": ["put", "liveliness_token"], "key_exprs": ["*/diagnostics/**", "@ros2_lv/*/**"]},
         ],
         "subjects": [
-          {"id": "instance", "cert_common_names": ["m2occ-serve"]},
+          {"id": "instance-0", "cert_common_names": ["m2occ-a"]},
+          {"id": "instance-1", "cert_common_names": ["m2occ-b"]},
+          {"id": "instance-2", "cert_common_names": ["m2occ-serve"]},
           {"id": "monitor", "cert_common_names": ["m2occ-monitor"]},
           {"id": "ros2-reader", "cert_common_names": ["ros2-reader"]},
         ],
         "policies": [
-          {"id": "instance", "rules": ["instance-sends", "instance-is-asked", "instance-ros2-sends"], "subjects": ["instance"]},
+          {"id": "instance-0", "rules": ["instance-0-sends", "instance-0-is-asked", "instance-0-ros2-sends"], "subjects": ["instance-0"]},
+          {"id": "instance-1", "rules": ["instance-1-sends", "instance-1-is-asked", "instance-1-ros2-sends"], "subjects": ["instance-1"]},
+          {"id": "instance-2", "rules": ["instance-2-sends", "instance-2-is-asked", "instance-2-ros2-sends"], "subjects": ["instance-2"]},
           {"id": "monitor", "rules": ["monitor-asks", "monitor-receives", "monitor-ros2-sends"], "subjects": ["monitor"]},
           {"id": "ros2-reader", "rules": ["ros2-reader-asks", "ros2-reader-receives"], "subjects": ["ros2-reader"]},
         ],

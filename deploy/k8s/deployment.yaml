@@ -34,8 +34,11 @@ spec:
             # mTLS for vehicles: mount a Secret with the server pair and the fleet CA, then set
             # M2OCC_TLS_CERT=/tls/tls.crt M2OCC_TLS_KEY=/tls/tls.key M2OCC_TLS_CLIENT_CA=/tls/ca.crt
             # (and M2OCC_ALLOWED_CLIENTS=veh-1,veh-2 to name who may call); probes then need exec or a sidecar.
-            - name: M2OCC_INSTANCE
+            # The instance id names this pod's Zenoh keys; the router lets the shared certificate (CN m2occ-serve)
+            # speak only as an instance of its pool, m2occ-serve-$* (deploy/zenoh/router.json5, m2occ zenoh-acl).
+            - name: POD_NAME
               valueFrom: {fieldRef: {fieldPath: metadata.name}}
+            - {name: M2OCC_INSTANCE, value: "m2occ-serve-$(POD_NAME)"}
             # --runtime auto (the default) caches its measured choice, the exported graph and OpenVINO's compiled
             # model here: a restarted container is ready in ~5 s instead of measuring again (~20 s).
             - {name: M2OCC_CACHE_DIR, value: /cache}

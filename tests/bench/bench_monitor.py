@@ -51,7 +51,7 @@ def publisher(args: argparse.Namespace) -> None:
         from tests.integration.zenoh_fleet import INSTANCE_CN, FleetPKI
 
         tls = FleetPKI(Path(args.certs), Path(args.certs)).tls(INSTANCE_CN)
-    pubs = [EventPublisher(EventConfig(mode="client", connect=[args.router], instance=f"svc-{i}", tls=tls),
+    pubs = [EventPublisher(EventConfig(mode="client", connect=[args.router], instance=f"m2occ-serve-{i}", tls=tls),
                            Metrics(), lambda: {"level": "OK"}) for i in range(args.instances)]
     for p in pubs:
         p.start()

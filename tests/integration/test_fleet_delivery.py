@@ -77,12 +77,12 @@ def test_router_outage_and_late_monitor_lose_nothing(tiny_ckpt, pki):
     sends in the run, so the late monitor can be given everything."""
     ep = _ep()
     router = start_router(ep, pki)
-    s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-d",
+    s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "m2occ-serve-d",
                "--events-cache", "400", "--queue-size", "16", zenoh=True, env=pki.env(INSTANCE_CN))
     early = Monitor(ep, pki)
     late = None
     try:
-        wait_for(lambda: s.url and early.state.snapshot()["instances"].get("svc-d", {}).get("up"), 30)
+        wait_for(lambda: s.url and early.state.snapshot()["instances"].get("m2occ-serve-d", {}).get("up"), 30)
         out: dict = {}
         t0 = time.monotonic()
         sim = _run_sim({"url": s.url}, out, vehicles=4, rate=5.0, duration=60.0)
@@ -137,11 +137,11 @@ def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly
     numbering, not frame ids), nothing twice, and the service's own count of what it pushed out agrees."""
     ep = _ep()
     router = start_router(ep, pki)
-    s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "svc-c",
+    s = Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", ep, "--instance", "m2occ-serve-c",
                "--events-cache", "2", zenoh=True, env=pki.env(INSTANCE_CN))
     mon = Monitor(ep, pki)
     try:
-        wait_for(lambda: s.url and mon.state.snapshot()["instances"].get("svc-c", {}).get("up"), 30)
+        wait_for(lambda: s.url and mon.state.snapshot()["instances"].get("m2occ-serve-c", {}).get("up"), 30)
         out: dict = {}
         sim = _run_sim({"url": s.url}, out, vehicles=2, rate=5.0, duration=30.0)
         wait_for(lambda: (v := mon.counts()) and min(x["ok"] for x in v.values()) >= 10, 30, step=0.1)
@@ -160,7 +160,7 @@ def test_frames_pushed_out_of_a_small_cache_during_an_outage_are_counted_exactly
               f"{metric(s.url, 'm2occ_events_dropped_total', 0.0)}")
         assert lost >= 20, snap["delivery"]  # the outage's frames beyond the cache are gone ...
         assert counted + lost == stats.ok  # ... and exactly those are counted, each once
-        assert snap["delivery"]["lost_by_source"] == {"svc-c": lost}
+        assert snap["delivery"]["lost_by_source"] == {"m2occ-serve-c": lost}
         dropped = metric(s.url, "m2occ_events_dropped_total", 0.0)
         # the service's own count is the outage as its link check saw it (every 0.5 s, so up to ~0.5 s of the
         # fleet's 10 frames/s early or late at either end); the monitor's is exact
@@ -184,13 +184,13 @@ def test_two_monitor_shards_behind_a_router_split_a_fleet_exactly(pki):
     shards = [FleetState(), FleetState()]
     feeds = [ZenohFeed(st, mode="client", connect=[ep], shard=(i, 2), tls=pki.tls(MONITOR_CN))
              for i, st in enumerate(shards)]
-    pubs = [EventPublisher(EventConfig(mode="client", connect=[ep], instance=f"svc-{i}", tls=pki.tls(INSTANCE_CN)),
+    pubs = [EventPublisher(EventConfig(mode="client", connect=[ep], instance=f"m2occ-serve-{i}", tls=pki.tls(INSTANCE_CN)),
                            Metrics(),
                            lambda: {"level": "OK"}) for i in range(2)]
     try:
         for p in pubs:
             p.start()
-        wait_for(lambda: all(st.snapshot()["instances"].get(f"svc-{i}", {}).get("up") for st in shards for i in (0, 1)),
+        wait_for(lambda: all(st.snapshot()["instances"].get(f"m2occ-serve-{i}", {}).get("up") for st in shards for i in (0, 1)),
                  20)
         vehicles = [f"veh-{v:04d}" for v in range(2000)]
         n = 0

@@ -22,7 +22,15 @@ from m2occ.monitor.fleet_sim import simulate
 from m2occ.monitor.zenoh_io import ZenohFeed
 from m2occ.proto.keys import alive_key, frames_key, health_key
 from tests.integration.server_helpers import Server, free_port, http_ok, start_process, stop_processes, wait_for
-from tests.integration.zenoh_fleet import INSTANCE_CN, MONITOR_CN, expired, kill, make_pki, start_router
+from tests.integration.zenoh_fleet import (
+    INSTANCE_CN,
+    MONITOR_CN,
+    OWN_INSTANCE_CN,
+    expired,
+    kill,
+    make_pki,
+    start_router,
+)
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -39,11 +47,11 @@ class Fleet:
         self.pki = pki
         self.ep = f"tls/127.0.0.1:{free_port()}"
         self.router = start_router(self.ep, pki)
-        self.server = Server(ckpt, "--zenoh-mode", "client", "--zenoh-connect", self.ep, "--instance", "svc-tls",
+        self.server = Server(ckpt, "--zenoh-mode", "client", "--zenoh-connect", self.ep, "--instance", "m2occ-serve-tls",
                              zenoh=True, env=pki.env(INSTANCE_CN))
         self.state = FleetState(Thresholds(stale_s=30.0))
         self.feed = ZenohFeed(self.state, mode="client", connect=[self.ep], tls=pki.tls(MONITOR_CN))
-        wait_for(lambda: self.state.snapshot()["instances"].get("svc-tls", {}).get("up"), 60)
+        wait_for(lambda: self.state.snapshot()["instances"].get("m2occ-serve-tls", {}).get("up"), 60)
 
     def send(self, vehicles: int = 2, frames: int = 3) -> dict:
         """Real requests through fleet-sim; {vehicle: frames answered}."""
@@ -107,7 +115,7 @@ def test_an_instance_and_a_monitor_with_their_certificates_count_every_frame(fle
     fleet.wait_counted(fleet.send(vehicles=3, frames=4), before)
     delivery = fleet.state.snapshot()["delivery"]
     assert delivery["lost"] == 0 and delivery["zenoh_missed"] == 0, delivery
-    assert "svc-tls" in fleet.state.snapshot()["instances"]  # its liveliness and health reached the monitor
+    assert "m2occ-serve-tls" in fleet.state.snapshot()["instances"]  # its liveliness and health reached the monitor
 
 
 def test_a_client_without_a_certificate_or_from_another_ca_is_refused_at_the_link(fleet):
@@ -126,9 +134,9 @@ def test_a_certificate_without_a_role_reaches_nothing_under_the_prefix(fleet):
     try:
         # remote samples only: its own put below reaches its own subscriber inside the session, no router involved
         sub = nobody.declare_subscriber(frames_key("m2occ", "*", "*"), got.append, allowed_origin=zenoh.Locality.REMOTE)
-        forged = {"instance": "svc-tls", "boot": "f0f0f0f0", "partition": 0, "partitions": 16, "seq": 0,
+        forged = {"instance": "m2occ-serve-tls", "boot": "f0f0f0f0", "partition": 0, "partitions": 16, "seq": 0,
                   "frames": [{"vehicle": "forged-1", "frame_id": "x", "timestamp_us": 0, "missing": ["CAM_BACK"]}]}
-        nobody.put(frames_key("m2occ", 0, "svc-tls"), json.dumps(forged))
+        nobody.put(frames_key("m2occ", 0, "m2occ-serve-tls"), json.dumps(forged))
         nobody.put(health_key("m2occ", "svc-forged"), json.dumps({"level": "OK"}))
         token = nobody.liveliness().declare_token(alive_key("m2occ", "svc-forged"))
         counts = _settle(fleet)
@@ -148,14 +156,18 @@ def test_a_monitor_cannot_publish_and_an_instance_cannot_read_the_fleet(fleet):
     try:
         sub = instance.declare_subscriber(frames_key("m2occ", "*", "*"), read.append,
                                           allowed_origin=zenoh.Locality.REMOTE)
-        forged = {"instance": "svc-tls", "boot": "e1e1e1e1", "partition": 1, "partitions": 16, "seq": 0,
+        forged = {"instance": "m2occ-serve-tls", "boot": "e1e1e1e1", "partition": 1, "partitions": 16, "seq": 0,
                   "frames": [{"vehicle": "forged-2", "frame_id": "y", "timestamp_us": 0, "missing": []}]}
-        monitor.put(frames_key("m2occ", 1, "svc-tls"), json.dumps(forged))
+        monitor.put(frames_key("m2occ", 1, "m2occ-serve-tls"), json.dumps(forged))
         counts = _settle(fleet)
         assert "forged-2" not in counts  # a monitor's put is dropped at the router
         assert read == []  # an instance's certificate reads no other instance's frames
-        replies = list(instance.get(f"{frames_key('m2occ', '*', 'svc-tls')}/@adv/**", timeout=3.0))
+        cache = f"{frames_key('m2occ', '*', 'm2occ-serve-tls')}/@adv/**"
+        replies = list(instance.get(cache, accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=3.0))
         assert [r for r in replies if r.ok is not None] == []  # nor its cache
+        # the positive control: the same query from a monitor's certificate is answered by the cache
+        answered = list(monitor.get(cache, accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=3.0))
+        assert [r for r in answered if r.ok is not None], "the cache answers a monitor: the check above can fail"
         sub.undeclare()
     finally:
         monitor.close()
@@ -184,12 +196,13 @@ def test_a_flood_from_one_publisher_cannot_grow_the_monitor_beyond_its_bounds(fl
     feed = ZenohFeed(state, mode="client", connect=[fleet.ep], tls=fleet.pki.tls(MONITOR_CN), backlog=50)
     flooder = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
-        wait_for(lambda: "svc-tls" in state.snapshot()["instances"], 60)
+        wait_for(lambda: "m2occ-serve-tls" in state.snapshot()["instances"], 60)
         # BLOCK: every sample reaches the monitor (Zenoh's default drops under congestion, uncounted by anyone)
-        pub = flooder.declare_publisher(frames_key("m2occ", 2, "svc-flood"), congestion_control=zenoh.CongestionControl.BLOCK)
+        pub = flooder.declare_publisher(frames_key("m2occ", 2, "m2occ-serve-flood"),
+                                        congestion_control=zenoh.CongestionControl.BLOCK)
         peak = 0
         for i in range(3000):
-            pub.put(json.dumps({"instance": "svc-flood", "boot": "00000001", "partition": 2, "partitions": 16,
+            pub.put(json.dumps({"instance": "m2occ-serve-flood", "boot": "00000001", "partition": 2, "partitions": 16,
                                 "seq": i, "frames": [{"vehicle": f"made-up-{i}", "missing": []}]}))
             peak = max(peak, feed.backlog())
         wait_for(lambda: state.snapshot()["delivery"]["rejected"] + state.snapshot()["delivery"]["backlog_dropped"]
@@ -239,7 +252,7 @@ def test_hostile_samples_from_an_instance_certificate_are_rejected_and_counting_
     rejected = fleet.state.snapshot()["delivery"]["rejected"]
     hostile = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
-        pub = hostile.declare_publisher(frames_key("m2occ", 0, "svc-a"))
+        pub = hostile.declare_publisher(frames_key("m2occ", 0, "m2occ-serve-a"))
         for payload in HOSTILE.values():
             pub.put(payload)
         wait_for(lambda: fleet.state.snapshot()["delivery"]["rejected"] >= rejected + len(HOSTILE), 60)
@@ -260,8 +273,8 @@ def test_a_batch_on_another_instances_key_is_rejected(fleet):
     key_rejections = fleet.state.rejections["key"]
     forger = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
-        forger.put(frames_key("m2occ", 0, "svc-tls"), json.dumps(
-            {"instance": "svc-other", "boot": "00000001", "partition": 0, "partitions": 16, "seq": 0,
+        forger.put(frames_key("m2occ", 0, "m2occ-serve-tls"), json.dumps(
+            {"instance": "m2occ-serve-other", "boot": "00000001", "partition": 0, "partitions": 16, "seq": 0,
              "frames": [{"vehicle": "veh-forged", "missing": ["CAM_FRONT"]}]}))
         wait_for(lambda: fleet.state.rejections["key"] > key_rejections, 30)
     finally:
@@ -283,7 +296,7 @@ def test_an_ingest_worker_that_dies_is_started_again_and_counted(fleet):
     feed._ingest = dies_once
     poker = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
-        poker.put(frames_key("m2occ", 0, "svc-poke"), b"x")
+        poker.put(frames_key("m2occ", 0, "m2occ-serve-poke"), b"x")
         wait_for(lambda: feed.restarts == restarts + 1, 30)
     finally:
         feed._ingest = original
@@ -359,3 +372,59 @@ def test_a_service_with_another_cas_certificate_logs_why_its_events_cannot_go(fl
         wait_for(lambda: any("cannot open the link" in x for x in s.stderr_lines), 10)
         line = next(x for x in s.stderr_lines if "cannot open the link" in x)
         assert fleet.ep in line and "CN=m2occ-monitor" in line and "wrong CA" in line, line
+
+
+def _forged(instance: str, vehicle: str, seq: int = 0) -> str:
+    return json.dumps({"instance": instance, "boot": "0f0f0f0f", "partition": 0, "partitions": 16, "seq": seq,
+                       "frames": [{"vehicle": vehicle, "missing": ["CAM_FRONT"]}]})
+
+
+def test_an_instance_cannot_publish_announce_or_answer_as_another(fleet):
+    """The certificate of instance m2occ-a (an identity of its own in the shipped router.json5) speaking under the
+    keys of m2occ-serve-tls: its batch, its liveliness token and its answers to the monitor's cache query are
+    dropped at the router. The positive control: the same calls under its own keys reach the monitor."""
+    rejected = fleet.state.snapshot()["delivery"]["rejected"]
+    a = _open(fleet.ep, fleet.pki.tls(OWN_INSTANCE_CN))
+    try:
+        a.put(frames_key("m2occ", 0, "m2occ-serve-tls"), _forged("m2occ-serve-tls", "veh-as-other"))
+        ghost = a.liveliness().declare_token(alive_key("m2occ", "m2occ-serve-ghost"))
+        forged_reply = _forged("m2occ-serve-tls", "veh-forged-reply")
+        queryable = a.declare_queryable(f"{frames_key('m2occ', '*', 'm2occ-serve-tls')}/@adv/**",
+                                        lambda q: q.reply(frames_key("m2occ", 0, "m2occ-serve-tls"), forged_reply))
+        monitor = _open(fleet.ep, fleet.pki.tls(MONITOR_CN))
+        try:
+            replies = list(monitor.get(f"{frames_key('m2occ', '*', 'm2occ-serve-tls')}/@adv/**",
+                                       accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=3.0))
+        finally:
+            monitor.close()
+        assert not [r for r in replies if r.ok is not None and b"veh-forged-reply" in r.ok.payload.to_bytes()]
+        # its own keys: counted and listed (so the drops above are the access control's)
+        a.put(frames_key("m2occ", 0, OWN_INSTANCE_CN), _forged(OWN_INSTANCE_CN, "veh-of-a"))
+        own = a.liveliness().declare_token(alive_key("m2occ", OWN_INSTANCE_CN))
+        wait_for(lambda: "veh-of-a" in fleet.counts()
+                 and fleet.state.snapshot()["instances"].get(OWN_INSTANCE_CN, {}).get("up"), 30)
+        _settle(fleet)
+        counts, instances = fleet.counts(), fleet.state.snapshot()["instances"]
+        assert "veh-as-other" not in counts and "veh-forged-reply" not in counts
+        assert "m2occ-serve-ghost" not in instances
+        assert fleet.state.snapshot()["delivery"]["rejected"] == rejected  # dropped at the router, not here
+        for x in (ghost, queryable, own):
+            x.undeclare()
+    finally:
+        a.close()
+
+
+def test_a_monitor_certificate_cannot_announce_an_instance(fleet):
+    monitor = _open(fleet.ep, fleet.pki.tls(MONITOR_CN))
+    pool = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        ghost = monitor.liveliness().declare_token(alive_key("m2occ", "m2occ-serve-ghost2"))
+        real = pool.liveliness().declare_token(alive_key("m2occ", "m2occ-serve-real"))  # the positive control
+        wait_for(lambda: fleet.state.snapshot()["instances"].get("m2occ-serve-real", {}).get("up"), 30)
+        _settle(fleet)
+        assert "m2occ-serve-ghost2" not in fleet.state.snapshot()["instances"]
+        ghost.undeclare()
+        real.undeclare()
+    finally:
+        monitor.close()
+        pool.close()

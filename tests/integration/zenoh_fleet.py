@@ -16,6 +16,8 @@ ROUTER = REPO / "deploy" / "zenoh" / "router.py"
 MAKE_CERTS = REPO / "deploy" / "zenoh" / "make_certs.py"
 # The common names the shipped router.json5's access control names (its "m2occ zenoh-acl" line)
 INSTANCE_CN, MONITOR_CN, ROS2_READER_CN = "m2occ-serve", "m2occ-monitor", "ros2-reader"
+# the shipped router.json5: m2occ-serve is a pool (instance ids m2occ-serve-*), m2occ-a one instance of its own
+OWN_INSTANCE_CN = "m2occ-a"
 
 
 @dataclass(frozen=True)
@@ -46,7 +48,7 @@ def make_pki(folder: Path, extra: tuple[str, ...] = ("nobody",)) -> FleetPKI:
     ``extra`` names (no role), and another CA with a monitor certificate of the same common name."""
     def make(out: Path, ca_name: str, *names: str, no_role: tuple[str, ...] = ()) -> None:
         subprocess.run([sys.executable, str(MAKE_CERTS), str(out), "--router", "127.0.0.1", "--router", "localhost",
-                        "--ca-name", ca_name, "--instances", INSTANCE_CN, "--monitors", *names,
+                        "--ca-name", ca_name, "--instances", INSTANCE_CN, OWN_INSTANCE_CN, "--monitors", *names,
                         *(["--no-role", *no_role] if no_role else [])], check=True, capture_output=True)
 
     make(folder / "fleet", "m2occ fleet CA", MONITOR_CN, ROS2_READER_CN, no_role=extra)

@@ -224,7 +224,7 @@ def test_the_shipped_router_config_holds_what_zenoh_acl_writes_and_the_configmap
     router = REPO / "deploy" / "zenoh" / "router.json5"
     text = router.read_text()
     args = recorded_command(text)
-    assert args[:2] == ["--instances", "m2occ-serve"] and "--monitors" in args
+    assert args[:3] == ["--instances", "m2occ-a", "m2occ-b"] and "--monitors" in args
     import contextlib
     import io
 
@@ -272,3 +272,31 @@ def test_zenoh_acl_refuses_what_would_make_a_wrong_block(tmp_path, capsys):
 
     acl = json.loads(zenoh.Config.from_json5(cfg.read_text()).get_json("access_control"))
     assert [s["cert_common_names"] for s in acl["subjects"]] == [["a"], ["b"]]
+
+
+def test_each_instance_certificate_speaks_only_as_its_own_instance():
+    from m2occ.monitor.zenoh_acl import access_control
+
+    acl = access_control("m2occ", {"instance": ["m2occ-a", "pool:m2occ-serve-$*"], "monitor": ["mon"]})
+    by_id = {r["id"]: r for r in acl["rules"]}
+    sends = by_id["instance-0-sends"]["key_exprs"]
+    assert "m2occ/fleet/frames/*/m2occ-a" in sends and "m2occ/svc/m2occ-a/alive" in sends
+    assert not [k for k in sends if "m2occ-serve" in k or k.endswith("/*/*")]  # nothing of another instance
+    assert "m2occ/fleet/frames/*/m2occ-serve-$*" in by_id["instance-1-sends"]["key_exprs"]
+    assert {s["id"]: s["cert_common_names"] for s in acl["subjects"]} == {
+        "instance-0": ["m2occ-a"], "instance-1": ["pool"], "monitor": ["mon"]}
+    assert {p["id"]: p["subjects"] for p in acl["policies"]}["instance-1"] == ["instance-1"]
+    # a monitor declares subscriptions and queries only: no token, no queryable, no put under the prefix
+    asks = by_id["monitor-asks"]["messages"]
+    assert "liveliness_token" not in asks and "put" not in asks and "declare_queryable" not in asks
+
+
+def test_zenoh_acl_refuses_an_instance_id_that_is_not_a_key_chunk(capsys):
+    from m2occ.cli import main as m2occ
+
+    assert m2occ(["zenoh-acl", "--instances", "a/b"]) == 2
+    assert m2occ(["zenoh-acl", "--instances", "with space"]) == 2  # a name that is no key chunk needs CN:PATTERN
+    assert m2occ(["zenoh-acl", "--instances", "a", "a:x-$*"]) == 2  # one certificate, two identities
+    err = capsys.readouterr().err
+    assert "'a/b'" in err and "CN:PATTERN" in err and "one role per certificate" in err
+    assert m2occ(["zenoh-acl", "--instances", "with space:svc-$*"]) == 0

@@ -21,7 +21,7 @@ def _state_with_one_good_batch() -> FleetState:
     return st_
 
 
-def _ingest(st_: FleetState, payload: bytes, key=(0, "svc-a")):
+def _ingest(st_: FleetState, payload: bytes, key=(0, GOOD["instance"])):
     """What the monitor's worker does with one sample's bytes (``ZenohFeed._ingest`` without Zenoh)."""
     value = samples.parse(payload)
     return value if isinstance(value, samples.Rejection) and st_.on_rejected(value.reason) is None else \
@@ -53,8 +53,8 @@ def test_the_reasons_say_what_failed():
     assert _ingest(st_, json.dumps(_next(10**15)).encode()).reason == "jump"  # within 2^53, but far past its source
     assert _ingest(st_, HOSTILE["huge partition"]).reason == "range"
     assert _ingest(st_, HOSTILE["quote in vehicle"]).reason == "name"
-    assert _ingest(st_, json.dumps(_next(1)).encode(), key=(0, "svc-b")).reason == "key"  # on another's key
-    assert _ingest(st_, json.dumps(_next(1)).encode(), key=(3, "svc-a")).reason == "key"  # another partition
+    assert _ingest(st_, json.dumps(_next(1)).encode(), key=(0, "m2occ-serve-b")).reason == "key"  # on another's key
+    assert _ingest(st_, json.dumps(_next(1)).encode(), key=(3, GOOD["instance"])).reason == "key"  # another partition
 
 
 def test_unknown_fields_are_dropped_not_kept():

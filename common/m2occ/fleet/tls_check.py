@@ -31,6 +31,19 @@ def subject(cert_path: str) -> str:
         return cert_path
 
 
+def common_name(cert_path: str) -> str:
+    """The certificate's common name, or "" when it has none or does not parse."""
+    try:
+        from cryptography import x509
+        from cryptography.x509.oid import NameOID
+
+        names = x509.load_pem_x509_certificate(Path(cert_path).read_bytes()).subject.get_attributes_for_oid(
+            NameOID.COMMON_NAME)
+        return str(names[0].value) if names else ""
+    except Exception:  # noqa: BLE001 - a default only; file_problem says what is wrong with the file
+        return ""
+
+
 def _validity(cert, what: str, now: datetime.datetime) -> str | None:
     if now < cert.not_valid_before_utc:
         return f"{what} is not valid before {cert.not_valid_before_utc:%Y-%m-%d %H:%M} UTC"

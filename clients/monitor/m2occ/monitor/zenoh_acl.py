@@ -9,6 +9,7 @@ wrote it, and a test checks that the shipped ``deploy/zenoh/router.json5`` holds
 from __future__ import annotations
 
 import json
+import re
 import shlex
 from pathlib import Path
 
@@ -27,15 +28,19 @@ END = "// m2occ zenoh-acl: end"
 # router's default is deny, so a message no role allows is dropped at the router. Subjects are certificate common
 # names (the clients' mTLS certificates), so a role follows whoever holds a certificate the fleet's CA issued for it.
 #
-#   instance  (m2occ serve)    sends: put (frame batches, views events, health), reply (its caches, health),
-#                              declare_queryable (its caches, health), liveliness_token (alive, its publishers')
-#                              receives: query and declare_subscriber on its own keys (a monitor asking, following)
-#   monitor   (m2occ monitor)  sends: declare_subscriber, query (history, recovery, health), liveliness
-#                              subscriber / query / token (its subscribers' detection)
+#   instance  (m2occ serve)    one identity per certificate: its own keys only, those of the instance id its common
+#                              name stands for (the name itself, or a pool's pattern, ``CN:PATTERN``)
+#                              sends: put (its frame batches, views events, health), reply (its caches, health),
+#                              declare_queryable (its caches, health), liveliness_token (its alive, its publishers')
+#                              receives: query and declare_subscriber on the fleet's keys (monitors asking, following)
+#   monitor   (m2occ monitor)  sends: declare_subscriber, query (history, recovery, health), liveliness subscriber
+#                              and query; it declares no token and no queryable and puts nothing under the prefix
 #                              receives: put, reply, liveliness_token, declare_queryable on the fleet's keys
 #
-# No role may subscribe to what an instance sends and also send it: an instance cannot read another's frames, a
-# monitor cannot forge a batch or a health sample, a certificate with no role reaches nothing under the prefix.
+# No role may subscribe to what an instance sends and also send it: an instance cannot read another's frames nor
+# speak (publish, announce itself, answer a query) as another instance, a monitor cannot forge a batch, a health
+# sample or an instance's token, a certificate with no role reaches nothing under the prefix. A monitor's recovery
+# query of one instance's cache reaches that instance only (the others' egress rules do not match its key).
 # The ROS 2 diagnostics (``--ros2-diagnostics``: rmw_zenoh's keys ``<domain>/diagnostics/**`` and liveliness
 # ``@ros2_lv/<domain>/**``) follow the same split: both roles publish there (instances their own status, monitors the
 # fleet's), and ``ros2-reader`` certificates (ROS 2 tools on the router) may only read them.
@@ -45,69 +50,103 @@ ROLES = (INSTANCE, MONITOR, ROS2_READER)
 ADVANCED = "@adv/**"  # zenoh-ext's advanced publishers and subscribers: caches, heartbeats, detection tokens
 ROS2_DATA = "*/diagnostics/**"  # rmw_zenoh's /diagnostics data keys, any domain (``m2occ.fleet.ros2.data_key``)
 ROS2_TOKENS = "@ros2_lv/*/**"  # rmw_zenoh's graph tokens, any domain (``m2occ.fleet.ros2`` liveliness keys)
+_PATTERN = re.compile(r"^(?:[A-Za-z0-9_.\-]|\$\*)+$")  # one key chunk: the service's instance alphabet, $* a wildcard
 
 
-def fleet_key_exprs(prefix: str) -> dict[str, tuple[str, ...]]:
-    """Every key expression the fleet's traffic is on, by what it carries: ``published`` (what instances put and
-    answer for, with their advanced publishers' own keys), ``tokens`` (instances' liveliness)."""
-    streams = (frames_key(prefix, ANY, ANY), health_key(prefix, ANY))
+def fleet_key_exprs(prefix: str, instance: str = ANY) -> dict[str, tuple[str, ...]]:
+    """Every key expression the traffic of ``instance`` (a chunk pattern; default every instance) is on, by what it
+    carries: ``published`` (what it puts and answers for, with its advanced publishers' own keys, and the views
+    events, which are per vehicle), ``tokens`` (its liveliness)."""
+    streams = (frames_key(prefix, ANY, instance), health_key(prefix, instance))
     published = (*streams, views_key(prefix, ANY), *(f"{k}/{ADVANCED}" for k in streams))
-    return {"published": published, "tokens": (alive_key(prefix, ANY),)}
+    return {"published": published, "tokens": (alive_key(prefix, instance),)}
+
+
+def _rule(rid: str, flow: str, messages: list[str], key_exprs: list[str]) -> dict:
+    return {"id": rid, "permission": "allow", "flows": [flow], "messages": messages, "key_exprs": key_exprs}
+
+
+def instance_rules(prefix: str, rid: str, instance: str) -> list[dict]:
+    """The allow rules of one instance identity (``rid`` prefixes their ids). What it sends (puts, replies,
+    queryables, tokens) is on its own keys only, those of ``instance``. What it is told (queries, subscriptions)
+    covers the fleet's keys: a monitor subscribes to and asks about every instance at once (``frames/*/*``), and
+    the router checks a declaration by the key it names. That tells it nothing it may not know, and it still cannot
+    answer for another: its replies and queryables pass only on its own keys, so a query about one instance's keys
+    reaches that instance alone."""
+    own = fleet_key_exprs(prefix, instance)
+    fleet = fleet_key_exprs(prefix)
+    return [
+        _rule(f"{rid}-sends", "ingress", ["put", "reply", "declare_queryable", "liveliness_token"],
+              [*own["published"], *own["tokens"]]),
+        _rule(f"{rid}-is-asked", "egress", ["query", "declare_subscriber", "liveliness_token"], list(fleet["published"])),
+        _rule(f"{rid}-ros2-sends", "ingress", ["put", "liveliness_token"], [ROS2_DATA, ROS2_TOKENS]),
+    ]
 
 
 def role_rules(prefix: str) -> dict[str, list[dict]]:
-    """{role: its allow rules} in the router's ``access_control`` rule form (``id`` prefixed with the role)."""
+    """{role: its allow rules} of the roles shared by all their certificates (the monitors', the ROS 2 readers') in
+    the router's ``access_control`` rule form; instances have one set each (``instance_rules``)."""
     keys = fleet_key_exprs(prefix)
     fleet = [*keys["published"], *keys["tokens"]]
     ros2 = [ROS2_DATA, ROS2_TOKENS]
-
-    def rule(role: str, name: str, flow: str, messages: list[str], key_exprs: list[str]) -> dict:
-        return {"id": f"{role}-{name}", "permission": "allow", "flows": [flow], "messages": messages,
-                "key_exprs": key_exprs}
-
     return {
-        INSTANCE: [
-            rule(INSTANCE, "sends", "ingress", ["put", "reply", "declare_queryable", "liveliness_token"], fleet),
-            rule(INSTANCE, "is-asked", "egress", ["query", "declare_subscriber", "liveliness_token"],
-                 list(keys["published"])),
-            rule(INSTANCE, "ros2-sends", "ingress", ["put", "liveliness_token"], ros2),
-        ],
         MONITOR: [
-            rule(MONITOR, "asks", "ingress", ["declare_subscriber", "query", "declare_liveliness_subscriber",
-                                              "liveliness_query", "liveliness_token"], fleet),
-            rule(MONITOR, "receives", "egress", ["put", "reply", "liveliness_token", "declare_queryable"], fleet),
-            rule(MONITOR, "ros2-sends", "ingress", ["put", "liveliness_token"], ros2),
+            _rule(f"{MONITOR}-asks", "ingress", ["declare_subscriber", "query", "declare_liveliness_subscriber",
+                                                 "liveliness_query"], fleet),
+            _rule(f"{MONITOR}-receives", "egress", ["put", "reply", "liveliness_token", "declare_queryable"], fleet),
+            _rule(f"{MONITOR}-ros2-sends", "ingress", ["put", "liveliness_token"], ros2),
         ],
         ROS2_READER: [
-            rule(ROS2_READER, "asks", "ingress", ["declare_subscriber", "declare_liveliness_subscriber",
-                                                  "liveliness_query"], ros2),
-            rule(ROS2_READER, "receives", "egress", ["put", "liveliness_token"], ros2),
+            _rule(f"{ROS2_READER}-asks", "ingress", ["declare_subscriber", "declare_liveliness_subscriber",
+                                                     "liveliness_query"], ros2),
+            _rule(f"{ROS2_READER}-receives", "egress", ["put", "liveliness_token"], ros2),
         ],
     }
+
+
+def instance_identity(entry: str) -> tuple[str, str]:
+    """(certificate common name, instance-id pattern) of an ``--instances`` entry: ``CN`` (the instance id is the
+    name itself) or ``CN:PATTERN`` (a pool: the ids matching a key-chunk pattern, ``$*`` for any run of
+    characters, e.g. ``m2occ-serve:m2occ-serve-$*``). ``UsageError`` when the id cannot be a key chunk."""
+    cn, sep, pattern = entry.partition(":")
+    pattern = pattern if sep else cn
+    if not _PATTERN.match(pattern) or pattern in (".", ".."):
+        raise UsageError("--instances", f"{entry!r}: the instance id {pattern!r} is not a key chunk (letters, digits, "
+                         "'_', '-', '.'; '$*' in a pool's pattern): give CN:PATTERN")
+    return cn, pattern
 
 
 def access_control(prefix: str, subjects: dict[str, list[str]]) -> dict:
-    """The router's ``access_control`` block: deny by default, each role's rules for the certificate common names
-    ``subjects[role]`` (a role without names is left out). ``UsageError`` on an unknown role or a bad name."""
+    """The router's ``access_control`` block: deny by default, one identity per ``instance`` entry (its own keys:
+    ``instance_identity``), each other role's rules for the certificate common names ``subjects[role]`` (a role
+    without names is left out). ``UsageError`` on an unknown role or a bad name."""
     unknown = sorted(set(subjects) - set(ROLES))
     if unknown:
         raise UsageError("role", f"unknown roles {unknown}; the roles are {list(ROLES)}")
+    identities = [instance_identity(e) for e in subjects.get(INSTANCE, [])]
     taken: dict[str, str] = {}
     for role, names in subjects.items():
-        for cn in names:
+        for cn in ([c for c, _ in identities] if role == INSTANCE else names):
             if not cn or cn != cn.strip() or any(c in cn for c in "\"\\\n"):
                 raise UsageError(f"--{role}s", f"{cn!r} is not a certificate common name")
-            if taken.setdefault(cn, role) != role:  # one certificate, two roles: both would apply
-                raise UsageError(f"--{role}s", f"{cn!r} is also given the role {taken[cn]}: one role per certificate")
-    rules = role_rules(prefix)
-    used = [r for r in ROLES if subjects.get(r)]
-    return {
-        "enabled": True,
-        "default_permission": "deny",
-        "rules": [r for role in used for r in rules[role]],
-        "subjects": [{"id": role, "cert_common_names": list(subjects[role])} for role in used],
-        "policies": [{"id": role, "rules": [r["id"] for r in rules[role]], "subjects": [role]} for role in used],
-    }
+            if cn in taken:  # one certificate, two roles or two identities: both would apply
+                raise UsageError(f"--{role}s", f"{cn!r} is also given {taken[cn]}: one role per certificate")
+            taken[cn] = f"the role {role}"
+    shared = role_rules(prefix)
+    rules, subject_list, policies = [], [], []
+    for n, (cn, pattern) in enumerate(identities):
+        sid = f"{INSTANCE}-{n}"
+        own = instance_rules(prefix, sid, pattern)
+        rules += own
+        subject_list.append({"id": sid, "cert_common_names": [cn]})
+        policies.append({"id": sid, "rules": [r["id"] for r in own], "subjects": [sid]})
+    for role in (MONITOR, ROS2_READER):
+        if subjects.get(role):
+            rules += shared[role]
+            subject_list.append({"id": role, "cert_common_names": list(subjects[role])})
+            policies.append({"id": role, "rules": [r["id"] for r in shared[role]], "subjects": [role]})
+    return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subject_list,
+            "policies": policies}
 
 
 def command_line(prefix: str, subjects: dict[str, list[str]]) -> list[str]:

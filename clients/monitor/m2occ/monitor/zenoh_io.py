@@ -88,7 +88,7 @@ class ZenohFeed:
         def advanced(key: str, callback, count_misses: bool = True):
             sub = zx.declare_advanced_subscriber(
                 s, key, callback, history=zx.HistoryConfig(detect_late_publishers=True),
-                recovery=zx.RecoveryConfig(heartbeat=True), subscriber_detection=True)
+                recovery=zx.RecoveryConfig(heartbeat=True), subscriber_detection=False)  # no token: see zenoh_acl
             if count_misses:
                 self._listeners.append(sub.sample_miss_listener(lambda miss: self.state.on_miss(miss.nb)))
             return sub
@@ -162,6 +162,8 @@ class ZenohFeed:
                 try:
                     self._ingest(key, payload, published)
                 except Exception as exc:  # a check that raised instead of saying why: the sample's fault
+                    if "error" not in self._logged:  # and a bug of the checks: its traceback, once
+                        log.exception("checking a sample on %s raised", key[:200])
                     self._rejected(key, Rejection("error", f"{type(exc).__name__} while checking"))
 
     def _ingest(self, key: str, payload: bytes, published: float | None) -> None:
@@ -210,6 +212,41 @@ class ZenohFeed:
         if self.mode == "client" and not self._closed.is_set() and not list(self.session.info.routers_zid()):
             return f"zenoh: no router connected ({(link and link.problem) or 'connecting'})"
         return None
+
+    def _first_of_source(self, batch: dict) -> None:
+        """On a source's first batch: check its partition count, and fetch its cached past (``_fetch_past``)."""
+        inst, boot, part = batch.get("instance"), batch.get("boot"), batch.get("partition")
+        if not isinstance(inst, str) or not isinstance(part, int):
+            return
+        source = (inst, str(boot), part)
+        if source in self._fetched:
+            return
+        self._fetched.add(source)
+        if batch.get("partitions") != self.partitions and not self._warned_partitions:
+            self._warned_partitions = True
+            log.error("instance %s publishes %s partitions, this monitor expects %s: shards do not split the fleet "
+                      "as configured (set the monitors' --partitions to the services' --events-partitions)",
+                      inst, batch.get("partitions"), self.partitions)
+        self._fetcher.submit(self._fetch_past, frames_key(self.prefix, part, inst))
+
+    def _fetch_past(self, key: str) -> None:
+        """Ask the publisher of ``key`` for everything its cache holds.
+
+        The advanced subscriber's own history query can lose this race: when a publisher's live sample reaches
+        it before the publisher's liveliness token (a monitor that starts during a router outage, then both
+        arrive at once), zenoh-ext delivers the live sample and then drops every older one its history query
+        returns. So the first batch of each source triggers this query of the same cache (its queryable,
+        ``<key>/@adv/**``); what was already delivered is a duplicate and counted once (``FleetState``)."""
+        import zenoh
+
+        try:
+            replies = self.session.get(f"{key}/@adv/**", consolidation=zenoh.ConsolidationMode.NONE,
+                                       accept_replies=zenoh.ReplyKeyExpr.ANY, timeout=PAST_QUERY_TIMEOUT_S)
+            for reply in replies:
+                if reply.ok is not None:
+                    self._on_frames(reply.ok)
+        except Exception:  # a closed session at shutdown: nothing more to fetch
+            return
 
     def backlog(self) -> int:
         """Samples waiting for the worker."""
