@@ -14,6 +14,7 @@ and what a ``/metrics`` scrape and a full snapshot cost at that fleet size.
     .venv/bin/python -m tests.bench.bench_monitor --rows 10000x1 --shards 2 --seconds 20
     .venv/bin/python -m tests.bench.bench_monitor --json out.json
     .venv/bin/python -m tests.bench.bench_monitor --rows 10000x2 --transport both   # TLS + ACL against plain tcp
+    .venv/bin/python -m tests.bench.bench_monitor --rows 10000x2 --transport both --acl-instances 1000  # 1,000 identities
 
 --transport: ``tls`` (default) runs the router with its shipped config (mutual TLS, the access control), the
 monitors and the publisher with their roles' certificates (made by deploy/zenoh/make_certs.py for the run);
@@ -125,12 +126,36 @@ def _start_monitor(router: str, shard: str, pki) -> tuple[subprocess.Popen, str]
     return p, f"http://127.0.0.1:{port}"
 
 
-def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: int, pki=None) -> dict:
-    """One row; ``pki`` (``tests.integration.zenoh_fleet.FleetPKI``): the shipped TLS + ACL router, else plain tcp."""
+def acl_config(identities: int, folder: Path) -> Path:
+    """The shipped router.json5 with its access control written for ``identities`` instance certificates: the
+    shipped ones (m2occ-a, m2occ-b, the pool m2occ-serve) and made-up ones up to the count (one rule set each)."""
+    from m2occ.monitor.zenoh_acl import recorded_command, render, replace_block
+
+    shipped = (REPO / "deploy" / "zenoh" / "router.json5").read_text()
+    args = recorded_command(shipped)
+    roles, role = {}, None
+    for a in args:
+        if a.startswith("--"):
+            role = a[2:-1]
+            roles[role] = []
+        else:
+            roles[role].append(a)
+    roles["instance"] += [f"m2occ-bench-{i}" for i in range(max(0, identities - len(roles["instance"])))]
+    out = folder / f"router-{identities}.json5"
+    out.write_text(replace_block(shipped, render("m2occ", roles), str(out)))
+    return out
+
+
+def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: int, pki=None,
+            config: Path | None = None) -> dict:
+    """One row; ``pki`` (``tests.integration.zenoh_fleet.FleetPKI``): the shipped TLS + ACL router (``config``:
+    another access control, ``acl_config``), else plain tcp."""
     from tests.integration.zenoh_fleet import start_router
 
     router_ep = f"{'tls' if pki is not None else 'tcp'}/127.0.0.1:{free_port()}"
-    router = start_router(router_ep, pki)
+    t_router = time.perf_counter()
+    router = start_router(router_ep, pki, config if pki is not None else None)
+    router_start_s = time.perf_counter() - t_router
     monitors = [_start_monitor(router_ep, f"{i}/{shards}", pki) for i in range(shards)]
     try:
         time.sleep(1.0)
@@ -175,6 +200,7 @@ def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: 
                "snapshot_ms": round(snapshot_ms, 1)}
         row["complete"] = row["counted"] == row["published"] and row["publisher_dropped"] == 0
         row["transport"] = "tls+acl" if pki is not None else "plain"
+        row["router_start_s"] = round(router_start_s, 2)
         return row
     finally:
         for m, _ in monitors:
@@ -197,6 +223,9 @@ def main() -> None:
     ap.add_argument("--shards", type=int, default=1)
     ap.add_argument("--json", help="also write the rows here")
     ap.add_argument("--transport", default="tls", choices=["tls", "plain", "both"])
+    ap.add_argument("--acl-instances", type=int, default=0,
+                    help="write the router's access control for this many instance certificates, one rule set each "
+                    "(default: the shipped router.json5 as it is)")
     ap.add_argument("--certs", help=argparse.SUPPRESS)  # the publisher role: the fleet's certificate folder
     args = ap.parse_args()
     if args.role == "publisher":
@@ -213,6 +242,7 @@ def main() -> None:
     tmp = tempfile.TemporaryDirectory(prefix="m2occ-bench-pki-")
     pki = make_pki(Path(tmp.name)) if args.transport != "plain" else None
     transports = {"tls": [pki], "plain": [None], "both": [pki, None]}[args.transport]
+    config = acl_config(args.acl_instances, Path(tmp.name)) if args.acl_instances else None
     print("| transport | vehicles | Hz each | frames/s | published | counted | lost reported | backlog drops | complete | "
           "ingest frames/s | RSS KiB / vehicle | /metrics ms (KiB) | snapshot ms |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -220,7 +250,7 @@ def main() -> None:
     for spec in args.rows:
         v, r = spec.split("x")
         for t in transports:
-            row = run_row(int(v), float(r), args.seconds, args.shards, args.instances, t)
+            row = run_row(int(v), float(r), args.seconds, args.shards, args.instances, t, config)
             rows.append(row)
             shards = "" if args.shards == 1 else f" ({' + '.join(map(str, row['per_shard']))})"
             print(f"| {row['transport']} | {row['vehicles']} | {row['rate_hz']:g} | {row['frames_per_s']:g} | "
@@ -229,8 +259,10 @@ def main() -> None:
                   f"{row['metrics_ms']} ({row['metrics_kib']}) | {row['snapshot_ms']} |", flush=True)
         if args.transport == "both":
             tls_row, plain_row = rows[-2], rows[-1]
-            print(f"  {spec}: TLS + ACL ingest {tls_row['ingest_fps']:g} frames/s = "
-                  f"{100 * tls_row['ingest_fps'] / max(plain_row['ingest_fps'], 1):.0f} % of plain tcp's", flush=True)
+            print(f"  {spec}: TLS + ACL ({args.acl_instances or 'shipped'} instance identities) ingest "
+                  f"{tls_row['ingest_fps']:g} frames/s = {100 * tls_row['ingest_fps'] / max(plain_row['ingest_fps'], 1):.0f} "
+                  f"% of plain tcp's; router ready in {tls_row['router_start_s']} s (plain "
+                  f"{plain_row['router_start_s']} s)", flush=True)
     state = {f"{v}x{r:g}": state_kib_per_vehicle(v, r) for v, r in ((1000, 1.0), (1000, 12.0))}
     print("aggregate memory per vehicle (tracemalloc, windows full, 70 s simulated): "
           + ", ".join(f"{k} Hz: {x} KiB" for k, x in state.items()))

@@ -14,6 +14,8 @@ import time
 import httpx
 import pytest
 import zenoh
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from prometheus_client.parser import text_string_to_metric_families
 
 from m2occ.fleet.zenoh import ZenohTLS, zenoh_config
@@ -428,3 +430,35 @@ def test_a_monitor_certificate_cannot_announce_an_instance(fleet):
     finally:
         monitor.close()
         pool.close()
+
+
+_JSON = st.recursive(st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=20),
+                     lambda kids: st.lists(kids, max_size=4) | st.dictionaries(st.text(max_size=8), kids, max_size=4),
+                     max_leaves=20)
+
+
+@settings(max_examples=3, deadline=None, suppress_health_check=list(HealthCheck))
+@given(st.lists(st.one_of(
+    _JSON.map(lambda v: json.dumps(v).encode()),  # any JSON
+    st.binary(max_size=200),  # any bytes
+    st.fixed_dictionaries({"instance": st.just("m2occ-serve-fuzz"), "boot": st.text(max_size=10), "partition": _JSON,
+                           "seq": _JSON, "frames": _JSON}).map(lambda v: json.dumps(v).encode()),  # batch-shaped
+), min_size=40, max_size=40))
+def test_fuzzed_samples_through_the_router_never_stop_the_monitor(fleet, payloads):
+    """Generated payloads on an instance's key, through the real router: each is rejected or (rarely, when it is a
+    valid batch) counted; the ingest never stops, every scrape parses, and the legitimate instance is still counted."""
+    restarts = fleet.feed.restarts
+    before = fleet.state.snapshot()["delivery"]
+    fuzzer = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
+    try:
+        pub = fuzzer.declare_publisher(frames_key("m2occ", 0, "m2occ-serve-fuzz"),
+                                       congestion_control=zenoh.CongestionControl.BLOCK)
+        for payload in payloads:
+            pub.put(payload)
+        _settle(fleet)  # one link, one order: every fuzzed sample was taken in before the real frames
+    finally:
+        fuzzer.close()
+    after = fleet.state.snapshot()["delivery"]
+    assert after["rejected"] > before["rejected"] and fleet.feed.restarts == restarts
+    assert fleet.state.rejections["error"] == 0  # no check raised instead of saying why
+    list(text_string_to_metric_families(fleet.state.metrics_text(fleet.feed.metrics())))

@@ -73,10 +73,12 @@ def expired(pki: FleetPKI, cn: str, out: Path) -> ZenohTLS:
     return ZenohTLS(str(pki.fleet / "ca.pem"), str(out / f"{cn}.pem"), str(out / f"{cn}-key.pem"))
 
 
-def start_router(endpoint: str, pki: FleetPKI | None) -> subprocess.Popen:
-    """The router of the shipped config on ``endpoint`` (tls/ with ``pki``'s certificates; without: plain tcp, no
-    access control, router.py --insecure-plain)."""
+def start_router(endpoint: str, pki: FleetPKI | None, config: Path | None = None) -> subprocess.Popen:
+    """The router of the shipped config (or ``config``) on ``endpoint`` (tls/ with ``pki``'s certificates; without:
+    plain tcp, no access control, router.py --insecure-plain)."""
     extra = ["--certs", str(pki.fleet)] if pki is not None else ["--insecure-plain"]
+    if config is not None:
+        extra += ["--config", str(config)]
     p = subprocess.Popen([sys.executable, str(ROUTER), "--listen", endpoint, *extra], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
     line = p.stdout.readline()
