@@ -300,3 +300,19 @@ def test_zenoh_acl_refuses_an_instance_id_that_is_not_a_key_chunk(capsys):
     err = capsys.readouterr().err
     assert "'a/b'" in err and "CN:PATTERN" in err and "one role per certificate" in err
     assert m2occ(["zenoh-acl", "--instances", "with space:svc-$*"]) == 0
+
+
+def test_make_certs_names_its_ca_makes_role_less_certificates_and_hints_only_the_roles_asked(tmp_path):
+    from cryptography import x509
+
+    make = REPO / "deploy" / "zenoh" / "make_certs.py"
+    out = subprocess.run([sys.executable, str(make), str(tmp_path / "a"), "--router", "localhost", "--ca-name",
+                          "fleet-eu CA", "--instances", "m2occ-a", "--no-role", "guest"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    ca = x509.load_pem_x509_certificate((tmp_path / "a" / "ca.pem").read_bytes())
+    assert ca.subject.rfc4514_string() == "CN=fleet-eu CA" and (tmp_path / "a" / "guest.pem").is_file()
+    hint = next(x for x in out.stdout.splitlines() if x.startswith("next:"))
+    assert "--instances m2occ-a" in hint and "guest" not in hint
+    none = subprocess.run([sys.executable, str(make), str(tmp_path / "b"), "--router", "localhost", "--no-role", "x"],
+                          capture_output=True, text=True)
+    assert none.returncode == 0 and "next:" not in none.stdout  # no role asked: no zenoh-acl to propose
