@@ -624,7 +624,8 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     from m2occ.model.network.config import get_config, variant_config
 
     cfg = get_config(args.config)
-    meta = convert_surroundocc(args.checkpoint, args.out, variant_config(cfg, args.variant), args.variant)
+    meta = convert_surroundocc(args.checkpoint, args.out, variant_config(cfg, args.variant), args.variant,
+                               args.allow_missing)
     keys = meta["keys"]
     print(f"converted {args.checkpoint} (sha256 {meta['converted_from']['sha256'][:12]}): {len(keys['mapped'])} "
           f"tensors mapped, {len(keys['dropped'])} dropped, {len(keys['new'])} new "
@@ -632,6 +633,8 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     if meta["untrained"]:
         print(f"untrained: {', '.join(meta['untrained'])} (served as SurroundOcc serves a missing view until "
               f"m2occ train --init {args.out} trains it)")
+    if meta["left_random"]:
+        print(f"left random (--allow-missing): {len(meta['left_random'])} tensors, listed in the sidecar")
     print(f"wrote {args.out} and its sidecar {Path(args.out).with_suffix('.json')} (the key lists are there)")
     return 0
 
@@ -655,4 +658,8 @@ def add_convert(sub: Sub) -> None:
                    "SurroundOcc's published sizes)")
     p.add_argument("--variant", default="mmr_fmm", choices=VARIANTS,
                    help="mmr_fmm (default): the full M²-Occ, MMR and FMM new; baseline: SurroundOcc alone")
+    p.add_argument("--allow-missing", action="append", default=[], metavar="PATTERN",
+                   help="source keys (fnmatch, e.g. 'pts_bbox_head.deblocks.6.*') that may be absent: their tensors "
+                   "stay random and the sidecar lists them (left_random); without it a checkpoint lacking any "
+                   "tensor but MMR's and FMM's prototypes is refused, naming the keys (repeatable; for experts)")
     p.set_defaults(func=_cmd_convert)

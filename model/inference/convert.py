@@ -8,9 +8,12 @@ The mapping is explicit, key for key (``target_for``): every source key is eithe
 (renamed, and reshaped or reordered where our layout differs, each case named below) or listed as dropped with its
 reason; every tensor of ours is either filled or listed as new (MMR starts fresh; FMM's prototypes are set to
 zero, so FMM is the identity and the converted M²-Occ *is* SurroundOcc at step 0). A source key we do not know, or
-a shape that does not fit, is refused naming the key. The sidecar records the source's file name and sha256, and
-the three key lists; it also marks MMR as untrained, so that serving the converted weights treats a missing view
-as SurroundOcc would (zero features, seen by no voxel) instead of running a reconstruction nobody trained
+a shape that does not fit, is refused naming the key; so is a checkpoint that lacks any tensor but those two
+(another code version, a partial save), naming the keys expected and the closest present (``source_for`` is the
+inverse mapping), unless ``--allow-missing PATTERN`` accepts them, left random and listed in the sidecar. The
+sidecar records the source's file name and sha256, and the three key lists; it also marks MMR as untrained, so
+that serving the converted weights treats a missing view as SurroundOcc would (zero features, seen by no voxel)
+instead of running a reconstruction nobody trained
 (``m2occ.model.inference.checkpoint.load``), until ``m2occ train --init`` trains it.
 
 Layout differences the mapping handles:
@@ -24,9 +27,11 @@ SurroundOcc's no-semantic (reconstruction-only) checkpoint has one output channe
 
 from __future__ import annotations
 
+import difflib
+import fnmatch
 import pickle
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -56,24 +61,39 @@ class Conversion:
     mapped: list[list[str]] = field(default_factory=list)  # [source, target]
     dropped: list[list[str]] = field(default_factory=list)  # [source, reason]
     new: list[str] = field(default_factory=list)
+    left_random: list[str] = field(default_factory=list)  # filled by no source key, allowed by --allow-missing
 
 
 def load_pth(path: str | Path) -> dict[str, torch.Tensor]:
-    """The ``state_dict`` of an mmcv / torch checkpoint, unpickled without running code from it."""
+    """The ``state_dict`` of an mmcv / torch checkpoint, unpickled without running code from it. Whatever the file
+    is (missing, a folder, unreadable, text, a zip that is not torch's, an unknown pickle protocol, a state_dict of
+    other things than tensors), it is one ``CheckpointError`` line."""
     path = Path(path)
+    if path.is_dir():
+        raise CheckpointError("checkpoint", f"{path}: is a folder, not a checkpoint file")
     if not path.is_file():
         raise CheckpointError("checkpoint", f"{path}: no such file")
+    try:
+        with path.open("rb") as f:
+            f.read(1)
+    except OSError as exc:
+        raise CheckpointError("checkpoint", f"{path}: cannot be read ({exc.strerror or exc})") from None
     try:
         obj = torch.load(path, map_location="cpu", weights_only=True, mmap=False)
     except pickle.UnpicklingError as exc:
         raise CheckpointError("checkpoint", f"{path}: refused, not a plain tensor checkpoint: "
                               f"{_unsafe_reason(str(exc))}") from None
-    except (RuntimeError, EOFError, OSError, ValueError) as exc:
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise CheckpointError("checkpoint", f"{path}: not a torch checkpoint ({first})") from None
+    except Exception as exc:  # noqa: BLE001 - torch's readers raise anything on a file that is not theirs
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+        raise CheckpointError("checkpoint", f"{path}: not a torch checkpoint ({type(exc).__name__}"
+                              f"{': ' + first[:200] if first else ''})") from None
     state = obj.get("state_dict", obj) if isinstance(obj, dict) else None
-    if not isinstance(state, dict) or not state or not all(isinstance(v, torch.Tensor) for v in state.values()):
+    if not isinstance(state, dict) or not state:
         raise CheckpointError("checkpoint", f"{path}: no state_dict of tensors in it")
+    others = [str(k) for k, v in state.items() if not isinstance(v, torch.Tensor)]
+    if others:
+        raise CheckpointError("checkpoint", f"{path}: its state_dict holds {len(others)} values that are not tensors "
+                              f"({', '.join(others[:3])}{', ...' if len(others) > 3 else ''})")
     return {str(k).removeprefix("module."): v for k, v in state.items()}
 
 
@@ -165,6 +185,64 @@ def _layer_target(key: str, ours: str, rest: str) -> tuple[str, Transform | None
     raise CheckpointError("checkpoint", f"source key {key!r} is not part of SurroundOcc's published network")
 
 
+_LAYER_PARTS = {  # our EncoderLayer's parts -> SurroundOcc's OccLayer's (the inverse of _layer_target's table)
+    "attn.offsets.": "attentions.0.deformable_attention.sampling_offsets.",
+    "attn.weights.": "attentions.0.deformable_attention.attention_weights.",
+    "attn.value_proj.": "attentions.0.deformable_attention.value_proj.",
+    "attn.out_proj.": "attentions.0.output_proj.",
+    "norm1.": "norms.0.", "norm2.": "norms.1.", "ffn.0.": "ffns.0.layers.0.0.", "ffn.2.": "ffns.0.layers.1.",
+}
+
+
+def source_for(name: str, cfg: ModelConfig) -> str | None:
+    """The SurroundOcc key that fills our tensor ``name`` (the inverse of ``target_for``), or None for a tensor
+    SurroundOcc has no counterpart of (MMR, FMM)."""
+    if name.startswith("backbone.resnet."):
+        return "img_backbone." + name.removeprefix("backbone.resnet.")
+    m = re.fullmatch(r"backbone\.fpn\.(inner|layer)_blocks\.(\d+)\.0\.(weight|bias)", name)
+    if m:
+        return f"img_neck.{'lateral' if m[1] == 'inner' else 'fpn'}_convs.{m[2]}.conv.{m[3]}"
+    m = re.fullmatch(r"encoders\.(\d+)\.(query|transfer\.(weight|bias)|cams_embeds|level_embed)", name)
+    if m:
+        i, part = m[1], m[2]
+        return {"query": f"pts_bbox_head.volume_embedding.{i}.weight",
+                "cams_embeds": f"pts_bbox_head.transformer.{i}.cams_embeds",
+                "level_embed": f"pts_bbox_head.transformer.{i}.level_embeds"}.get(
+            part, f"pts_bbox_head.transfer_conv.{i}.0.{m[3]}")
+    m = re.fullmatch(r"encoders\.(\d+)\.layers\.(\d+)\.(.+)", name)
+    if m:
+        base, rest = f"pts_bbox_head.transformer.{m[1]}.encoder.layers.{m[2]}.", m[3]
+        for mine, theirs in _LAYER_PARTS.items():
+            if rest.startswith(mine):
+                return base + theirs + rest.removeprefix(mine)
+        if rest.startswith("conv."):
+            return base + "deblock." + rest.removeprefix("conv.")
+        return None
+    deblocks, occ = _head_sequence(len(cfg.volume_sizes))
+    for k, prefix in enumerate(deblocks):
+        if name.startswith(prefix + "."):
+            return f"pts_bbox_head.deblocks.{k}.{name.removeprefix(prefix + '.')}"
+    for k, prefix in enumerate(occ):
+        if name == prefix + ".weight":
+            return f"pts_bbox_head.occ.{k}.weight"
+    return None
+
+
+def new_by_design(name: str) -> bool:
+    """M²-Occ's own tensors, which no SurroundOcc checkpoint has: MMR, and FMM's prototypes (set to zero)."""
+    return name.startswith("mmr.") or name.endswith(".prototypes")
+
+
+def _missing_error(missing: list[tuple[str, str]], source: dict[str, torch.Tensor]) -> CheckpointError:
+    """One line: the source keys expected and not found (the first ten, and a count), the closest ones present."""
+    expected = [s for _, s in missing]
+    shown = ", ".join(expected[:10]) + (f" and {len(expected) - 10} more" if len(expected) > 10 else "")
+    close = difflib.get_close_matches(expected[0], list(source), n=3, cutoff=0.5)
+    near = f"; the closest keys present: {', '.join(close)}" if close else ""
+    return CheckpointError("checkpoint", f"incomplete: {len(expected)} source keys expected and not found ({shown})"
+                           f"{near}; give --allow-missing PATTERN to convert anyway with those tensors left random")
+
+
 def check_semantic(source: dict[str, torch.Tensor]) -> None:
     """Refuse SurroundOcc's no-semantic (reconstruction) checkpoint by name: its heads have one channel."""
     head = source.get("pts_bbox_head.occ.0.weight")
@@ -174,8 +252,10 @@ def check_semantic(source: dict[str, torch.Tensor]) -> None:
                               "semantic one (surroundocc.pth)")
 
 
-def convert_state(source: dict[str, torch.Tensor], model: M2Occ) -> Conversion:
-    """Map ``source`` (SurroundOcc's keys) onto ``m2occ.model``'s state dict; refuse unknown keys and wrong shapes."""
+def convert_state(source: dict[str, torch.Tensor], model: M2Occ, allow_missing: Sequence[str] = ()) -> Conversion:
+    """Map ``source`` (SurroundOcc's keys) onto ``m2occ.model``'s state dict; refuse unknown keys, wrong shapes and
+    missing tensors (every one but MMR and FMM's prototypes must be filled), except those whose expected source key
+    (or our name) matches an ``allow_missing`` pattern (fnmatch), which stay random and are listed."""
     check_semantic(source)
     target = model.state_dict()
     out = Conversion(state={})
@@ -190,22 +270,37 @@ def convert_state(source: dict[str, torch.Tensor], model: M2Occ) -> Conversion:
         if name in out.state:
             raise CheckpointError("checkpoint", f"source key {key!r} maps to {name!r} a second time")
         value = source[key].detach().to(torch.float32)
+        if key.endswith(".level_embeds") and value.dim() == 2 and value.shape[0] > 1:
+            out.dropped.append([f"{key}[1:{value.shape[0]}]", "rows SurroundOcc's transformer never reads (one "
+                                "feature level each; row 0 is level_embed)"])
         value = transform(value) if transform is not None else value
         if tuple(value.shape) != tuple(target[name].shape):
             raise CheckpointError("checkpoint", f"shape mismatch at source key {key!r}: {tuple(source[key].shape)} "
                                   f"-> {name} needs {tuple(target[name].shape)} (another config?)")
         out.state[name] = value.contiguous()
         out.mapped.append([key, name])
+    missing = []
     for name, value in target.items():
-        if name not in out.state:
-            out.new.append(name)
-            out.state[name] = torch.zeros_like(value) if name.endswith(".prototypes") else value
+        if name in out.state:
+            continue
+        if not new_by_design(name):
+            expected = source_for(name, model.cfg) or name
+            if not any(fnmatch.fnmatchcase(expected, p) or fnmatch.fnmatchcase(name, p) for p in allow_missing):
+                missing.append((name, expected))
+                continue
+            out.left_random.append(name)
+        out.new.append(name)
+        out.state[name] = torch.zeros_like(value) if name.endswith(".prototypes") else value
+    if missing:
+        raise _missing_error(missing, source)
     return out
 
 
-def convert_surroundocc(src: str | Path, out: str | Path, cfg: ModelConfig, variant: str) -> dict[str, Any]:
+def convert_surroundocc(src: str | Path, out: str | Path, cfg: ModelConfig, variant: str,
+                        allow_missing: Sequence[str] = ()) -> dict[str, Any]:
     """Convert, then write ``out`` (.safetensors) and its sidecar atomically; returns the sidecar. Every check runs
-    before anything is written."""
+    before anything is written. ``allow_missing``: patterns of source keys (or our names) that may be absent, their
+    tensors left at their random initialisation and listed in the sidecar (``left_random``)."""
     src, out = Path(src), Path(out)
     if out.suffix != ".safetensors":
         raise CheckpointError("--out", f"{out}: must end in .safetensors")
@@ -213,10 +308,10 @@ def convert_surroundocc(src: str | Path, out: str | Path, cfg: ModelConfig, vari
         raise CheckpointError("--out", f"{out}: is a folder")
     source = load_pth(src)
     model = M2Occ(cfg)
-    conv = convert_state(source, model)
+    conv = convert_state(source, model, allow_missing)
     model.load_state_dict(conv.state, strict=True)
     untrained = ["mmr"] if any(n.startswith("mmr.") for n in conv.new) else []
     extra = {"converted_from": {"format": "surroundocc", "file": src.name, "sha256": checkpoint.sha256_file(src)},
              "keys": {"mapped": conv.mapped, "dropped": conv.dropped, "new": conv.new},
-             "untrained": untrained}
+             "untrained": untrained, "left_random": conv.left_random, "allow_missing": list(allow_missing)}
     return checkpoint.save(model, out, variant, extra)

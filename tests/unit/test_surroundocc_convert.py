@@ -77,7 +77,8 @@ def test_sidecar_lists_every_key_and_the_source(converted: Path) -> None:
     meta = json.loads(converted.with_suffix(".json").read_text())
     source = load_pth(SMALL / "surroundocc.pth")
     keys = meta["keys"]
-    assert {s for s, _ in keys["mapped"]} | {s for s, _ in keys["dropped"]} == set(source)
+    # every source key mapped or dropped (rows of a key dropped are listed as KEY[a:b], the key itself mapped)
+    assert {s for s, _ in keys["mapped"]} | {s.split("[")[0] for s, _ in keys["dropped"]} == set(source)
     assert all(reason for _, reason in keys["dropped"])
     own = M2Occ(_fixture_config()).state_dict()
     assert {t for _, t in keys["mapped"]} | set(keys["new"]) == set(own)
@@ -221,3 +222,86 @@ def test_fine_tuning_from_the_converted_weights_runs_a_step_on_real_samples(conv
     assert {k.split(".")[0] for k in init["new"]} == {"mmr"}  # FMM's zero prototypes come with the conversion
     assert not init["dropped"]
     assert init["fmm_prototypes"] == "loaded"
+
+
+def test_the_inverse_mapping_names_every_source_key_of_the_published_config() -> None:
+    from m2occ.model.inference.convert import source_for
+
+    cfg = get_config("paper")
+    for key in json.loads(MANIFEST.read_text())["keys"]:
+        fate = target_for(key, cfg)
+        if not isinstance(fate, str):
+            assert source_for(fate[0], cfg) == key
+
+
+def test_a_checkpoint_missing_a_key_is_refused_naming_it_and_accepted_when_allowed(tmp_path: Path) -> None:
+    state = load_pth(SMALL / "surroundocc.pth")
+    gone = "pts_bbox_head.transfer_conv.0.0.weight"
+    del state[gone]
+    src = tmp_path / "partial.pth"
+    torch.save({"state_dict": state}, src)
+    out = tmp_path / "out.safetensors"
+    with pytest.raises(CheckpointError) as err:
+        convert_surroundocc(src, out, _fixture_config(), "mmr_fmm")
+    message = str(err.value)
+    assert gone in message and "1 source keys expected" in message and "\n" not in message
+    assert "pts_bbox_head.transfer_conv.0.0.bias" in message  # the closest keys that were there
+    assert not out.exists() and not out.with_suffix(".json").exists()
+    meta = convert_surroundocc(src, out, _fixture_config(), "mmr_fmm", allow_missing=[gone])
+    assert meta["left_random"] == ["encoders.0.transfer.weight"] and meta["allow_missing"] == [gone]
+    assert json.loads(out.with_suffix(".json").read_text())["left_random"] == ["encoders.0.transfer.weight"]
+
+
+def test_the_level_embeds_rows_discarded_are_listed_as_dropped(converted: Path) -> None:
+    dropped = dict(json.loads(converted.with_suffix(".json").read_text())["keys"]["dropped"])
+    rows = [k for k in dropped if "level_embeds[" in k]
+    assert rows and all("never reads" in dropped[k] for k in rows)
+
+
+def _bad_files(tmp_path: Path) -> dict[str, Path]:
+    import zipfile
+
+    files = {"text": tmp_path / "text.pth", "folder": tmp_path / "folder.pth", "unreadable": tmp_path / "no-read.pth",
+             "protocol": tmp_path / "protocol.pth", "zip": tmp_path / "zip.pth", "non-tensors": tmp_path / "nt.pth",
+             "empty": tmp_path / "empty.pth", "random": tmp_path / "random.pth"}
+    files["text"].write_text("hello")
+    files["folder"].mkdir()
+    files["unreadable"].write_bytes(b"x")
+    files["unreadable"].chmod(0)
+    files["protocol"].write_bytes(b"\x80\x09" + b"\x00" * 32)  # a pickle protocol that does not exist
+    with zipfile.ZipFile(files["zip"], "w") as z:
+        z.writestr("hello.txt", "not torch's")
+    torch.save({"state_dict": {"img_backbone.conv1.weight": torch.zeros(1), "meta": "text", "n": 3}},
+               files["non-tensors"])
+    files["empty"].write_bytes(b"")
+    files["random"].write_bytes(os.urandom(4096))
+    return files
+
+
+def test_every_unreadable_file_is_one_line_exit_2_and_nothing_written(tmp_path: Path) -> None:
+    from m2occ.cli import main
+
+    for kind, path in _bad_files(tmp_path).items():
+        if kind == "unreadable" and os.geteuid() == 0:
+            continue  # root reads a file whatever its mode (checked by its own test below, as a user would)
+        out = tmp_path / f"{kind}.safetensors"
+        with pytest.raises(CheckpointError) as err:
+            load_pth(path)
+        assert "\n" not in str(err.value) and str(path) in str(err.value), (kind, err.value)
+        assert main(["convert", "surroundocc", str(path), "--out", str(out)]) == 2, kind
+        assert not out.exists() and not out.with_suffix(".json").exists(), kind
+
+
+def test_an_unreadable_file_is_named_with_the_reason(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path = tmp_path / "no-read.pth"
+    path.write_bytes(b"x")
+    real_open = Path.open
+
+    def refuse(self, *a, **k):  # what a user without the permission gets, also when the tests run as root
+        if self == path:
+            raise PermissionError(13, "Permission denied")
+        return real_open(self, *a, **k)
+
+    monkeypatch.setattr(Path, "open", refuse)
+    with pytest.raises(CheckpointError, match="cannot be read .Permission denied."):
+        load_pth(path)
