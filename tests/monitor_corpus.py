@@ -30,5 +30,7 @@ HOSTILE = {
     "quote in instance": json.dumps(_next(1, instance='svc"a')).encode(),
     "bool seq": json.dumps(_next(True)).encode(),
     "float timestamp": json.dumps(_next(1, frames=[{"vehicle": "v", "timestamp_us": 1.5, "missing": []}])).encode(),
+    "NaN": json.dumps(_next(1, frames=[{"vehicle": "v", "missing": []}])).replace('"seq": 1', '"seq": NaN').encode(),
+    "Infinity timestamp": b'{"frames": [{"vehicle": "v", "missing": [], "timestamp_us": Infinity}]}',
     "forged level": json.dumps(_next(1, frames=[{"vehicle": "v", "missing": [], "level": "FINE"}])).encode(),
 }

@@ -42,12 +42,17 @@ class Rejection:
     detail: str
 
 
+def _no_constant(name: str) -> None:
+    """NaN and Infinity are no JSON: the service never sends them, and the monitor's own pages could not carry them."""
+    raise ValueError(f"{name} is not a JSON number")
+
+
 def parse(payload: bytes, max_bytes: int = MAX_SAMPLE_BYTES) -> dict | Rejection:
     """The JSON object a sample holds, or why not. Never raises."""
     if len(payload) > max_bytes:
         return Rejection("size", f"{len(payload)} bytes (at most {max_bytes})")
     try:
-        value = json.loads(payload)
+        value = json.loads(payload, parse_constant=_no_constant)
     except RecursionError:
         return Rejection("depth", "nested too deeply to parse")
     except Exception as exc:  # ValueError, UnicodeDecodeError, MemoryError: whatever the bytes make the parser do
@@ -147,8 +152,9 @@ def health(value: dict) -> dict | Rejection:
     if "level" in value and value["level"] not in LEVELS:
         return Rejection("name", f"level is not one of {list(LEVELS)}")
 
-    def scalar(v: object) -> bool:
-        return v is None or isinstance(v, bool | int | float) or (isinstance(v, str) and len(v) <= 256)
+    def scalar(v: object) -> bool:  # a count is a 64-bit integer, a time or a share a float (never NaN: parse)
+        return (v is None or isinstance(v, bool | float) or (isinstance(v, str) and len(v) <= 256)
+                or (isinstance(v, int) and -MAX_TIMESTAMP_US - 1 <= v <= MAX_TIMESTAMP_US))
 
     for k, v in value.items():
         if not _name(k, 64):
