@@ -36,6 +36,9 @@ class MonitorOptions:
 
 
 def run(opts: MonitorOptions) -> int:
+    stop = threading.Event()  # before the HTTP port opens: a SIGTERM from then on ends the monitor cleanly
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
     state = FleetState(opts.thresholds)
     plain = plain_endpoints([*opts.connect, *opts.listen])
     if plain:  # a lab's choice, said where an operator looks
@@ -53,19 +56,33 @@ def run(opts: MonitorOptions) -> int:
     port = server.server_address[1]
     web = threading.Thread(target=server.serve_forever, daemon=True)
     web.start()
-    feed = ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
-                     partitions=opts.partitions, backlog=opts.backlog, tls=opts.tls)
-    feeds.append(feed)
+    part = "" if opts.shard[1] == 1 else f" (shard {opts.shard[0]}/{opts.shard[1]} of {opts.partitions} partitions)"
+    print(f"m2occ monitor: http://{opts.host}:{port}/{part}", flush=True)
+
+    failed: list[BaseException] = []
+
+    def open_feed() -> None:  # a thread: the session can wait for its router, and a SIGTERM must not wait for it
+        try:
+            feeds.append(ZenohFeed(state, opts.prefix, opts.mode, opts.connect, opts.listen, shard=opts.shard,
+                                   partitions=opts.partitions, backlog=opts.backlog, tls=opts.tls))
+        except BaseException as exc:  # noqa: BLE001 - raised again in the main thread, where the command reports it
+            failed.append(exc)
+
+    opener = threading.Thread(target=open_feed, name="m2occ-zenoh-open", daemon=True)
+    opener.start()
+    while opener.is_alive() and not stop.wait(0.1):
+        pass
+    if not feeds:  # stopped before the session opened, or opening it failed
+        server.shutdown()
+        if failed:
+            raise failed[0]
+        return 0
+    feed = feeds[0]
     diagnostics = None
     if opts.ros2_diagnostics:
         from m2occ.monitor.ros2_diag import FleetDiagnostics
 
         diagnostics = FleetDiagnostics(feed.session, state, opts.ros2_domain)
-    part = "" if opts.shard[1] == 1 else f" (shard {opts.shard[0]}/{opts.shard[1]} of {opts.partitions} partitions)"
-    print(f"m2occ monitor: http://{opts.host}:{port}/{part}", flush=True)
-    stop = threading.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(sig, lambda *_: stop.set())
     try:
         if opts.tui and sys.stdout.isatty():
             from rich.live import Live
