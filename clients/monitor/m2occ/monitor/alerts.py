@@ -58,9 +58,15 @@ def _alert(name: str, expr: str, for_: str, severity: str, summary: str, descrip
 
 def rule_groups(s: AlertSettings = AlertSettings()) -> dict[str, Any]:
     """The rules file (Prometheus' YAML layout) for settings ``s``."""
+    return {"groups": [{"name": "m2occ-fleet", "rules": fleet_rules(s)}, {"name": "m2occ-service",
+                                                                           "rules": service_rules(s)}]}
+
+
+def fleet_rules(s: AlertSettings) -> list[dict[str, Any]]:
+    """The fleet's alerts: what the monitors count (dropout, stale vehicles, lost events) and the monitors' own."""
     svc = f'job="{s.service_job}"'
     frames = f"sum by (vehicle) (increase(m2occ_monitor_frames_total[{s.dropout_window}]))"
-    fleet = [
+    return [
         _alert("M2OccCameraDropout",
                f"(sum by (vehicle, camera) (increase(m2occ_monitor_missing_total[{s.dropout_window}]))"
                f" / on (vehicle) group_left() clamp_min({frames}, 1)) > {s.dropout_share}"
@@ -98,6 +104,11 @@ def rule_groups(s: AlertSettings = AlertSettings()) -> dict[str, Any]:
                f"The ingest worker of fleet monitor {{{{ $labels.instance }}}} died and was started again within "
                f"{s.dropped_window}: samples in flight then were not counted; its log has the traceback."),
     ]
+
+
+def service_rules(s: AlertSettings) -> list[dict[str, Any]]:
+    """The service instances' alerts: down, not ready, errors, latency, refusals, lost events."""
+    svc = f'job="{s.service_job}"'
     errors = (f'sum by (instance) (rate(m2occ_requests_total{{{svc},status=~"{SERVER_ERRORS}",status!="503"}}'
               f"[{s.error_window}]))")
 
@@ -139,7 +150,7 @@ def rule_groups(s: AlertSettings = AlertSettings()) -> dict[str, Any]:
                f"{{{{ $labels.instance }}}} certainly lost Zenoh events over {s.dropped_window} (queue full, no "
                "session, or pushed out of a cache while disconnected from the router)."),
     ]
-    return {"groups": [{"name": "m2occ-fleet", "rules": fleet}, {"name": "m2occ-service", "rules": service}]}
+    return service
 
 
 def render(s: AlertSettings = AlertSettings()) -> str:
