@@ -161,10 +161,10 @@ def run_row(vehicles: int, rate: float, seconds: float, shards: int, instances: 
         time.sleep(1.0)
         rss0 = [_rss_kib(m.pid) for m, _ in monitors]
         certs = ["--certs", str(pki.fleet)] if pki is not None else []
-        pub = subprocess.run([sys.executable, __file__, "--role", "publisher", "--router", router_ep,
-                              "--vehicles", str(vehicles), "--rate", str(rate), "--seconds", str(seconds),
+        pub = subprocess.run([sys.executable, "-m", "tests.bench.bench_monitor", "--role", "publisher", "--router",
+                              router_ep, "--vehicles", str(vehicles), "--rate", str(rate), "--seconds", str(seconds),
                               "--instances", str(instances), *certs], capture_output=True, text=True,
-                             timeout=seconds + 120)
+                             timeout=seconds + 120, cwd=REPO)
         if pub.returncode != 0:
             raise RuntimeError(pub.stderr[-2000:])
         sent = json.loads(pub.stdout.strip().splitlines()[-1])
