@@ -61,21 +61,14 @@ def _event_config(settings: Settings, instance: str) -> EventConfig:
 
 def _probe_zenoh_links(settings: Settings) -> None:
     """Say at error level, in the background, why a ``tls/`` endpoint's link cannot open (Zenoh itself only times
-    out): the endpoint, this instance's certificate subject, the reason (``m2occ.fleet.tls_check.probe``)."""
+    out): ``m2occ.fleet.tls_check.report_links``."""
     if not (settings.zenoh and settings.zenoh_tls_key):
         return
-    from m2occ.fleet.tls_check import probe, subject
+    from m2occ.fleet.tls_check import report_links
 
     tls = ZenohTLS(settings.zenoh_tls_root_ca, settings.zenoh_tls_cert, settings.zenoh_tls_key)
-
-    def run() -> None:
-        for ep in settings.zenoh_connect:
-            reason = probe(ep, tls)
-            if reason is not None:
-                log.error(f"zenoh: cannot open the link to {ep} as {subject(tls.cert)}: {reason}",
-                          extra={"endpoint": ep, "subject": subject(tls.cert), "reason": reason})
-
-    threading.Thread(target=run, name="m2occ-zenoh-probe", daemon=True).start()
+    threading.Thread(target=report_links, args=(settings.zenoh_connect, tls, log), name="m2occ-zenoh-probe",
+                     daemon=True).start()
 
 
 def _add_grpc_port(grpc_server, settings: Settings, addr: str) -> int:

@@ -32,6 +32,8 @@ from tests.integration.zenoh_fleet import (
     kill,
     make_pki,
     start_router,
+    tls_env,
+    tls_flags,
 )
 
 pytestmark = pytest.mark.timeout(300)
@@ -309,14 +311,6 @@ def test_an_ingest_worker_that_dies_is_started_again_and_counted(fleet):
     _settle(fleet)  # counting goes on
 
 
-def _tls_flags(t: ZenohTLS) -> list[str]:
-    return ["--zenoh-tls-root-ca", t.root_ca, "--zenoh-tls-cert", t.cert, "--zenoh-tls-key", t.key]
-
-
-def _tls_env(t: ZenohTLS) -> dict[str, str]:
-    return {"M2OCC_ZENOH_TLS_ROOT_CA": t.root_ca, "M2OCC_ZENOH_TLS_CERT": t.cert, "M2OCC_ZENOH_TLS_KEY": t.key}
-
-
 def _other_ca(pki) -> ZenohTLS:
     """A complete set of another fleet's files: its CA, and a certificate it issued with the monitor's name."""
     o = pki.other
@@ -326,11 +320,11 @@ def _other_ca(pki) -> ZenohTLS:
 @pytest.mark.parametrize("command", ["monitor", "serve"])
 def test_an_expired_certificate_is_one_line_naming_it_and_exit_2(fleet, tmp_path, tiny_ckpt, command):
     tls = expired(fleet.pki, f"{command}-expired", tmp_path)
-    args = (["monitor", "--no-tui", "--http-port", "0", "--mode", "client", "--connect", fleet.ep, *_tls_flags(tls)]
+    args = (["monitor", "--no-tui", "--http-port", "0", "--mode", "client", "--connect", fleet.ep, *tls_flags(tls)]
             if command == "monitor" else ["serve", "--checkpoint", str(tiny_ckpt), "--zenoh-mode", "client",
                                           "--zenoh-connect", fleet.ep])
     out = subprocess.run([sys.executable, "-m", "m2occ.cli", *args], capture_output=True, text=True, timeout=10,
-                         env={**os.environ, **(_tls_env(tls) if command == "serve" else {})})
+                         env={**os.environ, **(tls_env(tls) if command == "serve" else {})})
     lines = out.stderr.strip().splitlines()
     assert out.returncode == 2 and len(lines) == 1 and "expired" in lines[0] and tls.cert in lines[0], out.stderr
     # the positive control: the same command line with a valid certificate of the same CA gets past the check
@@ -344,7 +338,7 @@ def test_a_monitor_with_another_cas_certificate_opens_its_port_and_says_why_it_i
     log_path = tmp_path / "monitor.log"
     port = free_port()
     proc = start_process([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--http-port", str(port),
-                          "--mode", "client", "--connect", fleet.ep, *_tls_flags(_other_ca(fleet.pki))], log_path)
+                          "--mode", "client", "--connect", fleet.ep, *tls_flags(_other_ca(fleet.pki))], log_path)
     try:
         t0 = time.monotonic()
         wait_for(lambda: "cannot open the link" in log_path.read_text(), 10)
@@ -358,7 +352,7 @@ def test_a_monitor_with_another_cas_certificate_opens_its_port_and_says_why_it_i
     # the positive control: the fleet's own monitor certificate is ready behind the same router
     port = free_port()
     proc = start_process([sys.executable, "-m", "m2occ.cli", "monitor", "--no-tui", "--http-port", str(port),
-                          "--mode", "client", "--connect", fleet.ep, *_tls_flags(fleet.pki.tls(MONITOR_CN))],
+                          "--mode", "client", "--connect", fleet.ep, *tls_flags(fleet.pki.tls(MONITOR_CN))],
                          tmp_path / "good.log")
     try:
         wait_for(lambda: http_ok(f"http://127.0.0.1:{port}/readyz"), 30)
@@ -370,7 +364,7 @@ def test_a_monitor_with_another_cas_certificate_opens_its_port_and_says_why_it_i
 def test_a_service_with_another_cas_certificate_logs_why_its_events_cannot_go(fleet, tiny_ckpt):
     other = _other_ca(fleet.pki)
     with Server(tiny_ckpt, "--zenoh-mode", "client", "--zenoh-connect", fleet.ep, zenoh=True, wait_ready=False,
-                env=_tls_env(other)) as s:
+                env=tls_env(other)) as s:
         wait_for(lambda: any("cannot open the link" in x for x in s.stderr_lines), 10)
         line = next(x for x in s.stderr_lines if "cannot open the link" in x)
         assert fleet.ep in line and "CN=m2occ-monitor" in line and "wrong CA" in line, line

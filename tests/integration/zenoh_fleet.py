@@ -34,13 +34,21 @@ class FleetPKI:
 
     def env(self, cn: str) -> dict[str, str]:
         """The service's M2OCC_ZENOH_TLS_* variables for the certificate ``cn``."""
-        t = self.tls(cn)
-        return {"M2OCC_ZENOH_TLS_ROOT_CA": t.root_ca, "M2OCC_ZENOH_TLS_CERT": t.cert, "M2OCC_ZENOH_TLS_KEY": t.key}
+        return tls_env(self.tls(cn))
 
     def flags(self, cn: str) -> list[str]:
         """The monitor's --zenoh-tls-* flags for the certificate ``cn``."""
-        t = self.tls(cn)
-        return ["--zenoh-tls-root-ca", t.root_ca, "--zenoh-tls-cert", t.cert, "--zenoh-tls-key", t.key]
+        return tls_flags(self.tls(cn))
+
+
+def tls_env(t: ZenohTLS) -> dict[str, str]:
+    """The service's M2OCC_ZENOH_TLS_* variables for the mTLS material ``t``."""
+    return {"M2OCC_ZENOH_TLS_ROOT_CA": t.root_ca, "M2OCC_ZENOH_TLS_CERT": t.cert, "M2OCC_ZENOH_TLS_KEY": t.key}
+
+
+def tls_flags(t: ZenohTLS) -> list[str]:
+    """The monitor's --zenoh-tls-* flags for the mTLS material ``t``."""
+    return ["--zenoh-tls-root-ca", t.root_ca, "--zenoh-tls-cert", t.cert, "--zenoh-tls-key", t.key]
 
 
 def make_pki(folder: Path, extra: tuple[str, ...] = ("nobody",)) -> FleetPKI:

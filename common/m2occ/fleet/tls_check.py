@@ -12,6 +12,7 @@ with the endpoint and the certificate's subject.
 from __future__ import annotations
 
 import datetime
+import logging
 import socket
 import ssl
 from pathlib import Path
@@ -150,3 +151,17 @@ def probe(endpoint: str, tls: ZenohTLS, timeout: float = PROBE_TIMEOUT_S) -> str
         return f"the router refused the TLS link: {why} ({exc.reason})"
     except OSError as exc:
         return f"the router closed the TLS link ({exc.strerror or exc}): it refused this certificate"
+
+
+def report_links(endpoints: list[str], tls: ZenohTLS, logger: logging.Logger) -> str | None:
+    """``probe`` each endpoint and log, at error level, one line per link that cannot open: the endpoint, the
+    certificate's subject, the reason. Returns the last ``"<endpoint>: <reason>"`` (None when every link opens)."""
+    problem = None
+    for ep in endpoints:
+        reason = probe(ep, tls)
+        if reason is not None:
+            who = subject(tls.cert)
+            logger.error(f"zenoh: cannot open the link to {ep} as {who}: {reason}",
+                         extra={"endpoint": ep, "subject": who, "reason": reason})
+            problem = f"{ep}: {reason}"
+    return problem

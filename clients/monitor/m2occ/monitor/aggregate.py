@@ -20,7 +20,7 @@ the cached past when the monitor starts and recover gaps after an outage, so a f
 Every frame of the stream is numbered by its publisher: a *source* is one (service instance, boot, partition)
 and numbers its frames 0, 1, 2, ... (``m2occ.service.events``). From that numbering alone:
 * **duplicates**: a number of a source received again (history and live, a recovery) is counted once;
-* **lost**: numbers between a source's lowest and highest received that never arrived, summed per publishing
+* **lost**: numbers between a source's first and highest received that never arrived, summed per publishing
   instance (``m2occ_monitor_frames_lost{source=...}``): exact, whatever the clients' ``frame_id``s are
   (timestamps, hex tokens, UUIDs, the same id twice) — a frame id is the client's and is shown, never parsed.
   A gap closed later by a recovery is no longer lost. A restarted service is a new boot, numbered from 0.

@@ -48,15 +48,11 @@ class LinkStatus:
         self.problem: str | None = None
 
     def probe(self, endpoints: list[str], tls: ZenohTLS) -> None:
-        """Say at error level why a ``tls/`` endpoint's link cannot open (``m2occ.fleet.tls_check``): Zenoh itself
-        only retries, reporting a refused handshake as a timeout."""
-        from m2occ.fleet.tls_check import probe, subject
+        """Say at error level why a ``tls/`` endpoint's link cannot open (``m2occ.fleet.tls_check.report_links``):
+        Zenoh itself only retries, reporting a refused handshake as a timeout."""
+        from m2occ.fleet.tls_check import report_links
 
-        for ep in endpoints:
-            reason = probe(ep, tls)
-            if reason is not None:
-                self.problem = f"{ep}: {reason}"
-                log.error("zenoh: cannot open the link to %s as %s: %s", ep, subject(tls.cert), reason)
+        self.problem = report_links(endpoints, tls, log)
 
 
 class ZenohFeed:
