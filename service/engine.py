@@ -116,10 +116,6 @@ class Engine:
     # -- lifecycle ----------------------------------------------------------------------------------
     def load(self) -> None:
         """Load the model and warm it up with one inference; then ``ready`` (runs in the inference thread)."""
-        if self.settings.threads:
-            import torch
-
-            torch.set_num_threads(self.settings.threads)
         predictor = Predictor.load(self.settings.checkpoint, device=self.settings.device,
                                    runtime=self.settings.runtime, precision=self.settings.precision,
                                    cache_dir=self.settings.cache_dir,

@@ -123,6 +123,9 @@ class ModelInfoJSON(BaseModel):
     runtime_choice: dict[str, Any] | None = Field(
         None, description="how the runtime was chosen: asked (runtime/precision), how (asked | measured | cached | "
         "only candidate) and, when measured, the warm-up time of each candidate (ms)")
+    specialised: bool = Field(True, description="whether the final graphs serve: OpenVINO compiles a static graph "
+                              "per number of views in the background after start-up (until then its dynamic graphs "
+                              "serve, 10-18 % slower); true for every other runtime")
 
 
 class HealthJSON(BaseModel):

@@ -43,7 +43,8 @@ class Settings(BaseSettings):
     cache_dir: str | None = Field(
         None, description="where --runtime auto caches its measured choice, exported graphs and OpenVINO's compiled "
                           "models (default $XDG_CACHE_HOME/m2occ or ~/.cache/m2occ; unwritable = nothing cached)")
-    threads: int = Field(0, ge=0, description="torch intra-op threads (0 = torch's default)")
+    threads: int = Field(0, ge=0, description="the process's compute threads: torch's, OpenVINO's and ONNX Runtime's "
+                         "(0 = the cores this process is given: its CPU affinity capped by its cgroup's CPU quota)")
     decode_threads: int = Field(6, ge=1, le=64, description="threads decoding a frame's images in parallel")
     io_nice: int = Field(19, ge=0, le=19,
                          description="CPU niceness added to the I/O threads (event loop, parsing, decoding) but not to "

@@ -15,7 +15,9 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
    runtimes), all candidates built, then ``ROUNDS`` rounds in which they take turns, each turn an untimed frame and
    a timed pass over every frame (a candidate ``OUT_OF_RACE`` behind the best after a round is not timed again);
    per frame the median over the rounds, and the candidate's cost is the mean over the frames weighted by
-   ``TRAFFIC_MIX``; it serves the cheapest. The table (each k and the weighted mean) and the
+   ``TRAFFIC_MIX``; it serves the cheapest (``pick``: candidates within ``TIE`` of it are a tie, decided for the
+   most exact precision, so that two starts on one machine choose alike). Nothing else of the process computes
+   meanwhile: a background compile of an earlier runtime is waited for first. The table (each k and the weighted mean) and the
    choice are logged and shown in ``/v1/model``;
 3. caches the choice per (weights sha256, CPU model and flags, library versions, code, threads, what was
    asked) in ``CACHE/auto/``, so a later start builds only the chosen runtime; exported graphs are cached in
@@ -45,14 +47,16 @@ import torch
 from m2occ.model.inference import checkpoint
 from m2occ.model.inference.capabilities import (
     check_runnable,
+    compute_threads,
     cpu_flags,
     cpu_model,
     resolve_precision,
     resolve_runtime,
     runnable_here,
+    use_compute_threads,
     versions,
 )
-from m2occ.model.inference.runtime import Runtime, build_runtime
+from m2occ.model.inference.runtime import Runtime, build_runtime, wait_for_background_compiles
 from m2occ.model.network.m2occ import M2Occ
 
 log = logging.getLogger("m2occ.runtime")
@@ -73,6 +77,11 @@ REFERENCE = ("eager", "fp32")
 # BENCH_MISSING's first k (CAM_BACK first, the view every benchmark of this project drops).
 TRAFFIC_MIX = ((0, 0.6), (1, 0.3), (3, 0.1))
 BENCH_MISSING = ("CAM_BACK", "CAM_FRONT_LEFT", "CAM_BACK_RIGHT")
+# Candidates whose weighted cost is within TIE of the fastest are a tie: the timing cannot rank them (two starts
+# would each pick another, and serve at another speed), and whichever serves is as fast. A tie goes to the most
+# exact precision (EXACTNESS order), then to the faster.
+TIE = 0.05
+EXACTNESS = ("fp32", "bf16", "int8")
 
 
 @dataclass
@@ -146,6 +155,14 @@ def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS
         best = min(cost.values())
         racing = [i for i in racing if cost[i] <= OUT_OF_RACE * best]
     return [[statistics.median(ts) for ts in per_frame] for per_frame in times]
+
+
+def pick(pool: list[tuple[str, str]], ms: list[float]) -> int:
+    """The index in ``pool`` (runtime, precision) of the candidate to serve, given each one's weighted cost ``ms``:
+    the fastest, or among those within ``TIE`` of it the most exact (``EXACTNESS``), then the faster."""
+    best = min(ms)
+    near = [i for i, t in enumerate(ms) if t <= best * (1 + TIE)]
+    return min(near, key=lambda i: (EXACTNESS.index(pool[i][1]), ms[i]))
 
 
 def weighted_ms(per_frame: list[float]) -> float:
@@ -262,6 +279,7 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         rt = build(*pool[0])
         sel = Selection(*pool[0], "only candidate", [], time.perf_counter() - t0)
     else:
+        wait_for_background_compiles()
         frames = warmup_frames(model)
         built = [build(r, p) for r, p in pool]
         per_frame = time_interleaved(built, frames)
@@ -272,7 +290,7 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         for row in table:
             log.info("auto: timed", extra={"runtime": row["runtime"], "precision": row["precision"],
                                            "warmup_ms": row["ms"], "ms_by_missing": json.dumps(row["ms_by_missing"])})
-        rt = built[min(range(len(built)), key=ms.__getitem__)]
+        rt = built[pick(pool, ms)]
         del built  # only the chosen one stays
         sel = Selection(rt.name, rt.precision, "measured", table, time.perf_counter() - t0)
         _write_cached(root, key, sel)
@@ -329,7 +347,8 @@ def make_runtime(model: M2Occ, device: str | torch.device = "cpu", runtime: str 
     resolve_runtime(runtime, device)
     resolve_precision(precision)
     model = model.to(device).eval()
-    threads = threads or torch.get_num_threads()
+    threads = compute_threads(threads)
+    use_compute_threads(threads)  # torch computes the eager runtime and the glue between the graphs' stages
     if runtime != "auto" and precision != "auto":  # asked by name: nothing timed, but the graphs still cached
         check_runnable(runtime, precision, device, int8_ir)  # before anything is exported for it
         build = builder(model, device, threads, int8_ir, sha256, usable_cache(cache_dir, sha256), prebuilt)

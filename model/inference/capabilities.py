@@ -1,4 +1,5 @@
-"""What this machine can run: CPU probes, installed runtimes, the process's one OpenVINO Core, library versions.
+"""What this machine can run: CPU probes, the cores this process is given, installed runtimes, the process's one
+OpenVINO Core, library versions.
 
 The bottom of ``m2occ.model.inference`` (beside ``checkpoint`` and above ``names`` only): the backends
 (``m2occ.model.inference.runtime``), the choice among them (``m2occ.model.inference.autoselect``) and the accuracy
@@ -7,6 +8,8 @@ measurement (``m2occ.model.evaluation.accuracy``) all ask here, and nothing here
 
 from __future__ import annotations
 
+import math
+import os
 import shutil
 import threading
 from functools import lru_cache
@@ -53,6 +56,94 @@ def versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             out[dist] = ""
     return out
+
+
+def cpu_budget(cgroup_root: Path = Path("/sys/fs/cgroup"), proc_cgroup: Path = Path("/proc/self/cgroup")) -> int:
+    """The cores this process is given, in whole cores (at least 1): its CPU affinity (``taskset``, a container's
+    cpuset), capped by its cgroup's CPU quota (a container's ``--cpus``, a pod's CPU limit; cgroup v2
+    ``cpu.max`` or v1 ``cpu.cfs_quota_us``, on its own cgroup and every one above it), rounded down: a thread team
+    larger than the quota is throttled mid-layer, and every layer then waits for its slowest thread. Not
+    ``os.cpu_count()``, which counts the whole node."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    quota = cgroup_quota(cgroup_root, proc_cgroup)
+    if quota is not None:
+        cores = min(cores, math.floor(quota))
+    return max(1, cores)
+
+
+def cgroup_quota(cgroup_root: Path = Path("/sys/fs/cgroup"),
+                 proc_cgroup: Path = Path("/proc/self/cgroup")) -> float | None:
+    """The tightest CPU quota (cores, quota / period) on this process's cgroup and its ancestors; None where
+    there is none (or no cgroup file system)."""
+    try:
+        lines = proc_cgroup.read_text().splitlines()
+    except OSError:
+        return None
+    found: list[float] = []
+    for line in lines:
+        _, controllers, path = line.split(":", 2)
+        if controllers == "":  # cgroup v2: one hierarchy, cpu.max = "QUOTA PERIOD" or "max PERIOD"
+            for folder in _cgroup_folders(cgroup_root, path):
+                found += _quota(folder / "cpu.max", None)
+        elif "cpu" in controllers.split(","):  # cgroup v1: the cpu controller's own hierarchy
+            for mount in (cgroup_root / controllers, cgroup_root / "cpu", cgroup_root / "cpu,cpuacct"):
+                for folder in _cgroup_folders(mount, path):
+                    found += _quota(folder / "cpu.cfs_quota_us", folder / "cpu.cfs_period_us")
+    return min(found) if found else None
+
+
+def _cgroup_folders(mount: Path, path: str) -> list[Path]:
+    """The cgroup's folder under ``mount`` and every folder above it up to ``mount`` (inside a container's cgroup
+    namespace the path is "/", its own folder the mount itself)."""
+    folder = mount / path.strip("/")
+    return [folder, *[p for p in folder.parents if p.is_relative_to(mount)]]
+
+
+def _quota(quota_file: Path, period_file: Path | None) -> list[float]:
+    """[cores] of one cgroup's quota file (v2 ``cpu.max``: "QUOTA PERIOD"; v1: the quota and period files), [] for
+    none ("max", -1) or no file."""
+    try:
+        fields = quota_file.read_text().split()
+        if period_file is not None:
+            fields.append(period_file.read_text().strip())
+    except OSError:
+        return []
+    if len(fields) != 2 or fields[0] in ("max", "-1"):
+        return []
+    try:
+        quota, period = int(fields[0]), int(fields[1])
+    except ValueError:
+        return []
+    return [quota / period] if quota > 0 and period > 0 else []
+
+
+def compute_threads(threads: int | None = None) -> int:
+    """The process's compute budget: ``threads`` when given (``--threads``), else ``cpu_budget()``, and never more
+    than torch was told to use (a caller's ``torch.set_num_threads``). One number for every pool that computes:
+    torch's intra-op threads, OpenVINO's ``INFERENCE_NUM_THREADS``, ONNX Runtime's intra-op threads
+    (``use_compute_threads``)."""
+    if threads:
+        return threads
+    import torch
+
+    return max(1, min(cpu_budget(), torch.get_num_threads()))
+
+
+def use_compute_threads(threads: int) -> None:
+    """Make torch compute with ``threads`` intra-op threads and one inter-op thread (the network runs one operator
+    at a time; a second pool would only compete with the first). Torch's inter-op count can be set only before its
+    pool starts: after that it stays as it is."""
+    import torch
+
+    if torch.get_num_threads() != threads:
+        torch.set_num_threads(threads)
+    try:
+        torch.set_num_interop_threads(1)
+    except RuntimeError:  # already started (or already set): it runs no operator of ours
+        pass
 
 
 def bf16_native(device: str) -> bool:

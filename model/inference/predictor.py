@@ -180,6 +180,13 @@ class Predictor:
             "runtime_choice": self.choice(),
         }
 
+    def specialised(self) -> bool:
+        """Whether the runtime serves its final graphs: OpenVINO's static graph per view count, compiled in the
+        background after start-up (``OpenVINOGraph.specialise_in_background``; until then the dynamic graphs
+        serve, 10-18 % slower); True for every runtime without that step."""
+        event = getattr(getattr(self.runtime, "stages", None), "specialised", None)
+        return event is None or event.is_set()
+
     def choice(self) -> dict:
         """How the runtime was chosen: what was asked, and for ``auto`` how and the timings
         (``m2occ.model.inference.autoselect``)."""

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import atexit
 import logging
+import os
 import tempfile
 import threading
 import time
@@ -60,7 +61,7 @@ from m2occ.model.network.lifting import views_per_voxel
 from m2occ.model.network.m2occ import M2Occ
 
 __all__ = ["CompiledGraph", "EagerRuntime", "GraphRuntime", "OpenVINOGraph", "OrtGraph", "RunOutput", "Runtime",
-           "build_runtime"]
+           "build_runtime", "spare_time_priority", "wait_for_background_compiles"]
 
 log = logging.getLogger("m2occ.runtime")
 
@@ -197,13 +198,15 @@ class OpenVINOGraph(_ExportedGraph):
         log.info("openvino %s graphs ready: %d camera slots per voxel", precision, self.slots)
 
     def specialise_in_background(self) -> threading.Thread:
-        """``OpenVINOStages.specialise`` in a thread of its own (the dynamic graphs serve until each count's static
-        one is compiled); returns the thread. ``stages.specialised`` is set when it is done; at interpreter exit
+        """``OpenVINOStages.specialise`` in a thread of its own, in the CPU's spare time (``spare_time_priority``:
+        the dynamic graphs serve until each count's static one is compiled, and a request never shares its cores
+        with the compiler); returns the thread. ``stages.specialised`` is set when it is done; at interpreter exit
         it stops after the graph being compiled (``_stop_specialising``)."""
         stop = threading.Event()
 
         def run() -> None:
             t = time.perf_counter()
+            priority = spare_time_priority()
             try:
                 self.stages.specialise(stop)
                 if stop.is_set():
@@ -214,7 +217,7 @@ class OpenVINOGraph(_ExportedGraph):
             finally:  # done: nothing for the exit to wait on, and the runtime is not kept alive by the list
                 _SPECIALISING.remove(entry)
             log.info("openvino %s: static graphs for every view count ready", self.precision,
-                     extra={"seconds": round(time.perf_counter() - t, 1)})
+                     extra={"seconds": round(time.perf_counter() - t, 1), "priority": priority})
 
         thread = threading.Thread(target=run, name="m2occ-openvino-specialise", daemon=True)
         entry = (thread, stop)
@@ -224,6 +227,33 @@ class OpenVINOGraph(_ExportedGraph):
 
 
 _SPECIALISING: list[tuple[threading.Thread, threading.Event]] = []  # background compiles of this process
+
+
+def spare_time_priority() -> str:
+    """Run the calling thread only on CPU time nothing else wants: ``SCHED_IDLE`` (Linux; the threads it creates
+    inherit it), else niceness 19, else unchanged; returns which. At the normal priority a compile beside the two
+    inference threads of a 2-core process made requests 2.1-2.5x slower; at niceness 19 or SCHED_IDLE they kept
+    their speed, and SCHED_IDLE takes fewer of their cycles still (under back-to-back requests its compile took
+    2.4-2.9x as long as at niceness 19: those cycles stayed with the requests; results/runtimes/README.md,
+    "Start-to-start spread"). The inference threads (the caller's, TBB's, torch's) exist before the compile starts:
+    they keep the normal priority."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+        return "SCHED_IDLE"
+    except (AttributeError, OSError):
+        pass
+    try:
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)
+        return "nice 19"
+    except (AttributeError, OSError):
+        return "normal"
+
+
+def wait_for_background_compiles() -> None:
+    """Return once no background compile of this process runs (``auto`` times its candidates on a machine that
+    does nothing else: a compile beside the timing would decide the choice and the cached table)."""
+    for thread, _ in list(_SPECIALISING):
+        thread.join()
 
 
 @atexit.register

@@ -125,4 +125,4 @@ async def predict(request: Request) -> Response:
 async def model_info(request: Request) -> Response:
     engine = engine_of(request)
     engine.check_ready()
-    return JSONResponse(engine.model_info)
+    return JSONResponse({**engine.model_info, "specialised": engine.predictor.specialised()})

@@ -31,7 +31,8 @@ def real_frame(predictor: Predictor) -> tuple[torch.Tensor, torch.Tensor, list[s
     return images, l2i, list(predictor.cfg.camera_names)
 
 
-BENCH_MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT")  # the benchmarks' k missing views, in order
+# the benchmarks' k missing views, in order
+BENCH_MISSING = ("CAM_FRONT_LEFT", "CAM_BACK", "CAM_BACK_RIGHT", "CAM_FRONT", "CAM_BACK_LEFT")
 
 
 def bench_inputs(checkpoint: str, k: int, threads: int) -> tuple[Predictor, torch.Tensor, torch.Tensor, torch.Tensor]:

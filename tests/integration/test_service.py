@@ -26,7 +26,7 @@ from m2occ.client import Client, InvalidArgument, Overloaded, Unauthenticated
 from m2occ.client.request import to_json
 from m2occ.proto.v1 import occupancy_pb2 as pb
 from m2occ.proto.v1 import occupancy_pb2_grpc as pb_grpc
-from tests.integration.server_helpers import Server, free_port, make_checkpoint, metric
+from tests.integration.server_helpers import Server, free_port, make_checkpoint, metric, wait_for
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -128,7 +128,10 @@ def test_an_exported_graph_runtime_serves_eagers_grid_and_says_so(server, tiny_c
         assert platform == {"openvino": "openvino_onnx", "onnxruntime": "onnxruntime_onnx"}[runtime]
         with Client(graph_server.url) as c, Client(server.url) as ref:
             got, want = c.predict(sample_req), ref.predict(sample_req)
-    assert httpx.get(server.url + "/v1/model").json()["runtime"] == "eager"
+        # OpenVINO's static graphs per view count come in the background (in spare time); then it says so
+        wait_for(lambda: httpx.get(graph_server.url + "/v1/model").json()["specialised"], 120)
+    eager = httpx.get(server.url + "/v1/model").json()
+    assert eager["runtime"] == "eager" and eager["specialised"] is True  # nothing to specialise
     assert float((got.labels == want.labels).mean()) >= 0.999
     assert got.views == want.views
 
