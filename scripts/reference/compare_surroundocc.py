@@ -8,7 +8,13 @@
 2. Ours (this venv): ``m2occ convert surroundocc`` of that checkpoint, loaded as the service loads it, run on the same
    decoded pixels and calibration.
 3. For each sample and output level: max |ours - theirs|, that as a share of max |their logit| (target <= 1e-3), and
-   the argmax agreement over voxels (target >= 99.9 %). Exit 1 when a target is missed.
+   the argmax agreement over voxels (target >= 99.9 %), beside the noise floor: SurroundOcc's code against itself
+   with 1e-5 of noise on its input, same weights (a comparison cannot be sharper than that; ours should sit at
+   it). Exit 1 when a target is missed.
+
+Which DCNv2 SurroundOcc's side ran is read from the oracle's own ``oracle.json``: mmcv-full's compiled op, or
+torchvision's shim only when asked (``--dcn torchvision``; with the shim the DCN is equal on both sides by
+construction, so the table says so); an oracle folder made with the shim is refused without it.
 
 ``--fixture`` runs the same at the CI fixture's reduced size (a ResNet-50 of width 16, fewer layers, a 40x40x8 grid,
 the images scaled by 0.2) and writes it under ``tests/fixtures/surroundocc_small/`` (the weights in SurroundOcc's
@@ -52,8 +58,8 @@ def fixture_config() -> ModelConfig:
     return ModelConfig(
         name="surroundocc-fixture", backbone_style="surroundocc", lifting_style="surroundocc", input_fit="pad",
         image_height=192, image_width=320, backbone_depth=50, backbone_width=16, fpn_channels=64,
-        volume_sizes=((20, 20, 4), (10, 10, 2), (5, 5, 1)), volume_dims=(32, 64, 128), encoder_layers=(1, 1, 1),
-        num_points=(2, 2, 4), num_heads=8, out_dim=16, mmr=MMRConfig(dim=32, blocks=1, heads=2, mlp_ratio=2.0))
+        volume_sizes=((20, 20, 4), (10, 10, 2), (5, 5, 1)), volume_dims=(32, 64, 128), encoder_layers=(2, 1, 1),
+        num_points=(8, 2, 4), num_heads=8, out_dim=16, mmr=MMRConfig(dim=32, blocks=1, heads=2, mlp_ratio=2.0))
 
 
 def network_inputs(inputs: dict[str, np.ndarray], image_size: tuple[int, int]) -> tuple[torch.Tensor, torch.Tensor]:
@@ -63,8 +69,19 @@ def network_inputs(inputs: dict[str, np.ndarray], image_size: tuple[int, int]) -
     return normalize_and_pad(rgb, image_size)[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
 
 
-def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict) -> list[dict]:
-    """Per output level (coarse to fine): max |delta|, max |their logit|, their ratio, argmax agreement."""
+def level_agreement(a: torch.Tensor, t: torch.Tensor) -> dict:
+    """One output level [C, X, Y, Z] against theirs ``t``: max |delta|, max |their logit|, their ratio, argmax
+    agreement over voxels."""
+    assert a.shape == t.shape, f"{tuple(a.shape)} against their {tuple(t.shape)}"
+    delta, peak = float((a - t).abs().max()), float(t.abs().max())
+    return {"shape": list(t.shape), "max_abs_delta": delta, "max_abs_logit": peak, "rel": delta / peak,
+            "argmax_agreement": float((a.argmax(0) == t.argmax(0)).float().mean())}
+
+
+def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict,
+            noisy: dict | None = None) -> list[dict]:
+    """Per output level (coarse to fine): ours against theirs (``level_agreement``), and beside it under "floor"
+    their noise-floor run against theirs (``noisy``: the oracle's ``outputs_noisy_*``; None: not measured)."""
     images, l2i = network_inputs(inputs, cfg.image_size)
     assert tuple(inputs["padded_shape"]) == cfg.image_size, (inputs["padded_shape"], cfg.image_size)
     with torch.no_grad():
@@ -72,14 +89,24 @@ def compare(model: torch.nn.Module, cfg: ModelConfig, inputs: dict, theirs: dict
     rows = []
     for i, o in enumerate(ours):
         t = torch.from_numpy(theirs[f"level{i}"])
-        o = o[0]
-        assert o.shape == t.shape, f"level {i}: ours {tuple(o.shape)}, theirs {tuple(t.shape)}"
-        delta = float((o - t).abs().max())
-        peak = float(t.abs().max())
-        agree = float((o.argmax(0) == t.argmax(0)).float().mean())
-        rows.append({"level": i, "shape": list(t.shape), "max_abs_delta": delta, "max_abs_logit": peak,
-                     "rel": delta / peak, "argmax_agreement": agree})
+        row = {"level": i, **level_agreement(o[0], t)}
+        if noisy is not None:
+            row["floor"] = level_agreement(torch.from_numpy(noisy[f"level{i}"]), t)
+        rows.append(row)
     return rows
+
+
+def oracle_dcn(work: Path, shim_asked: bool) -> str:
+    """Which DCNv2 the oracle ran (its ``oracle.json``); exits 2 on an oracle folder without that record, or one
+    made with the shim when the shim was not asked for."""
+    record = work / "oracle.json"
+    if not record.is_file():
+        sys.exit(f"compare: {work} has no oracle.json (an older oracle's output): run the oracle again")
+    info = json.loads(record.read_text())
+    if info["shim"] and not shim_asked:
+        sys.exit(f"compare: the oracle in {work} ran torchvision's DCN shim ({info['dcn']}), which makes the DCN "
+                 "equal on both sides by construction; pass --dcn torchvision to accept that")
+    return info["dcn"]
 
 
 def cpu_name() -> str:
@@ -88,18 +115,22 @@ def cpu_name() -> str:
     return cpu_model()
 
 
-def markdown(report: list[dict], args: argparse.Namespace, cpu: str, day: str) -> str:
+def markdown(report: list[dict], args: argparse.Namespace, cpu: str, day: str, dcn: str) -> str:
     """The comparison as a Markdown table (what ``results/surroundocc/README.md`` holds)."""
     size = "the CI fixture's reduced network" if args.fixture else "the published config (ResNet-101-DCN, 200x200x16)"
     lines = [f"SurroundOcc's own code vs ours after `m2occ convert surroundocc`, {size}, random weights seeded {args.seed} "
-             f"(DCNv2 on its side: {args.dcn}), fp32, eval mode, both real nuScenes samples; {cpu}, {day}. Targets: "
-             f"max |d| <= {MAX_REL:g} x max |their logit|, argmax agreement >= {100 * MIN_AGREEMENT:g} %.", "",
-             "| sample | level | shape | max abs delta | max abs logit | ratio | argmax agreement |",
-             "|---|---|---|---|---|---|---|"]
+             f"(DCNv2 on its side, as its oracle.json says: {dcn}), fp32, eval mode, both real nuScenes samples; {cpu}, "
+             f"{day}. Targets: max |d| <= {MAX_REL:g} x max |their logit|, argmax agreement >= "
+             f"{100 * MIN_AGREEMENT:g} %. The floor: SurroundOcc's code against itself with 1e-5 input noise.", "",
+             "| sample | level | shape | max abs delta | max abs logit | ratio | argmax agreement | floor: ratio | "
+             "floor: agreement |", "|---|---|---|---|---|---|---|---|---|"]
     for r in report:
         for lv in r["levels"]:
+            fl = lv.get("floor")
+            floor = f"{fl['rel']:.1e} | {100 * fl['argmax_agreement']:.4f} %" if fl else "- | -"
             lines.append(f"| {r['sample']} | {lv['level']} | {tuple(lv['shape'])} | {lv['max_abs_delta']:.2e} | "
-                         f"{lv['max_abs_logit']:.3f} | {lv['rel']:.1e} | {100 * lv['argmax_agreement']:.3f} % |")
+                         f"{lv['max_abs_logit']:.3f} | {lv['rel']:.1e} | {100 * lv['argmax_agreement']:.4f} % | "
+                         f"{floor} |")
     cmd = "scripts/reference/compare_surroundocc.py --seed " + str(args.seed) + (" --fixture" if args.fixture else "")
     return "\n".join(lines) + f"\n\nMade by `.venv/bin/python {cmd}`.\n"
 
@@ -126,7 +157,8 @@ def main() -> int:
     ap.add_argument("--reference", default=str(ROOT.parent / "shared/reference/surroundocc"))
     ap.add_argument("--env", default=str(ROOT / ".venv-surroundocc"), help="the reference environment")
     ap.add_argument("--dcn", choices=["mmcv", "torchvision"], default="mmcv",
-                    help="SurroundOcc's DCNv2: mmcv-full's compiled op (default) or the torchvision shim")
+                    help="SurroundOcc's DCNv2: mmcv-full's compiled op (default; the oracle refuses to run without "
+                    "it) or torchvision's shim, only when asked (the DCN is then equal on both sides by construction)")
     ap.add_argument("--oracle-out", default=None, help="reuse (or keep) the oracle's files in this folder")
     ap.add_argument("--json", default=None, help="also write the table here")
     ap.add_argument("--markdown", default=None, help="also write the table as Markdown here")
@@ -135,6 +167,8 @@ def main() -> int:
     work = Path(args.oracle_out) if args.oracle_out else Path(tempfile.mkdtemp(prefix="surroundocc-oracle-"))
     if not (work / "surroundocc.pth").is_file():
         run_oracle(args, work)
+    dcn = oracle_dcn(work, args.dcn == "torchvision")
+    print(f"compare: SurroundOcc's DCNv2 (its oracle.json): {dcn}", flush=True)
     cfg = fixture_config() if args.fixture else get_config("paper")
     t0 = time.perf_counter()
     converted = work / "converted.safetensors"
@@ -146,25 +180,36 @@ def main() -> int:
     for s in SAMPLES:
         inputs = dict(np.load(work / f"inputs_{s}.npz"))
         theirs = dict(np.load(work / f"outputs_{s}.npz"))
+        noisy_file = work / f"outputs_noisy_{s}.npz"
+        noisy = dict(np.load(noisy_file)) if noisy_file.is_file() else None
         t0 = time.perf_counter()
-        rows = compare(loaded.model, cfg, inputs, theirs)
+        rows = compare(loaded.model, cfg, inputs, theirs, noisy)
         print(f"{s} (ours {time.perf_counter() - t0:.1f} s)")
         for r in rows:
             good = r["rel"] <= MAX_REL and r["argmax_agreement"] >= MIN_AGREEMENT
             ok &= good
+            floor = r.get("floor")
+            beside = (f"  floor: ratio {floor['rel']:.2e} argmax {100 * floor['argmax_agreement']:.4f} %" if floor
+                      else "")
             print(f"  level {r['level']} {str(tuple(r['shape'])):22s} max|d| {r['max_abs_delta']:.3e}  "
                   f"max|logit| {r['max_abs_logit']:.3e}  ratio {r['rel']:.2e} (<= {MAX_REL:g})  "
-                  f"argmax {100 * r['argmax_agreement']:.3f} % (>= {100 * MIN_AGREEMENT:g})  {'ok' if good else 'MISS'}")
+                  f"argmax {100 * r['argmax_agreement']:.4f} % (>= {100 * MIN_AGREEMENT:g})  {'ok' if good else 'MISS'}"
+                  f"{beside}")
         report.append({"sample": s, "levels": rows})
     if args.json:
-        Path(args.json).write_text(json.dumps({"seed": args.seed, "fixture": args.fixture, "samples": report},
-                                              indent=1) + "\n")
+        Path(args.json).write_text(json.dumps({"seed": args.seed, "fixture": args.fixture, "dcn": dcn,
+                                               "samples": report}, indent=1) + "\n")
     if args.markdown:
-        Path(args.markdown).write_text(markdown(report, args, cpu_name(), time.strftime("%Y-%m-%d")))
+        Path(args.markdown).write_text(markdown(report, args, cpu_name(), time.strftime("%Y-%m-%d"), dcn))
     if args.fixture and ok:
         FIXTURE.mkdir(parents=True, exist_ok=True)
-        for name in ["surroundocc.pth"] + [f"{k}_{s}.npz" for s in SAMPLES for k in ("inputs", "outputs")]:
+        names = ["surroundocc.pth", "oracle.json"] + [f"{k}_{s}.npz" for s in SAMPLES for k in ("inputs", "outputs")]
+        for name in names:
             shutil.copyfile(work / name, FIXTURE / name)
+        for s in SAMPLES:  # the noise-floor run's labels alone (what the test compares; a tenth of its logits' size)
+            noisy = np.load(work / f"outputs_noisy_{s}.npz")
+            np.savez_compressed(FIXTURE / f"floor_labels_{s}.npz",
+                                **{k: noisy[k].argmax(0).astype(np.uint8) for k in noisy.files})
         (FIXTURE / "config.json").write_text(json.dumps(cfg.to_dict(), indent=1, sort_keys=True) + "\n")
         shutil.copyfile(work / "manifest.json", MANIFEST)
         size = sum(p.stat().st_size for p in FIXTURE.iterdir())

@@ -21,8 +21,14 @@ Inputs, as its test pipeline makes them: the six JPEGs read by ``mmcv.imread`` (
 padded at the bottom/right to a multiple of 32 with 0 (``--scale`` < 1 first resizes them with ``mmcv.imresize``, the
 calibration scaled to match: the fixture); ``lidar2img`` from the sample's ``calibration.json``; ``img_shape`` the
 padded shape (``PadMultiViewImage`` sets it so). The decoded uint8 images are written too, so our side reads the
-same pixels. DCNv2 is mmcv-full's compiled op unless ``--dcn torchvision`` (or mmcv's op is missing) replaces that one
-op by ``torchvision.ops.deform_conv2d``, a shim named in the output.
+same pixels. DCNv2 is mmcv-full's compiled op; only ``--dcn torchvision`` replaces that one op by
+``torchvision.ops.deform_conv2d`` (a shim: the DCN is then ours on both sides by construction), and where mmcv's op
+does not import without it the oracle refuses (exit 2). ``oracle.json`` says which DCN ran, for the comparison to
+read.
+
+The noise floor: each sample is run a second time with ``--noise`` (default 1e-5, in the normalised input's units)
+of Gaussian noise added to its input (``outputs_noisy_*.npz``): SurroundOcc's code against itself on the same
+weights, what no comparison with it can beat.
 """
 
 from __future__ import annotations
@@ -75,7 +81,10 @@ def model_config(root: Path, reduced: bool):
     cfg = Config.fromfile(str(root / "projects/configs/surroundocc/surroundocc.py"))
     m = cfg.model
     if reduced:
-        dims, ffn, points, layers = [32, 64, 128], [64, 128, 256], [2, 2, 4], [1, 1, 1]
+        # the published config chains encoder layers and samples 8 points at a level (1/3/6 layers, 2/4/8 points):
+        # the fixture does both at its finest level (2 layers, 8 points), where a layer is 1/16 the size of one at
+        # the coarsest (the fixture stays under 20 MB)
+        dims, ffn, points, layers = [32, 64, 128], [64, 128, 256], [8, 2, 4], [2, 1, 1]
         sizes = [(20, 20, 4), (10, 10, 2), (5, 5, 1)]
         m.img_backbone.depth = 50
         m.img_backbone.base_channels = 16
@@ -175,6 +184,7 @@ def main() -> int:
     ap.add_argument("--dcn", choices=["mmcv", "torchvision"], default="mmcv")
     ap.add_argument("--manifest", default=None, help="also write the published config's key/shape manifest here")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--noise", type=float, default=1e-5, help="input noise of the noise-floor run (0: none)")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     root = Path(args.reference).resolve()
@@ -188,8 +198,9 @@ def main() -> int:
         try:
             from mmcv.ops import modulated_deform_conv2d  # noqa: F401
         except ImportError as exc:
-            print(f"oracle: mmcv's DCN op is missing ({exc})")
-            dcn = dcn_shim()
+            print(f"oracle: mmcv's compiled DCN op does not import ({exc}); build it (scripts/reference/"
+                  "surroundocc_env.sh) or ask for torchvision's shim with --dcn torchvision", file=sys.stderr)
+            return 2
     print(f"oracle: DCNv2 = {dcn}", flush=True)
     import mmcv
     import mmdet
@@ -227,6 +238,18 @@ def main() -> int:
                             padded_shape=np.array(norm.shape[2:]))
         np.savez_compressed(out / f"outputs_{tag}.npz", **{f"level{i}": p[0].numpy() for i, p in enumerate(preds)})
         print(f"oracle: {tag}: forward {dt:.1f} s, outputs {[tuple(p.shape) for p in preds]}", flush=True)
+        if args.noise:
+            g = torch.Generator().manual_seed(args.seed + 2)
+            noisy = torch.from_numpy(norm) + args.noise * torch.randn(norm.shape, generator=g)
+            with torch.no_grad():
+                preds = net(noisy[None].contiguous(), img_metas)
+            np.savez_compressed(out / f"outputs_noisy_{tag}.npz",
+                                **{f"level{i}": p[0].numpy() for i, p in enumerate(preds)})
+            print(f"oracle: {tag}: the noise-floor run ({args.noise:g} on the input) done", flush=True)
+    (out / "oracle.json").write_text(json.dumps({"dcn": dcn, "shim": args.dcn == "torchvision", "seed": args.seed,
+                                                 "noise": args.noise, "reduced": args.reduced,
+                                                 "mmcv_version": mmcv.__version__,
+                                                 "mmdet_version": mmdet.__version__}, indent=1) + "\n")
     return 0
 
 

@@ -63,14 +63,26 @@ def test_converted_fixture_equals_surroundocc_at_every_level(converted: Path, sa
     images, l2i = _our_inputs(inputs, cfg)
     with torch.no_grad():
         ours = loaded.model(images, l2i, torch.ones(1, 6, dtype=torch.bool))["aux_logits"]
-    assert len(ours) == len(theirs) == 4
+    noisy = dict(np.load(SMALL / f"floor_labels_{sample}.npz"))  # SurroundOcc against itself, 1e-5 input noise
+    assert len(ours) == len(theirs) == len(noisy) == 4
     for i, o in enumerate(ours):
         t = torch.from_numpy(theirs[f"level{i}"])
         assert o[0].shape == t.shape
         rel = float((o[0] - t).abs().max()) / float(t.abs().max())
         agree = float((o[0].argmax(0) == t.argmax(0)).float().mean())
+        floor = float((torch.from_numpy(noisy[f"level{i}"]).long() == t.argmax(0)).float().mean())
         assert rel <= MAX_REL, f"level {i}: max |delta| is {rel:.2e} of max |logit|"
         assert agree >= MIN_AGREEMENT, f"level {i}: argmax agrees on {100 * agree:.3f} % of voxels"
+        assert agree >= floor - 1e-5, f"level {i}: {100 * agree:.4f} % below the noise floor's {100 * floor:.4f} %"
+
+
+def test_the_fixture_was_made_by_mmcvs_dcn_and_chains_encoder_layers_with_8_points() -> None:
+    """The oracle says which DCN it ran (a shim would make the DCN equal on both sides by construction), and the
+    fixture covers the published config's layer chaining and its 8 sampling points at one level."""
+    oracle = json.loads((SMALL / "oracle.json").read_text())
+    assert not oracle["shim"] and oracle["dcn"].startswith("mmcv-full"), oracle["dcn"]
+    cfg = _fixture_config()
+    assert max(cfg.encoder_layers) >= 2 and 8 in cfg.num_points
 
 
 def test_sidecar_lists_every_key_and_the_source(converted: Path) -> None:
