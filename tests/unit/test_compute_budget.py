@@ -106,3 +106,23 @@ def test_candidates_within_the_tie_go_to_the_most_exact_precision():
     assert pick(pool, [500.0, 300.0 * (1 + TIE / 2), 300.0]) == 1
     assert pick(pool, [500.0, 300.0, 300.0 / (1 + 2 * TIE)]) == 2  # beyond the tie the faster serves
     assert pick([("openvino", "int8"), ("openvino", "bf16")], [100.0, 101.0]) == 1
+
+
+def test_auto_times_its_candidates_only_after_a_running_background_compile(monkeypatch, tmp_path):
+    """A background compile beside auto's timing would decide the choice and the cached table."""
+    from m2occ.model.inference import autoselect
+
+    model = M2Occ(get_config("tiny")).eval()
+    earlier, _ = make_runtime(model, "cpu", "openvino", "fp32", 1)  # specialises in the background now
+    seen = []
+    timing = autoselect.time_interleaved
+
+    def watched(runtimes, frames, *args):
+        seen.append(earlier.stages.specialised.is_set())
+        return timing(runtimes, frames, *args)
+
+    monkeypatch.setattr(autoselect, "time_interleaved", watched)
+    record = {"sha256": "0" * 64, "scenes": autoselect.MIN_SCENES,
+              "rows": {"openvino/fp32": {"max_abs_diou": 0.0, "max_abs_dmiou": 0.0}}}
+    autoselect.choose(model, "cpu", "auto", "auto", 1, None, record, tmp_path, "0" * 64)
+    assert seen == [True]
