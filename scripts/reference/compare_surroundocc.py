@@ -16,6 +16,11 @@ Which DCNv2 SurroundOcc's side ran is read from the oracle's own ``oracle.json``
 torchvision's shim only when asked (``--dcn torchvision``; with the shim the DCN is equal on both sides by
 construction, so the table says so); an oracle folder made with the shim is refused without it.
 
+``--served`` then runs our side as a user does, for fp32 eager and OpenVINO fp32: ``m2occ serve --checkpoint
+CONVERTED`` on 127.0.0.1, each sample's JPEG files and calibration sent by the SDK (``m2occ.client``), so the frame
+goes through the service's own decoder, ``network_image`` and padding; the served labels against SurroundOcc's
+finest level (argmax), beside its noise floor's labels against it.
+
 ``--fixture`` runs the same at the CI fixture's reduced size (a ResNet-50 of width 16, fewer layers, a 40x40x8 grid,
 the images scaled by 0.2) and writes it under ``tests/fixtures/surroundocc_small/`` (the weights in SurroundOcc's
 format, our config, the inputs and its outputs), plus the published config's key/shape manifest
@@ -28,6 +33,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -135,6 +141,75 @@ def markdown(report: list[dict], args: argparse.Namespace, cpu: str, day: str, d
     return "\n".join(lines) + f"\n\nMade by `.venv/bin/python {cmd}`.\n"
 
 
+SERVED = (("eager", "fp32"), ("openvino", "fp32"))
+
+
+def serve(ckpt: Path, runtime: str, precision: str, work: Path) -> tuple[subprocess.Popen, str]:
+    """``m2occ serve`` of ``ckpt`` on 127.0.0.1 (free ports, Zenoh off, its cache in ``work``), once ready; its URL."""
+    import httpx
+
+    log = work / f"serve-{runtime}-{precision}.log"
+    cmd = [sys.executable, "-m", "m2occ.cli", "serve", "--checkpoint", str(ckpt), "--runtime", runtime, "--precision",
+           precision, "--host", "127.0.0.1", "--http-port", "0", "--grpc-port", "0", "--no-zenoh"]
+    proc = subprocess.Popen(cmd, stdout=log.open("w"), stderr=subprocess.STDOUT,
+                            env={**os.environ, "M2OCC_CACHE_DIR": str(work / "cache")})
+    deadline = time.time() + 1800
+    url = ""
+    while time.time() < deadline and proc.poll() is None:
+        m = re.search(r"m2occ serve: http (http://127\.0\.0\.1:\d+)", log.read_text())
+        if m:
+            url = m.group(1)
+            try:
+                if httpx.get(url + "/readyz", timeout=5).status_code == 200:
+                    return proc, url
+            except httpx.HTTPError:
+                pass
+        time.sleep(1)
+    proc.kill()
+    sys.exit(f"compare: m2occ serve --runtime {runtime} did not get ready: {log.read_text()[-2000:]}")
+
+
+def served(ckpt: Path, args: argparse.Namespace, work: Path) -> list[dict]:
+    """Per runtime of ``SERVED`` and sample: the served labels against SurroundOcc's finest level, and its noise
+    floor's labels against it (argmax agreement over voxels)."""
+    from m2occ.client import Client, request_from_folder
+
+    rows = []
+    for runtime, precision in SERVED:
+        t0 = time.perf_counter()
+        proc, url = serve(ckpt, runtime, precision, work)
+        ready_s = time.perf_counter() - t0
+        try:
+            with Client(url, timeout=1800, retry=None) as client:
+                for s in SAMPLES:
+                    theirs = np.load(work / f"outputs_{s}.npz")["level3"].argmax(0)
+                    floor = np.load(work / f"outputs_noisy_{s}.npz")["level3"].argmax(0)
+                    t = time.perf_counter()
+                    got = client.predict(request_from_folder(Path(args.data) / s, vehicle_id="compare"))
+                    rows.append({"sample": s, "runtime": f"{runtime}/{precision}", "ready_s": ready_s,
+                                 "request_s": time.perf_counter() - t,
+                                 "agreement": float((got.labels == theirs).mean()),
+                                 "floor": float((floor == theirs).mean())})
+                    r = rows[-1]
+                    print(f"  served {r['runtime']} {s}: {100 * r['agreement']:.4f} % of SurroundOcc's labels "
+                          f"(its floor {100 * r['floor']:.4f} %), {r['request_s']:.0f} s", flush=True)
+        finally:
+            proc.terminate()
+            proc.wait(120)
+    return rows
+
+
+def served_markdown(rows: list[dict]) -> str:
+    lines = ["Served: `m2occ serve --checkpoint CONVERTED` and the SDK, each sample's JPEGs and calibration as a user "
+             "sends them; the labels against SurroundOcc's finest level.", "",
+             "| sample | served by | agreement with SurroundOcc's labels | its noise floor | below the floor | "
+             "request s |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['sample']} | {r['runtime']} | {100 * r['agreement']:.4f} % | {100 * r['floor']:.4f} % | "
+                     f"{100 * (r['floor'] - r['agreement']):.4f} % | {r['request_s']:.0f} |")
+    return "\n".join(lines) + "\n"
+
+
 def run_oracle(args: argparse.Namespace, out: Path) -> None:
     py = Path(args.env) / "bin" / "python"
     if not py.is_file():
@@ -159,6 +234,8 @@ def main() -> int:
     ap.add_argument("--dcn", choices=["mmcv", "torchvision"], default="mmcv",
                     help="SurroundOcc's DCNv2: mmcv-full's compiled op (default; the oracle refuses to run without "
                     "it) or torchvision's shim, only when asked (the DCN is then equal on both sides by construction)")
+    ap.add_argument("--served", action="store_true",
+                    help="also through m2occ serve and the SDK (fp32 eager, OpenVINO fp32; minutes per runtime)")
     ap.add_argument("--oracle-out", default=None, help="reuse (or keep) the oracle's files in this folder")
     ap.add_argument("--json", default=None, help="also write the table here")
     ap.add_argument("--markdown", default=None, help="also write the table as Markdown here")
@@ -196,11 +273,13 @@ def main() -> int:
                   f"argmax {100 * r['argmax_agreement']:.4f} % (>= {100 * MIN_AGREEMENT:g})  {'ok' if good else 'MISS'}"
                   f"{beside}")
         report.append({"sample": s, "levels": rows})
+    serving = served(converted, args, work) if args.served else []
     if args.json:
         Path(args.json).write_text(json.dumps({"seed": args.seed, "fixture": args.fixture, "dcn": dcn,
-                                               "samples": report}, indent=1) + "\n")
+                                               "samples": report, "served": serving}, indent=1) + "\n")
     if args.markdown:
-        Path(args.markdown).write_text(markdown(report, args, cpu_name(), time.strftime("%Y-%m-%d"), dcn))
+        text = markdown(report, args, cpu_name(), time.strftime("%Y-%m-%d"), dcn)
+        Path(args.markdown).write_text(text + ("\n" + served_markdown(serving) if serving else ""))
     if args.fixture and ok:
         FIXTURE.mkdir(parents=True, exist_ok=True)
         names = ["surroundocc.pth", "oracle.json"] + [f"{k}_{s}.npz" for s in SAMPLES for k in ("inputs", "outputs")]
