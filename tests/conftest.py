@@ -31,15 +31,21 @@ SHARED_DATA = REPO.parent / "shared" / "data" / "nuscenes-sample"
 SAMPLE_0061 = SHARED_DATA / "scene-0061_ca9a282c_mmdet3d-demo"
 SAMPLE_0916 = SHARED_DATA / "scene-0916_b5989651_mini-val"
 
-torch.set_num_threads(2)
+TORCH_THREADS = 2
+torch.set_num_threads(TORCH_THREADS)
 
 
 @pytest.fixture(autouse=True)
 def _collect_garbage_after_each_test():
     """Free each test's native objects (runtimes, sessions, channels) in cycles at its own teardown, not at
-    a random later point inside another test: a finaliser that fails then names the test that made it."""
+    a random later point inside another test: a finaliser that fails then names the test that made it. And give
+    torch back its thread count: a runtime built with a compute budget sets torch's (``compute_threads``), which
+    would otherwise carry into the tests after it (the batched-against-unbatched gradient checks of
+    test_network.py differed by 3e-4 after a 1-thread runtime)."""
     yield
     gc.collect()
+    if torch.get_num_threads() != TORCH_THREADS:
+        torch.set_num_threads(TORCH_THREADS)
 
 
 @pytest.fixture(scope="session")

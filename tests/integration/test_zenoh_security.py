@@ -256,7 +256,10 @@ def test_hostile_samples_from_an_instance_certificate_are_rejected_and_counting_
     rejected = fleet.state.snapshot()["delivery"]["rejected"]
     hostile = _open(fleet.ep, fleet.pki.tls(INSTANCE_CN))
     try:
-        pub = hostile.declare_publisher(frames_key("m2occ", 0, "m2occ-serve-a"))
+        # BLOCK: Zenoh's default drops a sample under congestion (the 300 KB one is fragmented), and then the count
+        # never comes (it failed so once in CI)
+        pub = hostile.declare_publisher(frames_key("m2occ", 0, "m2occ-serve-a"),
+                                        congestion_control=zenoh.CongestionControl.BLOCK)
         for payload in HOSTILE.values():
             pub.put(payload)
         wait_for(lambda: fleet.state.snapshot()["delivery"]["rejected"] >= rejected + len(HOSTILE), 60)
