@@ -261,11 +261,9 @@ def _stop_specialising() -> None:
     """At interpreter exit, before its finalisation: stop every background compile after its current graph and wait
     for it. A thread still inside OpenVINO's compiler when the interpreter tears down aborts the process
     ("terminate called without an active exception"). The serving commands end with ``os._exit`` and skip this."""
-    running = list(_SPECIALISING)  # each thread removes itself when it ends
-    for _, stop in running:
+    for _, stop in list(_SPECIALISING):  # each thread removes itself when it ends
         stop.set()
-    for thread, _ in running:
-        thread.join()
+    wait_for_background_compiles()
 
 
 class OrtGraph(_ExportedGraph):

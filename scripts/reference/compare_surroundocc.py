@@ -174,6 +174,9 @@ def served(ckpt: Path, args: argparse.Namespace, work: Path) -> list[dict]:
     floor's labels against it (argmax agreement over voxels)."""
     from m2occ.client import Client, request_from_folder
 
+    # their finest level's labels and their noise floor's, per sample: read once for every runtime
+    labels = {s: (np.load(work / f"outputs_{s}.npz")["level3"].argmax(0),
+                  np.load(work / f"outputs_noisy_{s}.npz")["level3"].argmax(0)) for s in SAMPLES}
     rows = []
     for runtime, precision in SERVED:
         t0 = time.perf_counter()
@@ -182,8 +185,7 @@ def served(ckpt: Path, args: argparse.Namespace, work: Path) -> list[dict]:
         try:
             with Client(url, timeout=1800, retry=None) as client:
                 for s in SAMPLES:
-                    theirs = np.load(work / f"outputs_{s}.npz")["level3"].argmax(0)
-                    floor = np.load(work / f"outputs_noisy_{s}.npz")["level3"].argmax(0)
+                    theirs, floor = labels[s]
                     t = time.perf_counter()
                     got = client.predict(request_from_folder(Path(args.data) / s, vehicle_id="compare"))
                     rows.append({"sample": s, "runtime": f"{runtime}/{precision}", "ready_s": ready_s,
