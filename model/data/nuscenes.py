@@ -246,8 +246,10 @@ def load_lidar_points(path: str | Path, dims: int = 5) -> np.ndarray:
 
 
 # ---- tensors for the network -----------------------------------------------------------------------
-# The padding of an ``input_fit="pad"`` config: the ImageNet mean in uint8, so that it normalises to within 0.006 of
-# 0 (SurroundOcc pads with exactly 0 after its normalisation; a uint8 image cannot hold 123.675).
+# The uint8 fill of an ``input_fit="pad"`` config's padding: the ImageNet mean, so that it normalises to within 0.006
+# of 0 even where nothing masks it. SurroundOcc pads with exactly 0 after its normalisation, which a uint8 image cannot
+# hold (123.675); every runtime therefore takes each image's ``extent`` and sets the padding to exactly 0 after its
+# normalisation (``normalize_images``), as SurroundOcc does.
 PAD_PIXEL = (124, 116, 104)
 
 
@@ -273,16 +275,45 @@ def network_image(img: Image.Image, native: tuple[int, int], cfg: ModelConfig) -
     return image_to_tensor(img, (h, w), cfg.image_size)
 
 
-def normalize_images(images: torch.Tensor) -> torch.Tensor:
-    """uint8 [..., 3, H, W] -> float normalised with ImageNet statistics."""
+def input_extent(cfg: ModelConfig, natives: list[tuple[int, int] | None]) -> torch.Tensor | None:
+    """int64 [N, 2]: per camera, the (h, w) its image fills from the top left of the network input (the rest is
+    padding; ``None`` in ``natives``, a missing view: the whole input), for images of ``natives`` (W, H) placed by
+    ``network_image``. None for a config that does not pad (its images fill the input)."""
+    if cfg.input_fit != "pad":
+        return None
+    fits = [cfg.fit_size(*n) if n is not None else (cfg.image_width, cfg.image_height) for n in natives]
+    return torch.tensor([[h, w] for w, h in fits], dtype=torch.int64).view(len(natives), 2)
+
+
+def full_extent(cfg: ModelConfig, n: int) -> torch.Tensor:
+    """int64 [n, 2]: ``n`` images that fill the whole network input of ``cfg``."""
+    return torch.tensor([list(cfg.image_size)] * n, dtype=torch.int64).view(n, 2)
+
+
+def pad_mask(extent: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
+    """extent int64 [..., 2] (each image's h, w from the top left) -> float32 [..., 1, H, W] for ``size`` (H, W):
+    1 inside the image, 0 in its padding."""
+    rows = torch.arange(size[0], device=extent.device) < extent[..., 0:1]  # [..., H]
+    cols = torch.arange(size[1], device=extent.device) < extent[..., 1:2]  # [..., W]
+    return (rows.unsqueeze(-1) & cols.unsqueeze(-2)).unsqueeze(-3).to(torch.float32)
+
+
+def normalize_images(images: torch.Tensor, extent: torch.Tensor | None = None) -> torch.Tensor:
+    """uint8 [..., 3, H, W] -> float normalised with ImageNet statistics; with ``extent`` int64 [..., 2] (the
+    images' leading dims, ``input_extent``), exactly 0 outside each image's extent (SurroundOcc's padding)."""
     mean = torch.tensor(IMAGE_MEAN, device=images.device).view(3, 1, 1)
     std = torch.tensor(IMAGE_STD, device=images.device).view(3, 1, 1)
-    return (images.float() / 255.0 - mean) / std
+    x = (images.float() / 255.0 - mean) / std
+    if extent is None:
+        return x
+    assert extent.shape == (*images.shape[:-3], 2), f"extent {tuple(extent.shape)} for images {tuple(images.shape)}"
+    return x * pad_mask(extent.to(images.device), images.shape[-2:])
 
 
 def normalize_and_pad(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
     """uint8 RGB [..., 3, h, w] -> normalised and padded at the bottom/right to ``size`` (H, W) with exactly 0, in
-    SurroundOcc's order (normalise, then pad); ``network_image`` pads uint8 with ``PAD_PIXEL`` instead."""
+    SurroundOcc's order (normalise, then pad): what ``normalize_images`` gives ``network_image``'s padded images
+    with their ``input_extent``."""
     x = normalize_images(images)
     h, w = size
     assert x.shape[-2] <= h and x.shape[-1] <= w, f"images of {tuple(x.shape[-2:])} do not fit {size}"

@@ -12,6 +12,8 @@ The whole graph's tensors:
              lidar2img FP32  [B, N, 4, 4]      (for that input size)
              view_mask BOOL  [B, N]            (False = missing: the graph zeroes and reconstructs the view)
              mmr_table INT64 [N, 4]            optional: (left, right, w_left, w_right) per camera
+             extent    INT64 [N, 2]            optional, only where the config pads (``paper``): each camera's
+                                               image h, w from the top left; 0 outside it after normalisation
     outputs  labels     UINT8 [B, X, Y, Z]     argmax class
              confidence UINT8 [B, X, Y, Z]     round(255 * max softmax)
 
@@ -24,7 +26,9 @@ Decisions a user should know:
   initializer that is also a graph input: a runtime that does not feed it (Triton, which sees only the three
   OIP inputs) gets the table of the rig the export was made for (nuScenes, the shipped default, in the
   exporter's ``--rig``); a caller that feeds the table of the frame's own calibration gets eager's results for
-  every rig. A baseline checkpoint (no MMR) has no such input.
+  every rig. A baseline checkpoint (no MMR) has no such input. ``extent`` likewise: an initializer holding the
+  rig's own image extents (nuScenes: 900 of 928 rows) that a caller may override; a config that does not pad has
+  no such input.
 * ``m2occ export`` checks the graph against eager on real scenes before it reports success
   (``check_against_eager``) and writes nothing half-done (files land atomically, the repository last).
 """
@@ -41,7 +45,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.data.nuscenes import full_extent, input_extent, normalize_images
 from m2occ.model.network.caffe_resnet import ModulatedDeformConv
 from m2occ.model.network.lifting import views_per_voxel
 from m2occ.model.network.m2occ import M2Occ, neighbour_table
@@ -53,7 +57,7 @@ __all__ = ["GRAPH_INPUTS", "GRAPH_OUTPUTS", "OPSET", "GraphModel", "agreement", 
 
 OPSET = 17
 DEFORM_OPSET = 19
-GRAPH_INPUTS = ("images", "lidar2img", "view_mask", "mmr_table")
+GRAPH_INPUTS = ("images", "lidar2img", "view_mask", "mmr_table", "extent")
 GRAPH_OUTPUTS = ("labels", "confidence")
 
 
@@ -68,11 +72,15 @@ class GraphModel(nn.Module):
         self.eval()
 
     def forward(
-        self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, mmr_table: torch.Tensor
+        self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor, mmr_table: torch.Tensor,
+        extent: torch.Tensor | None = None
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        """images uint8 [B, N, 3, H, W]; lidar2img [B, N, 4, 4]; view_mask bool [B, N]; mmr_table int64 [N, 4]
-        -> (labels uint8 [B, X, Y, Z], confidence uint8 [B, X, Y, Z])."""
-        logits = self.model.forward_graph(normalize_images(images), lidar2img, view_mask, mmr_table, self.slots)
+        """images uint8 [B, N, 3, H, W]; lidar2img [B, N, 4, 4]; view_mask bool [B, N]; mmr_table int64 [N, 4];
+        extent int64 [N, 2] (used only where the config pads) -> (labels uint8 [B, X, Y, Z], confidence uint8
+        [B, X, Y, Z])."""
+        pads = self.model.cfg.input_fit == "pad" and extent is not None
+        ext = extent.unsqueeze(0).expand(images.shape[0], -1, -1) if pads else None
+        logits = self.model.forward_graph(normalize_images(images, ext), lidar2img, view_mask, mmr_table, self.slots)
         conf, labels = logits.softmax(1).max(1)
         return labels.to(torch.uint8), (conf * 255).round().to(torch.uint8)
 
@@ -81,6 +89,15 @@ def rig_lidar2img(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
     """[N, 4, 4]: ``rig`` (default nuScenes) at the model's input size, in its camera order."""
     cfg = model.cfg
     return input_lidar2img((rig or Rig.nuscenes()).subset(list(cfg.camera_names)), cfg)
+
+
+def nominal_extent(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
+    """[N, 2] int64: the image extents of ``rig`` (default nuScenes) in the model's input (its whole input for a
+    config that does not pad)."""
+    cfg = model.cfg
+    cams = (rig or Rig.nuscenes()).subset(list(cfg.camera_names)).cameras
+    got = input_extent(cfg, [(c.width, c.height) for c in cams])
+    return got if got is not None else full_extent(cfg, len(cams))
 
 
 def nominal_table(model: M2Occ, rig: Rig | None = None) -> torch.Tensor:
@@ -103,7 +120,8 @@ def example_inputs(model: M2Occ, batch: int = 1) -> tuple[torch.Tensor, ...]:
     images = torch.randint(0, 256, (batch, n, 3, *cfg.image_size), dtype=torch.uint8)
     mask = torch.ones(batch, n, dtype=torch.bool)
     mask[:, 0] = False  # a missing view, so that MMR's path is traced with a real mask
-    return images, l2i.unsqueeze(0).expand(batch, -1, -1, -1).contiguous(), mask, nominal_table(model)
+    return (images, l2i.unsqueeze(0).expand(batch, -1, -1, -1).contiguous(), mask, nominal_table(model),
+            nominal_extent(model))
 
 
 def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: bool = True) -> Path:
@@ -137,6 +155,8 @@ def export_onnx(model: M2Occ, out: Path, rig: Rig | None = None, table_default: 
         if "mmr_table" in present and table_default:
             table = nominal_table(model, rig).numpy()
             proto.graph.initializer.append(onnx.numpy_helper.from_array(table, "mmr_table"))
+        if "extent" in present and table_default:
+            proto.graph.initializer.append(onnx.numpy_helper.from_array(nominal_extent(model, rig).numpy(), "extent"))
         onnx.helper.set_model_props(proto, {"m2occ.slots": str(slots), "m2occ.config": model.cfg.to_json()})
         onnx.checker.check_model(proto)
         tmp_out = Path(tmp) / "model.onnx"
@@ -222,13 +242,16 @@ def eager_and_graph(model: M2Occ, samples: list[dict], masks: list[torch.Tensor]
             yield sample, ref, infer(images, l2i, mask.unsqueeze(0))
 
 
-def whole_graph_feed(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor,
-                     view_mask: torch.Tensor) -> dict[str, np.ndarray]:
-    """The whole graph's inputs (numpy, batch 1) for one frame, with the frame's own ``mmr_table``."""
+def whole_graph_feed(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
+                     extent: torch.Tensor | None = None) -> dict[str, np.ndarray]:
+    """The whole graph's inputs (numpy, batch 1) for one frame, with the frame's own ``mmr_table`` (and, where
+    the config pads, ``extent`` [N, 2]: default the whole input)."""
     cfg = model.cfg
     feed = {"images": images.numpy(), "lidar2img": lidar2img.numpy(), "view_mask": view_mask.numpy()}
     if model.mmr is not None:
         feed["mmr_table"] = neighbour_table(lidar2img[0], cfg.image_size, cfg.fpn_strides[-1]).tensor().numpy()
+    if cfg.input_fit == "pad":
+        feed["extent"] = (extent if extent is not None else full_extent(cfg, images.shape[1])).numpy()
     return feed
 
 

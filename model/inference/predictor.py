@@ -31,7 +31,7 @@ import numpy as np
 import torch
 from PIL import Image
 
-from m2occ.model.data.nuscenes import network_image
+from m2occ.model.data.nuscenes import input_extent, network_image
 from m2occ.model.errors import CheckpointError, InputError
 from m2occ.model.inference import checkpoint
 from m2occ.model.inference.autoselect import Selection, make_runtime
@@ -220,9 +220,10 @@ class Predictor:
             raise InputError(f"{f}.intrinsics", "no calibration: send intrinsics + sensor2lidar or lidar2img, or set rig")
         return profile.camera(cam.name)
 
-    def prepare(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig]:
+    def prepare(self, cams: CameraSet) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, Rig, torch.Tensor | None]:
         """Validate and convert: images uint8 [1, N, 3, H, W] (zeros where missing; a runtime normalises them),
-        lidar2img [1, N, 4, 4], mask [1, N], rig."""
+        lidar2img [1, N, 4, 4], mask [1, N], rig, and the images' extent int64 [N, 2] where the config pads (None
+        where it does not: ``input_extent``)."""
         cfg = self.cfg
         names = list(cfg.camera_names)
         if cams.rig is not None and cams.rig not in self._profiles:
@@ -238,7 +239,7 @@ class Predictor:
             by_name[cam.name] = (i, cam)
         if not any(c.image is not None for c in cams.cameras):
             raise InputError("cameras", "no camera has an image; send at least one")
-        rig_cams, images, mask = [], [], []
+        rig_cams, images, mask, natives = [], [], [], []
         h, w = cfg.image_size
         for name in names:
             if name in by_name:
@@ -249,20 +250,20 @@ class Predictor:
                 rig_cams.append((profile or default).camera(name))
                 present = False
             mask.append(present)
+            natives.append((rig_cams[-1].width, rig_cams[-1].height) if present else None)
             if present:
-                cam = rig_cams[-1]
-                images.append(network_image(by_name[name][1].image, (cam.width, cam.height), cfg))
+                images.append(network_image(by_name[name][1].image, natives[-1], cfg))
             else:
                 images.append(torch.zeros(3, h, w, dtype=torch.uint8))
         rig = Rig(rig_cams)
         l2i = input_lidar2img(rig, cfg).unsqueeze(0)
-        return torch.stack(images).unsqueeze(0), l2i, torch.tensor([mask]), rig
+        return torch.stack(images).unsqueeze(0), l2i, torch.tensor([mask]), rig, input_extent(cfg, natives)
 
     def predict(self, cams: CameraSet, return_confidence: bool = False) -> Prediction:
         t0 = time.perf_counter()
-        images, l2i, mask, rig = self.prepare(cams)
+        images, l2i, mask, rig, extent = self.prepare(cams)
         t1 = time.perf_counter()
-        out = self.runtime.run(images, l2i, mask, return_confidence)
+        out = self.runtime.run(images, l2i, mask, return_confidence, extent)
         t2 = time.perf_counter()
         labels = out.labels.numpy()
         confidence = out.confidence.numpy() if out.confidence is not None else None

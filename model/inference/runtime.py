@@ -81,7 +81,11 @@ class Runtime(Protocol):
     precision: str
 
     def run(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-            confidence: bool) -> RunOutput: ...
+            confidence: bool, extent: torch.Tensor | None = None) -> RunOutput:
+        """images uint8 [1, N, 3, H, W]; lidar2img [1, N, 4, 4]; view_mask [1, N] bool; extent int64 [N, 2]: each
+        view's (h, w) in the input where the config pads (``m2occ.model.data.nuscenes.input_extent``; the padding is
+        0 after normalisation, as in SurroundOcc), None where it does not (or: the whole input)."""
+        ...
 
 
 def _labels(logits: torch.Tensor, confidence: bool) -> tuple[torch.Tensor, torch.Tensor | None]:
@@ -106,10 +110,11 @@ class EagerRuntime:
         self.name = "eager"
 
     def run(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-            confidence: bool) -> RunOutput:
+            confidence: bool, extent: torch.Tensor | None = None) -> RunOutput:
         dev = self.device
+        ext = extent.unsqueeze(0) if extent is not None else None
         with torch.inference_mode(), _autocast(dev, self.precision):
-            out = self.model(normalize_images(images.to(dev)), lidar2img.to(dev), view_mask.to(dev))
+            out = self.model(normalize_images(images.to(dev), ext), lidar2img.to(dev), view_mask.to(dev))
             labels, conf = _labels(out["logits"][0], confidence)
         return RunOutput(labels, conf, out["reconstructed"][0].cpu().tolist())
 
@@ -146,12 +151,12 @@ class GraphRuntime:
         return _views_cached(mats.tobytes(), mats.shape[1], cfg.pc_range, cfg.volume_sizes, cfg.image_size)
 
     def run(self, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-            confidence: bool) -> RunOutput:
+            confidence: bool, extent: torch.Tensor | None = None) -> RunOutput:
         if self._views(lidar2img) > self.slots or not bool(view_mask.any()):
             self.fallbacks += 1
-            return self.fallback.run(images, lidar2img, view_mask, confidence)
+            return self.fallback.run(images, lidar2img, view_mask, confidence, extent)
         labels, conf, rec = run_stages(self.model, images, lidar2img.to(torch.float32), view_mask.to(torch.bool),
-                                       self.stages)
+                                       self.stages, extent)
         return RunOutput(labels, conf if confidence else None, rec.tolist())
 
 

@@ -4,7 +4,8 @@ The whole graph (``m2occ.model.inference.export``, what Triton serves) runs the 
 on every view, so its cost does not fall when cameras fail. Our runtimes (``m2occ.model.inference.runtime``) run three
 stages instead, each a graph of its own (``export_stages``), one after the other (``run_stages``):
 
-    backbone  images UINT8 [V, 3, H, W] (the V present views)     ->  feat_0 .. feat_{L-1} FP32 [V, C, h, w]
+    backbone  images UINT8 [V, 3, H, W] (the V present views), and where the config pads extent INT64 [V, 2]
+              (each view's h, w in the input: ``input_extent``)     ->  feat_0 .. feat_{L-1} FP32 [V, C, h, w]
     mmr       feat_0 .. feat_{L-1} FP32 [1, N, C, h, w] (zeros where missing), present BOOL [1, N],
               table INT64 [N, 4] (the frame's neighbour table), targets INT64 [M] (the missing cameras, M >= 1)
               ->  filled_0 .. filled_{L-1} FP32 [1, N, C, h, w] (the missing views reconstructed)
@@ -24,6 +25,9 @@ Decisions a user should know:
 * The neighbour table depends on the calibration through geometry that is no graph op (ring order, edge angles,
   rounding: ``m2occ.model.network.m2occ.neighbour_table``, cached per calibration); it is an input, so every rig gets
   eager's answer.
+* A config that pads its images (``input_fit="pad"``, the ``paper`` network) pads as SurroundOcc does: normalised,
+  then exactly 0 (``normalize_images`` with the views' extent, in the backbone graph); the uint8 images' padding
+  (``PAD_PIXEL``) never reaches the network. Without an extent the whole input is image.
 * The decoder samples a fixed number of cameras per voxel (``export.graph_slots``); the runtime sends a frame
   that needs more, or has no camera at all, to eager instead (``GraphRuntime``).
 """
@@ -41,7 +45,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from m2occ.model.data.nuscenes import normalize_images
+from m2occ.model.data.nuscenes import full_extent, normalize_images
 from m2occ.model.inference.capabilities import openvino_core
 from m2occ.model.inference.checkpoint import INT8_STAGES
 from m2occ.model.inference.export import GRAPH_OUTPUTS, graph_slots, rig_lidar2img, trace_onnx
@@ -49,8 +53,8 @@ from m2occ.model.network.m2occ import M2Occ, neighbour_table
 from m2occ.model.network.rig import Rig
 
 __all__ = ["STAGES", "BackboneGraph", "DecoderGraph", "MMRGraph", "OpenVINOStages", "OrtStages", "Stages",
-           "TorchStages", "decoder_feed", "export_stages", "level_names", "mmr_feed", "run_stages", "stage_feeds",
-           "stages_of"]
+           "TorchStages", "backbone_feed", "check_backbone_inputs", "decoder_feed", "export_stages", "level_names",
+           "mmr_feed", "run_stages", "stage_feeds", "stages_of", "takes_extent"]
 
 STAGES = INT8_STAGES  # every stage, in the order they run: "backbone", "mmr", "decoder"
 
@@ -58,6 +62,11 @@ STAGES = INT8_STAGES  # every stage, in the order they run: "backbone", "mmr", "
 def stages_of(model: M2Occ) -> tuple[str, ...]:
     """The stages ``m2occ.model`` has: all of ``STAGES``, or without "mmr" when it has no MMR."""
     return tuple(s for s in STAGES if s != "mmr" or model.mmr is not None)
+
+
+def takes_extent(model: M2Occ) -> bool:
+    """Whether ``m2occ.model``'s backbone stage takes the views' ``extent`` (its config pads its images)."""
+    return model.cfg.input_fit == "pad"
 
 
 def level_names(model: M2Occ) -> list[str]:
@@ -71,15 +80,16 @@ def filled_names(model: M2Occ) -> list[str]:
 
 
 class BackboneGraph(nn.Module):
-    """The backbone stage: images uint8 [V, 3, H, W] -> per FPN level, fine to coarse, [V, C, h, w]."""
+    """The backbone stage: images uint8 [V, 3, H, W] (and extent int64 [V, 2] where the config pads: 0 outside it
+    after normalisation) -> per FPN level, fine to coarse, [V, C, h, w]."""
 
     def __init__(self, model: M2Occ) -> None:
         super().__init__()
         self.model = model
         self.eval()
 
-    def forward(self, images: torch.Tensor) -> tuple[torch.Tensor, ...]:
-        return tuple(self.model.backbone(normalize_images(images)))
+    def forward(self, images: torch.Tensor, extent: torch.Tensor | None = None) -> tuple[torch.Tensor, ...]:
+        return tuple(self.model.backbone(normalize_images(images, extent)))
 
 
 class MMRGraph(nn.Module):
@@ -128,7 +138,10 @@ def _stage_example(model: M2Occ, stage: str) -> tuple[torch.Tensor, ...]:
     present = torch.ones(1, n, dtype=torch.bool)
     present[0, :2] = False
     if stage == "backbone":
-        return (torch.randint(0, 256, (2, 3, *cfg.image_size), dtype=torch.uint8),)
+        images = torch.randint(0, 256, (2, 3, *cfg.image_size), dtype=torch.uint8)
+        if not takes_extent(model):
+            return (images,)
+        return images, full_extent(cfg, 2) - torch.tensor([[cfg.fpn_strides[-1], 0], [0, 0]])
     l2i = rig_lidar2img(model)
     if stage == "mmr":
         table = neighbour_table(l2i, cfg.image_size, cfg.fpn_strides[-1]).tensor()
@@ -140,8 +153,8 @@ def _stage_spec(model: M2Occ, stage: str, rig: Rig | None) -> tuple[nn.Module, l
     """(module, input names, output names, dynamic axes) of one stage's graph."""
     levels = level_names(model)
     if stage == "backbone":
-        return (BackboneGraph(model), ["images"], levels,
-                {"images": {0: "views"}, **{name: {0: "views"} for name in levels}})
+        inputs = ["images", "extent"] if takes_extent(model) else ["images"]
+        return (BackboneGraph(model), inputs, levels, {**{name: {0: "views"} for name in [*inputs, *levels]}})
     if stage == "mmr":
         return MMRGraph(model), [*levels, "present", "table", "targets"], filled_names(model), {"targets": {0: "missing"}}
     return (DecoderGraph(model, graph_slots(model, rig)), [*levels, "lidar2img", "usable"], list(GRAPH_OUTPUTS), {})
@@ -171,11 +184,23 @@ def export_stages(model: M2Occ, folder: Path, rig: Rig | None = None) -> dict[st
     return out
 
 
+def check_backbone_inputs(model: M2Occ, inputs: list[str], path: Path) -> None:
+    """``ConfigError`` when the backbone graph at ``path`` (its input names ``inputs``) was not made for ``m2occ.model``'s
+    padding: a graph exported before the extent input (an older ``m2occ export --stages``) would pad inexactly."""
+    from m2occ.model.errors import ConfigError
+
+    want = ["images", "extent"] if takes_extent(model) else ["images"]
+    if sorted(inputs) != sorted(want):
+        raise ConfigError("graphs", f"the backbone graph {path} takes {sorted(inputs)}, this model's takes {want}: "
+                          "export it again (m2occ export --stages --checkpoint CHECKPOINT)")
+
+
 class Stages(Protocol):
     """What ``run_stages`` calls, one method per stage, torch tensors in and out (on the CPU)."""
 
-    def backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
-        """images uint8 [V, 3, H, W] -> per level [V, C, h, w] float."""
+    def backbone(self, images: torch.Tensor, extent: torch.Tensor | None) -> list[torch.Tensor]:
+        """images uint8 [V, 3, H, W], extent int64 [V, 2] (None: the config does not pad) -> per level
+        [V, C, h, w] float."""
         ...
 
     def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
@@ -191,11 +216,12 @@ class Stages(Protocol):
 
 
 def run_stages(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-               stages: Stages) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+               stages: Stages, extent: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """One frame through the staged pipeline: the backbone on the present views, MMR on the missing ones (when
     the model has MMR), the decoder on the frame; equal to ``M2Occ.forward`` up to float rounding.
 
-    images uint8 [1, N, 3, H, W]; lidar2img [1, N, 4, 4]; view_mask [1, N] bool, at least one view present.
+    images uint8 [1, N, 3, H, W]; lidar2img [1, N, 4, 4]; view_mask [1, N] bool, at least one view present;
+    extent int64 [N, 2] for a config that pads (default: the whole input), None otherwise.
     Returns (labels uint8 [X, Y, Z], confidence uint8 [X, Y, Z], reconstructed [N] bool).
     """
     cfg = model.cfg
@@ -204,10 +230,16 @@ def run_stages(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view
     present = view_mask[0].to(torch.bool)
     idx = present.nonzero().squeeze(1)
     assert idx.numel() > 0, "the staged pipeline needs one present view (a frame without any runs in eager)"
+    if takes_extent(model):
+        extent = full_extent(cfg, n) if extent is None else extent
+        assert extent.shape == (n, 2), f"extent must be [N,2], got {tuple(extent.shape)}"
+    else:
+        assert extent is None, "this config does not pad its images: it takes no extent"
     if idx.numel() == n:  # a full frame: the backbone's batch is the frame, nothing to copy
-        feats = [lv.float().unsqueeze(0) for lv in stages.backbone(images[0])]
+        feats = [lv.float().unsqueeze(0) for lv in stages.backbone(images[0], extent)]
         return (*stages.decoder(feats, lidar2img, present.unsqueeze(0)), torch.zeros_like(present))
-    levels = [lv.float() for lv in stages.backbone(images[0].index_select(0, idx))]
+    sub = extent.index_select(0, idx) if extent is not None else None
+    levels = [lv.float() for lv in stages.backbone(images[0].index_select(0, idx), sub)]
     feats = [lv.new_zeros(n, *lv.shape[1:]).index_copy(0, idx, lv).unsqueeze(0) for lv in levels]
     reconstructed = torch.zeros_like(present)
     if model.mmr is not None:
@@ -216,6 +248,11 @@ def run_stages(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view
         reconstructed = ~present  # every missing view is reconstructed (``MaskedReconstruction``)
     labels, conf = stages.decoder(feats, lidar2img, (present | reconstructed).unsqueeze(0))
     return labels, conf, reconstructed
+
+
+def backbone_feed(images: torch.Tensor, extent: torch.Tensor | None) -> dict[str, np.ndarray]:
+    """The backbone graph's inputs by name, shapes as in ``Stages.backbone`` (no extent: the config does not pad)."""
+    return {"images": images.numpy(), **({"extent": extent.numpy()} if extent is not None else {})}
 
 
 def decoder_feed(names: list[str], feats: list[torch.Tensor], lidar2img: torch.Tensor,
@@ -252,9 +289,10 @@ class TorchStages:
     def _autocast(self) -> torch.autocast:
         return torch.autocast(self.device.split(":")[0], torch.bfloat16, enabled=self.precision == "bf16")
 
-    def backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
+    def backbone(self, images: torch.Tensor, extent: torch.Tensor | None) -> list[torch.Tensor]:
+        ext = extent.to(self.device) if extent is not None else None
         with torch.inference_mode(), self._autocast():
-            return [f.float().cpu() for f in self._bb(images.to(self.device))]
+            return [f.float().cpu() for f in self._bb(images.to(self.device), ext)]
 
     def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
             targets: torch.Tensor) -> list[torch.Tensor]:
@@ -282,9 +320,9 @@ def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, vie
     torch_stages = torch_stages or TorchStages(model)
 
     class Recording:
-        def backbone(self, imgs: torch.Tensor) -> list[torch.Tensor]:
-            feeds["backbone"] = {"images": imgs.numpy()}
-            return torch_stages.backbone(imgs)
+        def backbone(self, imgs: torch.Tensor, ext: torch.Tensor | None) -> list[torch.Tensor]:
+            feeds["backbone"] = backbone_feed(imgs, ext)
+            return torch_stages.backbone(imgs, ext)
 
         def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
                 targets: torch.Tensor) -> list[torch.Tensor]:
@@ -328,6 +366,8 @@ class OpenVINOStages:
         missing = [s for s in stages_of(model) if s not in graphs]
         assert not missing, f"no graph for the stages {missing}"
         self._graphs = {s: self._core.read_model(str(graphs[s])) for s in stages_of(model)}
+        self._extent = takes_extent(model)
+        check_backbone_inputs(model, [i.get_any_name() for i in self._graphs["backbone"].inputs], graphs["backbone"])
         self._backbone_any = self._compile("backbone")
         self._mmr_any = self._compile("mmr") if "mmr" in self._graphs else None
         self._decoder = self._compile("decoder")
@@ -347,7 +387,8 @@ class OpenVINOStages:
         """Compile the static graph of every view count (the full frame first) and missing-view count (one first),
         each in use as soon as it is compiled; sets ``specialised`` when all are. ``stop``: when set, return after
         the graph being compiled (the dynamic graphs go on serving the counts left)."""
-        todo = [("backbone", v, {"images": [v, *self._image]}) for v in range(self._n, 0, -1)]
+        todo = [("backbone", v, {"images": [v, *self._image], **({"extent": [v, 2]} if self._extent else {})})
+                for v in range(self._n, 0, -1)]
         if self._mmr_any is not None:
             todo += [("mmr", m, {"targets": [m]}) for m in range(1, self._n)]
         for stage, count, shapes in todo:
@@ -370,9 +411,9 @@ class OpenVINOStages:
         res = c.request.infer(feed)
         return [np.array(res[o]) for o in c.outputs]  # copied: the request reuses its buffers on the next call
 
-    def backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
+    def backbone(self, images: torch.Tensor, extent: torch.Tensor | None) -> list[torch.Tensor]:
         c = self._backbone.get(images.shape[0], self._backbone_any)
-        return [torch.from_numpy(f) for f in self._run(c, {"images": images.numpy()})]
+        return [torch.from_numpy(f) for f in self._run(c, backbone_feed(images, extent))]
 
     def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
             targets: torch.Tensor) -> list[torch.Tensor]:
@@ -400,9 +441,11 @@ class OrtStages:
         self._filled = filled_names(model)
         self._ort = {s: ort.InferenceSession(str(graphs[s]), opts, providers=["CPUExecutionProvider"])
                      for s in stages_of(model)}
+        check_backbone_inputs(model, [i.name for i in self._ort["backbone"].get_inputs()], graphs["backbone"])
 
-    def backbone(self, images: torch.Tensor) -> list[torch.Tensor]:
-        return [torch.from_numpy(f) for f in self._ort["backbone"].run(self._levels, {"images": images.numpy()})]
+    def backbone(self, images: torch.Tensor, extent: torch.Tensor | None) -> list[torch.Tensor]:
+        out = self._ort["backbone"].run(self._levels, backbone_feed(images, extent))
+        return [torch.from_numpy(f) for f in out]
 
     def mmr(self, feats: list[torch.Tensor], present: torch.Tensor, table: torch.Tensor,
             targets: torch.Tensor) -> list[torch.Tensor]:

@@ -126,9 +126,9 @@ class PreviousStages:
             bb = openvino_core().compile_model(str(rt.graphs["backbone"]), "CPU", config)
             self._bb = (bb, bb.create_infer_request())
 
-    def backbone(self, images):
+    def backbone(self, images, extent):
         if self._bb is None:
-            return self.current.backbone(images)
+            return self.current.backbone(images, extent)
         import numpy as np
         import torch
 

@@ -31,7 +31,7 @@ def main() -> None:
 
     torch.set_num_threads(args.threads)
     predictor = Predictor.load(args.checkpoint)
-    images, l2i, mask, _ = predictor.prepare(real_camera_set())
+    images, l2i, mask, _, extent = predictor.prepare(real_camera_set())
     model = checkpoint.load(args.checkpoint).model
     eager = make_runtime(model, runtime="eager", precision="fp32")[0]
     graphs = make_runtime(model, runtime="openvino", precision="fp32", threads=args.threads)[0]
@@ -43,10 +43,10 @@ def main() -> None:
         m = mask.clone()
         m[0, drop] = False
         t = time.perf_counter()
-        a = eager.run(images, l2i, m, True)
+        a = eager.run(images, l2i, m, True, extent)
         te = time.perf_counter() - t
         t = time.perf_counter()
-        b = graphs.run(images, l2i, m, True)
+        b = graphs.run(images, l2i, m, True, extent)
         tg = time.perf_counter() - t
         agree = float((a.labels == b.labels).float().mean())
         dconf = int((a.confidence.int() - b.confidence.int()).abs().max())

@@ -27,7 +27,7 @@ def real_camera_set() -> CameraSet:
 
 def real_frame(predictor: Predictor) -> tuple[torch.Tensor, torch.Tensor, list[str]]:
     """(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], camera names) of ``SAMPLE`` for ``predictor``."""
-    images, l2i, _, _ = predictor.prepare(real_camera_set())
+    images, l2i, _, _, _ = predictor.prepare(real_camera_set())
     return images, l2i, list(predictor.cfg.camera_names)
 
 

@@ -113,9 +113,9 @@ class CountingStages(TorchStages):
         super().__init__(model, slots=4)  # 4 slots: enough for the tilted rig
         self.calls: list[tuple[str, int]] = []
 
-    def backbone(self, images):
+    def backbone(self, images, extent):
         self.calls.append(("backbone", images.shape[0]))
-        return super().backbone(images)
+        return super().backbone(images, extent)
 
     def mmr(self, feats, present, table, targets):
         self.calls.append(("mmr", targets.shape[0]))

@@ -17,10 +17,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from PIL import Image
 
+from m2occ.model.data.nuscenes import full_extent, input_extent, network_image, normalize_and_pad, normalize_images
 from m2occ.model.errors import CheckpointError, ConfigError
 from m2occ.model.inference import checkpoint
 from m2occ.model.inference.convert import convert_surroundocc, load_pth, target_for
+from m2occ.model.inference.predictor import CameraInput, CameraSet, Predictor
+from m2occ.model.inference.stages import TorchStages
 from m2occ.model.network.config import ModelConfig, get_config
 from m2occ.model.network.m2occ import M2Occ
 
@@ -44,8 +48,6 @@ def converted(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 def _our_inputs(inputs: dict, cfg: ModelConfig) -> tuple[torch.Tensor, torch.Tensor]:
     """The fixture's decoded BGR images and calibration as our network's input (SurroundOcc's padding: 0)."""
-    from m2occ.model.data.nuscenes import normalize_and_pad
-
     rgb = torch.from_numpy(np.ascontiguousarray(inputs["images_bgr"][..., ::-1])).permute(0, 3, 1, 2)
     return normalize_and_pad(rgb, cfg.image_size)[None], torch.from_numpy(inputs["lidar2img"]).float()[None]
 
@@ -317,3 +319,98 @@ def test_an_unreadable_file_is_named_with_the_reason(tmp_path: Path, monkeypatch
     monkeypatch.setattr(Path, "open", refuse)
     with pytest.raises(CheckpointError, match="cannot be read .Permission denied."):
         load_pth(path)
+
+
+# ---- the serving path: a request's images as the service hands them to the Predictor ---------------------------
+SERVED_RUNTIMES = ("eager", "openvino", "onnxruntime")
+
+
+def _request(inputs: dict, cfg: ModelConfig) -> CameraSet:
+    """The fixture's decoded images as the service's decoder hands them on (RGB at their own size, 320x180 in a
+    320x192 input: 12 rows of padding), with their calibration."""
+    cams = []
+    for name, bgr, l2i in zip(cfg.camera_names, inputs["images_bgr"], inputs["lidar2img"], strict=True):
+        h, w = bgr.shape[:2]
+        cams.append(CameraInput(name, Image.fromarray(np.ascontiguousarray(bgr[..., ::-1])), w, h, lidar2img=l2i))
+    return CameraSet(cams)
+
+
+@pytest.fixture(scope="module")
+def served(converted: Path, tmp_path_factory: pytest.TempPathFactory) -> dict[str, Predictor]:
+    cache = tmp_path_factory.mktemp("cache")
+    return {rt: Predictor.load(converted, runtime=rt, precision="fp32", threads=2, cache_dir=cache)
+            for rt in SERVED_RUNTIMES}
+
+
+def test_network_images_with_their_extent_normalise_to_surroundoccs_zero_padding() -> None:
+    cfg = _fixture_config()
+    raw = torch.randint(0, 256, (2, 3, 180, 320), dtype=torch.uint8, generator=torch.Generator().manual_seed(0))
+    padded = torch.stack([network_image(Image.fromarray(r.permute(1, 2, 0).numpy()), (320, 180), cfg) for r in raw])
+    extent = input_extent(cfg, [(320, 180), (320, 180)])
+    assert extent.tolist() == [[180, 320], [180, 320]] and padded.shape[-2:] == cfg.image_size
+    assert torch.equal(normalize_images(padded, extent), normalize_and_pad(raw, cfg.image_size))
+    # without it the uint8 fill is what the network sees: near 0, not 0 (what the service served before)
+    assert not torch.equal(normalize_images(padded), normalize_and_pad(raw, cfg.image_size))
+    assert input_extent(get_config("small"), [(1600, 900)]) is None  # a config that resizes does not pad
+
+
+@pytest.mark.parametrize("runtime", SERVED_RUNTIMES)
+def test_every_runtimes_backbone_pads_as_surroundocc(served: dict[str, Predictor], runtime: str) -> None:
+    """The backbone stage each runtime serves, fed the service's padded uint8 images and their extent, gives the
+    features of SurroundOcc's input (normalised, then 0) to float rounding; the uint8 fill alone does not."""
+    p = served[runtime]
+    inputs = dict(np.load(SMALL / f"inputs_{SAMPLES[1]}.npz"))
+    images, _, _, _, extent = p.prepare(_request(inputs, p.cfg))
+    exact, _ = _our_inputs(inputs, p.cfg)
+    with torch.no_grad():
+        ref = p.model.backbone(exact[0])
+    stages = p.runtime.stages if runtime != "eager" else TorchStages(p.model)
+    got = stages.backbone(images[0], extent)
+    unmasked = stages.backbone(images[0], full_extent(p.cfg, 6))
+    for r, g, u in zip(ref, got, unmasked, strict=True):
+        scale = float(r.abs().max())
+        assert float((g - r).abs().max()) <= 1e-5 * scale
+        assert float((u - r).abs().max()) > 3e-5 * scale  # sharp enough to see the old padding (6e-5 to 2e-3)
+
+
+@pytest.mark.parametrize("sample", SAMPLES)
+@pytest.mark.parametrize("runtime", SERVED_RUNTIMES)
+def test_the_served_labels_sit_at_surroundoccs_noise_floor(served: dict[str, Predictor], runtime: str,
+                                                           sample: str) -> None:
+    """Through ``Predictor.predict``, as the service calls it (the request's images, its calibration), with and
+    without a camera: the labels against SurroundOcc's finest level, at least as close as its own 1e-5 noise."""
+    p = served[runtime]
+    inputs = dict(np.load(SMALL / f"inputs_{sample}.npz"))
+    theirs = np.load(SMALL / f"outputs_{sample}.npz")["level3"].argmax(0)
+    floor = float((np.load(SMALL / f"floor_labels_{sample}.npz")["level3"] == theirs).mean())
+    got = p.predict(_request(inputs, p.cfg)).labels
+    assert getattr(p.runtime, "fallbacks", 0) == 0  # served by the runtime named, not by eager behind it
+    agree = float((got == theirs).mean())
+    assert agree >= floor - 1e-5, f"{runtime}: {100 * agree:.4f} % against the floor's {100 * floor:.4f} %"
+    if runtime != "eager":  # a camera out: the staged runtime answers as eager does (its backbone skips the view)
+        req = _request(inputs, p.cfg)
+        req.cameras[3].image = None
+        a, b = served["eager"].predict(req).labels, p.predict(req).labels
+        assert float((a == b).mean()) >= 0.9999
+
+
+def test_the_whole_graph_pads_as_surroundocc_with_the_rigs_extent_by_default(served: dict[str, Predictor],
+                                                                          tmp_path: Path) -> None:
+    """The whole graph (what Triton serves, ``m2occ export``) of a padding config takes ``extent``, an initializer
+    holding the nuScenes rig's (what a caller that sends only the three OIP inputs gets)."""
+    import onnxruntime as ort
+
+    from m2occ.model.inference.export import export_onnx, whole_graph_feed
+
+    p = served["eager"]
+    inputs = dict(np.load(SMALL / f"inputs_{SAMPLES[0]}.npz"))
+    images, l2i, mask, _, extent = p.prepare(_request(inputs, p.cfg))
+    session = ort.InferenceSession(str(export_onnx(p.model, tmp_path / "m.onnx")), providers=["CPUExecutionProvider"])
+    assert [i.name for i in session.get_inputs()] == ["images", "lidar2img", "view_mask"]
+    feed = whole_graph_feed(p.model, images, l2i, mask, extent)
+    ref = p.predict(_request(inputs, p.cfg)).labels
+    given = session.run(["labels"], feed)[0][0]
+    default = session.run(["labels"], {k: v for k, v in feed.items() if k != "extent"})[0][0]
+    assert float((given == ref).mean()) >= 0.9999 and float((default == ref).mean()) >= 0.9999
+    unpadded = session.run(["labels"], {**feed, "extent": full_extent(p.cfg, 6).numpy()})[0][0]
+    assert not np.array_equal(unpadded, given)  # the extent input is used: a whole-input extent answers otherwise
