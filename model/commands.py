@@ -567,18 +567,23 @@ def _cmd_accuracy(args: argparse.Namespace) -> int:
     from m2occ.model.inference.names import RUNTIME_PRECISIONS
 
     ck_path = _checkpoint_or_default(args.checkpoint)
-    _dataset(args.data, args.split)
-    if args.scenes < 1:
-        raise ConfigError("--scenes", "must be at least 1")
+    if (args.data is None) == (not args.frames):
+        raise ConfigError("--data", "give --data DATA (labelled val scenes) or --frames FOLDER ... (against eager)")
     names = args.candidates.split(",") if args.candidates else None  # None: measure's defaults
     for c in names or []:
         runtime, _, precision = c.partition("/")
         if precision not in RUNTIME_PRECISIONS.get(runtime, ()):
             raise ConfigError("--candidates", f"{c!r} is not a runtime/precision pair (e.g. openvino/bf16)")
-    record = measure(ck_path, args.data, args.scenes, names, args.split, progress=not args.no_progress)
+    if args.frames:
+        record = _against_eager(ck_path, args.frames, names, not args.no_progress)
+    else:
+        _dataset(args.data, args.split)
+        if args.scenes < 1:
+            raise ConfigError("--scenes", "must be at least 1")
+        record = measure(ck_path, args.data, args.scenes, names, args.split, progress=not args.no_progress)
     path = store_accuracy(ck_path, record)
     print(markdown(record), end="")
-    if record["scenes"] < MIN_SCENES:
+    if not args.frames and record["scenes"] < MIN_SCENES:
         print(f"note: {record['scenes']} scenes < {MIN_SCENES}: auto will not use these rows")
     if args.report:
         write_report(record, args.report)
@@ -586,16 +591,34 @@ def _cmd_accuracy(args: argparse.Namespace) -> int:
     return 0
 
 
+def _against_eager(ck_path: Path, frames: list[str], names: list[str] | None, progress: bool) -> dict:
+    """The record without labels on the sample folders ``frames`` (each checked first: ``InputError`` names it)."""
+    from m2occ.model.errors import InputError
+    from m2occ.model.evaluation.accuracy import measure_against_eager
+
+    for f in frames:
+        if not (Path(f) / "calibration.json").is_file():
+            raise InputError("--frames", f"{f}: not a sample folder (no calibration.json)")
+    return measure_against_eager(ck_path, [Path(f) for f in frames], names, progress)
+
+
 def add_accuracy(sub: Sub) -> None:
     p = sub.add_parser(
         "accuracy", help="measure each runtime x precision against fp32 eager; stored beside the checkpoint for auto",
-        description="The paper protocol (13 settings) on the first --scenes val scenes, fp32 eager and each candidate "
-        "on the same frames: IoU and mIoU per setting, the largest |dIoU| and |dmIoU| against fp32 eager, and the "
-        "argmax agreement. Written to CHECKPOINT.accuracy.json (rows of an earlier record of the same weights and "
-        "scenes are kept); --runtime auto serves only candidates within 0.2 on >= 50 scenes (m2occ.model.inference.autoselect).",
+        description="With --data: the paper protocol (13 settings) on the first --scenes val scenes, fp32 eager and "
+        "each candidate on the same frames: IoU and mIoU per setting, the largest |dIoU| and |dmIoU| against fp32 "
+        "eager, and the argmax agreement; --runtime auto serves only candidates within 0.2 on >= 50 scenes. With "
+        "--frames (no labels: a converted checkpoint; m2occ convert writes it on the demo frame): each real frame "
+        "full, with CAM_BACK missing and with three missing, every candidate's grid scored against fp32 eager's "
+        "(IoU and mIoU, 100 = eager's answer); auto serves candidates at >= 99.8 in every setting. Written to "
+        "CHECKPOINT.accuracy.json (rows of an earlier record of the same weights and scenes are kept; "
+        "m2occ.model.inference.autoselect has the bounds).",
     )
     p.add_argument("--checkpoint", default=None, help="model .safetensors (default: the shipped default model)")
-    p.add_argument("--data", required=True, help="dataset folder with infos_<split>.pkl")
+    p.add_argument("--data", default=None, help="dataset folder with infos_<split>.pkl (labelled scenes)")
+    p.add_argument("--frames", nargs="+", default=[], metavar="FOLDER",
+                   help="sample folders with calibration.json (e.g. demo/nuscenes-scene-0061): measured against "
+                   "fp32 eager's own grids instead of labels")
     p.add_argument("--split", default="val")
     p.add_argument("--scenes", type=int, default=50, help="scenes measured (default 50, the least auto accepts)")
     p.add_argument("--candidates", default="",
@@ -620,6 +643,7 @@ def add_score_merge(sub: Sub) -> None:
 
 # ---- convert ---------------------------------------------------------------------------------------
 def _cmd_convert(args: argparse.Namespace) -> int:
+    from m2occ.model.evaluation.accuracy import DEMO_FRAME
     from m2occ.model.inference.convert import convert_surroundocc
     from m2occ.model.network.config import get_config, variant_config
 
@@ -636,6 +660,20 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     if meta["left_random"]:
         print(f"left random (--allow-missing): {len(meta['left_random'])} tensors, listed in the sidecar")
     print(f"wrote {args.out} and its sidecar {Path(args.out).with_suffix('.json')} (the key lists are there)")
+    if args.no_accuracy:
+        return 0
+    frames = args.frames or ([str(DEMO_FRAME)] if (DEMO_FRAME / "calibration.json").is_file() else [])
+    if not frames:
+        print(f"no accuracy record: {DEMO_FRAME} is not here; make one with m2occ accuracy --checkpoint {args.out} "
+              "--frames FOLDER (until then auto serves fp32 eager)")
+        return 0
+    from m2occ.model.evaluation.accuracy import markdown
+    from m2occ.model.inference.checkpoint import store_accuracy
+
+    print(f"measuring each runtime against fp32 eager on {', '.join(frames)} (auto's record; --no-accuracy skips)")
+    record = _against_eager(Path(args.out), frames, None, not args.no_progress)
+    print(markdown(record), end="")
+    print(f"wrote {store_accuracy(args.out, record)}")
     return 0
 
 
@@ -647,7 +685,9 @@ def add_convert(sub: Sub) -> None:
         "(SurroundOcc's ResNet-101-DCN, FPN, OccHead; m2occ.model.inference.convert says how), and write NAME.safetensors "
         "and its sidecar NAME.json: the source's sha256, the mapped and dropped keys (with the reason) and the new "
         "ones (MMR starts fresh, FMM's prototypes at zero: the result is SurroundOcc at step 0). A key that does "
-        "not fit is refused by name and nothing is written. Serve it with m2occ serve --checkpoint NAME.safetensors; "
+        "not fit is refused by name and nothing is written. Then it measures every runtime x precision this machine runs "
+        "against fp32 eager on a real frame (NAME.accuracy.json, m2occ accuracy --frames), so that the server picks "
+        "the fastest within 0.2 IoU points of eager. Serve it with m2occ serve --checkpoint NAME.safetensors; "
         "fine-tune M²-Occ from it with m2occ train --config paper --init NAME.safetensors.",
     )
     p.add_argument("source_format", choices=["surroundocc"], help="what the checkpoint is (surroundocc)")
@@ -662,4 +702,10 @@ def add_convert(sub: Sub) -> None:
                    help="source keys (fnmatch, e.g. 'pts_bbox_head.deblocks.6.*') that may be absent: their tensors "
                    "stay random and the sidecar lists them (left_random); without it a checkpoint lacking any "
                    "tensor but MMR's and FMM's prototypes is refused, naming the keys (repeatable; for experts)")
+    p.add_argument("--frames", nargs="+", default=[], metavar="FOLDER",
+                   help="real frames (sample folders with calibration.json) the accuracy record is measured on: every "
+                   "runtime x precision against fp32 eager's own grids, so that m2occ serve's auto may pick a faster "
+                   "one (default: the demo frame demo/nuscenes-scene-0061)")
+    p.add_argument("--no-accuracy", action="store_true", help="write no accuracy record (auto then serves fp32 eager)")
+    p.add_argument("--no-progress", action="store_true")
     p.set_defaults(func=_cmd_convert)

@@ -26,7 +26,9 @@ and stores it beside the weights (``CHECKPOINT.accuracy.json``, read by ``load_a
    ``CACHE/openvino/``. ``CACHE`` is ``M2OCC_CACHE_DIR``, else ``$XDG_CACHE_HOME/m2occ``, else ``~/.cache/m2occ``;
    a cache that cannot be written is skipped.
 
-Without a record (a checkpoint nobody measured) only fp32 eager qualifies, and the log says how to make one.
+A record without labels (``EAGER_BOUND``: a converted checkpoint's, written by ``m2occ convert``) qualifies a
+candidate whose grids are within 0.2 IoU / mIoU points of eager's own on real frames. Without a record (a
+checkpoint nobody measured) only fp32 eager qualifies, and the log says how to make one.
 """
 
 from __future__ import annotations
@@ -63,6 +65,11 @@ log = logging.getLogger("m2occ.runtime")
 
 BOUND = 0.2  # |dIoU| and |dmIoU| against fp32 eager, in every setting of the paper protocol
 MIN_SCENES = 50  # a record measured on fewer val scenes does not qualify a candidate
+# Without labels (a converted checkpoint: ``m2occ convert``, ``m2occ accuracy --frames``): the candidate's grids
+# scored against fp32 eager's own, IoU and mIoU >= 100 - EAGER_BOUND in every setting auto times, on >= MIN_FRAMES
+# real frames (each 640k voxels at the paper grid; ``m2occ.model.evaluation.accuracy``).
+EAGER_BOUND = 0.2
+MIN_FRAMES = 1
 # Rounds of auto's timing, and how much slower than the best a candidate may be and still be timed again. Two
 # rounds (the mean of two turns per frame) rank candidates that differ by more than a few per cent; closer ones
 # are near ties, where either choice serves as fast. A first start's time to ready is mostly these frames
@@ -96,16 +103,20 @@ class Selection:
 
 
 def within_bound(record: dict | None, runtime: str, precision: str, int8_sha: str | None = None) -> bool:
-    """Whether ``record`` holds ``runtime/precision`` within ``BOUND`` on >= ``MIN_SCENES`` scenes (fp32 eager:
-    always). An int8 row counts only for the quantised graph it measured (``int8_sha``)."""
+    """Whether ``record`` holds ``runtime/precision`` within ``BOUND`` on >= ``MIN_SCENES`` scenes, or (a record
+    without labels) within ``EAGER_BOUND`` of eager's own grids on >= ``MIN_FRAMES`` frames (fp32 eager: always).
+    An int8 row counts only for the quantised graph it measured (``int8_sha``)."""
     if (runtime, precision) == REFERENCE:
         return True
-    if not record or record.get("scenes", 0) < MIN_SCENES:
-        return False
-    row = record.get("rows", {}).get(f"{runtime}/{precision}")
-    if row is None:
+    row = (record or {}).get("rows", {}).get(f"{runtime}/{precision}")
+    if record is None or row is None:
         return False
     if precision == "int8" and row.get("int8_sha256") != int8_sha:
+        return False
+    if record.get("against") == "eager/fp32":
+        return (record.get("frames", 0) >= MIN_FRAMES and row["min_iou"] >= 100 - EAGER_BOUND
+                and row["min_miou"] >= 100 - EAGER_BOUND)
+    if record.get("scenes", 0) < MIN_SCENES:
         return False
     return row["max_abs_diou"] <= BOUND and row["max_abs_dmiou"] <= BOUND
 
@@ -266,7 +277,8 @@ def choose(model: M2Occ, device: str, runtime: str, precision: str, threads: int
         pool = [(runtime if runtime != "auto" else "eager", precision if precision != "auto" else "fp32")]
     if accuracy is None and len(allowed) > 1:
         log.info("auto: no accuracy record for these weights, so only fp32 eager qualifies; make one with "
-                 "m2occ accuracy --checkpoint CHECKPOINT --data DATA")
+                 "m2occ accuracy --checkpoint CHECKPOINT --data DATA (labelled scenes) or --frames FOLDER (real "
+                 "frames, against eager)")
     root = usable_cache(cache_dir, sha256)
     key = _key(sha256, device, runtime, precision, threads, pool, int8_sha) if root else ""
     build = builder(model, device, threads, int8_ir, sha256, root, prebuilt)

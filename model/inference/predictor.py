@@ -44,7 +44,7 @@ from m2occ.model.network.rig import Camera, Rig, check_intrinsics, check_pose, d
 from m2occ.proto.vocab import MISSING, PRESENT, RECONSTRUCTED
 
 __all__ = ["RIG_PROFILES", "CameraInput", "CameraSet", "CheckpointError", "InputError", "Prediction", "Predictor",
-           "ViewResult", "default_checkpoint", "verify_checkpoint", "view_results"]
+           "ViewResult", "camera_set_from_folder", "default_checkpoint", "verify_checkpoint", "view_results"]
 
 RIG_PROFILES = ("nuscenes",)
 
@@ -66,6 +66,33 @@ class CameraInput:
 class CameraSet:
     cameras: list[CameraInput]
     rig: str | None = None
+
+
+def camera_set_from_folder(folder: str | Path, drop: tuple[str, ...] | list[str] = ()) -> CameraSet:
+    """The frame of a sample folder as the Python API takes it: its ``calibration.json`` (per camera ``file``,
+    ``width``, ``height``, ``intrinsic_3x3``, ``lidar2cam``: the layout of the SDK's ``request_from_folder``), each
+    image decoded whole (RGB); cameras in ``drop`` listed without image. ``InputError`` names what is unreadable."""
+    folder = Path(folder)
+    cal_path = folder / "calibration.json"
+    try:
+        cal = json.loads(cal_path.read_text())
+        entries = cal["cameras"].items()
+    except (OSError, ValueError, KeyError, AttributeError) as exc:
+        raise InputError(str(cal_path), f"not a sample folder's calibration.json ({exc})") from exc
+    cams = []
+    for name, c in entries:
+        try:
+            l2c = np.asarray(c["lidar2cam"]["matrix_4x4"] if isinstance(c["lidar2cam"], dict) else c["lidar2cam"],
+                             dtype=np.float64).reshape(4, 4)
+            k = np.asarray(c["intrinsic_3x3"], dtype=np.float64).reshape(3, 3)
+            image = None
+            if name not in drop:
+                with Image.open(folder / c["file"]) as im:
+                    image = im.convert("RGB")
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise InputError(f"{cal_path}: cameras.{name}", f"unreadable ({exc})") from exc
+        cams.append(CameraInput(name, image, int(c["width"]), int(c["height"]), k, np.linalg.inv(l2c)))
+    return CameraSet(cams)
 
 
 @dataclass

@@ -7,6 +7,8 @@ import torch
 
 from m2occ.model.inference import autoselect
 from m2occ.model.inference.autoselect import (
+    EAGER_BOUND,
+    MIN_FRAMES,
     MIN_SCENES,
     OUT_OF_RACE,
     TRAFFIC_MIX,
@@ -42,6 +44,22 @@ def test_within_bound_needs_enough_scenes_and_both_deltas():
     assert within_bound(None, "eager", "fp32")  # the reference needs no record
     rec["rows"]["openvino/int8"] = {"max_abs_diou": 0.1, "max_abs_dmiou": 0.1, "int8_sha256": "a"}
     assert within_bound(rec, "openvino", "int8", int8_sha="a") and not within_bound(rec, "openvino", "int8", "b")
+
+
+def test_a_record_without_labels_qualifies_what_scores_within_eager_bound_of_eagers_own_grids():
+    def rec(frames: int, **rows: float) -> dict:
+        return {"sha256": SHA, "against": "eager/fp32", "frames": frames, "scenes": 0,
+                "rows": {k.replace("_", "/"): {"min_iou": v, "min_miou": v, "agreement": 0.999} for k, v in rows.items()}}
+
+    ok, edge, out = 100.0, 100 - EAGER_BOUND, 100 - EAGER_BOUND - 0.01
+    r = rec(MIN_FRAMES, openvino_fp32=ok, openvino_bf16=edge, onnxruntime_fp32=out)
+    assert within_bound(r, "openvino", "fp32") and within_bound(r, "openvino", "bf16")
+    assert not within_bound(r, "onnxruntime", "fp32") and not within_bound(r, "eager", "bf16")
+    assert not within_bound(rec(MIN_FRAMES - 1, openvino_fp32=ok), "openvino", "fp32")
+    r["rows"]["openvino/fp32"]["min_miou"] = out  # both IoU and mIoU must keep the bound
+    assert not within_bound(r, "openvino", "fp32")
+    r["rows"]["openvino/int8"] = {"min_iou": ok, "min_miou": ok, "int8_sha256": "a"}
+    assert within_bound(r, "openvino", "int8", int8_sha="a") and not within_bound(r, "openvino", "int8", "b")
 
 
 def test_without_a_record_auto_serves_the_reference(tmp_path):

@@ -414,3 +414,45 @@ def test_the_whole_graph_pads_as_surroundocc_with_the_rigs_extent_by_default(ser
     assert float((given == ref).mean()) >= 0.9999 and float((default == ref).mean()) >= 0.9999
     unpadded = session.run(["labels"], {**feed, "extent": full_extent(p.cfg, 6).numpy()})[0][0]
     assert not np.array_equal(unpadded, given)  # the extent input is used: a whole-input extent answers otherwise
+
+
+
+def test_convert_writes_a_record_against_eager_on_a_real_frame_and_auto_then_serves_a_graph_runtime(
+        tmp_path: Path) -> None:
+    """``m2occ convert`` then ``m2occ serve --checkpoint``: the record it writes qualifies the graph runtimes (their
+    grids are eager's), so auto times them and serves the fastest, not fp32 eager."""
+    from m2occ.cli import main
+    from m2occ.model.evaluation.accuracy import DEMO_FRAME
+    from m2occ.model.inference.autoselect import EAGER_BOUND, within_bound
+
+    out = tmp_path / "c.safetensors"
+    assert main(["convert", "surroundocc", str(SMALL / "surroundocc.pth"), "--out", str(out), "--config",
+                 str(SMALL / "config.json"), "--frames", str(DEMO_FRAME), "--no-progress"]) == 0
+    record = json.loads(checkpoint.accuracy_path(out).read_text())
+    assert record["against"] == "eager/fp32" and record["frames"] == 1 and record["sha256"] == checkpoint.load(out).sha256
+    assert record["settings"] == ["full", "missing:CAM_BACK", "missing:CAM_BACK+CAM_FRONT_LEFT+CAM_BACK_RIGHT"]
+    assert {"openvino/fp32", "onnxruntime/fp32"} <= set(record["rows"])
+    for name, row in record["rows"].items():
+        assert row["min_iou"] >= 100 - EAGER_BOUND and row["min_miou"] >= 100 - EAGER_BOUND, name
+        assert within_bound(record, *name.split("/"), int8_sha=row.get("int8_sha256"))
+    p = Predictor.load(out, runtime="auto", precision="auto", threads=2, cache_dir=tmp_path / "cache")
+    choice = p.info()["runtime_choice"]
+    assert choice["how"] == "measured" and len(choice["table"]) >= 3 and p.runtime.name != "eager"
+
+
+def test_convert_without_accuracy_writes_no_record_and_auto_serves_eager(tmp_path: Path) -> None:
+    from m2occ.cli import main
+
+    out = tmp_path / "c.safetensors"
+    assert main(["convert", "surroundocc", str(SMALL / "surroundocc.pth"), "--out", str(out), "--config",
+                 str(SMALL / "config.json"), "--no-accuracy"]) == 0
+    assert not checkpoint.accuracy_path(out).exists()
+    p = Predictor.load(out, runtime="auto", precision="auto", threads=2, cache_dir=tmp_path / "cache")
+    assert (p.runtime.name, p.runtime.precision) == ("eager", "fp32")
+
+
+def test_accuracy_frames_refuses_a_folder_without_calibration(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    from m2occ.cli import main
+
+    assert main(["accuracy", "--frames", str(tmp_path)]) == 2
+    assert "--frames" in capsys.readouterr().err
