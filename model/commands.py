@@ -669,11 +669,18 @@ def _cmd_convert(args: argparse.Namespace) -> int:
         return 0
     from m2occ.model.evaluation.accuracy import markdown
     from m2occ.model.inference.checkpoint import store_accuracy
+    from m2occ.model.inference.predictor import Predictor
 
     print(f"measuring each runtime against fp32 eager on {', '.join(frames)} (auto's record; --no-accuracy skips)")
     record = _against_eager(Path(args.out), frames, None, not args.no_progress)
     print(markdown(record), end="")
     print(f"wrote {store_accuracy(args.out, record)}")
+    # auto's own timing of what the record allows, as m2occ serve would run it on its first start here: its choice,
+    # exported graphs and compiled models are cached, so that the server starts from them
+    print("timing the candidates within the bound as m2occ serve's auto does (cached for this machine)")
+    p = Predictor.load(args.out, runtime="auto", precision="auto")
+    print(f"auto serves {p.runtime.name}/{p.runtime.precision} on this machine "
+          f"({p.info()['runtime_choice']['how']}); next: m2occ serve --checkpoint {args.out}")
     return 0
 
 

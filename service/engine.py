@@ -122,9 +122,13 @@ class Engine:
                                    threads=self.settings.threads or None)
         log.info("runtime chosen", extra={"runtime": predictor.runtime.name, "precision": predictor.runtime.precision,
                                           "asked": f"{self.settings.runtime}/{self.settings.precision}"})
+        # The warm-up checks the runtime end to end and pays its first-call costs before the instance is ready: with
+        # one camera, the cheapest frame there is (the backbone's smallest batch), so that a big network is ready in
+        # seconds, not in a full frame's time (42 s of OpenVINO for SurroundOcc's on 2 cores).
         grey = Image.new("RGB", (64, 36), (128, 128, 128))
         names = list(predictor.cfg.camera_names)
-        warm = CameraSet([CameraInput(n, grey if i else None) for i, n in enumerate(names)], rig="nuscenes")
+        warm = CameraSet([CameraInput(n, grey if i == len(names) - 1 else None) for i, n in enumerate(names)],
+                         rig="nuscenes")
         t = time.perf_counter()
         predictor.predict(warm)
         self._job_seconds = time.perf_counter() - t

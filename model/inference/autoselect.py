@@ -150,7 +150,7 @@ def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS
     frame absorbs it; the whole set again cost a fifth of a first start's time to ready). The last frame (the one
     with most views missing, the cheapest) is the untimed one. After each round a runtime more than ``OUT_OF_RACE``
     times the best (``weighted_ms`` so far) stops being timed: it cannot win, and on a first start its frames are
-    time to ready."""
+    time to ready; once one runtime is left, the timing ends."""
     times: list[list[list[float]]] = [[[] for _ in frames] for _ in runtimes]
     racing = list(range(len(runtimes)))
     for _ in range(rounds):
@@ -165,6 +165,8 @@ def time_interleaved(runtimes: list[Runtime], frames: list, rounds: int = ROUNDS
         cost = {i: weighted_ms([statistics.median(ts) for ts in times[i]]) for i in racing}
         best = min(cost.values())
         racing = [i for i in racing if cost[i] <= OUT_OF_RACE * best]
+        if len(racing) == 1:  # the others cannot win: another round of the winner alone ranks nothing
+            break
     return [[statistics.median(ts) for ts in per_frame] for per_frame in times]
 
 

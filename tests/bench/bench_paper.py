@@ -10,6 +10,10 @@ one, a paper-config checkpoint of random weights is written first, marked as a c
 the latency of this network does not depend on its weights.
 
     .venv/bin/python -m tests.bench.bench_paper [--checkpoint C] [--threads 2] [--repeat 1] [--runtime openvino]
+        [--cache DIR] [--restarts N]
+
+``--restarts N`` then starts the server N more times on the same cache and times each to ready (a warm restart:
+auto's choice, the exported graphs and OpenVINO's compiled models all cached), with its first full frame.
 """
 
 from __future__ import annotations
@@ -49,6 +53,10 @@ def main() -> None:
     ap.add_argument("--runtime", default="auto", help="M2OCC_RUNTIME of the server (default auto; e.g. openvino: the "
                     "staged graphs, DCN as ONNX DeformConv)")
     ap.add_argument("--precision", default="auto")
+    ap.add_argument("--cache", default=None, help="M2OCC_CACHE_DIR of the server (default: a new one, a cold start); "
+                    "e.g. the cache m2occ convert filled (auto's choice, graphs, compiled models)")
+    ap.add_argument("--restarts", type=int, default=1,
+                    help="start the server again this many times on the same cache, and time each to ready (warm)")
     args = ap.parse_args()
     import httpx
 
@@ -60,7 +68,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         ckpt = Path(args.checkpoint) if args.checkpoint else random_paper_checkpoint(Path(tmp))
         env = {"M2OCC_RUNTIME": args.runtime, "M2OCC_PRECISION": args.precision,
-               "M2OCC_CACHE_DIR": str(Path(tmp) / "cache")}
+               "M2OCC_CACHE_DIR": args.cache or str(Path(tmp) / "cache")}
         t = time.perf_counter()
         with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
             s.wait_ready(timeout=1800)
@@ -78,8 +86,20 @@ def main() -> None:
                     rows.append((k, sorted(ms)[len(ms) // 2]))
                     print(f"  k={k}: {rows[-1][1] / 1e3:.1f} s", file=sys.stderr)
             peak = peak_rss_mib(s.proc.pid)
+        warm = []
+        for _ in range(args.restarts):  # the same cache: what a restarted instance finds
+            t = time.perf_counter()
+            with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
+                s.wait_ready(timeout=1800)
+                warm.append(time.perf_counter() - t)
+                with Client(s.url, timeout=1800) as c:
+                    first = c.predict(request_from_folder(SAMPLE)).timing_ms["inference"] / 1e3
+                how = httpx.get(s.url + "/v1/model").json().get("runtime_choice", {}).get("how")
+            print(f"  restart: ready in {warm[-1]:.1f} s ({how}), its first full frame {first:.1f} s", file=sys.stderr)
     print(f"\n{cpu_model()}, {args.threads} threads; paper config, serves {m['runtime']}/{m['precision']}; "
           f"time to ready {ready_s:.1f} s; peak resident memory {peak / 1024:.2f} GiB\n")
+    if warm:
+        print(f"restarts on the same cache: ready in {', '.join(f'{w:.1f}' for w in warm)} s\n")
     print("| missing views k | server inference s | latency(k) / latency(0) |")
     print("|---|---|---|")
     for k, ms in rows:

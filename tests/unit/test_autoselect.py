@@ -144,6 +144,10 @@ def test_a_candidate_far_behind_after_a_round_is_not_timed_again(monkeypatch):
     assert best.calls == near.calls == 2 * per_turn and far.calls == per_turn  # out after the first round
     assert weighted_ms(ms[1]) < weighted_ms(ms[0]) < weighted_ms(ms[2])
     assert ms[1][0] == pytest.approx(100.0)  # the full frame at the fake cost, as measured
+    # once the others are out, the winner is not timed alone again
+    alone, out = Fake(100.0), Fake(100.0 * OUT_OF_RACE * 1.1)
+    time_interleaved([alone, out], frames, rounds=3)
+    assert alone.calls == out.calls == per_turn
 
 
 @pytest.mark.parametrize("cache", [True, False])
