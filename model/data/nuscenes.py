@@ -310,6 +310,16 @@ def normalize_images(images: torch.Tensor, extent: torch.Tensor | None = None) -
     return x * pad_mask(extent.to(images.device), images.shape[-2:])
 
 
+def normalize_sample(sample: dict, device: torch.device | str | None = None) -> torch.Tensor:
+    """An ``OccupancyDataset`` sample's (or a batch's) images normalised on ``device``, their padding 0 where the
+    config pads (its ``extent``)."""
+    images, extent = sample["images"], sample.get("extent")
+    if device is not None:
+        images = images.to(device, non_blocking=True)
+        extent = extent.to(device) if extent is not None else None
+    return normalize_images(images, extent)
+
+
 def normalize_and_pad(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
     """uint8 RGB [..., 3, h, w] -> normalised and padded at the bottom/right to ``size`` (H, W) with exactly 0, in
     SurroundOcc's order (normalise, then pad): what ``normalize_images`` gives ``network_image``'s padded images
@@ -362,6 +372,9 @@ class OccupancyDataset(torch.utils.data.Dataset):
             "images": torch.stack(imgs),
             "lidar2img": rig_lidar2img(info.rig, self.cfg),
         }
+        extent = input_extent(self.cfg, [(info.rig.camera(c).width, info.rig.camera(c).height) for c in cams])
+        if extent is not None:  # a config that pads: [N, 2], where each image ends (``normalize_sample``)
+            sample["extent"] = extent
         labels = self.labels(i)
         if labels is not None:
             sample["labels"] = labels

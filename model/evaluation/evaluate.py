@@ -34,7 +34,7 @@ import torch
 from tqdm import tqdm
 
 from m2occ.model.data.atomic import atomic_write_text
-from m2occ.model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_images
+from m2occ.model.data.nuscenes import OccupancyDataset, SampleInfo, load_infos, normalize_sample
 from m2occ.model.data.provenance import recorded_path
 from m2occ.model.errors import ConfigError
 from m2occ.model.inference import checkpoint
@@ -157,15 +157,16 @@ def predict_settings(
 
 
 def predict_settings_runtime(
-    rt: Runtime, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor]
+    rt: Runtime, images: torch.Tensor, lidar2img: torch.Tensor, masks: list[torch.Tensor],
+    extent: torch.Tensor | None = None
 ) -> list[tuple[torch.Tensor, torch.Tensor]]:
     """``predict_settings_full`` through a ``m2occ.model.inference.runtime`` runtime (each mask a whole forward pass).
 
-    images uint8 [N, 3, H, W]; lidar2img [N, 4, 4]; masks [N] bool each.
+    images uint8 [N, 3, H, W]; lidar2img [N, 4, 4]; masks [N] bool each; extent [N, 2] where the config pads.
     """
     outs = []
     for m in masks:
-        out = rt.run(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), False)
+        out = rt.run(images.unsqueeze(0), lidar2img.unsqueeze(0), m.unsqueeze(0), False, extent)
         outs.append((out.labels, torch.tensor(out.reconstructed)))
     return outs
 
@@ -188,13 +189,14 @@ def sample_predictor(
     model = loaded.model.to(dev).eval()
     resolve_precision(precision)  # a bad name is refused here, before any model work
     if (runtime, precision) == ("eager", "fp32"):
-        return (lambda sample, masks: predict_settings_full(model, normalize_images(sample["images"]),
+        return (lambda sample, masks: predict_settings_full(model, normalize_sample(sample),
                                                             sample["lidar2img"], masks)), "eager", "fp32"
     int8 = int8_ir if int8_ir is not None else int8_for(loaded.path, loaded.sha256)
     rt, _ = make_runtime(model, dev, runtime, precision, int8_ir=int8,
                          accuracy=load_accuracy(loaded.path, loaded.sha256), sha256=loaded.sha256,
                          wait_specialised=True)  # the graphs the service serves once it has specialised
-    return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks)),
+    return ((lambda sample, masks: predict_settings_runtime(rt, sample["images"], sample["lidar2img"], masks,
+                                                            sample.get("extent"))),
             rt.name, rt.precision)
 
 
@@ -216,7 +218,7 @@ def strip_grids(info: SampleInfo, checkpoints: list[Path], missing: set[str]) ->
         if not grids and "labels" in sample:
             grids.append(("ground truth", sample["labels"].numpy()))
         mask = torch.tensor([c not in missing for c in loaded.config.camera_names])
-        pred = predict_settings(loaded.model, normalize_images(sample["images"]), sample["lidar2img"], [mask])[0]
+        pred = predict_settings(loaded.model, normalize_sample(sample), sample["lidar2img"], [mask])[0]
         grids.append((loaded.variant + (f" ({', '.join(sorted(missing))} missing)" if missing else ""), pred.numpy()))
     return grids
 

@@ -62,7 +62,7 @@ from safetensors.torch import load_file, save_file
 from tqdm import tqdm
 
 from m2occ.model.data.atomic import atomic_write, atomic_write_json
-from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_images
+from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_sample
 from m2occ.model.data.provenance import recorded_path
 from m2occ.model.errors import ConfigError
 from m2occ.model.inference import checkpoint
@@ -282,7 +282,7 @@ def _warm_start(model: M2Occ, opts: TrainOptions, ds: OccupancyDataset) -> InitR
     if opts.fmm_init == "class-means" and report.fmm_prototypes == "zero":
         n = min(opts.fmm_init_scenes, len(ds))
         samples = [ds[i] for i in range(n)]
-        batches = [{"images": normalize_images(s["images"][None]), "lidar2img": s["lidar2img"][None],
+        batches = [{"images": normalize_sample(s)[None], "lidar2img": s["lidar2img"][None],
                     "labels": s["labels"][None]} for s in samples]
         report.fmm_prototypes = f"class-means ({fmm_class_means(model, batches)} scenes)"
     return report
@@ -518,7 +518,7 @@ def _train(opts: TrainOptions, ctx: distributed.Context, device: torch.device, w
             if opts.compile:
                 # on the host copy: voxel_centers are built on the CPU, and a GPU run would sync here anyway
                 slots = max(slots, views_per_voxel(cfg.pc_range, cfg.volume_sizes, item["lidar2img"], cfg.image_size))
-            losses = training_step(st, normalize_images(item["images"].to(device, non_blocking=True)),
+            losses = training_step(st, normalize_sample(item, device),
                                    item["lidar2img"].to(device, non_blocking=True),
                                    item["labels"].to(device, non_blocking=True), item["mask"].to(device), slots)
             step += 1

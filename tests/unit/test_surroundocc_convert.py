@@ -238,6 +238,18 @@ def test_fine_tuning_from_the_converted_weights_runs_a_step_on_real_samples(conv
     assert init["fmm_prototypes"] == "loaded"
 
 
+def test_the_dataset_of_a_padding_config_pads_as_surroundocc_for_training_and_evaluation(tmp_path: Path) -> None:
+    from m2occ.model.data.nuscenes import OccupancyDataset, load_infos, normalize_sample
+
+    data = _real_sample_dataset(tmp_path / "data")
+    cfg = _fixture_config()
+    sample = OccupancyDataset(load_infos(data / "infos_train.pkl", data), cfg)[0]
+    assert sample["extent"].tolist() == [[180, 320]] * 6  # 1600x900 scaled into 320x192: 12 rows of padding
+    x = normalize_sample(sample)
+    assert not x[..., 180:, :].any() and x[..., :180, :].abs().sum() > 0
+    assert "extent" not in OccupancyDataset(load_infos(data / "infos_train.pkl", data), get_config("tiny"))[0]
+
+
 def test_the_inverse_mapping_names_every_source_key_of_the_published_config() -> None:
     from m2occ.model.inference.convert import source_for
 
