@@ -219,8 +219,8 @@ def check_against_eager(model: M2Occ, onnx_path: Path, samples: list[dict], mask
         opts.intra_op_num_threads = threads
     session = ort.InferenceSession(str(onnx_path), opts, providers=["CPUExecutionProvider"])
 
-    def infer(images: torch.Tensor, l2i: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        return torch.from_numpy(session.run(["labels"], whole_graph_feed(model, images, l2i, mask))[0][0])
+    def infer(images: torch.Tensor, l2i: torch.Tensor, mask: torch.Tensor, extent: torch.Tensor | None) -> torch.Tensor:
+        return torch.from_numpy(session.run(["labels"], whole_graph_feed(model, images, l2i, mask, extent))[0][0])
 
     equal = total = 0
     for _, ref, got in eager_and_graph(model, samples, masks, infer):
@@ -232,14 +232,17 @@ def check_against_eager(model: M2Occ, onnx_path: Path, samples: list[dict], mask
 def eager_and_graph(model: M2Occ, samples: list[dict], masks: list[torch.Tensor], infer):
     """(sample, eager labels, graph labels), both uint8 [X, Y, Z], for every sample under every mask.
 
-    ``infer(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N])``: the graph's labels [X, Y, Z].
+    ``infer(images uint8 [1, N, 3, H, W], lidar2img [1, N, 4, 4], view_mask [1, N], extent [N, 2] or None)``: the
+    graph's labels [X, Y, Z]; ``extent``: the sample's where the config pads (``OccupancyDataset``).
     """
     for sample in samples:
         images, l2i = sample["images"].unsqueeze(0), sample["lidar2img"].unsqueeze(0)
+        extent = sample.get("extent")
+        x = normalize_images(images, extent.unsqueeze(0) if extent is not None else None)
         for mask in masks:
             with torch.inference_mode():
-                ref = model(normalize_images(images), l2i, mask.unsqueeze(0))["logits"][0].argmax(0).to(torch.uint8)
-            yield sample, ref, infer(images, l2i, mask.unsqueeze(0))
+                ref = model(x, l2i, mask.unsqueeze(0))["logits"][0].argmax(0).to(torch.uint8)
+            yield sample, ref, infer(images, l2i, mask.unsqueeze(0), extent)
 
 
 def whole_graph_feed(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,

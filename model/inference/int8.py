@@ -35,7 +35,8 @@ def calibration_feeds(model: M2Occ, samples: list[dict], masks: list[torch.Tenso
         for mask in masks:
             if not bool(mask.any()):
                 continue
-            for stage, feed in stage_feeds(model, images, l2i, mask.unsqueeze(0), torch_stages).items():
+            got = stage_feeds(model, images, l2i, mask.unsqueeze(0), torch_stages, sample.get("extent"))
+            for stage, feed in got.items():
                 feeds[stage].append(feed)
     return feeds
 
@@ -93,8 +94,8 @@ def check_int8(model: M2Occ, graphs: dict[str, Path], samples: list[dict], masks
         config["INFERENCE_NUM_THREADS"] = threads
     stages = OpenVINOStages(model, graphs, config)
 
-    def infer(images: torch.Tensor, l2i: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        return run_stages(model, images, l2i, mask, stages)[0]
+    def infer(images: torch.Tensor, l2i: torch.Tensor, mask: torch.Tensor, extent: torch.Tensor | None) -> torch.Tensor:
+        return run_stages(model, images, l2i, mask, stages, extent)[0]
 
     ref_m, q_m = OccupancyMetrics(), OccupancyMetrics()
     equal = total = 0

@@ -219,15 +219,14 @@ class OpenVINOGraph(_ExportedGraph):
             except Exception:  # a failed compile leaves the dynamic graphs serving: slower, never wrong
                 log.exception("openvino: the static graphs per view count could not be compiled")
                 return
-            finally:  # done: nothing for the exit to wait on, and the runtime is not kept alive by the list
-                _SPECIALISING.remove(entry)
             log.info("openvino %s: static graphs for every view count ready", self.precision,
                      extra={"seconds": round(time.perf_counter() - t, 1), "priority": priority})
 
         thread = threading.Thread(target=run, name="m2occ-openvino-specialise", daemon=True)
-        entry = (thread, stop)
-        _SPECIALISING.append(entry)
         thread.start()
+        # kept until joined or found ended: the thread frees its closure (this runtime, its tensors) only after
+        # run() returns, and that must not happen in a daemon thread after the interpreter began to finalise
+        _SPECIALISING[:] = [e for e in _SPECIALISING if e[0].is_alive()] + [(thread, stop)]
         return thread
 
 
@@ -265,8 +264,10 @@ def wait_for_background_compiles() -> None:
 def _stop_specialising() -> None:
     """At interpreter exit, before its finalisation: stop every background compile after its current graph and wait
     for it. A thread still inside OpenVINO's compiler when the interpreter tears down aborts the process
-    ("terminate called without an active exception"). The serving commands end with ``os._exit`` and skip this."""
-    for _, stop in list(_SPECIALISING):  # each thread removes itself when it ends
+    ("terminate called without an active exception"), and so does one that frees a runtime's tensors on its way
+    out (a daemon thread that wants the GIL back during finalisation is unwound through torch's C++ frames):
+    joined, not merely stopped. The serving commands end with ``os._exit`` and skip this."""
+    for _, stop in list(_SPECIALISING):
         stop.set()
     wait_for_background_compiles()
 

@@ -311,7 +311,8 @@ class TorchStages:
 
 
 def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, view_mask: torch.Tensor,
-                torch_stages: TorchStages | None = None) -> dict[str, dict[str, np.ndarray]]:
+                torch_stages: TorchStages | None = None,
+                extent: torch.Tensor | None = None) -> dict[str, dict[str, np.ndarray]]:
     """Each stage's inputs (numpy, by name) for one frame (shapes as in ``run_stages``), computed in eager fp32 by
     ``torch_stages`` (default: made here; a caller with many frames passes one): what int8 calibration runs. A stage
     the frame does not run (MMR on a full frame) has no entry."""
@@ -334,7 +335,7 @@ def stage_feeds(model: M2Occ, images: torch.Tensor, lidar2img: torch.Tensor, vie
             feeds["decoder"] = decoder_feed(names, feats, l2i, usable)
             return torch.empty(0), torch.empty(0)
 
-    run_stages(model, images, lidar2img, view_mask, Recording())
+    run_stages(model, images, lidar2img, view_mask, Recording(), extent)
     return feeds
 
 

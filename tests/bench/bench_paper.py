@@ -45,6 +45,26 @@ def peak_rss_mib(pid: int) -> float:
     return float("nan")
 
 
+def phases(stderr_lines: list[str], t0: float) -> str:
+    """Where a start's time to ready went, from the server's JSON log: to its ports (imports, settings), to the
+    runtime chosen (checkpoint loaded, graphs read and compiled or loaded from the cache), then the warm-up frame."""
+    import json
+    from datetime import datetime
+
+    at: dict[str, float] = {}
+    for line in stderr_lines:
+        try:
+            rec = json.loads(line)
+        except ValueError:
+            continue
+        if rec.get("msg") in ("listening", "runtime chosen", "model ready"):
+            at.setdefault(rec["msg"], datetime.fromisoformat(rec["ts"].replace("Z", "+00:00")).timestamp() - t0)
+    if len(at) < 3:
+        return "phases: not in the log"
+    return (f"ports {at['listening']:.1f} s, runtime {at['runtime chosen'] - at['listening']:.1f} s, "
+            f"warm-up {at['model ready'] - at['runtime chosen']:.1f} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--checkpoint", default=None)
@@ -69,10 +89,11 @@ def main() -> None:
         ckpt = Path(args.checkpoint) if args.checkpoint else random_paper_checkpoint(Path(tmp))
         env = {"M2OCC_RUNTIME": args.runtime, "M2OCC_PRECISION": args.precision,
                "M2OCC_CACHE_DIR": args.cache or str(Path(tmp) / "cache")}
-        t = time.perf_counter()
+        t, wall = time.perf_counter(), time.time()
         with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
             s.wait_ready(timeout=1800)
             ready_s = time.perf_counter() - t
+            print(f"  first start {phases(s.stderr_lines, wall)}", file=sys.stderr)
             m = httpx.get(s.url + "/v1/model").json()
             print(f"  ready in {ready_s:.1f} s, serving {m['runtime']}/{m['precision']}", file=sys.stderr)
             rows = []
@@ -88,10 +109,11 @@ def main() -> None:
             peak = peak_rss_mib(s.proc.pid)
         warm = []
         for _ in range(args.restarts):  # the same cache: what a restarted instance finds
-            t = time.perf_counter()
+            t, wall = time.perf_counter(), time.time()
             with Server(ckpt, "--threads", str(args.threads), env=env, wait_ready=False) as s:
                 s.wait_ready(timeout=1800)
                 warm.append(time.perf_counter() - t)
+                print(f"  restart {phases(s.stderr_lines, wall)}", file=sys.stderr)
                 with Client(s.url, timeout=1800) as c:
                     first = c.predict(request_from_folder(SAMPLE)).timing_ms["inference"] / 1e3
                 how = httpx.get(s.url + "/v1/model").json().get("runtime_choice", {}).get("how")

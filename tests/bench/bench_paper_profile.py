@@ -7,9 +7,10 @@ One real frame (default the demo frame, as a request brings it: ``Predictor.prep
   the bilinear sampling and mask, ``grid_sample`` as 7 per output value): backbone (ResNet-101 with DCN), FPN,
   lifting per level (``encoders.i``: SurroundOcc's 3D deformable attention), FMM, the 3D decoder (``head``).
 * **This CPU's peak**, measured here: fp32 (``torch.mm`` of 2048 x 2048), bf16 where the CPU has it natively,
-  int8 (``torch._int_mm``), each the best of 5.
-* **Time per part**: eager fp32 (forward hooks) and the OpenVINO fp32 staged graphs we serve (the CPU plugin's
-  per-layer counters, ``PERF_COUNT``, summed per part by node name), at k = 0 and k = 1 (CAM_BACK missing); each
+  int8 (fbgemm's quantised ``Linear``, u8 x s8), each the best of 5.
+* **Time per part**: eager fp32 (forward hooks) and the fp32 staged graphs we serve in OpenVINO (the CPU plugin's
+  per-layer counters, ``PERF_COUNT``) and ONNX Runtime (its profile's node events), summed per part by node name,
+  at k = 0 and k = 1 (CAM_BACK missing); each
   after one untimed frame, a single timed frame (a paper frame takes tens of seconds on 2 cores).
 * The share of the peak each part reaches: its FLOPs / its time / the fp32 peak.
 
@@ -125,9 +126,13 @@ def peaks(threads: int) -> dict[str, float | None]:
             out[name] = None  # emulated, not a peak
             continue
         if dtype == torch.int8:
-            a = torch.randint(-64, 64, (n, n), dtype=torch.int8)
-            b = torch.randint(-64, 64, (n, n), dtype=torch.int8)
-            fn = lambda a=a, b=b: torch._int_mm(a, b)  # noqa: E731
+            # fbgemm's quantised linear (VNNI / AVX2 int8 kernels, what an int8 graph runs on); torch._int_mm has
+            # no fast CPU kernel and measures ~1 GOP/s
+            torch.backends.quantized.engine = "fbgemm"
+            lin = torch.ao.nn.quantized.Linear(n, n)
+            lin.set_weight_bias(torch.quantize_per_tensor(torch.randn(n, n), 0.05, 0, torch.qint8), None)
+            xq = torch.quantize_per_tensor(torch.rand(n, n), 1 / 255, 0, torch.quint8)
+            fn = lambda lin=lin, xq=xq: lin(xq)  # noqa: E731
         else:
             a, b = torch.randn(n, n).to(dtype), torch.randn(n, n).to(dtype)
             fn = lambda a=a, b=b: a @ b  # noqa: E731
@@ -183,6 +188,38 @@ def openvino_parts(model, images, l2i, mask, extent, graphs: dict[str, Path], th
     return ms, dict(parts)
 
 
+def ort_parts(model, images, l2i, mask, extent, graphs: dict[str, Path], threads: int) -> tuple[float, dict]:
+    """(ms of one frame after an untimed one, ms per part from ONNX Runtime's own profile: its node events inside
+    each session's last run) of the staged graphs in ONNX Runtime."""
+    import json
+
+    import onnxruntime as ort
+
+    from m2occ.model.inference.stages import OrtStages, run_stages
+
+    stages = OrtStages(model, graphs, threads)
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads, opts.inter_op_num_threads, opts.log_severity_level = threads, 1, 3
+    opts.enable_profiling = True
+    stages._ort = {s: ort.InferenceSession(str(p), opts, providers=["CPUExecutionProvider"])
+                   for s, p in graphs.items()}  # the same sessions, profiled
+    run_stages(model, images, l2i, mask, stages, extent)
+    t = time.perf_counter()
+    run_stages(model, images, l2i, mask, stages, extent)
+    ms = (time.perf_counter() - t) * 1e3
+    parts: dict[str, float] = collections.Counter()
+    for sess in stages._ort.values():
+        events = json.loads(Path(sess.end_profiling()).read_text())
+        runs = [e for e in events if e.get("name") == "model_run"]
+        if not runs:
+            continue
+        start, end = runs[-1]["ts"], runs[-1]["ts"] + runs[-1]["dur"]
+        for e in events:
+            if e.get("cat") == "Node" and e["name"].endswith("_kernel_time") and start <= e["ts"] <= end:
+                parts[part_of(e["name"])] += e["dur"] / 1e3
+    return ms, dict(parts)
+
+
 def share_table(flops: dict[str, float], ms: dict[str, float], peak: float) -> list[str]:
     out = ["| part | GFLOP | ms | GFLOP/s | share of fp32 peak |", "|---|---|---|---|---|"]
     for part in PARTS:
@@ -227,18 +264,19 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         graphs = export_stages(p.model, Path(tmp))
         back = list(p.cfg.camera_names).index("CAM_BACK")
-        for k in (0, 1):
-            m = mask.clone()
-            if k:
-                m[0, back] = False
-            ms, parts = openvino_parts(p.model, images, l2i, m, extent, graphs, args.threads)
-            print(f"openvino k={k} {ms:.0f} ms", file=sys.stderr)
-            rate = flops["total"] / ms * 1e3
-            title = f"### OpenVINO fp32 staged graphs, k = {k}: {ms / 1e3:.1f} s"
-            if k == 0:
-                title += f" ({rate:.0f} GFLOP/s, {100 * rate / pk['fp32']:.0f} % of the fp32 peak)"
-            lines += [title, ""]
-            lines += (share_table(flops, parts, pk["fp32"]) if k == 0 else table("part", parts, 10)) + [""]
+        for name, runner in (("OpenVINO", openvino_parts), ("ONNX Runtime", ort_parts)):
+            for k in (0, 1):
+                m = mask.clone()
+                if k:
+                    m[0, back] = False
+                ms, parts = runner(p.model, images, l2i, m, extent, graphs, args.threads)
+                print(f"{name} k={k} {ms:.0f} ms", file=sys.stderr)
+                rate = flops["total"] / ms * 1e3
+                title = f"### {name} fp32 staged graphs, k = {k}: {ms / 1e3:.1f} s"
+                if k == 0:
+                    title += f" ({rate:.0f} GFLOP/s, {100 * rate / pk['fp32']:.0f} % of the fp32 peak)"
+                lines += [title, ""]
+                lines += (share_table(flops, parts, pk["fp32"]) if k == 0 else table("part", parts, 10)) + [""]
     text = "\n".join(lines)
     print(text)
     if args.out:

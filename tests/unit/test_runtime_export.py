@@ -14,6 +14,7 @@ import torch
 from m2occ.model.data.nuscenes import normalize_images
 from m2occ.model.data.synth import scene_rig
 from m2occ.model.errors import ConfigError
+from m2occ.model.inference import runtime as runtime_module
 from m2occ.model.inference.autoselect import make_runtime
 from m2occ.model.inference.capabilities import (
     cpu_model,
@@ -24,7 +25,7 @@ from m2occ.model.inference.capabilities import (
     runnable_here,
 )
 from m2occ.model.inference.export import GraphModel, export_onnx, graph_slots, nominal_table
-from m2occ.model.inference.runtime import GraphRuntime
+from m2occ.model.inference.runtime import GraphRuntime, wait_for_background_compiles
 from m2occ.model.inference.stages import (
     OpenVINOStages,
     OrtStages,
@@ -477,6 +478,24 @@ def test_the_runtime_that_serves_specialises_its_graphs_in_the_background_and_an
     again = rt.run(images, l2i, _mask(6, [3]), False).labels
     assert float((first == again).float().mean()) >= 0.999
     assert "backbone/5" in rt.stages.requests() and "mmr/1" in rt.stages.requests()
+    # what the exit waits on: the thread itself, not only its compiles (its end frees its closure, this runtime,
+    # which a daemon thread must not do once the interpreter finalises: exit -6)
+    threads = [t for t, _ in runtime_module._SPECIALISING]
+    assert threads, "the specialising thread is not tracked for the exit"
+    wait_for_background_compiles()
+    assert not any(t.is_alive() for t in threads)
+
+
+def test_a_process_that_exits_after_its_graphs_specialised_and_dropped_its_runtime_exits_cleanly():
+    """The background thread that ends after the runtime's last other reference is gone frees the runtime itself
+    (a daemon thread taking the GIL during finalisation aborts the process): the exit joins it."""
+    code = ("from m2occ.model.inference.autoselect import make_runtime; from m2occ.model.network.config import get_config; "
+            "from m2occ.model.network.m2occ import M2Occ; "
+            "rt, _ = make_runtime(M2Occ(get_config('tiny')).eval(), 'cpu', 'openvino', 'fp32', 1); "
+            "done = rt.stages.specialised; del rt; assert done.wait(300); print('specialised')")
+    for _ in range(3):  # the race it guards was lost 3 times in 4 before the fix
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=REPO)
+        assert out.returncode == 0 and "specialised" in out.stdout, out.stderr[-2000:]
 
 
 def test_a_process_that_exits_while_its_graphs_are_specialising_exits_cleanly():

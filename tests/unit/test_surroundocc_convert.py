@@ -33,6 +33,17 @@ SMALL = FIXTURES / "surroundocc_small"
 MANIFEST = FIXTURES / "surroundocc_manifest.json"
 SAMPLES = ("scene-0061_ca9a282c_mmdet3d-demo", "scene-0916_b5989651_mini-val")
 MAX_REL, MIN_AGREEMENT = 1e-3, 0.999
+# "At the noise floor", in voxels: the fixture's finest level has 12,800, so one voxel is 0.008 % and the issue's
+# 0.001 % cannot be resolved here (the published config's 640,000 can: results/surroundocc). Which near-tie voxels
+# flip depends on the CPU's kernels (one more than the floor on an Intel Ice Lake's AVX-512, none on AMD Zen 3).
+BEYOND_FLOOR = 2
+
+
+def assert_at_floor(ours: np.ndarray, floor: np.ndarray, theirs: np.ndarray, what: str) -> None:
+    """``ours`` (labels) differ from ``theirs`` on at most ``BEYOND_FLOOR`` voxels more than the floor's labels."""
+    n_ours, n_floor = int((ours != theirs).sum()), int((floor != theirs).sum())
+    assert n_ours <= n_floor + BEYOND_FLOOR, \
+        f"{what}: {n_ours} of {theirs.size} voxels differ from SurroundOcc's, its noise floor {n_floor}"
 
 
 def _fixture_config() -> ModelConfig:
@@ -72,10 +83,9 @@ def test_converted_fixture_equals_surroundocc_at_every_level(converted: Path, sa
         assert o[0].shape == t.shape
         rel = float((o[0] - t).abs().max()) / float(t.abs().max())
         agree = float((o[0].argmax(0) == t.argmax(0)).float().mean())
-        floor = float((torch.from_numpy(noisy[f"level{i}"]).long() == t.argmax(0)).float().mean())
         assert rel <= MAX_REL, f"level {i}: max |delta| is {rel:.2e} of max |logit|"
         assert agree >= MIN_AGREEMENT, f"level {i}: argmax agrees on {100 * agree:.3f} % of voxels"
-        assert agree >= floor - 1e-5, f"level {i}: {100 * agree:.4f} % below the noise floor's {100 * floor:.4f} %"
+        assert_at_floor(o[0].argmax(0).numpy(), noisy[f"level{i}"], t.argmax(0).numpy(), f"level {i}")
 
 
 def test_the_fixture_was_made_by_mmcvs_dcn_and_chains_encoder_layers_with_8_points() -> None:
@@ -394,11 +404,10 @@ def test_the_served_labels_sit_at_surroundoccs_noise_floor(served: dict[str, Pre
     p = served[runtime]
     inputs = dict(np.load(SMALL / f"inputs_{sample}.npz"))
     theirs = np.load(SMALL / f"outputs_{sample}.npz")["level3"].argmax(0)
-    floor = float((np.load(SMALL / f"floor_labels_{sample}.npz")["level3"] == theirs).mean())
+    floor = np.load(SMALL / f"floor_labels_{sample}.npz")["level3"]
     got = p.predict(_request(inputs, p.cfg)).labels
     assert getattr(p.runtime, "fallbacks", 0) == 0  # served by the runtime named, not by eager behind it
-    agree = float((got == theirs).mean())
-    assert agree >= floor - 1e-5, f"{runtime}: {100 * agree:.4f} % against the floor's {100 * floor:.4f} %"
+    assert_at_floor(got, floor, theirs, runtime)
     if runtime != "eager":  # a camera out: the staged runtime answers as eager does (its backbone skips the view)
         req = _request(inputs, p.cfg)
         req.cameras[3].image = None
