@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import contextlib
 import sys
 import tempfile
 import time
@@ -31,7 +32,7 @@ from pathlib import Path
 
 import torch
 
-from tests.bench.bench_profile import ov_config, table
+from tests.bench.bench_profile import emit, ov_config, table
 
 PARTS = ("backbone.resnet", "backbone.fpn", "encoders.0", "encoders.1", "encoders.2", "fmm", "head")
 SAMPLE_FLOPS = 7  # per bilinearly sampled value: 4 products, 3 sums (DCN's mask product included)
@@ -91,19 +92,26 @@ def flops_per_part(model, x: torch.Tensor, l2i: torch.Tensor, mask: torch.Tensor
                torch.ops.aten.grid_sampler_2d.default: _grid_sample_flops}
     counter = FlopCounterMode(display=False, custom_mapping=mapping)
     counter.mod_tracker = _GlobalOnly()
+    with torch.inference_mode(), counter, per_part(model, lambda: counter.get_total_flops() / 1e9) as out:
+        model(x, l2i, mask)
+    return {**out, "total": counter.get_total_flops() / 1e9}
+
+
+@contextlib.contextmanager
+def per_part(model, read):
+    """Yields {part: the sum of ``read()``'s growth over each call of that part's modules} while inside."""
     out: dict[str, float] = collections.Counter()
-    at: dict[str, int] = {}
+    at: dict[str, float] = {}
     hooks = []
     for name, mod in _part_modules(model):
-        hooks.append(mod.register_forward_pre_hook(lambda _m, _a, n=name: at.__setitem__(n, counter.get_total_flops())))
+        hooks.append(mod.register_forward_pre_hook(lambda _m, _a, n=name: at.__setitem__(n, read())))
         hooks.append(mod.register_forward_hook(
-            lambda _m, _a, _o, n=name: out.__setitem__(n, out[n] + (counter.get_total_flops() - at[n]) / 1e9)))
-    with torch.inference_mode(), counter:
-        model(x, l2i, mask)
-    for h in hooks:
-        h.remove()
-    out["total"] = counter.get_total_flops() / 1e9
-    return dict(out)
+            lambda _m, _a, _o, n=name: out.__setitem__(n, out[n] + read() - at[n])))
+    try:
+        yield out
+    finally:
+        for h in hooks:
+            h.remove()
 
 
 def _part_modules(model) -> list[tuple[str, torch.nn.Module]]:
@@ -150,21 +158,12 @@ def _seconds(fn) -> float:
 
 def eager_parts(model, x, l2i, mask) -> tuple[float, dict[str, float]]:
     """(ms of one frame after an untimed one, ms per part) of the eager forward, by forward hooks."""
-    spent: dict[str, float] = collections.Counter()
-    starts: dict[str, float] = {}
-    hooks = []
-    for name, mod in _part_modules(model):
-        hooks.append(mod.register_forward_pre_hook(lambda _m, _a, n=name: starts.__setitem__(n, time.perf_counter())))
-        hooks.append(mod.register_forward_hook(
-            lambda _m, _a, _o, n=name: spent.__setitem__(n, spent[n] + (time.perf_counter() - starts[n]) * 1e3)))
     with torch.inference_mode():
         model(x, l2i, mask)
-        spent.clear()
-        t = time.perf_counter()
-        model(x, l2i, mask)
-        ms = (time.perf_counter() - t) * 1e3
-    for h in hooks:
-        h.remove()
+        with per_part(model, lambda: time.perf_counter() * 1e3) as spent:
+            t = time.perf_counter()
+            model(x, l2i, mask)
+            ms = (time.perf_counter() - t) * 1e3
     return ms, dict(spent)
 
 
@@ -226,6 +225,9 @@ def share_table(flops: dict[str, float], ms: dict[str, float], peak: float) -> l
         if part not in flops or part not in ms:
             continue
         rate = flops[part] / (ms[part] / 1e3)
+        if rate > peak:  # a runtime that fuses this part's nodes into a neighbour's names them after that one
+            out.append(f"| {part} | {flops[part]:.1f} | {ms[part]:.0f} | - | (timed with its fused neighbours) |")
+            continue
         out.append(f"| {part} | {flops[part]:.1f} | {ms[part]:.0f} | {rate:.0f} | {100 * rate / peak:.0f} % |")
     return out
 
@@ -277,10 +279,7 @@ def main() -> None:
                     title += f" ({rate:.0f} GFLOP/s, {100 * rate / pk['fp32']:.0f} % of the fp32 peak)"
                 lines += [title, ""]
                 lines += (share_table(flops, parts, pk["fp32"]) if k == 0 else table("part", parts, 10)) + [""]
-    text = "\n".join(lines)
-    print(text)
-    if args.out:
-        Path(args.out).write_text(text + "\n")
+    emit(lines, args.out)
 
 
 if __name__ == "__main__":

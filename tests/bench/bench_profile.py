@@ -176,10 +176,15 @@ def main() -> None:
                 lines += table("part (per-layer counters)", parts, args.top) + [""]
                 lines += table("layer type : kernel", kinds, args.top) + [""]
             print(f"k={k} done", file=sys.stderr)
+    emit(lines, args.out)
+
+
+def emit(lines: list[str], out: str | None) -> None:
+    """Print the report's Markdown lines, and write them to ``out`` too when given."""
     text = "\n".join(lines)
     print(text)
-    if args.out:
-        Path(args.out).write_text(text + "\n")
+    if out:
+        Path(out).write_text(text + "\n")
 
 
 if __name__ == "__main__":
