@@ -16,7 +16,9 @@ Which DCNv2 SurroundOcc's side ran is read from the oracle's own ``oracle.json``
 torchvision's shim only when asked (``--dcn torchvision``; with the shim the DCN is equal on both sides by
 construction, so the table says so); an oracle folder made with the shim is refused without it.
 
-``--served`` then runs our side as a user does, for fp32 eager and OpenVINO fp32: ``m2occ serve --checkpoint
+``--served`` then runs our side as a user does, for each runtime ``auto`` serves a converted checkpoint from on a CPU
+without native bf16 (``SERVED``: fp32 eager, OpenVINO and ONNX Runtime; ``--served-runtimes`` narrows it): ``m2occ
+serve --checkpoint
 CONVERTED`` on 127.0.0.1, each sample's JPEG files and calibration sent by the SDK (``m2occ.client``), so the frame
 goes through the service's own decoder, ``network_image`` and padding; the served labels against SurroundOcc's
 finest level (argmax), beside its noise floor's labels against it.
@@ -141,7 +143,7 @@ def markdown(report: list[dict], args: argparse.Namespace, cpu: str, day: str, d
     return "\n".join(lines) + f"\n\nMade by `.venv/bin/python {cmd}`.\n"
 
 
-SERVED = (("eager", "fp32"), ("openvino", "fp32"))
+SERVED = ("eager", "openvino", "onnxruntime")  # fp32 each: what auto chooses from for a converted checkpoint
 
 
 def serve(ckpt: Path, runtime: str, precision: str, work: Path) -> tuple[subprocess.Popen, str]:
@@ -170,7 +172,7 @@ def serve(ckpt: Path, runtime: str, precision: str, work: Path) -> tuple[subproc
 
 
 def served(ckpt: Path, args: argparse.Namespace, work: Path) -> list[dict]:
-    """Per runtime of ``SERVED`` and sample: the served labels against SurroundOcc's finest level, and its noise
+    """Per runtime of ``--served-runtimes`` and sample: the served labels against SurroundOcc's finest level, and its noise
     floor's labels against it (argmax agreement over voxels)."""
     from m2occ.client import Client, request_from_folder
 
@@ -178,7 +180,8 @@ def served(ckpt: Path, args: argparse.Namespace, work: Path) -> list[dict]:
     labels = {s: (np.load(work / f"outputs_{s}.npz")["level3"].argmax(0),
                   np.load(work / f"outputs_noisy_{s}.npz")["level3"].argmax(0)) for s in SAMPLES}
     rows = []
-    for runtime, precision in SERVED:
+    precision = "fp32"
+    for runtime in args.served_runtimes:
         t0 = time.perf_counter()
         proc, url = serve(ckpt, runtime, precision, work)
         ready_s = time.perf_counter() - t0
@@ -237,7 +240,9 @@ def main() -> int:
                     help="SurroundOcc's DCNv2: mmcv-full's compiled op (default; the oracle refuses to run without "
                     "it) or torchvision's shim, only when asked (the DCN is then equal on both sides by construction)")
     ap.add_argument("--served", action="store_true",
-                    help="also through m2occ serve and the SDK (fp32 eager, OpenVINO fp32; minutes per runtime)")
+                    help="also through m2occ serve and the SDK (fp32 eager, OpenVINO, ONNX Runtime; minutes each)")
+    ap.add_argument("--served-runtimes", nargs="+", choices=SERVED, default=list(SERVED),
+                    help="the runtimes --served serves, fp32 each (default all three)")
     ap.add_argument("--oracle-out", default=None, help="reuse (or keep) the oracle's files in this folder")
     ap.add_argument("--json", default=None, help="also write the table here")
     ap.add_argument("--markdown", default=None, help="also write the table as Markdown here")

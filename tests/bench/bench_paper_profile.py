@@ -225,10 +225,15 @@ def share_table(flops: dict[str, float], ms: dict[str, float], peak: float) -> l
         if part not in flops or part not in ms:
             continue
         rate = flops[part] / (ms[part] / 1e3)
-        if rate > peak:  # a runtime that fuses this part's nodes into a neighbour's names them after that one
+        # the peak is torch.mm's: oneDNN's convolutions reach a little more; far more means the runtime fused this
+        # part's nodes into a neighbour's and named them after that one
+        if rate > 1.5 * peak:
             out.append(f"| {part} | {flops[part]:.1f} | {ms[part]:.0f} | - | (timed with its fused neighbours) |")
             continue
         out.append(f"| {part} | {flops[part]:.1f} | {ms[part]:.0f} | {rate:.0f} | {100 * rate / peak:.0f} % |")
+    other = "other (normalisation, glue)"
+    if other in ms:  # nodes named after no part: layout reorders, the sampling glue between parts
+        out.append(f"| {other} | - | {ms[other]:.0f} | - | - |")
     return out
 
 
