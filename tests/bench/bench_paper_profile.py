@@ -42,7 +42,8 @@ def part_of(name: str) -> str:
     """The part of ``PARTS`` a module path or an ONNX / OpenVINO node name belongs to (``/model/backbone/resnet/...``,
     ``M2Occ.encoders.1.layers``)."""
     p = name.replace("/", ".")
-    if ".resnet" in p:
+    # OpenVINO names its DCNv2 nodes DeformableConvolution_N, after no module: only the trunk has DCN
+    if ".resnet" in p or p.startswith("DeformableConvolution"):
         return "backbone.resnet"
     if ".fpn" in p:
         return "backbone.fpn"
