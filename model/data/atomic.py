@@ -50,7 +50,8 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> None:
 
 
 def atomic_write_text(path: str | Path, text: str) -> None:
-    atomic_write(path, lambda tmp: tmp.write_text(text))
+    """``atomic_write`` of ``text`` as UTF-8, whatever the process's locale (the reports hold "—", "²", "×")."""
+    atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
 def atomic_write_json(path: str | Path, obj: Any, indent: int | None = None) -> None:

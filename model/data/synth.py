@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from m2occ.model.data.atomic import atomic_write
+from m2occ.model.data.atomic import atomic_write, atomic_write_text
 from m2occ.model.data.synth_render import camera_rays, label_grid, render, scaled_intrinsics
 from m2occ.model.data.synth_scene import GRID, OBJECT_CLASSES, PC_RANGE, VOXEL, Scene, make_scene
 from m2occ.model.errors import DataError
@@ -260,6 +260,6 @@ def write_stats(out: str | Path, split: str) -> dict:
     """Write ``DIR/stats_<split>.json`` and ``.md``; returns the stats."""
     st = dataset_stats(out, split)
     out = Path(out)
-    atomic_write(out / f"stats_{split}.json", lambda tmp: tmp.write_text(json.dumps(st, indent=1) + "\n"))
-    atomic_write(out / f"stats_{split}.md", lambda tmp: tmp.write_text(stats_markdown(st)))
+    atomic_write_text(out / f"stats_{split}.json", json.dumps(st, indent=1) + "\n")
+    atomic_write_text(out / f"stats_{split}.md", stats_markdown(st))
     return st

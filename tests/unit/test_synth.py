@@ -128,7 +128,7 @@ def test_dataset_reads_back_with_mask_stats_and_tilted_calibration(tmp_path):
     assert s["images"].shape == (6, 3, 64, 128) and s["labels"].shape == (40, 40, 4)
     assert (s["labels"] == 255).any()
     # The statistics report beside the data, and the same via --stats.
-    md = (tmp_path / "stats_val.md").read_text()
+    md = (tmp_path / "stats_val.md").read_text(encoding="utf-8")
     assert "CAM_BACK" in md and "driveable_surface" in md and "alone" in md
     st = synth.write_stats(tmp_path, "val")
     assert st["samples"] == 3 and 0 < st["observed_share"] < 100
