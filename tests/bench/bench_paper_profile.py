@@ -201,6 +201,8 @@ def ort_parts(model, images, l2i, mask, extent, graphs: dict[str, Path], threads
     opts = ort.SessionOptions()
     opts.intra_op_num_threads, opts.inter_op_num_threads, opts.log_severity_level = threads, 1, 3
     opts.enable_profiling = True
+    # beside the graphs (main's temporary folder), not in the working directory, where ONNX Runtime writes them
+    opts.profile_file_prefix = str(next(iter(graphs.values())).parent / "ort_profile")
     stages._ort = {s: ort.InferenceSession(str(p), opts, providers=["CPUExecutionProvider"])
                    for s, p in graphs.items()}  # the same sessions, profiled
     run_stages(model, images, l2i, mask, stages, extent)
