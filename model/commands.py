@@ -668,6 +668,7 @@ def _cmd_convert(args: argparse.Namespace) -> int:
               "--frames FOLDER (until then auto serves fp32 eager)")
         return 0
     from m2occ.model.evaluation.accuracy import markdown
+    from m2occ.model.inference.autoselect import timing_markdown
     from m2occ.model.inference.checkpoint import store_accuracy
     from m2occ.model.inference.predictor import Predictor
 
@@ -679,6 +680,9 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     # exported graphs and compiled models are cached, so that the server starts from them
     print("timing the candidates within the bound as m2occ serve's auto does (cached for this machine)")
     p = Predictor.load(args.out, runtime="auto", precision="auto")
+    choice = p.info()["runtime_choice"]
+    if choice.get("table"):
+        print(timing_markdown(choice["table"], (p.runtime.name, p.runtime.precision)), end="")
     print(f"auto serves {p.runtime.name}/{p.runtime.precision} on this machine "
           f"({p.info()['runtime_choice']['how']}); next: m2occ serve --checkpoint {args.out}")
     return 0

@@ -184,6 +184,25 @@ def weighted_ms(per_frame: list[float]) -> float:
     return sum(ms * w for ms, (_, w) in zip(per_frame, TRAFFIC_MIX, strict=True)) / total
 
 
+def timing_markdown(table: list[dict], chosen: tuple[str, str]) -> str:
+    """auto's timing (``Selection.table``) as a Markdown table: seconds per number of missing views, the weighted
+    mean, and each candidate's full frame against fp32 eager's of the same rounds (one process); ``chosen`` in bold."""
+    ks = [str(k) for k, _ in TRAFFIC_MIX]
+    ref = next((r for r in table if (r["runtime"], r["precision"]) == REFERENCE), None)
+    head = ["runtime/precision", *(f"k = {k}" for k in ks), "weighted", "full frame vs eager"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table:
+        k0 = r["ms_by_missing"].get("0")
+        ratio = f"{ref['ms_by_missing']['0'] / k0:.2f}x" if ref and k0 else "-"
+        cells = [f"{r['runtime']}/{r['precision']}", *(f"{r['ms_by_missing'][k] / 1e3:.1f} s" for k in ks),
+                 f"{r['ms'] / 1e3:.1f} s", ratio]
+        if (r["runtime"], r["precision"]) == tuple(chosen):
+            cells = [f"**{c}**" for c in cells]
+            cells[0] += " (chosen)"
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def cache_root(cache_dir: Path | None = None) -> Path:
     if cache_dir is not None:
         return Path(cache_dir)

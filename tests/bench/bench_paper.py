@@ -81,6 +81,7 @@ def main() -> None:
     import httpx
 
     from m2occ.client import Client, request_from_folder
+    from m2occ.model.inference.autoselect import timing_markdown
     from m2occ.model.inference.capabilities import cpu_model
     from tests.bench.real_frame import SAMPLE
     from tests.integration.server_helpers import Server
@@ -96,6 +97,7 @@ def main() -> None:
             print(f"  first start {phases(s.stderr_lines, wall)}", file=sys.stderr)
             m = httpx.get(s.url + "/v1/model").json()
             print(f"  ready in {ready_s:.1f} s, serving {m['runtime']}/{m['precision']}", file=sys.stderr)
+            choice = m.get("runtime_choice") or {}
             rows = []
             with Client(s.url, timeout=1800) as c:
                 c.predict(request_from_folder(SAMPLE))  # untimed
@@ -120,6 +122,10 @@ def main() -> None:
             print(f"  restart: ready in {warm[-1]:.1f} s ({how}), its first full frame {first:.1f} s", file=sys.stderr)
     print(f"\n{cpu_model()}, {args.threads} threads; paper config, serves {m['runtime']}/{m['precision']}; "
           f"time to ready {ready_s:.1f} s; peak resident memory {peak / 1024:.2f} GiB\n")
+    if choice.get("table"):
+        print(f"auto's timing at this start ({choice['how']}: "
+              f"{'measured in this server' if choice['how'] == 'measured' else 'from the cache'}, all in one process):\n")
+        print(timing_markdown(choice["table"], (m["runtime"], m["precision"])))
     if warm:
         print(f"restarts on the same cache: ready in {', '.join(f'{w:.1f}' for w in warm)} s\n")
     print("| missing views k | server inference s | latency(k) / latency(0) |")

@@ -125,15 +125,18 @@ class Server:
         if isinstance(verify, str):
             verify = ssl.create_default_context(cafile=verify)
         end = time.time() + timeout
-        while time.time() < end:
-            try:
-                if httpx.get(self.url + "/readyz", timeout=2, verify=verify).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                pass
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"server died: {''.join(self.stderr_lines)[-2000:]}")
-            time.sleep(0.1)
+        # one client for every poll: a new one each time (httpx.get) loads the CA bundle again, ~20 ms of CPU a
+        # poll, a quarter of a core taken from the server that a benchmark is timing while it starts
+        with httpx.Client(timeout=2, verify=verify) as client:
+            while time.time() < end:
+                try:
+                    if client.get(self.url + "/readyz").status_code == 200:
+                        return
+                except httpx.HTTPError:
+                    pass
+                if self.proc.poll() is not None:
+                    raise RuntimeError(f"server died: {''.join(self.stderr_lines)[-2000:]}")
+                time.sleep(0.1)
         raise RuntimeError("server not ready in time")
 
     def terminate(self, timeout: float = 60) -> int:

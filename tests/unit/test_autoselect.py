@@ -15,6 +15,7 @@ from m2occ.model.inference.autoselect import (
     choose,
     make_runtime,
     time_interleaved,
+    timing_markdown,
     warmup_frames,
     weighted_ms,
     within_bound,
@@ -95,6 +96,17 @@ def test_the_warmup_frames_miss_the_views_of_the_traffic_mix_and_its_weights_ave
     assert [names[i] for i in (~frames[1][2][0]).nonzero().flatten().tolist()] == ["CAM_BACK"]
     assert weighted_ms([100.0] * len(TRAFFIC_MIX)) == pytest.approx(100.0)
     assert weighted_ms([100.0] + [0.0] * (len(TRAFFIC_MIX) - 1)) == pytest.approx(100 * TRAFFIC_MIX[0][1])
+
+
+def test_the_timing_table_gives_each_full_frame_against_eagers_and_marks_the_choice():
+    by_k = {str(k): 0.0 for k, _ in TRAFFIC_MIX}
+    table = [{"runtime": "eager", "precision": "fp32", "ms": 70_000.0, "ms_by_missing": {**by_k, "0": 90_000.0}},
+             {"runtime": "onnxruntime", "precision": "fp32", "ms": 20_000.0,
+              "ms_by_missing": {**by_k, "0": 30_000.0}}]
+    rows = timing_markdown(table, ("onnxruntime", "fp32")).splitlines()
+    assert len(rows) == 4 and rows[2].endswith("| 1.00x |")
+    assert "**onnxruntime/fp32** (chosen)" in rows[3] and rows[3].endswith("| **3.00x** |")
+    assert "**" not in rows[2]
 
 
 def test_stage_graphs_exported_ahead_of_time_are_read_instead_of_exported(tmp_path):
