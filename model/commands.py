@@ -684,7 +684,7 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     if choice.get("table"):
         print(timing_markdown(choice["table"], (p.runtime.name, p.runtime.precision)), end="")
     print(f"auto serves {p.runtime.name}/{p.runtime.precision} on this machine "
-          f"({p.info()['runtime_choice']['how']}); next: m2occ serve --checkpoint {args.out}")
+          f"({choice['how']}); next: m2occ serve --checkpoint {args.out}")
     return 0
 
 

@@ -3,7 +3,8 @@
 Starts a real ``m2occ serve --checkpoint C`` on 127.0.0.1 with its defaults (``--runtime auto``), times the start to
 ``/readyz`` 200, then sends the real nuScenes frame (../shared/data, 1600x900) with k = 0, 1 and 3 views missing
 (CAM_FRONT_LEFT, CAM_BACK, CAM_BACK_RIGHT in that order) and reports the server's own inference time per k (after
-one untimed frame), the runtime it serves, and the server process's peak resident memory (VmHWM).
+one untimed frame), the runtime it serves, auto's timing table from ``/v1/model`` (each candidate's full frame against
+eager's, in one process), and the server process's peak resident memory (VmHWM).
 
 ``--checkpoint`` is a converted SurroundOcc checkpoint (``m2occ convert surroundocc surroundocc.pth --out C``). Without
 one, a paper-config checkpoint of random weights is written first, marked as a conversion marks it (MMR untrained):
@@ -123,8 +124,8 @@ def main() -> None:
     print(f"\n{cpu_model()}, {args.threads} threads; paper config, serves {m['runtime']}/{m['precision']}; "
           f"time to ready {ready_s:.1f} s; peak resident memory {peak / 1024:.2f} GiB\n")
     if choice.get("table"):
-        print(f"auto's timing at this start ({choice['how']}: "
-              f"{'measured in this server' if choice['how'] == 'measured' else 'from the cache'}, all in one process):\n")
+        how = "measured in this server" if choice["how"] == "measured" else f"{choice['how']}: an earlier process's"
+        print(f"auto's timing at this start ({how}; every candidate in one process):\n")
         print(timing_markdown(choice["table"], (m["runtime"], m["precision"])))
     if warm:
         print(f"restarts on the same cache: ready in {', '.join(f'{w:.1f}' for w in warm)} s\n")

@@ -45,7 +45,9 @@ def part_of(name: str) -> str:
     # OpenVINO names its DCNv2 nodes DeformableConvolution_N, after no module: only the trunk has DCN
     if ".resnet" in p or p.startswith("DeformableConvolution"):
         return "backbone.resnet"
-    if ".fpn" in p:
+    # the backbone graph's outputs are the FPN's levels: ONNX Runtime names the fused output convolutions after
+    # them (feat_0_nchwc), after no module
+    if ".fpn" in p or p.startswith("feat_"):
         return "backbone.fpn"
     for i in range(3):
         if f"encoders.{i}." in p or p.endswith(f"encoders.{i}"):

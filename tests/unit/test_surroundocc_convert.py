@@ -439,7 +439,7 @@ def test_the_whole_graph_pads_as_surroundocc_with_the_rigs_extent_by_default(ser
 
 
 def test_convert_writes_a_record_against_eager_on_a_real_frame_and_auto_then_serves_a_graph_runtime(
-        tmp_path: Path) -> None:
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """``m2occ convert`` then ``m2occ serve --checkpoint``: the record it writes qualifies the graph runtimes (their
     grids are eager's), so auto times them and serves the fastest, not fp32 eager."""
     from m2occ.cli import main
@@ -449,6 +449,8 @@ def test_convert_writes_a_record_against_eager_on_a_real_frame_and_auto_then_ser
     out = tmp_path / "c.safetensors"
     assert main(["convert", "surroundocc", str(SMALL / "surroundocc.pth"), "--out", str(out), "--config",
                  str(SMALL / "config.json"), "--frames", str(DEMO_FRAME), "--no-progress"]) == 0
+    printed = capsys.readouterr().out  # auto's timing, each full frame against eager's, and what it serves
+    assert "| eager/fp32 |" in printed and "1.00x |" in printed and "(chosen)" in printed
     record = json.loads(checkpoint.accuracy_path(out).read_text())
     assert record["against"] == "eager/fp32" and record["frames"] == 1 and record["sha256"] == checkpoint.load(out).sha256
     assert record["settings"] == ["full", "missing:CAM_BACK", "missing:CAM_BACK+CAM_FRONT_LEFT+CAM_BACK_RIGHT"]
