@@ -196,7 +196,7 @@ def timing_markdown(table: list[dict], chosen: tuple[str, str]) -> str:
         ratio = f"{ref['ms_by_missing']['0'] / k0:.2f}x" if ref and k0 else "-"
         cells = [f"{r['runtime']}/{r['precision']}", *(f"{r['ms_by_missing'][k] / 1e3:.1f} s" for k in ks),
                  f"{r['ms'] / 1e3:.1f} s", ratio]
-        if (r["runtime"], r["precision"]) == tuple(chosen):
+        if (r["runtime"], r["precision"]) == chosen:
             cells = [f"**{c}**" for c in cells]
             cells[0] += " (chosen)"
         lines.append("| " + " | ".join(cells) + " |")

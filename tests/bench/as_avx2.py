@@ -28,6 +28,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from m2occ.model.inference.capabilities import cpu_flags  # torch-free: this wrapper stays small while COMMAND runs
+
 SOURCE = Path(__file__).with_name("hide_avx512.c")
 PROBE = ("from numpy._core._multiarray_umath import __cpu_features__ as f; import torch; "
          "print('numpy AVX2', f['AVX2'], 'AVX512F', f['AVX512F'], '| torch', torch.backends.cpu.get_cpu_capability())")
@@ -35,12 +37,6 @@ PROBE = ("from numpy._core._multiarray_umath import __cpu_features__ as f; impor
 
 class Unsupported(Exception):
     """This machine cannot hide AVX-512 (no compiler, no CPUID faulting); the message says which."""
-
-
-def cpu_flags() -> set[str]:
-    text = Path("/proc/cpuinfo").read_text()
-    line = next((ln for ln in text.splitlines() if ln.startswith("flags")), "")
-    return set(line.split(":", 1)[-1].split())
 
 
 def build(folder: Path) -> Path:
@@ -55,9 +51,9 @@ def build(folder: Path) -> Path:
     return lib
 
 
-def environment(lib: Path, base: dict[str, str] | None = None) -> dict[str, str]:
-    """``base`` (default os.environ) with the library preloaded, ahead of any preload already set."""
-    env = dict(os.environ if base is None else base)
+def environment(lib: Path) -> dict[str, str]:
+    """This process's environment with the library preloaded, ahead of any preload already set."""
+    env = dict(os.environ)
     env["LD_PRELOAD"] = " ".join(p for p in (str(lib), env.get("LD_PRELOAD", "")) if p)
     return env
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from m2occ.model.inference.capabilities import cpu_flags
 from tests.bench import as_avx2
 
 FEATURES = ("from numpy._core._multiarray_umath import __cpu_features__ as f; "
@@ -16,7 +17,7 @@ FEATURES = ("from numpy._core._multiarray_umath import __cpu_features__ as f; "
 
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    if "avx512f" not in as_avx2.cpu_flags():
+    if "avx512f" not in cpu_flags():
         pytest.skip("this CPU has no AVX-512 to hide")
     try:
         return as_avx2.build(tmp_path_factory.mktemp("as_avx2"))
