@@ -1,0 +1,447 @@
+// ONNX Runtime custom-op library: DCNv2 (ONNX DeformConv semantics) as one fused CPU kernel, for AVX2 + FMA.
+//
+// Why: ONNX Runtime's own DeformConv builds a scalar NCHW im2col of the whole view, then calls a GEMM; on a 2-core
+// AMD Zen 3 it ran ResNet-101-DCN's 3x3 at 96-133 GFLOP/s against ~190 for a plain 3x3 Conv of the same shape, the
+// largest loss of the paper network's frame (results/surroundocc/serving-avx2.md). Here the bilinear sampling
+// is vectorised over channels (the input is transposed to NHWC once, so each sample is a blend of four contiguous
+// channel rows), it writes a small tile of pixels x (taps * channels) that stays in cache, and a 6x16 FMA
+// micro-kernel multiplies that tile by the weights, packed once per call in 16-output-channel panels.
+//
+// Op: domain "ai.m2occ", name "DeformConv", the inputs, attributes and output of ONNX's DeformConv (opset 19):
+//   X [N, C, H, W], W [M, C, kH, kW], offset [N, 2*kH*kW, oH, oW] ((dy, dx) per tap), B [M] (optional),
+//   mask [N, kH*kW, oH, oW] (optional)  ->  Y [N, M, oH, oW]
+// with group = offset_group = 1 and M % 16 == 0 (m2occ.model.inference.ort_ops rewrites only such nodes; the kernel
+// refuses anything else with an error status). A sample outside the input (h <= -1, h >= H, w <= -1, w >= W) is 0,
+// and each of its four corners outside the input contributes 0, as in ONNX's and torchvision's definition.
+//
+// Built by scripts/build_ort_ops.sh against ONNX Runtime's C API header (API version 17 or later: ParallelFor).
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "onnxruntime_c_api.h"
+
+namespace {
+
+const OrtApi* g_api = nullptr;
+constexpr int kMr = 6;    // pixels per micro-tile (rows of the micro-kernel)
+constexpr int kNr = 16;   // output channels per panel (two AVX2 vectors)
+
+struct AlignedFloats {
+  float* data = nullptr;
+  explicit AlignedFloats(size_t n) {
+    data = static_cast<float*>(std::aligned_alloc(64, ((n * sizeof(float) + 63) / 64) * 64));
+  }
+  ~AlignedFloats() { std::free(data); }
+  AlignedFloats(const AlignedFloats&) = delete;
+  AlignedFloats& operator=(const AlignedFloats&) = delete;
+};
+
+struct Attrs {
+  int64_t stride_h = 1, stride_w = 1, pad_t = 0, pad_l = 0, pad_b = 0, pad_r = 0, dil_h = 1, dil_w = 1;
+  int64_t group = 1, offset_group = 1;
+};
+
+struct Kernel {
+  Attrs a;
+  // W packed at kernel creation when it is a constant initializer (every graph m2occ exports); else per call.
+  std::vector<float, std::allocator<float>> packed_storage;
+  float* packed = nullptr;
+  int64_t packed_m = 0, packed_k = 0;
+};
+
+// One call's shapes and pointers, shared by the parallel work items.
+struct Problem {
+  int64_t N, C, H, W, M, kH, kW, oH, oW, K;  // K = kH * kW * C, the GEMM depth (tap-major, channel-minor)
+  const Attrs* a;
+  const float* x_nhwc;   // [N, H, W, C]
+  const float* offset;   // [N, 2*kH*kW, oH, oW]
+  const float* mask;     // [N, kH*kW, oH, oW] or null
+  const float* bias;     // [M] or null
+  const float* w_packed; // [M/16][K][16]
+  float* y;              // [N, M, oH, oW]
+  int64_t tile;           // pixels per work item, a multiple of 6
+  int64_t tiles_per_view;
+};
+
+// c[6][16] (row stride ldc) += A[6 rows, stride lda][0..K) x B[K][16]; A row r at a + r * lda.
+inline void micro_kernel(const float* a, int64_t lda, const float* b, int64_t K, float* c, int64_t ldc) {
+  __m256 c00 = _mm256_loadu_ps(c), c01 = _mm256_loadu_ps(c + 8);
+  __m256 c10 = _mm256_loadu_ps(c + ldc), c11 = _mm256_loadu_ps(c + ldc + 8);
+  __m256 c20 = _mm256_loadu_ps(c + 2 * ldc), c21 = _mm256_loadu_ps(c + 2 * ldc + 8);
+  __m256 c30 = _mm256_loadu_ps(c + 3 * ldc), c31 = _mm256_loadu_ps(c + 3 * ldc + 8);
+  __m256 c40 = _mm256_loadu_ps(c + 4 * ldc), c41 = _mm256_loadu_ps(c + 4 * ldc + 8);
+  __m256 c50 = _mm256_loadu_ps(c + 5 * ldc), c51 = _mm256_loadu_ps(c + 5 * ldc + 8);
+  const float *a0 = a, *a1 = a + lda, *a2 = a + 2 * lda, *a3 = a + 3 * lda, *a4 = a + 4 * lda, *a5 = a + 5 * lda;
+  for (int64_t k = 0; k < K; ++k) {
+    const __m256 b0 = _mm256_load_ps(b + k * kNr);
+    const __m256 b1 = _mm256_load_ps(b + k * kNr + 8);
+    __m256 v = _mm256_broadcast_ss(a0 + k);
+    c00 = _mm256_fmadd_ps(v, b0, c00); c01 = _mm256_fmadd_ps(v, b1, c01);
+    v = _mm256_broadcast_ss(a1 + k);
+    c10 = _mm256_fmadd_ps(v, b0, c10); c11 = _mm256_fmadd_ps(v, b1, c11);
+    v = _mm256_broadcast_ss(a2 + k);
+    c20 = _mm256_fmadd_ps(v, b0, c20); c21 = _mm256_fmadd_ps(v, b1, c21);
+    v = _mm256_broadcast_ss(a3 + k);
+    c30 = _mm256_fmadd_ps(v, b0, c30); c31 = _mm256_fmadd_ps(v, b1, c31);
+    v = _mm256_broadcast_ss(a4 + k);
+    c40 = _mm256_fmadd_ps(v, b0, c40); c41 = _mm256_fmadd_ps(v, b1, c41);
+    v = _mm256_broadcast_ss(a5 + k);
+    c50 = _mm256_fmadd_ps(v, b0, c50); c51 = _mm256_fmadd_ps(v, b1, c51);
+  }
+  _mm256_storeu_ps(c, c00); _mm256_storeu_ps(c + 8, c01);
+  _mm256_storeu_ps(c + ldc, c10); _mm256_storeu_ps(c + ldc + 8, c11);
+  _mm256_storeu_ps(c + 2 * ldc, c20); _mm256_storeu_ps(c + 2 * ldc + 8, c21);
+  _mm256_storeu_ps(c + 3 * ldc, c30); _mm256_storeu_ps(c + 3 * ldc + 8, c31);
+  _mm256_storeu_ps(c + 4 * ldc, c40); _mm256_storeu_ps(c + 4 * ldc + 8, c41);
+  _mm256_storeu_ps(c + 5 * ldc, c50); _mm256_storeu_ps(c + 5 * ldc + 8, c51);
+}
+
+// dst[0..C) = sum of the four corners' channel rows, each weighted (0 where a corner is outside the input).
+inline void blend(const float* img /*[H, W, C]*/, int64_t H, int64_t W, int64_t C, float h, float w, float m,
+                  float* dst) {
+  if (!(h > -1.f && h < static_cast<float>(H) && w > -1.f && w < static_cast<float>(W)) || m == 0.f) {
+    std::memset(dst, 0, sizeof(float) * C);
+    return;
+  }
+  const int64_t y0 = static_cast<int64_t>(std::floor(h)), x0 = static_cast<int64_t>(std::floor(w));
+  const float lh = h - static_cast<float>(y0), lw = w - static_cast<float>(x0);
+  const float hh = 1.f - lh, hw = 1.f - lw;
+  float wt[4] = {hh * hw * m, hh * lw * m, lh * hw * m, lh * lw * m};
+  const float* src[4];
+  const int64_t ys[4] = {y0, y0, y0 + 1, y0 + 1}, xs[4] = {x0, x0 + 1, x0, x0 + 1};
+  for (int i = 0; i < 4; ++i) {
+    const bool inside = ys[i] >= 0 && ys[i] < H && xs[i] >= 0 && xs[i] < W;
+    src[i] = inside ? img + (ys[i] * W + xs[i]) * C : img;
+    if (!inside) wt[i] = 0.f;
+  }
+  const __m256 w0 = _mm256_set1_ps(wt[0]), w1 = _mm256_set1_ps(wt[1]), w2 = _mm256_set1_ps(wt[2]),
+               w3 = _mm256_set1_ps(wt[3]);
+  int64_t c = 0;
+  for (; c + 8 <= C; c += 8) {
+    __m256 v = _mm256_mul_ps(w0, _mm256_loadu_ps(src[0] + c));
+    v = _mm256_fmadd_ps(w1, _mm256_loadu_ps(src[1] + c), v);
+    v = _mm256_fmadd_ps(w2, _mm256_loadu_ps(src[2] + c), v);
+    v = _mm256_fmadd_ps(w3, _mm256_loadu_ps(src[3] + c), v);
+    _mm256_storeu_ps(dst + c, v);
+  }
+  for (; c < C; ++c) dst[c] = wt[0] * src[0][c] + wt[1] * src[1][c] + wt[2] * src[2][c] + wt[3] * src[3][c];
+}
+
+// 8x8 block of floats: dst[j * lds + i] = src[i * lss + j].
+inline void transpose8(const float* src, int64_t lss, float* dst, int64_t lds) {
+  __m256 r0 = _mm256_loadu_ps(src), r1 = _mm256_loadu_ps(src + lss), r2 = _mm256_loadu_ps(src + 2 * lss),
+         r3 = _mm256_loadu_ps(src + 3 * lss), r4 = _mm256_loadu_ps(src + 4 * lss), r5 = _mm256_loadu_ps(src + 5 * lss),
+         r6 = _mm256_loadu_ps(src + 6 * lss), r7 = _mm256_loadu_ps(src + 7 * lss);
+  __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1), t2 = _mm256_unpacklo_ps(r2, r3),
+         t3 = _mm256_unpackhi_ps(r2, r3), t4 = _mm256_unpacklo_ps(r4, r5), t5 = _mm256_unpackhi_ps(r4, r5),
+         t6 = _mm256_unpacklo_ps(r6, r7), t7 = _mm256_unpackhi_ps(r6, r7);
+  r0 = _mm256_shuffle_ps(t0, t2, 0x44); r1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  r2 = _mm256_shuffle_ps(t1, t3, 0x44); r3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  r4 = _mm256_shuffle_ps(t4, t6, 0x44); r5 = _mm256_shuffle_ps(t4, t6, 0xEE);
+  r6 = _mm256_shuffle_ps(t5, t7, 0x44); r7 = _mm256_shuffle_ps(t5, t7, 0xEE);
+  _mm256_storeu_ps(dst, _mm256_permute2f128_ps(r0, r4, 0x20));
+  _mm256_storeu_ps(dst + lds, _mm256_permute2f128_ps(r1, r5, 0x20));
+  _mm256_storeu_ps(dst + 2 * lds, _mm256_permute2f128_ps(r2, r6, 0x20));
+  _mm256_storeu_ps(dst + 3 * lds, _mm256_permute2f128_ps(r3, r7, 0x20));
+  _mm256_storeu_ps(dst + 4 * lds, _mm256_permute2f128_ps(r0, r4, 0x31));
+  _mm256_storeu_ps(dst + 5 * lds, _mm256_permute2f128_ps(r1, r5, 0x31));
+  _mm256_storeu_ps(dst + 6 * lds, _mm256_permute2f128_ps(r2, r6, 0x31));
+  _mm256_storeu_ps(dst + 7 * lds, _mm256_permute2f128_ps(r3, r7, 0x31));
+}
+
+// dst[s * lds + c] = src[c * lss + s] for c < rows, s < cols (8x8 blocks, scalar edges).
+void transpose(const float* src, int64_t lss, float* dst, int64_t lds, int64_t rows, int64_t cols) {
+  const int64_t r8 = rows / 8 * 8, c8 = cols / 8 * 8;
+  for (int64_t c = 0; c < r8; c += 8) {
+    for (int64_t s = 0; s < c8; s += 8) transpose8(src + c * lss + s, lss, dst + s * lds + c, lds);
+    for (int64_t s = c8; s < cols; ++s)
+      for (int64_t i = c; i < c + 8; ++i) dst[s * lds + i] = src[i * lss + s];
+  }
+  for (int64_t c = r8; c < rows; ++c)
+    for (int64_t s = 0; s < cols; ++s) dst[s * lds + c] = src[c * lss + s];
+}
+
+// One work item: p.tile consecutive output pixels of one view, all output channels. Per tap, the tile's samples
+// A_t [tile][C] (L2-sized) are multiplied by that tap's weight panels (16 KB each at C = 256: L1) into the tile's
+// accumulator [tile][M]; the weights are read from L3 once per tile, not once per 6 pixels.
+void run_tile(void* user, size_t item) {
+  const Problem& p = *static_cast<const Problem*>(user);
+  const int64_t n = static_cast<int64_t>(item) / p.tiles_per_view;
+  const int64_t p0 = (static_cast<int64_t>(item) % p.tiles_per_view) * p.tile;
+  const int64_t P = p.oH * p.oW, taps = p.kH * p.kW;
+  const int64_t count = std::min<int64_t>(p.tile, P - p0);
+  thread_local std::vector<float> a_buf, c_buf;
+  a_buf.assign(static_cast<size_t>(p.tile * p.C), 0.f);
+  c_buf.assign(static_cast<size_t>(p.tile * p.M), 0.f);
+  float* A = a_buf.data();  // [tile][C]: row i = pixel p0 + i, one tap's samples
+  float* Cacc = c_buf.data();  // [tile][M]
+  const float* img = p.x_nhwc + n * p.H * p.W * p.C;
+  const float* off = p.offset + n * 2 * taps * P;
+  const float* msk = p.mask ? p.mask + n * taps * P : nullptr;
+  const int64_t rows_used = (count + kMr - 1) / kMr * kMr;
+  for (int64_t t = 0; t < taps; ++t) {
+    const int64_t ky = t / p.kW, kx = t % p.kW;
+    for (int64_t i = 0; i < count; ++i) {
+      const int64_t q = p0 + i, oy = q / p.oW, ox = q % p.oW;
+      const float h = static_cast<float>(oy * p.a->stride_h - p.a->pad_t + ky * p.a->dil_h) + off[(2 * t) * P + q];
+      const float w = static_cast<float>(ox * p.a->stride_w - p.a->pad_l + kx * p.a->dil_w) + off[(2 * t + 1) * P + q];
+      const float m = msk ? msk[t * P + q] : 1.f;
+      blend(img, p.H, p.W, p.C, h, w, m, A + i * p.C);
+    }
+    for (int64_t j = 0; j < p.M / kNr; ++j) {
+      const float* B = p.w_packed + (j * p.K + t * p.C) * kNr;
+      for (int64_t r0 = 0; r0 < rows_used; r0 += kMr)
+        micro_kernel(A + r0 * p.C, p.C, B, p.C, Cacc + r0 * p.M + j * kNr, p.M);
+    }
+  }
+  float* Y = p.y + n * p.M * P + p0;
+  transpose(Cacc, p.M, Y, P, count, p.M);  // [count][M] -> Y[m][p0 + i]
+  if (p.bias != nullptr)
+    for (int64_t m = 0; m < p.M; ++m) {
+      const float b = p.bias[m];
+      for (int64_t i = 0; i < count; ++i) Y[m * P + i] += b;
+    }
+}
+
+struct Transpose {
+  const float* x; float* out; int64_t C, HW, chunk;
+};
+
+// X [N, C, HW] -> [N, HW, C]; item = (view, chunk of 64 channels).
+void transpose_chunk(void* user, size_t item) {
+  const Transpose& t = *static_cast<const Transpose*>(user);
+  const int64_t chunks = (t.C + t.chunk - 1) / t.chunk;
+  const int64_t n = static_cast<int64_t>(item) / chunks, c0 = (static_cast<int64_t>(item) % chunks) * t.chunk;
+  const int64_t rows = std::min(t.chunk, t.C - c0);
+  transpose(t.x + (n * t.C + c0) * t.HW, t.HW, t.out + n * t.C * t.HW + c0, t.C, rows, t.HW);
+}
+
+// packed[j][t * C + c][l] = W[16 j + l][c][t] (t = ky * kW + kx): the weights in panels of 16 output channels.
+void pack_weights(const float* w, int64_t M, int64_t C, int64_t taps, float* packed) {
+  const int64_t K = taps * C;
+  for (int64_t j = 0; j < M / kNr; ++j)
+    for (int64_t t = 0; t < taps; ++t)
+      for (int64_t c = 0; c < C; ++c)
+        for (int64_t l = 0; l < kNr; ++l) packed[(j * K + t * C + c) * kNr + l] = w[((j * kNr + l) * C + c) * taps + t];
+}
+
+OrtStatus* error(const std::string& msg) { return g_api->CreateStatus(ORT_INVALID_ARGUMENT, msg.c_str()); }
+
+#define ORT_TRY(expr)                      \
+  do {                                     \
+    OrtStatus* _s = (expr);                \
+    if (_s != nullptr) return _s;          \
+  } while (0)
+
+OrtStatus* shape_of(const OrtValue* v, std::vector<int64_t>* dims) {
+  OrtTensorTypeAndShapeInfo* info = nullptr;
+  ORT_TRY(g_api->GetTensorTypeAndShape(v, &info));
+  size_t n = 0;
+  OrtStatus* s = g_api->GetDimensionsCount(info, &n);
+  if (s == nullptr) {
+    dims->assign(n, 0);
+    s = g_api->GetDimensions(info, dims->data(), n);
+  }
+  g_api->ReleaseTensorTypeAndShapeInfo(info);
+  return s;
+}
+
+OrtStatus* input_data(OrtKernelContext* ctx, size_t i, const OrtValue** v, const float** data) {
+  ORT_TRY(g_api->KernelContext_GetInput(ctx, i, v));
+  if (*v == nullptr) { *data = nullptr; return nullptr; }
+  void* p = nullptr;
+  ORT_TRY(g_api->GetTensorMutableData(const_cast<OrtValue*>(*v), &p));
+  *data = static_cast<const float*>(p);
+  return nullptr;
+}
+
+OrtStatus* compute(Kernel* k, OrtKernelContext* ctx) {
+  const Attrs& a = k->a;
+  if (a.group != 1 || a.offset_group != 1) return error("ai.m2occ DeformConv: only group = offset_group = 1");
+  size_t n_in = 0;
+  ORT_TRY(g_api->KernelContext_GetInputCount(ctx, &n_in));
+  const OrtValue *vx, *vw, *voff, *vb = nullptr, *vm = nullptr;
+  const float *x, *w, *off, *bias = nullptr, *mask = nullptr;
+  ORT_TRY(input_data(ctx, 0, &vx, &x));
+  ORT_TRY(input_data(ctx, 1, &vw, &w));
+  ORT_TRY(input_data(ctx, 2, &voff, &off));
+  if (n_in > 3) ORT_TRY(input_data(ctx, 3, &vb, &bias));
+  if (n_in > 4) ORT_TRY(input_data(ctx, 4, &vm, &mask));
+  std::vector<int64_t> xs, ws, os;
+  ORT_TRY(shape_of(vx, &xs));
+  ORT_TRY(shape_of(vw, &ws));
+  ORT_TRY(shape_of(voff, &os));
+  if (xs.size() != 4 || ws.size() != 4 || os.size() != 4) return error("ai.m2occ DeformConv: X, W, offset must be 4-D");
+  Problem p{};
+  p.N = xs[0]; p.C = xs[1]; p.H = xs[2]; p.W = xs[3];
+  p.M = ws[0]; p.kH = ws[2]; p.kW = ws[3];
+  if (ws[1] != p.C) return error("ai.m2occ DeformConv: W's input channels differ from X's");
+  if (p.M % kNr != 0) return error("ai.m2occ DeformConv: output channels must be a multiple of 16");
+  p.oH = (p.H + a.pad_t + a.pad_b - (a.dil_h * (p.kH - 1) + 1)) / a.stride_h + 1;
+  p.oW = (p.W + a.pad_l + a.pad_r - (a.dil_w * (p.kW - 1) + 1)) / a.stride_w + 1;
+  if (os[0] != p.N || os[1] != 2 * p.kH * p.kW || os[2] != p.oH || os[3] != p.oW)
+    return error("ai.m2occ DeformConv: offset must be [N, 2*kH*kW, oH, oW]");
+  if (vm != nullptr) {
+    std::vector<int64_t> ms;
+    ORT_TRY(shape_of(vm, &ms));
+    if (ms.size() != 4 || ms[0] != p.N || ms[1] != p.kH * p.kW || ms[2] != p.oH || ms[3] != p.oW)
+      return error("ai.m2occ DeformConv: mask must be [N, kH*kW, oH, oW]");
+  }
+  p.K = p.kH * p.kW * p.C;
+  const int64_t out_dims[4] = {p.N, p.M, p.oH, p.oW};
+  OrtValue* vy = nullptr;
+  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 4, &vy));
+  void* yp = nullptr;
+  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
+  if (p.N == 0 || p.oH * p.oW == 0) return nullptr;
+
+  // The NHWC copy of X lives in a buffer of the calling thread, reused by every call (no fresh pages per call).
+  thread_local std::vector<float> x_nhwc;
+  x_nhwc.resize(static_cast<size_t>(p.N * p.H * p.W * p.C));
+  Transpose tr{x, x_nhwc.data(), p.C, p.H * p.W, 64};
+  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
+  const int64_t taps = p.kH * p.kW;
+  thread_local AlignedFloats* scratch = nullptr;
+  thread_local size_t scratch_size = 0;
+  const float* packed = k->packed;
+  if (packed == nullptr || k->packed_m != p.M || k->packed_k != p.K) {
+    if (scratch_size < static_cast<size_t>(p.M * p.K)) {
+      delete scratch;
+      scratch = new AlignedFloats(static_cast<size_t>(p.M * p.K));
+      scratch_size = static_cast<size_t>(p.M * p.K);
+    }
+    pack_weights(w, p.M, p.C, taps, scratch->data);
+    packed = scratch->data;
+  }
+  p.a = &a; p.x_nhwc = x_nhwc.data(); p.offset = off; p.mask = mask; p.bias = bias; p.w_packed = packed;
+  p.y = static_cast<float*>(yp);
+  // A tile's samples and accumulator together ~256 KB (half a Zen 3 / Skylake-SP core's L2).
+  p.tile = std::max<int64_t>(kMr, 65536 / (p.C + p.M) / kMr * kMr);
+  p.tiles_per_view = (p.oH * p.oW + p.tile - 1) / p.tile;
+  return g_api->KernelContext_ParallelFor(ctx, run_tile, static_cast<size_t>(p.N * p.tiles_per_view), 0, &p);
+}
+
+// ---- the OrtCustomOp plumbing ----
+
+OrtStatus* attr_ints(const OrtKernelInfo* info, const char* name, std::vector<int64_t>* out) {
+  size_t n = 0;
+  OrtStatus* s = g_api->KernelInfoGetAttributeArray_int64(info, name, nullptr, &n);
+  if (s != nullptr) { g_api->ReleaseStatus(s); out->clear(); return nullptr; }  // absent: the default
+  out->assign(n, 0);
+  return g_api->KernelInfoGetAttributeArray_int64(info, name, out->data(), &n);
+}
+
+int64_t attr_int(const OrtKernelInfo* info, const char* name, int64_t fallback) {
+  int64_t v = fallback;
+  OrtStatus* s = g_api->KernelInfoGetAttribute_int64(info, name, &v);
+  if (s != nullptr) { g_api->ReleaseStatus(s); return fallback; }
+  return v;
+}
+
+OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const OrtKernelInfo* info, void** out) {
+  auto* k = new Kernel();
+  std::vector<int64_t> v;
+  OrtStatus* s = attr_ints(info, "strides", &v);
+  if (s == nullptr && v.size() == 2) { k->a.stride_h = v[0]; k->a.stride_w = v[1]; }
+  if (s == nullptr) s = attr_ints(info, "pads", &v);
+  if (s == nullptr && v.size() == 4) { k->a.pad_t = v[0]; k->a.pad_l = v[1]; k->a.pad_b = v[2]; k->a.pad_r = v[3]; }
+  if (s == nullptr) s = attr_ints(info, "dilations", &v);
+  if (s == nullptr && v.size() == 2) { k->a.dil_h = v[0]; k->a.dil_w = v[1]; }
+  if (s != nullptr) { delete k; return s; }
+  k->a.group = attr_int(info, "group", 1);
+  k->a.offset_group = attr_int(info, "offset_group", 1);
+  int is_const = 0;
+  const OrtValue* wv = nullptr;
+  s = g_api->KernelInfoGetConstantInput_tensor(info, 1, &is_const, &wv);
+  if (s != nullptr) { g_api->ReleaseStatus(s); is_const = 0; }
+  if (is_const && wv != nullptr) {
+    std::vector<int64_t> ws;
+    void* wp = nullptr;
+    if (shape_of(wv, &ws) == nullptr && ws.size() == 4 && ws[0] % kNr == 0 &&
+        g_api->GetTensorMutableData(const_cast<OrtValue*>(wv), &wp) == nullptr) {
+      k->packed_m = ws[0];
+      k->packed_k = ws[1] * ws[2] * ws[3];
+      // 64-byte aligned inside the vector: over-allocate by 16 floats and round the start up
+      k->packed_storage.resize(static_cast<size_t>(k->packed_m * k->packed_k + 16));
+      const uintptr_t base = reinterpret_cast<uintptr_t>(k->packed_storage.data());
+      k->packed = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
+      pack_weights(static_cast<const float*>(wp), ws[0], ws[1], ws[2] * ws[3], k->packed);
+    }
+  }
+  *out = k;
+  return nullptr;
+}
+
+OrtStatus* ORT_API_CALL kernel_compute(void* kernel, OrtKernelContext* ctx) {
+  return compute(static_cast<Kernel*>(kernel), ctx);
+}
+void ORT_API_CALL kernel_destroy(void* kernel) { delete static_cast<Kernel*>(kernel); }
+const char* ORT_API_CALL op_name(const OrtCustomOp*) { return "DeformConv"; }
+const char* ORT_API_CALL op_ep(const OrtCustomOp*) { return "CPUExecutionProvider"; }
+ONNXTensorElementDataType ORT_API_CALL io_type(const OrtCustomOp*, size_t) {
+  return ONNX_TENSOR_ELEMENT_DATA_TYPE_FLOAT;
+}
+size_t ORT_API_CALL input_count(const OrtCustomOp*) { return 5; }
+size_t ORT_API_CALL output_count(const OrtCustomOp*) { return 1; }
+OrtCustomOpInputOutputCharacteristic ORT_API_CALL input_kind(const OrtCustomOp*, size_t i) {
+  return i < 3 ? INPUT_OUTPUT_REQUIRED : INPUT_OUTPUT_OPTIONAL;
+}
+OrtCustomOpInputOutputCharacteristic ORT_API_CALL output_kind(const OrtCustomOp*, size_t) {
+  return INPUT_OUTPUT_REQUIRED;
+}
+OrtMemType ORT_API_CALL input_mem(const OrtCustomOp*, size_t) { return OrtMemTypeDefault; }
+int ORT_API_CALL zero(const OrtCustomOp*) { return 0; }
+int ORT_API_CALL one(const OrtCustomOp*) { return 1; }
+int ORT_API_CALL max_version(const OrtCustomOp*) { return 1 << 30; }
+
+OrtCustomOp make_op() {
+  OrtCustomOp op;
+  std::memset(&op, 0, sizeof(op));
+  op.version = 17;  // the struct's fields up to KernelComputeV2 / GetStartVersion are what this library fills
+  op.GetName = op_name;
+  op.GetExecutionProviderType = op_ep;
+  op.GetInputType = io_type;
+  op.GetInputTypeCount = input_count;
+  op.GetOutputType = io_type;
+  op.GetOutputTypeCount = output_count;
+  op.GetInputCharacteristic = input_kind;
+  op.GetOutputCharacteristic = output_kind;
+  op.GetInputMemoryType = input_mem;
+  op.GetVariadicInputMinArity = one;
+  op.GetVariadicInputHomogeneity = zero;
+  op.GetVariadicOutputMinArity = one;
+  op.GetVariadicOutputHomogeneity = zero;
+  op.CreateKernelV2 = create_kernel;
+  op.KernelComputeV2 = kernel_compute;
+  op.KernelDestroy = kernel_destroy;
+  op.GetStartVersion = one;
+  op.GetEndVersion = max_version;
+  return op;
+}
+
+OrtCustomOp g_deform_conv = make_op();
+
+}  // namespace
+
+extern "C" {
+
+// The library's entry point (OrtApi::RegisterCustomOpsLibrary_V2 / SessionOptions.register_custom_ops_library).
+__attribute__((visibility("default"))) OrtStatus* ORT_API_CALL RegisterCustomOps(OrtSessionOptions* options,
+                                                                                  const OrtApiBase* base) {
+  g_api = base->GetApi(17);
+  if (g_api == nullptr) return nullptr;  // ONNX Runtime older than 1.17: nothing registered, the graph fails to load
+  OrtCustomOpDomain* domain = nullptr;
+  ORT_TRY(g_api->CreateCustomOpDomain("ai.m2occ", &domain));
+  ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_deform_conv));
+  return g_api->AddCustomOpDomain(options, domain);
+}
+
+}  // extern "C"

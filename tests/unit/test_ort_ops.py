@@ -1,0 +1,101 @@
+"""The fused DCNv2 kernel (m2occ.model.inference.ort_ops) computes what eager's torchvision op and ONNX Runtime's own
+DeformConv compute, and the graph rewrite touches only the nodes it can run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import onnx
+import onnxruntime as ort
+import pytest
+import torch
+from onnx import TensorProto, helper, numpy_helper
+from torchvision.ops import deform_conv2d
+
+from m2occ.model.inference import ort_ops
+
+pytestmark = pytest.mark.skipif(ort_ops.fused_library() is None,
+                                reason="this CPU lacks AVX2 + FMA, the kernel's code")
+
+
+def _graph(w: np.ndarray, b: np.ndarray | None, x_shape: tuple, off_shape: tuple, *, stride: int, pad: int,
+           dilation: int) -> onnx.ModelProto:
+    inits = [numpy_helper.from_array(w, "w")] + ([numpy_helper.from_array(b, "b")] if b is not None else [])
+    node = helper.make_node("DeformConv", ["x", "w", "off", "b" if b is not None else "", "mask"], ["y"],
+                            strides=[stride, stride], pads=[pad] * 4, dilations=[dilation, dilation])
+    mask_shape = (off_shape[0], off_shape[1] // 2, *off_shape[2:])
+    graph = helper.make_graph(
+        [node], "dcn",
+        [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x_shape)),
+         helper.make_tensor_value_info("off", TensorProto.FLOAT, list(off_shape)),
+         helper.make_tensor_value_info("mask", TensorProto.FLOAT, list(mask_shape))],
+        [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], inits)
+    return helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)])
+
+
+def _run(model: onnx.ModelProto, feed: dict[str, np.ndarray], *, fused: bool) -> np.ndarray:
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 2
+    if fused:
+        assert ort_ops.fuse_deform_conv(model) == 1
+        opts.register_custom_ops_library(str(ort_ops.LIBRARY))
+    sess = ort.InferenceSession(model.SerializeToString(), opts, providers=["CPUExecutionProvider"])
+    return sess.run(None, feed)[0]
+
+
+@pytest.mark.parametrize(("n", "c", "m", "hw", "stride", "pad", "dilation", "bias"), [
+    (2, 24, 32, (7, 9), 1, 1, 1, True),   # the trunk's form: 3x3, stride 1, pad 1
+    (1, 5, 16, (11, 6), 2, 2, 2, False),  # stride, dilation, channels not a multiple of 8, no bias
+    (3, 16, 48, (1, 13), 1, 1, 1, True),  # one row: most taps fall outside
+])
+def test_fused_kernel_matches_torchvision_and_onnxruntime(n: int, c: int, m: int, hw: tuple[int, int], stride: int,
+                                                           pad: int, dilation: int, bias: bool) -> None:
+    rng = np.random.default_rng(0)
+    h, w_ = hw
+    oh = (h + 2 * pad - dilation * 2 - 1) // stride + 1
+    ow = (w_ + 2 * pad - dilation * 2 - 1) // stride + 1
+    x = rng.standard_normal((n, c, h, w_), dtype=np.float32)
+    # offsets of several pixels: many samples land between pixels, some outside the input altogether
+    off = (rng.standard_normal((n, 18, oh, ow)) * 3).astype(np.float32)
+    mask = rng.random((n, 9, oh, ow), dtype=np.float32)
+    mask[:, 0] = 0.0  # a masked-out tap
+    w = (rng.standard_normal((m, c, 3, 3)) * 0.2).astype(np.float32)
+    b = rng.standard_normal(m).astype(np.float32) if bias else None
+    feed = {"x": x, "off": off, "mask": mask}
+    eager = deform_conv2d(torch.from_numpy(x), torch.from_numpy(off), torch.from_numpy(w),
+                          None if b is None else torch.from_numpy(b), stride=stride, padding=pad,
+                          dilation=dilation, mask=torch.from_numpy(mask)).numpy()
+    theirs = _run(_graph(w, b, x.shape, off.shape, stride=stride, pad=pad, dilation=dilation), feed, fused=False)
+    ours = _run(_graph(w, b, x.shape, off.shape, stride=stride, pad=pad, dilation=dilation), feed, fused=True)
+    assert ours.shape == eager.shape == (n, m, oh, ow)
+    scale = float(np.abs(eager).max())
+    assert np.abs(ours - eager).max() <= 1e-5 * scale
+    assert np.abs(ours - theirs).max() <= 1e-5 * scale
+
+
+def test_rewrite_leaves_what_the_kernel_cannot_run() -> None:
+    """20 output channels (not a multiple of 16) and a grouped DCN stay ONNX Runtime's; the others are rewritten."""
+    shapes = {"a": (32, 8), "b": (20, 8), "c": (32, 4)}
+    nodes, inits = [], []
+    for name, (m, c) in shapes.items():
+        inits.append(numpy_helper.from_array(np.zeros((m, c, 3, 3), np.float32), f"w_{name}"))
+        nodes.append(helper.make_node("DeformConv", ["x", f"w_{name}", "off"], [f"y_{name}"], pads=[1, 1, 1, 1],
+                                      group=2 if name == "c" else 1))
+    graph = helper.make_graph(nodes, "g", [helper.make_tensor_value_info("x", TensorProto.FLOAT, [1, 8, 4, 4]),
+                                           helper.make_tensor_value_info("off", TensorProto.FLOAT, [1, 18, 4, 4])],
+                              [helper.make_tensor_value_info(f"y_{k}", TensorProto.FLOAT, None) for k in shapes],
+                              inits)
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)])
+    assert ort_ops.fuse_deform_conv(model) == 1
+    assert [n.domain for n in model.graph.node] == [ort_ops.DOMAIN, "", ""]
+    assert any(o.domain == ort_ops.DOMAIN for o in model.opset_import)
+
+
+def test_session_source_is_the_path_without_deform_conv(tmp_path: Path) -> None:
+    graph = helper.make_graph([helper.make_node("Relu", ["x"], ["y"])], "g",
+                              [helper.make_tensor_value_info("x", TensorProto.FLOAT, [1])],
+                              [helper.make_tensor_value_info("y", TensorProto.FLOAT, [1])])
+    path = tmp_path / "relu.onnx"
+    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)]), str(path))
+    assert ort_ops.session_source(path, ort.SessionOptions()) == str(path)
