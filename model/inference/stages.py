@@ -49,7 +49,7 @@ from m2occ.model.data.nuscenes import full_extent, normalize_images
 from m2occ.model.inference.capabilities import openvino_core
 from m2occ.model.inference.checkpoint import INT8_STAGES
 from m2occ.model.inference.export import GRAPH_OUTPUTS, graph_slots, rig_lidar2img, trace_onnx
-from m2occ.model.inference.ort_ops import session_source
+from m2occ.model.inference.ort_ops import session_sources
 from m2occ.model.network.m2occ import M2Occ, neighbour_table
 from m2occ.model.network.rig import Rig
 
@@ -441,11 +441,9 @@ class OrtStages:
         opts.log_severity_level = 3
         self._levels = level_names(model)
         self._filled = filled_names(model)
-        # the backbone holds the network's DCNv2 layers: ONNX Runtime runs them with our fused kernel where it is
-        # built (m2occ.model.inference.ort_ops); the other stages have none
-        sources = {s: session_source(graphs[s], opts) if s == "backbone" else str(graphs[s]) for s in stages_of(model)}
-        self._ort = {s: ort.InferenceSession(src, opts, providers=["CPUExecutionProvider"])
-                     for s, src in sources.items()}
+        # DCNv2 and 3-D convolutions run in our fused kernels where they are built (m2occ.model.inference.ort_ops)
+        sources = session_sources({s: graphs[s] for s in stages_of(model)}, opts)
+        self._ort = {s: ort.InferenceSession(src, opts, providers=["CPUExecutionProvider"]) for s, src in sources.items()}
         check_backbone_inputs(model, [i.name for i in self._ort["backbone"].get_inputs()], graphs["backbone"])
 
     def backbone(self, images: torch.Tensor, extent: torch.Tensor | None) -> list[torch.Tensor]:

@@ -38,7 +38,7 @@ def _run(model: onnx.ModelProto, feed: dict[str, np.ndarray], *, fused: bool) ->
     opts = ort.SessionOptions()
     opts.intra_op_num_threads = 2
     if fused:
-        assert ort_ops.fuse_deform_conv(model) == 1
+        assert ort_ops.fuse(model) == 1
         opts.register_custom_ops_library(str(ort_ops.LIBRARY))
     sess = ort.InferenceSession(model.SerializeToString(), opts, providers=["CPUExecutionProvider"])
     return sess.run(None, feed)[0]
@@ -87,15 +87,59 @@ def test_rewrite_leaves_what_the_kernel_cannot_run() -> None:
                               [helper.make_tensor_value_info(f"y_{k}", TensorProto.FLOAT, None) for k in shapes],
                               inits)
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)])
-    assert ort_ops.fuse_deform_conv(model) == 1
+    assert ort_ops.fuse(model) == 1
     assert [n.domain for n in model.graph.node] == [ort_ops.DOMAIN, "", ""]
     assert any(o.domain == ort_ops.DOMAIN for o in model.opset_import)
 
 
-def test_session_source_is_the_path_without_deform_conv(tmp_path: Path) -> None:
+def test_session_sources_keep_the_path_without_fusable_nodes(tmp_path: Path) -> None:
     graph = helper.make_graph([helper.make_node("Relu", ["x"], ["y"])], "g",
                               [helper.make_tensor_value_info("x", TensorProto.FLOAT, [1])],
                               [helper.make_tensor_value_info("y", TensorProto.FLOAT, [1])])
     path = tmp_path / "relu.onnx"
     onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)]), str(path))
-    assert ort_ops.session_source(path, ort.SessionOptions()) == str(path)
+    assert ort_ops.session_sources({"g": path}, ort.SessionOptions()) == {"g": str(path)}
+
+
+def _conv3d_graph(w: np.ndarray, x_shape: tuple, pads: list[int]) -> onnx.ModelProto:
+    graph = helper.make_graph(
+        [helper.make_node("Conv", ["x", "w"], ["y"], pads=pads)], "conv3d",
+        [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x_shape))],
+        [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], [numpy_helper.from_array(w, "w")])
+    return helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+
+
+@pytest.mark.parametrize(("c", "m", "dims", "kernel", "pads"), [
+    (24, 32, (5, 6, 3), (3, 3, 3), [1, 1, 1, 1, 1, 1]),  # the decoder's form; 24 channels: taps grouped per GEMM block
+    (5, 16, (4, 7, 2), (3, 3, 3), [1, 1, 1, 1, 1, 1]),   # channels not a multiple of 8
+    (16, 16, (3, 4, 5), (1, 3, 3), [0, 1, 1, 0, 1, 1]),  # a kernel of another size, asymmetric per axis
+])
+def test_fused_conv3d_matches_torch_and_onnxruntime(c: int, m: int, dims: tuple, kernel: tuple,
+                                                     pads: list[int]) -> None:
+    rng = np.random.default_rng(1)
+    x = rng.standard_normal((2, c, *dims), dtype=np.float32)
+    w = (rng.standard_normal((m, c, *kernel)) * 0.2).astype(np.float32)
+    eager = torch.nn.functional.conv3d(torch.from_numpy(x), torch.from_numpy(w), padding=tuple(pads[:3])).numpy()
+    theirs = _run(_conv3d_graph(w, x.shape, pads), {"x": x}, fused=False)
+    ours = _run(_conv3d_graph(w, x.shape, pads), {"x": x}, fused=True)
+    assert ours.shape == eager.shape == (2, m, *dims)
+    scale = float(np.abs(eager).max())
+    assert np.abs(ours - eager).max() <= 1e-5 * scale
+    assert np.abs(ours - theirs).max() <= 1e-5 * scale
+
+
+def test_rewrite_keeps_convolutions_the_kernel_does_not_run() -> None:
+    """A 2-D conv, a strided 3-D conv, one with a bias and one with 20 outputs stay ONNX Runtime's."""
+    cases = {"ok": ((16, 8, 3, 3, 3), {"pads": [1] * 6}), "2d": ((16, 8, 3, 3), {"pads": [1] * 4}),
+             "strided": ((16, 8, 3, 3, 3), {"pads": [1] * 6, "strides": [2, 2, 2]}),
+             "bias": ((16, 8, 3, 3, 3), {"pads": [1] * 6}), "m20": ((20, 8, 3, 3, 3), {"pads": [1] * 6})}
+    nodes, inits = [], [numpy_helper.from_array(np.zeros(16, np.float32), "b")]
+    for name, (shape, attrs) in cases.items():
+        inits.append(numpy_helper.from_array(np.zeros(shape, np.float32), f"w_{name}"))
+        inputs = ["x", f"w_{name}"] + (["b"] if name == "bias" else [])
+        nodes.append(helper.make_node("Conv", inputs, [f"y_{name}"], **attrs))
+    graph = helper.make_graph(nodes, "g", [helper.make_tensor_value_info("x", TensorProto.FLOAT, None)],
+                              [helper.make_tensor_value_info(f"y_{k}", TensorProto.FLOAT, None) for k in cases], inits)
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    assert ort_ops.fuse(model) == 1
+    assert [(n.domain, n.op_type) for n in model.graph.node] == [(ort_ops.DOMAIN, "Conv3d")] + [("", "Conv")] * 4

@@ -1,15 +1,20 @@
-"""ONNX Runtime sessions with this project's fused DCNv2 kernel: the library, and the graph rewrite that uses it.
+"""ONNX Runtime sessions with this project's fused kernels: the library, and the graph rewrite that uses it.
 
-``deform_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) is ONNX's
-``DeformConv`` as one AVX2 kernel: channel-vectorised bilinear sampling into a cache-sized tile, then an FMA
-micro-kernel, instead of ONNX Runtime's scalar whole-view im2col and a separate GEMM (1.2-1.3x faster per layer on a
-Zen 3; results/surroundocc/serving-avx2.md). The exported graphs keep the standard op (OpenVINO and Triton read
-the same files); ``session_source`` hands ONNX Runtime a copy whose ``DeformConv`` nodes are the library's
-``ai.m2occ`` op, where the library is built and the CPU runs it.
+``deform_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) holds two AVX2
+kernels of one design, an implicit GEMM: per tap, a tile of output positions gathers its input rows (channels
+contiguous) into a cache-sized block, and a 6x16 FMA micro-kernel multiplies it by the weights, packed once.
+* ``DeformConv`` (DCNv2, the paper backbone's 26 layers): the gather is the bilinear sample, vectorised over
+  channels; ONNX Runtime's own op builds a scalar whole-view im2col and then calls a GEMM.
+* ``Conv3d`` (the decoder's 3x3x3 convolutions): the gather is a shifted copy; ONNX Runtime runs 3-D convolutions
+  as an im2col and a GEMM (its blocked NCHWc kernels are 2-D only).
+Each is 1.1-1.3x ONNX Runtime's op of the same shape on a Zen 3 (results/surroundocc/serving-avx2.md). The exported
+graphs keep the standard ops (OpenVINO and Triton read the same files); ``session_sources`` hands ONNX Runtime a copy
+whose eligible nodes are the library's ``ai.m2occ`` ops, where the library is built and the CPU runs it.
 
 Decisions a user should know:
-* Only nodes the kernel computes are rewritten: ``group = offset_group = 1``, output channels a multiple of 16,
-  the weight an initializer. Any other ``DeformConv`` stays ONNX Runtime's.
+* Only nodes the kernels compute are rewritten: output channels a multiple of 16 and the weight an initializer;
+  ``DeformConv`` with ``group = offset_group = 1``; ``Conv`` with a 5-D weight, no bias, group 1, stride 1,
+  dilation 1 and the padding that keeps the size. Every other node stays ONNX Runtime's.
 * Without the library (not built, or a CPU without AVX2 + FMA) the graph is served unchanged, by ONNX Runtime's own
   op, with the same results; ``fused_library`` says which, and ``m2occ capabilities`` reports it.
 * Both compute the same function; they differ by float rounding (summation order), as two GEMMs do:
@@ -24,7 +29,7 @@ from typing import Any
 
 from m2occ.model.inference.capabilities import cpu_flags
 
-__all__ = ["DOMAIN", "LIBRARY", "fuse_deform_conv", "fused_library", "session_source"]
+__all__ = ["DOMAIN", "LIBRARY", "fuse", "fused_library", "session_sources"]
 
 DOMAIN = "ai.m2occ"
 LIBRARY = Path(__file__).with_name("libm2occ_ort_ops.so")
@@ -47,20 +52,47 @@ def _ints(node: Any, name: str, default: int) -> int:
     return default
 
 
-def fuse_deform_conv(model: Any) -> int:
-    """Point every ``DeformConv`` node of ``model`` (an ``onnx.ModelProto``, edited in place) that the kernel computes
-    at the library's op; returns how many it rewrote (0: ``model`` unchanged)."""
+def _list(node: Any, name: str) -> list[int] | None:
+    import onnx
+
+    for a in node.attribute:
+        if a.name == name:
+            return [int(v) for v in onnx.helper.get_attribute_value(a)]
+    return None
+
+
+def _conv3d_runs(node: Any, w: Any) -> bool:
+    """Whether the kernel computes this 3-D ``Conv``: group 1, stride 1, dilation 1, pads that keep the size."""
+    kernel = list(w.dims[2:])
+    pads = _list(node, "pads") or [0] * 6
+    if node.input[2:] and node.input[2]:
+        return False  # a bias: none of the decoder's 3-D convs has one, so the kernel's bias path stays untested
+    return (_ints(node, "group", 1) == 1 and all(v == 1 for v in _list(node, "strides") or [1])
+            and all(v == 1 for v in _list(node, "dilations") or [1])
+            and all(pads[d] + pads[3 + d] == kernel[d] - 1 for d in range(3))
+            and not any(a.name == "auto_pad" for a in node.attribute))
+
+
+def fuse(model: Any) -> int:
+    """Point every ``DeformConv`` and 3-D ``Conv`` node of ``model`` (an ``onnx.ModelProto``, edited in place) that the
+    kernels compute at the library's ops; returns how many it rewrote (0: ``model`` unchanged)."""
     import onnx
 
     weights = {t.name: t for t in model.graph.initializer}
     count = 0
     for node in model.graph.node:
-        if node.op_type != "DeformConv" or node.domain not in ("", "ai.onnx"):
+        if node.domain not in ("", "ai.onnx") or node.op_type not in ("DeformConv", "Conv"):
             continue
         w = weights.get(node.input[1])
-        if (w is None or len(w.dims) != 4 or w.dims[0] % 16 or w.data_type != onnx.TensorProto.FLOAT
-                or _ints(node, "group", 1) != 1 or _ints(node, "offset_group", 1) != 1):
+        if w is None or w.dims[0] % 16 or w.data_type != onnx.TensorProto.FLOAT:
             continue
+        if node.op_type == "DeformConv":
+            if len(w.dims) != 4 or _ints(node, "group", 1) != 1 or _ints(node, "offset_group", 1) != 1:
+                continue
+        elif len(w.dims) != 5 or not _conv3d_runs(node, w):
+            continue
+        else:
+            node.op_type = "Conv3d"
         node.domain = DOMAIN
         count += 1
     if count and not any(o.domain == DOMAIN for o in model.opset_import):
@@ -68,17 +100,20 @@ def fuse_deform_conv(model: Any) -> int:
     return count
 
 
-def session_source(path: Path, opts: Any) -> str | bytes:
-    """What to give ``onnxruntime.InferenceSession`` for the graph at ``path``: its rewritten bytes, with the library
-    registered in ``opts`` (an ``onnxruntime.SessionOptions``), where ``path`` has nodes the kernel computes and the
-    library is usable here; else ``path`` itself."""
+def session_sources(graphs: dict[str, Path], opts: Any) -> dict[str, str | bytes]:
+    """What to give ``onnxruntime.InferenceSession`` for each graph file of ``graphs``: its rewritten bytes where it
+    has nodes the kernels compute and the library is usable here, else its path. Registers the library in ``opts``
+    (an ``onnxruntime.SessionOptions``, to be used for these sessions) once, where any graph was rewritten."""
     import onnx
 
     library = fused_library()
+    out: dict[str, str | bytes] = {name: str(path) for name, path in graphs.items()}
     if library is None:
-        return str(path)
-    model = onnx.load(str(path))
-    if fuse_deform_conv(model) == 0:
-        return str(path)
-    opts.register_custom_ops_library(str(library))
-    return model.SerializeToString()
+        return out
+    for name, path in graphs.items():
+        model = onnx.load(str(path))
+        if fuse(model):
+            out[name] = model.SerializeToString()
+    if any(isinstance(v, bytes) for v in out.values()):
+        opts.register_custom_ops_library(str(library))
+    return out

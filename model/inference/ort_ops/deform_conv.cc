@@ -50,7 +50,9 @@ struct Attrs {
 };
 
 struct Kernel {
-  Attrs a;
+  Attrs a;                               // DeformConv's (2-D) attributes
+  std::vector<int64_t> pads, strides, dilations;  // as given (Conv3d reads these)
+  int64_t conv_group = 1;
   // W packed at kernel creation when it is a constant initializer (every graph m2occ exports); else per call.
   std::vector<float, std::allocator<float>> packed_storage;
   float* packed = nullptr;
@@ -169,6 +171,25 @@ void transpose(const float* src, int64_t lss, float* dst, int64_t lds, int64_t r
     for (int64_t s = 0; s < cols; ++s) dst[s * lds + c] = src[c * lss + s];
 }
 
+// Cacc[tile][M] += A[rows][kblock] x (the weights' rows k0 .. k0 + kblock of every 16-channel panel).
+inline void tile_gemm(const float* A, int64_t rows, int64_t kblock, const float* w_packed, int64_t K, int64_t k0,
+                      int64_t M, float* Cacc) {
+  for (int64_t j = 0; j < M / kNr; ++j) {
+    const float* B = w_packed + (j * K + k0) * kNr;
+    for (int64_t r0 = 0; r0 < rows; r0 += kMr) micro_kernel(A + r0 * kblock, kblock, B, kblock, Cacc + r0 * M + j * kNr, M);
+  }
+}
+
+// Y[m][i] = Cacc[i][m] + bias[m] for the tile's count positions (Y: the tile's first position, row stride P).
+inline void write_tile(const float* Cacc, int64_t count, int64_t M, const float* bias, float* Y, int64_t P) {
+  transpose(Cacc, M, Y, P, count, M);
+  if (bias != nullptr)
+    for (int64_t m = 0; m < M; ++m) {
+      const float b = bias[m];
+      for (int64_t i = 0; i < count; ++i) Y[m * P + i] += b;
+    }
+}
+
 // One work item: p.tile consecutive output pixels of one view, all output channels. Per tap, the tile's samples
 // A_t [tile][C] (L2-sized) are multiplied by that tap's weight panels (16 KB each at C = 256: L1) into the tile's
 // accumulator [tile][M]; the weights are read from L3 once per tile, not once per 6 pixels.
@@ -196,19 +217,55 @@ void run_tile(void* user, size_t item) {
       const float m = msk ? msk[t * P + q] : 1.f;
       blend(img, p.H, p.W, p.C, h, w, m, A + i * p.C);
     }
-    for (int64_t j = 0; j < p.M / kNr; ++j) {
-      const float* B = p.w_packed + (j * p.K + t * p.C) * kNr;
-      for (int64_t r0 = 0; r0 < rows_used; r0 += kMr)
-        micro_kernel(A + r0 * p.C, p.C, B, p.C, Cacc + r0 * p.M + j * kNr, p.M);
-    }
+    tile_gemm(A, rows_used, p.C, p.w_packed, p.K, t * p.C, p.M, Cacc);
   }
-  float* Y = p.y + n * p.M * P + p0;
-  transpose(Cacc, p.M, Y, P, count, p.M);  // [count][M] -> Y[m][p0 + i]
-  if (p.bias != nullptr)
-    for (int64_t m = 0; m < p.M; ++m) {
-      const float b = p.bias[m];
-      for (int64_t i = 0; i < count; ++i) Y[m * P + i] += b;
+  write_tile(Cacc, count, p.M, p.bias, p.y + n * p.M * P + p0, P);
+}
+
+// ---- Conv 3x3x3 (any kernel size), stride 1, dilation 1, group 1: the same implicit GEMM, each tap a shifted copy ----
+
+struct Conv3dProblem {
+  int64_t N, C, D[3], M, k[3], pad[3], K, S;  // S = D0 * D1 * D2: output = input size (stride 1, "same" padding)
+  int64_t taps, group;                        // taps sampled per GEMM block (group * C >= 256 where C is small)
+  const float* x_last;                        // [N, S, C]
+  const float* w_packed;
+  const float* bias;
+  float* y;                                   // [N, M, S]
+  int64_t tile, tiles_per_view;
+};
+
+void run_conv3d_tile(void* user, size_t item) {
+  const Conv3dProblem& p = *static_cast<const Conv3dProblem*>(user);
+  const int64_t n = static_cast<int64_t>(item) / p.tiles_per_view;
+  const int64_t p0 = (static_cast<int64_t>(item) % p.tiles_per_view) * p.tile;
+  const int64_t count = std::min<int64_t>(p.tile, p.S - p0);
+  const int64_t rows_used = (count + kMr - 1) / kMr * kMr;
+  thread_local std::vector<float> a_buf, c_buf;
+  a_buf.assign(static_cast<size_t>(p.tile * p.group * p.C), 0.f);
+  c_buf.assign(static_cast<size_t>(p.tile * p.M), 0.f);
+  float* A = a_buf.data();  // [tile][g * C]: g taps' shifted rows per position
+  float* Cacc = c_buf.data();
+  const float* img = p.x_last + n * p.S * p.C;
+  for (int64_t t0 = 0; t0 < p.taps; t0 += p.group) {
+    const int64_t g = std::min(p.group, p.taps - t0), kb = g * p.C;
+    for (int64_t i = 0; i < count; ++i) {
+      const int64_t q = p0 + i;
+      const int64_t z0 = q / (p.D[1] * p.D[2]), z1 = (q / p.D[2]) % p.D[1], z2 = q % p.D[2];
+      for (int64_t u = 0; u < g; ++u) {
+        const int64_t t = t0 + u;
+        const int64_t a0 = z0 + t / (p.k[1] * p.k[2]) - p.pad[0];
+        const int64_t a1 = z1 + (t / p.k[2]) % p.k[1] - p.pad[1];
+        const int64_t a2 = z2 + t % p.k[2] - p.pad[2];
+        float* dst = A + i * kb + u * p.C;
+        if (a0 < 0 || a0 >= p.D[0] || a1 < 0 || a1 >= p.D[1] || a2 < 0 || a2 >= p.D[2])
+          std::memset(dst, 0, sizeof(float) * p.C);
+        else
+          std::memcpy(dst, img + ((a0 * p.D[1] + a1) * p.D[2] + a2) * p.C, sizeof(float) * p.C);
+      }
     }
+    tile_gemm(A, rows_used, kb, p.w_packed, p.K, t0 * p.C, p.M, Cacc);
+  }
+  write_tile(Cacc, count, p.M, p.bias, p.y + n * p.M * p.S + p0, p.S);
 }
 
 struct Transpose {
@@ -263,6 +320,18 @@ OrtStatus* input_data(OrtKernelContext* ctx, size_t i, const OrtValue** v, const
   return nullptr;
 }
 
+// The kernel's weights in panels: packed once at creation when W is a constant initializer, else per call into a
+// buffer of the calling thread.
+const float* packed_weights(const Kernel* k, const float* w, int64_t M, int64_t C, int64_t taps) {
+  if (k->packed != nullptr && k->packed_m == M && k->packed_k == C * taps) return k->packed;
+  thread_local std::vector<float> scratch;
+  scratch.resize(static_cast<size_t>(M * C * taps + 16));
+  const uintptr_t base = reinterpret_cast<uintptr_t>(scratch.data());
+  float* out = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
+  pack_weights(w, M, C, taps, out);
+  return out;
+}
+
 OrtStatus* compute(Kernel* k, OrtKernelContext* ctx) {
   const Attrs& a = k->a;
   if (a.group != 1 || a.offset_group != 1) return error("ai.m2occ DeformConv: only group = offset_group = 1");
@@ -308,25 +377,63 @@ OrtStatus* compute(Kernel* k, OrtKernelContext* ctx) {
   x_nhwc.resize(static_cast<size_t>(p.N * p.H * p.W * p.C));
   Transpose tr{x, x_nhwc.data(), p.C, p.H * p.W, 64};
   ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
-  const int64_t taps = p.kH * p.kW;
-  thread_local AlignedFloats* scratch = nullptr;
-  thread_local size_t scratch_size = 0;
-  const float* packed = k->packed;
-  if (packed == nullptr || k->packed_m != p.M || k->packed_k != p.K) {
-    if (scratch_size < static_cast<size_t>(p.M * p.K)) {
-      delete scratch;
-      scratch = new AlignedFloats(static_cast<size_t>(p.M * p.K));
-      scratch_size = static_cast<size_t>(p.M * p.K);
-    }
-    pack_weights(w, p.M, p.C, taps, scratch->data);
-    packed = scratch->data;
-  }
+  const float* packed = packed_weights(k, w, p.M, p.C, p.kH * p.kW);
   p.a = &a; p.x_nhwc = x_nhwc.data(); p.offset = off; p.mask = mask; p.bias = bias; p.w_packed = packed;
   p.y = static_cast<float*>(yp);
   // A tile's samples and accumulator together ~256 KB (half a Zen 3 / Skylake-SP core's L2).
   p.tile = std::max<int64_t>(kMr, 65536 / (p.C + p.M) / kMr * kMr);
   p.tiles_per_view = (p.oH * p.oW + p.tile - 1) / p.tile;
   return g_api->KernelContext_ParallelFor(ctx, run_tile, static_cast<size_t>(p.N * p.tiles_per_view), 0, &p);
+}
+
+OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
+  const auto all = [](const std::vector<int64_t>& v, int64_t x) {
+    return std::all_of(v.begin(), v.end(), [x](int64_t e) { return e == x; });
+  };
+  if (k->conv_group != 1 || !all(k->strides, 1) || !all(k->dilations, 1))
+    return error("ai.m2occ Conv3d: only group 1, stride 1, dilation 1");
+  size_t n_in = 0;
+  ORT_TRY(g_api->KernelContext_GetInputCount(ctx, &n_in));
+  const OrtValue *vx, *vw, *vb = nullptr;
+  const float *x, *w, *bias = nullptr;
+  ORT_TRY(input_data(ctx, 0, &vx, &x));
+  ORT_TRY(input_data(ctx, 1, &vw, &w));
+  if (n_in > 2) ORT_TRY(input_data(ctx, 2, &vb, &bias));
+  std::vector<int64_t> xs, ws;
+  ORT_TRY(shape_of(vx, &xs));
+  ORT_TRY(shape_of(vw, &ws));
+  if (xs.size() != 5 || ws.size() != 5 || ws[1] != xs[1]) return error("ai.m2occ Conv3d: X [N, C, D, H, W], W [M, C, k, k, k]");
+  Conv3dProblem p{};
+  p.N = xs[0]; p.C = xs[1]; p.M = ws[0];
+  if (p.M % kNr != 0) return error("ai.m2occ Conv3d: output channels must be a multiple of 16");
+  p.S = 1; p.taps = 1;
+  for (int d = 0; d < 3; ++d) {
+    p.D[d] = xs[2 + d]; p.k[d] = ws[2 + d];
+    const int64_t lo = k->pads.empty() ? 0 : k->pads[d], hi = k->pads.empty() ? 0 : k->pads[3 + d];
+    // "same" size only: stride 1 and pads that sum to k - 1 on each axis, the decoder's 3x3x3 pad 1 among them
+    if (lo + hi != p.k[d] - 1) return error("ai.m2occ Conv3d: pads must keep the size (k - 1 in all per axis)");
+    p.pad[d] = lo;
+    p.S *= p.D[d]; p.taps *= p.k[d];
+  }
+  p.K = p.taps * p.C;
+  const int64_t out_dims[5] = {p.N, p.M, p.D[0], p.D[1], p.D[2]};
+  OrtValue* vy = nullptr;
+  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 5, &vy));
+  void* yp = nullptr;
+  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
+  if (p.N == 0 || p.S == 0) return nullptr;
+  thread_local std::vector<float> x_last;
+  x_last.resize(static_cast<size_t>(p.N * p.S * p.C));
+  Transpose tr{x, x_last.data(), p.C, p.S, 64};
+  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
+  p.x_last = x_last.data();
+  p.w_packed = packed_weights(k, w, p.M, p.C, p.taps);
+  p.bias = bias;
+  p.y = static_cast<float*>(yp);
+  p.group = std::max<int64_t>(1, 256 / p.C);  // a GEMM block of >= 256 (taps x channels) where C is small
+  p.tile = std::max<int64_t>(kMr, 65536 / (p.group * p.C + p.M) / kMr * kMr);
+  p.tiles_per_view = (p.S + p.tile - 1) / p.tile;
+  return g_api->KernelContext_ParallelFor(ctx, run_conv3d_tile, static_cast<size_t>(p.N * p.tiles_per_view), 0, &p);
 }
 
 // ---- the OrtCustomOp plumbing ----
@@ -349,15 +456,17 @@ int64_t attr_int(const OrtKernelInfo* info, const char* name, int64_t fallback) 
 OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const OrtKernelInfo* info, void** out) {
   auto* k = new Kernel();
   std::vector<int64_t> v;
-  OrtStatus* s = attr_ints(info, "strides", &v);
-  if (s == nullptr && v.size() == 2) { k->a.stride_h = v[0]; k->a.stride_w = v[1]; }
-  if (s == nullptr) s = attr_ints(info, "pads", &v);
+  OrtStatus* s = attr_ints(info, "strides", &k->strides);
+  if (s == nullptr && k->strides.size() == 2) { k->a.stride_h = k->strides[0]; k->a.stride_w = k->strides[1]; }
+  if (s == nullptr) s = attr_ints(info, "pads", &k->pads);
+  v = k->pads;
   if (s == nullptr && v.size() == 4) { k->a.pad_t = v[0]; k->a.pad_l = v[1]; k->a.pad_b = v[2]; k->a.pad_r = v[3]; }
-  if (s == nullptr) s = attr_ints(info, "dilations", &v);
-  if (s == nullptr && v.size() == 2) { k->a.dil_h = v[0]; k->a.dil_w = v[1]; }
+  if (s == nullptr) s = attr_ints(info, "dilations", &k->dilations);
+  if (s == nullptr && k->dilations.size() == 2) { k->a.dil_h = k->dilations[0]; k->a.dil_w = k->dilations[1]; }
   if (s != nullptr) { delete k; return s; }
   k->a.group = attr_int(info, "group", 1);
   k->a.offset_group = attr_int(info, "offset_group", 1);
+  k->conv_group = k->a.group;
   int is_const = 0;
   const OrtValue* wv = nullptr;
   s = g_api->KernelInfoGetConstantInput_tensor(info, 1, &is_const, &wv);
@@ -365,15 +474,17 @@ OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const O
   if (is_const && wv != nullptr) {
     std::vector<int64_t> ws;
     void* wp = nullptr;
-    if (shape_of(wv, &ws) == nullptr && ws.size() == 4 && ws[0] % kNr == 0 &&
+    if (shape_of(wv, &ws) == nullptr && ws.size() >= 3 && ws[0] % kNr == 0 &&
         g_api->GetTensorMutableData(const_cast<OrtValue*>(wv), &wp) == nullptr) {
       k->packed_m = ws[0];
-      k->packed_k = ws[1] * ws[2] * ws[3];
+      int64_t taps = 1;
+      for (size_t d = 2; d < ws.size(); ++d) taps *= ws[d];
+      k->packed_k = ws[1] * taps;
       // 64-byte aligned inside the vector: over-allocate by 16 floats and round the start up
       k->packed_storage.resize(static_cast<size_t>(k->packed_m * k->packed_k + 16));
       const uintptr_t base = reinterpret_cast<uintptr_t>(k->packed_storage.data());
       k->packed = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
-      pack_weights(static_cast<const float*>(wp), ws[0], ws[1], ws[2] * ws[3], k->packed);
+      pack_weights(static_cast<const float*>(wp), ws[0], ws[1], taps, k->packed);
     }
   }
   *out = k;
@@ -383,16 +494,24 @@ OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const O
 OrtStatus* ORT_API_CALL kernel_compute(void* kernel, OrtKernelContext* ctx) {
   return compute(static_cast<Kernel*>(kernel), ctx);
 }
+OrtStatus* ORT_API_CALL conv3d_compute(void* kernel, OrtKernelContext* ctx) {
+  return compute_conv3d(static_cast<Kernel*>(kernel), ctx);
+}
 void ORT_API_CALL kernel_destroy(void* kernel) { delete static_cast<Kernel*>(kernel); }
 const char* ORT_API_CALL op_name(const OrtCustomOp*) { return "DeformConv"; }
+const char* ORT_API_CALL conv3d_name(const OrtCustomOp*) { return "Conv3d"; }
 const char* ORT_API_CALL op_ep(const OrtCustomOp*) { return "CPUExecutionProvider"; }
 ONNXTensorElementDataType ORT_API_CALL io_type(const OrtCustomOp*, size_t) {
   return ONNX_TENSOR_ELEMENT_DATA_TYPE_FLOAT;
 }
 size_t ORT_API_CALL input_count(const OrtCustomOp*) { return 5; }
+size_t ORT_API_CALL conv3d_input_count(const OrtCustomOp*) { return 3; }
 size_t ORT_API_CALL output_count(const OrtCustomOp*) { return 1; }
 OrtCustomOpInputOutputCharacteristic ORT_API_CALL input_kind(const OrtCustomOp*, size_t i) {
   return i < 3 ? INPUT_OUTPUT_REQUIRED : INPUT_OUTPUT_OPTIONAL;
+}
+OrtCustomOpInputOutputCharacteristic ORT_API_CALL conv3d_input_kind(const OrtCustomOp*, size_t i) {
+  return i < 2 ? INPUT_OUTPUT_REQUIRED : INPUT_OUTPUT_OPTIONAL;
 }
 OrtCustomOpInputOutputCharacteristic ORT_API_CALL output_kind(const OrtCustomOp*, size_t) {
   return INPUT_OUTPUT_REQUIRED;
@@ -427,7 +546,17 @@ OrtCustomOp make_op() {
   return op;
 }
 
+OrtCustomOp make_conv3d_op() {
+  OrtCustomOp op = make_op();
+  op.GetName = conv3d_name;
+  op.GetInputTypeCount = conv3d_input_count;
+  op.GetInputCharacteristic = conv3d_input_kind;
+  op.KernelComputeV2 = conv3d_compute;
+  return op;
+}
+
 OrtCustomOp g_deform_conv = make_op();
+OrtCustomOp g_conv3d = make_conv3d_op();
 
 }  // namespace
 
@@ -441,6 +570,7 @@ __attribute__((visibility("default"))) OrtStatus* ORT_API_CALL RegisterCustomOps
   OrtCustomOpDomain* domain = nullptr;
   ORT_TRY(g_api->CreateCustomOpDomain("ai.m2occ", &domain));
   ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_deform_conv));
+  ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_conv3d));
   return g_api->AddCustomOpDomain(options, domain);
 }
 
