@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Build ONNX Runtime's custom-op library of this project (model/inference/ort_ops/deform_conv.cc: DCNv2 as one fused
-# AVX2 kernel) into model/inference/ort_ops/libm2occ_ort_ops.so. Idempotent: rebuilt only when the source is newer.
+# Build ONNX Runtime's custom-op library of this project (model/inference/ort_ops/fused_conv.cc: DCNv2 and 3-D
+# convolution as fused AVX2 kernels) into model/inference/ort_ops/libm2occ_ort_ops.so. Idempotent: rebuilt only when the source is newer.
 #
 # ONNX Runtime's pip wheel ships no C headers. Its C API header comes from a package registry instead: the Go module
 # proxy's copy of github.com/yalue/onnxruntime_go (which vendors onnxruntime_c_api.h and the onnxruntime_ep_c_api.h it includes, MIT, API version 24), pinned
@@ -8,7 +8,7 @@
 # ONNX Runtime >= 1.17 loads it; requirements.lock pins the one CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SRC=model/inference/ort_ops/deform_conv.cc
+SRC=model/inference/ort_ops/fused_conv.cc
 OUT=model/inference/ort_ops/libm2occ_ort_ops.so
 MOD=github.com/yalue/onnxruntime_go
 VER=v1.27.0

@@ -1,13 +1,13 @@
 """ONNX Runtime sessions with this project's fused kernels: the library, and the graph rewrite that uses it.
 
-``deform_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) holds two AVX2
+``fused_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) holds two AVX2
 kernels of one design, an implicit GEMM: per tap, a tile of output positions gathers its input rows (channels
 contiguous) into a cache-sized block, and a 6x16 FMA micro-kernel multiplies it by the weights, packed once.
 * ``DeformConv`` (DCNv2, the paper backbone's 26 layers): the gather is the bilinear sample, vectorised over
   channels; ONNX Runtime's own op builds a scalar whole-view im2col and then calls a GEMM.
 * ``Conv3d`` (the decoder's 3x3x3 convolutions): the gather is a shifted copy; ONNX Runtime runs 3-D convolutions
   as an im2col and a GEMM (its blocked NCHWc kernels are 2-D only).
-Each is 1.1-1.3x ONNX Runtime's op of the same shape on a Zen 3 (results/surroundocc/serving-avx2.md). The exported
+Each is 1.1-1.3x ONNX Runtime's op of the same shape on a Zen 3 (results/surroundocc/fused-kernels.md). The exported
 graphs keep the standard ops (OpenVINO and Triton read the same files); ``session_sources`` hands ONNX Runtime a copy
 whose eligible nodes are the library's ``ai.m2occ`` ops, where the library is built and the CPU runs it.
 
@@ -16,7 +16,7 @@ Decisions a user should know:
   ``DeformConv`` with ``group = offset_group = 1``; ``Conv`` with a 5-D weight, no bias, group 1, stride 1,
   dilation 1 and the padding that keeps the size. Every other node stays ONNX Runtime's.
 * Without the library (not built, or a CPU without AVX2 + FMA) the graph is served unchanged, by ONNX Runtime's own
-  op, with the same results; ``fused_library`` says which, and ``m2occ capabilities`` reports it.
+  ops, with the same results; ``fused_library`` says which, and the server's log names the nodes rewritten.
 * Both compute the same function; they differ by float rounding (summation order), as two GEMMs do:
   ``tests/unit/test_ort_ops.py`` holds them within 1e-5 relative of each other and of torchvision's
   ``deform_conv2d`` (eager), sampling outside the image included.
@@ -24,12 +24,15 @@ Decisions a user should know:
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any
 
 from m2occ.model.inference.capabilities import cpu_flags
 
 __all__ = ["DOMAIN", "LIBRARY", "fuse", "fused_library", "session_sources"]
+
+log = logging.getLogger(__name__)
 
 DOMAIN = "ai.m2occ"
 LIBRARY = Path(__file__).with_name("libm2occ_ort_ops.so")
@@ -112,8 +115,10 @@ def session_sources(graphs: dict[str, Path], opts: Any) -> dict[str, str | bytes
         return out
     for name, path in graphs.items():
         model = onnx.load(str(path))
-        if fuse(model):
+        count = fuse(model)
+        if count:
             out[name] = model.SerializeToString()
+            log.info("onnxruntime: %d nodes of the %s graph run in %s", count, name, library.name)
     if any(isinstance(v, bytes) for v in out.values()):
         opts.register_custom_ops_library(str(library))
     return out

@@ -1,18 +1,22 @@
-// ONNX Runtime custom-op library: DCNv2 (ONNX DeformConv semantics) as one fused CPU kernel, for AVX2 + FMA.
+// ONNX Runtime custom-op library: DCNv2 and 3-D convolution as fused CPU kernels (AVX2 + FMA), one design.
 //
 // Why: ONNX Runtime's own DeformConv builds a scalar NCHW im2col of the whole view, then calls a GEMM; on a 2-core
 // AMD Zen 3 it ran ResNet-101-DCN's 3x3 at 96-133 GFLOP/s against ~190 for a plain 3x3 Conv of the same shape, the
-// largest loss of the paper network's frame (results/surroundocc/serving-avx2.md). Here the bilinear sampling
-// is vectorised over channels (the input is transposed to NHWC once, so each sample is a blend of four contiguous
-// channel rows), it writes a small tile of pixels x (taps * channels) that stays in cache, and a 6x16 FMA
-// micro-kernel multiplies that tile by the weights, packed once per call in 16-output-channel panels.
+// largest loss of the paper network's frame. Its 3-D Conv is an im2col and a GEMM too (94-150 GFLOP/s there).
+// Both here are an implicit GEMM: the input is transposed once to channels-last, then per work item (a tile of
+// output positions sized so that its samples and accumulator stay in L2) and per tap, each position's input row is
+// gathered (DCN: a blend of four contiguous channel rows, the bilinear sample; Conv: a copy of the shifted row),
+// and a 6x16 FMA micro-kernel multiplies the tile by the tap's weights, packed once in 16-output-channel panels.
 //
-// Op: domain "ai.m2occ", name "DeformConv", the inputs, attributes and output of ONNX's DeformConv (opset 19):
-//   X [N, C, H, W], W [M, C, kH, kW], offset [N, 2*kH*kW, oH, oW] ((dy, dx) per tap), B [M] (optional),
-//   mask [N, kH*kW, oH, oW] (optional)  ->  Y [N, M, oH, oW]
-// with group = offset_group = 1 and M % 16 == 0 (m2occ.model.inference.ort_ops rewrites only such nodes; the kernel
-// refuses anything else with an error status). A sample outside the input (h <= -1, h >= H, w <= -1, w >= W) is 0,
-// and each of its four corners outside the input contributes 0, as in ONNX's and torchvision's definition.
+// Ops, domain "ai.m2occ" (m2occ.model.inference.ort_ops rewrites only the nodes they compute; anything else is
+// refused with an error status):
+//   DeformConv  the inputs, attributes and output of ONNX's DeformConv (opset 19): X [N, C, H, W], W [M, C, kH, kW],
+//               offset [N, 2*kH*kW, oH, oW] ((dy, dx) per tap), B [M] (optional), mask [N, kH*kW, oH, oW]
+//               (optional) -> Y [N, M, oH, oW]; group = offset_group = 1, M % 16 == 0. A sample outside the input
+//               (h <= -1, h >= H, w <= -1, w >= W) is 0, and each of its corners outside contributes 0, as in
+//               ONNX's and torchvision's definition.
+//   Conv3d      ONNX's Conv on X [N, C, D, H, W], W [M, C, kD, kH, kW], B [M] (optional): group 1, stride 1,
+//               dilation 1, pads that keep the size, M % 16 == 0.
 //
 // Built by scripts/build_ort_ops.sh against ONNX Runtime's C API header (API version 17 or later: ParallelFor).
 

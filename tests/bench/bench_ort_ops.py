@@ -1,0 +1,126 @@
+"""Benchmark: our fused kernels (m2occ.model.inference.ort_ops) against ONNX Runtime's own op, per layer shape.
+
+The paper network's shapes, each a one-node graph in two sessions of one process, ONNX Runtime's op and ours, the
+same weights and inputs; rounds interleaved, the best of ``--repeat`` runs per round, the median round reported:
+
+* DCNv2 (``DeformConv``): layer3's 23 blocks (6 views, 256 -> 256 channels, 58 x 100) and layer4's 3 (512, 29 x 50),
+  offsets of a few pixels, a mask in [0, 1).
+* 3x3x3 ``Conv``: the decoder's four level shapes and the head's finest one.
+
+Printed per shape: ms each, GFLOP/s each, the ratio; and this CPU's fp32 peak (``torch.mm`` 2048^3, best of 5) so
+that the shares are comparable across machines. Reported, not asserted. The CPU is printed.
+
+    .venv/bin/python -m tests.bench.bench_ort_ops [--threads 2] [--rounds 3] [--repeat 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+import onnx
+import onnxruntime as ort
+import torch
+from onnx import TensorProto, helper, numpy_helper
+
+from m2occ.model.inference import ort_ops
+from m2occ.model.inference.capabilities import cpu_model
+
+# name: (op, C, M, spatial, count per frame)
+SHAPES = {
+    "DCN layer3": ("DeformConv", 256, 256, (58, 100), 23),
+    "DCN layer4": ("DeformConv", 512, 512, (29, 50), 3),
+    "Conv3d encoders.0 (100x100x8)": ("Conv", 128, 128, (100, 100, 8), 2),
+    "Conv3d encoders.1 (50x50x4)": ("Conv", 256, 256, (50, 50, 4), 6),
+    "Conv3d encoders.2 (25x25x2)": ("Conv", 512, 512, (25, 25, 2), 12),
+    "Conv3d head (200x200x16)": ("Conv", 64, 32, (200, 200, 16), 1),
+}
+
+
+def _graph(op: str, c: int, m: int, spatial: tuple[int, ...]) -> tuple[onnx.ModelProto, dict[str, np.ndarray], float]:
+    rng = np.random.default_rng(0)
+    n = 6 if op == "DeformConv" else 1
+    x = rng.standard_normal((n, c, *spatial), dtype=np.float32)
+    w = (rng.standard_normal((m, c, *([3] * len(spatial)))) * 0.05).astype(np.float32)
+    inputs = [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x.shape))]
+    feed = {"x": x}
+    if op == "DeformConv":
+        feed["off"] = (rng.standard_normal((n, 18, *spatial)) * 2).astype(np.float32)
+        feed["mask"] = rng.random((n, 9, *spatial), dtype=np.float32)
+        inputs += [helper.make_tensor_value_info(k, TensorProto.FLOAT, list(feed[k].shape)) for k in ("off", "mask")]
+        node = helper.make_node("DeformConv", ["x", "w", "off", "", "mask"], ["y"], pads=[1] * 4)
+        opset = 19
+    else:
+        node = helper.make_node("Conv", ["x", "w"], ["y"], pads=[1] * 6)
+        opset = 17
+    graph = helper.make_graph([node], "g", inputs, [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+                              [numpy_helper.from_array(w, "w")])
+    flops = 2.0 * n * float(np.prod(spatial)) * c * w[0, 0].size * m
+    return helper.make_model(graph, opset_imports=[helper.make_opsetid("", opset)]), feed, flops
+
+
+def _session(model: onnx.ModelProto, threads: int, fused: bool) -> ort.InferenceSession:
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = threads
+    opts.inter_op_num_threads = 1
+    model = onnx.ModelProto.FromString(model.SerializeToString())
+    if fused:
+        assert ort_ops.fuse(model) == 1
+        opts.register_custom_ops_library(str(ort_ops.LIBRARY))
+    return ort.InferenceSession(model.SerializeToString(), opts, providers=["CPUExecutionProvider"])
+
+
+def _best(sess: ort.InferenceSession, feed: dict[str, np.ndarray], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        sess.run(None, feed)
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def fp32_peak(threads: int) -> float:
+    torch.set_num_threads(threads)
+    a, b = torch.randn(2048, 2048), torch.randn(2048, 2048)
+    torch.mm(a, b)
+    best = min(_timed(lambda: torch.mm(a, b)) for _ in range(5))
+    return 2 * 2048**3 / best / 1e9
+
+
+def _timed(fn: object) -> float:
+    t = time.perf_counter()
+    fn()  # type: ignore[operator]
+    return time.perf_counter() - t
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (median reported)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per round and session (best taken)")
+    args = ap.parse_args()
+    if ort_ops.fused_library() is None:
+        raise SystemExit("bench_ort_ops: the library is not built (bash scripts/build_ort_ops.sh) or this CPU lacks "
+                         "AVX2 + FMA")
+    print(f"CPU {cpu_model()}, {args.threads} threads; fp32 peak {fp32_peak(args.threads):.0f} GFLOP/s\n")
+    print("| shape | per frame | ONNX Runtime | ours | ratio | ms saved per frame |")
+    print("|---|---|---|---|---|---|")
+    total = 0.0
+    for name, (op, c, m, spatial, count) in SHAPES.items():
+        model, feed, flops = _graph(op, c, m, spatial)
+        theirs, ours = _session(model, args.threads, False), _session(model, args.threads, True)
+        theirs.run(None, feed)
+        ours.run(None, feed)
+        rounds = [(_best(theirs, feed, args.repeat), _best(ours, feed, args.repeat)) for _ in range(args.rounds)]
+        t0 = statistics.median(r[0] for r in rounds)
+        t1 = statistics.median(r[1] for r in rounds)
+        total += (t0 - t1) * count * 1000
+        print(f"| {name} | {count} | {t0 * 1000:.0f} ms, {flops / t0 / 1e9:.0f} GFLOP/s | "
+              f"{t1 * 1000:.0f} ms, {flops / t1 / 1e9:.0f} GFLOP/s | {t0 / t1:.2f}x | {(t0 - t1) * count * 1000:.0f} |")
+    print(f"\nsaved per full frame, these shapes: {total:.0f} ms")
+
+
+if __name__ == "__main__":
+    main()
