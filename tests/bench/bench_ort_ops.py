@@ -5,7 +5,9 @@ same weights and inputs; rounds interleaved, the best of ``--repeat`` runs per r
 
 * DCNv2 (``DeformConv``): layer3's 23 blocks (6 views, 256 -> 256 channels, 58 x 100) and layer4's 3 (512, 29 x 50),
   offsets of a few pixels, a mask in [0, 1).
-* 3x3x3 ``Conv``: the decoder's four level shapes and the head's finest one.
+* The FPN's 3x3 ``Conv`` at 1/8 and 1/16 (512 -> 512 channels; ours is Winograd F(2x2, 3x3), so its GFLOP/s are
+  the direct convolution's FLOPs over its time).
+* 3x3x3 ``Conv``: the decoder's level shapes and the head's finest one.
 
 Printed per shape: ms each, GFLOP/s each, the ratio; and this CPU's fp32 peak (``torch.mm`` 2048^3, best of 5) so
 that the shares are comparable across machines. Reported, not asserted. The CPU is printed.
@@ -32,6 +34,8 @@ from m2occ.model.inference.capabilities import cpu_model
 SHAPES = {
     "DCN layer3": ("DeformConv", 256, 256, (58, 100), 23),
     "DCN layer4": ("DeformConv", 512, 512, (29, 50), 3),
+    "FPN 3x3 at 1/8 (Winograd)": ("Conv", 512, 512, (116, 200), 1),
+    "FPN 3x3 at 1/16 (Winograd)": ("Conv", 512, 512, (58, 100), 1),
     "Conv3d encoders.0 (100x100x8)": ("Conv", 128, 128, (100, 100, 8), 2),
     "Conv3d encoders.1 (50x50x4)": ("Conv", 256, 256, (50, 50, 4), 6),
     "Conv3d encoders.2 (25x25x2)": ("Conv", 512, 512, (25, 25, 2), 12),
@@ -41,7 +45,7 @@ SHAPES = {
 
 def _graph(op: str, c: int, m: int, spatial: tuple[int, ...]) -> tuple[onnx.ModelProto, dict[str, np.ndarray], float]:
     rng = np.random.default_rng(0)
-    n = 6 if op == "DeformConv" else 1
+    n = 6 if len(spatial) == 2 else 1  # the backbone's six views; the decoder's one volume
     x = rng.standard_normal((n, c, *spatial), dtype=np.float32)
     w = (rng.standard_normal((m, c, *([3] * len(spatial)))) * 0.05).astype(np.float32)
     inputs = [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x.shape))]
@@ -53,7 +57,7 @@ def _graph(op: str, c: int, m: int, spatial: tuple[int, ...]) -> tuple[onnx.Mode
         node = helper.make_node("DeformConv", ["x", "w", "off", "", "mask"], ["y"], pads=[1] * 4)
         opset = 19
     else:
-        node = helper.make_node("Conv", ["x", "w"], ["y"], pads=[1] * 6)
+        node = helper.make_node("Conv", ["x", "w"], ["y"], pads=[1] * (2 * len(spatial)))
         opset = 17
     graph = helper.make_graph([node], "g", inputs, [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
                               [numpy_helper.from_array(w, "w")])

@@ -129,7 +129,7 @@ def test_fused_conv3d_matches_torch_and_onnxruntime(c: int, m: int, dims: tuple,
 
 
 def test_rewrite_keeps_convolutions_the_kernel_does_not_run() -> None:
-    """A 2-D conv, a strided 3-D conv, one with a bias and one with 20 outputs stay ONNX Runtime's."""
+    """A narrow 2-D conv, a strided 3-D conv, one with a bias and one with 20 outputs stay ONNX Runtime's."""
     cases = {"ok": ((16, 8, 3, 3, 3), {"pads": [1] * 6}), "2d": ((16, 8, 3, 3), {"pads": [1] * 4}),
              "strided": ((16, 8, 3, 3, 3), {"pads": [1] * 6, "strides": [2, 2, 2]}),
              "bias": ((16, 8, 3, 3, 3), {"pads": [1] * 6}), "m20": ((20, 8, 3, 3, 3), {"pads": [1] * 6})}
@@ -143,3 +143,28 @@ def test_rewrite_keeps_convolutions_the_kernel_does_not_run() -> None:
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
     assert ort_ops.fuse(model) == 1
     assert [(n.domain, n.op_type) for n in model.graph.node] == [(ort_ops.DOMAIN, "Conv3d")] + [("", "Conv")] * 4
+
+
+@pytest.mark.parametrize(("c", "m", "hw"), [
+    (256, 256, (7, 9)),    # odd height and width: the last 2x2 blocks are cut at both borders
+    (256, 272, (4, 100)),  # a block row longer than a work item, 17 output panels
+])
+def test_winograd_conv_matches_torch_and_onnxruntime(c: int, m: int, hw: tuple[int, int]) -> None:
+    rng = np.random.default_rng(2)
+    x = rng.standard_normal((2, c, *hw), dtype=np.float32)
+    w = (rng.standard_normal((m, c, 3, 3)) * 0.05).astype(np.float32)
+    b = rng.standard_normal(m).astype(np.float32)
+    graph = helper.make_graph(
+        [helper.make_node("Conv", ["x", "w", "b"], ["y"], pads=[1, 1, 1, 1])], "conv",
+        [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x.shape))],
+        [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+        [numpy_helper.from_array(w, "w"), numpy_helper.from_array(b, "b")])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    eager = torch.nn.functional.conv2d(torch.from_numpy(x), torch.from_numpy(w), torch.from_numpy(b), padding=1).numpy()
+    theirs = _run(onnx.ModelProto.FromString(model.SerializeToString()), {"x": x}, fused=False)
+    ours = _run(model, {"x": x}, fused=True)
+    assert model.graph.node[0].op_type == "Conv2dWinograd"
+    scale = float(np.abs(eager).max())
+    assert ours.shape == eager.shape
+    assert np.abs(ours - eager).max() <= 1e-5 * scale
+    assert np.abs(ours - theirs).max() <= 1e-5 * scale

@@ -1,25 +1,31 @@
 """ONNX Runtime sessions with this project's fused kernels: the library, and the graph rewrite that uses it.
 
-``fused_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) holds two AVX2
-kernels of one design, an implicit GEMM: per tap, a tile of output positions gathers its input rows (channels
-contiguous) into a cache-sized block, and a 6x16 FMA micro-kernel multiplies it by the weights, packed once.
+``fused_conv.cc`` (built by ``scripts/build_ort_ops.sh`` into ``libm2occ_ort_ops.so`` beside it) holds three AVX2
+kernels on one 6x16 FMA micro-kernel. Two are an implicit GEMM: per tap, a tile of output positions gathers its
+input rows (channels contiguous) into a cache-sized block, multiplied by the weights, packed once.
 * ``DeformConv`` (DCNv2, the paper backbone's 26 layers): the gather is the bilinear sample, vectorised over
   channels; ONNX Runtime's own op builds a scalar whole-view im2col and then calls a GEMM.
 * ``Conv3d`` (the decoder's 3x3x3 convolutions): the gather is a shifted copy; ONNX Runtime runs 3-D convolutions
   as an im2col and a GEMM (its blocked NCHWc kernels are 2-D only).
-Each is 1.1-1.3x ONNX Runtime's op of the same shape on a Zen 3 (results/surroundocc/fused-kernels.md). The exported
-graphs keep the standard ops (OpenVINO and Triton read the same files); ``session_sources`` hands ONNX Runtime a copy
-whose eligible nodes are the library's ``ai.m2occ`` ops, where the library is built and the CPU runs it.
+* ``Conv2dWinograd`` (the FPN's 3x3 output convolutions, 512 -> 512 channels, the largest 27 % of a frame's FLOPs):
+  Winograd F(2x2, 3x3), 16 products per 2x2 outputs instead of 36; ONNX Runtime's direct convolution runs these at
+  this CPU's peak already, so only fewer multiplies can be faster. It rounds differently from a direct convolution
+  (1e-6 of the output's scale in fp32), well inside the accuracy record's bound, which ``auto`` checks it against.
+The first two are 1.1-1.3x ONNX Runtime's op of the same shape on a Zen 3, the third 1.6-2.0x
+(results/surroundocc/fused-kernels.md). The exported graphs keep the standard ops (OpenVINO and Triton read the same
+files); ``session_sources`` hands ONNX Runtime a copy whose eligible nodes are the library's ``ai.m2occ`` ops, where
+the library is built and the CPU runs it.
 
 Decisions a user should know:
 * Only nodes the kernels compute are rewritten: output channels a multiple of 16 and the weight an initializer;
   ``DeformConv`` with ``group = offset_group = 1``; ``Conv`` with a 5-D weight, no bias, group 1, stride 1,
-  dilation 1 and the padding that keeps the size. Every other node stays ONNX Runtime's.
+  dilation 1 and the padding that keeps the size; ``Conv`` 3x3 with >= 256 channels in and out, stride 1, pad 1,
+  group 1. Every other node stays ONNX Runtime's.
 * Without the library (not built, or a CPU without AVX2 + FMA) the graph is served unchanged, by ONNX Runtime's own
   ops, with the same results; ``fused_library`` says which, and the server's log names the nodes rewritten.
-* Both compute the same function; they differ by float rounding (summation order), as two GEMMs do:
-  ``tests/unit/test_ort_ops.py`` holds them within 1e-5 relative of each other and of torchvision's
-  ``deform_conv2d`` (eager), sampling outside the image included.
+* Ours and ONNX Runtime's compute the same function; they differ by float rounding (summation order, and
+  Winograd's transforms): ``tests/unit/test_ort_ops.py`` holds every kernel within 1e-5 relative of ONNX Runtime's op
+  and of eager's (torchvision's ``deform_conv2d``, torch's convolutions), borders and out-of-image samples included.
 """
 
 from __future__ import annotations
@@ -76,9 +82,19 @@ def _conv3d_runs(node: Any, w: Any) -> bool:
             and not any(a.name == "auto_pad" for a in node.attribute))
 
 
+def _winograd_runs(node: Any, w: Any) -> bool:
+    """Whether this 2-D ``Conv`` goes to Winograd F(2x2, 3x3): 3x3, stride 1, pad 1, group 1, and wide (>= 256
+    channels in and out: the FPN's output convolutions; a narrower one gains too little over ONNX Runtime's)."""
+    return (list(w.dims[2:]) == [3, 3] and w.dims[0] >= 256 and w.dims[1] >= 256 and w.dims[1] % 8 == 0
+            and _ints(node, "group", 1) == 1 and (_list(node, "pads") or [0]) == [1, 1, 1, 1]
+            and all(v == 1 for v in _list(node, "strides") or [1])
+            and all(v == 1 for v in _list(node, "dilations") or [1])
+            and not any(a.name == "auto_pad" for a in node.attribute))
+
+
 def fuse(model: Any) -> int:
-    """Point every ``DeformConv`` and 3-D ``Conv`` node of ``model`` (an ``onnx.ModelProto``, edited in place) that the
-    kernels compute at the library's ops; returns how many it rewrote (0: ``model`` unchanged)."""
+    """Point every ``DeformConv``, 3-D ``Conv`` and wide 3x3 2-D ``Conv`` node of ``model`` (an ``onnx.ModelProto``,
+    edited in place) that the kernels compute at the library's ops; returns how many it rewrote (0: unchanged)."""
     import onnx
 
     weights = {t.name: t for t in model.graph.initializer}
@@ -92,10 +108,12 @@ def fuse(model: Any) -> int:
         if node.op_type == "DeformConv":
             if len(w.dims) != 4 or _ints(node, "group", 1) != 1 or _ints(node, "offset_group", 1) != 1:
                 continue
-        elif len(w.dims) != 5 or not _conv3d_runs(node, w):
-            continue
-        else:
+        elif len(w.dims) == 5 and _conv3d_runs(node, w):
             node.op_type = "Conv3d"
+        elif len(w.dims) == 4 and _winograd_runs(node, w):
+            node.op_type = "Conv2dWinograd"
+        else:
+            continue
         node.domain = DOMAIN
         count += 1
     if count and not any(o.domain == DOMAIN for o in model.opset_import):

@@ -1,4 +1,4 @@
-// ONNX Runtime custom-op library: DCNv2 and 3-D convolution as fused CPU kernels (AVX2 + FMA), one design.
+// ONNX Runtime custom-op library: DCNv2, 3-D and wide 3x3 convolutions as CPU kernels (AVX2 + FMA).
 //
 // Why: ONNX Runtime's own DeformConv builds a scalar NCHW im2col of the whole view, then calls a GEMM; on a 2-core
 // AMD Zen 3 it ran ResNet-101-DCN's 3x3 at 96-133 GFLOP/s against ~190 for a plain 3x3 Conv of the same shape, the
@@ -7,6 +7,8 @@
 // output positions sized so that its samples and accumulator stay in L2) and per tap, each position's input row is
 // gathered (DCN: a blend of four contiguous channel rows, the bilinear sample; Conv: a copy of the shifted row),
 // and a 6x16 FMA micro-kernel multiplies the tile by the tap's weights, packed once in 16-output-channel panels.
+// The FPN's 3x3 convolutions (512 -> 512 at 1/8 scale: a quarter of the frame's FLOPs) already run at the CPU's peak
+// in ONNX Runtime; Winograd F(2x2, 3x3) on the same micro-kernel needs 16/36 of their multiplies.
 //
 // Ops, domain "ai.m2occ" (m2occ.model.inference.ort_ops rewrites only the nodes they compute; anything else is
 // refused with an error status):
@@ -17,6 +19,8 @@
 //               ONNX's and torchvision's definition.
 //   Conv3d      ONNX's Conv on X [N, C, D, H, W], W [M, C, kD, kH, kW], B [M] (optional): group 1, stride 1,
 //               dilation 1, pads that keep the size, M % 16 == 0.
+//   Conv2dWinograd  ONNX's Conv on X [N, C, H, W], W [M, C, 3, 3], B [M] (optional): stride 1, pad 1, group 1,
+//               M % 16 == 0, C % 8 == 0; Winograd F(2x2, 3x3) (below).
 //
 // Built by scripts/build_ort_ops.sh against ONNX Runtime's C API header (API version 17 or later: ParallelFor).
 
@@ -61,6 +65,10 @@ struct Kernel {
   std::vector<float, std::allocator<float>> packed_storage;
   float* packed = nullptr;
   int64_t packed_m = 0, packed_k = 0;
+  // Conv2dWinograd: G g G^T of a constant W, packed per transform point (16 of them)
+  std::vector<float> wino_storage;
+  float* wino = nullptr;
+  int64_t wino_m = 0, wino_c = 0;
 };
 
 // One call's shapes and pointers, shared by the parallel work items.
@@ -440,6 +448,162 @@ OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
   return g_api->KernelContext_ParallelFor(ctx, run_conv3d_tile, static_cast<size_t>(p.N * p.tiles_per_view), 0, &p);
 }
 
+// ---- Conv 3x3, stride 1, pad 1 as Winograd F(2x2, 3x3): the FPN's output convolutions (512 -> 512 channels) ----
+//
+// Each 2x2 block of outputs comes from a 4x4 input patch d: Y = A^T [(G g G^T) .* (B^T d B)] A, 16 products per
+// block instead of 36, so the GEMM work is 16/36 of the direct convolution's (Lavin & Gray 2016). Per work item
+// (kWt consecutive blocks in row-major block order) and per transform point xi: the blocks' transformed inputs V_xi
+// [kWt][C] (channels-last, the same micro-kernel's A rows), times U_xi [C][M] (packed once), added with the signs of
+// A^T .. A into the blocks' four outputs [kWt][4][M]; then the outputs are transposed into Y (NCHW).
+
+constexpr int64_t kWt = 96;  // blocks per work item (16 micro-tiles): the weights (16 C M floats) are read once per item
+
+// U[xi][j][c][l] = (G g G^T)[xi] of W[16 j + l][c] (g 3x3), computed in double.
+void pack_winograd(const float* w, int64_t M, int64_t C, float* U) {
+  const double G[4][3] = {{1, 0, 0}, {0.5, 0.5, 0.5}, {0.5, -0.5, 0.5}, {0, 0, 1}};
+  for (int64_t m = 0; m < M; ++m)
+    for (int64_t c = 0; c < C; ++c) {
+      const float* g = w + (m * C + c) * 9;
+      double t[4][3];
+      for (int r = 0; r < 4; ++r)
+        for (int q = 0; q < 3; ++q) t[r][q] = G[r][0] * g[q] + G[r][1] * g[3 + q] + G[r][2] * g[6 + q];
+      for (int r = 0; r < 4; ++r)
+        for (int q = 0; q < 4; ++q) {
+          const double u = t[r][0] * G[q][0] + t[r][1] * G[q][1] + t[r][2] * G[q][2];
+          U[(((r * 4 + q) * (M / kNr) + m / kNr) * C + c) * kNr + m % kNr] = static_cast<float>(u);
+        }
+    }
+}
+
+struct WinoProblem {
+  int64_t N, C, H, W, M, TH, TW, items_per_view;  // TH x TW blocks of 2x2 outputs
+  const float* x_last;  // [N, H, W, C]
+  const float* U;       // [16][M/16][C][16]
+  const float* bias;
+  float* y;             // [N, M, H, W]
+};
+
+void run_winograd(void* user, size_t item) {
+  const WinoProblem& p = *static_cast<const WinoProblem*>(user);
+  const int64_t n = static_cast<int64_t>(item) / p.items_per_view;
+  const int64_t q0 = (static_cast<int64_t>(item) % p.items_per_view) * kWt;  // first block, row-major
+  const int64_t count = std::min<int64_t>(kWt, p.TH * p.TW - q0);
+  const int64_t rows_used = (count + kMr - 1) / kMr * kMr;
+  const int64_t C = p.C, M = p.M;
+  thread_local std::vector<float> v_buf, m_buf, o_buf, d_buf;
+  v_buf.assign(static_cast<size_t>(16 * kWt * C), 0.f);  // V[xi][block][c]
+  m_buf.resize(static_cast<size_t>(kWt * M));             // one xi's products [block][M]
+  o_buf.assign(static_cast<size_t>(4 * kWt * M), 0.f);    // outputs [a * 2 + b][block][M]
+  d_buf.resize(static_cast<size_t>(16 * C));
+  const float* img = p.x_last + n * p.H * p.W * C;
+  float* d = d_buf.data();
+  for (int64_t b = 0; b < count; ++b) {
+    const int64_t y0 = 2 * ((q0 + b) / p.TW) - 1, x0 = 2 * ((q0 + b) % p.TW) - 1;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const int64_t yy = y0 + i, xx = x0 + j;
+        float* dst = d + (i * 4 + j) * C;
+        if (yy < 0 || yy >= p.H || xx < 0 || xx >= p.W) std::memset(dst, 0, sizeof(float) * C);
+        else std::memcpy(dst, img + (yy * p.W + xx) * C, sizeof(float) * C);
+      }
+    // V = B^T d B, 8 channels at a time; B^T rows: (1,0,-1,0) (0,1,1,0) (0,-1,1,0) (0,1,0,-1)
+    for (int64_t c = 0; c < C; c += 8) {
+      __m256 t[4][4];
+      for (int j = 0; j < 4; ++j) {
+        const __m256 d0 = _mm256_loadu_ps(d + (0 * 4 + j) * C + c), d1 = _mm256_loadu_ps(d + (1 * 4 + j) * C + c);
+        const __m256 d2 = _mm256_loadu_ps(d + (2 * 4 + j) * C + c), d3 = _mm256_loadu_ps(d + (3 * 4 + j) * C + c);
+        t[0][j] = _mm256_sub_ps(d0, d2); t[1][j] = _mm256_add_ps(d1, d2);
+        t[2][j] = _mm256_sub_ps(d2, d1); t[3][j] = _mm256_sub_ps(d1, d3);
+      }
+      for (int r = 0; r < 4; ++r) {
+        const __m256 v[4] = {_mm256_sub_ps(t[r][0], t[r][2]), _mm256_add_ps(t[r][1], t[r][2]),
+                             _mm256_sub_ps(t[r][2], t[r][1]), _mm256_sub_ps(t[r][1], t[r][3])};
+        for (int q = 0; q < 4; ++q) _mm256_storeu_ps(v_buf.data() + ((r * 4 + q) * kWt + b) * C + c, v[q]);
+      }
+    }
+  }
+  // Y[a][b'] gets M[r][q] with sign AT[a][r] * AT[b'][q]; AT = (1,1,1,0), (0,1,-1,-1)
+  const float AT[2][4] = {{1, 1, 1, 0}, {0, 1, -1, -1}};
+  for (int xi = 0; xi < 16; ++xi) {
+    std::fill(m_buf.begin(), m_buf.end(), 0.f);
+    tile_gemm(v_buf.data() + xi * kWt * C, rows_used, C, p.U + xi * M * C, C, 0, M, m_buf.data());
+    const int r = xi / 4, q = xi % 4;
+    for (int o = 0; o < 4; ++o) {
+      const float sgn = AT[o / 2][r] * AT[o % 2][q];
+      if (sgn == 0.f) continue;
+      const __m256 s8 = _mm256_set1_ps(sgn);
+      float* out = o_buf.data() + o * kWt * M;
+      for (int64_t i = 0; i < count * M; i += 8)
+        _mm256_storeu_ps(out + i, _mm256_fmadd_ps(s8, _mm256_loadu_ps(m_buf.data() + i), _mm256_loadu_ps(out + i)));
+    }
+  }
+  // out[a * 2 + b'][block][m] -> Y[m][2 ty + a][2 tx + b'], per run of blocks in one block row and per output row:
+  // [2 blocks][M] channels-last, transposed into Y
+  thread_local std::vector<float> row_buf;
+  row_buf.resize(static_cast<size_t>(2 * kWt * M));
+  float* Y = p.y + n * M * p.H * p.W;
+  for (int64_t b0 = 0; b0 < count;) {
+    const int64_t ty = (q0 + b0) / p.TW, tx0 = (q0 + b0) % p.TW;
+    const int64_t run = std::min(count - b0, p.TW - tx0);
+    for (int a = 0; a < 2; ++a) {
+      const int64_t yy = 2 * ty + a;
+      if (yy >= p.H) break;
+      for (int64_t b = 0; b < run; ++b)
+        for (int bb = 0; bb < 2; ++bb)
+          std::memcpy(row_buf.data() + (2 * b + bb) * M, o_buf.data() + ((a * 2 + bb) * kWt + b0 + b) * M,
+                      sizeof(float) * M);
+      const int64_t cols = std::min<int64_t>(2 * run, p.W - 2 * tx0);
+      write_tile(row_buf.data(), cols, M, p.bias, Y + yy * p.W + 2 * tx0, p.H * p.W);
+    }
+    b0 += run;
+  }
+}
+
+OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
+  const auto all = [](const std::vector<int64_t>& v, int64_t x) {
+    return std::all_of(v.begin(), v.end(), [x](int64_t e) { return e == x; });
+  };
+  if (k->conv_group != 1 || !all(k->strides, 1) || !all(k->dilations, 1) || k->pads.size() != 4 || !all(k->pads, 1))
+    return error("ai.m2occ Conv2dWinograd: only 3x3, group 1, stride 1, dilation 1, pads 1");
+  size_t n_in = 0;
+  ORT_TRY(g_api->KernelContext_GetInputCount(ctx, &n_in));
+  const OrtValue *vx, *vw, *vb = nullptr;
+  const float *x, *w, *bias = nullptr;
+  ORT_TRY(input_data(ctx, 0, &vx, &x));
+  ORT_TRY(input_data(ctx, 1, &vw, &w));
+  if (n_in > 2) ORT_TRY(input_data(ctx, 2, &vb, &bias));
+  std::vector<int64_t> xs, ws;
+  ORT_TRY(shape_of(vx, &xs));
+  ORT_TRY(shape_of(vw, &ws));
+  if (xs.size() != 4 || ws.size() != 4 || ws[1] != xs[1] || ws[2] != 3 || ws[3] != 3)
+    return error("ai.m2occ Conv2dWinograd: X [N, C, H, W], W [M, C, 3, 3]");
+  WinoProblem p{};
+  p.N = xs[0]; p.C = xs[1]; p.H = xs[2]; p.W = xs[3]; p.M = ws[0];
+  if (p.M % kNr != 0 || p.C % 8 != 0) return error("ai.m2occ Conv2dWinograd: channels must be multiples of 16 (out), 8 (in)");
+  const int64_t out_dims[4] = {p.N, p.M, p.H, p.W};
+  OrtValue* vy = nullptr;
+  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 4, &vy));
+  void* yp = nullptr;
+  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
+  if (p.N == 0 || p.H * p.W == 0) return nullptr;
+  thread_local std::vector<float> x_last;
+  x_last.resize(static_cast<size_t>(p.N * p.H * p.W * p.C));
+  Transpose tr{x, x_last.data(), p.C, p.H * p.W, 64};
+  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
+  const float* U = k->wino;
+  if (U == nullptr || k->wino_m != p.M || k->wino_c != p.C) {
+    thread_local std::vector<float> scratch;
+    scratch.resize(static_cast<size_t>(16 * p.M * p.C + 16));
+    float* aligned = reinterpret_cast<float*>((reinterpret_cast<uintptr_t>(scratch.data()) + 63) & ~uintptr_t{63});
+    pack_winograd(w, p.M, p.C, aligned);
+    U = aligned;
+  }
+  p.x_last = x_last.data(); p.U = U; p.bias = bias; p.y = static_cast<float*>(yp);
+  p.TH = (p.H + 1) / 2; p.TW = (p.W + 1) / 2;
+  p.items_per_view = (p.TH * p.TW + kWt - 1) / kWt;
+  return g_api->KernelContext_ParallelFor(ctx, run_winograd, static_cast<size_t>(p.N * p.items_per_view), 0, &p);
+}
+
 // ---- the OrtCustomOp plumbing ----
 
 OrtStatus* attr_ints(const OrtKernelInfo* info, const char* name, std::vector<int64_t>* out) {
@@ -489,6 +653,14 @@ OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const O
       const uintptr_t base = reinterpret_cast<uintptr_t>(k->packed_storage.data());
       k->packed = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
       pack_weights(static_cast<const float*>(wp), ws[0], ws[1], taps, k->packed);
+      if (ws.size() == 4 && ws[2] == 3 && ws[3] == 3) {  // a Conv2dWinograd node's U as well (cheap beside a frame)
+        k->wino_m = ws[0];
+        k->wino_c = ws[1];
+        k->wino_storage.resize(static_cast<size_t>(16 * ws[0] * ws[1] + 16));
+        const uintptr_t wb = reinterpret_cast<uintptr_t>(k->wino_storage.data());
+        k->wino = reinterpret_cast<float*>((wb + 63) & ~static_cast<uintptr_t>(63));
+        pack_winograd(static_cast<const float*>(wp), ws[0], ws[1], k->wino);
+      }
     }
   }
   *out = k;
@@ -501,9 +673,13 @@ OrtStatus* ORT_API_CALL kernel_compute(void* kernel, OrtKernelContext* ctx) {
 OrtStatus* ORT_API_CALL conv3d_compute(void* kernel, OrtKernelContext* ctx) {
   return compute_conv3d(static_cast<Kernel*>(kernel), ctx);
 }
+OrtStatus* ORT_API_CALL winograd_compute(void* kernel, OrtKernelContext* ctx) {
+  return compute_winograd(static_cast<Kernel*>(kernel), ctx);
+}
 void ORT_API_CALL kernel_destroy(void* kernel) { delete static_cast<Kernel*>(kernel); }
 const char* ORT_API_CALL op_name(const OrtCustomOp*) { return "DeformConv"; }
 const char* ORT_API_CALL conv3d_name(const OrtCustomOp*) { return "Conv3d"; }
+const char* ORT_API_CALL winograd_name(const OrtCustomOp*) { return "Conv2dWinograd"; }
 const char* ORT_API_CALL op_ep(const OrtCustomOp*) { return "CPUExecutionProvider"; }
 ONNXTensorElementDataType ORT_API_CALL io_type(const OrtCustomOp*, size_t) {
   return ONNX_TENSOR_ELEMENT_DATA_TYPE_FLOAT;
@@ -559,7 +735,15 @@ OrtCustomOp make_conv3d_op() {
   return op;
 }
 
+OrtCustomOp make_winograd_op() {
+  OrtCustomOp op = make_conv3d_op();
+  op.GetName = winograd_name;
+  op.KernelComputeV2 = winograd_compute;
+  return op;
+}
+
 OrtCustomOp g_deform_conv = make_op();
+OrtCustomOp g_winograd = make_winograd_op();
 OrtCustomOp g_conv3d = make_conv3d_op();
 
 }  // namespace
@@ -575,6 +759,7 @@ __attribute__((visibility("default"))) OrtStatus* ORT_API_CALL RegisterCustomOps
   ORT_TRY(g_api->CreateCustomOpDomain("ai.m2occ", &domain));
   ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_deform_conv));
   ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_conv3d));
+  ORT_TRY(g_api->CustomOpDomain_Add(domain, &g_winograd));
   return g_api->AddCustomOpDomain(options, domain);
 }
 
