@@ -105,7 +105,7 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (median reported)")
     ap.add_argument("--repeat", type=int, default=3, help="runs per round and session (best taken)")
     args = ap.parse_args()
-    if ort_ops.fused_library() is None:
+    if not ort_ops.library_runs_here():
         raise SystemExit("bench_ort_ops: the library is not built (bash scripts/build_ort_ops.sh) or this CPU lacks "
                          "AVX2 + FMA")
     print(f"CPU {cpu_model()}, {args.threads} threads; fp32 peak {fp32_peak(args.threads):.0f} GFLOP/s\n")

@@ -3,6 +3,7 @@ DeformConv compute, and the graph rewrite touches only the nodes it can run."""
 
 from __future__ import annotations
 
+import platform
 from pathlib import Path
 
 import numpy as np
@@ -15,8 +16,8 @@ from torchvision.ops import deform_conv2d
 
 from m2occ.model.inference import ort_ops
 
-pytestmark = pytest.mark.skipif(ort_ops.fused_library() is None,
-                                reason="this CPU lacks AVX2 + FMA, the kernel's code")
+needs_library = pytest.mark.skipif(not ort_ops.library_runs_here(),
+                                   reason="the library is not built, or this CPU lacks AVX2 + FMA (its code)")
 
 
 def _graph(w: np.ndarray, b: np.ndarray | None, x_shape: tuple, off_shape: tuple, *, stride: int, pad: int,
@@ -44,6 +45,7 @@ def _run(model: onnx.ModelProto, feed: dict[str, np.ndarray], *, fused: bool) ->
     return sess.run(None, feed)[0]
 
 
+@needs_library
 @pytest.mark.parametrize(("n", "c", "m", "hw", "stride", "pad", "dilation", "bias"), [
     (2, 24, 32, (7, 9), 1, 1, 1, True),   # the trunk's form: 3x3, stride 1, pad 1
     (1, 5, 16, (11, 6), 2, 2, 2, False),  # stride, dilation, channels not a multiple of 8, no bias
@@ -101,6 +103,32 @@ def test_session_sources_keep_the_path_without_fusable_nodes(tmp_path: Path) -> 
     assert ort_ops.session_sources({"g": path}, ort.SessionOptions()) == {"g": str(path)}
 
 
+@needs_library
+@pytest.mark.skipif(ort_ops.fused_library() is None, reason="an AVX-512 CPU serves ONNX Runtime's own kernels")
+def test_session_sources_write_the_rewritten_copy_once(tmp_path: Path) -> None:
+    rng = np.random.default_rng(3)
+    w = (rng.standard_normal((16, 8, 3, 3, 3)) * 0.2).astype(np.float32)
+    path = tmp_path / "decoder.onnx"
+    onnx.save(_conv3d_graph(w, (1, 8, 4, 5, 6), [1] * 6), str(path))
+    opts = ort.SessionOptions()
+    first = ort_ops.session_sources({"decoder": path}, opts)["decoder"]
+    assert isinstance(first, str) and first != str(path) and Path(first).is_file()
+    assert onnx.load(first).graph.node[0].domain == ort_ops.DOMAIN
+    mtime = Path(first).stat().st_mtime_ns
+    assert ort_ops.session_sources({"decoder": path}, ort.SessionOptions())["decoder"] == first
+    assert Path(first).stat().st_mtime_ns == mtime  # read, not made again
+    x = rng.standard_normal((1, 8, 4, 5, 6), dtype=np.float32)
+    ours = ort.InferenceSession(first, opts, providers=["CPUExecutionProvider"]).run(None, {"x": x})[0]
+    eager = torch.nn.functional.conv3d(torch.from_numpy(x), torch.from_numpy(w), padding=1).numpy()
+    assert np.abs(ours - eager).max() <= 1e-5 * float(np.abs(eager).max())
+
+
+@pytest.mark.skipif(platform.machine() != "x86_64", reason="the kernels are x86-64 AVX2 code")
+def test_setup_builds_the_library() -> None:
+    """scripts/setup.sh builds it (CI runs setup): a missing library would silently serve the slower ops."""
+    assert ort_ops.LIBRARY.is_file()
+
+
 def _conv3d_graph(w: np.ndarray, x_shape: tuple, pads: list[int]) -> onnx.ModelProto:
     graph = helper.make_graph(
         [helper.make_node("Conv", ["x", "w"], ["y"], pads=pads)], "conv3d",
@@ -109,6 +137,7 @@ def _conv3d_graph(w: np.ndarray, x_shape: tuple, pads: list[int]) -> onnx.ModelP
     return helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
 
 
+@needs_library
 @pytest.mark.parametrize(("c", "m", "dims", "kernel", "pads"), [
     (24, 32, (5, 6, 3), (3, 3, 3), [1, 1, 1, 1, 1, 1]),  # the decoder's form; 24 channels: taps grouped per GEMM block
     (5, 16, (4, 7, 2), (3, 3, 3), [1, 1, 1, 1, 1, 1]),   # channels not a multiple of 8
@@ -145,6 +174,7 @@ def test_rewrite_keeps_convolutions_the_kernel_does_not_run() -> None:
     assert [(n.domain, n.op_type) for n in model.graph.node] == [(ort_ops.DOMAIN, "Conv3d")] + [("", "Conv")] * 4
 
 
+@needs_library
 @pytest.mark.parametrize(("c", "m", "hw"), [
     (256, 256, (7, 9)),    # odd height and width: the last 2x2 blocks are cut at both borders
     (256, 272, (4, 100)),  # a block row longer than a work item, 17 output panels

@@ -22,7 +22,8 @@ Decisions a user should know:
   dilation 1 and the padding that keeps the size; ``Conv`` 3x3 with >= 256 channels in and out, stride 1, pad 1,
   group 1. Every other node stays ONNX Runtime's.
 * Without the library (not built, or a CPU without AVX2 + FMA) the graph is served unchanged, by ONNX Runtime's own
-  ops, with the same results; ``fused_library`` says which, and the server's log names the nodes rewritten.
+  ops, with the same results; so too on an AVX-512 CPU (``fused_library``). The server's log names the nodes
+  rewritten.
 * Ours and ONNX Runtime's compute the same function; they differ by float rounding (summation order, and
   Winograd's transforms): ``tests/unit/test_ort_ops.py`` holds every kernel within 1e-5 relative of ONNX Runtime's op
   and of eager's (torchvision's ``deform_conv2d``, torch's convolutions), borders and out-of-image samples included.
@@ -36,20 +37,39 @@ from typing import Any
 
 from m2occ.model.inference.capabilities import cpu_flags
 
-__all__ = ["DOMAIN", "LIBRARY", "fuse", "fused_library", "session_sources"]
+__all__ = ["DOMAIN", "LIBRARY", "fuse", "fused_library", "library_runs_here", "session_sources"]
 
 log = logging.getLogger(__name__)
 
 DOMAIN = "ai.m2occ"
+# Part of the rewritten copies' names: raise it when ``fuse`` changes what it rewrites, so that no copy made by
+# another version of the rules is served.
+REWRITE_VERSION = 1
 LIBRARY = Path(__file__).with_name("libm2occ_ort_ops.so")
 
 
+def _cpu_features() -> dict[str, bool]:
+    """The CPU features as numpy's CPUID probe sees them (what this process is told: a CPUID-faulting AVX2 view of an
+    AVX-512 machine, ``tests.bench.as_avx2``, hides AVX-512 here and not in /proc/cpuinfo), or /proc/cpuinfo's."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__  # numpy's runtime dispatch table
+        return {k: bool(__cpu_features__.get(k)) for k in ("AVX2", "FMA3", "AVX512F")}
+    except ImportError:
+        flags = cpu_flags()
+        return {"AVX2": "avx2" in flags, "FMA3": "fma" in flags, "AVX512F": "avx512f" in flags}
+
+
+def library_runs_here() -> bool:
+    """Whether the library is built and this CPU executes its code (AVX2 and FMA)."""
+    features = _cpu_features()
+    return LIBRARY.is_file() and features["AVX2"] and features["FMA3"]
+
+
 def fused_library() -> Path | None:
-    """The built custom-op library, or None where it is not built or this CPU lacks AVX2 and FMA (its code)."""
-    if not LIBRARY.is_file():
-        return None
-    flags = cpu_flags()
-    return LIBRARY if {"avx2", "fma"} <= flags else None
+    """The library where ONNX Runtime should serve with it: built, AVX2 + FMA, and no AVX-512. On an AVX-512 CPU
+    ONNX Runtime's own kernels use 512-bit vectors that these AVX2 kernels do not, and that CPU met the speed target
+    without them (results/surroundocc/README.md, "Speed"), so they serve only where they were measured faster."""
+    return LIBRARY if library_runs_here() and not _cpu_features()["AVX512F"] else None
 
 
 def _ints(node: Any, name: str, default: int) -> int:
@@ -121,22 +141,45 @@ def fuse(model: Any) -> int:
     return count
 
 
-def session_sources(graphs: dict[str, Path], opts: Any) -> dict[str, str | bytes]:
-    """What to give ``onnxruntime.InferenceSession`` for each graph file of ``graphs``: its rewritten bytes where it
-    has nodes the kernels compute and the library is usable here, else its path. Registers the library in ``opts``
-    (an ``onnxruntime.SessionOptions``, to be used for these sessions) once, where any graph was rewritten."""
+def _rewritten(path: Path) -> str | bytes | None:
+    """The rewritten graph of ``path``: the path of its copy beside it (made once, atomically: a warm start reads it
+    instead of parsing and re-serialising the graph again, seconds for the paper decoder's 514 MB), or its bytes
+    where that folder is read-only; None where nothing in it is rewritten."""
     import onnx
 
+    copy = path.with_name(f"{path.stem}.ort-fused-v{REWRITE_VERSION}.onnx")
+    marker = path.with_name(f"{path.stem}.ort-fused-v{REWRITE_VERSION}.none")
+    if copy.is_file() and copy.stat().st_mtime >= path.stat().st_mtime:
+        return str(copy)
+    if marker.is_file() and marker.stat().st_mtime >= path.stat().st_mtime:
+        return None
+    model = onnx.load(str(path))
+    count = fuse(model)
+    try:
+        if count == 0:
+            marker.touch()
+            return None
+        tmp = copy.with_name(copy.name + ".tmp")
+        onnx.save(model, str(tmp))
+        tmp.replace(copy)
+        return str(copy)
+    except OSError:
+        return model.SerializeToString() if count else None
+
+
+def session_sources(graphs: dict[str, Path], opts: Any) -> dict[str, str | bytes]:
+    """What to give ``onnxruntime.InferenceSession`` for each graph file of ``graphs``: its rewritten copy where it
+    has nodes the kernels compute and the library is usable here, else its path. Registers the library in ``opts``
+    (an ``onnxruntime.SessionOptions``, to be used for these sessions) once, where any graph was rewritten."""
     library = fused_library()
     out: dict[str, str | bytes] = {name: str(path) for name, path in graphs.items()}
     if library is None:
         return out
     for name, path in graphs.items():
-        model = onnx.load(str(path))
-        count = fuse(model)
-        if count:
-            out[name] = model.SerializeToString()
-            log.info("onnxruntime: %d nodes of the %s graph run in %s", count, name, library.name)
-    if any(isinstance(v, bytes) for v in out.values()):
+        rewritten = _rewritten(path)
+        if rewritten is not None:
+            out[name] = rewritten
+            log.info("onnxruntime: the %s graph's convolutions run in %s", name, library.name)
+    if out != {name: str(path) for name, path in graphs.items()}:
         opts.register_custom_ops_library(str(library))
     return out
