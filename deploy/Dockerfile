@@ -30,7 +30,7 @@ COPY scripts/build_ort_ops.sh ./scripts/build_ort_ops.sh
 # ONNX Runtime's fused DCNv2 / 3-D convolution kernels (model/inference/ort_ops), compiled here and carried in the
 # wheel; where no compiler can be installed the image still builds, and ONNX Runtime serves with its own ops.
 RUN { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-        g++ curl unzip ca-certificates >/dev/null && bash scripts/build_ort_ops.sh; } \
+        g++ ca-certificates >/dev/null && bash scripts/build_ort_ops.sh; } \
  || echo "image: the ONNX Runtime custom ops did not build; ONNX Runtime's own ops serve" >&2
 RUN --mount=type=cache,target=/root/.cache/pip --mount=type=secret,id=pip_cert \
     if [ -s /run/secrets/pip_cert ]; then export PIP_CERT=/run/secrets/pip_cert; fi \

@@ -20,10 +20,18 @@ if [ -f "$OUT" ] && [ "$OUT" -nt "$SRC" ] && [ "$OUT" -nt "$0" ]; then
 fi
 if [ ! -f "$INC/onnxruntime_c_api.h" ]; then
   mkdir -p "$INC"
-  curl -fsSL --retry 3 -o "$INC/module.zip" "$PROXY/$MOD/@v/$VER.zip"
-  echo "$SHA  $INC/module.zip" | sha256sum -c --quiet -
-  unzip -q -o -j "$INC/module.zip" "$MOD@$VER/onnxruntime_c_api.h" "$MOD@$VER/onnxruntime_ep_c_api.h" "$MOD@$VER/LICENSE" -d "$INC"
-  rm "$INC/module.zip"
+  # python3 rather than curl + unzip: it is on every machine this runs on, the others are not
+  python3 - "$PROXY/$MOD/@v/$VER.zip" "$SHA" "$MOD@$VER" "$INC" <<'PY'
+import hashlib, io, sys, urllib.request, zipfile
+url, sha, prefix, out = sys.argv[1:]
+data = urllib.request.urlopen(url, timeout=120).read()
+if hashlib.sha256(data).hexdigest() != sha:
+    sys.exit(f"build_ort_ops: {url}: sha256 differs from the pinned one")
+with zipfile.ZipFile(io.BytesIO(data)) as z:
+    for name in ("onnxruntime_c_api.h", "onnxruntime_ep_c_api.h", "LICENSE"):
+        with open(f"{out}/{name}", "wb") as f:
+            f.write(z.read(f"{prefix}/{name}"))
+PY
 fi
 CXX=${CXX:-g++}
 # -mavx2 -mfma: the kernel is AVX2 code; m2occ.model.inference.ort_ops loads it only on a CPU that has both.

@@ -6,7 +6,8 @@ PY=${PYTHON:-python3}
 # System packages (root on CI; skipped when present): Debian's chromium for the monitor's headless-browser test,
 # prometheus (promtool) and prometheus-alertmanager for the alert rules' tests and the alerting end to end,
 # gdb for scripts/test.sh's native stack of a crash, haproxy for the failover test behind deploy/haproxy/haproxy.cfg,
-# gcc for tests/bench/as_avx2.py (AVX-512 hidden: the AVX2 speed bench on an AVX-512 machine).
+# gcc for tests/bench/as_avx2.py (AVX-512 hidden: the AVX2 speed bench on an AVX-512 machine), g++ for ONNX Runtime's
+# kernels of ours (scripts/build_ort_ops.sh).
 NEED=()
 command -v gdb >/dev/null 2>&1 || NEED+=(gdb)
 command -v chromium >/dev/null 2>&1 || NEED+=(chromium)
@@ -14,6 +15,7 @@ command -v promtool >/dev/null 2>&1 || NEED+=(prometheus)
 command -v prometheus-alertmanager >/dev/null 2>&1 || NEED+=(prometheus-alertmanager)
 command -v haproxy >/dev/null 2>&1 || NEED+=(haproxy)
 command -v cc >/dev/null 2>&1 || NEED+=(gcc)
+command -v g++ >/dev/null 2>&1 || NEED+=(g++)
 if [ ${#NEED[@]} -gt 0 ] && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
   # not fatal: without them the tests that need them are skipped with their reason, everything else still runs
   { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${NEED[@]}" \
