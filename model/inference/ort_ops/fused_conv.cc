@@ -332,6 +332,27 @@ OrtStatus* input_data(OrtKernelContext* ctx, size_t i, const OrtValue** v, const
   return nullptr;
 }
 
+// Y's tensor (dims, rank) and X [N, C, S] copied channels-last [N, S, C] into a buffer of the calling thread, reused
+// by every call (no fresh pages per call); *x_last is null where the output is empty.
+OrtStatus* output_and_channels_last(OrtKernelContext* ctx, const int64_t* dims, size_t rank, const float* x, int64_t N,
+                                    int64_t C, int64_t S, float** y, const float** x_last) {
+  OrtValue* vy = nullptr;
+  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, dims, rank, &vy));
+  void* yp = nullptr;
+  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
+  *y = static_cast<float*>(yp);
+  *x_last = nullptr;
+  int64_t out = 1;
+  for (size_t d = 0; d < rank; ++d) out *= dims[d];
+  if (out == 0 || N * S * C == 0) return nullptr;
+  thread_local std::vector<float> buf;
+  buf.resize(static_cast<size_t>(N * S * C));
+  Transpose tr{x, buf.data(), C, S, 64};
+  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(N * ((C + 63) / 64)), 0, &tr));
+  *x_last = buf.data();
+  return nullptr;
+}
+
 // The kernel's weights in panels: packed once at creation when W is a constant initializer, else per call into a
 // buffer of the calling thread.
 const float* packed_weights(const Kernel* k, const float* w, int64_t M, int64_t C, int64_t taps) {
@@ -378,20 +399,13 @@ OrtStatus* compute(Kernel* k, OrtKernelContext* ctx) {
   }
   p.K = p.kH * p.kW * p.C;
   const int64_t out_dims[4] = {p.N, p.M, p.oH, p.oW};
-  OrtValue* vy = nullptr;
-  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 4, &vy));
-  void* yp = nullptr;
-  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
-  if (p.N == 0 || p.oH * p.oW == 0) return nullptr;
-
-  // The NHWC copy of X lives in a buffer of the calling thread, reused by every call (no fresh pages per call).
-  thread_local std::vector<float> x_nhwc;
-  x_nhwc.resize(static_cast<size_t>(p.N * p.H * p.W * p.C));
-  Transpose tr{x, x_nhwc.data(), p.C, p.H * p.W, 64};
-  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
+  float* y = nullptr;
+  const float* x_nhwc = nullptr;
+  ORT_TRY(output_and_channels_last(ctx, out_dims, 4, x, p.N, p.C, p.H * p.W, &y, &x_nhwc));
+  if (x_nhwc == nullptr) return nullptr;
   const float* packed = packed_weights(k, w, p.M, p.C, p.kH * p.kW);
-  p.a = &a; p.x_nhwc = x_nhwc.data(); p.offset = off; p.mask = mask; p.bias = bias; p.w_packed = packed;
-  p.y = static_cast<float*>(yp);
+  p.a = &a; p.x_nhwc = x_nhwc; p.offset = off; p.mask = mask; p.bias = bias; p.w_packed = packed;
+  p.y = y;
   // A tile's samples and accumulator together ~256 KB (half a Zen 3 / Skylake-SP core's L2).
   p.tile = std::max<int64_t>(kMr, 65536 / (p.C + p.M) / kMr * kMr);
   p.tiles_per_view = (p.oH * p.oW + p.tile - 1) / p.tile;
@@ -429,19 +443,12 @@ OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
   }
   p.K = p.taps * p.C;
   const int64_t out_dims[5] = {p.N, p.M, p.D[0], p.D[1], p.D[2]};
-  OrtValue* vy = nullptr;
-  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 5, &vy));
-  void* yp = nullptr;
-  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
-  if (p.N == 0 || p.S == 0) return nullptr;
-  thread_local std::vector<float> x_last;
-  x_last.resize(static_cast<size_t>(p.N * p.S * p.C));
-  Transpose tr{x, x_last.data(), p.C, p.S, 64};
-  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
-  p.x_last = x_last.data();
+  float* y = nullptr;
+  ORT_TRY(output_and_channels_last(ctx, out_dims, 5, x, p.N, p.C, p.S, &y, &p.x_last));
+  if (p.x_last == nullptr) return nullptr;
   p.w_packed = packed_weights(k, w, p.M, p.C, p.taps);
   p.bias = bias;
-  p.y = static_cast<float*>(yp);
+  p.y = y;
   p.group = std::max<int64_t>(1, 256 / p.C);  // a GEMM block of >= 256 (taps x channels) where C is small
   p.tile = std::max<int64_t>(kMr, 65536 / (p.group * p.C + p.M) / kMr * kMr);
   p.tiles_per_view = (p.S + p.tile - 1) / p.tile;
@@ -581,15 +588,9 @@ OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
   p.N = xs[0]; p.C = xs[1]; p.H = xs[2]; p.W = xs[3]; p.M = ws[0];
   if (p.M % kNr != 0 || p.C % 8 != 0) return error("ai.m2occ Conv2dWinograd: channels must be multiples of 16 (out), 8 (in)");
   const int64_t out_dims[4] = {p.N, p.M, p.H, p.W};
-  OrtValue* vy = nullptr;
-  ORT_TRY(g_api->KernelContext_GetOutput(ctx, 0, out_dims, 4, &vy));
-  void* yp = nullptr;
-  ORT_TRY(g_api->GetTensorMutableData(vy, &yp));
-  if (p.N == 0 || p.H * p.W == 0) return nullptr;
-  thread_local std::vector<float> x_last;
-  x_last.resize(static_cast<size_t>(p.N * p.H * p.W * p.C));
-  Transpose tr{x, x_last.data(), p.C, p.H * p.W, 64};
-  ORT_TRY(g_api->KernelContext_ParallelFor(ctx, transpose_chunk, static_cast<size_t>(p.N * ((p.C + 63) / 64)), 0, &tr));
+  float* y = nullptr;
+  ORT_TRY(output_and_channels_last(ctx, out_dims, 4, x, p.N, p.C, p.H * p.W, &y, &p.x_last));
+  if (p.x_last == nullptr) return nullptr;
   const float* U = k->wino;
   if (U == nullptr || k->wino_m != p.M || k->wino_c != p.C) {
     thread_local std::vector<float> scratch;
@@ -598,7 +599,7 @@ OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
     pack_winograd(w, p.M, p.C, aligned);
     U = aligned;
   }
-  p.x_last = x_last.data(); p.U = U; p.bias = bias; p.y = static_cast<float*>(yp);
+  p.U = U; p.bias = bias; p.y = y;
   p.TH = (p.H + 1) / 2; p.TW = (p.W + 1) / 2;
   p.items_per_view = (p.TH * p.TW + kWt - 1) / kWt;
   return g_api->KernelContext_ParallelFor(ctx, run_winograd, static_cast<size_t>(p.N * p.items_per_view), 0, &p);
