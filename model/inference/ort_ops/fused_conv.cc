@@ -412,22 +412,30 @@ OrtStatus* compute(Kernel* k, OrtKernelContext* ctx) {
   return g_api->KernelContext_ParallelFor(ctx, run_tile, static_cast<size_t>(p.N * p.tiles_per_view), 0, &p);
 }
 
-OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
-  const auto all = [](const std::vector<int64_t>& v, int64_t x) {
-    return std::all_of(v.begin(), v.end(), [x](int64_t e) { return e == x; });
-  };
-  if (k->conv_group != 1 || !all(k->strides, 1) || !all(k->dilations, 1))
-    return error("ai.m2occ Conv3d: only group 1, stride 1, dilation 1");
+bool all_equal(const std::vector<int64_t>& v, int64_t x) {
+  return std::all_of(v.begin(), v.end(), [x](int64_t e) { return e == x; });
+}
+
+// A Conv's inputs: X, W, the optional B (null where absent), and the shapes of X and W.
+OrtStatus* conv_inputs(OrtKernelContext* ctx, const float** x, const float** w, const float** bias,
+                       std::vector<int64_t>* xs, std::vector<int64_t>* ws) {
   size_t n_in = 0;
   ORT_TRY(g_api->KernelContext_GetInputCount(ctx, &n_in));
   const OrtValue *vx, *vw, *vb = nullptr;
-  const float *x, *w, *bias = nullptr;
-  ORT_TRY(input_data(ctx, 0, &vx, &x));
-  ORT_TRY(input_data(ctx, 1, &vw, &w));
-  if (n_in > 2) ORT_TRY(input_data(ctx, 2, &vb, &bias));
+  *bias = nullptr;
+  ORT_TRY(input_data(ctx, 0, &vx, x));
+  ORT_TRY(input_data(ctx, 1, &vw, w));
+  if (n_in > 2) ORT_TRY(input_data(ctx, 2, &vb, bias));
+  ORT_TRY(shape_of(vx, xs));
+  return shape_of(vw, ws);
+}
+
+OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
+  if (k->conv_group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1))
+    return error("ai.m2occ Conv3d: only group 1, stride 1, dilation 1");
+  const float *x, *w, *bias;
   std::vector<int64_t> xs, ws;
-  ORT_TRY(shape_of(vx, &xs));
-  ORT_TRY(shape_of(vw, &ws));
+  ORT_TRY(conv_inputs(ctx, &x, &w, &bias, &xs, &ws));
   if (xs.size() != 5 || ws.size() != 5 || ws[1] != xs[1]) return error("ai.m2occ Conv3d: X [N, C, D, H, W], W [M, C, k, k, k]");
   Conv3dProblem p{};
   p.N = xs[0]; p.C = xs[1]; p.M = ws[0];
@@ -567,21 +575,11 @@ void run_winograd(void* user, size_t item) {
 }
 
 OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
-  const auto all = [](const std::vector<int64_t>& v, int64_t x) {
-    return std::all_of(v.begin(), v.end(), [x](int64_t e) { return e == x; });
-  };
-  if (k->conv_group != 1 || !all(k->strides, 1) || !all(k->dilations, 1) || k->pads.size() != 4 || !all(k->pads, 1))
+  if (k->conv_group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1) || k->pads.size() != 4 || !all_equal(k->pads, 1))
     return error("ai.m2occ Conv2dWinograd: only 3x3, group 1, stride 1, dilation 1, pads 1");
-  size_t n_in = 0;
-  ORT_TRY(g_api->KernelContext_GetInputCount(ctx, &n_in));
-  const OrtValue *vx, *vw, *vb = nullptr;
-  const float *x, *w, *bias = nullptr;
-  ORT_TRY(input_data(ctx, 0, &vx, &x));
-  ORT_TRY(input_data(ctx, 1, &vw, &w));
-  if (n_in > 2) ORT_TRY(input_data(ctx, 2, &vb, &bias));
+  const float *x, *w, *bias;
   std::vector<int64_t> xs, ws;
-  ORT_TRY(shape_of(vx, &xs));
-  ORT_TRY(shape_of(vw, &ws));
+  ORT_TRY(conv_inputs(ctx, &x, &w, &bias, &xs, &ws));
   if (xs.size() != 4 || ws.size() != 4 || ws[1] != xs[1] || ws[2] != 3 || ws[3] != 3)
     return error("ai.m2occ Conv2dWinograd: X [N, C, H, W], W [M, C, 3, 3]");
   WinoProblem p{};
