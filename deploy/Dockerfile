@@ -27,8 +27,8 @@ COPY common ./common
 COPY clients/python ./clients/python
 COPY clients/monitor ./clients/monitor
 COPY scripts/build_ort_ops.sh ./scripts/build_ort_ops.sh
-# ONNX Runtime's fused DCNv2 / 3-D convolution kernels (model/inference/ort_ops), compiled here and carried in the
-# wheel; where no compiler can be installed the image still builds, and ONNX Runtime serves with its own ops.
+# ONNX Runtime's kernels of ours (DCNv2, 3-D and wide 3x3 convolutions: model/inference/ort_ops), compiled here and
+# carried in the wheel; where no compiler can be installed the image still builds, and ONNX Runtime serves its own.
 RUN { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
         g++ ca-certificates >/dev/null && bash scripts/build_ort_ops.sh; } \
  || echo "image: the ONNX Runtime custom ops did not build; ONNX Runtime's own ops serve" >&2

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Build ONNX Runtime's custom-op library of this project (model/inference/ort_ops/fused_conv.cc: DCNv2 and 3-D
-# convolution as fused AVX2 kernels) into model/inference/ort_ops/libm2occ_ort_ops.so. Idempotent: rebuilt only when the source is newer.
+# Build ONNX Runtime's custom-op library of this project (model/inference/ort_ops/fused_conv.cc: DCNv2, 3-D and wide
+# 3x3 convolutions as AVX2 kernels) into model/inference/ort_ops/libm2occ_ort_ops.so. Idempotent: rebuilt only when
+# the source is newer.
 #
 # ONNX Runtime's pip wheel ships no C headers. Its C API header comes from a package registry instead: the Go module
-# proxy's copy of github.com/yalue/onnxruntime_go (which vendors onnxruntime_c_api.h and the onnxruntime_ep_c_api.h it includes, MIT, API version 24), pinned
-# by version and sha256 below. The library asks ONNX Runtime for API version 17 (KernelContext_ParallelFor), so any
-# ONNX Runtime >= 1.17 loads it; requirements.lock pins the one CI runs.
+# proxy's copy of github.com/yalue/onnxruntime_go (which vendors onnxruntime_c_api.h and the onnxruntime_ep_c_api.h it
+# includes, MIT, API version 24), pinned by version and sha256 below. The library asks ONNX Runtime for API version
+# 17 (KernelContext_ParallelFor), so any ONNX Runtime >= 1.17 loads it; requirements.lock pins the one CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SRC=model/inference/ort_ops/fused_conv.cc

@@ -30,9 +30,9 @@ fi
 # versions come from requirements.lock (pip constraints), so a fresh set-up installs what CI tested.
 .venv/bin/python -m pip install -q -c requirements.lock \
   -e ./proto -e ./common -e ./clients/python -e ./clients/monitor -e ".[test]"
-# The fused DCNv2 kernel ONNX Runtime serves the paper network's backbone with (m2occ.model.inference.ort_ops);
-# without it ONNX Runtime runs its own DeformConv, the same results, slower.
-bash scripts/build_ort_ops.sh || echo "setup: the ONNX Runtime custom ops did not build; ONNX Runtime's DeformConv serves" >&2
+# Our kernels ONNX Runtime serves the paper network's DCNv2, 3-D and wide 3x3 convolutions with
+# (m2occ.model.inference.ort_ops); without them ONNX Runtime runs its own ops, the same results, slower.
+bash scripts/build_ort_ops.sh || echo "setup: the ONNX Runtime custom ops did not build; ONNX Runtime's own ops serve" >&2
 # A stock Triton client for the Open Inference Protocol tests, in its own environment: tritonclient pins a
 # protobuf older than ours, as a user's client would run beside (not inside) the service.
 if [ ! -x .venv-oip/bin/python ]; then

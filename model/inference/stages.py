@@ -441,7 +441,7 @@ class OrtStages:
         opts.log_severity_level = 3
         self._levels = level_names(model)
         self._filled = filled_names(model)
-        # DCNv2 and 3-D convolutions run in our fused kernels where they are built (m2occ.model.inference.ort_ops)
+        # DCNv2, 3-D and wide 3x3 convolutions run in our kernels where they serve (m2occ.model.inference.ort_ops)
         sources = session_sources({s: graphs[s] for s in stages_of(model)}, opts)
         self._ort = {s: ort.InferenceSession(src, opts, providers=["CPUExecutionProvider"]) for s, src in sources.items()}
         check_backbone_inputs(model, [i.name for i in self._ort["backbone"].get_inputs()], graphs["backbone"])

@@ -9,8 +9,8 @@ same weights and inputs; rounds interleaved, the best of ``--repeat`` runs per r
   the direct convolution's FLOPs over its time).
 * 3x3x3 ``Conv``: the decoder's level shapes and the head's finest one.
 
-Printed per shape: ms each, GFLOP/s each, the ratio; and this CPU's fp32 peak (``torch.mm`` 2048^3, best of 5) so
-that the shares are comparable across machines. Reported, not asserted. The CPU is printed.
+Printed per shape: ms each, GFLOP/s each, the ratio; and this CPU's fp32 peak (``bench_paper_profile.peaks``:
+``torch.mm`` 2048^3, best of 5) so that the shares are comparable across machines. Reported, not asserted. The CPU is printed.
 
     .venv/bin/python -m tests.bench.bench_ort_ops [--threads 2] [--rounds 3] [--repeat 3]
 """
@@ -19,16 +19,15 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 
 import numpy as np
 import onnx
 import onnxruntime as ort
-import torch
 from onnx import TensorProto, helper, numpy_helper
 
 from m2occ.model.inference import ort_ops
 from m2occ.model.inference.capabilities import cpu_model
+from tests.bench.bench_paper_profile import _seconds, peaks
 
 # name: (op, C, M, spatial, count per frame)
 SHAPES = {
@@ -77,26 +76,7 @@ def _session(model: onnx.ModelProto, threads: int, fused: bool) -> ort.Inference
 
 
 def _best(sess: ort.InferenceSession, feed: dict[str, np.ndarray], repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        sess.run(None, feed)
-        times.append(time.perf_counter() - t)
-    return min(times)
-
-
-def fp32_peak(threads: int) -> float:
-    torch.set_num_threads(threads)
-    a, b = torch.randn(2048, 2048), torch.randn(2048, 2048)
-    torch.mm(a, b)
-    best = min(_timed(lambda: torch.mm(a, b)) for _ in range(5))
-    return 2 * 2048**3 / best / 1e9
-
-
-def _timed(fn: object) -> float:
-    t = time.perf_counter()
-    fn()  # type: ignore[operator]
-    return time.perf_counter() - t
+    return min(_seconds(lambda: sess.run(None, feed)) for _ in range(repeat))
 
 
 def main() -> None:
@@ -108,7 +88,7 @@ def main() -> None:
     if not ort_ops.library_runs_here():
         raise SystemExit("bench_ort_ops: the library is not built (bash scripts/build_ort_ops.sh) or this CPU lacks "
                          "AVX2 + FMA")
-    print(f"CPU {cpu_model()}, {args.threads} threads; fp32 peak {fp32_peak(args.threads):.0f} GFLOP/s\n")
+    print(f"CPU {cpu_model()}, {args.threads} threads; fp32 peak {peaks(args.threads, ('fp32',))['fp32']:.0f} GFLOP/s\n")
     print("| shape | per frame | ONNX Runtime | ours | ratio | ms saved per frame |")
     print("|---|---|---|---|---|---|")
     total = 0.0

@@ -124,8 +124,9 @@ def _part_modules(model) -> list[tuple[str, torch.nn.Module]]:
     return mods + [("fmm", f) for f in (model.fmm_volumes or [])]
 
 
-def peaks(threads: int) -> dict[str, float | None]:
-    """GFLOP/s (GOP/s for int8) of this CPU at ``threads`` threads: the best of 5 2048^3 products per precision."""
+def peaks(threads: int, precisions: tuple[str, ...] = ("fp32", "bf16", "int8")) -> dict[str, float | None]:
+    """GFLOP/s (GOP/s for int8) of this CPU at ``threads`` threads: the best of 5 2048^3 products per precision of
+    ``precisions``."""
     from m2occ.model.inference.capabilities import cpu_flags
 
     torch.set_num_threads(threads)
@@ -133,6 +134,8 @@ def peaks(threads: int) -> dict[str, float | None]:
     out: dict[str, float | None] = {}
     flags = cpu_flags()
     for name, dtype in (("fp32", torch.float32), ("bf16", torch.bfloat16), ("int8", torch.int8)):
+        if name not in precisions:
+            continue
         if name == "bf16" and not ({"avx512_bf16", "amx_bf16"} & set(flags)):
             out[name] = None  # emulated, not a peak
             continue

@@ -59,9 +59,10 @@ def _cpu_features() -> dict[str, bool]:
         return {"AVX2": "avx2" in flags, "FMA3": "fma" in flags, "AVX512F": "avx512f" in flags}
 
 
-def library_runs_here() -> bool:
-    """Whether the library is built and this CPU executes its code (AVX2 and FMA)."""
-    features = _cpu_features()
+def library_runs_here(features: dict[str, bool] | None = None) -> bool:
+    """Whether the library is built and this CPU (``features``, default ``_cpu_features()``) executes its code:
+    AVX2 and FMA."""
+    features = _cpu_features() if features is None else features
     return LIBRARY.is_file() and features["AVX2"] and features["FMA3"]
 
 
@@ -69,47 +70,41 @@ def fused_library() -> Path | None:
     """The library where ONNX Runtime should serve with it: built, AVX2 + FMA, and no AVX-512. On an AVX-512 CPU
     ONNX Runtime's own kernels use 512-bit vectors that these AVX2 kernels do not, and that CPU met the speed target
     without them (results/surroundocc/README.md, "Speed"), so they serve only where they were measured faster."""
-    return LIBRARY if library_runs_here() and not _cpu_features()["AVX512F"] else None
+    features = _cpu_features()
+    return LIBRARY if library_runs_here(features) and not features["AVX512F"] else None
 
 
-def _ints(node: Any, name: str, default: int) -> int:
+def _attr(node: Any, name: str, default: Any) -> Any:
+    """The value of ``node``'s attribute ``name`` (an int, or a list of ints), or ``default`` where it has none."""
     import onnx
 
     for a in node.attribute:
         if a.name == name:
-            return int(onnx.helper.get_attribute_value(a))
+            return onnx.helper.get_attribute_value(a)
     return default
 
 
-def _list(node: Any, name: str) -> list[int] | None:
-    import onnx
-
-    for a in node.attribute:
-        if a.name == name:
-            return [int(v) for v in onnx.helper.get_attribute_value(a)]
-    return None
+def _plain(node: Any) -> bool:
+    """Group 1, every stride and dilation 1, explicit pads: what the Conv kernels compute."""
+    return (_attr(node, "group", 1) == 1 and all(v == 1 for v in _attr(node, "strides", []))
+            and all(v == 1 for v in _attr(node, "dilations", []))
+            and not any(a.name == "auto_pad" for a in node.attribute))
 
 
 def _conv3d_runs(node: Any, w: Any) -> bool:
-    """Whether the kernel computes this 3-D ``Conv``: group 1, stride 1, dilation 1, pads that keep the size."""
+    """Whether the kernel computes this 3-D ``Conv``: ``_plain``, no bias, pads that keep the size."""
     kernel = list(w.dims[2:])
-    pads = _list(node, "pads") or [0] * 6
+    pads = list(_attr(node, "pads", [0] * 6))
     if node.input[2:] and node.input[2]:
         return False  # a bias: none of the decoder's 3-D convs has one, so the kernel's bias path stays untested
-    return (_ints(node, "group", 1) == 1 and all(v == 1 for v in _list(node, "strides") or [1])
-            and all(v == 1 for v in _list(node, "dilations") or [1])
-            and all(pads[d] + pads[3 + d] == kernel[d] - 1 for d in range(3))
-            and not any(a.name == "auto_pad" for a in node.attribute))
+    return _plain(node) and all(pads[d] + pads[3 + d] == kernel[d] - 1 for d in range(3))
 
 
 def _winograd_runs(node: Any, w: Any) -> bool:
-    """Whether this 2-D ``Conv`` goes to Winograd F(2x2, 3x3): 3x3, stride 1, pad 1, group 1, and wide (>= 256
-    channels in and out: the FPN's output convolutions; a narrower one gains too little over ONNX Runtime's)."""
+    """Whether this 2-D ``Conv`` goes to Winograd F(2x2, 3x3): ``_plain``, 3x3, pad 1, and wide (>= 256 channels in
+    and out: the FPN's output convolutions; a narrower one gains too little over ONNX Runtime's)."""
     return (list(w.dims[2:]) == [3, 3] and w.dims[0] >= 256 and w.dims[1] >= 256 and w.dims[1] % 8 == 0
-            and _ints(node, "group", 1) == 1 and (_list(node, "pads") or [0]) == [1, 1, 1, 1]
-            and all(v == 1 for v in _list(node, "strides") or [1])
-            and all(v == 1 for v in _list(node, "dilations") or [1])
-            and not any(a.name == "auto_pad" for a in node.attribute))
+            and list(_attr(node, "pads", [0])) == [1, 1, 1, 1] and _plain(node))
 
 
 def fuse(model: Any) -> int:
@@ -126,7 +121,7 @@ def fuse(model: Any) -> int:
         if w is None or w.dims[0] % 16 or w.data_type != onnx.TensorProto.FLOAT:
             continue
         if node.op_type == "DeformConv":
-            if len(w.dims) != 4 or _ints(node, "group", 1) != 1 or _ints(node, "offset_group", 1) != 1:
+            if len(w.dims) != 4 or _attr(node, "group", 1) != 1 or _attr(node, "offset_group", 1) != 1:
                 continue
         elif len(w.dims) == 5 and _conv3d_runs(node, w):
             node.op_type = "Conv3d"
@@ -180,6 +175,6 @@ def session_sources(graphs: dict[str, Path], opts: Any) -> dict[str, str | bytes
         if rewritten is not None:
             out[name] = rewritten
             log.info("onnxruntime: the %s graph's convolutions run in %s", name, library.name)
-    if out != {name: str(path) for name, path in graphs.items()}:
+    if any(src != str(graphs[name]) for name, src in out.items()):
         opts.register_custom_ops_library(str(library))
     return out

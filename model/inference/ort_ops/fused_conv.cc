@@ -42,15 +42,11 @@ const OrtApi* g_api = nullptr;
 constexpr int kMr = 6;    // pixels per micro-tile (rows of the micro-kernel)
 constexpr int kNr = 16;   // output channels per panel (two AVX2 vectors)
 
-struct AlignedFloats {
-  float* data = nullptr;
-  explicit AlignedFloats(size_t n) {
-    data = static_cast<float*>(std::aligned_alloc(64, ((n * sizeof(float) + 63) / 64) * 64));
-  }
-  ~AlignedFloats() { std::free(data); }
-  AlignedFloats(const AlignedFloats&) = delete;
-  AlignedFloats& operator=(const AlignedFloats&) = delete;
-};
+// n floats, 64-byte aligned, inside buf (resized to hold them; the vector's own start is only 16-byte aligned).
+float* aligned_in(std::vector<float>* buf, size_t n) {
+  buf->resize(n + 16);
+  return reinterpret_cast<float*>((reinterpret_cast<uintptr_t>(buf->data()) + 63) & ~static_cast<uintptr_t>(63));
+}
 
 struct Attrs {
   int64_t stride_h = 1, stride_w = 1, pad_t = 0, pad_l = 0, pad_b = 0, pad_r = 0, dil_h = 1, dil_w = 1;
@@ -58,15 +54,14 @@ struct Attrs {
 };
 
 struct Kernel {
-  Attrs a;                               // DeformConv's (2-D) attributes
-  std::vector<int64_t> pads, strides, dilations;  // as given (Conv3d reads these)
-  int64_t conv_group = 1;
-  // W packed at kernel creation when it is a constant initializer (every graph m2occ exports); else per call.
-  std::vector<float, std::allocator<float>> packed_storage;
+  Attrs a;                               // the 2-D attributes (DeformConv reads these) and group
+  std::vector<int64_t> pads, strides, dilations;  // as given (the Conv kernels read these)
+  // W in the op's own layout, made at kernel creation when it is a constant initializer (every graph m2occ
+  // exports); else per call. DeformConv and Conv3d: panels; Conv2dWinograd: U.
+  std::vector<float> packed_storage;
   float* packed = nullptr;
   int64_t packed_m = 0, packed_k = 0;
   // Conv2dWinograd: G g G^T of a constant W, packed per transform point (16 of them)
-  std::vector<float> wino_storage;
   float* wino = nullptr;
   int64_t wino_m = 0, wino_c = 0;
 };
@@ -358,9 +353,7 @@ OrtStatus* output_and_channels_last(OrtKernelContext* ctx, const int64_t* dims, 
 const float* packed_weights(const Kernel* k, const float* w, int64_t M, int64_t C, int64_t taps) {
   if (k->packed != nullptr && k->packed_m == M && k->packed_k == C * taps) return k->packed;
   thread_local std::vector<float> scratch;
-  scratch.resize(static_cast<size_t>(M * C * taps + 16));
-  const uintptr_t base = reinterpret_cast<uintptr_t>(scratch.data());
-  float* out = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
+  float* out = aligned_in(&scratch, static_cast<size_t>(M * C * taps));
   pack_weights(w, M, C, taps, out);
   return out;
 }
@@ -431,7 +424,7 @@ OrtStatus* conv_inputs(OrtKernelContext* ctx, const float** x, const float** w, 
 }
 
 OrtStatus* compute_conv3d(Kernel* k, OrtKernelContext* ctx) {
-  if (k->conv_group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1))
+  if (k->a.group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1))
     return error("ai.m2occ Conv3d: only group 1, stride 1, dilation 1");
   const float *x, *w, *bias;
   std::vector<int64_t> xs, ws;
@@ -575,7 +568,8 @@ void run_winograd(void* user, size_t item) {
 }
 
 OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
-  if (k->conv_group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1) || k->pads.size() != 4 || !all_equal(k->pads, 1))
+  if (k->a.group != 1 || !all_equal(k->strides, 1) || !all_equal(k->dilations, 1) || k->pads.size() != 4 ||
+      !all_equal(k->pads, 1))
     return error("ai.m2occ Conv2dWinograd: only 3x3, group 1, stride 1, dilation 1, pads 1");
   const float *x, *w, *bias;
   std::vector<int64_t> xs, ws;
@@ -592,8 +586,7 @@ OrtStatus* compute_winograd(Kernel* k, OrtKernelContext* ctx) {
   const float* U = k->wino;
   if (U == nullptr || k->wino_m != p.M || k->wino_c != p.C) {
     thread_local std::vector<float> scratch;
-    scratch.resize(static_cast<size_t>(16 * p.M * p.C + 16));
-    float* aligned = reinterpret_cast<float*>((reinterpret_cast<uintptr_t>(scratch.data()) + 63) & ~uintptr_t{63});
+    float* aligned = aligned_in(&scratch, static_cast<size_t>(16 * p.M * p.C));
     pack_winograd(w, p.M, p.C, aligned);
     U = aligned;
   }
@@ -620,46 +613,40 @@ int64_t attr_int(const OrtKernelInfo* info, const char* name, int64_t fallback) 
   return v;
 }
 
-OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp*, const OrtApi*, const OrtKernelInfo* info, void** out) {
+OrtStatus* ORT_API_CALL create_kernel(const OrtCustomOp* op, const OrtApi*, const OrtKernelInfo* info, void** out) {
   auto* k = new Kernel();
-  std::vector<int64_t> v;
   OrtStatus* s = attr_ints(info, "strides", &k->strides);
-  if (s == nullptr && k->strides.size() == 2) { k->a.stride_h = k->strides[0]; k->a.stride_w = k->strides[1]; }
   if (s == nullptr) s = attr_ints(info, "pads", &k->pads);
-  v = k->pads;
-  if (s == nullptr && v.size() == 4) { k->a.pad_t = v[0]; k->a.pad_l = v[1]; k->a.pad_b = v[2]; k->a.pad_r = v[3]; }
   if (s == nullptr) s = attr_ints(info, "dilations", &k->dilations);
-  if (s == nullptr && k->dilations.size() == 2) { k->a.dil_h = k->dilations[0]; k->a.dil_w = k->dilations[1]; }
   if (s != nullptr) { delete k; return s; }
+  if (k->strides.size() == 2) { k->a.stride_h = k->strides[0]; k->a.stride_w = k->strides[1]; }
+  if (k->pads.size() == 4) { k->a.pad_t = k->pads[0]; k->a.pad_l = k->pads[1]; k->a.pad_b = k->pads[2]; k->a.pad_r = k->pads[3]; }
+  if (k->dilations.size() == 2) { k->a.dil_h = k->dilations[0]; k->a.dil_w = k->dilations[1]; }
   k->a.group = attr_int(info, "group", 1);
   k->a.offset_group = attr_int(info, "offset_group", 1);
-  k->conv_group = k->a.group;
   int is_const = 0;
   const OrtValue* wv = nullptr;
   s = g_api->KernelInfoGetConstantInput_tensor(info, 1, &is_const, &wv);
   if (s != nullptr) { g_api->ReleaseStatus(s); is_const = 0; }
-  if (is_const && wv != nullptr) {
-    std::vector<int64_t> ws;
-    void* wp = nullptr;
-    if (shape_of(wv, &ws) == nullptr && ws.size() >= 3 && ws[0] % kNr == 0 &&
-        g_api->GetTensorMutableData(const_cast<OrtValue*>(wv), &wp) == nullptr) {
-      k->packed_m = ws[0];
-      int64_t taps = 1;
-      for (size_t d = 2; d < ws.size(); ++d) taps *= ws[d];
-      k->packed_k = ws[1] * taps;
-      // 64-byte aligned inside the vector: over-allocate by 16 floats and round the start up
-      k->packed_storage.resize(static_cast<size_t>(k->packed_m * k->packed_k + 16));
-      const uintptr_t base = reinterpret_cast<uintptr_t>(k->packed_storage.data());
-      k->packed = reinterpret_cast<float*>((base + 63) & ~static_cast<uintptr_t>(63));
-      pack_weights(static_cast<const float*>(wp), ws[0], ws[1], taps, k->packed);
-      if (ws.size() == 4 && ws[2] == 3 && ws[3] == 3) {  // a Conv2dWinograd node's U as well (cheap beside a frame)
+  std::vector<int64_t> ws;
+  void* wp = nullptr;
+  if (is_const && wv != nullptr && shape_of(wv, &ws) == nullptr && ws.size() >= 3 && ws[0] % kNr == 0 &&
+      g_api->GetTensorMutableData(const_cast<OrtValue*>(wv), &wp) == nullptr) {
+    const float* w = static_cast<const float*>(wp);
+    int64_t taps = 1;
+    for (size_t d = 2; d < ws.size(); ++d) taps *= ws[d];
+    if (std::strcmp(op->GetName(op), "Conv2dWinograd") == 0) {
+      if (ws.size() == 4 && taps == 9) {
         k->wino_m = ws[0];
         k->wino_c = ws[1];
-        k->wino_storage.resize(static_cast<size_t>(16 * ws[0] * ws[1] + 16));
-        const uintptr_t wb = reinterpret_cast<uintptr_t>(k->wino_storage.data());
-        k->wino = reinterpret_cast<float*>((wb + 63) & ~static_cast<uintptr_t>(63));
-        pack_winograd(static_cast<const float*>(wp), ws[0], ws[1], k->wino);
+        k->wino = aligned_in(&k->packed_storage, static_cast<size_t>(16 * ws[0] * ws[1]));
+        pack_winograd(w, ws[0], ws[1], k->wino);
       }
+    } else {
+      k->packed_m = ws[0];
+      k->packed_k = ws[1] * taps;
+      k->packed = aligned_in(&k->packed_storage, static_cast<size_t>(k->packed_m * k->packed_k));
+      pack_weights(w, ws[0], ws[1], taps, k->packed);
     }
   }
   *out = k;
