@@ -1,5 +1,5 @@
-"""The fused DCNv2 kernel (m2occ.model.inference.ort_ops) computes what eager's torchvision op and ONNX Runtime's own
-DeformConv compute, and the graph rewrite touches only the nodes it can run."""
+"""Our ONNX Runtime kernels (m2occ.model.inference.ort_ops: DCNv2, 3-D convolution, Winograd 3x3) compute what eager's
+torch / torchvision ops and ONNX Runtime's own ops compute, and the graph rewrite touches only the nodes they run."""
 
 from __future__ import annotations
 
@@ -33,6 +33,14 @@ def _graph(w: np.ndarray, b: np.ndarray | None, x_shape: tuple, off_shape: tuple
          helper.make_tensor_value_info("mask", TensorProto.FLOAT, list(mask_shape))],
         [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], inits)
     return helper.make_model(graph, opset_imports=[helper.make_opsetid("", 19)])
+
+
+def _assert_close(ours: np.ndarray, theirs: np.ndarray, eager: np.ndarray, shape: tuple) -> None:
+    """Ours within 1e-5 of the output's scale of eager's and of ONNX Runtime's, all of ``shape``."""
+    assert ours.shape == eager.shape == shape
+    scale = float(np.abs(eager).max())
+    assert np.abs(ours - eager).max() <= 1e-5 * scale
+    assert np.abs(ours - theirs).max() <= 1e-5 * scale
 
 
 def _run(model: onnx.ModelProto, feed: dict[str, np.ndarray], *, fused: bool) -> np.ndarray:
@@ -70,10 +78,7 @@ def test_fused_kernel_matches_torchvision_and_onnxruntime(n: int, c: int, m: int
                           dilation=dilation, mask=torch.from_numpy(mask)).numpy()
     theirs = _run(_graph(w, b, x.shape, off.shape, stride=stride, pad=pad, dilation=dilation), feed, fused=False)
     ours = _run(_graph(w, b, x.shape, off.shape, stride=stride, pad=pad, dilation=dilation), feed, fused=True)
-    assert ours.shape == eager.shape == (n, m, oh, ow)
-    scale = float(np.abs(eager).max())
-    assert np.abs(ours - eager).max() <= 1e-5 * scale
-    assert np.abs(ours - theirs).max() <= 1e-5 * scale
+    _assert_close(ours, theirs, eager, (n, m, oh, ow))
 
 
 def test_rewrite_leaves_what_the_kernel_cannot_run() -> None:
@@ -151,10 +156,7 @@ def test_fused_conv3d_matches_torch_and_onnxruntime(c: int, m: int, dims: tuple,
     eager = torch.nn.functional.conv3d(torch.from_numpy(x), torch.from_numpy(w), padding=tuple(pads[:3])).numpy()
     theirs = _run(_conv3d_graph(w, x.shape, pads), {"x": x}, fused=False)
     ours = _run(_conv3d_graph(w, x.shape, pads), {"x": x}, fused=True)
-    assert ours.shape == eager.shape == (2, m, *dims)
-    scale = float(np.abs(eager).max())
-    assert np.abs(ours - eager).max() <= 1e-5 * scale
-    assert np.abs(ours - theirs).max() <= 1e-5 * scale
+    _assert_close(ours, theirs, eager, (2, m, *dims))
 
 
 def test_rewrite_keeps_convolutions_the_kernel_does_not_run() -> None:
@@ -194,7 +196,4 @@ def test_winograd_conv_matches_torch_and_onnxruntime(c: int, m: int, hw: tuple[i
     theirs = _run(onnx.ModelProto.FromString(model.SerializeToString()), {"x": x}, fused=False)
     ours = _run(model, {"x": x}, fused=True)
     assert model.graph.node[0].op_type == "Conv2dWinograd"
-    scale = float(np.abs(eager).max())
-    assert ours.shape == eager.shape
-    assert np.abs(ours - eager).max() <= 1e-5 * scale
-    assert np.abs(ours - theirs).max() <= 1e-5 * scale
+    _assert_close(ours, theirs, eager, (2, m, *hw))
